@@ -1,0 +1,55 @@
+// Sums of several quantities per tank of a batch in one parallel pass.
+//
+// Kokkos array reductions (value_type = Real[]) need a functor; this one wraps a cell lambda
+// f(b, i, j, k, acc) that adds its contributions into acc[0 .. ncomp). Both join overloads are
+// provided because Kokkos 3.4 silently ignores a non-volatile-only join.
+#pragma once
+
+#include "kernels/slosh/grid.hpp"
+
+namespace shipslosh::slosh {
+
+template <class CellFunctor>
+struct BatchCellSum {
+  using value_type = Real[];
+  using size_type = int;
+
+  int value_count;  // nb * ncomp, read by Kokkos
+  int ncomp;
+  int nx, ny, nz;
+  CellFunctor cell;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const long idx, value_type sum) const {
+    const long per_tank = long(nx) * ny * nz;
+    const int b = int(idx / per_tank);
+    long rest = idx - b * per_tank;
+    const int i = int(rest / (long(ny) * nz)) + 1;
+    rest -= long(i - 1) * ny * nz;
+    const int j = int(rest / nz) + 1;
+    const int k = int(rest - long(j - 1) * nz) + 1;
+    cell(b, i, j, k, sum + b * ncomp);
+  }
+  KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
+    for (int n = 0; n < value_count; ++n) sum[n] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
+    for (int n = 0; n < value_count; ++n) dst[n] += src[n];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
+    for (int n = 0; n < value_count; ++n) dst[n] += src[n];
+  }
+};
+
+// result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
+template <class Space, class CellFunctor>
+void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
+                    const BatchArray<typename Space::memory_space>& result) {
+  BatchCellSum<CellFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, g.nz, cell};
+  const long n = long(g.nb) * g.cells_per_tank();
+  Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>>
+      flat(result.data(), result.size());
+  Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, n),
+                          functor, flat);
+}
+
+}  // namespace shipslosh::slosh

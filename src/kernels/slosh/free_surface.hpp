@@ -1,0 +1,179 @@
+// Free surface: which cells are liquid, where the interface lies between a liquid and a gas cell,
+// the conservative bounded volume-fraction transport, and the velocity extension into gas.
+#pragma once
+
+#include "kernels/slosh/grid.hpp"
+
+namespace shipslosh::slosh {
+
+// A cell takes part in the pressure solve when at least half full (the same test gives the
+// indicator c of Weymouth & Yue (2010) eq. 8, which makes the split transport conservative).
+constexpr Real liquid_threshold = 0.5;
+// Smallest interface distance (in cells) used by the ghost-fluid Dirichlet condition.
+constexpr Real theta_min = 0.01;
+
+// Fraction with zero-gradient continuation into the ghost layer (for normals and heights only).
+template <class View>
+KOKKOS_INLINE_FUNCTION Real fraction_at(const View& f, const GridShape& g, int b, int i, int j,
+                                        int k) {
+  i = kclamp(i, 1, g.nx);
+  j = kclamp(j, 1, g.ny);
+  k = kclamp(k, 1, g.nz);
+  return f(b, i, j, k);
+}
+
+// Distance, in cells along axis `axis` (0, 1, 2) and direction `dir` (+1/-1), from the centre of
+// liquid cell (i, j, k) to the interface towards its gas neighbour. Where the interface is
+// roughly normal to the axis, a height function over three cells (liquid behind, this cell, gas
+// ahead) locates it; otherwise the crossing of f = 1/2 is interpolated linearly between the two
+// centres. Used for p = p_ullage at the interface (ghost fluid, Gibou et al. 2002).
+template <class View>
+KOKKOS_INLINE_FUNCTION Real interface_theta(const View& f, const GridShape& g, int b, int i, int j,
+                                            int k, int axis, int dir) {
+  const int di = axis == 0 ? dir : 0, dj = axis == 1 ? dir : 0, dk = axis == 2 ? dir : 0;
+  const Real fc = f(b, i, j, k);
+  const Real fn = fraction_at(f, g, b, i + di, j + dj, k + dk);
+  // The liquid side behind this cell: a wall counts as full.
+  const bool behind_wall = (axis == 0 && (i - di < 1 || i - di > g.nx)) ||
+                           (axis == 1 && (j - dj < 1 || j - dj > g.ny)) ||
+                           (axis == 2 && (k - dk < 1 || k - dk > g.nz));
+  const Real fb = behind_wall ? Real(1) : f(b, i - di, j - dj, k - dk);
+  // Interface normal estimate from central differences of f.
+  const Real gx = fraction_at(f, g, b, i + 1, j, k) - fraction_at(f, g, b, i - 1, j, k);
+  const Real gy = fraction_at(f, g, b, i, j + 1, k) - fraction_at(f, g, b, i, j - 1, k);
+  const Real gz = fraction_at(f, g, b, i, j, k + 1) - fraction_at(f, g, b, i, j, k - 1);
+  const Real ga = kmath::abs(axis == 0 ? gx : (axis == 1 ? gy : gz));
+  const Real gmax = kmax(kmath::abs(gx), kmax(kmath::abs(gy), kmath::abs(gz)));
+  Real theta;
+  if (ga >= gmax && fb > Real(0.999)) {
+    theta = fb + fc + fn - Real(1.5);
+  } else {
+    theta = (fc - liquid_threshold) / kmax(fc - fn, Real(1e-12));
+  }
+  return kclamp(theta, theta_min, Real(1));
+}
+
+// One directional sweep of the conservative split VOF of Weymouth & Yue (2010):
+// f_new = f - (Phi_out - Phi_in) + c (U_out - U_in), with c = [f_start >= 1/2] fixed over the
+// step and Phi the geometric flux of a one-dimensional (SLIC) reconstruction of the donor cell.
+// Reads `src`, writes `dst`: never in place.
+template <class Space>
+void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                           int axis, Real dt,
+                           const GridField<typename Space::memory_space>& src,
+                           const GridField<typename Space::memory_space>& dst) {
+  const auto f = src;
+  const auto out = dst;
+  const auto vel = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
+  const auto indicator = s.liquid;
+  const Real h = axis == 0 ? g.dx() : (axis == 1 ? g.dy() : g.dz());
+  const Real courant = dt / h;
+  const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
+  const GridShape gs = g;
+
+  // Geometric flux (fraction of a cell volume) through the face between cells a (behind) and
+  // a + e (ahead), for Courant number cu of that face.
+  auto face_flux = [=] KOKKOS_FUNCTION(int b, int i, int j, int k, Real cu) -> Real {
+    if (cu == Real(0)) return Real(0);
+    const int sgn = cu > 0 ? 1 : -1;
+    // Donor is the upwind cell.
+    const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
+    const Real fd = f(b, id, jd, kd);
+    const Real amount = kmath::abs(cu);
+    const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
+    const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
+    const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
+    const Real ga = di ? gx : (dj ? gy : gz);
+    const Real others = di ? kmax(kmath::abs(gy), kmath::abs(gz))
+                           : (dj ? kmax(kmath::abs(gx), kmath::abs(gz))
+                                 : kmax(kmath::abs(gx), kmath::abs(gy)));
+    Real flux;
+    if (kmath::abs(ga) > others && kmath::abs(ga) > Real(1e-12)) {
+      // Interface normal to the sweep: liquid sits on the side of increasing f.
+      const bool liquid_downstream = (ga > 0) == (sgn > 0);
+      flux = liquid_downstream ? kmin(amount, fd) : kmax(Real(0), amount - (Real(1) - fd));
+    } else {
+      flux = fd * amount;  // interface parallel to the sweep (or a uniform cell)
+    }
+    return sgn * flux;
+  };
+
+  Kokkos::parallel_for(
+      "slosh::vof::sweep", interior_cells<Space>(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const Real u_in = vel(b, i - di, j - dj, k - dk) * courant;
+        const Real u_out = vel(b, i, j, k) * courant;
+        const Real phi_in = face_flux(b, i - di, j - dj, k - dk, u_in);
+        const Real phi_out = face_flux(b, i, j, k, u_out);
+        const Real c = indicator(b, i, j, k) ? Real(1) : Real(0);
+        out(b, i, j, k) = f(b, i, j, k) - (phi_out - phi_in) + c * (u_out - u_in);
+      });
+}
+
+// Classify cells at the start of a step: liquid (in the pressure solve) when f >= 1/2.
+template <class Space>
+void classify_cells(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
+  const auto f = s.fraction;
+  const auto f0 = s.fraction_start;
+  const auto liquid = s.liquid;
+  Kokkos::parallel_for(
+      "slosh::free_surface::classify", interior_cells<Space>(g),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        f0(b, i, j, k) = f(b, i, j, k);
+        liquid(b, i, j, k) = f(b, i, j, k) >= liquid_threshold ? 1 : 0;
+      });
+}
+
+// Velocity extension: faces without a liquid neighbour take the mean of their already valid
+// neighbours of the same component, `passes` layers deep; faces still invalid are zeroed, so that
+// stale gas velocities never reach the CFL limit or the transport.
+template <class Space>
+void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                     int passes) {
+  const auto liquid = s.liquid;
+  const GridShape gs = g;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto vel = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
+    const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
+    const auto valid = axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z);
+    const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
+    // Faces of this component run over index 0..n along their axis, 1..n across.
+    Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> faces(
+        {0, 1 - di, 1 - dj, 1 - dk}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
+    Kokkos::parallel_for(
+        "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+          const bool wet = liquid(b, i, j, k) || liquid(b, i + di, j + dj, k + dk);
+          valid(b, i, j, k) = open(b, i, j, k) && wet ? 1 : (open(b, i, j, k) ? 0 : 255);
+        });
+    for (int pass = 1; pass <= passes; ++pass) {
+      Kokkos::parallel_for(
+          "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+            if (valid(b, i, j, k) != 0) return;
+            Real sum = 0;
+            int n = 0;
+            const int ni[6] = {i - 1, i + 1, i, i, i, i};
+            const int nj[6] = {j, j, j - 1, j + 1, j, j};
+            const int nk[6] = {k, k, k, k, k - 1, k + 1};
+            for (int m = 0; m < 6; ++m) {
+              const int a = ni[m], c = nj[m], d = nk[m];
+              if (a < 1 - di || a > gs.nx || c < 1 - dj || c > gs.ny || d < 1 - dk || d > gs.nz)
+                continue;
+              const unsigned char vm = valid(b, a, c, d);
+              if (vm >= 1 && vm <= pass) {
+                sum += vel(b, a, c, d);
+                ++n;
+              }
+            }
+            if (n > 0) {
+              vel(b, i, j, k) = sum / n;
+              valid(b, i, j, k) = static_cast<unsigned char>(pass + 1);
+            }
+          });
+    }
+    Kokkos::parallel_for(
+        "slosh::free_surface::extend_clear", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+          if (valid(b, i, j, k) == 0 || valid(b, i, j, k) == 255) vel(b, i, j, k) = 0;
+        });
+  }
+}
+
+}  // namespace shipslosh::slosh

@@ -1,0 +1,97 @@
+// The staggered (MAC) grid of a batch of same-sized rectangular tanks and the fields on it.
+//
+// Every field is a View (batch, i, j, k) with one ghost layer: cells are i = 1..nx (likewise j, k);
+// the x-face stored at index i lies between cells i and i+1, so faces 0 and nx are the walls.
+// The tank frame has its origin at the centre of the tank bottom: x, y in [-L/2, L/2], z in [0, H].
+#pragma once
+
+#include "kernels/common/compat.hpp"
+#include "kernels/common/types.hpp"
+
+namespace shipslosh::slosh {
+
+struct GridShape {
+  int nb = 1;                       // tanks in the batch
+  int nx = 1, ny = 1, nz = 1;       // cells per axis; an axis with one cell is a 2-D tank
+  Real lx = 1, ly = 1, lz = 1;      // tank length, breadth, height [m]
+
+  KOKKOS_INLINE_FUNCTION Real dx() const { return lx / nx; }
+  KOKKOS_INLINE_FUNCTION Real dy() const { return ly / ny; }
+  KOKKOS_INLINE_FUNCTION Real dz() const { return lz / nz; }
+  KOKKOS_INLINE_FUNCTION Real cell_volume() const { return dx() * dy() * dz(); }
+  KOKKOS_INLINE_FUNCTION Real xc(int i) const { return (i - Real(0.5)) * dx() - Real(0.5) * lx; }
+  KOKKOS_INLINE_FUNCTION Real yc(int j) const { return (j - Real(0.5)) * dy() - Real(0.5) * ly; }
+  KOKKOS_INLINE_FUNCTION Real zc(int k) const { return (k - Real(0.5)) * dz(); }
+  KOKKOS_INLINE_FUNCTION Real xf(int i) const { return i * dx() - Real(0.5) * lx; }
+  KOKKOS_INLINE_FUNCTION Real yf(int j) const { return j * dy() - Real(0.5) * ly; }
+  KOKKOS_INLINE_FUNCTION Real zf(int k) const { return k * dz(); }
+  long cells_per_tank() const { return long(nx) * ny * nz; }
+};
+
+// Per-tank kinematics of the tank frame, in tank (= ship) axes, as the kernels need them:
+// body force f = g_app - alpha x r - Omega x (Omega x r) - 2 Omega x u with r = r0 + x_tank,
+// where g_app = T^T g - a_ref is gravity minus the reference point's acceleration, and r0 the tank
+// origin relative to the reference (rotation) point.
+namespace kin {
+constexpr int gx = 0, gy = 1, gz = 2;              // apparent gravity at the reference point
+constexpr int ox = 3, oy = 4, oz = 5;              // angular velocity Omega [rad/s]
+constexpr int ax = 6, ay = 7, az = 8;              // angular acceleration alpha [rad/s^2]
+constexpr int rx = 9, ry = 10, rz = 11;            // tank origin relative to the reference point
+constexpr int mx = 12, my = 13, mz = 14;           // moment reference point, tank frame [m]
+constexpr int count = 15;
+}  // namespace kin
+
+template <class MemorySpace>
+struct SloshFields {
+  GridField<MemorySpace> u, v, w;          // face velocities [m/s]
+  GridField<MemorySpace> us, vs, ws;       // predicted velocities
+  GridField<MemorySpace> fraction;         // liquid volume fraction
+  GridField<MemorySpace> fraction_start;   // fraction at the start of the step
+  GridField<MemorySpace> pressure;         // gauge pressure [Pa], zero in gas
+  GridField<MemorySpace> phi;              // pressure potential p dt / rho [m^2/s]
+  GridFlags<MemorySpace> liquid;           // cell belongs to the pressure solve (f >= 1/2)
+  GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
+  GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
+  // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
+  GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
+  BatchArray<MemorySpace> kinematics;      // (nb, kin::count)
+
+  SloshFields() = default;
+  explicit SloshFields(const GridShape& g) {
+    const int n0 = g.nb, n1 = g.nx + 2, n2 = g.ny + 2, n3 = g.nz + 2;
+    auto field = [&](const char* name) { return GridField<MemorySpace>(name, n0, n1, n2, n3); };
+    auto flags = [&](const char* name) { return GridFlags<MemorySpace>(name, n0, n1, n2, n3); };
+    u = field("slosh::u"); v = field("slosh::v"); w = field("slosh::w");
+    us = field("slosh::u_star"); vs = field("slosh::v_star"); ws = field("slosh::w_star");
+    fraction = field("slosh::fraction"); fraction_start = field("slosh::fraction_start");
+    pressure = field("slosh::pressure"); phi = field("slosh::phi");
+    liquid = flags("slosh::liquid");
+    open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
+    valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
+    diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
+    link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
+    rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");
+    zvec = field("slosh::poisson::z"); pdir = field("slosh::poisson::p");
+    apdir = field("slosh::poisson::Ap");
+    kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
+  }
+};
+
+// Policy over the interior cells (b, i, j, k) of every tank in the batch.
+template <class Space>
+Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> interior_cells(const GridShape& g) {
+  return Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>({0, 1, 1, 1},
+                                                       {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
+}
+
+// Body force per unit mass at tank-frame point (x, y, z) for fluid velocity (u, v, w), batch b.
+template <class KinView>
+KOKKOS_INLINE_FUNCTION Vec3 body_force(const KinView& k, int b, Vec3 x, Vec3 vel) {
+  const Vec3 omega{k(b, kin::ox), k(b, kin::oy), k(b, kin::oz)};
+  const Vec3 alpha{k(b, kin::ax), k(b, kin::ay), k(b, kin::az)};
+  const Vec3 r = Vec3{k(b, kin::rx), k(b, kin::ry), k(b, kin::rz)} + x;
+  const Vec3 g{k(b, kin::gx), k(b, kin::gy), k(b, kin::gz)};
+  return g - cross(alpha, r) - cross(omega, cross(omega, r)) - Real(2) * cross(omega, vel);
+}
+
+}  // namespace shipslosh::slosh

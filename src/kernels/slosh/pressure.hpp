@@ -1,0 +1,277 @@
+// Pressure projection: the Poisson equation for phi = p dt / rho over the liquid cells,
+//   -lap(phi) = -div(u*),   phi = 0 at the free surface (ghost fluid), d(phi)/dn = 0 at walls,
+// assembled matrix-free as a symmetric 7-point operator and solved per tank by Jacobi-
+// preconditioned CG; then u = u* - grad(phi) on every face that touches liquid.
+#pragma once
+
+#include "kernels/slosh/batch_reduce.hpp"
+#include "kernels/slosh/free_surface.hpp"
+
+namespace shipslosh::slosh {
+
+struct PressureSolverSettings {
+  Real tolerance = 1e-10;  // on the RMS of dt * div(u) over liquid cells [-]
+  int max_iterations = 5000;
+  int check_every = 2;     // residual read back to the host every this many iterations
+};
+
+struct PressureSolveResult {
+  int iterations = 0;
+  Real residual = 0;       // largest per-tank RMS of dt * div(u) at exit
+  bool converged = false;
+};
+
+namespace poisson {
+// Per-tank scalars kept on the device between CG iterations.
+constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
+              ndirichlet = 7, rhs_sum = 8, count = 9;
+}  // namespace poisson
+
+// Build links, diagonal and right-hand side; returns nothing, per-tank counts land in `scalars`.
+template <class Space>
+void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                      const BatchArray<typename Space::memory_space>& scalars) {
+  using Mem = typename Space::memory_space;
+  const auto f = s.fraction;
+  const auto liquid = s.liquid;
+  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
+  const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
+  const auto diag = s.diag, rhs = s.rhs;
+  const auto us = s.us, vs = s.vs, ws = s.ws;
+  const GridShape gs = g;
+  const Real inv2[3] = {1 / (g.dx() * g.dx()), 1 / (g.dy() * g.dy()), 1 / (g.dz() * g.dz())};
+  const Real ix2 = inv2[0], iy2 = inv2[1], iz2 = inv2[2];
+
+  // Links on faces 0..n (faces on walls and at gas stay zero).
+  Kokkos::parallel_for(
+      "slosh::pressure::links", Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>(
+                                    {0, 0, 0, 0}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1}),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const bool in = i >= 1 && j >= 1 && k >= 1;
+        const bool c = in && liquid(b, i, j, k);
+        lx(b, i, j, k) = (c && j >= 1 && k >= 1 && ox(b, i, j, k) && liquid(b, i + 1, j, k)) ? ix2 : 0;
+        ly(b, i, j, k) = (c && oy(b, i, j, k) && liquid(b, i, j + 1, k)) ? iy2 : 0;
+        lz(b, i, j, k) = (c && oz(b, i, j, k) && liquid(b, i, j, k + 1)) ? iz2 : 0;
+      });
+
+  auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+    if (!liquid(b, i, j, k)) {
+      diag(b, i, j, k) = 1;  // keeps the preconditioner finite; vectors are zero there
+      rhs(b, i, j, k) = 0;
+      return;
+    }
+    Real d = lx(b, i, j, k) + lx(b, i - 1, j, k) + ly(b, i, j, k) + ly(b, i, j - 1, k) +
+             lz(b, i, j, k) + lz(b, i, j, k - 1);
+    int ndir = 0;
+    // Open faces towards gas: Dirichlet phi = 0 at distance theta * h.
+    const unsigned char open_face[6] = {ox(b, i, j, k), ox(b, i - 1, j, k), oy(b, i, j, k),
+                                        oy(b, i, j - 1, k), oz(b, i, j, k), oz(b, i, j, k - 1)};
+    const int axis_of[6] = {0, 0, 1, 1, 2, 2};
+    const int dir_of[6] = {1, -1, 1, -1, 1, -1};
+    const Real h2inv[3] = {ix2, iy2, iz2};
+    for (int m = 0; m < 6; ++m) {
+      if (!open_face[m]) continue;
+      const int a = axis_of[m], sd = dir_of[m];
+      const int ni = i + (a == 0 ? sd : 0), nj = j + (a == 1 ? sd : 0), nk = k + (a == 2 ? sd : 0);
+      if (liquid(b, ni, nj, nk)) continue;
+      d += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
+      ++ndir;
+    }
+    diag(b, i, j, k) = d;
+    const Real div = (us(b, i, j, k) - us(b, i - 1, j, k)) / gs.dx() +
+                     (vs(b, i, j, k) - vs(b, i, j - 1, k)) / gs.dy() +
+                     (ws(b, i, j, k) - ws(b, i, j, k - 1)) / gs.dz();
+    rhs(b, i, j, k) = -div;
+    acc[0] += 1;
+    acc[1] += ndir;
+    acc[2] += -div;
+  };
+  BatchArray<Mem> counts("slosh::pressure::counts", g.nb, 3);
+  batch_cell_sum<Space>("slosh::pressure::assemble", g, 3, cell, counts);
+  Kokkos::parallel_for(
+      "slosh::pressure::counts", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        scalars(b, poisson::nliquid) = counts(b, 0);
+        scalars(b, poisson::ndirichlet) = counts(b, 1);
+        scalars(b, poisson::rhs_sum) = counts(b, 2);
+      });
+  // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
+  // exactly compatible (zero mean) so that CG converges to the mean-free solution.
+  Kokkos::parallel_for(
+      "slosh::pressure::neumann_compatibility", interior_cells<Space>(g),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        if (liquid(b, i, j, k) && scalars(b, poisson::ndirichlet) == 0)
+          rhs(b, i, j, k) -= scalars(b, poisson::rhs_sum) / scalars(b, poisson::nliquid);
+      });
+}
+
+// Jacobi-PCG on all tanks at once; each tank has its own alpha, beta and stops on its own.
+template <class Space>
+PressureSolveResult solve_poisson_pcg(const GridShape& g,
+                                      const SloshFields<typename Space::memory_space>& s,
+                                      const BatchArray<typename Space::memory_space>& scalars,
+                                      const PressureSolverSettings& settings, Real dt) {
+  using Mem = typename Space::memory_space;
+  const auto liquid = s.liquid;
+  const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
+  const auto diag = s.diag, rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir,
+             ap = s.apdir;
+  const auto sc = scalars;
+  const Real dt2 = dt * dt;
+
+  auto apply = KOKKOS_LAMBDA(const decltype(x)& in, int b, int i, int j, int k) {
+    return diag(b, i, j, k) * in(b, i, j, k) - lx(b, i, j, k) * in(b, i + 1, j, k) -
+           lx(b, i - 1, j, k) * in(b, i - 1, j, k) - ly(b, i, j, k) * in(b, i, j + 1, k) -
+           ly(b, i, j - 1, k) * in(b, i, j - 1, k) - lz(b, i, j, k) * in(b, i, j, k + 1) -
+           lz(b, i, j, k - 1) * in(b, i, j, k - 1);
+  };
+
+  BatchArray<Mem> sums("slosh::pressure::sums", g.nb, 2);
+  // r = b - A x, z = M^-1 r, p = z; sums: r.z, r.r
+  batch_cell_sum<Space>(
+      "slosh::pressure::pcg_init", g, 2,
+      KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+        if (!liquid(b, i, j, k)) {
+          x(b, i, j, k) = 0; r(b, i, j, k) = 0; z(b, i, j, k) = 0; p(b, i, j, k) = 0;
+          return;
+        }
+        const Real ri = rhs(b, i, j, k) - apply(x, b, i, j, k);
+        const Real zi = ri / diag(b, i, j, k);
+        r(b, i, j, k) = ri; z(b, i, j, k) = zi; p(b, i, j, k) = zi;
+        acc[0] += ri * zi;
+        acc[1] += ri * ri;
+      },
+      sums);
+  Kokkos::parallel_for(
+      "slosh::pressure::pcg_start", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        sc(b, poisson::rz) = sums(b, 0);
+        sc(b, poisson::rr) = sums(b, 1);
+        sc(b, poisson::active) = 1;
+      });
+
+  auto host_scalars = Kokkos::create_mirror_view(scalars);
+  auto converged_all = [&](Real& worst) {
+    Kokkos::deep_copy(host_scalars, scalars);
+    bool all = true;
+    worst = 0;
+    for (int b = 0; b < g.nb; ++b) {
+      const Real n = host_scalars(b, poisson::nliquid);
+      const Real rms = n > 0 ? dt * std::sqrt(host_scalars(b, poisson::rr) / n) : 0;
+      worst = std::max(worst, rms);
+      if (rms > settings.tolerance) all = false;
+    }
+    return all;
+  };
+  // Per-tank stop: a converged tank's alpha and beta are zeroed on the device.
+  const Real tol2 = settings.tolerance * settings.tolerance / dt2;
+
+  PressureSolveResult result;
+  Real worst = 0;
+  if (converged_all(worst)) {
+    result.converged = true;
+    result.residual = worst;
+    return result;
+  }
+  for (int it = 1; it <= settings.max_iterations; ++it) {
+    batch_cell_sum<Space>(
+        "slosh::pressure::pcg_apply", g, 1,
+        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+          if (!liquid(b, i, j, k)) return;
+          const Real a = apply(p, b, i, j, k);
+          ap(b, i, j, k) = a;
+          acc[0] += p(b, i, j, k) * a;
+        },
+        sums);
+    Kokkos::parallel_for(
+        "slosh::pressure::pcg_alpha", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+          const bool go = sc(b, poisson::active) > 0 && sums(b, 0) > 0;
+          sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / sums(b, 0) : 0;
+        });
+    batch_cell_sum<Space>(
+        "slosh::pressure::pcg_update", g, 2,
+        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+          if (!liquid(b, i, j, k)) return;
+          const Real alpha = sc(b, poisson::alpha);
+          x(b, i, j, k) += alpha * p(b, i, j, k);
+          const Real ri = r(b, i, j, k) - alpha * ap(b, i, j, k);
+          const Real zi = ri / diag(b, i, j, k);
+          r(b, i, j, k) = ri;
+          z(b, i, j, k) = zi;
+          acc[0] += ri * zi;
+          acc[1] += ri * ri;
+        },
+        sums);
+    Kokkos::parallel_for(
+        "slosh::pressure::pcg_beta", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+          const bool go = sc(b, poisson::active) > 0 && sc(b, poisson::rz) > 0;
+          sc(b, poisson::beta) = go ? sums(b, 0) / sc(b, poisson::rz) : 0;
+          sc(b, poisson::rz) = sums(b, 0);
+          sc(b, poisson::rr) = sums(b, 1);
+          const Real n = sc(b, poisson::nliquid);
+          if (n > 0 && sums(b, 1) / n <= tol2) sc(b, poisson::active) = 0;
+        });
+    Kokkos::parallel_for(
+        "slosh::pressure::pcg_direction", interior_cells<Space>(g),
+        KOKKOS_LAMBDA(int b, int i, int j, int k) {
+          if (!liquid(b, i, j, k)) return;
+          p(b, i, j, k) = z(b, i, j, k) + sc(b, poisson::beta) * p(b, i, j, k);
+        });
+    result.iterations = it;
+    if (it % settings.check_every == 0 || it == settings.max_iterations) {
+      if (converged_all(worst)) {
+        result.converged = true;
+        break;
+      }
+    }
+  }
+  if (!result.converged) converged_all(worst);
+  result.residual = worst;
+  return result;
+}
+
+// u = u* - grad(phi) on faces touching liquid; p = rho phi / dt in liquid, 0 in gas.
+template <class Space>
+void project_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                      const FluidParameters& fluid, Real dt) {
+  const auto f = s.fraction;
+  const auto liquid = s.liquid;
+  const auto phi = s.phi;
+  const GridShape gs = g;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto in = axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws);
+    const auto out = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
+    const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
+    const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
+    const Real h = axis == 0 ? g.dx() : (axis == 1 ? g.dy() : g.dz());
+    Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> faces(
+        {0, 1 - di, 1 - dj, 1 - dk}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
+    Kokkos::parallel_for(
+        "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+          if (!open(b, i, j, k)) {
+            out(b, i, j, k) = 0;
+            return;
+          }
+          const bool la = liquid(b, i, j, k), lb = liquid(b, i + di, j + dj, k + dk);
+          Real grad = 0;
+          if (la && lb) {
+            grad = (phi(b, i + di, j + dj, k + dk) - phi(b, i, j, k)) / h;
+          } else if (la) {
+            grad = -phi(b, i, j, k) / (interface_theta(f, gs, b, i, j, k, axis, 1) * h);
+          } else if (lb) {
+            grad = phi(b, i + di, j + dj, k + dk) /
+                   (interface_theta(f, gs, b, i + di, j + dj, k + dk, axis, -1) * h);
+          } else {
+            return;  // gas face: filled by the velocity extension
+          }
+          out(b, i, j, k) = in(b, i, j, k) - grad;
+        });
+  }
+  const auto pressure = s.pressure;
+  const Real scale = fluid.density / dt;
+  Kokkos::parallel_for(
+      "slosh::pressure::from_potential", interior_cells<Space>(g),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        pressure(b, i, j, k) = liquid(b, i, j, k) ? scale * phi(b, i, j, k) : Real(0);
+      });
+}
+
+}  // namespace shipslosh::slosh
