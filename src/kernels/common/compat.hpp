@@ -10,20 +10,21 @@ namespace shipslosh {
 
 namespace kmath {
 #if KOKKOS_VERSION >= 30700
-using Kokkos::abs;
 using Kokkos::cos;
 using Kokkos::isfinite;
 using Kokkos::sin;
 using Kokkos::sqrt;
 using Kokkos::tanh;
 #else
-using Kokkos::Experimental::abs;
 using Kokkos::Experimental::cos;
 using Kokkos::Experimental::isfinite;
 using Kokkos::Experimental::sin;
 using Kokkos::Experimental::sqrt;
 using Kokkos::Experimental::tanh;
 #endif
+// |x| for reals, identical on every version and device.
+template <class T>
+KOKKOS_INLINE_FUNCTION T abs(T x) { return x < T(0) ? -x : x; }
 }  // namespace kmath
 
 template <class T>

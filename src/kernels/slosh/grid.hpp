@@ -8,6 +8,8 @@
 #include "kernels/common/compat.hpp"
 #include "kernels/common/types.hpp"
 
+#include <string>
+
 namespace shipslosh::slosh {
 
 struct GridShape {
@@ -59,8 +61,8 @@ struct SloshFields {
   SloshFields() = default;
   explicit SloshFields(const GridShape& g) {
     const int n0 = g.nb, n1 = g.nx + 2, n2 = g.ny + 2, n3 = g.nz + 2;
-    auto field = [&](const char* name) { return GridField<MemorySpace>(name, n0, n1, n2, n3); };
-    auto flags = [&](const char* name) { return GridFlags<MemorySpace>(name, n0, n1, n2, n3); };
+    auto field = [&](const char* name) { return GridField<MemorySpace>(std::string(name), n0, n1, n2, n3); };
+    auto flags = [&](const char* name) { return GridFlags<MemorySpace>(std::string(name), n0, n1, n2, n3); };
     u = field("slosh::u"); v = field("slosh::v"); w = field("slosh::w");
     us = field("slosh::u_star"); vs = field("slosh::v_star"); ws = field("slosh::w_star");
     fraction = field("slosh::fraction"); fraction_start = field("slosh::fraction_start");

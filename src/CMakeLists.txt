@@ -1,0 +1,34 @@
+# Kernels: the only sources that launch Kokkos work (DESIGN.md: no I/O, YAML or Eigen here).
+add_library(shipslosh_kernels
+  kernels/common/stream.cpp
+  kernels/slosh/solver.cpp)
+target_include_directories(shipslosh_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shipslosh_kernels PUBLIC Kokkos::kokkos PRIVATE shipslosh_warnings)
+
+configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/version.hpp @ONLY)
+
+# Host: cases, I/O, CLI glue, jobs.
+add_library(shipslosh_host
+  host/case/yaml_reader.cpp
+  host/case/tank_case.cpp
+  host/io/hdf5.cpp
+  host/io/recorder.cpp
+  host/io/xdmf.cpp
+  host/io/progress.cpp
+  host/jobs/motion.cpp
+  host/jobs/tank_job.cpp
+  host/jobs/run_info.cpp
+  host/jobs/bench_job.cpp)
+target_include_directories(shipslosh_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(shipslosh_host
+  PUBLIC shipslosh_kernels Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES}
+  PRIVATE shipslosh_warnings)
+target_include_directories(shipslosh_host SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(shipslosh_host PUBLIC ${HDF5_C_DEFINITIONS})
+
+add_executable(shipslosh host/cli/main.cpp)
+target_link_libraries(shipslosh PRIVATE shipslosh_host shipslosh_warnings)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(shipslosh PRIVATE CLI11::CLI11)
+endif()

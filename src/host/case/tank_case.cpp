@@ -1,0 +1,217 @@
+#include "host/case/tank_case.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace shipslosh::config {
+
+namespace {
+const std::vector<std::string> dof_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+// CSV: a header line, then rows "t, surge, sway, heave, roll, pitch, yaw" in s, m and rad.
+MotionTable read_motion_table(Section& motion, const std::string& key) {
+  MotionTable table;
+  const std::string name = motion.text(key);
+  const std::string& dir = motion.document().directory();
+  table.file = (!name.empty() && name[0] == '/') ? name : dir + "/" + name;
+  std::ifstream in(table.file);
+  if (!in) motion.fail(key, "cannot open the motion table '" + table.file + "'");
+  std::string line;
+  int line_no = 0;
+  auto bad = [&](const std::string& what) {
+    motion.fail(key, table.file + ":" + std::to_string(line_no) + ": " + what);
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    if (line_no == 1 || (table.time.empty() && line.find_first_of("abcdefghijklmnopqrstuvwxyz") !=
+                                                   std::string::npos)) {
+      continue;  // header
+    }
+    std::istringstream row(line);
+    std::string cell;
+    std::vector<double> values;
+    while (std::getline(row, cell, ',')) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(cell, &used);
+        if (cell.find_first_not_of(" \t\r", used) != std::string::npos) bad("not a number: '" + cell + "'");
+        if (!std::isfinite(v)) bad("non-finite value");
+        values.push_back(v);
+      } catch (const std::logic_error&) {
+        bad("not a number: '" + cell + "'");
+      }
+    }
+    if (values.size() != 7) bad("expected 7 columns (t, surge, sway, heave, roll, pitch, yaw)");
+    if (!table.time.empty() && values[0] <= table.time.back()) bad("time must increase");
+    table.time.push_back(values[0]);
+    table.motion.push_back({values[1], values[2], values[3], values[4], values[5], values[6]});
+  }
+  if (table.time.size() < 3) motion.fail(key, "the motion table '" + table.file + "' needs at least 3 rows");
+  return table;
+}
+}  // namespace
+
+const char* dof_name(int dof) { return dof_names.at(dof).c_str(); }
+
+TankCase parse_tank_case(const CaseDocument& doc) {
+  TankCase c;
+  c.source = doc.file();
+  Section root(doc, doc.root(), "");
+  c.title = root.text("title", std::string("tank"));
+  const std::string job = root.text("job", std::string("tank"), {"tank"});
+  (void)job;
+
+  Section tank = root.section("tank", true);
+  TankSpec& t = c.tank;
+  t.name = tank.text("name", std::string("tank"));
+  if (t.name.empty() || t.name.find_first_of("/ \t") != std::string::npos)
+    tank.fail("name", "must be a non-empty name without '/' or spaces");
+  t.length = tank.real("length", Range::positive());
+  t.breadth = tank.real("breadth", Range::positive());
+  t.height = tank.real("height", Range::positive());
+  t.position = tank.vec3("position", Range(), std::array<double, 3>{0, 0, 0});
+  t.filling = tank.real("filling", Range::open(0, 1));
+  t.cells = tank.int3("cells", Range::closed(1, 4096));
+  const double cell_count = double(t.cells[0]) * t.cells[1] * t.cells[2];
+  if (cell_count > 2e8) tank.fail("cells", "more than 2e8 cells");
+  if (t.cells[2] < 2) tank.fail("cells", "the vertical axis needs at least 2 cells");
+  if (t.filling * t.cells[2] < 1)
+    tank.fail("filling", "the liquid is less than one cell deep; refine the grid or raise the filling");
+  for (Section& p : tank.list("wave_probes")) {
+    WaveProbeSpec w;
+    w.name = p.text("name");
+    w.x = p.real("x", Range::closed(-0.5 * t.length, 0.5 * t.length), 0.0);
+    w.y = p.real("y", Range::closed(-0.5 * t.breadth, 0.5 * t.breadth), 0.0);
+    p.finish();
+    t.wave_probes.push_back(w);
+  }
+  for (Section& p : tank.list("pressure_probes")) {
+    PressureProbeSpec s;
+    s.name = p.text("name");
+    s.position = p.vec3("position", Range());
+    const std::array<double, 3> half{0.5 * t.length, 0.5 * t.breadth, 0};
+    for (int a = 0; a < 2; ++a)
+      if (std::abs(s.position[a]) > half[a]) p.fail("position", "the point lies outside the tank");
+    if (s.position[2] < 0 || s.position[2] > t.height) p.fail("position", "the point lies outside the tank");
+    p.finish();
+    t.pressure_probes.push_back(s);
+  }
+  tank.finish();
+
+  Section fluid = root.section("fluid");
+  c.fluid.density = fluid.real("density", Range::positive(), 1000.0);
+  c.fluid.viscosity = fluid.real("viscosity", Range::non_negative(), 0.0);
+  c.fluid.gravity = fluid.real("gravity", Range::non_negative(), 9.81);
+  fluid.finish();
+
+  Section motion = root.section("motion", true);
+  c.motion.center = motion.vec3("center", Range(), std::array<double, 3>{0, 0, 0});
+  c.motion.ramp_time = motion.real("ramp_time", Range::non_negative(), 0.0);
+  for (Section& h : motion.list("harmonics")) {
+    Harmonic x;
+    const std::string dof = h.text("dof", std::nullopt, dof_names);
+    for (int d = 0; d < 6; ++d)
+      if (dof_names[d] == dof) x.dof = d;
+    x.amplitude = h.real("amplitude", Range());
+    x.frequency = h.real("frequency", Range::non_negative());
+    x.phase = h.real("phase", Range(), 0.0);
+    h.finish();
+    c.motion.harmonics.push_back(x);
+  }
+  if (motion.has("table")) {
+    if (!c.motion.harmonics.empty())
+      motion.fail("table", "give either harmonics or a table, not both");
+    c.motion.table = read_motion_table(motion, "table");
+  }
+  motion.finish();
+
+  Section solver = root.section("solver", true);
+  c.solver.end_time = solver.real("end_time", Range::positive());
+  c.solver.cfl = solver.real("cfl", Range{0, 0.5, true, false}, 0.3);
+  c.solver.gravity_cfl = solver.real("gravity_cfl", Range{0, 1, true, false}, 0.5);
+  c.solver.max_dt = solver.real("max_dt", Range::positive(), 0.01);
+  c.solver.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
+  c.solver.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
+  solver.finish();
+
+  Section output = root.section("output");
+  c.output.interval = output.real("interval", Range::positive(), 0.01);
+  c.output.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
+  if (c.output.interval > c.solver.end_time)
+    output.fail("interval", "is longer than solver.end_time");
+  output.finish();
+  root.finish();
+  return c;
+}
+
+TankCase load_tank_case(const std::string& path, const std::vector<std::string>& overrides) {
+  CaseDocument doc = CaseDocument::load(path);
+  for (const auto& o : overrides) doc.apply_override(o);
+  return parse_tank_case(doc);
+}
+
+std::string to_yaml(const TankCase& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  auto vec = [&](const auto& v) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (auto x : v) out << x;
+    out << YAML::EndSeq;
+  };
+  out << YAML::BeginMap;
+  out << YAML::Key << "job" << YAML::Value << "tank";
+  out << YAML::Key << "title" << YAML::Value << c.title;
+  out << YAML::Key << "tank" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << c.tank.name;
+  out << YAML::Key << "length" << YAML::Value << c.tank.length;
+  out << YAML::Key << "breadth" << YAML::Value << c.tank.breadth;
+  out << YAML::Key << "height" << YAML::Value << c.tank.height;
+  out << YAML::Key << "position" << YAML::Value; vec(c.tank.position);
+  out << YAML::Key << "filling" << YAML::Value << c.tank.filling;
+  out << YAML::Key << "cells" << YAML::Value; vec(c.tank.cells);
+  out << YAML::Key << "wave_probes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : c.tank.wave_probes)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key
+        << "x" << YAML::Value << p.x << YAML::Key << "y" << YAML::Value << p.y << YAML::EndMap;
+  out << YAML::EndSeq;
+  out << YAML::Key << "pressure_probes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : c.tank.pressure_probes) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name
+        << YAML::Key << "position" << YAML::Value;
+    vec(p.position);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::Key << "fluid" << YAML::Value << YAML::BeginMap << YAML::Key << "density"
+      << YAML::Value << c.fluid.density << YAML::Key << "viscosity" << YAML::Value
+      << c.fluid.viscosity << YAML::Key << "gravity" << YAML::Value << c.fluid.gravity
+      << YAML::EndMap;
+  out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "center" << YAML::Value; vec(c.motion.center);
+  out << YAML::Key << "ramp_time" << YAML::Value << c.motion.ramp_time;
+  if (!c.motion.table.file.empty()) out << YAML::Key << "table" << YAML::Value << c.motion.table.file;
+  out << YAML::Key << "harmonics" << YAML::Value << YAML::BeginSeq;
+  for (const auto& h : c.motion.harmonics)
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "dof" << YAML::Value << dof_name(h.dof)
+        << YAML::Key << "amplitude" << YAML::Value << h.amplitude << YAML::Key << "frequency"
+        << YAML::Value << h.frequency << YAML::Key << "phase" << YAML::Value << h.phase
+        << YAML::EndMap;
+  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "end_time"
+      << YAML::Value << c.solver.end_time << YAML::Key << "cfl" << YAML::Value << c.solver.cfl
+      << YAML::Key << "gravity_cfl" << YAML::Value << c.solver.gravity_cfl << YAML::Key
+      << "max_dt" << YAML::Value << c.solver.max_dt << YAML::Key << "pressure_tolerance"
+      << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
+      << YAML::Value << c.solver.pressure_max_iterations << YAML::EndMap;
+  out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
+      << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
+      << c.output.snapshot_interval << YAML::EndMap;
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace shipslosh::config

@@ -1,0 +1,93 @@
+// The `tank` job's case: one rectangular tank under a prescribed 6-DOF motion.
+// Every key, its unit and range: docs/case-format.md.
+#pragma once
+
+#include "host/case/yaml_reader.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace shipslosh::config {
+
+enum class Dof { surge = 0, sway, heave, roll, pitch, yaw };
+const char* dof_name(int dof);
+
+struct Harmonic {
+  int dof = 1;             // 0..5 = surge, sway, heave, roll, pitch, yaw
+  double amplitude = 0;    // [m] or [rad]
+  double frequency = 0;    // [rad/s]
+  double phase = 0;        // [rad]: xi = a sin(omega t + phase)
+};
+
+// A tabulated motion: time and the six motions per row.
+struct MotionTable {
+  std::string file;
+  std::vector<double> time;
+  std::vector<std::array<double, 6>> motion;
+};
+
+struct MotionSpec {
+  std::array<double, 3> center{0, 0, 0};  // rotation centre, ship frame [m]
+  std::vector<Harmonic> harmonics;
+  double ramp_time = 0;                   // [s], half-cosine ramp of every harmonic
+  MotionTable table;                      // used when table.file is not empty
+};
+
+struct WaveProbeSpec {
+  std::string name;
+  double x = 0, y = 0;  // tank frame [m]
+};
+
+struct PressureProbeSpec {
+  std::string name;
+  std::array<double, 3> position{0, 0, 0};  // tank frame [m]
+};
+
+struct TankSpec {
+  std::string name = "tank";
+  double length = 1, breadth = 1, height = 1;   // x, y, z extent [m]
+  std::array<double, 3> position{0, 0, 0};      // centre of the tank bottom, ship frame [m]
+  double filling = 0.5;                         // liquid depth / height [-]
+  std::array<int, 3> cells{1, 1, 1};
+  std::vector<WaveProbeSpec> wave_probes;
+  std::vector<PressureProbeSpec> pressure_probes;
+};
+
+struct FluidSpec {
+  double density = 1000;   // [kg/m^3]
+  double viscosity = 0;    // kinematic [m^2/s]
+  double gravity = 9.81;   // [m/s^2]
+};
+
+struct SolverSpec {
+  double end_time = 1;          // [s]
+  double cfl = 0.3;             // [-]
+  double gravity_cfl = 0.5;     // [-]
+  double max_dt = 0.01;         // [s]
+  double pressure_tolerance = 1e-10;
+  int pressure_max_iterations = 5000;
+};
+
+struct OutputSpec {
+  double interval = 0.01;           // [s] between recorded samples
+  double snapshot_interval = 0;     // [s], 0 = no snapshots
+};
+
+struct TankCase {
+  std::string source;      // file name the case was read from
+  std::string title;
+  TankSpec tank;
+  FluidSpec fluid;
+  MotionSpec motion;
+  SolverSpec solver;
+  OutputSpec output;
+};
+
+// Reads and validates a tank case; `overrides` are --set key.path=value assignments.
+TankCase load_tank_case(const std::string& path, const std::vector<std::string>& overrides = {});
+TankCase parse_tank_case(const CaseDocument& doc);
+// The effective case (every default filled in), as YAML.
+std::string to_yaml(const TankCase& c);
+
+}  // namespace shipslosh::config

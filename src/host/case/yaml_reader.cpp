@@ -1,0 +1,341 @@
+#include "host/case/yaml_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace shipslosh::config {
+
+InputError::InputError(std::string where, std::string key_path, const std::string& message)
+    : std::runtime_error(where + ": " + (key_path.empty() ? "" : key_path + ": ") + message),
+      where_(std::move(where)), key_path_(std::move(key_path)) {}
+
+bool Range::contains(double v) const {
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[");
+  if (std::isinf(lo)) s << "-inf"; else s << lo;
+  s << ", ";
+  if (std::isinf(hi)) s << "inf"; else s << hi;
+  s << (hi_open ? ")" : "]");
+  return s.str();
+}
+
+namespace {
+
+std::string location(const std::string& file, const YAML::Mark& mark) {
+  std::ostringstream s;
+  s << file << ":" << (mark.line >= 0 ? mark.line + 1 : 1) << ":"
+    << (mark.column >= 0 ? mark.column + 1 : 1);
+  return s.str();
+}
+
+// Binary data is rejected before the YAML parser sees it (it may otherwise read as a scalar).
+void reject_binary(const std::string& text, const std::string& name) {
+  int line = 1, column = 1;
+  for (unsigned char c : text) {
+    if (c == '\n') {
+      ++line;
+      column = 1;
+      continue;
+    }
+    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+      std::ostringstream where;
+      where << name << ":" << line << ":" << column;
+      throw InputError(where.str(), "", "this is not a YAML text file (binary byte 0x" +
+                                            [&] {
+                                              std::ostringstream h;
+                                              h << std::hex << int(c);
+                                              return h.str();
+                                            }() + ")");
+    }
+    ++column;
+  }
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(path);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+}  // namespace
+
+CaseDocument CaseDocument::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the case file");
+  return parse(text.str(), path);
+}
+
+CaseDocument CaseDocument::parse(const std::string& text, const std::string& name) {
+  CaseDocument doc;
+  doc.file_ = name;
+  const auto slash = name.find_last_of('/');
+  doc.directory_ = slash == std::string::npos ? "." : name.substr(0, slash);
+  reject_binary(text, name);
+  try {
+    doc.root_ = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(location(name, e.mark), "", "malformed YAML: " + e.msg);
+  }
+  if (!doc.root_ || doc.root_.IsNull())
+    throw InputError(name + ":1:1", "", "the case file is empty");
+  if (!doc.root_.IsMap())
+    throw InputError(location(name, doc.root_.Mark()), "",
+                     "the case file must be a mapping of keys to values");
+  return doc;
+}
+
+void CaseDocument::apply_override(const std::string& assignment) {
+  const std::string where = "command line (--set " + assignment + ")";
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(where, "", "expected --set key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where, path, "malformed value: " + e.msg);
+  }
+  const auto parts = split_path(path);
+  for (const auto& p : parts)
+    if (p.empty()) throw InputError(where, path, "empty component in the key path");
+  YAML::Node cur = root_;
+  for (std::size_t n = 0; n + 1 < parts.size(); ++n) {
+    const std::string& key = parts[n];
+    YAML::Node next;
+    if (cur.IsSequence() && is_index(key)) {
+      const std::size_t index = std::stoul(key);
+      if (index >= cur.size())
+        throw InputError(where, path, "list index " + key + " is out of range");
+      next.reset(cur[index]);
+    } else {
+      if (!cur[key] || !(cur[key].IsMap() || cur[key].IsSequence())) cur[key] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[key]);
+    }
+    cur.reset(next);
+  }
+  const std::string& last = parts.back();
+  if (cur.IsSequence() && is_index(last)) {
+    const std::size_t index = std::stoul(last);
+    if (index >= cur.size()) throw InputError(where, path, "list index " + last + " is out of range");
+    cur[index] = value;
+  } else {
+    cur[last] = value;
+  }
+  overrides_.emplace_back(path, assignment);
+}
+
+std::string CaseDocument::where(const YAML::Node& node, const std::string& path) const {
+  // Values set from the command line have no position in the file: name the option instead.
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+    const std::string& p = it->first;
+    const bool same_or_inside = path == p || path.rfind(p + ".", 0) == 0;
+    if (same_or_inside) return "command line (--set " + it->second + ")";
+  }
+  if (node && node.Mark().line < 0) {
+    for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+      if (it->first.rfind(path + ".", 0) == 0) return "command line (--set " + it->second + ")";
+  }
+  return location(file_, node ? node.Mark() : YAML::Mark());
+}
+
+Section::Section(const CaseDocument& doc, YAML::Node node, std::string path)
+    : doc_(&doc), node_(node), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw InputError(doc_->where(node_, path_), path_, "expected a mapping of keys to values");
+}
+
+std::string Section::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool Section::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node Section::value(const std::string& key) {
+  consumed_.insert(key);
+  if (!node_ || !node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+void Section::fail(const std::string& key, const std::string& message) const {
+  YAML::Node at = node_;
+  if (node_ && node_.IsMap() && node_[key]) at = node_[key];
+  throw InputError(doc_->where(at, child_path(key)), child_path(key), message);
+}
+
+void Section::fail_here(const std::string& message) const {
+  throw InputError(doc_->where(node_, path_), path_, message);
+}
+
+double Section::to_real(const YAML::Node& node, const std::string& path) const {
+  double v = 0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, v))
+    throw InputError(doc_->where(node, path), path, "expected a number");
+  if (!std::isfinite(v)) throw InputError(doc_->where(node, path), path, "must be a finite number");
+  return v;
+}
+
+double Section::real(const std::string& key, Range range, std::optional<double> fallback) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    fail_here("missing required key '" + key + "'");
+  }
+  const double v = to_real(n, child_path(key));
+  if (!range.contains(v)) {
+    std::ostringstream m;
+    m << v << " is outside the allowed range " << range.describe();
+    throw InputError(doc_->where(n, child_path(key)), child_path(key), m.str());
+  }
+  return v;
+}
+
+int Section::integer(const std::string& key, Range range, std::optional<int> fallback) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    fail_here("missing required key '" + key + "'");
+  }
+  long v = 0;
+  if (!n.IsScalar() || !YAML::convert<long>::decode(n, v))
+    throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected an integer");
+  if (!range.contains(double(v))) {
+    std::ostringstream m;
+    m << v << " is outside the allowed range " << range.describe();
+    throw InputError(doc_->where(n, child_path(key)), child_path(key), m.str());
+  }
+  return int(v);
+}
+
+bool Section::boolean(const std::string& key, std::optional<bool> fallback) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    fail_here("missing required key '" + key + "'");
+  }
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+    throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected true or false");
+  return v;
+}
+
+std::string Section::text(const std::string& key, std::optional<std::string> fallback,
+                          const std::vector<std::string>& choices) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    fail_here("missing required key '" + key + "'");
+  }
+  if (!n.IsScalar())
+    throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected a string");
+  const std::string v = n.Scalar();
+  if (!choices.empty()) {
+    bool ok = false;
+    std::string all;
+    for (const auto& c : choices) {
+      ok = ok || c == v;
+      all += (all.empty() ? "" : ", ") + c;
+    }
+    if (!ok)
+      throw InputError(doc_->where(n, child_path(key)), child_path(key),
+                       "'" + v + "' is not one of: " + all);
+  }
+  return v;
+}
+
+std::array<double, 3> Section::vec3(const std::string& key, Range range,
+                                    std::optional<std::array<double, 3>> fallback) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    fail_here("missing required key '" + key + "'");
+  }
+  const std::string p = child_path(key);
+  if (!n.IsSequence() || n.size() != 3)
+    throw InputError(doc_->where(n, p), p, "expected a list of three numbers [x, y, z]");
+  std::array<double, 3> v{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::string pc = p + "." + std::to_string(c);
+    v[c] = to_real(n[c], pc);
+    if (!range.contains(v[c])) {
+      std::ostringstream m;
+      m << v[c] << " is outside the allowed range " << range.describe();
+      throw InputError(doc_->where(n[c], pc), pc, m.str());
+    }
+  }
+  return v;
+}
+
+std::array<int, 3> Section::int3(const std::string& key, Range range) {
+  const YAML::Node n = value(key);
+  const std::string p = child_path(key);
+  if (!n || n.IsNull()) fail_here("missing required key '" + key + "'");
+  if (!n.IsSequence() || n.size() != 3)
+    throw InputError(doc_->where(n, p), p, "expected a list of three integers [nx, ny, nz]");
+  std::array<int, 3> v{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::string pc = p + "." + std::to_string(c);
+    long x = 0;
+    if (!n[c].IsScalar() || !YAML::convert<long>::decode(n[c], x))
+      throw InputError(doc_->where(n[c], pc), pc, "expected an integer");
+    if (!range.contains(double(x))) {
+      std::ostringstream m;
+      m << x << " is outside the allowed range " << range.describe();
+      throw InputError(doc_->where(n[c], pc), pc, m.str());
+    }
+    v[c] = int(x);
+  }
+  return v;
+}
+
+Section Section::section(const std::string& key, bool required) {
+  const YAML::Node n = value(key);
+  if ((!n || n.IsNull()) && required) fail_here("missing required section '" + key + "'");
+  return Section(*doc_, n, child_path(key));
+}
+
+std::vector<Section> Section::list(const std::string& key) {
+  const YAML::Node n = value(key);
+  std::vector<Section> out;
+  if (!n || n.IsNull()) return out;
+  const std::string p = child_path(key);
+  if (!n.IsSequence()) throw InputError(doc_->where(n, p), p, "expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string pi = p + "." + std::to_string(i);
+    if (!n[i].IsMap()) throw InputError(doc_->where(n[i], pi), pi, "expected a mapping");
+    out.emplace_back(*doc_, n[i], pi);
+  }
+  return out;
+}
+
+void Section::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (!consumed_.count(key)) {
+      throw InputError(doc_->where(it->first, child_path(key)), child_path(key),
+                       "unknown key '" + key + "' (see docs/case-format.md)");
+    }
+  }
+}
+
+}  // namespace shipslosh::config

@@ -1,0 +1,142 @@
+// shipslosh: one executable, one subcommand per job (DESIGN.md, "Jobs").
+// Exit codes: 0 success, 2 bad input (case file or command line), 3 the run failed
+// (diverged, I/O error), 4 the job is not available in this version.
+#include "host/case/tank_case.hpp"
+#include "host/io/hdf5.hpp"
+#include "host/jobs/bench_job.hpp"
+#include "host/jobs/run_info.hpp"
+#include "host/jobs/tank_job.hpp"
+#include "kernels/slosh/solver.hpp"
+
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int exit_bad_input = 2;
+constexpr int exit_run_failed = 3;
+constexpr int exit_unavailable = 4;
+
+struct CommonOptions {
+  std::string case_file;
+  std::string out_dir;
+  std::vector<std::string> overrides;
+};
+
+void add_case_options(CLI::App* cmd, CommonOptions& o) {
+  cmd->add_option("CASE", o.case_file, "case file (YAML, see docs/case-format.md)")->required();
+  cmd->add_option("--out,-o", o.out_dir, "output directory (default: out/<case name>)");
+  cmd->add_option("--set", o.overrides, "override a case key: --set tank.filling=0.3 (repeatable)")
+      ->take_all();
+}
+
+std::string default_out(const std::string& case_file) {
+  return "out/" + std::filesystem::path(case_file).stem().string();
+}
+
+int run_tank(const CommonOptions& o) {
+  // Validate everything before Kokkos starts or any file is written.
+  const auto c = shipslosh::config::load_tank_case(o.case_file, o.overrides);
+  const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  Kokkos::ScopeGuard guard;
+  std::fprintf(stderr, "shipslosh tank: %s, %d x %d x %d cells, %g s, on %s\n", c.tank.name.c_str(),
+               c.tank.cells[0], c.tank.cells[1], c.tank.cells[2], c.solver.end_time,
+               shipslosh::jobs::default_backend().c_str());
+  shipslosh::jobs::JobOptions options;
+  options.out_dir = out;
+  const auto s = shipslosh::jobs::run_tank_job(c, options);
+  std::printf("wrote %s (%ld samples, %d snapshots)\n", s.result_file.c_str(), s.samples, s.snapshots);
+  std::printf("%ld steps, %.1f pressure iterations per step, %.2f s wall, %.3g cell updates/s\n",
+              s.steps, s.steps ? double(s.pressure_iterations) / s.steps : 0.0, s.wall_seconds,
+              s.cell_updates_per_second);
+  std::printf("liquid volume drift over the run: %.2e (relative)\n", s.volume_drift);
+  return 0;
+}
+
+int run_bench(const std::string& out_dir, bool quick) {
+  Kokkos::ScopeGuard guard;
+  const auto report = shipslosh::jobs::run_slosh_benchmarks(quick);
+  std::printf("%s", shipslosh::jobs::to_table(report).c_str());
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    const std::string path = out_dir + "/bench.json";
+    std::ofstream(path + ".partial") << shipslosh::jobs::to_json(report);
+    std::filesystem::rename(path + ".partial", path);
+    std::printf("wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shipslosh: coupled ship motions and tank sloshing in the time domain"};
+  app.set_version_flag("--version", shipslosh::jobs::version_text());
+  int threads = 0;
+  app.add_option("--threads", threads, "worker threads (sets OMP_NUM_THREADS)")
+      ->check(CLI::Range(1, 4096));
+  app.require_subcommand(1);
+
+  CommonOptions tank_opts, hydro_opts, run_opts, sweep_opts;
+  auto* tank = app.add_subcommand("tank", "one tank under prescribed motion (time series, snapshots)");
+  add_case_options(tank, tank_opts);
+  auto* hydro = app.add_subcommand("hydro", "panel method: added mass, damping, excitation, RAOs");
+  add_case_options(hydro, hydro_opts);
+  auto* run = app.add_subcommand("run", "coupled ship and tanks in waves, time domain");
+  add_case_options(run, run_opts);
+  auto* sweep = app.add_subcommand("sweep", "a batched grid of runs over case parameters");
+  add_case_options(sweep, sweep_opts);
+  auto* bench = app.add_subcommand("bench", "performance benchmarks of the sloshing core");
+  std::string bench_out;
+  bool bench_quick = false;
+  bench->add_option("--out,-o", bench_out, "directory for bench.json");
+  bench->add_flag("--quick", bench_quick, "fewer steps (a smoke test)");
+  for (auto* cmd : {tank, hydro, run, sweep, bench})
+    cmd->add_option("--threads", threads, "worker threads (sets OMP_NUM_THREADS)")
+        ->check(CLI::Range(1, 4096));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : exit_bad_input;
+  }
+  if (threads > 0) {
+    // Kokkos reads the thread count from the environment in both 3.4 and 4.x.
+    setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+    setenv("KOKKOS_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  }
+  if (std::getenv("OMP_PROC_BIND") == nullptr) setenv("OMP_PROC_BIND", "false", 0);
+
+  try {
+    if (*tank) return run_tank(tank_opts);
+    if (*bench) return run_bench(bench_out, bench_quick);
+    for (auto* cmd : {hydro, run, sweep}) {
+      if (*cmd) {
+        std::fprintf(stderr,
+                     "shipslosh %s: this job is not available in this version yet (see the "
+                     "issue tracker); `shipslosh tank` and `shipslosh bench` are.\n",
+                     cmd->get_name().c_str());
+        return exit_unavailable;
+      }
+    }
+  } catch (const shipslosh::config::InputError& e) {
+    std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const shipslosh::slosh::SolverDiverged& e) {
+    std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
+    return exit_run_failed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
+    return exit_run_failed;
+  }
+  return 0;
+}

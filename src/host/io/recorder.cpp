@@ -1,0 +1,63 @@
+#include "host/io/recorder.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace shipslosh::io {
+
+ResultFile::ResultFile(std::string final_path, int flush_rows, double flush_seconds)
+    : final_path_(std::move(final_path)), flush_rows_(flush_rows), flush_seconds_(flush_seconds),
+      last_flush_(std::chrono::steady_clock::now()) {
+  file_ = create_file(partial_path());
+}
+
+ResultFile::~ResultFile() {
+  if (committed_ || !file_) return;
+  try {
+    flush();  // keep what was computed readable under the partial name
+  } catch (...) {
+  }
+}
+
+int ResultFile::add_series(const std::string& path, int columns, const std::string& units) {
+  Series s;
+  s.dataset = std::make_unique<ExtendibleDataset>(file_.get(), path, hsize_t(columns), units,
+                                                  hsize_t(flush_rows_));
+  s.columns = columns;
+  s.buffer.reserve(std::size_t(flush_rows_) * columns);
+  series_.push_back(std::move(s));
+  return int(series_.size()) - 1;
+}
+
+void ResultFile::append(int series, const double* row) {
+  Series& s = series_.at(series);
+  s.buffer.insert(s.buffer.end(), row, row + s.columns);
+}
+
+void ResultFile::end_row() {
+  ++rows_since_flush_;
+  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
+  if (rows_since_flush_ >= flush_rows_ || since >= flush_seconds_) flush();
+}
+
+void ResultFile::flush() {
+  for (Series& s : series_) {
+    s.dataset->append(s.buffer.data(), s.buffer.size() / s.columns);
+    s.buffer.clear();
+  }
+  check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush " + partial_path());
+  rows_since_flush_ = 0;
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void ResultFile::commit() {
+  flush();
+  series_.clear();
+  file_.reset();
+  std::error_code ec;
+  std::filesystem::rename(partial_path(), final_path_, ec);
+  if (ec) throw Hdf5Error("cannot rename " + partial_path() + " to " + final_path_ + ": " + ec.message());
+  committed_ = true;
+}
+
+}  // namespace shipslosh::io

@@ -1,0 +1,54 @@
+// The result file of a run: written under "<name>.partial" while the run goes on and renamed to
+// its final name only by commit(), so a killed run never leaves a corrupt final file. Time series
+// append row by row into chunked, extendible datasets; rows are buffered and flushed to disk
+// every `flush_rows` rows or `flush_seconds` of wall time, so memory does not grow with run length
+// and a killed run's partial file holds everything up to the last flush.
+#pragma once
+
+#include "host/io/hdf5.hpp"
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shipslosh::io {
+
+class ResultFile {
+ public:
+  explicit ResultFile(std::string final_path, int flush_rows = 256, double flush_seconds = 10);
+  ~ResultFile();
+  ResultFile(const ResultFile&) = delete;
+  ResultFile& operator=(const ResultFile&) = delete;
+
+  hid_t id() const { return file_.get(); }
+  const std::string& final_path() const { return final_path_; }
+  std::string partial_path() const { return final_path_ + ".partial"; }
+
+  // Registers a time series of `columns` values per row; returns its handle.
+  int add_series(const std::string& path, int columns, const std::string& units);
+  void append(int series, const double* row);
+  void append(int series, double value) { append(series, &value); }
+  // Call once per recorded sample: flushes when due.
+  void end_row();
+  void flush();
+  // Flushes, closes and renames into place.
+  void commit();
+
+ private:
+  struct Series {
+    std::unique_ptr<ExtendibleDataset> dataset;
+    int columns;
+    std::vector<double> buffer;
+  };
+  std::string final_path_;
+  H5File file_;
+  std::vector<Series> series_;
+  int flush_rows_;
+  double flush_seconds_;
+  int rows_since_flush_ = 0;
+  std::chrono::steady_clock::time_point last_flush_;
+  bool committed_ = false;
+};
+
+}  // namespace shipslosh::io

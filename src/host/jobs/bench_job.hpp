@@ -1,0 +1,33 @@
+// The sloshing-core benchmark: cell updates per second on standard tanks, against the memory
+// bandwidth measured in the same run. Used by `shipslosh bench` and benchmarks/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shipslosh::jobs {
+
+struct BenchResult {
+  std::string name;
+  int nb = 1, nx = 1, ny = 1, nz = 1;
+  long steps = 0;
+  double seconds = 0;
+  double cell_updates_per_second = 0;
+  double pressure_iterations_per_step = 0;
+  // Bytes the step would move if every field were read and written once per pressure iteration,
+  // divided by time, over the measured triad bandwidth: how close to the memory limit it runs.
+  double bandwidth_fraction = 0;
+};
+
+struct BenchReport {
+  double triad_gb_per_s = 0;
+  int threads = 1;
+  std::vector<BenchResult> results;
+};
+
+// `quick` runs fewer steps (for tests and CI).
+BenchReport run_slosh_benchmarks(bool quick);
+std::string to_json(const BenchReport& r);
+std::string to_table(const BenchReport& r);
+
+}  // namespace shipslosh::jobs

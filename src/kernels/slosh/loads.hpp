@@ -1,0 +1,111 @@
+// Integrated loads on a tank from its liquid: force and moment from the pressure on walls and
+// members (F = sum p n dA, M = sum (r - r_ref) x p n dA, n out of the liquid), liquid volume and
+// first moment of volume; and the wave and pressure probes.
+#pragma once
+
+#include "kernels/slosh/batch_reduce.hpp"
+#include "kernels/slosh/free_surface.hpp"
+#include "kernels/slosh/momentum.hpp"
+
+namespace shipslosh::slosh {
+
+namespace load {
+constexpr int fx = 0, fy = 1, fz = 2, mx = 3, my = 4, mz = 5, volume = 6, sx = 7, sy = 8,
+              sz = 9, count = 10;
+}  // namespace load
+
+// Wall pressure from the cell-centre value: the normal momentum equation at a wall where
+// u.n = 0 gives dp/dn = rho f.n, so p_wall = p_c + rho f_axis dir h/2 (exact for hydrostatics).
+// On a vertical face of the topmost liquid cell the pressure falls linearly from the cell centre
+// to zero at the interface, theta cells above the centre; the face carries the integral of that
+// profile, p_c (theta + 1/2)^2 h / (2 theta) per unit width, acting at a third of the wet height.
+template <class Space>
+void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                   const FluidParameters& fluid, const BatchArray<typename Space::memory_space>& out) {
+  const auto f = s.fraction;
+  const auto liquid = s.liquid;
+  const auto p = s.pressure;
+  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
+  const auto kinv = s.kinematics;
+  const GridShape gs = g;
+  const Real rho = fluid.density;
+  const bool vertical_axis = g.nz > 1;
+  auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+    const Real dv = gs.cell_volume();
+    const Real fc = f(b, i, j, k);
+    const Vec3 xc{gs.xc(i), gs.yc(j), gs.zc(k)};
+    acc[load::volume] += fc * dv;
+    acc[load::sx] += fc * dv * xc.x;
+    acc[load::sy] += fc * dv * xc.y;
+    acc[load::sz] += fc * dv * xc.z;
+    if (!liquid(b, i, j, k)) return;
+    const Real pc = p(b, i, j, k);
+    const Vec3 fb = body_force(kinv, b, xc, Vec3{});
+    const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};
+    const Real h[3] = {gs.dx(), gs.dy(), gs.dz()};
+    const Real fcomp[3] = {fb.x, fb.y, fb.z};
+    // Surface cell: gas (and an open face) above.
+    const bool top = vertical_axis && oz(b, i, j, k) && !liquid(b, i, j, k + 1);
+    const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
+    for (int m = 0; m < 6; ++m) {
+      const int a = m / 2, sd = (m % 2) ? -1 : 1;
+      const int fi = a == 0 ? (sd > 0 ? i : i - 1) : i;
+      const int fj = a == 1 ? (sd > 0 ? j : j - 1) : j;
+      const int fk = a == 2 ? (sd > 0 ? k : k - 1) : k;
+      const auto& open = a == 0 ? ox : (a == 1 ? oy : oz);
+      if (open(b, fi, fj, fk)) continue;
+      const Real area = h[0] * h[1] * h[2] / h[a];
+      Vec3 at = xc;
+      Real pw;
+      if (top && a != 2) {
+        const Real wet = (theta + Real(0.5)) * h[2];
+        pw = pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta);
+        at.z = xc.z - Real(0.5) * h[2] + wet / Real(3);
+      } else {
+        pw = pc + rho * fcomp[a] * sd * Real(0.5) * h[a];
+      }
+      if (a == 0) at.x += sd * Real(0.5) * h[0];
+      if (a == 1) at.y += sd * Real(0.5) * h[1];
+      if (a == 2) at.z += sd * Real(0.5) * h[2];
+      const Vec3 force{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
+                       a == 2 ? sd * pw * area : Real(0)};
+      const Vec3 moment = cross(at - ref, force);
+      acc[load::fx] += force.x;
+      acc[load::fy] += force.y;
+      acc[load::fz] += force.z;
+      acc[load::mx] += moment.x;
+      acc[load::my] += moment.y;
+      acc[load::mz] += moment.z;
+    }
+  };
+  batch_cell_sum<Space>("slosh::loads", g, load::count, cell, out);
+}
+
+// Probes. A wave probe reads the liquid height of the cell column (b, i, j): sum_k f dz.
+// A pressure probe reads the cell-centre pressure of cell (b, i, j, k).
+template <class Space>
+void read_probes(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                 const Kokkos::View<int* [4], typename Space::memory_space>& wave_cells,
+                 const Kokkos::View<int* [4], typename Space::memory_space>& pressure_cells,
+                 const Vector<typename Space::memory_space>& wave_out,
+                 const Vector<typename Space::memory_space>& pressure_out) {
+  const auto f = s.fraction;
+  const auto p = s.pressure;
+  const int nz = g.nz;
+  const Real dz = g.dz();
+  const auto wc = wave_cells, pcells = pressure_cells;
+  const auto wo = wave_out, po = pressure_out;
+  if (wc.extent(0) > 0)
+    Kokkos::parallel_for(
+        "slosh::probes::wave", Kokkos::RangePolicy<Space>(0, wc.extent(0)), KOKKOS_LAMBDA(int n) {
+          Real height = 0;
+          for (int k = 1; k <= nz; ++k) height += f(wc(n, 0), wc(n, 1), wc(n, 2), k);
+          wo(n) = height * dz;
+        });
+  if (pcells.extent(0) > 0)
+    Kokkos::parallel_for(
+        "slosh::probes::pressure", Kokkos::RangePolicy<Space>(0, pcells.extent(0)),
+        KOKKOS_LAMBDA(int n) { po(n) = p(pcells(n, 0), pcells(n, 1), pcells(n, 2), pcells(n, 3)); });
+}
+
+}  // namespace shipslosh::slosh

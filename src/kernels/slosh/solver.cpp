@@ -1,0 +1,295 @@
+// The sub-step of the sloshing core (DESIGN.md, "Sloshing core"):
+// classify -> momentum predictor -> Poisson assembly -> PCG -> projection -> velocity extension
+// -> conservative split VOF transport, with the time step chosen from the advective CFL and the
+// gravity-wave limit.
+#include "kernels/slosh/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+namespace shipslosh::slosh {
+
+namespace {
+
+// Walls close the boundary faces; everything inside is open until members close it.
+template <class Space>
+void open_interior_faces(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
+  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
+  const GridShape gs = g;
+  Kokkos::parallel_for(
+      "slosh::init::open_faces",
+      Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>({0, 0, 0, 0},
+                                                    {g.nb, g.nx + 2, g.ny + 2, g.nz + 2}),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const bool in_i = i >= 1 && i <= gs.nx, in_j = j >= 1 && j <= gs.ny,
+                   in_k = k >= 1 && k <= gs.nz;
+        ox(b, i, j, k) = (i >= 1 && i < gs.nx && in_j && in_k) ? 1 : 0;
+        oy(b, i, j, k) = (j >= 1 && j < gs.ny && in_i && in_k) ? 1 : 0;
+        oz(b, i, j, k) = (k >= 1 && k < gs.nz && in_i && in_j) ? 1 : 0;
+      });
+}
+
+template <class Space>
+void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                   const Vector<typename Space::memory_space>& level,
+                   const Vector<typename Space::memory_space>& gravity_down, Real density) {
+  const auto f = s.fraction, p = s.pressure;
+  const auto u = s.u, v = s.v, w = s.w;
+  const GridShape gs = g;
+  Kokkos::parallel_for(
+      "slosh::init::fill", interior_cells<Space>(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const Real frac = kclamp((level(b) - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
+        f(b, i, j, k) = frac;
+        p(b, i, j, k) = frac >= liquid_threshold
+                            ? density * gravity_down(b) * kmax(level(b) - gs.zc(k), Real(0))
+                            : Real(0);
+        u(b, i, j, k) = 0;
+        v(b, i, j, k) = 0;
+        w(b, i, j, k) = 0;
+      });
+}
+
+// phi = p dt / rho is the pressure potential of this step: the last pressure is a good guess.
+template <class Space>
+void warm_start_potential(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                          Real scale) {
+  const auto p = s.pressure, phi = s.phi;
+  const auto liquid = s.liquid;
+  Kokkos::parallel_for(
+      "slosh::pressure::warm_start", interior_cells<Space>(g),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        phi(b, i, j, k) = liquid(b, i, j, k) ? scale * p(b, i, j, k) : Real(0);
+      });
+}
+
+// Largest |u_axis| / h_axis over all faces, and the number of non-finite velocities or fractions.
+template <class Space>
+void speed_and_health(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                      Real& max_rate, long& bad) {
+  const auto u = s.u, v = s.v, w = s.w, f = s.fraction;
+  const GridShape gs = g;
+  const Real idx = 1 / g.dx(), idy = 1 / g.dy(), idz = 1 / g.dz();
+  const long per_tank = g.cells_per_tank();
+  Kokkos::parallel_reduce(
+      "slosh::health", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, g.nb * per_tank),
+      KOKKOS_LAMBDA(const long n, Real& rate, long& nbad) {
+        const int b = int(n / per_tank);
+        long rest = n - b * per_tank;
+        const int i = int(rest / (long(gs.ny) * gs.nz)) + 1;
+        rest -= long(i - 1) * gs.ny * gs.nz;
+        const int j = int(rest / gs.nz) + 1;
+        const int k = int(rest - long(j - 1) * gs.nz) + 1;
+        const Real a = kmath::abs(u(b, i, j, k)) * idx, c = kmath::abs(v(b, i, j, k)) * idy,
+                   d = kmath::abs(w(b, i, j, k)) * idz;
+        const Real sum = a + c + d + f(b, i, j, k);
+        if (!kmath::isfinite(sum)) {
+          ++nbad;
+          return;
+        }
+        rate = kmax(rate, kmax(a, kmax(c, d)));
+      },
+      Kokkos::Max<Real>(max_rate), Kokkos::Sum<long>(bad));
+}
+
+}  // namespace
+
+template <class Space>
+SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& fluid,
+                                const PressureSolverSettings& pressure,
+                                const TimeStepSettings& stepping)
+    : shape_(shape), fluid_(fluid), pressure_(pressure), stepping_(stepping), fields_(shape),
+      poisson_scalars_("slosh::pressure::scalars", shape.nb, poisson::count),
+      load_sums_("slosh::loads::sums", shape.nb, load::count),
+      kin_host_(Kokkos::create_mirror_view(fields_.kinematics)),
+      kin_current_(shape.nb),
+      wave_cells_("slosh::probes::wave_cells", 0), pressure_cells_("slosh::probes::pressure_cells", 0),
+      wave_values_("slosh::probes::wave", 0), pressure_values_("slosh::probes::pressure", 0) {
+  open_interior_faces<Space>(shape_, fields_);
+  upload_kinematics(kin_current_);
+}
+
+template <class Space>
+void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& kin) {
+  gravity_magnitude_ = 0;
+  for (int b = 0; b < shape_.nb; ++b) {
+    const TankKinematics& k = kin.at(b);
+    for (int c = 0; c < 3; ++c) {
+      kin_host_(b, kin::gx + c) = k.apparent_gravity[c];
+      kin_host_(b, kin::ox + c) = k.angular_velocity[c];
+      kin_host_(b, kin::ax + c) = k.angular_acceleration[c];
+      kin_host_(b, kin::rx + c) = k.origin_from_reference[c];
+      kin_host_(b, kin::mx + c) = k.moment_point[c];
+    }
+    const auto& ga = k.apparent_gravity;
+    gravity_magnitude_ =
+        std::max(gravity_magnitude_, std::sqrt(ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2]));
+  }
+  kin_current_ = kin;
+  Kokkos::deep_copy(fields_.kinematics, kin_host_);
+}
+
+template <class Space>
+void SloshSolver<Space>::fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin) {
+  upload_kinematics(kin);
+  Vector<memory_space> lev("slosh::init::level", shape_.nb), down("slosh::init::g", shape_.nb);
+  auto lev_h = Kokkos::create_mirror_view(lev);
+  auto down_h = Kokkos::create_mirror_view(down);
+  for (int b = 0; b < shape_.nb; ++b) {
+    lev_h(b) = level.at(b);
+    down_h(b) = -kin.at(b).apparent_gravity[2];
+  }
+  Kokkos::deep_copy(lev, lev_h);
+  Kokkos::deep_copy(down, down_h);
+  fill_to_level<Space>(shape_, fields_, lev, down, fluid_.density);
+  classify_cells<Space>(shape_, fields_);
+}
+
+template <class Space>
+Real SloshSolver<Space>::stable_dt() {
+  Real rate = 0;
+  long bad = 0;
+  speed_and_health<Space>(shape_, fields_, rate, bad);
+  if (bad > 0) {
+    std::ostringstream msg;
+    msg << "the sloshing solution became non-finite in " << bad << " cells after " << total_steps_
+        << " steps";
+    throw SolverDiverged(msg.str());
+  }
+  last_.max_speed = rate;
+  const Real hmin = std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
+                              shape_.nz > 1 ? shape_.dz() : 1e30});
+  Real dt = stepping_.max_dt;
+  if (rate > 0) dt = std::min(dt, stepping_.cfl / rate);
+  if (gravity_magnitude_ > 0 && hmin < 1e30)
+    dt = std::min(dt, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_));
+  return dt;
+}
+
+template <class Space>
+StepStatistics SloshSolver<Space>::step(Real dt) {
+  ProfilingRegion region("slosh::step");
+  classify_cells<Space>(shape_, fields_);
+  predict_velocity<Space>(shape_, fields_, fluid_, dt);
+  assemble_poisson<Space>(shape_, fields_, poisson_scalars_);
+  warm_start_potential<Space>(shape_, fields_, dt / fluid_.density);
+  const PressureSolveResult solve =
+      solve_poisson_pcg<Space>(shape_, fields_, poisson_scalars_, pressure_, dt);
+  project_velocity<Space>(shape_, fields_, fluid_, dt);
+  extend_velocity<Space>(shape_, fields_, stepping_.extension_passes);
+
+  // Split transport, alternating the sweep order every step (Strang-like symmetry over two steps).
+  int axes[3], naxes = 0;
+  const int n_of[3] = {shape_.nx, shape_.ny, shape_.nz};
+  for (int a = 0; a < 3; ++a) {
+    const int axis = sweep_parity_ ? 2 - a : a;
+    if (n_of[axis] > 1) axes[naxes++] = axis;
+  }
+  sweep_parity_ ^= 1;
+  for (int n = 0; n < naxes; ++n) {
+    advect_fraction_sweep<Space>(shape_, fields_, axes[n], dt, fields_.fraction,
+                                 fields_.fraction_start);
+    std::swap(fields_.fraction, fields_.fraction_start);
+  }
+
+  ++total_steps_;
+  total_iterations_ += solve.iterations;
+  last_.dt = dt;
+  last_.pressure_iterations = solve.iterations;
+  last_.pressure_residual = solve.residual;
+  if (!solve.converged) {
+    std::ostringstream msg;
+    msg << "the pressure solver did not converge in " << solve.iterations
+        << " iterations (residual " << solve.residual << ", tolerance " << pressure_.tolerance
+        << ") at step " << total_steps_;
+    throw SolverDiverged(msg.str());
+  }
+  return last_;
+}
+
+template <class Space>
+void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
+  Real done = 0;
+  int substeps = 0;
+  int max_iterations = 0;
+  std::vector<TankKinematics> kin(shape_.nb);
+  while (done < dt_outer * (1 - 1e-12)) {
+    Real dt = stable_dt();
+    const Real remaining = dt_outer - done;
+    if (remaining <= dt * (1 + 1e-9)) {
+      dt = remaining;
+    } else if (remaining < 2 * dt) {
+      dt = 0.5 * remaining;  // two even sub-steps rather than one full and one sliver
+    }
+    kinematics(t + done + 0.5 * dt, kin);
+    upload_kinematics(kin);
+    step(dt);
+    max_iterations = std::max(max_iterations, last_.pressure_iterations);
+    done += dt;
+    ++substeps;
+  }
+  last_substeps_ = substeps;
+  last_.pressure_iterations = max_iterations;
+}
+
+template <class Space>
+std::vector<TankLoads> SloshSolver<Space>::loads() {
+  compute_loads<Space>(shape_, fields_, fluid_, load_sums_);
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), load_sums_);
+  std::vector<TankLoads> out(shape_.nb);
+  for (int b = 0; b < shape_.nb; ++b) {
+    TankLoads& l = out[b];
+    for (int c = 0; c < 3; ++c) {
+      l.force[c] = h(b, load::fx + c);
+      l.moment[c] = h(b, load::mx + c);
+    }
+    l.volume = h(b, load::volume);
+    for (int c = 0; c < 3; ++c) l.centroid[c] = l.volume > 0 ? h(b, load::sx + c) / l.volume : 0;
+  }
+  return out;
+}
+
+template <class Space>
+void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
+                                    const std::vector<ProbeCell>& pressure) {
+  auto make = [](const std::vector<ProbeCell>& cells, const char* label) {
+    Kokkos::View<int* [4], memory_space> v(std::string(label), cells.size());
+    auto h = Kokkos::create_mirror_view(v);
+    for (std::size_t n = 0; n < cells.size(); ++n) {
+      h(n, 0) = cells[n].tank;
+      h(n, 1) = cells[n].i;
+      h(n, 2) = cells[n].j;
+      h(n, 3) = cells[n].k;
+    }
+    Kokkos::deep_copy(v, h);
+    return v;
+  };
+  wave_cells_ = make(wave, "slosh::probes::wave_cells");
+  pressure_cells_ = make(pressure, "slosh::probes::pressure_cells");
+  wave_values_ = Vector<memory_space>("slosh::probes::wave", wave.size());
+  pressure_values_ = Vector<memory_space>("slosh::probes::pressure", pressure.size());
+}
+
+template <class Space>
+void SloshSolver<Space>::read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure) {
+  slosh::read_probes<Space>(shape_, fields_, wave_cells_, pressure_cells_, wave_values_,
+                            pressure_values_);
+  auto wh = Kokkos::create_mirror_view_and_copy(HostSpace(), wave_values_);
+  auto ph = Kokkos::create_mirror_view_and_copy(HostSpace(), pressure_values_);
+  wave_height.assign(wh.data(), wh.data() + wh.size());
+  pressure.assign(ph.data(), ph.data() + ph.size());
+}
+
+// One instantiation per enabled backend: tests run the kernels on every one of them.
+#if defined(KOKKOS_ENABLE_SERIAL)
+template class SloshSolver<Kokkos::Serial>;
+#endif
+#if defined(KOKKOS_ENABLE_OPENMP)
+template class SloshSolver<Kokkos::OpenMP>;
+#endif
+#if defined(KOKKOS_ENABLE_CUDA)
+template class SloshSolver<Kokkos::Cuda>;
+#endif
+
+}  // namespace shipslosh::slosh

@@ -1,0 +1,110 @@
+// Host-callable API of the sloshing core: a batch of same-sized rectangular tanks on a MAC grid,
+// advanced together under prescribed tank kinematics, all state resident in Space's memory.
+#pragma once
+
+#include "kernels/slosh/grid.hpp"
+#include "kernels/slosh/loads.hpp"
+#include "kernels/slosh/momentum.hpp"
+#include "kernels/slosh/pressure.hpp"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace shipslosh::slosh {
+
+// Kinematics of one tank frame, in tank (= ship) axes.
+struct TankKinematics {
+  std::array<Real, 3> apparent_gravity{0, 0, -9.81};  // T^T g - a_ref [m/s^2]
+  std::array<Real, 3> angular_velocity{0, 0, 0};      // [rad/s]
+  std::array<Real, 3> angular_acceleration{0, 0, 0};  // [rad/s^2]
+  std::array<Real, 3> origin_from_reference{0, 0, 0}; // tank origin minus reference point [m]
+  std::array<Real, 3> moment_point{0, 0, 0};          // moment reference, tank frame [m]
+};
+
+struct TankLoads {
+  std::array<Real, 3> force{};    // on the tank from the liquid, tank axes [N]
+  std::array<Real, 3> moment{};   // about moment_point [N m]
+  Real volume = 0;                // liquid volume [m^3]
+  std::array<Real, 3> centroid{}; // liquid centre of volume, tank frame [m]
+};
+
+struct TimeStepSettings {
+  Real cfl = 0.3;            // advective Courant number per direction sweep
+  Real gravity_cfl = 0.5;    // dt <= gravity_cfl * sqrt(h / |g_app|)
+  Real max_dt = 1e-2;        // [s]
+  int extension_passes = 2;  // gas-face layers filled by velocity extension
+};
+
+struct StepStatistics {
+  Real dt = 0;
+  int pressure_iterations = 0;
+  Real pressure_residual = 0;
+  Real max_speed = 0;
+};
+
+struct ProbeCell {
+  int tank = 0, i = 1, j = 1, k = 1;
+};
+
+// Thrown when the state becomes non-finite: the message says which tank and when.
+class SolverDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class Space>
+class SloshSolver {
+ public:
+  using memory_space = typename Space::memory_space;
+  // Kinematics of every tank at time t (the host evaluates them at each sub-step's midpoint).
+  using KinematicsAt = std::function<void(Real t, std::vector<TankKinematics>& out)>;
+
+  SloshSolver(const GridShape& shape, const FluidParameters& fluid,
+              const PressureSolverSettings& pressure, const TimeStepSettings& stepping);
+
+  // Liquid at rest up to `level` [m] above the bottom of each tank, hydrostatic pressure for the
+  // apparent gravity of `kin` (its z component).
+  void fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin);
+  // Advance every tank from time t by dt_outer with as many sub-steps as stability needs.
+  void advance(Real t, Real dt_outer, const KinematicsAt& kinematics);
+  // Loads at the end of the last step.
+  std::vector<TankLoads> loads();
+  void set_probes(const std::vector<ProbeCell>& wave, const std::vector<ProbeCell>& pressure);
+  void read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure);
+
+  const GridShape& shape() const { return shape_; }
+  const SloshFields<memory_space>& fields() const { return fields_; }
+  // Statistics of the outer step: sub-steps taken, largest pressure iteration count, etc.
+  int last_substeps() const { return last_substeps_; }
+  StepStatistics last_step() const { return last_; }
+  long total_steps() const { return total_steps_; }
+  long total_pressure_iterations() const { return total_iterations_; }
+
+  // One sub-step of length dt with the kinematics already on the device (public for tests).
+  StepStatistics step(Real dt);
+  void upload_kinematics(const std::vector<TankKinematics>& kin);
+  // Largest stable dt for the current velocity field and kinematics; also detects NaN.
+  Real stable_dt();
+
+ private:
+  GridShape shape_;
+  FluidParameters fluid_;
+  PressureSolverSettings pressure_;
+  TimeStepSettings stepping_;
+  SloshFields<memory_space> fields_;
+  BatchArray<memory_space> poisson_scalars_;
+  BatchArray<memory_space> load_sums_;
+  typename BatchArray<memory_space>::HostMirror kin_host_;
+  std::vector<TankKinematics> kin_current_;
+  Kokkos::View<int* [4], memory_space> wave_cells_, pressure_cells_;
+  Vector<memory_space> wave_values_, pressure_values_;
+  int sweep_parity_ = 0;
+  int last_substeps_ = 0;
+  long total_steps_ = 0;
+  long total_iterations_ = 0;
+  StepStatistics last_;
+  Real gravity_magnitude_ = 9.81;
+};
+
+}  // namespace shipslosh::slosh
