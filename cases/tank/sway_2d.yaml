@@ -11,6 +11,7 @@ tank:
   cells: [1, 100, 60]
   wave_probes:
     - {name: wall_left, y: -0.49}    # 0.01 m from the wall at y = -l/2
+    - {name: wall_right, y: 0.49}
     - {name: centre, y: 0.0}
   pressure_probes:
     - {name: bottom_left, position: [0, -0.495, 0.005]}

@@ -1,5 +1,6 @@
 #include "host/case/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -182,6 +183,39 @@ void Section::fail(const std::string& key, const std::string& message) const {
   throw InputError(doc_->where(at, child_path(key)), child_path(key), message);
 }
 
+namespace {
+// Levenshtein distance, to point at a misspelt key instead of reporting the key as missing.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+void Section::missing(const std::string& key) const {
+  if (node_ && node_.IsMap()) {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string other = it->first.Scalar();
+      if (consumed_.count(other) || edit_distance(other, key) > 2) continue;
+      throw InputError(doc_->where(it->first, child_path(other)), child_path(other),
+                       "unknown key '" + other + "' (did you mean '" + key + "'?)");
+    }
+  }
+  // Located at the mapping that should hold the key (or at the top of the file).
+  throw InputError(doc_->where(node_, path_), child_path(key),
+                   "missing required key '" + key + "'" +
+                       (path_.empty() ? "" : " in '" + path_ + "'"));
+}
+
 void Section::fail_here(const std::string& message) const {
   throw InputError(doc_->where(node_, path_), path_, message);
 }
@@ -198,7 +232,7 @@ double Section::real(const std::string& key, Range range, std::optional<double> 
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
     if (fallback) return *fallback;
-    fail_here("missing required key '" + key + "'");
+    missing(key);
   }
   const double v = to_real(n, child_path(key));
   if (!range.contains(v)) {
@@ -213,7 +247,7 @@ int Section::integer(const std::string& key, Range range, std::optional<int> fal
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
     if (fallback) return *fallback;
-    fail_here("missing required key '" + key + "'");
+    missing(key);
   }
   long v = 0;
   if (!n.IsScalar() || !YAML::convert<long>::decode(n, v))
@@ -230,7 +264,7 @@ bool Section::boolean(const std::string& key, std::optional<bool> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
     if (fallback) return *fallback;
-    fail_here("missing required key '" + key + "'");
+    missing(key);
   }
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
@@ -243,7 +277,7 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
     if (fallback) return *fallback;
-    fail_here("missing required key '" + key + "'");
+    missing(key);
   }
   if (!n.IsScalar())
     throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected a string");
@@ -267,7 +301,7 @@ std::array<double, 3> Section::vec3(const std::string& key, Range range,
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
     if (fallback) return *fallback;
-    fail_here("missing required key '" + key + "'");
+    missing(key);
   }
   const std::string p = child_path(key);
   if (!n.IsSequence() || n.size() != 3)
@@ -288,7 +322,7 @@ std::array<double, 3> Section::vec3(const std::string& key, Range range,
 std::array<int, 3> Section::int3(const std::string& key, Range range) {
   const YAML::Node n = value(key);
   const std::string p = child_path(key);
-  if (!n || n.IsNull()) fail_here("missing required key '" + key + "'");
+  if (!n || n.IsNull()) missing(key);
   if (!n.IsSequence() || n.size() != 3)
     throw InputError(doc_->where(n, p), p, "expected a list of three integers [nx, ny, nz]");
   std::array<int, 3> v{};
@@ -309,7 +343,7 @@ std::array<int, 3> Section::int3(const std::string& key, Range range) {
 
 Section Section::section(const std::string& key, bool required) {
   const YAML::Node n = value(key);
-  if ((!n || n.IsNull()) && required) fail_here("missing required section '" + key + "'");
+  if ((!n || n.IsNull()) && required) missing(key);
   return Section(*doc_, n, child_path(key));
 }
 

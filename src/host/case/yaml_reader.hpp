@@ -34,8 +34,8 @@ struct Range {
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;
   bool hi_open = false;
-  static Range positive() { return {0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range positive() { return {0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range non_negative() { return {0, std::numeric_limits<double>::infinity(), false, true}; }
   static Range open(double lo, double hi) { return {lo, hi, true, true}; }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   bool contains(double v) const;
@@ -88,6 +88,7 @@ class Section {
   void finish() const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   [[noreturn]] void fail_here(const std::string& message) const;
+  [[noreturn]] void missing(const std::string& key) const;
   const std::string& path() const { return path_; }
   const CaseDocument& document() const { return *doc_; }
 

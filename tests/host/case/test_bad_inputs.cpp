@@ -1,0 +1,156 @@
+// A bad case stops the `tank` job before any work: exit code 2, one message naming the file,
+// line and key path, and no output directory or file (issue 2's table of bad inputs).
+#include <catch2/catch_test_macros.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A valid base case; the table below edits single lines of it (line numbers are 1-based).
+const std::vector<std::string> base_lines = {
+    "title: test",                                            // 1
+    "tank:",                                                  // 2
+    "  length: 0.1",                                          // 3
+    "  breadth: 1.0",                                         // 4
+    "  height: 0.6",                                          // 5
+    "  filling: 0.5",                                         // 6
+    "  cells: [1, 20, 12]",                                   // 7
+    "motion:",                                                // 8
+    "  harmonics:",                                           // 9
+    "    - {dof: sway, amplitude: 0.005, frequency: 4.5}",    // 10
+    "solver:",                                                // 11
+    "  end_time: 0.05",                                       // 12
+    "output:",                                                // 13
+    "  interval: 0.01",                                       // 14
+};
+
+struct BadInput {
+  std::string label;
+  int line;                  // line to replace (0: none), or -1 to drop it
+  std::string replacement;   // may hold several lines
+  std::vector<std::string> overrides;
+  std::string expect_where;  // ":<line>:" or "command line"
+  std::string expect_key;    // key path in the message ("" when there is none)
+  std::string expect_text;   // a fragment of the explanation
+  std::string raw = {};      // whole file content instead of the edited base
+  std::string extra_file = {};     // name of an extra file written beside the case
+  std::string extra_content = {};
+  int drop_line = 0;               // a further line to remove
+};
+
+std::string edited(const BadInput& b) {
+  if (!b.raw.empty()) return b.raw;
+  std::ostringstream out;
+  for (std::size_t n = 0; n < base_lines.size(); ++n) {
+    const int line = int(n) + 1;
+    if (line == b.line) {
+      out << b.replacement << "\n";
+    } else if (-line == b.line || line == b.drop_line) {
+      continue;
+    } else {
+      out << base_lines[n] << "\n";
+    }
+  }
+  if (b.line == 0) out << b.replacement;
+  return out.str();
+}
+
+const std::vector<BadInput> table = {
+    {"malformed YAML (unclosed list)", 7, "  cells: [1, 20, 12", {}, ":8:", "", "malformed YAML"},
+    {"unknown key", 3, "  lenght: 0.1", {}, ":3:", "tank.lenght", "unknown key"},
+    {"negative length", 3, "  length: -0.1", {}, ":3:", "tank.length", "outside the allowed range"},
+    {"filling above one", 6, "  filling: 1.2", {}, ":6:", "tank.filling", "outside the allowed range (0, 1)"},
+    {"filling of zero", 6, "  filling: 0", {}, ":6:", "tank.filling", "outside the allowed range (0, 1)"},
+    {"grid of zero cells", 7, "  cells: [1, 0, 12]", {}, ":7:", "tank.cells.1", "outside the allowed range"},
+    {"empty file", 0, "", {}, ":1:", "", "empty", " \n"},
+    {"binary garbage", 0, "", {}, ":1:", "", "not a YAML text file", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10)},
+    {"missing motion table file", 9, "  table: no_such_motion.csv", {}, ":9:", "motion.table", "cannot open",
+     "", "", "", 10},
+    {"missing required key", -5, "", {}, ":3:", "tank.height", "missing required key 'height'"},
+    {"misspelt key", 5, "  hieght: 0.6", {}, ":5:", "tank.hieght", "did you mean 'height'?"},
+    {"wrong type", 3, "  length: long", {}, ":3:", "tank.length", "expected a number"},
+    {"unknown degree of freedom", 10, "    - {dof: swing, amplitude: 0.005, frequency: 4.5}", {}, ":10:",
+     "motion.harmonics.0.dof", "not one of"},
+    {"unknown top-level key", 0, "extra: 1\n", {}, ":15:", "extra", "unknown key"},
+    {"NaN value", 3, "  length: .nan", {}, ":3:", "tank.length", "finite"},
+    {"CFL out of range", 12, "  end_time: 0.05\n  cfl: 0.9", {}, ":13:", "solver.cfl", "outside the allowed range"},
+    {"negative end time", 12, "  end_time: -1", {}, ":12:", "solver.end_time", "outside the allowed range"},
+    {"cells not a list", 7, "  cells: 20", {}, ":7:", "tank.cells", "three integers"},
+    {"probe outside the tank", 7, "  cells: [1, 20, 12]\n  wave_probes:\n    - {name: p, y: 2.0}", {}, ":9:",
+     "tank.wave_probes.0.y", "outside the allowed range"},
+    {"override out of range", 0, "", {"tank.filling=1.5"}, "command line (--set tank.filling=1.5)",
+     "tank.filling", "outside the allowed range"},
+    {"override of an unknown key", 0, "", {"tank.colour=red"}, "command line (--set tank.colour=red)",
+     "tank.colour", "unknown key"},
+    {"malformed override", 0, "", {"tank.filling"}, "command line (--set tank.filling)", "",
+     "expected --set key.path=value"},
+    {"top level is a list", 0, "", {}, ":1:", "", "must be a mapping", "- a\n- b\n"},
+    {"section is not a mapping", 0, "", {}, ":2:", "tank", "expected a mapping", "title: x\ntank: 5\n"},
+    {"malformed motion table", 9, "  table: bad.csv", {}, ":9:", "motion.table", "bad.csv:3: not a number",
+     "", "bad.csv", "t,surge,sway,heave,roll,pitch,yaw\n0,0,0,0,0,0,0\n0.1,0,x,0,0,0,0\n0.2,0,0,0,0,0,0\n", 10},
+    {"zero density", 0, "fluid:\n  density: 0\n", {}, ":16:", "fluid.density", "outside the allowed range"},
+    {"output interval longer than the run", 14, "  interval: 1.0", {}, ":14:", "output.interval",
+     "longer than solver.end_time"},
+    {"liquid thinner than a cell", 6, "  filling: 0.05", {}, ":6:", "tank.filling", "less than one cell deep"},
+    {"missing case file", 0, "", {}, "does_not_exist.yaml", "", "cannot open the case file"},
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("bad case files stop the tank job with file, line and key", "[case][cli]") {
+  REQUIRE(table.size() >= 20);
+  const fs::path root = fs::temp_directory_path() / ("shipslosh_bad_inputs_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  int index = 0;
+  for (const auto& b : table) {
+    DYNAMIC_SECTION(b.label) {
+      const fs::path dir = root / std::to_string(index);
+      fs::create_directories(dir);
+      fs::path case_file = dir / "case.yaml";
+      if (b.label == "missing case file") {
+        case_file = dir / "does_not_exist.yaml";
+      } else {
+        std::ofstream(case_file, std::ios::binary) << edited(b);
+      }
+      if (!b.extra_file.empty()) std::ofstream(dir / b.extra_file) << b.extra_content;
+      const fs::path out = dir / "out";
+      const fs::path err = dir / "stderr.txt";
+      std::string cmd = std::string(SHIPSLOSH_EXE) + " tank " + case_file.string() + " --out " + out.string();
+      for (const auto& o : b.overrides) cmd += " --set '" + o + "'";
+      cmd += " > /dev/null 2> " + err.string();
+      const int status = std::system(cmd.c_str());
+      const std::string message = slurp(err);
+      INFO("command: " << cmd);
+      INFO("message: " << message);
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 2);
+      CHECK(message.find(b.expect_where) != std::string::npos);
+      if (b.expect_where.rfind(":", 0) == 0) CHECK(message.find(case_file.string() + b.expect_where) != std::string::npos);
+      if (!b.expect_key.empty()) CHECK(message.find(" " + b.expect_key + ": ") != std::string::npos);
+      CHECK(message.find(b.expect_text) != std::string::npos);
+      // One line, and nothing written.
+      CHECK(std::count(message.begin(), message.end(), '\n') == 1);
+      CHECK_FALSE(fs::exists(out));
+    }
+    ++index;
+  }
+  fs::remove_all(root);
+}

@@ -1,0 +1,67 @@
+// Forced sway of a 2-D tank below resonance against Faltinsen's (1978) linear solution from rest
+// with the co-moving start (REFERENCES.md section 1), at the grid of the default case.
+#include "kernels/slosh/solver.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+
+using namespace shipslosh;
+using namespace shipslosh::slosh;
+
+namespace {
+// Linear wall elevation for eta1 = a sin(sigma t), liquid at rest relative to the tank at t = 0:
+// zeta_n'' + w_n^2 zeta_n = -(w_n^2/g) c_n eta1'', zeta_n(0) = zeta_n'(0) = 0, summed over the
+// antisymmetric modes k_n = (2n-1) pi / l; y measured from the tank centre.
+double faltinsen_elevation(double y, double t, double a, double sigma, double l, double h, double g) {
+  double zeta = 0;
+  for (int n = 1; n <= 60; ++n) {
+    const double k = (2 * n - 1) * M_PI / l;
+    const double w2 = g * k * std::tanh(k * h), w = std::sqrt(w2);
+    const double c = 4 * ((n % 2) ? 1.0 : -1.0) / (l * k * k);
+    const double amp = (w2 / g) * c * a * sigma * sigma / (w2 - sigma * sigma);
+    zeta += amp * (std::sin(sigma * t) - (sigma / w) * std::sin(w * t)) * std::sin(k * y);
+  }
+  return zeta;
+}
+}  // namespace
+
+TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][validation]") {
+  const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, a = 0.005;
+  const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
+  const double sigma = 0.95 * omega1;
+  const GridShape grid{1, 1, 100, 60, 0.1, l, H};
+  PressureSolverSettings ps;
+  ps.tolerance = 1e-10;
+  TimeStepSettings ts;
+  ts.max_dt = 0.005;
+  SloshSolver<Kokkos::DefaultExecutionSpace> solver(grid, {1000, 0}, ps, ts);
+  auto at = [&](double t, std::vector<TankKinematics>& out) {
+    out.assign(1, TankKinematics{});
+    out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);  // -eta1''
+  };
+  std::vector<TankKinematics> kin0;
+  at(0, kin0);
+  solver.fill({h}, kin0);
+  // Columns next to both walls: the linear response is antisymmetric, zeta(-y) = -zeta(y), so
+  // (zeta(y) - zeta(-y)) / 2 removes the second-order symmetric part the theory does not have.
+  const int column = 2;
+  const double y = grid.yc(column);
+  solver.set_probes({{0, 1, column, 1}, {0, 1, grid.ny + 1 - column, 1}}, {});
+  const double periods = 3, end = periods * 2 * M_PI / sigma, dt_out = 0.01;
+  double sum_err2 = 0, sum_ref2 = 0;
+  std::vector<double> wave, pressure;
+  for (int n = 1; n * dt_out <= end + 1e-12; ++n) {
+    solver.advance((n - 1) * dt_out, dt_out, at);
+    solver.read_probes(wave, pressure);
+    const double t = n * dt_out;
+    const double ref = faltinsen_elevation(y, t, a, sigma, l, h, g);
+    const double antisymmetric = 0.5 * (wave[0] - wave[1]);
+    sum_err2 += (antisymmetric - ref) * (antisymmetric - ref);
+    sum_ref2 += ref * ref;
+  }
+  const double rms_error = std::sqrt(sum_err2 / sum_ref2);
+  INFO("relative RMS error of the antisymmetric wall elevation over 3 periods: " << rms_error);
+  // 3 %: the accuracy issue 3 asks of the linear part at this grid (measured 1.6 %).
+  CHECK(rms_error < 0.03);
+}
