@@ -4,6 +4,9 @@ add_library(shipslosh_kernels
   kernels/slosh/solver.cpp)
 target_include_directories(shipslosh_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipslosh_kernels PUBLIC Kokkos::kokkos PRIVATE shipslosh_warnings)
+if(SHIPSLOSH_SERIAL)
+  target_compile_definitions(shipslosh_kernels PUBLIC SHIPSLOSH_USE_SERIAL)
+endif()
 
 configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/version.hpp @ONLY)
 

@@ -19,7 +19,7 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   pressure.tolerance = 1e-8;
   slosh::TimeStepSettings stepping;
   stepping.max_dt = 2e-3;
-  slosh::SloshSolver<Kokkos::DefaultExecutionSpace> solver(g, fluid, pressure, stepping);
+  slosh::SloshSolver<ExecSpace> solver(g, fluid, pressure, stepping);
   std::vector<slosh::TankKinematics> kin(g.nb);
   solver.fill(std::vector<double>(g.nb, 0.5 * g.lz), kin);
   // Lateral forcing near the first natural frequency so the surface moves as in a real run.
@@ -60,7 +60,7 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
 
 BenchReport run_slosh_benchmarks(bool quick) {
   BenchReport report;
-  report.threads = Kokkos::DefaultExecutionSpace().concurrency();
+  report.threads = ExecSpace().concurrency();
   report.triad_gb_per_s = measure_triad_bandwidth(quick ? 2'000'000 : 20'000'000, quick ? 3 : 10);
   const long steps = quick ? 20 : 400;
   std::vector<std::pair<std::string, slosh::GridShape>> cases = {

@@ -3,6 +3,8 @@
 #include "host/io/hdf5.hpp"
 #include "host/version.hpp"
 
+#include "kernels/common/types.hpp"
+
 #include <Kokkos_Core.hpp>
 
 #include <ctime>
@@ -35,7 +37,7 @@ std::string enabled_backends() {
   return out;
 }
 
-std::string default_backend() { return Kokkos::DefaultExecutionSpace::name(); }
+std::string default_backend() { return ExecSpace::name(); }
 
 std::string version_text() {
   std::ostringstream s;

@@ -18,7 +18,7 @@ namespace shipslosh::jobs {
 
 namespace {
 
-using Solver = slosh::SloshSolver<Kokkos::DefaultExecutionSpace>;
+using Solver = slosh::SloshSolver<ExecSpace>;
 
 int cell_index(double x, double length, int n) {
   const int i = int(std::floor((x + 0.5 * length) / (length / n))) + 1;

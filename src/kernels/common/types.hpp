@@ -7,7 +7,13 @@
 namespace shipslosh {
 
 using Real = double;
+// The space every job runs on: Kokkos' default, or Serial when configured with
+// SHIPSLOSH_SERIAL=ON (the `serial` preset) for reference runs and debugging.
+#if defined(SHIPSLOSH_USE_SERIAL)
+using ExecSpace = Kokkos::Serial;
+#else
 using ExecSpace = Kokkos::DefaultExecutionSpace;
+#endif
 using MemSpace = ExecSpace::memory_space;
 using HostSpace = Kokkos::HostSpace;
 

@@ -7,6 +7,9 @@
 
 #include "kernels/slosh/grid.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace shipslosh::slosh {
 
 template <class CellFunctor>
@@ -44,6 +47,9 @@ struct BatchCellSum {
 template <class Space, class CellFunctor>
 void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
                     const BatchArray<typename Space::memory_space>& result) {
+  // The reduction fills nb * ncomp contiguous values: the result must have exactly that shape.
+  if (int(result.extent(0)) != g.nb || int(result.extent(1)) != ncomp)
+    throw std::invalid_argument(std::string(label) + ": result must be (nb, ncomp)");
   BatchCellSum<CellFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, g.nz, cell};
   const long n = long(g.nb) * g.cells_per_tank();
   Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>>

@@ -126,6 +126,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   };
 
   BatchArray<Mem> sums("slosh::pressure::sums", g.nb, 2);
+  BatchArray<Mem> curvature("slosh::pressure::pAp", g.nb, 1);
   // r = b - A x, z = M^-1 r, p = z; sums: r.z, r.r
   batch_cell_sum<Space>(
       "slosh::pressure::pcg_init", g, 2,
@@ -180,11 +181,11 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           ap(b, i, j, k) = a;
           acc[0] += p(b, i, j, k) * a;
         },
-        sums);
+        curvature);
     Kokkos::parallel_for(
         "slosh::pressure::pcg_alpha", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
-          const bool go = sc(b, poisson::active) > 0 && sums(b, 0) > 0;
-          sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / sums(b, 0) : 0;
+          const bool go = sc(b, poisson::active) > 0 && curvature(b, 0) > 0;
+          sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / curvature(b, 0) : 0;
         });
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_update", g, 2,

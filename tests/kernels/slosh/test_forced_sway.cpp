@@ -35,7 +35,7 @@ TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][va
   ps.tolerance = 1e-10;
   TimeStepSettings ts;
   ts.max_dt = 0.005;
-  SloshSolver<Kokkos::DefaultExecutionSpace> solver(grid, {1000, 0}, ps, ts);
+  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
   auto at = [&](double t, std::vector<TankKinematics>& out) {
     out.assign(1, TankKinematics{});
     out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);  // -eta1''
