@@ -136,6 +136,8 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   c.solver.max_dt = solver.real("max_dt", Range::positive(), 0.01);
   c.solver.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
   c.solver.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
+  c.solver.pressure_preconditioner =
+      solver.text("pressure_preconditioner", std::string("multigrid"), {"multigrid", "jacobi"});
   solver.finish();
 
   Section output = root.section("output");
@@ -206,7 +208,8 @@ std::string to_yaml(const TankCase& c) {
       << YAML::Key << "gravity_cfl" << YAML::Value << c.solver.gravity_cfl << YAML::Key
       << "max_dt" << YAML::Value << c.solver.max_dt << YAML::Key << "pressure_tolerance"
       << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
-      << YAML::Value << c.solver.pressure_max_iterations << YAML::EndMap;
+      << YAML::Value << c.solver.pressure_max_iterations << YAML::Key << "pressure_preconditioner"
+      << YAML::Value << c.solver.pressure_preconditioner << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
       << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
       << c.output.snapshot_interval << YAML::EndMap;

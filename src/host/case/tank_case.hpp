@@ -67,6 +67,7 @@ struct SolverSpec {
   double max_dt = 0.01;         // [s]
   double pressure_tolerance = 1e-10;
   int pressure_max_iterations = 5000;
+  std::string pressure_preconditioner = "multigrid";  // or "jacobi" (the baseline)
 };
 
 struct OutputSpec {

@@ -73,6 +73,9 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   slosh::PressureSolverSettings pressure;
   pressure.tolerance = c.solver.pressure_tolerance;
   pressure.max_iterations = c.solver.pressure_max_iterations;
+  pressure.preconditioner = c.solver.pressure_preconditioner == "jacobi"
+                                ? slosh::Preconditioner::jacobi
+                                : slosh::Preconditioner::multigrid;
   slosh::TimeStepSettings stepping;
   stepping.cfl = c.solver.cfl;
   stepping.gravity_cfl = c.solver.gravity_cfl;

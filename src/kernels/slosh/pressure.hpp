@@ -6,13 +6,18 @@
 
 #include "kernels/slosh/batch_reduce.hpp"
 #include "kernels/slosh/free_surface.hpp"
+#include "kernels/slosh/multigrid.hpp"
 
 namespace shipslosh::slosh {
+
+enum class Preconditioner { jacobi, multigrid };
 
 struct PressureSolverSettings {
   Real tolerance = 1e-10;  // on the RMS of dt * div(u) over liquid cells [-]
   int max_iterations = 5000;
   int check_every = 2;     // residual read back to the host every this many iterations
+  Preconditioner preconditioner = Preconditioner::multigrid;
+  MultigridSettings multigrid;
 };
 
 struct PressureSolveResult {
@@ -104,12 +109,15 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       });
 }
 
-// Jacobi-PCG on all tanks at once; each tank has its own alpha, beta and stops on its own.
+// PCG on all tanks at once; each tank has its own alpha, beta and stops on its own. The
+// preconditioner is the multigrid V-cycle when `multigrid` is given, Jacobi otherwise (the
+// baseline it is measured against).
 template <class Space>
 PressureSolveResult solve_poisson_pcg(const GridShape& g,
                                       const SloshFields<typename Space::memory_space>& s,
                                       const BatchArray<typename Space::memory_space>& scalars,
-                                      const PressureSolverSettings& settings, Real dt) {
+                                      const PressureSolverSettings& settings, Real dt,
+                                      MultigridPreconditioner<Space>* multigrid = nullptr) {
   using Mem = typename Space::memory_space;
   const auto liquid = s.liquid;
   const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
@@ -142,6 +150,26 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         acc[1] += ri * ri;
       },
       sums);
+  // r.z and p = z with the multigrid preconditioner (the Jacobi values above are replaced).
+  auto precondition = [&](BatchArray<Mem>& rz_out, bool set_direction) {
+    multigrid->apply(r, z);
+    batch_cell_sum<Space>(
+        "slosh::pressure::pcg_rz", g, 1,
+        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+          if (!liquid(b, i, j, k)) return;
+          if (set_direction) p(b, i, j, k) = z(b, i, j, k);
+          acc[0] += r(b, i, j, k) * z(b, i, j, k);
+        },
+        rz_out);
+  };
+  BatchArray<Mem> rz_new("slosh::pressure::rz", g.nb, 1);
+  if (multigrid) {
+    multigrid->setup(diag, lx, ly, lz, liquid);
+    precondition(rz_new, true);
+    Kokkos::parallel_for(
+        "slosh::pressure::pcg_rz_copy", Kokkos::RangePolicy<Space>(0, g.nb),
+        KOKKOS_LAMBDA(int b) { sums(b, 0) = rz_new(b, 0); });
+  }
   Kokkos::parallel_for(
       "slosh::pressure::pcg_start", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
         sc(b, poisson::rz) = sums(b, 0);
@@ -201,6 +229,12 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           acc[1] += ri * ri;
         },
         sums);
+    if (multigrid) {
+      precondition(rz_new, false);
+      Kokkos::parallel_for(
+          "slosh::pressure::pcg_rz_copy", Kokkos::RangePolicy<Space>(0, g.nb),
+          KOKKOS_LAMBDA(int b) { sums(b, 0) = rz_new(b, 0); });
+    }
     Kokkos::parallel_for(
         "slosh::pressure::pcg_beta", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
           const bool go = sc(b, poisson::active) > 0 && sc(b, poisson::rz) > 0;

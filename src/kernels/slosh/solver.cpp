@@ -101,6 +101,7 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
                                 const TimeStepSettings& stepping)
     : shape_(shape), fluid_(fluid), pressure_(pressure), stepping_(stepping), fields_(shape),
       poisson_scalars_("slosh::pressure::scalars", shape.nb, poisson::count),
+      multigrid_(shape, pressure.multigrid),
       load_sums_("slosh::loads::sums", shape.nb, load::count),
       kin_host_(Kokkos::create_mirror_view(fields_.kinematics)),
       kin_current_(shape.nb),
@@ -175,7 +176,9 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   assemble_poisson<Space>(shape_, fields_, poisson_scalars_);
   warm_start_potential<Space>(shape_, fields_, dt / fluid_.density);
   const PressureSolveResult solve =
-      solve_poisson_pcg<Space>(shape_, fields_, poisson_scalars_, pressure_, dt);
+      solve_poisson_pcg<Space>(shape_, fields_, poisson_scalars_, pressure_, dt,
+                               pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
+                                                                                      : nullptr);
   project_velocity<Space>(shape_, fields_, fluid_, dt);
   extend_velocity<Space>(shape_, fields_, stepping_.extension_passes);
 

@@ -94,6 +94,7 @@ class SloshSolver {
   TimeStepSettings stepping_;
   SloshFields<memory_space> fields_;
   BatchArray<memory_space> poisson_scalars_;
+  MultigridPreconditioner<Space> multigrid_;
   BatchArray<memory_space> load_sums_;
   typename BatchArray<memory_space>::HostMirror kin_host_;
   std::vector<TankKinematics> kin_current_;

@@ -1,0 +1,76 @@
+// The pressure solver: multigrid-preconditioned CG converges in a number of iterations that does
+// not grow with the grid, and gives the same pressure as the Jacobi-PCG baseline.
+#include "kernels/slosh/solver.hpp"
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+
+using namespace shipslosh;
+using namespace shipslosh::slosh;
+
+namespace {
+// A half-full tank, at rest, suddenly accelerated sideways and tilted: one step's pressure solve
+// then has a non-trivial solution everywhere. Returns the iteration count and the pressure.
+template <class Space>
+std::pair<int, std::vector<double>> impulsive_solve(const GridShape& g, Preconditioner pc) {
+  PressureSolverSettings ps;
+  ps.tolerance = 1e-10;
+  ps.check_every = 1;
+  ps.preconditioner = pc;
+  SloshSolver<Space> solver(g, {1000, 0}, ps, TimeStepSettings{});
+  std::vector<TankKinematics> kin(g.nb);
+  solver.fill(std::vector<double>(g.nb, 0.53 * g.lz), kin);
+  for (auto& k : kin) {
+    k.apparent_gravity = {0.4, -2.0, -9.81};
+    k.angular_acceleration = {0.5, 0.1, 0.2};
+  }
+  solver.upload_kinematics(kin);
+  solver.step(2e-3);
+  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().pressure);
+  return {solver.last_step().pressure_iterations, std::vector<double>(p.data(), p.data() + p.size())};
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("multigrid PCG iterations do not grow with the grid", "[slosh][pressure]",
+                   SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  SECTION("2-D") {
+    const int coarse = impulsive_solve<Space>({1, 1, 40, 24, 0.1, 1.0, 0.6}, Preconditioner::multigrid).first;
+    const int fine = impulsive_solve<Space>({1, 1, 160, 96, 0.1, 1.0, 0.6}, Preconditioner::multigrid).first;
+    const int jacobi_coarse = impulsive_solve<Space>({1, 1, 40, 24, 0.1, 1.0, 0.6}, Preconditioner::jacobi).first;
+    const int jacobi_fine = impulsive_solve<Space>({1, 1, 160, 96, 0.1, 1.0, 0.6}, Preconditioner::jacobi).first;
+    INFO("multigrid: " << coarse << " -> " << fine << " iterations; Jacobi: " << jacobi_coarse << " -> " << jacobi_fine);
+    CHECK(fine <= coarse + 2);
+    CHECK(fine <= 12);
+    CHECK(jacobi_fine > 2 * jacobi_coarse);  // the baseline does grow (about linearly in 1/h)
+  }
+  SECTION("3-D") {
+    const int coarse = impulsive_solve<Space>({1, 8, 8, 6, 1.0, 1.0, 0.6}, Preconditioner::multigrid).first;
+    const int fine = impulsive_solve<Space>({1, 32, 32, 24, 1.0, 1.0, 0.6}, Preconditioner::multigrid).first;
+    INFO("multigrid: " << coarse << " -> " << fine << " iterations");
+    CHECK(fine <= coarse + 2);
+    CHECK(fine <= 12);
+  }
+}
+
+TEMPLATE_TEST_CASE("multigrid and Jacobi preconditioning give the same pressure", "[slosh][pressure]",
+                   SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  const GridShape g{2, 10, 12, 9, 1.0, 0.8, 0.6};
+  const auto [n_mg, p_mg] = impulsive_solve<Space>(g, Preconditioner::multigrid);
+  const auto [n_j, p_j] = impulsive_solve<Space>(g, Preconditioner::jacobi);
+  double pmax = 0, diff = 0;
+  for (std::size_t n = 0; n < p_mg.size(); ++n) {
+    pmax = std::max(pmax, std::abs(p_j[n]));
+    diff = std::max(diff, std::abs(p_mg[n] - p_j[n]));
+  }
+  INFO("iterations: multigrid " << n_mg << ", Jacobi " << n_j << "; max difference " << diff / pmax);
+  // Both stop at an RMS of dt div u of tol = 1e-10. The pressure error that leaves is about
+  // rho L^2 tol / (pi^2 dt^2) (the inverse Laplacian's norm ~ L^2/pi^2): 9e-4 Pa here, 3e-7 of
+  // the largest pressure; the bound below is that estimate with a factor ~3 margin.
+  CHECK(diff < 1e-6 * pmax);
+  CHECK(n_mg < n_j);
+}
