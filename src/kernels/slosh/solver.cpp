@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace shipslosh::slosh {
@@ -33,17 +34,18 @@ void open_interior_faces(const GridShape& g, const SloshFields<typename Space::m
 
 template <class Space>
 void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                   const Vector<typename Space::memory_space>& level,
+                   const Kokkos::View<Real***, typename Space::memory_space>& level,
                    const Vector<typename Space::memory_space>& gravity_down, Real density) {
   const auto f = s.fraction, p = s.pressure;
   const auto u = s.u, v = s.v, w = s.w;
   const GridShape gs = g;
   Kokkos::parallel_for(
       "slosh::init::fill", interior_cells<Space>(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const Real frac = kclamp((level(b) - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
+        const Real top = level(b, i - 1, j - 1);
+        const Real frac = kclamp((top - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
         f(b, i, j, k) = frac;
         p(b, i, j, k) = frac >= liquid_threshold
-                            ? density * gravity_down(b) * kmax(level(b) - gs.zc(k), Real(0))
+                            ? density * gravity_down(b) * kmax(top - gs.zc(k), Real(0))
                             : Real(0);
         u(b, i, j, k) = 0;
         v(b, i, j, k) = 0;
@@ -133,12 +135,27 @@ void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& ki
 
 template <class Space>
 void SloshSolver<Space>::fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin) {
+  std::vector<Real> columns;
+  columns.reserve(std::size_t(shape_.nb) * shape_.nx * shape_.ny);
+  for (int b = 0; b < shape_.nb; ++b)
+    columns.insert(columns.end(), std::size_t(shape_.nx) * shape_.ny, level.at(b));
+  fill_columns(columns, kin);
+}
+
+template <class Space>
+void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
+                                      const std::vector<TankKinematics>& kin) {
+  if (height.size() != std::size_t(shape_.nb) * shape_.nx * shape_.ny)
+    throw std::invalid_argument("fill_columns: expected nb * nx * ny column heights");
   upload_kinematics(kin);
-  Vector<memory_space> lev("slosh::init::level", shape_.nb), down("slosh::init::g", shape_.nb);
+  Kokkos::View<Real***, memory_space> lev("slosh::init::level", shape_.nb, shape_.nx, shape_.ny);
+  Vector<memory_space> down("slosh::init::g", shape_.nb);
   auto lev_h = Kokkos::create_mirror_view(lev);
   auto down_h = Kokkos::create_mirror_view(down);
+  std::size_t n = 0;
   for (int b = 0; b < shape_.nb; ++b) {
-    lev_h(b) = level.at(b);
+    for (int i = 0; i < shape_.nx; ++i)
+      for (int j = 0; j < shape_.ny; ++j) lev_h(b, i, j) = height[n++];
     down_h(b) = -kin.at(b).apparent_gravity[2];
   }
   Kokkos::deep_copy(lev, lev_h);

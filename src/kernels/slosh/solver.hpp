@@ -66,6 +66,9 @@ class SloshSolver {
   // Liquid at rest up to `level` [m] above the bottom of each tank, hydrostatic pressure for the
   // apparent gravity of `kin` (its z component).
   void fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin);
+  // Liquid at rest up to a height per cell column: height[(b * nx + i) * ny + j] (0-based i, j),
+  // the pressure hydrostatic in each column (a start for free-decay and initial-value problems).
+  void fill_columns(const std::vector<Real>& height, const std::vector<TankKinematics>& kin);
   // Advance every tank from time t by dt_outer with as many sub-steps as stability needs.
   void advance(Real t, Real dt_outer, const KinematicsAt& kinematics);
   // Loads at the end of the last step.
