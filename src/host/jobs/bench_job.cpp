@@ -13,10 +13,12 @@ namespace shipslosh::jobs {
 
 namespace {
 
-BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitude_g, long steps) {
+BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitude_g, long steps,
+                     slosh::Preconditioner preconditioner) {
   slosh::FluidParameters fluid{1000, 0};
   slosh::PressureSolverSettings pressure;
-  pressure.tolerance = 1e-8;
+  pressure.tolerance = 1e-10;
+  pressure.preconditioner = preconditioner;
   slosh::TimeStepSettings stepping;
   stepping.max_dt = 2e-3;
   slosh::SloshSolver<ExecSpace> solver(g, fluid, pressure, stepping);
@@ -61,7 +63,8 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
 BenchReport run_slosh_benchmarks(bool quick) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
-  report.triad_gb_per_s = measure_triad_bandwidth(quick ? 2'000'000 : 20'000'000, quick ? 3 : 10);
+  // Arrays well beyond the last-level cache (480 MB on the CI machine) for the DRAM figure.
+  report.triad_gb_per_s = measure_triad_bandwidth(quick ? 10'000'000 : 60'000'000, quick ? 3 : 10);
   const long steps = quick ? 20 : 400;
   std::vector<std::pair<std::string, slosh::GridShape>> cases = {
       {"2d_tank_100x60", {1, 1, 100, 60, 0.1, 1.0, 0.6}},
@@ -69,13 +72,19 @@ BenchReport run_slosh_benchmarks(bool quick) {
       {"batch16_2d_50x30", {16, 1, 50, 30, 0.1, 1.0, 0.6}},
   };
   for (auto& [name, g] : cases) {
-    BenchResult r = run_case(name, g, 0.01, steps);
-    // Memory model of one PCG iteration: 7 stencil coefficients + 5 vectors read, 4 written,
-    // i.e. about 16 doubles per cell per iteration; the rest of the step is a few iterations' worth.
-    const double bytes = 16.0 * sizeof(double) * double(g.nb) * g.cells_per_tank() *
-                         (r.pressure_iterations_per_step + 4) * r.steps;
-    r.bandwidth_fraction = bytes / r.seconds / (report.triad_gb_per_s * 1e9);
-    report.results.push_back(r);
+    for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
+      const bool mg = pc == slosh::Preconditioner::multigrid;
+      BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
+      // Memory model (doubles moved per cell): a Jacobi-PCG iteration reads 7 coefficients and
+      // 5 vectors and writes 4 (16); a multigrid-PCG iteration adds the V-cycle, dominated by
+      // 8 red-black sweeps and a residual on the fine level, 8 doubles each (about 90 in all);
+      // the rest of the step (predictor, assembly, projection, extension, 3 VOF sweeps) about 60.
+      const double per_iteration = mg ? 90.0 : 16.0;
+      const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() *
+                           (per_iteration * r.pressure_iterations_per_step + 60.0) * r.steps;
+      r.bandwidth_fraction = bytes / r.seconds / (report.triad_gb_per_s * 1e9);
+      report.results.push_back(r);
+    }
   }
   return report;
 }
@@ -86,9 +95,9 @@ std::string to_table(const BenchReport& r) {
   std::snprintf(line, sizeof line, "backend %s, %d threads, triad bandwidth %.2f GB/s\n",
                 default_backend().c_str(), r.threads, r.triad_gb_per_s);
   s << line;
-  s << "case                 cells       steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction\n";
+  s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction\n";
   for (const auto& b : r.results) {
-    std::snprintf(line, sizeof line, "%-20s %-11ld %-6ld %-8.3f %-16.3f %-12.1f %.3f\n",
+    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %.3f\n",
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
                   b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step,
                   b.bandwidth_fraction);
