@@ -81,6 +81,43 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   if (t.cells[2] < 2) tank.fail("cells", "the vertical axis needs at least 2 cells");
   if (t.filling * t.cells[2] < 1)
     tank.fail("filling", "the liquid is less than one cell deep; refine the grid or raise the filling");
+  const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
+  const std::array<double, 3> upper{0.5 * t.length, 0.5 * t.breadth, t.height};
+  const char* axis_names[3] = {"x", "y", "z"};
+  auto read_region = [&](Section& m, int normal) {
+    PlateRegion r;
+    for (int a = 0; a < 3; ++a) {
+      if (a == normal) continue;
+      r.extent[a] = m.interval(axis_names[a], Range::closed(lower[a], upper[a]),
+                               std::array<double, 2>{lower[a], upper[a]});
+      // It must cover at least one cell centre, or it closes (opens) nothing.
+      const double ha = (upper[a] - lower[a]) / t.cells[a];
+      const double first = std::ceil((r.extent[a][0] - lower[a]) / ha - 0.5);
+      const double last = std::floor((r.extent[a][1] - lower[a]) / ha - 0.5);
+      if (last < first)
+        m.fail(axis_names[a], "the interval covers no cell centre at this grid");
+    }
+    return r;
+  };
+  for (Section& m : tank.list("members")) {
+    MemberSpec spec;
+    spec.name = m.text("name", m.path());
+    const std::string normal = m.text("normal", std::nullopt, {"x", "y", "z"});
+    spec.normal = normal == "x" ? 0 : (normal == "y" ? 1 : 2);
+    const int a = spec.normal;
+    spec.at = m.real("at", Range::open(lower[a], upper[a]));
+    const double h = (upper[a] - lower[a]) / t.cells[a];
+    const long face = std::lround((spec.at - lower[a]) / h);
+    if (face < 1 || face >= t.cells[a])
+      m.fail("at", "the plate falls on a tank wall at this grid (it snaps to the nearest cell face)");
+    spec.region = read_region(m, a);
+    for (Section& o : m.list("openings")) {
+      spec.openings.push_back(read_region(o, a));
+      o.finish();
+    }
+    m.finish();
+    t.members.push_back(spec);
+  }
   for (Section& p : tank.list("wave_probes")) {
     WaveProbeSpec w;
     w.name = p.text("name");
@@ -175,6 +212,28 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::Key << "position" << YAML::Value; vec(c.tank.position);
   out << YAML::Key << "filling" << YAML::Value << c.tank.filling;
   out << YAML::Key << "cells" << YAML::Value; vec(c.tank.cells);
+  out << YAML::Key << "members" << YAML::Value << YAML::BeginSeq;
+  const char* axis_names[3] = {"x", "y", "z"};
+  auto region = [&](const PlateRegion& r, int normal) {
+    for (int a = 0; a < 3; ++a) {
+      if (a == normal) continue;
+      out << YAML::Key << axis_names[a] << YAML::Value;
+      vec(r.extent[a]);
+    }
+  };
+  for (const auto& m : c.tank.members) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "normal"
+        << YAML::Value << axis_names[m.normal] << YAML::Key << "at" << YAML::Value << m.at;
+    region(m.region, m.normal);
+    out << YAML::Key << "openings" << YAML::Value << YAML::BeginSeq;
+    for (const auto& o : m.openings) {
+      out << YAML::Flow << YAML::BeginMap;
+      region(o, m.normal);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
   out << YAML::Key << "wave_probes" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : c.tank.wave_probes)
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key

@@ -44,12 +44,29 @@ struct PressureProbeSpec {
   std::array<double, 3> position{0, 0, 0};  // tank frame [m]
 };
 
+// A rectangular region of a plane normal to one axis, in tank coordinates [m].
+struct PlateRegion {
+  std::array<std::array<double, 2>, 3> extent{};  // [from, to] per axis (the normal's is unused)
+};
+
+// An internal member: a flat plate normal to `normal` at coordinate `at`, over `region`, with
+// rectangular openings. Baffles, webs, swash bulkheads and rows of plates standing for pillars
+// are all lists of these.
+struct MemberSpec {
+  std::string name;
+  int normal = 1;   // 0, 1, 2 = x, y, z
+  double at = 0;    // [m] along the normal, snapped to the nearest cell face
+  PlateRegion region;
+  std::vector<PlateRegion> openings;
+};
+
 struct TankSpec {
   std::string name = "tank";
   double length = 1, breadth = 1, height = 1;   // x, y, z extent [m]
   std::array<double, 3> position{0, 0, 0};      // centre of the tank bottom, ship frame [m]
   double filling = 0.5;                         // liquid depth / height [-]
   std::array<int, 3> cells{1, 1, 1};
+  std::vector<MemberSpec> members;
   std::vector<WaveProbeSpec> wave_probes;
   std::vector<PressureProbeSpec> pressure_probes;
 };

@@ -341,6 +341,30 @@ std::array<int, 3> Section::int3(const std::string& key, Range range) {
   return v;
 }
 
+std::array<double, 2> Section::interval(const std::string& key, Range range,
+                                        std::optional<std::array<double, 2>> fallback) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) {
+    if (fallback) return *fallback;
+    missing(key);
+  }
+  const std::string p = child_path(key);
+  if (!n.IsSequence() || n.size() != 2)
+    throw InputError(doc_->where(n, p), p, "expected an interval [from, to]");
+  std::array<double, 2> v{};
+  for (std::size_t c = 0; c < 2; ++c) {
+    const std::string pc = p + "." + std::to_string(c);
+    v[c] = to_real(n[c], pc);
+    if (!range.contains(v[c])) {
+      std::ostringstream m;
+      m << v[c] << " is outside the allowed range " << range.describe();
+      throw InputError(doc_->where(n[c], pc), pc, m.str());
+    }
+  }
+  if (!(v[0] < v[1])) throw InputError(doc_->where(n, p), p, "the interval must have from < to");
+  return v;
+}
+
 Section Section::section(const std::string& key, bool required) {
   const YAML::Node n = value(key);
   if ((!n || n.IsNull()) && required) missing(key);

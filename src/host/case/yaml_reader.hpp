@@ -80,6 +80,9 @@ class Section {
   std::array<double, 3> vec3(const std::string& key, Range range,
                              std::optional<std::array<double, 3>> fallback = std::nullopt);
   std::array<int, 3> int3(const std::string& key, Range range);
+  // An interval [a, b] with a < b, both in `range`.
+  std::array<double, 2> interval(const std::string& key, Range range,
+                                 std::optional<std::array<double, 2>> fallback = std::nullopt);
   // A sub-mapping; an absent optional one reads as empty.
   Section section(const std::string& key, bool required = false);
   // A list of mappings (absent: empty).

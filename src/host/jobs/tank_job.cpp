@@ -51,6 +51,35 @@ void write_snapshot(io::ResultFile& file, const Solver& solver, const std::strin
 
 }  // namespace
 
+std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index) {
+  const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
+  const std::array<double, 3> size{t.length, t.breadth, t.height};
+  std::vector<slosh::FacePatch> out;
+  auto patch = [&](const config::MemberSpec& m, const config::PlateRegion& r, bool open) {
+    slosh::FacePatch p;
+    p.tank = tank_index;
+    p.axis = m.normal;
+    const double h = size[m.normal] / t.cells[m.normal];
+    p.face = int(std::lround((m.at - lower[m.normal]) / h));
+    for (int a = 0; a < 3; ++a) {
+      if (a == m.normal) continue;
+      // Cells whose centres lie inside the interval.
+      const double ha = size[a] / t.cells[a];
+      p.lo[a] = int(std::ceil((r.extent[a][0] - lower[a]) / ha - 0.5)) + 1;
+      p.hi[a] = int(std::floor((r.extent[a][1] - lower[a]) / ha - 0.5)) + 1;
+      p.lo[a] = std::max(p.lo[a], 1);
+      p.hi[a] = std::min(p.hi[a], t.cells[a]);
+    }
+    p.open = open;
+    out.push_back(p);
+  };
+  for (const auto& m : t.members) {
+    patch(m, m.region, false);
+    for (const auto& o : m.openings) patch(m, o, true);
+  }
+  return out;
+}
+
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options) {
   const auto& t = c.tank;
   std::filesystem::create_directories(options.out_dir);
@@ -90,6 +119,8 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   kinematics_at(0, kin0);
   const double still_level = t.filling * t.height;
   solver.fill({still_level}, kin0);
+
+  solver.set_face_patches(member_patches(t, 0));
 
   std::vector<slosh::ProbeCell> wave_cells, pressure_cells;
   for (const auto& p : t.wave_probes)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "host/case/tank_case.hpp"
+#include "kernels/slosh/solver.hpp"
 
 #include <string>
 
@@ -24,5 +25,8 @@ struct TankRunSummary {
 };
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options);
+
+// The faces a tank's members close (and their openings re-open), for tank `tank_index` of a batch.
+std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index);
 
 }  // namespace shipslosh::jobs

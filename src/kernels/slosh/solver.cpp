@@ -271,6 +271,36 @@ std::vector<TankLoads> SloshSolver<Space>::loads() {
 }
 
 template <class Space>
+void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches) {
+  auto ox = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_x);
+  auto oy = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_y);
+  auto oz = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_z);
+  const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
+  // Closures first, then openings, so a hole cut in a plate wins whatever the list order.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const FacePatch& p : patches) {
+      if (p.open != (pass == 1)) continue;
+      if (p.tank < 0 || p.tank >= shape_.nb || p.axis < 0 || p.axis > 2)
+        throw std::invalid_argument("face patch: tank or axis out of range");
+      if (p.face < 1 || p.face >= n[p.axis])
+        throw std::invalid_argument("face patch: the plate must lie strictly inside the tank");
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = a == p.axis ? p.face : std::max(1, p.lo[a]);
+        hi[a] = a == p.axis ? p.face : std::min(n[a], p.hi[a]);
+      }
+      auto& flags = p.axis == 0 ? ox : (p.axis == 1 ? oy : oz);
+      for (int i = lo[0]; i <= hi[0]; ++i)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int k = lo[2]; k <= hi[2]; ++k) flags(p.tank, i, j, k) = p.open ? 1 : 0;
+    }
+  }
+  Kokkos::deep_copy(fields_.open_x, ox);
+  Kokkos::deep_copy(fields_.open_y, oy);
+  Kokkos::deep_copy(fields_.open_z, oz);
+}
+
+template <class Space>
 void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
                                     const std::vector<ProbeCell>& pressure) {
   auto make = [](const std::vector<ProbeCell>& cells, const char* label) {

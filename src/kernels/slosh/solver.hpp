@@ -43,6 +43,18 @@ struct StepStatistics {
   Real max_speed = 0;
 };
 
+// A plate that closes cell faces: the faces normal to `axis` at face index `face` (0..n along
+// that axis; interior plates lie at 1..n-1) over the cell ranges [lo, hi] (1-based, inclusive) of
+// the other two axes (the entry for `axis` itself is ignored). Openings are plates with
+// `open = true`, applied after the closures of the same tank.
+struct FacePatch {
+  int tank = 0;
+  int axis = 1;
+  int face = 1;
+  std::array<int, 3> lo{1, 1, 1}, hi{1, 1, 1};
+  bool open = false;
+};
+
 struct ProbeCell {
   int tank = 0, i = 1, j = 1, k = 1;
 };
@@ -74,6 +86,9 @@ class SloshSolver {
   // Loads at the end of the last step.
   std::vector<TankLoads> loads();
   void set_probes(const std::vector<ProbeCell>& wave, const std::vector<ProbeCell>& pressure);
+  // Internal members (baffles, webs, swash bulkheads, plates): close (or re-open) faces.
+  // Setup only: copies the face flags through the host once.
+  void set_face_patches(const std::vector<FacePatch>& patches);
   void read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure);
 
   const GridShape& shape() const { return shape_; }

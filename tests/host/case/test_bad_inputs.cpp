@@ -102,6 +102,12 @@ const std::vector<BadInput> table = {
     {"output interval longer than the run", 14, "  interval: 1.0", {}, ":14:", "output.interval",
      "longer than solver.end_time"},
     {"liquid thinner than a cell", 6, "  filling: 0.05", {}, ":6:", "tank.filling", "less than one cell deep"},
+    {"member on a tank wall", 7, "  cells: [1, 20, 12]\n  members:\n    - {normal: y, at: 0.49}", {}, ":9:",
+     "tank.members.0.at", "falls on a tank wall"},
+    {"member interval reversed", 7, "  cells: [1, 20, 12]\n  members:\n    - {normal: y, at: 0.0, z: [0.3, 0.1]}", {},
+     ":9:", "tank.members.0.z", "from < to"},
+    {"member normal unknown", 7, "  cells: [1, 20, 12]\n  members:\n    - {normal: w, at: 0.0}", {}, ":9:",
+     "tank.members.0.normal", "not one of"},
     {"missing case file", 0, "", {}, "does_not_exist.yaml", "", "cannot open the case file"},
 };
 

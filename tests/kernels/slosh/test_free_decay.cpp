@@ -95,3 +95,61 @@ TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][
   // The deep case converges (measured: +0.058 % -> +0.014 %, order 2); at least first order.
   CHECK(std::abs(errors[1]) < 0.5 * std::abs(errors[0]));
 }
+
+TEST_CASE("a full-height baffle makes two independent tanks", "[slosh][validation][members]") {
+  // Baffle normal to y at l/3 from the left wall: the left compartment (breadth l/3) sloshes in
+  // its own first mode, omega^2 = g (3 pi / l) tanh(3 pi h / l); the right one stays at rest.
+  const double l = 1.0, h = 0.3, g = 9.81, A = 0.003;
+  const int ny = 60, nz = 40, wall = ny / 3;
+  const GridShape grid{1, 1, ny, nz, 0.1, l, 0.6};
+  const double lc = l / 3, kc = M_PI / lc, omega = std::sqrt(g * kc * std::tanh(kc * h));
+  const double period = 2 * M_PI / omega;
+  PressureSolverSettings ps;
+  TimeStepSettings ts;
+  ts.max_dt = period / 400;
+  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+  FacePatch baffle;
+  baffle.axis = 1;
+  baffle.face = wall;
+  baffle.lo = {1, 1, 1};
+  baffle.hi = {1, ny, nz};
+  solver.set_face_patches({baffle});
+  std::vector<double> columns(ny, h);
+  std::vector<ProbeCell> probes;
+  std::vector<double> weight(ny, 0.0);
+  for (int j = 1; j <= ny; ++j) {
+    probes.push_back({0, 1, j, 1});
+    if (j > wall) continue;
+    const double y0 = grid.yf(j - 1) + 0.5 * l, y1 = grid.yf(j) + 0.5 * l;
+    weight[j - 1] = (std::sin(kc * y1) - std::sin(kc * y0)) / kc;
+    columns[j - 1] = h + A * weight[j - 1] / (y1 - y0);
+  }
+  std::vector<TankKinematics> kin(1);
+  solver.fill_columns(columns, kin);
+  solver.set_probes(probes, {});
+  auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
+  const double dt_out = period / 200;
+  std::vector<double> wave, pressure, ups;
+  double previous = 1, t = 0, right_max = 0;
+  while (t < 3.3 * period) {
+    solver.advance(t, dt_out, still);
+    t += dt_out;
+    solver.read_probes(wave, pressure);
+    double a1 = 0;
+    for (int j = 0; j < ny; ++j) {
+      a1 += weight[j] * (wave[j] - h);
+      if (j >= wall) right_max = std::max(right_max, std::abs(wave[j] - h));
+    }
+    if (previous < 0 && a1 >= 0) ups.push_back(t - dt_out * a1 / (a1 - previous));
+    previous = a1;
+  }
+  REQUIRE(ups.size() >= 2);
+  const double measured = (ups.back() - ups.front()) / (ups.size() - 1);
+  INFO("compartment period error " << 100 * (measured / period - 1) << " %, right side max |eta| "
+                                   << right_max << " m");
+  CHECK(std::abs(measured / period - 1) < 0.01);
+  // Nothing crosses the baffle, so the right compartment stays at rest, up to what the pressure
+  // tolerance leaves: dt div u <= 1e-10 per step moves a column by ~1e-10 dz per step, about
+  // 2e-9 m over the ~1000 steps here (measured 3e-10 m).
+  CHECK(right_max < 1e-8);
+}
