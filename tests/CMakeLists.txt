@@ -25,4 +25,4 @@ add_dependencies(test_jobs_unit shipslosh)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp)
 shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.cpp
-  kernels/slosh/test_free_decay.cpp)
+  kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp)
