@@ -105,6 +105,8 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
       poisson_scalars_("slosh::pressure::scalars", shape.nb, poisson::count),
       multigrid_(shape, pressure.multigrid),
       load_sums_("slosh::loads::sums", shape.nb, load::count),
+      load_step_("slosh::loads::step", shape.nb, load::count),
+      load_prev_("slosh::loads::previous", shape.nb, load::count),
       kin_host_(Kokkos::create_mirror_view(fields_.kinematics)),
       kin_current_(shape.nb),
       wave_cells_("slosh::probes::wave_cells", 0), pressure_cells_("slosh::probes::pressure_cells", 0),
@@ -197,6 +199,11 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
                                pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
                                                                                       : nullptr);
   project_velocity<Space>(shape_, fields_, fluid_, dt);
+  // Loads of this sub-step: its pressure on the surface geometry it was solved on.
+  Kokkos::deep_copy(load_prev_, load_step_);
+  compute_loads<Space>(shape_, fields_, fluid_, load_step_);
+  dt_prev_ = dt_step_;
+  dt_step_ = dt;
   extend_velocity<Space>(shape_, fields_, stepping_.extension_passes);
 
   // Split transport, alternating the sweep order every step (Strang-like symmetry over two steps).
@@ -253,12 +260,10 @@ void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kine
   last_.pressure_iterations = max_iterations;
 }
 
-template <class Space>
-std::vector<TankLoads> SloshSolver<Space>::loads() {
-  compute_loads<Space>(shape_, fields_, fluid_, load_sums_);
-  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), load_sums_);
-  std::vector<TankLoads> out(shape_.nb);
-  for (int b = 0; b < shape_.nb; ++b) {
+namespace {
+std::vector<TankLoads> to_loads(const GridShape& g, const BatchArray<HostSpace>& h) {
+  std::vector<TankLoads> out(g.nb);
+  for (int b = 0; b < g.nb; ++b) {
     TankLoads& l = out[b];
     for (int c = 0; c < 3; ++c) {
       l.force[c] = h(b, load::fx + c);
@@ -268,6 +273,27 @@ std::vector<TankLoads> SloshSolver<Space>::loads() {
     for (int c = 0; c < 3; ++c) l.centroid[c] = l.volume > 0 ? h(b, load::sx + c) / l.volume : 0;
   }
   return out;
+}
+}  // namespace
+
+template <class Space>
+std::vector<TankLoads> SloshSolver<Space>::loads() {
+  compute_loads<Space>(shape_, fields_, fluid_, load_sums_);
+  auto now = Kokkos::create_mirror_view_and_copy(HostSpace(), load_sums_);
+  if (total_steps_ > 0) {
+    auto step = Kokkos::create_mirror_view_and_copy(HostSpace(), load_step_);
+    auto prev = Kokkos::create_mirror_view_and_copy(HostSpace(), load_prev_);
+    const Real w = total_steps_ > 1 && dt_prev_ > 0 ? dt_step_ / dt_prev_ : 0;
+    for (int b = 0; b < shape_.nb; ++b)
+      for (int c = load::fx; c <= load::mz; ++c)
+        now(b, c) = step(b, c) + w * (step(b, c) - prev(b, c));
+  }
+  return to_loads(shape_, now);
+}
+
+template <class Space>
+std::vector<TankLoads> SloshSolver<Space>::substep_loads() {
+  return to_loads(shape_, Kokkos::create_mirror_view_and_copy(HostSpace(), load_step_));
 }
 
 template <class Space>

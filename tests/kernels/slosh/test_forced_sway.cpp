@@ -51,9 +51,16 @@ TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][va
   const double periods = 3, end = periods * 2 * M_PI / sigma, dt_out = 0.01;
   double sum_err2 = 0, sum_ref2 = 0;
   std::vector<double> wave, pressure;
+  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (REFERENCES.md 1),
+  // with y_G'' by central differences of the liquid centroid between samples.
+  const double mass = 1000 * grid.lx * l * h;
+  std::vector<double> force_y{solver.loads()[0].force[1]}, centroid_y{solver.loads()[0].centroid[1]};
   for (int n = 1; n * dt_out <= end + 1e-12; ++n) {
     solver.advance((n - 1) * dt_out, dt_out, at);
     solver.read_probes(wave, pressure);
+    const auto loads = solver.loads()[0];
+    force_y.push_back(loads.force[1]);
+    centroid_y.push_back(loads.centroid[1]);
     const double t = n * dt_out;
     const double ref = faltinsen_elevation(y, t, a, sigma, l, h, g);
     const double antisymmetric = 0.5 * (wave[0] - wave[1]);
@@ -61,6 +68,17 @@ TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][va
     sum_ref2 += ref * ref;
   }
   const double rms_error = std::sqrt(sum_err2 / sum_ref2);
+  double force_max = 0, identity_error = 0;
+  for (std::size_t n = 1; n + 1 < force_y.size(); ++n) {
+    const double t = n * dt_out;
+    const double eta1_dd = -a * sigma * sigma * std::sin(sigma * t);
+    const double yg_dd = (centroid_y[n + 1] - 2 * centroid_y[n] + centroid_y[n - 1]) / (dt_out * dt_out);
+    force_max = std::max(force_max, std::abs(force_y[n]));
+    identity_error = std::max(identity_error, std::abs(force_y[n] + mass * (eta1_dd + yg_dd)));
+  }
+  INFO("force identity: largest error " << identity_error / force_max << " of the largest force");
+  // 1 % of the force amplitude at every sample (issue 3, check 4); measured 0.33 %.
+  CHECK(identity_error < 0.01 * force_max);
   INFO("relative RMS error of the antisymmetric wall elevation over 3 periods: " << rms_error);
   // 3 %: the accuracy issue 3 asks of the linear part at this grid (measured 1.6 %).
   CHECK(rms_error < 0.03);
