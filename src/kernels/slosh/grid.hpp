@@ -43,6 +43,12 @@ constexpr int mx = 12, my = 13, mz = 14;           // moment reference point, ta
 constexpr int count = 15;
 }  // namespace kin
 
+namespace poisson {
+// Per-tank scalars kept on the device between CG iterations.
+constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
+              ndirichlet = 7, rhs_sum = 8, count = 9;
+}  // namespace poisson
+
 template <class MemorySpace>
 struct SloshFields {
   GridField<MemorySpace> u, v, w;          // face velocities [m/s]
@@ -57,6 +63,10 @@ struct SloshFields {
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
   BatchArray<MemorySpace> kinematics;      // (nb, kin::count)
+  // Per-tank reduction results, allocated once (a step allocates nothing).
+  BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
+  BatchArray<MemorySpace> poisson_scalars;                           // (nb, poisson::count)
+  typename BatchArray<MemorySpace>::HostMirror work_scalars_host;    // its host mirror
 
   SloshFields() = default;
   explicit SloshFields(const GridShape& g) {
@@ -76,6 +86,12 @@ struct SloshFields {
     zvec = field("slosh::poisson::z"); pdir = field("slosh::poisson::p");
     apdir = field("slosh::poisson::Ap");
     kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
+    work_counts = BatchArray<MemorySpace>("slosh::work::counts", n0, 3);
+    work_sums = BatchArray<MemorySpace>("slosh::work::sums", n0, 2);
+    work_curvature = BatchArray<MemorySpace>("slosh::work::curvature", n0, 1);
+    work_rz = BatchArray<MemorySpace>("slosh::work::rz", n0, 1);
+    poisson_scalars = BatchArray<MemorySpace>("slosh::pressure::scalars", n0, poisson::count);
+    work_scalars_host = Kokkos::create_mirror_view(poisson_scalars);
   }
 };
 

@@ -26,12 +26,6 @@ struct PressureSolveResult {
   bool converged = false;
 };
 
-namespace poisson {
-// Per-tank scalars kept on the device between CG iterations.
-constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
-              ndirichlet = 7, rhs_sum = 8, count = 9;
-}  // namespace poisson
-
 // Build links, diagonal and right-hand side; returns nothing, per-tank counts land in `scalars`.
 template <class Space>
 void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
@@ -91,7 +85,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     acc[1] += ndir;
     acc[2] += -div;
   };
-  BatchArray<Mem> counts("slosh::pressure::counts", g.nb, 3);
+  const BatchArray<Mem> counts = s.work_counts;
   batch_cell_sum<Space>("slosh::pressure::assemble", g, 3, cell, counts);
   Kokkos::parallel_for(
       "slosh::pressure::counts", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
@@ -133,8 +127,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
            lz(b, i, j, k - 1) * in(b, i, j, k - 1);
   };
 
-  BatchArray<Mem> sums("slosh::pressure::sums", g.nb, 2);
-  BatchArray<Mem> curvature("slosh::pressure::pAp", g.nb, 1);
+  const BatchArray<Mem> sums = s.work_sums;
+  const BatchArray<Mem> curvature = s.work_curvature;
   // r = b - A x, z = M^-1 r, p = z; sums: r.z, r.r
   batch_cell_sum<Space>(
       "slosh::pressure::pcg_init", g, 2,
@@ -151,7 +145,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       },
       sums);
   // r.z and p = z with the multigrid preconditioner (the Jacobi values above are replaced).
-  auto precondition = [&](BatchArray<Mem>& rz_out, bool set_direction) {
+  auto precondition = [&](const BatchArray<Mem>& rz_out, bool set_direction) {
     multigrid->apply(r, z);
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_rz", g, 1,
@@ -162,7 +156,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         },
         rz_out);
   };
-  BatchArray<Mem> rz_new("slosh::pressure::rz", g.nb, 1);
+  const BatchArray<Mem> rz_new = s.work_rz;
   if (multigrid) {
     multigrid->setup(diag, lx, ly, lz, liquid);
     precondition(rz_new, true);
@@ -177,7 +171,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         sc(b, poisson::active) = 1;
       });
 
-  auto host_scalars = Kokkos::create_mirror_view(scalars);
+  const auto host_scalars = s.work_scalars_host;
   auto converged_all = [&](Real& worst) {
     Kokkos::deep_copy(host_scalars, scalars);
     bool all = true;

@@ -102,7 +102,6 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
                                 const PressureSolverSettings& pressure,
                                 const TimeStepSettings& stepping)
     : shape_(shape), fluid_(fluid), pressure_(pressure), stepping_(stepping), fields_(shape),
-      poisson_scalars_("slosh::pressure::scalars", shape.nb, poisson::count),
       multigrid_(shape, pressure.multigrid),
       load_sums_("slosh::loads::sums", shape.nb, load::count),
       load_step_("slosh::loads::step", shape.nb, load::count),
@@ -192,10 +191,10 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   ProfilingRegion region("slosh::step");
   classify_cells<Space>(shape_, fields_);
   predict_velocity<Space>(shape_, fields_, fluid_, dt);
-  assemble_poisson<Space>(shape_, fields_, poisson_scalars_);
+  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars);
   warm_start_potential<Space>(shape_, fields_, dt / fluid_.density);
   const PressureSolveResult solve =
-      solve_poisson_pcg<Space>(shape_, fields_, poisson_scalars_, pressure_, dt,
+      solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt,
                                pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
                                                                                       : nullptr);
   project_velocity<Space>(shape_, fields_, fluid_, dt);

@@ -116,7 +116,6 @@ class SloshSolver {
   PressureSolverSettings pressure_;
   TimeStepSettings stepping_;
   SloshFields<memory_space> fields_;
-  BatchArray<memory_space> poisson_scalars_;
   MultigridPreconditioner<Space> multigrid_;
   BatchArray<memory_space> load_sums_;
   BatchArray<memory_space> load_step_, load_prev_;  // pressure loads of the last two sub-steps
