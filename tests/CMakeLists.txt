@@ -23,6 +23,7 @@ shipslosh_test(test_io_unit unit host/io/test_hdf5_roundtrip.cpp host/io/test_pr
 shipslosh_test(test_jobs_unit unit host/jobs/test_motion.cpp host/cli/test_cli.cpp)
 add_dependencies(test_jobs_unit shipslosh)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
-  kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp)
+  kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
+  kernels/slosh/test_symmetry.cpp)
 shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.cpp
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp)
