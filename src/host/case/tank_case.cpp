@@ -81,6 +81,8 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   if (t.cells[2] < 2) tank.fail("cells", "the vertical axis needs at least 2 cells");
   if (t.filling * t.cells[2] < 1)
     tank.fail("filling", "the liquid is less than one cell deep; refine the grid or raise the filling");
+  if ((1 - t.filling) * t.cells[2] < 1)
+    tank.fail("filling", "leaves less than one cell of gas above the liquid; refine the grid or lower the filling");
   const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
   const std::array<double, 3> upper{0.5 * t.length, 0.5 * t.breadth, t.height};
   const char* axis_names[3] = {"x", "y", "z"};
@@ -171,6 +173,8 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   c.solver.cfl = solver.real("cfl", Range{0, 0.5, true, false}, 0.3);
   c.solver.gravity_cfl = solver.real("gravity_cfl", Range{0, 1, true, false}, 0.5);
   c.solver.max_dt = solver.real("max_dt", Range::positive(), 0.01);
+  c.solver.min_dt = solver.real("min_dt", Range::positive(), 1e-8);
+  if (c.solver.min_dt >= c.solver.max_dt) solver.fail("min_dt", "must be smaller than solver.max_dt");
   c.solver.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
   c.solver.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
   c.solver.pressure_preconditioner =
@@ -265,7 +269,8 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "end_time"
       << YAML::Value << c.solver.end_time << YAML::Key << "cfl" << YAML::Value << c.solver.cfl
       << YAML::Key << "gravity_cfl" << YAML::Value << c.solver.gravity_cfl << YAML::Key
-      << "max_dt" << YAML::Value << c.solver.max_dt << YAML::Key << "pressure_tolerance"
+      << "max_dt" << YAML::Value << c.solver.max_dt << YAML::Key << "min_dt" << YAML::Value
+      << c.solver.min_dt << YAML::Key << "pressure_tolerance"
       << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
       << YAML::Value << c.solver.pressure_max_iterations << YAML::Key << "pressure_preconditioner"
       << YAML::Value << c.solver.pressure_preconditioner << YAML::EndMap;

@@ -82,6 +82,7 @@ struct SolverSpec {
   double cfl = 0.3;             // [-]
   double gravity_cfl = 0.5;     // [-]
   double max_dt = 0.01;         // [s]
+  double min_dt = 1e-8;         // [s]
   double pressure_tolerance = 1e-10;
   int pressure_max_iterations = 5000;
   std::string pressure_preconditioner = "multigrid";  // or "jacobi" (the baseline)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace shipslosh::jobs {
 
@@ -109,6 +110,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   stepping.cfl = c.solver.cfl;
   stepping.gravity_cfl = c.solver.gravity_cfl;
   stepping.max_dt = c.solver.max_dt;
+  stepping.min_dt = c.solver.min_dt;
   Solver solver(shape, fluid, pressure, stepping);
 
   const PrescribedMotion motion(c.motion);
@@ -197,7 +199,21 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   const auto start = std::chrono::steady_clock::now();
   for (long n = 0; n < nsamples; ++n) {
     const double t0 = n * sample_dt;
-    solver.advance(t0, sample_dt, kinematics_at);
+    try {
+      solver.advance(t0, sample_dt, kinematics_at);
+    } catch (const slosh::SolverDiverged& e) {
+      // Keep everything recorded so far readable under the partial name, and say so.
+      std::ostringstream what;
+      what << e.what() << "; the samples up to t = " << t0 << " s and " << snaps.times.size()
+           << " snapshots are in " << file.partial_path();
+      const std::string message = what.str();
+      io::H5Group root = io::require_group(file.id(), "/");
+      io::write_string_attribute(root.get(), "failed", message);
+      file.flush();
+      if (!snaps.times.empty())
+        io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5.partial", snaps);
+      throw slosh::SolverDiverged(message);
+    }
     const double t1 = (n + 1) * sample_dt;
     record(t1);
     if (c.output.snapshot_interval > 0 && t1 >= next_snapshot - 1e-9 * sample_dt) {

@@ -8,6 +8,8 @@
 #include "kernels/slosh/free_surface.hpp"
 #include "kernels/slosh/multigrid.hpp"
 
+#include <cmath>
+
 namespace shipslosh::slosh {
 
 enum class Preconditioner { jacobi, multigrid };
@@ -172,6 +174,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       });
 
   const auto host_scalars = s.work_scalars_host;
+  bool non_finite = false;
   auto converged_all = [&](Real& worst) {
     Kokkos::deep_copy(host_scalars, scalars);
     bool all = true;
@@ -179,6 +182,11 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     for (int b = 0; b < g.nb; ++b) {
       const Real n = host_scalars(b, poisson::nliquid);
       const Real rms = n > 0 ? dt * std::sqrt(host_scalars(b, poisson::rr) / n) : 0;
+      if (!std::isfinite(rms)) {
+        worst = rms;
+        non_finite = true;
+        return true;  // stop iterating: the caller reports the failure
+      }
       worst = std::max(worst, rms);
       if (rms > settings.tolerance) all = false;
     }
@@ -190,7 +198,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   PressureSolveResult result;
   Real worst = 0;
   if (converged_all(worst)) {
-    result.converged = true;
+    result.converged = !non_finite;
     result.residual = worst;
     return result;
   }
@@ -247,7 +255,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     result.iterations = it;
     if (it % settings.check_every == 0 || it == settings.max_iterations) {
       if (converged_all(worst)) {
-        result.converged = true;
+        result.converged = !non_finite;
         break;
       }
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -170,12 +171,7 @@ Real SloshSolver<Space>::stable_dt() {
   Real rate = 0;
   long bad = 0;
   speed_and_health<Space>(shape_, fields_, rate, bad);
-  if (bad > 0) {
-    std::ostringstream msg;
-    msg << "the sloshing solution became non-finite in " << bad << " cells after " << total_steps_
-        << " steps";
-    throw SolverDiverged(msg.str());
-  }
+  if (bad > 0) throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
   last_.max_speed = rate;
   const Real hmin = std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
                               shape_.nz > 1 ? shape_.dz() : 1e30});
@@ -183,7 +179,49 @@ Real SloshSolver<Space>::stable_dt() {
   if (rate > 0) dt = std::min(dt, stepping_.cfl / rate);
   if (gravity_magnitude_ > 0 && hmin < 1e30)
     dt = std::min(dt, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_));
+  if (dt < stepping_.min_dt) {
+    std::ostringstream what;
+    what << "the stable time step fell to " << dt << " s, below min_dt = " << stepping_.min_dt
+         << " s (the flow runs away)";
+    throw SolverDiverged(describe_failure(what.str(), 0));
+  }
   return dt;
+}
+
+// Failure path only: copies the state to the host to say where the trouble is.
+template <class Space>
+std::string SloshSolver<Space>::describe_failure(const std::string& what, long bad_cells) const {
+  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.u);
+  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.v);
+  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.w);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.fraction);
+  int where[4] = {-1, 0, 0, 0};
+  double worst = -1;
+  for (int b = 0; b < shape_.nb; ++b)
+    for (int i = 1; i <= shape_.nx; ++i)
+      for (int j = 1; j <= shape_.ny; ++j)
+        for (int k = 1; k <= shape_.nz; ++k) {
+          const double speed = std::abs(u(b, i, j, k)) + std::abs(v(b, i, j, k)) + std::abs(w(b, i, j, k));
+          const bool nonfinite = !std::isfinite(speed + f(b, i, j, k));
+          const double score = nonfinite ? std::numeric_limits<double>::infinity() : speed;
+          if (score > worst) {
+            worst = score;
+            where[0] = b; where[1] = i; where[2] = j; where[3] = k;
+            if (nonfinite) goto found;
+          }
+        }
+found:
+  std::ostringstream msg;
+  msg << what;
+  if (bad_cells > 0) msg << " in " << bad_cells << " cells";
+  msg << " after " << total_steps_ << " steps (t = " << time_ << " s); ";
+  if (where[0] >= 0)
+    msg << (std::isinf(worst) ? "first bad cell" : "fastest cell") << ": tank " << where[0]
+        << ", cell (" << where[1] << ", " << where[2] << ", " << where[3] << ") at ("
+        << shape_.xc(where[1]) << ", " << shape_.yc(where[2]) << ", " << shape_.zc(where[3])
+        << ") m";
+  if (!std::isinf(worst) && where[0] >= 0) msg << ", |u| + |v| + |w| = " << worst << " m/s";
+  return msg.str();
 }
 
 template <class Space>
@@ -226,10 +264,12 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   last_.pressure_residual = solve.residual;
   if (!solve.converged) {
     std::ostringstream msg;
-    msg << "the pressure solver did not converge in " << solve.iterations
-        << " iterations (residual " << solve.residual << ", tolerance " << pressure_.tolerance
-        << ") at step " << total_steps_;
-    throw SolverDiverged(msg.str());
+    if (!std::isfinite(solve.residual))
+      msg << "the pressure equation became non-finite";
+    else
+      msg << "the pressure solver did not converge in " << solve.iterations << " iterations (residual "
+          << solve.residual << ", tolerance " << pressure_.tolerance << ")";
+    throw SolverDiverged(describe_failure(msg.str(), 0));
   }
   return last_;
 }
@@ -250,9 +290,11 @@ void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kine
     }
     kinematics(t + done + 0.5 * dt, kin);
     upload_kinematics(kin);
+    time_ = t + done;
     step(dt);
     max_iterations = std::max(max_iterations, last_.pressure_iterations);
     done += dt;
+    time_ = t + done;
     ++substeps;
   }
   last_substeps_ = substeps;

@@ -9,6 +9,8 @@
 
 #include <array>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace shipslosh::slosh {
@@ -33,6 +35,7 @@ struct TimeStepSettings {
   Real cfl = 0.3;            // advective Courant number per direction sweep
   Real gravity_cfl = 0.5;    // dt <= gravity_cfl * sqrt(h / |g_app|)
   Real max_dt = 1e-2;        // [s]
+  Real min_dt = 1e-8;        // [s]: a stable step below this stops the run (a runaway flow)
   int extension_passes = 2;  // gas-face layers filled by velocity extension
 };
 
@@ -109,6 +112,8 @@ class SloshSolver {
   void upload_kinematics(const std::vector<TankKinematics>& kin);
   // Largest stable dt for the current velocity field and kinematics; also detects NaN.
   Real stable_dt();
+  // A failure message naming the step, the time and the worst cell.
+  std::string describe_failure(const std::string& what, long bad_cells) const;
 
  private:
   GridShape shape_;
@@ -129,6 +134,7 @@ class SloshSolver {
   long total_steps_ = 0;
   long total_iterations_ = 0;
   StepStatistics last_;
+  Real time_ = 0;  // simulated time of the state (set by advance)
   Real gravity_magnitude_ = 9.81;
 };
 

@@ -108,6 +108,9 @@ const std::vector<BadInput> table = {
      ":9:", "tank.members.0.z", "from < to"},
     {"member normal unknown", 7, "  cells: [1, 20, 12]\n  members:\n    - {normal: w, at: 0.0}", {}, ":9:",
      "tank.members.0.normal", "not one of"},
+    {"fill leaving no gas", 6, "  filling: 0.95", {}, ":6:", "tank.filling", "less than one cell of gas"},
+    {"min_dt above max_dt", 12, "  end_time: 0.05\n  max_dt: 0.001\n  min_dt: 0.01", {}, ":14:", "solver.min_dt",
+     "smaller than solver.max_dt"},
     {"missing case file", 0, "", {}, "does_not_exist.yaml", "", "cannot open the case file"},
 };
 

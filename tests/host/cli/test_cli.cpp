@@ -53,3 +53,19 @@ TEST_CASE("usage errors exit with code 2", "[cli]") {
   CHECK(run("tank").code == 2);
   CHECK(run("tank x.yaml --threads 0").code == 2);
 }
+
+TEST_CASE("a run-away flow stops with where and when, exit 3, and keeps its partial output", "[cli]") {
+  const std::string out = "/tmp/shipslosh_runaway_" + std::to_string(getpid());
+  std::system(("rm -rf " + out).c_str());
+  const Result r = run("tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml --out " + out +
+                       " --set motion.harmonics.0.amplitude=1000 --set motion.harmonics.0.frequency=30"
+                       " --set solver.min_dt=1e-4 --set tank.cells=[1,40,24]");
+  INFO(r.out);
+  CHECK(r.code == 3);
+  CHECK(r.out.find("the flow runs away") != std::string::npos);
+  CHECK(r.out.find("(t = ") != std::string::npos);
+  CHECK(r.out.find("fastest cell: tank 0, cell (") != std::string::npos);
+  CHECK(access((out + "/results.h5").c_str(), F_OK) != 0);
+  CHECK(access((out + "/results.h5.partial").c_str(), F_OK) == 0);
+  std::system(("rm -rf " + out).c_str());
+}

@@ -102,3 +102,26 @@ TEMPLATE_TEST_CASE("forced sloshing conserves volume and keeps the fraction boun
   std::vector<double> wave, pressure;
   CHECK(solver.total_steps() >= 400);
 }
+
+TEMPLATE_TEST_CASE("a non-finite state stops the solver with where and when", "[slosh][errors]",
+                   SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  const GridShape g{1, 1, 10, 8, 0.1, 1.0, 0.6};
+  SloshSolver<Space> solver(g, {1000, 0}, PressureSolverSettings{}, TimeStepSettings{});
+  std::vector<TankKinematics> kin(1);
+  solver.fill({0.3}, kin);
+  auto poisoned = [](double t, std::vector<TankKinematics>& out) {
+    out.assign(1, TankKinematics{});
+    if (t > 0.02) out[0].apparent_gravity[1] = std::nan("");
+  };
+  try {
+    for (int n = 0; n < 10; ++n) solver.advance(n * 0.01, 0.01, poisoned);
+    FAIL("no error");
+  } catch (const SolverDiverged& e) {
+    const std::string message = e.what();
+    INFO(message);
+    CHECK(message.find("non-finite") != std::string::npos);
+    CHECK(message.find("(t = 0.0") != std::string::npos);
+    CHECK(message.find("tank 0, cell (") != std::string::npos);
+  }
+}
