@@ -12,6 +12,7 @@ configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/ve
 
 # Host: cases, I/O, CLI glue, jobs.
 add_library(shipslosh_host
+  host/analysis/linear_sloshing.cpp
   host/case/yaml_reader.cpp
   host/case/tank_case.cpp
   host/io/hdf5.cpp

@@ -1,5 +1,6 @@
 #include "host/jobs/bench_job.hpp"
 
+#include "host/analysis/linear_sloshing.hpp"
 #include "host/jobs/run_info.hpp"
 #include "kernels/common/stream.hpp"
 #include "kernels/slosh/solver.hpp"
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 
 namespace shipslosh::jobs {
@@ -60,18 +62,94 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
 
 }  // namespace
 
+BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
+  BatchComparison c;
+  c.tanks = tanks;
+  c.ny = ny;
+  c.nz = nz;
+  c.steps = steps;
+  slosh::PressureSolverSettings pressure;
+  slosh::TimeStepSettings stepping;
+  auto run = [&](int nb) {
+    const slosh::GridShape g{nb, 1, ny, nz, 0.1, 1.0, 0.5};
+    slosh::SloshSolver<ExecSpace> solver(g, {1000, 0}, pressure, stepping);
+    std::vector<slosh::TankKinematics> kin(nb);
+    std::vector<double> level(nb);
+    for (int b = 0; b < nb; ++b) level[b] = 0.15 + 0.2 * b / std::max(1, tanks - 1);  // a filling sweep
+    solver.fill(level, kin);
+    Kokkos::fence();
+    const auto start = std::chrono::steady_clock::now();
+    for (long n = 0; n < steps; ++n) {
+      for (int b = 0; b < nb; ++b) kin[b].apparent_gravity[1] = 0.1 * std::sin(4.0 * n * 2e-3);
+      solver.upload_kinematics(kin);
+      solver.step(2e-3);
+    }
+    Kokkos::fence();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  c.batched_seconds = run(tanks);
+  for (int b = 0; b < tanks; ++b) c.separate_seconds += run(1);
+  return c;
+}
+
+PeerComparison compare_with_peer() {
+  PeerComparison c;
+  const double l = 1.0, h = 0.3, g = 9.81, a = 0.005;
+  const double sigma = 0.95 * analysis::natural_frequency(1, l, h, g);
+  const slosh::GridShape grid{1, 1, 100, 60, 0.1, l, 0.6};
+  slosh::PressureSolverSettings pressure;
+  slosh::TimeStepSettings stepping;
+  stepping.max_dt = 0.005;  // as cases/tank/sway_2d.yaml
+  slosh::SloshSolver<ExecSpace> solver(grid, {1000, 0}, pressure, stepping);
+  auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
+    out.assign(1, slosh::TankKinematics{});
+    out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);
+  };
+  std::vector<slosh::TankKinematics> kin0;
+  at(0, kin0);
+  solver.fill({h}, kin0);
+  solver.set_probes({{0, 1, 2, 1}, {0, 1, grid.ny - 1, 1}}, {});
+  const double y = grid.yc(2), three_periods = 3 * 2 * M_PI / sigma, dt_out = 0.01;
+  double err2 = 0, ref2 = 0;
+  std::vector<double> wave, pressure_values;
+  Kokkos::fence();
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  for (int n = 1; n <= 1000; ++n) {
+    solver.advance((n - 1) * dt_out, dt_out, at);
+    const double t = n * dt_out;
+    if (t <= three_periods) {
+      solver.read_probes(wave, pressure_values);
+      const double ref = analysis::forced_sway_elevation(y, t, a, sigma, l, h, g);
+      const double anti = 0.5 * (wave[0] - wave[1]);
+      err2 += (anti - ref) * (anti - ref);
+      ref2 += ref * ref;
+    }
+  }
+  Kokkos::fence();
+  c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  c.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  c.steps = solver.total_steps();
+  c.linear_error = std::sqrt(err2 / ref2);
+  return c;
+}
+
 BenchReport run_slosh_benchmarks(bool quick) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
   // Arrays well beyond the last-level cache (480 MB on the CI machine) for the DRAM figure.
   report.triad_gb_per_s = measure_triad_bandwidth(quick ? 10'000'000 : 60'000'000, quick ? 3 : 10);
-  const long steps = quick ? 20 : 400;
-  std::vector<std::pair<std::string, slosh::GridShape>> cases = {
-      {"2d_tank_100x60", {1, 1, 100, 60, 0.1, 1.0, 0.6}},
-      {"3d_tank_48x48x32", {1, 48, 48, 32, 1.0, 1.0, 0.6}},
-      {"batch16_2d_50x30", {16, 1, 50, 30, 0.1, 1.0, 0.6}},
+  struct Case {
+    std::string name;
+    slosh::GridShape shape;
+    long steps;
   };
-  for (auto& [name, g] : cases) {
+  std::vector<Case> cases = {
+      {"2d_tank_100x60", {1, 1, 100, 60, 0.1, 1.0, 0.6}, quick ? 20 : 400},
+      {"2d_tank_400x200", {1, 1, 400, 200, 0.1, 1.0, 0.6}, quick ? 5 : 100},
+      {"3d_tank_64^3", {1, 64, 64, 64, 1.0, 1.0, 1.0}, quick ? 3 : 50},
+  };
+  for (auto& [name, g, steps] : cases) {
     for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
       const bool mg = pc == slosh::Preconditioner::multigrid;
       BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
@@ -86,6 +164,8 @@ BenchReport run_slosh_benchmarks(bool quick) {
       report.results.push_back(r);
     }
   }
+  report.batch = compare_batch(64, 80, 40, quick ? 5 : 100);
+  if (!quick) report.peer = compare_with_peer();
   return report;
 }
 
@@ -101,6 +181,22 @@ std::string to_table(const BenchReport& r) {
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
                   b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step,
                   b.bandwidth_fraction);
+    s << line;
+  }
+  const auto& b = r.batch;
+  std::snprintf(line, sizeof line,
+                "batch: %d tanks of %dx%d, %ld steps: batched %.3f s, one by one %.3f s (%.1fx)\n",
+                b.tanks, b.ny, b.nz, b.steps, b.batched_seconds, b.separate_seconds,
+                b.batched_seconds > 0 ? b.separate_seconds / b.batched_seconds : 0.0);
+  s << line;
+  if (r.peer.steps > 0) {
+    const auto& p = r.peer;
+    std::snprintf(line, sizeof line,
+                  "peer (sway 100x60, 10 s): %ld steps, %.2f s wall, %.2f s CPU; interFoam %.1f s CPU "
+                  "-> %.1fx (CPU), %.1fx (wall); linear-part error %.2f %% (interFoam %.1f %%)\n",
+                  p.steps, p.wall_seconds, p.cpu_seconds, p.peer_cpu_seconds,
+                  p.peer_cpu_seconds / p.cpu_seconds, p.peer_cpu_seconds / p.wall_seconds,
+                  100 * p.linear_error, 100 * p.peer_linear_error);
     s << line;
   }
   return s.str();
@@ -120,7 +216,13 @@ std::string to_json(const BenchReport& r) {
       << b.pressure_iterations_per_step << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
       << "}" << (n + 1 < r.results.size() ? "," : "") << "\n";
   }
-  s << "  ]\n}\n";
+  s << "  ],\n  \"batch\": {\"tanks\": " << r.batch.tanks << ", \"ny\": " << r.batch.ny
+    << ", \"nz\": " << r.batch.nz << ", \"steps\": " << r.batch.steps
+    << ", \"batched_seconds\": " << r.batch.batched_seconds
+    << ", \"separate_seconds\": " << r.batch.separate_seconds << "},\n";
+  s << "  \"peer\": {\"steps\": " << r.peer.steps << ", \"wall_seconds\": " << r.peer.wall_seconds
+    << ", \"cpu_seconds\": " << r.peer.cpu_seconds << ", \"linear_error\": " << r.peer.linear_error
+    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << "}\n}\n";
   return s.str();
 }
 

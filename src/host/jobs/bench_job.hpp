@@ -19,10 +19,28 @@ struct BenchResult {
   double bandwidth_fraction = 0;
 };
 
+// 64 small tanks advanced as one batch against the same tanks advanced one by one.
+struct BatchComparison {
+  int tanks = 0, ny = 0, nz = 0;
+  long steps = 0;
+  double batched_seconds = 0, separate_seconds = 0;
+};
+
+// The interFoam job of REFERENCES.md section 1: the default sway case, 10 s simulated.
+struct PeerComparison {
+  long steps = 0;
+  double wall_seconds = 0, cpu_seconds = 0;
+  double linear_error = 0;          // antisymmetric wall elevation vs linear theory, 3 periods, RMS
+  double peer_cpu_seconds = 36.6;   // interFoam, same machine, REFERENCES.md
+  double peer_linear_error = 0.003;
+};
+
 struct BenchReport {
   double triad_gb_per_s = 0;
   int threads = 1;
   std::vector<BenchResult> results;
+  BatchComparison batch;
+  PeerComparison peer;
 };
 
 // `quick` runs fewer steps (for tests and CI).

@@ -22,15 +22,14 @@ struct BatchCellSum {
   int nx, ny, nz;
   CellFunctor cell;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const long idx, value_type sum) const {
-    const long per_tank = long(nx) * ny * nz;
-    const int b = int(idx / per_tank);
-    long rest = idx - b * per_tank;
-    const int i = int(rest / (long(ny) * nz)) + 1;
-    rest -= long(i - 1) * ny * nz;
-    const int j = int(rest / nz) + 1;
-    const int k = int(rest - long(j - 1) * nz) + 1;
-    cell(b, i, j, k, sum + b * ncomp);
+  // One (b, i, j) column per index, k looped inside (see for_each_cell).
+  KOKKOS_INLINE_FUNCTION void operator()(const long column, value_type sum) const {
+    const long per_tank = long(nx) * ny;
+    const int b = int(column / per_tank);
+    const long rest = column - b * per_tank;
+    const int i = int(rest / ny) + 1, j = int(rest % ny) + 1;
+    Real* acc = sum + b * ncomp;
+    for (int k = 1; k <= nz; ++k) cell(b, i, j, k, acc);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
     for (int n = 0; n < value_count; ++n) sum[n] = 0;
@@ -51,7 +50,7 @@ void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const Cell
   if (int(result.extent(0)) != g.nb || int(result.extent(1)) != ncomp)
     throw std::invalid_argument(std::string(label) + ": result must be (nb, ncomp)");
   BatchCellSum<CellFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, g.nz, cell};
-  const long n = long(g.nb) * g.cells_per_tank();
+  const long n = long(g.nb) * g.nx * g.ny;
   Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>>
       flat(result.data(), result.size());
   Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, n),

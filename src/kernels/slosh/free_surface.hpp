@@ -98,8 +98,8 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
     return sgn * flux;
   };
 
-  Kokkos::parallel_for(
-      "slosh::vof::sweep", interior_cells<Space>(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+  for_each_cell<Space>(
+      "slosh::vof::sweep", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
         const Real u_in = vel(b, i - di, j - dj, k - dk) * courant;
         const Real u_out = vel(b, i, j, k) * courant;
         const Real phi_in = face_flux(b, i - di, j - dj, k - dk, u_in);
@@ -115,8 +115,8 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
   const auto f = s.fraction;
   const auto f0 = s.fraction_start;
   const auto liquid = s.liquid;
-  Kokkos::parallel_for(
-      "slosh::free_surface::classify", interior_cells<Space>(g),
+  for_each_cell<Space>(
+      "slosh::free_surface::classify", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         f0(b, i, j, k) = f(b, i, j, k);
         liquid(b, i, j, k) = f(b, i, j, k) >= liquid_threshold ? 1 : 0;
@@ -137,16 +137,15 @@ void extend_velocity(const GridShape& g, const SloshFields<typename Space::memor
     const auto valid = axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z);
     const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
     // Faces of this component run over index 0..n along their axis, 1..n across.
-    Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> faces(
-        {0, 1 - di, 1 - dj, 1 - dk}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
-    Kokkos::parallel_for(
+    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
+    for_each_cell<Space>(
         "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
           const bool wet = liquid(b, i, j, k) || liquid(b, i + di, j + dj, k + dk);
           valid(b, i, j, k) = open(b, i, j, k) && wet ? 1 : (open(b, i, j, k) ? 0 : 255);
         });
     for (int pass = 1; pass <= passes; ++pass) {
-      Kokkos::parallel_for(
-          "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+      for_each_cell<Space>(
+        "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
             if (valid(b, i, j, k) != 0) return;
             Real sum = 0;
             int n = 0;
@@ -169,7 +168,7 @@ void extend_velocity(const GridShape& g, const SloshFields<typename Space::memor
             }
           });
     }
-    Kokkos::parallel_for(
+    for_each_cell<Space>(
         "slosh::free_surface::extend_clear", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
           if (valid(b, i, j, k) == 0 || valid(b, i, j, k) == 255) vel(b, i, j, k) = 0;
         });

@@ -95,11 +95,43 @@ struct SloshFields {
   }
 };
 
-// Policy over the interior cells (b, i, j, k) of every tank in the batch.
-template <class Space>
-Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> interior_cells(const GridShape& g) {
-  return Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>({0, 1, 1, 1},
-                                                       {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
+// Index box [i0, i1) x [j0, j1) x [k0, k1) in every tank of a batch of nb.
+struct CellRange {
+  int nb, i0, i1, j0, j1, k0, k1;
+};
+
+KOKKOS_INLINE_FUNCTION CellRange interior(const GridShape& g) {
+  return {g.nb, 1, g.nx + 1, 1, g.ny + 1, 1, g.nz + 1};
+}
+
+// Faces of the component normal to `axis`: index 0..n along it, 1..n across.
+inline CellRange faces_of(const GridShape& g, int axis) {
+  return {g.nb, axis == 0 ? 0 : 1, g.nx + 1, axis == 1 ? 0 : 1, g.ny + 1, axis == 2 ? 0 : 1, g.nz + 1};
+}
+
+// f(b, i, j, k) over a box: parallel over the (b, i, j) columns, sequential in k inside a column
+// (k is the contiguous index of LayoutRight, so the inner loop streams and vectorises; it also
+// spares MDRange's tile bookkeeping, which dominated these small stencils).
+template <class Space, class F>
+void for_each_cell(const char* label, const CellRange& r, const F& f) {
+  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
+  const long columns = long(r.nb) * ni * nj;
+  if (columns <= 0) return;
+  const CellRange box = r;
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      KOKKOS_LAMBDA(const long c) {
+        const long per_tank = long(ni) * nj;
+        const int b = int(c / per_tank);
+        const long rest = c - b * per_tank;
+        const int i = box.i0 + int(rest / nj), j = box.j0 + int(rest % nj);
+        for (int k = box.k0; k < box.k1; ++k) f(b, i, j, k);
+      });
+}
+
+template <class Space, class F>
+void for_each_cell(const char* label, const GridShape& g, const F& f) {
+  for_each_cell<Space>(label, interior(g), f);
 }
 
 // Body force per unit mass at tank-frame point (x, y, z) for fluid velocity (u, v, w), batch b.

@@ -24,9 +24,8 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
     const auto out = axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws);
     const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
     const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
-    Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> faces(
-        {0, 1 - di, 1 - dj, 1 - dk}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
-    Kokkos::parallel_for(
+    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
+    for_each_cell<Space>(
         "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
           const auto self = axis == 0 ? u : (axis == 1 ? v : w);
           if (!open(b, i, j, k) || !(liquid(b, i, j, k) || liquid(b, i + di, j + dj, k + dk))) {

@@ -52,8 +52,8 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
   const auto cl = coarse.liquid;
   const GridShape fs = fine.shape;
   const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
-  Kokkos::parallel_for(
-      "slosh::multigrid::coarsen", interior_cells<Space>(coarse.shape),
+  for_each_cell<Space>(
+      "slosh::multigrid::coarsen", coarse.shape,
       KOKKOS_LAMBDA(int b, int I, int J, int K) {
         const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
         const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
@@ -87,14 +87,24 @@ template <class Space>
 void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int colour) {
   const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b;
   const auto liquid = L.liquid;
+  const GridShape g = L.shape;
+  const long columns = long(g.nb) * g.nx * g.ny;
+  // Columns in parallel, every second k of the column (the cells of this colour).
   Kokkos::parallel_for(
-      "slosh::multigrid::smooth", interior_cells<Space>(L.shape),
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        if (((i + j + k) & 1) != colour || !liquid(b, i, j, k)) return;
-        const Real off = lx(b, i, j, k) * x(b, i + 1, j, k) + lx(b, i - 1, j, k) * x(b, i - 1, j, k) +
-                         ly(b, i, j, k) * x(b, i, j + 1, k) + ly(b, i, j - 1, k) * x(b, i, j - 1, k) +
-                         lz(b, i, j, k) * x(b, i, j, k + 1) + lz(b, i, j, k - 1) * x(b, i, j, k - 1);
-        x(b, i, j, k) = (rhs(b, i, j, k) + off) / d(b, i, j, k);
+      "slosh::multigrid::smooth", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      KOKKOS_LAMBDA(const long c) {
+        const long per_tank = long(g.nx) * g.ny;
+        const int b = int(c / per_tank);
+        const long rest = c - b * per_tank;
+        const int i = int(rest / g.ny) + 1, j = int(rest % g.ny) + 1;
+        const int k0 = ((i + j + 1) & 1) == colour ? 1 : 2;
+        for (int k = k0; k <= g.nz; k += 2) {
+          if (!liquid(b, i, j, k)) continue;
+          const Real off = lx(b, i, j, k) * x(b, i + 1, j, k) + lx(b, i - 1, j, k) * x(b, i - 1, j, k) +
+                           ly(b, i, j, k) * x(b, i, j + 1, k) + ly(b, i, j - 1, k) * x(b, i, j - 1, k) +
+                           lz(b, i, j, k) * x(b, i, j, k + 1) + lz(b, i, j, k - 1) * x(b, i, j, k - 1);
+          x(b, i, j, k) = (rhs(b, i, j, k) + off) / d(b, i, j, k);
+        }
       });
 }
 
@@ -102,8 +112,8 @@ template <class Space>
 void residual(const MultigridLevel<typename Space::memory_space>& L) {
   const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b, r = L.r;
   const auto liquid = L.liquid;
-  Kokkos::parallel_for(
-      "slosh::multigrid::residual", interior_cells<Space>(L.shape),
+  for_each_cell<Space>(
+      "slosh::multigrid::residual", L.shape,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         if (!liquid(b, i, j, k)) {
           r(b, i, j, k) = 0;
@@ -125,8 +135,8 @@ void restrict_residual(const MultigridLevel<typename Space::memory_space>& fine,
   const auto cb = coarse.b, cxv = coarse.x;
   const GridShape fs = fine.shape;
   const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
-  Kokkos::parallel_for(
-      "slosh::multigrid::restrict", interior_cells<Space>(coarse.shape),
+  for_each_cell<Space>(
+      "slosh::multigrid::restrict", coarse.shape,
       KOKKOS_LAMBDA(int b, int I, int J, int K) {
         const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
         const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
@@ -147,8 +157,8 @@ void prolong_add(const MultigridLevel<typename Space::memory_space>& fine,
   const auto x = fine.x, cxv = coarse.x;
   const auto liquid = fine.liquid;
   const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
-  Kokkos::parallel_for(
-      "slosh::multigrid::prolong", interior_cells<Space>(fine.shape),
+  for_each_cell<Space>(
+      "slosh::multigrid::prolong", fine.shape,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         if (!liquid(b, i, j, k)) return;
         const int I = ax ? (i + 1) / 2 : i, J = ay ? (j + 1) / 2 : j, K = az ? (k + 1) / 2 : k;
@@ -158,8 +168,8 @@ void prolong_add(const MultigridLevel<typename Space::memory_space>& fine,
 
 template <class Space>
 void zero(const GridField<typename Space::memory_space>& v, const GridShape& g) {
-  Kokkos::parallel_for(
-      "slosh::multigrid::zero", interior_cells<Space>(g),
+  for_each_cell<Space>(
+      "slosh::multigrid::zero", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) { v(b, i, j, k) = 0; });
 }
 

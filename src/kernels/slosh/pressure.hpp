@@ -44,9 +44,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   const Real ix2 = inv2[0], iy2 = inv2[1], iz2 = inv2[2];
 
   // Links on faces 0..n (faces on walls and at gas stay zero).
-  Kokkos::parallel_for(
-      "slosh::pressure::links", Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>(
-                                    {0, 0, 0, 0}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1}),
+  for_each_cell<Space>(
+      "slosh::pressure::links", CellRange{g.nb, 0, g.nx + 1, 0, g.ny + 1, 0, g.nz + 1},
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         const bool in = i >= 1 && j >= 1 && k >= 1;
         const bool c = in && liquid(b, i, j, k);
@@ -97,8 +96,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       });
   // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
   // exactly compatible (zero mean) so that CG converges to the mean-free solution.
-  Kokkos::parallel_for(
-      "slosh::pressure::neumann_compatibility", interior_cells<Space>(g),
+  for_each_cell<Space>(
+      "slosh::pressure::neumann_compatibility", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         if (liquid(b, i, j, k) && scalars(b, poisson::ndirichlet) == 0)
           rhs(b, i, j, k) -= scalars(b, poisson::rhs_sum) / scalars(b, poisson::nliquid);
@@ -246,8 +245,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           const Real n = sc(b, poisson::nliquid);
           if (n > 0 && sums(b, 1) / n <= tol2) sc(b, poisson::active) = 0;
         });
-    Kokkos::parallel_for(
-        "slosh::pressure::pcg_direction", interior_cells<Space>(g),
+    for_each_cell<Space>(
+      "slosh::pressure::pcg_direction", g,
         KOKKOS_LAMBDA(int b, int i, int j, int k) {
           if (!liquid(b, i, j, k)) return;
           p(b, i, j, k) = z(b, i, j, k) + sc(b, poisson::beta) * p(b, i, j, k);
@@ -279,9 +278,8 @@ void project_velocity(const GridShape& g, const SloshFields<typename Space::memo
     const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
     const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
     const Real h = axis == 0 ? g.dx() : (axis == 1 ? g.dy() : g.dz());
-    Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>> faces(
-        {0, 1 - di, 1 - dj, 1 - dk}, {g.nb, g.nx + 1, g.ny + 1, g.nz + 1});
-    Kokkos::parallel_for(
+    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
+    for_each_cell<Space>(
         "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
           if (!open(b, i, j, k)) {
             out(b, i, j, k) = 0;
@@ -304,8 +302,8 @@ void project_velocity(const GridShape& g, const SloshFields<typename Space::memo
   }
   const auto pressure = s.pressure;
   const Real scale = fluid.density / dt;
-  Kokkos::parallel_for(
-      "slosh::pressure::from_potential", interior_cells<Space>(g),
+  for_each_cell<Space>(
+      "slosh::pressure::from_potential", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         pressure(b, i, j, k) = liquid(b, i, j, k) ? scale * phi(b, i, j, k) : Real(0);
       });

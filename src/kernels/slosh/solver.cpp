@@ -20,10 +20,8 @@ template <class Space>
 void open_interior_faces(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
   const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
   const GridShape gs = g;
-  Kokkos::parallel_for(
-      "slosh::init::open_faces",
-      Kokkos::MDRangePolicy<Space, Kokkos::Rank<4>>({0, 0, 0, 0},
-                                                    {g.nb, g.nx + 2, g.ny + 2, g.nz + 2}),
+  for_each_cell<Space>(
+      "slosh::init::open_faces", CellRange{g.nb, 0, g.nx + 2, 0, g.ny + 2, 0, g.nz + 2},
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         const bool in_i = i >= 1 && i <= gs.nx, in_j = j >= 1 && j <= gs.ny,
                    in_k = k >= 1 && k <= gs.nz;
@@ -40,8 +38,8 @@ void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_
   const auto f = s.fraction, p = s.pressure;
   const auto u = s.u, v = s.v, w = s.w;
   const GridShape gs = g;
-  Kokkos::parallel_for(
-      "slosh::init::fill", interior_cells<Space>(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+  for_each_cell<Space>(
+      "slosh::init::fill", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
         const Real top = level(b, i - 1, j - 1);
         const Real frac = kclamp((top - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
         f(b, i, j, k) = frac;
@@ -60,8 +58,8 @@ void warm_start_potential(const GridShape& g, const SloshFields<typename Space::
                           Real scale) {
   const auto p = s.pressure, phi = s.phi;
   const auto liquid = s.liquid;
-  Kokkos::parallel_for(
-      "slosh::pressure::warm_start", interior_cells<Space>(g),
+  for_each_cell<Space>(
+      "slosh::pressure::warm_start", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
         phi(b, i, j, k) = liquid(b, i, j, k) ? scale * p(b, i, j, k) : Real(0);
       });

@@ -1,5 +1,6 @@
 // Forced sway of a 2-D tank below resonance against Faltinsen's (1978) linear solution from rest
 // with the co-moving start (REFERENCES.md section 1), at the grid of the default case.
+#include "host/analysis/linear_sloshing.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -9,22 +10,6 @@
 using namespace shipslosh;
 using namespace shipslosh::slosh;
 
-namespace {
-// Linear wall elevation for eta1 = a sin(sigma t), liquid at rest relative to the tank at t = 0:
-// zeta_n'' + w_n^2 zeta_n = -(w_n^2/g) c_n eta1'', zeta_n(0) = zeta_n'(0) = 0, summed over the
-// antisymmetric modes k_n = (2n-1) pi / l; y measured from the tank centre.
-double faltinsen_elevation(double y, double t, double a, double sigma, double l, double h, double g) {
-  double zeta = 0;
-  for (int n = 1; n <= 60; ++n) {
-    const double k = (2 * n - 1) * M_PI / l;
-    const double w2 = g * k * std::tanh(k * h), w = std::sqrt(w2);
-    const double c = 4 * ((n % 2) ? 1.0 : -1.0) / (l * k * k);
-    const double amp = (w2 / g) * c * a * sigma * sigma / (w2 - sigma * sigma);
-    zeta += amp * (std::sin(sigma * t) - (sigma / w) * std::sin(w * t)) * std::sin(k * y);
-  }
-  return zeta;
-}
-}  // namespace
 
 TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][validation]") {
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, a = 0.005;
@@ -62,7 +47,7 @@ TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][va
     force_y.push_back(loads.force[1]);
     centroid_y.push_back(loads.centroid[1]);
     const double t = n * dt_out;
-    const double ref = faltinsen_elevation(y, t, a, sigma, l, h, g);
+    const double ref = analysis::forced_sway_elevation(y, t, a, sigma, l, h, g);
     const double antisymmetric = 0.5 * (wave[0] - wave[1]);
     sum_err2 += (antisymmetric - ref) * (antisymmetric - ref);
     sum_ref2 += ref * ref;
