@@ -26,4 +26,5 @@ shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
   kernels/slosh/test_symmetry.cpp)
 shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.cpp
-  kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp)
+  kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
+  kernels/slosh/test_violent_conservation.cpp)

@@ -273,6 +273,19 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
 }
 
 template <class Space>
+StepStatistics SloshSolver<Space>::step_at(Real t, const KinematicsAt& kinematics) {
+  const Real dt = stable_dt();
+  std::vector<TankKinematics> kin(shape_.nb);
+  kinematics(t + 0.5 * dt, kin);
+  upload_kinematics(kin);
+  time_ = t;
+  const StepStatistics s = step(dt);
+  time_ = t + dt;
+  last_substeps_ = 1;
+  return s;
+}
+
+template <class Space>
 void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
   Real done = 0;
   int substeps = 0;

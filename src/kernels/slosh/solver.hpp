@@ -109,6 +109,8 @@ class SloshSolver {
 
   // One sub-step of length dt with the kinematics already on the device (public for tests).
   StepStatistics step(Real dt);
+  // One sub-step of the stable length from time t, kinematics evaluated at its midpoint.
+  StepStatistics step_at(Real t, const KinematicsAt& kinematics);
   void upload_kinematics(const std::vector<TankKinematics>& kin);
   // Largest stable dt for the current velocity field and kinematics; also detects NaN.
   Real stable_dt();
