@@ -132,3 +132,57 @@ TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direc
   CHECK(std::abs(coarse.mx_error) < 1e-4);
   CHECK(std::abs(fine.mx_error) < 0.35 * std::abs(coarse.mx_error));
 }
+
+TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-surface term",
+          "[slosh][roll][validation]") {
+  // Roll about O, the centre of the still free surface, ramped from 0 to theta0 over 4 first-mode
+  // periods and held. The liquid follows quasi-statically; averaged over two periods of the
+  // residual first-mode oscillation, the moment about O per unit length is (REFERENCES.md 1,
+  // the omega -> 0 limit of the modal moment)
+  //   M_O / theta0 = rho g (l^3 / 12 - l h^2 / 2),
+  // the free-surface term rho g l^3/12 (the GM loss i_t) against the pendulum term of the weight
+  // hanging h/2 below O. With h/l = 0.3 the free-surface term wins: the moment heels further.
+  const double l = 1.0, h = 0.3, H = 0.6, rho = 1000, g = 9.81, L = 0.1, theta0 = 0.01;
+  const GridShape grid{1, 1, 100, 60, L, l, H};
+  const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l)), T1 = 2 * M_PI / omega1;
+  const double ramp = 4 * T1;
+  PressureSolverSettings ps;
+  TimeStepSettings ts;
+  ts.max_dt = T1 / 200;
+  SloshSolver<ExecSpace> solver(grid, {rho, 0}, ps, ts);
+  // theta = theta0 (1 - cos(pi t / ramp)) / 2 for t < ramp, then theta0.
+  auto kinematics = [&](double t, std::vector<TankKinematics>& out) {
+    const double w = M_PI / ramp;
+    const double th = t < ramp ? 0.5 * theta0 * (1 - std::cos(w * t)) : theta0;
+    const double th1 = t < ramp ? 0.5 * theta0 * w * std::sin(w * t) : 0;
+    const double th2 = t < ramp ? 0.5 * theta0 * w * w * std::cos(w * t) : 0;
+    TankKinematics k;
+    k.apparent_gravity = {0, -g * std::sin(th), -g * std::cos(th)};
+    k.angular_velocity = {th1, 0, 0};
+    k.angular_acceleration = {th2, 0, 0};
+    k.origin_from_reference = {0, 0, -h};  // tank origin relative to O
+    k.moment_point = {0, 0, h};            // O in the tank frame
+    out.assign(1, k);
+  };
+  std::vector<TankKinematics> kin0;
+  kinematics(0, kin0);
+  solver.fill({h}, kin0);
+  const double dt_out = T1 / 100;
+  double t = 0, sum = 0;
+  int n = 0;
+  while (t < ramp + 2 * T1 - 1e-9) {
+    solver.advance(t, dt_out, kinematics);
+    t += dt_out;
+    if (t > ramp + 1e-9) {
+      sum += solver.loads()[0].moment[0];
+      ++n;
+    }
+  }
+  const double measured = sum / n / theta0 / L;
+  const double expected = rho * g * (l * l * l / 12 - l * h * h / 2);
+  const double hydrostatic_only = -rho * g * l * h * h / 2;
+  std::printf("quasi-static roll: M_O/theta = %.3f N m/rad per m, expected %.3f (error %.1e; "
+              "without the free-surface term %.2f)\n", measured, expected, measured / expected - 1,
+              hydrostatic_only);
+  CHECK(std::abs(measured / expected - 1) < 0.02);
+}
