@@ -184,6 +184,7 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   Section output = root.section("output");
   c.output.interval = output.real("interval", Range::positive(), 0.01);
   c.output.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
+  c.output.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
   if (c.output.interval > c.solver.end_time)
     output.fail("interval", "is longer than solver.end_time");
   output.finish();
@@ -276,7 +277,8 @@ std::string to_yaml(const TankCase& c) {
       << YAML::Value << c.solver.pressure_preconditioner << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
       << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
-      << c.output.snapshot_interval << YAML::EndMap;
+      << c.output.snapshot_interval << YAML::Key << "checkpoint_interval" << YAML::Value
+      << c.output.checkpoint_interval << YAML::EndMap;
   out << YAML::EndMap;
   return out.c_str();
 }

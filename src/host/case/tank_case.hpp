@@ -91,6 +91,7 @@ struct SolverSpec {
 struct OutputSpec {
   double interval = 0.01;           // [s] between recorded samples
   double snapshot_interval = 0;     // [s], 0 = no snapshots
+  double checkpoint_interval = 60;  // [s] of wall time between checkpoints, 0 = none
 };
 
 struct TankCase {

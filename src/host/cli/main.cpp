@@ -42,7 +42,7 @@ std::string default_out(const std::string& case_file) {
   return "out/" + std::filesystem::path(case_file).stem().string();
 }
 
-int run_tank(const CommonOptions& o) {
+int run_tank(const CommonOptions& o, bool resume) {
   // Validate everything before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_tank_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
@@ -52,6 +52,7 @@ int run_tank(const CommonOptions& o) {
                shipslosh::jobs::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
+  options.resume = resume;
   const auto s = shipslosh::jobs::run_tank_job(c, options);
   std::printf("wrote %s (%ld samples, %d snapshots)\n", s.result_file.c_str(), s.samples, s.snapshots);
   std::printf("%ld steps, %.1f pressure iterations per step, %.2f s wall, %.3g cell updates/s\n",
@@ -88,6 +89,9 @@ int main(int argc, char** argv) {
   CommonOptions tank_opts, hydro_opts, run_opts, sweep_opts;
   auto* tank = app.add_subcommand("tank", "one tank under prescribed motion (time series, snapshots)");
   add_case_options(tank, tank_opts);
+  bool resume = false;
+  tank->add_flag("--resume", resume,
+                 "continue an interrupted run from DIR/checkpoint.h5 (same case, same --set)");
   auto* hydro = app.add_subcommand("hydro", "panel method: added mass, damping, excitation, RAOs");
   add_case_options(hydro, hydro_opts);
   auto* run = app.add_subcommand("run", "coupled ship and tanks in waves, time domain");
@@ -117,7 +121,7 @@ int main(int argc, char** argv) {
   if (std::getenv("OMP_PROC_BIND") == nullptr) setenv("OMP_PROC_BIND", "false", 0);
 
   try {
-    if (*tank) return run_tank(tank_opts);
+    if (*tank) return run_tank(tank_opts, resume);
     if (*bench) return run_bench(bench_out, bench_quick);
     for (auto* cmd : {hydro, run, sweep}) {
       if (*cmd) {

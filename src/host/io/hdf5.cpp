@@ -19,6 +19,10 @@ H5File open_file_read(const std::string& path) {
   return H5File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open '" + path + "'");
 }
 
+H5File open_file_write(const std::string& path) {
+  return H5File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open '" + path + "' for writing");
+}
+
 bool exists(hid_t file, const std::string& path) {
   // Check each component: H5Lexists fails on a path whose parent is missing.
   std::string partial;
@@ -138,6 +142,23 @@ ExtendibleDataset::ExtendibleDataset(hid_t file, const std::string& path, hsize_
                                   dcpl.get(), H5P_DEFAULT),
                        "create dataset " + path);
   write_string_attribute(dataset_.get(), "units", units);
+}
+
+ExtendibleDataset ExtendibleDataset::open_existing(hid_t file, const std::string& path,
+                                                   hsize_t columns, hsize_t keep_rows) {
+  ExtendibleDataset d;
+  d.columns_ = columns;
+  d.one_dimensional_ = columns == 1;
+  d.dataset_ = H5Dataset(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path);
+  H5Space space(H5Dget_space(d.dataset_.get()), "get the dataspace of " + path);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (dims[0] < keep_rows)
+    throw Hdf5Error("HDF5: " + path + " holds fewer rows than the checkpoint needs");
+  const hsize_t new_size[2] = {keep_rows, columns};
+  check(H5Dset_extent(d.dataset_.get(), new_size), "cut " + path);
+  d.rows_ = keep_rows;
+  return d;
 }
 
 void ExtendibleDataset::append(const double* data, hsize_t rows) {

@@ -57,6 +57,7 @@ void check(herr_t status, const std::string& what);
 
 H5File create_file(const std::string& path);          // truncates
 H5File open_file_read(const std::string& path);
+H5File open_file_write(const std::string& path);
 // Opens the group at an absolute path, creating missing parents.
 H5Group require_group(hid_t file, const std::string& path);
 bool exists(hid_t file, const std::string& path);
@@ -77,15 +78,19 @@ class ExtendibleDataset {
  public:
   ExtendibleDataset(hid_t file, const std::string& path, hsize_t columns, const std::string& units,
                     hsize_t chunk_rows = 512);
+  // Opens an existing series and cuts it to `keep_rows` rows (to continue a run from a checkpoint).
+  static ExtendibleDataset open_existing(hid_t file, const std::string& path, hsize_t columns,
+                                         hsize_t keep_rows);
   // Appends `rows` rows stored contiguously in `data`.
   void append(const double* data, hsize_t rows);
   hsize_t rows() const { return rows_; }
 
  private:
+  ExtendibleDataset() = default;
   H5Dataset dataset_;
-  hsize_t columns_;
+  hsize_t columns_ = 1;
   hsize_t rows_ = 0;
-  bool one_dimensional_;
+  bool one_dimensional_ = true;
 };
 
 }  // namespace shipslosh::io

@@ -11,6 +11,22 @@ ResultFile::ResultFile(std::string final_path, int flush_rows, double flush_seco
   file_ = create_file(partial_path());
 }
 
+std::unique_ptr<ResultFile> ResultFile::resume(std::string final_path, long keep_rows,
+                                               int flush_rows, double flush_seconds) {
+  std::unique_ptr<ResultFile> f(new ResultFile(std::move(final_path), flush_rows, flush_seconds, keep_rows));
+  return f;
+}
+
+ResultFile::ResultFile(std::string final_path, int flush_rows, double flush_seconds, long keep_rows)
+    : final_path_(std::move(final_path)), flush_rows_(flush_rows), flush_seconds_(flush_seconds),
+      last_flush_(std::chrono::steady_clock::now()), resume_rows_(keep_rows) {
+  file_ = open_file_write(partial_path());
+}
+
+long ResultFile::rows_on_disk() const {
+  return series_.empty() ? 0 : long(series_.front().dataset->rows());
+}
+
 ResultFile::~ResultFile() {
   if (committed_ || !file_) return;
   try {
@@ -21,8 +37,12 @@ ResultFile::~ResultFile() {
 
 int ResultFile::add_series(const std::string& path, int columns, const std::string& units) {
   Series s;
-  s.dataset = std::make_unique<ExtendibleDataset>(file_.get(), path, hsize_t(columns), units,
-                                                  hsize_t(flush_rows_));
+  if (resume_rows_ >= 0)
+    s.dataset = std::make_unique<ExtendibleDataset>(
+        ExtendibleDataset::open_existing(file_.get(), path, hsize_t(columns), hsize_t(resume_rows_)));
+  else
+    s.dataset = std::make_unique<ExtendibleDataset>(file_.get(), path, hsize_t(columns), units,
+                                                    hsize_t(flush_rows_));
   s.columns = columns;
   s.buffer.reserve(std::size_t(flush_rows_) * columns);
   series_.push_back(std::move(s));

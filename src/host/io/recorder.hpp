@@ -17,6 +17,9 @@ namespace shipslosh::io {
 class ResultFile {
  public:
   explicit ResultFile(std::string final_path, int flush_rows = 256, double flush_seconds = 10);
+  // Continues the partial file of an interrupted run: every series added is cut to `keep_rows`.
+  static std::unique_ptr<ResultFile> resume(std::string final_path, long keep_rows,
+                                            int flush_rows = 256, double flush_seconds = 10);
   ~ResultFile();
   ResultFile(const ResultFile&) = delete;
   ResultFile& operator=(const ResultFile&) = delete;
@@ -32,10 +35,13 @@ class ResultFile {
   // Call once per recorded sample: flushes when due.
   void end_row();
   void flush();
+  // Rows of every series on disk after flush() (all series grow together).
+  long rows_on_disk() const;
   // Flushes, closes and renames into place.
   void commit();
 
  private:
+  ResultFile(std::string final_path, int flush_rows, double flush_seconds, long keep_rows);
   struct Series {
     std::unique_ptr<ExtendibleDataset> dataset;
     int columns;
@@ -49,6 +55,7 @@ class ResultFile {
   int rows_since_flush_ = 0;
   std::chrono::steady_clock::time_point last_flush_;
   bool committed_ = false;
+  long resume_rows_ = -1;
 };
 
 }  // namespace shipslosh::io

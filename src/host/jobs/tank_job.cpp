@@ -6,10 +6,14 @@
 #include "host/io/xdmf.hpp"
 #include "host/jobs/motion.hpp"
 #include "host/jobs/run_info.hpp"
+#include "host/version.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -50,6 +54,85 @@ void write_snapshot(io::ResultFile& file, const Solver& solver, const std::strin
   io::write_real_attribute(group.get(), "time", time);
 }
 
+// What a checkpoint holds besides the solver state: where the job loop stands.
+struct Checkpoint {
+  slosh::SloshState state;
+  long next_sample = 0;     // the loop continues with this sample interval
+  long rows = 0;            // rows of every time series that belong to the checkpoint
+  std::vector<double> snapshot_times;
+  double next_snapshot = 0, volume0 = 0, volume_drift = 0;
+  std::string case_yaml;
+};
+
+void write_vector(hid_t file, const std::string& path, const std::vector<double>& v) {
+  const double none = 0;
+  io::write_dataset(file, path, {hsize_t(v.size())}, v.empty() ? &none : v.data(), "-");
+}
+
+std::vector<double> read_vector(hid_t file, const std::string& path) {
+  std::vector<hsize_t> shape;
+  return io::read_dataset(file, path, shape);
+}
+
+// Written under a temporary name and renamed, so a kill during the write leaves the previous one.
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  const std::string tmp = path + ".partial";
+  {
+    io::H5File f = io::create_file(tmp);
+    io::H5Group root = io::require_group(f.get(), "/");
+    io::write_string_attribute(root.get(), "case", c.case_yaml);
+    io::write_string_attribute(root.get(), "shipslosh_version", project_version);
+    const std::pair<const char*, double> scalars[] = {
+        {"next_sample", double(c.next_sample)}, {"rows", double(c.rows)},
+        {"next_snapshot", c.next_snapshot}, {"volume0", c.volume0}, {"volume_drift", c.volume_drift},
+        {"dt_step", c.state.dt_step}, {"dt_prev", c.state.dt_prev}, {"time", c.state.time},
+        {"total_steps", double(c.state.total_steps)},
+        {"total_iterations", double(c.state.total_iterations)},
+        {"sweep_parity", double(c.state.sweep_parity)}, {"snapshots", double(c.snapshot_times.size())}};
+    for (const auto& [name, value] : scalars) io::write_real_attribute(root.get(), name, value);
+    write_vector(f.get(), "/state/u", c.state.u);
+    write_vector(f.get(), "/state/v", c.state.v);
+    write_vector(f.get(), "/state/w", c.state.w);
+    write_vector(f.get(), "/state/fraction", c.state.fraction);
+    write_vector(f.get(), "/state/pressure", c.state.pressure);
+    write_vector(f.get(), "/state/kinematics", c.state.kinematics);
+    write_vector(f.get(), "/state/load_step", c.state.load_step);
+    write_vector(f.get(), "/state/load_prev", c.state.load_prev);
+    write_vector(f.get(), "/job/snapshot_times", c.snapshot_times);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  Checkpoint c;
+  io::H5File f = io::open_file_read(path);
+  io::H5Group root = io::require_group(f.get(), "/");
+  c.case_yaml = io::read_string_attribute(root.get(), "case");
+  auto real = [&](const char* name) { return io::read_real_attribute(root.get(), name); };
+  c.next_sample = std::lround(real("next_sample"));
+  c.rows = std::lround(real("rows"));
+  c.next_snapshot = real("next_snapshot");
+  c.volume0 = real("volume0");
+  c.volume_drift = real("volume_drift");
+  c.state.dt_step = real("dt_step");
+  c.state.dt_prev = real("dt_prev");
+  c.state.time = real("time");
+  c.state.total_steps = std::lround(real("total_steps"));
+  c.state.total_iterations = std::lround(real("total_iterations"));
+  c.state.sweep_parity = int(std::lround(real("sweep_parity")));
+  c.state.u = read_vector(f.get(), "/state/u");
+  c.state.v = read_vector(f.get(), "/state/v");
+  c.state.w = read_vector(f.get(), "/state/w");
+  c.state.fraction = read_vector(f.get(), "/state/fraction");
+  c.state.pressure = read_vector(f.get(), "/state/pressure");
+  c.state.kinematics = read_vector(f.get(), "/state/kinematics");
+  c.state.load_step = read_vector(f.get(), "/state/load_step");
+  c.state.load_prev = read_vector(f.get(), "/state/load_prev");
+  c.snapshot_times = read_vector(f.get(), "/job/snapshot_times");
+  c.snapshot_times.resize(std::size_t(std::lround(real("snapshots"))));
+  return c;
+}
+
 }  // namespace
 
 std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index) {
@@ -83,12 +166,31 @@ std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options) {
   const auto& t = c.tank;
-  std::filesystem::create_directories(options.out_dir);
+  const std::string case_yaml = to_yaml(c);
+  const std::string checkpoint_path = options.out_dir + "/checkpoint.h5";
   TankRunSummary summary;
   summary.result_file = options.out_dir + "/results.h5";
+  Checkpoint resume_from;
+  if (options.resume) {
+    // Everything about resuming is checked before any file is touched.
+    if (!std::filesystem::exists(checkpoint_path)) {
+      throw config::InputError(checkpoint_path, "",
+                               std::filesystem::exists(summary.result_file)
+                                   ? "no checkpoint: the run in this directory is complete"
+                                   : "no checkpoint to resume from; run without --resume");
+    }
+    resume_from = read_checkpoint(checkpoint_path);
+    if (resume_from.case_yaml != case_yaml)
+      throw config::InputError(checkpoint_path, "",
+                               "the case differs from the one this checkpoint was written for "
+                               "(see case.effective.yaml); run without --resume to start over");
+    if (!std::filesystem::exists(summary.result_file + ".partial"))
+      throw config::InputError(summary.result_file + ".partial", "", "the partial results to continue are missing");
+  }
+  std::filesystem::create_directories(options.out_dir);
   {
     std::ofstream effective(options.out_dir + "/case.effective.yaml");
-    effective << to_yaml(c) << "\n";
+    effective << case_yaml << "\n";
   }
 
   slosh::GridShape shape;
@@ -121,8 +223,8 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   kinematics_at(0, kin0);
   const double still_level = t.filling * t.height;
   solver.fill({still_level}, kin0);
-
   solver.set_face_patches(member_patches(t, 0));
+  if (options.resume) solver.restore_state(resume_from.state);
 
   std::vector<slosh::ProbeCell> wave_cells, pressure_cells;
   for (const auto& p : t.wave_probes)
@@ -133,14 +235,24 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
                               std::clamp(int(std::floor(p.position[2] / shape.dz())) + 1, 1, shape.nz)});
   solver.set_probes(wave_cells, pressure_cells);
 
-  io::ResultFile file(summary.result_file);
-  write_run_attributes(file.id(), "tank", to_yaml(c), c.source);
+  std::unique_ptr<io::ResultFile> result =
+      options.resume ? io::ResultFile::resume(summary.result_file, resume_from.rows)
+                     : std::make_unique<io::ResultFile>(summary.result_file);
+  io::ResultFile& file = *result;
   const std::string base = "/tanks/" + t.name;
-  {
+  if (!options.resume) {
+    write_run_attributes(file.id(), "tank", case_yaml, c.source);
     io::H5Group g = io::require_group(file.id(), base);
     io::write_string_attribute(g.get(), "frame", "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
     io::write_real_attribute(g.get(), "still_level", still_level);
     io::write_real_attribute(g.get(), "density", c.fluid.density);
+  } else {
+    // Snapshots written after the checkpoint are computed again.
+    for (std::size_t k = resume_from.snapshot_times.size();; ++k) {
+      const std::string path = base + "/snapshots/" + std::to_string(k);
+      if (!io::exists(file.id(), path)) break;
+      io::check(H5Ldelete(file.id(), path.c_str(), H5P_DEFAULT), "delete " + path);
+    }
   }
   const int s_time = file.add_series("/time", 1, "s");
   const int s_motion = file.add_series(base + "/motion", 6, "m, m, m, rad, rad, rad");
@@ -157,7 +269,11 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     s_pressure.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
 
   std::vector<double> wave, press;
-  double volume0 = -1;
+  double volume0 = options.resume ? resume_from.volume0 : -1;
+  if (options.resume) {
+    summary.volume_drift = resume_from.volume_drift;
+    summary.samples = resume_from.rows;
+  }
   auto record = [&](double time) {
     const auto loads = solver.loads()[0];
     const MotionSample m = motion.at(time);
@@ -190,14 +306,29 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     snaps.times.push_back(time);
   };
 
-  record(0);
-  if (c.output.snapshot_interval > 0) snapshot(0);
-  io::Progress progress("tank " + t.name, c.solver.end_time);
   const long nsamples = std::lround(c.solver.end_time / c.output.interval);
   const double sample_dt = c.solver.end_time / nsamples;
   double next_snapshot = c.output.snapshot_interval;
-  const auto start = std::chrono::steady_clock::now();
-  for (long n = 0; n < nsamples; ++n) {
+  long first = 0;
+  if (options.resume) {
+    snaps.times = resume_from.snapshot_times;
+    next_snapshot = resume_from.next_snapshot;
+    first = resume_from.next_sample;
+    std::fprintf(stderr, "resuming at t = %g s (sample %ld of %ld, %ld steps done)\n",
+                 first * sample_dt, first, nsamples, solver.total_steps());
+  } else {
+    record(0);
+    if (c.output.snapshot_interval > 0) snapshot(0);
+  }
+  // Test hook: SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=n ends the process abruptly after sample n, as
+  // a kill would (no flush, no cleanup), so the resume path can be tested deterministically.
+  const char* crash_env = std::getenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
+  const long crash_after = crash_env ? std::atol(crash_env) : -1;
+  io::Progress progress("tank " + t.name, c.solver.end_time);
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const auto start = last_checkpoint;
+  const long steps_before = solver.total_steps();
+  for (long n = first; n < nsamples; ++n) {
     const double t0 = n * sample_dt;
     try {
       solver.advance(t0, sample_dt, kinematics_at);
@@ -220,6 +351,23 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
       snapshot(t1);
       next_snapshot += c.output.snapshot_interval;
     }
+    const auto now = std::chrono::steady_clock::now();
+    if (c.output.checkpoint_interval > 0 && n + 1 < nsamples &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= c.output.checkpoint_interval) {
+      file.flush();
+      Checkpoint ck;
+      ck.state = solver.save_state();
+      ck.next_sample = n + 1;
+      ck.rows = file.rows_on_disk();
+      ck.snapshot_times = snaps.times;
+      ck.next_snapshot = next_snapshot;
+      ck.volume0 = volume0;
+      ck.volume_drift = summary.volume_drift;
+      ck.case_yaml = case_yaml;
+      write_checkpoint(checkpoint_path, ck);
+      last_checkpoint = std::chrono::steady_clock::now();
+    }
+    if (crash_after >= 0 && n + 1 >= crash_after) std::_Exit(9);
     if (options.progress) progress.update(t1, solver.total_steps());
   }
   Kokkos::fence();
@@ -229,7 +377,9 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   summary.pressure_iterations = solver.total_pressure_iterations();
   summary.snapshots = int(snaps.times.size());
   summary.cell_updates_per_second =
-      summary.wall_seconds > 0 ? double(shape.cells_per_tank()) * summary.steps / summary.wall_seconds : 0;
+      summary.wall_seconds > 0
+          ? double(shape.cells_per_tank()) * (summary.steps - steps_before) / summary.wall_seconds
+          : 0;
   {
     io::H5Group g = io::require_group(file.id(), "/");
     io::write_real_attribute(g.get(), "wall_seconds", summary.wall_seconds);
@@ -237,6 +387,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   }
   file.commit();
   if (!snaps.times.empty()) io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5", snaps);
+  std::filesystem::remove(checkpoint_path);
   return summary;
 }
 

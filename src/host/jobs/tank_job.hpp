@@ -11,6 +11,7 @@ namespace shipslosh::jobs {
 struct JobOptions {
   std::string out_dir = "out";
   bool progress = true;
+  bool resume = false;   // continue from DIR/checkpoint.h5 and DIR/results.h5.partial
 };
 
 struct TankRunSummary {

@@ -409,6 +409,73 @@ void SloshSolver<Space>::read_probes(std::vector<Real>& wave_height, std::vector
   pressure.assign(ph.data(), ph.data() + ph.size());
 }
 
+namespace {
+template <class View>
+std::vector<Real> to_host_vector(const View& v) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
+  return std::vector<Real>(h.data(), h.data() + h.size());
+}
+template <class View>
+void from_host_vector(const View& v, const std::vector<Real>& data, const char* what) {
+  if (data.size() != v.size())
+    throw std::invalid_argument(std::string("restore_state: wrong size of ") + what);
+  auto h = Kokkos::create_mirror_view(v);
+  std::copy(data.begin(), data.end(), h.data());
+  Kokkos::deep_copy(v, h);
+}
+}  // namespace
+
+template <class Space>
+SloshState SloshSolver<Space>::save_state() const {
+  SloshState s;
+  s.u = to_host_vector(fields_.u);
+  s.v = to_host_vector(fields_.v);
+  s.w = to_host_vector(fields_.w);
+  s.fraction = to_host_vector(fields_.fraction);
+  s.pressure = to_host_vector(fields_.pressure);
+  s.kinematics = to_host_vector(fields_.kinematics);
+  s.load_step = to_host_vector(load_step_);
+  s.load_prev = to_host_vector(load_prev_);
+  s.dt_step = dt_step_;
+  s.dt_prev = dt_prev_;
+  s.time = time_;
+  s.total_steps = total_steps_;
+  s.total_iterations = total_iterations_;
+  s.sweep_parity = sweep_parity_;
+  return s;
+}
+
+template <class Space>
+void SloshSolver<Space>::restore_state(const SloshState& s) {
+  from_host_vector(fields_.u, s.u, "u");
+  from_host_vector(fields_.v, s.v, "v");
+  from_host_vector(fields_.w, s.w, "w");
+  from_host_vector(fields_.fraction, s.fraction, "fraction");
+  from_host_vector(fields_.pressure, s.pressure, "pressure");
+  from_host_vector(load_step_, s.load_step, "load_step");
+  from_host_vector(load_prev_, s.load_prev, "load_prev");
+  std::vector<TankKinematics> kin(shape_.nb);
+  if (s.kinematics.size() != std::size_t(shape_.nb) * kin::count)
+    throw std::invalid_argument("restore_state: wrong size of kinematics");
+  for (int b = 0; b < shape_.nb; ++b)
+    for (int c = 0; c < 3; ++c) {
+      const Real* k = s.kinematics.data() + b * kin::count;
+      kin[b].apparent_gravity[c] = k[kin::gx + c];
+      kin[b].angular_velocity[c] = k[kin::ox + c];
+      kin[b].angular_acceleration[c] = k[kin::ax + c];
+      kin[b].origin_from_reference[c] = k[kin::rx + c];
+      kin[b].moment_point[c] = k[kin::mx + c];
+    }
+  upload_kinematics(kin);
+  dt_step_ = s.dt_step;
+  dt_prev_ = s.dt_prev;
+  time_ = s.time;
+  total_steps_ = s.total_steps;
+  total_iterations_ = s.total_iterations;
+  sweep_parity_ = s.sweep_parity;
+  classify_cells<Space>(shape_, fields_);
+}
+
 // One instantiation per enabled backend: tests run the kernels on every one of them.
 #if defined(KOKKOS_ENABLE_SERIAL)
 template class SloshSolver<Kokkos::Serial>;

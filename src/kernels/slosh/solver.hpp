@@ -62,6 +62,16 @@ struct ProbeCell {
   int tank = 0, i = 1, j = 1, k = 1;
 };
 
+// Everything needed to continue a run exactly where it stopped (host copies; checkpoints).
+struct SloshState {
+  std::vector<Real> u, v, w, fraction, pressure;  // whole arrays, ghosts included, row-major
+  std::vector<Real> kinematics;                   // (nb, kin::count) of the last sub-step
+  std::vector<Real> load_step, load_prev;         // (nb, load::count)
+  Real dt_step = 0, dt_prev = 0, time = 0;
+  long total_steps = 0, total_iterations = 0;
+  int sweep_parity = 0;
+};
+
 // Thrown when the state becomes non-finite: the message says which tank and when.
 class SolverDiverged : public std::runtime_error {
  public:
@@ -98,6 +108,10 @@ class SloshSolver {
   // Setup only: copies the face flags through the host once.
   void set_face_patches(const std::vector<FacePatch>& patches);
   void read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure);
+
+  SloshState save_state() const;
+  // Restores a state saved from a solver of the same shape (members are set separately).
+  void restore_state(const SloshState& state);
 
   const GridShape& shape() const { return shape_; }
   const SloshFields<memory_space>& fields() const { return fields_; }

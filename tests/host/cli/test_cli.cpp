@@ -1,4 +1,5 @@
 // The command line: version, help of every subcommand, exit codes.
+#include "host/io/hdf5.hpp"
 #include "host/jobs/run_info.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -68,4 +69,46 @@ TEST_CASE("a run-away flow stops with where and when, exit 3, and keeps its part
   CHECK(access((out + "/results.h5").c_str(), F_OK) != 0);
   CHECK(access((out + "/results.h5.partial").c_str(), F_OK) == 0);
   std::system(("rm -rf " + out).c_str());
+}
+
+TEST_CASE("a killed tank run resumes from its checkpoint to the same result", "[cli][resume]") {
+  const std::string root = "/tmp/shipslosh_resume_" + std::to_string(getpid());
+  std::system(("rm -rf " + root).c_str());
+  const std::string tank = "tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml";
+  const std::string sets = " --set solver.end_time=0.4 --set tank.cells=[1,30,20]"
+                           " --set output.checkpoint_interval=1e-9 --set output.snapshot_interval=0.1";
+  REQUIRE(run(tank + " --out " + root + "/whole" + sets).code == 0);
+  // Ended abruptly after 23 samples, as by a kill: a checkpoint and a partial file remain.
+  setenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES", "23", 1);
+  const Result killed = run(tank + " --out " + root + "/split" + sets);
+  unsetenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
+  CHECK(killed.code == 9);
+  CHECK(access((root + "/split/checkpoint.h5").c_str(), F_OK) == 0);
+  CHECK(access((root + "/split/results.h5").c_str(), F_OK) != 0);
+  // A different case cannot continue it.
+  const Result other = run(tank + " --out " + root + "/split" + sets + " --set tank.filling=0.4 --resume");
+  CHECK(other.code == 2);
+  CHECK(other.out.find("checkpoint.h5: the case differs") != std::string::npos);
+  const Result resumed = run(tank + " --out " + root + "/split" + sets + " --resume");
+  INFO(resumed.out);
+  REQUIRE(resumed.code == 0);
+  CHECK(resumed.out.find("resuming at t = 0.23 s") != std::string::npos);
+  CHECK(access((root + "/split/checkpoint.h5").c_str(), F_OK) != 0);
+  // Bit for bit the same series and snapshots as the uninterrupted run.
+  using namespace shipslosh::io;
+  H5File a = open_file_read(root + "/whole/results.h5");
+  H5File b = open_file_read(root + "/split/results.h5");
+  for (const char* path : {"/time", "/tanks/tank/force", "/tanks/tank/moment", "/tanks/tank/volume",
+                           "/tanks/tank/probes/wall_left", "/tanks/tank/snapshots/3/fraction"}) {
+    INFO(path);
+    std::vector<hsize_t> sa, sb;
+    const auto va = read_dataset(a.get(), path, sa);
+    const auto vb = read_dataset(b.get(), path, sb);
+    CHECK(sa == sb);
+    CHECK(va == vb);
+  }
+  CHECK_FALSE(exists(b.get(), "/tanks/tank/snapshots/5"));
+  // Nothing left to resume.
+  CHECK(run(tank + " --out " + root + "/split" + sets + " --resume").code == 2);
+  std::system(("rm -rf " + root).c_str());
 }
