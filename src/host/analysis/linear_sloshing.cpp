@@ -1,6 +1,7 @@
 #include "host/analysis/linear_sloshing.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace shipslosh::analysis {
 
@@ -20,6 +21,54 @@ double forced_sway_elevation(double y, double t, double a, double sigma, double 
     zeta += amp * (std::sin(sigma * t) - (sigma / w) * std::sin(w * t)) * std::sin(k * y);
   }
   return zeta;
+}
+
+double forced_sway_force(double t, double a, double sigma, double l, double h, double g, double rho,
+                         int modes) {
+  const double eta1_dd = -a * sigma * sigma * std::sin(sigma * t);
+  double sloshing = 0;
+  for (int n = 1; n <= modes; ++n) {
+    const double k = (2 * n - 1) * M_PI / l;
+    const double w2 = g * k * std::tanh(k * h), w = std::sqrt(w2);
+    const double c = 4 * ((n % 2) ? 1.0 : -1.0) / (l * k * k);
+    // zeta_n'' + w2 zeta_n = -(w2/g) c eta1'' = F sin(sigma t), from rest.
+    const double F = (w2 / g) * c * a * sigma * sigma;
+    const double zeta = F / (w2 - sigma * sigma) * (std::sin(sigma * t) - (sigma / w) * std::sin(w * t));
+    const double zeta_dd = F * std::sin(sigma * t) - w2 * zeta;
+    sloshing += c * zeta_dd / (2 * h);
+  }
+  return -rho * l * h * (eta1_dd + sloshing);
+}
+
+double torsion_constant(double a, double b) {
+  if (a < b) std::swap(a, b);
+  double sum = 0;
+  for (int n = 1; n < 200; n += 2) sum += std::tanh(n * M_PI * a / (2 * b)) / std::pow(n, 5);
+  return a * b * b * b * (1.0 / 3 - 64 / std::pow(M_PI, 5) * (b / a) * sum);
+}
+
+double stokes_joukowski_inertia(double l, double h, double rho) {
+  const double polar = l * h * (l * l + h * h) / 12;
+  return rho * (polar - torsion_constant(l, h)) + rho * l * h * 0.25 * h * h;
+}
+
+double forced_roll_moment(double t, double theta0, double sigma, double l, double h, double g,
+                          double rho, int modes) {
+  const double theta = theta0 * std::sin(sigma * t), theta_dd = -sigma * sigma * theta;
+  const double mass = rho * l * h;
+  double moment = -stokes_joukowski_inertia(l, h, rho) * theta_dd - mass * g * 0.5 * h * theta;
+  for (int n = 1; n <= modes; ++n) {
+    const double k = (2 * n - 1) * M_PI / l;
+    const double w2 = g * k * std::tanh(k * h), w = std::sqrt(w2);
+    const double c = 4 * ((n % 2) ? 1.0 : -1.0) / (l * k * k);
+    const double S = (2 / k) * std::tanh(0.5 * k * h);
+    // zeta'' + w2 zeta = F sin(sigma t), F = -(w2/g) c theta0 (g - S sigma^2), from rest.
+    const double F = -(w2 / g) * c * theta0 * (g - S * sigma * sigma);
+    const double zeta = F / (w2 - sigma * sigma) * (std::sin(sigma * t) - (sigma / w) * std::sin(w * t));
+    const double zeta_dd = F * std::sin(sigma * t) - w2 * zeta;
+    moment -= 0.5 * rho * l * c * (S * zeta_dd + g * zeta);
+  }
+  return moment;
 }
 
 }  // namespace shipslosh::analysis

@@ -14,4 +14,26 @@ double natural_frequency(int n, double l, double h, double g);
 double forced_sway_elevation(double y, double t, double a, double sigma, double l, double h,
                              double g, int modes = 60);
 
+// Horizontal force per unit length on the tank for the same sway from rest: the centroid of the
+// linear elevation is y_G = sum c_n zeta_n / (2h), so F = -m (eta1'' + sum c_n zeta_n'' / (2h)),
+// m = rho l h (the force identity of a vertical-walled tank).
+double forced_sway_force(double t, double a, double sigma, double l, double h, double g, double rho,
+                         int modes = 60);
+
+// Saint-Venant torsion constant of an a x b rectangle (per unit length): the series of
+// Timoshenko & Goodier, J = a b^3 [1/3 - (64/pi^5)(b/a) sum_{n odd} tanh(n pi a / 2b) / n^5], a >= b.
+double torsion_constant(double a, double b);
+
+// Inertia, per unit length, of the liquid of a l x h rectangular section under a rigid lid for
+// rotation about O, the centre of its top (Stokes-Joukowski problem): the Zhukovsky inertia about
+// the centroid rho (I_p - J_t) plus the rigid translation of the centroid, m (h/2)^2.
+double stokes_joukowski_inertia(double l, double h, double rho);
+
+// Roll moment about O per unit length for theta = theta0 sin(sigma t) about O, from rest with the
+// co-moving start (REFERENCES.md section 1, modal form):
+//   zeta_n'' + w_n^2 zeta_n = -(w_n^2/g) c_n [g theta + S_n theta''],  S_n = (2/k_n) tanh(k_n h/2),
+//   M_O = -J_SJ theta'' - m g (h/2) theta - (rho l / 2) sum c_n [S_n zeta_n'' + g zeta_n].
+double forced_roll_moment(double t, double theta0, double sigma, double l, double h, double g,
+                          double rho, int modes = 60);
+
 }  // namespace shipslosh::analysis

@@ -21,7 +21,8 @@ struct DecayResult {
 
 // Starts from the mode shape h + A cos(k_1 (y + l/2)) at rest and measures the mean period of
 // the mode-1 amplitude from its upward zero crossings (linearly interpolated) over `periods`.
-DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, double height, int periods) {
+DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, double height,
+                       int periods) {
   const double g = 9.81, k1 = M_PI / l;
   const double omega1 = std::sqrt(g * k1 * std::tanh(k1 * h)), period1 = 2 * M_PI / omega1;
   const GridShape grid{1, 1, ny, nz, 0.1, l, height};
@@ -49,7 +50,7 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
     weight[j - 1] = (std::sin(k1 * y1) - std::sin(k1 * y0)) / k1;
   }
   solver.set_probes(probes, {});
-  auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
+  auto still = [](double, std::vector<TankKinematics> &out) { out.assign(1, TankKinematics{}); };
   const double dt_out = period1 / 200;
   std::vector<double> wave, pressure;
   double previous = amplitude, t = 0;
@@ -59,28 +60,31 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
     t += dt_out;
     solver.read_probes(wave, pressure);
     double eta = 0;
-    for (int j = 0; j < ny; ++j) eta += weight[j] * (wave[j] - h);
-    if (previous < 0 && eta >= 0) ups.push_back(t - dt_out * eta / (eta - previous));
+    for (int j = 0; j < ny; ++j)
+      eta += weight[j] * (wave[j] - h);
+    if (previous < 0 && eta >= 0)
+      ups.push_back(t - dt_out * eta / (eta - previous));
     previous = eta;
   }
   DecayResult r;
   r.crossings = int(ups.size());
-  if (ups.size() >= 2) r.period = (ups.back() - ups.front()) / (ups.size() - 1);
+  if (ups.size() >= 2)
+    r.period = (ups.back() - ups.front()) / (ups.size() - 1);
   r.relative_error = r.period / period1 - 1;
   return r;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][validation]") {
   struct Setup {
-    const char* label;
+    const char *label;
     double h, amplitude, height;
     int ny, nz;
   };
   // Amplitudes keep the nonlinear frequency shift (Tadjbakhsh & Keller 1960) below 2e-4.
   std::vector<double> errors;
-  for (const Setup& s : {Setup{"h/l = 0.5, 40x40", 0.5, 0.005, 1.0, 40, 40},
+  for (const Setup &s : {Setup{"h/l = 0.5, 40x40", 0.5, 0.005, 1.0, 40, 40},
                          Setup{"h/l = 0.5, 80x80", 0.5, 0.005, 1.0, 80, 80},
                          Setup{"h/l = 0.1, 80x16", 0.1, 0.001, 0.2, 80, 16},
                          Setup{"h/l = 0.1, 160x32", 0.1, 0.001, 0.2, 160, 32}}) {
@@ -97,59 +101,66 @@ TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][
 }
 
 TEST_CASE("a full-height baffle makes two independent tanks", "[slosh][validation][members]") {
-  // Baffle normal to y at l/3 from the left wall: the left compartment (breadth l/3) sloshes in
-  // its own first mode, omega^2 = g (3 pi / l) tanh(3 pi h / l); the right one stays at rest.
-  const double l = 1.0, h = 0.3, g = 9.81, A = 0.003;
-  const int ny = 60, nz = 40, wall = ny / 3;
-  const GridShape grid{1, 1, ny, nz, 0.1, l, 0.6};
-  const double lc = l / 3, kc = M_PI / lc, omega = std::sqrt(g * kc * std::tanh(kc * h));
-  const double period = 2 * M_PI / omega;
-  PressureSolverSettings ps;
-  TimeStepSettings ts;
-  ts.max_dt = period / 400;
-  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
-  FacePatch baffle;
-  baffle.axis = 1;
-  baffle.face = wall;
-  baffle.lo = {1, 1, 1};
-  baffle.hi = {1, ny, nz};
-  solver.set_face_patches({baffle});
-  std::vector<double> columns(ny, h);
-  std::vector<ProbeCell> probes;
-  std::vector<double> weight(ny, 0.0);
-  for (int j = 1; j <= ny; ++j) {
-    probes.push_back({0, 1, j, 1});
-    if (j > wall) continue;
-    const double y0 = grid.yf(j - 1) + 0.5 * l, y1 = grid.yf(j) + 0.5 * l;
-    weight[j - 1] = (std::sin(kc * y1) - std::sin(kc * y0)) / kc;
-    columns[j - 1] = h + A * weight[j - 1] / (y1 - y0);
-  }
-  std::vector<TankKinematics> kin(1);
-  solver.fill_columns(columns, kin);
-  solver.set_probes(probes, {});
-  auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
-  const double dt_out = period / 200;
-  std::vector<double> wave, pressure, ups;
-  double previous = 1, t = 0, right_max = 0;
-  while (t < 3.3 * period) {
-    solver.advance(t, dt_out, still);
-    t += dt_out;
-    solver.read_probes(wave, pressure);
-    double a1 = 0;
-    for (int j = 0; j < ny; ++j) {
-      a1 += weight[j] * (wave[j] - h);
-      if (j >= wall) right_max = std::max(right_max, std::abs(wave[j] - h));
+  // Baffle normal to y at mid-length (issue 3, check 9) and at l/3: the left compartment sloshes
+  // in its own first mode, omega^2 = g (pi / l_c) tanh(pi h / l_c); the right one stays at rest.
+  for (const int parts : {2, 3}) {
+    const double l = 1.0, h = 0.3, g = 9.81, A = 0.003;
+    const int ny = 60, nz = 40, wall = ny / parts;
+    const GridShape grid{1, 1, ny, nz, 0.1, l, 0.6};
+    const double lc = l / parts, kc = M_PI / lc, omega = std::sqrt(g * kc * std::tanh(kc * h));
+    const double period = 2 * M_PI / omega;
+    PressureSolverSettings ps;
+    TimeStepSettings ts;
+    ts.max_dt = period / 400;
+    SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+    FacePatch baffle;
+    baffle.axis = 1;
+    baffle.face = wall;
+    baffle.lo = {1, 1, 1};
+    baffle.hi = {1, ny, nz};
+    solver.set_face_patches({baffle});
+    std::vector<double> columns(ny, h);
+    std::vector<ProbeCell> probes;
+    std::vector<double> weight(ny, 0.0);
+    for (int j = 1; j <= ny; ++j) {
+      probes.push_back({0, 1, j, 1});
+      if (j > wall)
+        continue;
+      const double y0 = grid.yf(j - 1) + 0.5 * l, y1 = grid.yf(j) + 0.5 * l;
+      weight[j - 1] = (std::sin(kc * y1) - std::sin(kc * y0)) / kc;
+      columns[j - 1] = h + A * weight[j - 1] / (y1 - y0);
     }
-    if (previous < 0 && a1 >= 0) ups.push_back(t - dt_out * a1 / (a1 - previous));
-    previous = a1;
+    std::vector<TankKinematics> kin(1);
+    solver.fill_columns(columns, kin);
+    solver.set_probes(probes, {});
+    auto still = [](double, std::vector<TankKinematics> &out) { out.assign(1, TankKinematics{}); };
+    const double dt_out = period / 200;
+    std::vector<double> wave, pressure, ups;
+    double previous = 1, t = 0, right_max = 0;
+    while (t < 3.3 * period) {
+      solver.advance(t, dt_out, still);
+      t += dt_out;
+      solver.read_probes(wave, pressure);
+      double a1 = 0;
+      for (int j = 0; j < ny; ++j) {
+        a1 += weight[j] * (wave[j] - h);
+        if (j >= wall)
+          right_max = std::max(right_max, std::abs(wave[j] - h));
+      }
+      if (previous < 0 && a1 >= 0)
+        ups.push_back(t - dt_out * a1 / (a1 - previous));
+      previous = a1;
+    }
+    REQUIRE(ups.size() >= 2);
+    const double measured = (ups.back() - ups.front()) / (ups.size() - 1);
+    INFO("compartment period error " << 100 * (measured / period - 1) << " %, right side max |eta| "
+                                     << right_max << " m");
+    std::printf("baffle at l/%d: compartment period error %+.3f %%, other side max |eta| %.1e m\n",
+                parts, 100 * (measured / period - 1), right_max);
+    CHECK(std::abs(measured / period - 1) < 0.01);
+    // Nothing crosses the baffle, so the right compartment stays at rest, up to what the pressure
+    // tolerance leaves: dt div u <= 1e-10 per step moves a column by ~1e-10 dz per step, about
+    // 2e-9 m over the ~1000 steps here (measured 3e-10 m).
+    CHECK(right_max < 1e-8);
   }
-  REQUIRE(ups.size() >= 2);
-  const double measured = (ups.back() - ups.front()) / (ups.size() - 1);
-  INFO("compartment period error " << 100 * (measured / period - 1) << " %, right side max |eta| "
-                                   << right_max << " m");
-  CHECK(std::abs(measured / period - 1) < 0.01);
-  // Nothing crosses the baffle, so the right compartment stays at rest, up to what the pressure
-  // tolerance leaves: dt div u <= 1e-10 per step moves a column by ~1e-10 dz per step, about
-  // 2e-9 m over the ~1000 steps here (measured 3e-10 m).
-  CHECK(right_max < 1e-8);
 }
