@@ -50,7 +50,7 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
     weight[j - 1] = (std::sin(k1 * y1) - std::sin(k1 * y0)) / k1;
   }
   solver.set_probes(probes, {});
-  auto still = [](double, std::vector<TankKinematics> &out) { out.assign(1, TankKinematics{}); };
+  auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
   const double dt_out = period1 / 200;
   std::vector<double> wave, pressure;
   double previous = amplitude, t = 0;
@@ -78,13 +78,13 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
 
 TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][validation]") {
   struct Setup {
-    const char *label;
+    const char* label;
     double h, amplitude, height;
     int ny, nz;
   };
   // Amplitudes keep the nonlinear frequency shift (Tadjbakhsh & Keller 1960) below 2e-4.
   std::vector<double> errors;
-  for (const Setup &s : {Setup{"h/l = 0.5, 40x40", 0.5, 0.005, 1.0, 40, 40},
+  for (const Setup& s : {Setup{"h/l = 0.5, 40x40", 0.5, 0.005, 1.0, 40, 40},
                          Setup{"h/l = 0.5, 80x80", 0.5, 0.005, 1.0, 80, 80},
                          Setup{"h/l = 0.1, 80x16", 0.1, 0.001, 0.2, 80, 16},
                          Setup{"h/l = 0.1, 160x32", 0.1, 0.001, 0.2, 160, 32}}) {
@@ -133,7 +133,7 @@ TEST_CASE("a full-height baffle makes two independent tanks", "[slosh][validatio
     std::vector<TankKinematics> kin(1);
     solver.fill_columns(columns, kin);
     solver.set_probes(probes, {});
-    auto still = [](double, std::vector<TankKinematics> &out) { out.assign(1, TankKinematics{}); };
+    auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
     const double dt_out = period / 200;
     std::vector<double> wave, pressure, ups;
     double previous = 1, t = 0, right_max = 0;
