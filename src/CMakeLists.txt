@@ -14,6 +14,8 @@ configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/ve
 add_library(shipslosh_host
   host/analysis/linear_sloshing.cpp
   host/case/yaml_reader.cpp
+  host/hydro/hydrostatics.cpp
+  host/mesh/panel_mesh.cpp
   host/case/tank_case.cpp
   host/io/hdf5.cpp
   host/io/recorder.cpp

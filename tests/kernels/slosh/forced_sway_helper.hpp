@@ -16,7 +16,7 @@ struct SwayErrors {
   double identity = 0;  // largest |F + m (eta1'' + y_G'')| over the largest |F|
 };
 
-inline SwayErrors forced_sway_errors(int ny, int nz) {
+inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
   using namespace shipslosh::slosh;
 
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, a = 0.005;
@@ -26,7 +26,7 @@ inline SwayErrors forced_sway_errors(int ny, int nz) {
   PressureSolverSettings ps;
   ps.tolerance = 1e-10;
   TimeStepSettings ts;
-  ts.max_dt = 0.005;
+  ts.max_dt = max_dt;
   SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
   auto at = [&](double t, std::vector<TankKinematics>& out) {
     out.assign(1, TankKinematics{});

@@ -10,9 +10,11 @@
 TEST_CASE("forced sway converges under grid refinement", "[slosh][slow]") {
   double previous = 0;
   for (const auto& [ny, nz] : {std::pair{50, 30}, std::pair{100, 60}, std::pair{200, 120}}) {
-    const auto e = shipslosh::testing::forced_sway_errors(ny, nz);
-    std::printf("forced sway %dx%d: elevation %.2f %%, force %.2f %%, identity %.2f %%\n", ny, nz,
-                100 * e.elevation, 100 * e.force, 100 * e.identity);
+    // The time step shrinks with the cells, so that space and time are refined together.
+    const double max_dt = 0.005 * 100.0 / ny;
+    const auto e = shipslosh::testing::forced_sway_errors(ny, nz, max_dt);
+    std::printf("forced sway %dx%d, dt <= %.4f s: elevation %.2f %%, force %.2f %%, identity %.2f %%\n",
+                ny, nz, max_dt, 100 * e.elevation, 100 * e.force, 100 * e.identity);
     if (previous > 0) CHECK(e.elevation < previous);
     previous = e.elevation;
   }

@@ -1,0 +1,80 @@
+// Panel meshes of a hull's wetted surface: flat quadrilaterals and triangles, normals out of the
+// body into the fluid, the calm waterline at z = 0 (DESIGN.md, "Hull hydrodynamics").
+// Depends on nothing else in shipslosh.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace shipslosh::mesh {
+
+using Point = std::array<double, 3>;
+
+// A panel's vertices (indices into PanelMesh::vertices), counter-clockwise seen from the fluid;
+// a triangle repeats its last vertex (v[3] == v[2]).
+using Panel = std::array<int, 4>;
+
+struct PanelMesh {
+  std::vector<Point> vertices;
+  std::vector<Panel> panels;
+  bool symmetric_y = false;  // only y >= 0 is meshed; the y < 0 half is its mirror image
+  bool symmetric_x = false;  // only x >= 0 is meshed; likewise
+
+  std::size_t size() const { return panels.size(); }
+};
+
+// Geometry of one flat panel.
+struct PanelGeometry {
+  Point centroid{};
+  Point normal{};  // unit, out of the body
+  double area = 0;
+};
+
+PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t panel);
+
+// An unusable mesh: says which panel (or line of the file) and why.
+class MeshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Generators (full bodies, no symmetry; `symmetrize` below keeps one half or quarter).
+// Box of length L (x), breadth B (y) and draft T, centred on the origin in x and y.
+PanelMesh box(double L, double B, double T, int nx, int ny, int nz);
+// Vertical circular cylinder of radius R and draft T: n_theta panels round, n_z down the side,
+// n_r rings on the bottom (the centre ring of triangles).
+PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r);
+// Floating hemisphere of radius R (the lower half of a sphere centred on the waterline).
+PanelMesh hemisphere(double R, int n_theta, int n_phi);
+// Keeps the panels with y >= 0 (and x >= 0 when `also_x`), marking the symmetry; the mesh must be
+// symmetric and have panel edges on the symmetry planes.
+PanelMesh symmetrize(const PanelMesh& full, bool also_x);
+
+// Readers and a writer. WAMIT .gdf (ULEN GRAV / ISX ISY / NPAN / 4 vertices per panel) and
+// Nemoh .dat (nodes, then panels, each list ended by a zero line); STL, ASCII or binary.
+PanelMesh read_gdf(const std::string& path);
+void write_gdf(const PanelMesh& mesh, const std::string& path);
+PanelMesh read_nemoh(const std::string& path);
+PanelMesh read_stl(const std::string& path);
+// By file extension (.gdf, .dat, .stl).
+PanelMesh read_mesh(const std::string& path);
+
+// What a check found, for the summary printed after reading.
+struct MeshReport {
+  std::size_t panels = 0, triangles = 0;
+  std::size_t above_waterline = 0;   // panels with a vertex above z = tolerance
+  std::size_t degenerate = 0;        // area below tolerance^2
+  bool normals_inward = false;       // the enclosed volume came out negative
+  double wetted_area = 0;
+  std::string summary() const;
+};
+
+// Checks a wetted-surface mesh. Throws MeshError for degenerate panels, panels above the
+// waterline (unless `clip_above` removes them) and inward normals (unless `fix_normals` flips
+// them); returns what it found and, through `mesh`, the repaired mesh.
+MeshReport check_mesh(PanelMesh& mesh, bool clip_above = false, bool fix_normals = false,
+                      double tolerance = 1e-9);
+
+}  // namespace shipslosh::mesh
