@@ -1,6 +1,7 @@
 # Kernels: the only sources that launch Kokkos work (DESIGN.md: no I/O, YAML or Eigen here).
 add_library(shipslosh_kernels
   kernels/common/stream.cpp
+  kernels/panel/rankine.cpp
   kernels/slosh/solver.cpp)
 target_include_directories(shipslosh_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shipslosh_kernels PUBLIC Kokkos::kokkos PRIVATE shipslosh_warnings)
@@ -15,6 +16,7 @@ add_library(shipslosh_host
   host/analysis/linear_sloshing.cpp
   host/case/yaml_reader.cpp
   host/hydro/hydrostatics.cpp
+  host/hydro/rankine_solver.cpp
   host/mesh/panel_mesh.cpp
   host/case/tank_case.cpp
   host/io/hdf5.cpp

@@ -132,6 +132,32 @@ PanelMesh hemisphere(double R, int n_theta, int n_phi) {
   return m;
 }
 
+PanelMesh sphere(double R, int m) {
+  // Cubed sphere: each face of the cube split by equal angles and projected radially, so the
+  // panels are near-square everywhere and there are no poles.
+  PanelMesh out;
+  const double q = 0.25 * M_PI;
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2;
+    const double sign = face % 2 ? -1.0 : 1.0;
+    auto point = [&](int i, int j) {
+      const double a = std::tan(-q + 2 * q * i / m), b = std::tan(-q + 2 * q * j / m);
+      Point c{};
+      c[axis] = sign;
+      c[(axis + 1) % 3] = a;
+      c[(axis + 2) % 3] = b;
+      return scale(R / norm(c), c);
+    };
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        std::vector<Point> pts{point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)};
+        const Point centre = scale(0.25, add(add(pts[0], pts[1]), add(pts[2], pts[3])));
+        add_oriented(out, pts, centre);
+      }
+  }
+  return out;
+}
+
 PanelMesh symmetrize(const PanelMesh& full, bool also_x) {
   PanelMesh half;
   half.symmetric_y = true;

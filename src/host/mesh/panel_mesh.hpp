@@ -48,6 +48,10 @@ PanelMesh box(double L, double B, double T, int nx, int ny, int nz);
 PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r);
 // Floating hemisphere of radius R (the lower half of a sphere centred on the waterline).
 PanelMesh hemisphere(double R, int n_theta, int n_phi);
+// Sphere of radius R centred on the origin (for problems without a free surface): a cubed
+// sphere of 6 m^2 near-square panels (the quads are not exactly planar; the panel method uses
+// their mean plane).
+PanelMesh sphere(double R, int m);
 // Keeps the panels with y >= 0 (and x >= 0 when `also_x`), marking the symmetry; the mesh must be
 // symmetric and have panel edges on the symmetry planes.
 PanelMesh symmetrize(const PanelMesh& full, bool also_x);

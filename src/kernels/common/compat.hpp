@@ -10,13 +10,17 @@ namespace shipslosh {
 
 namespace kmath {
 #if KOKKOS_VERSION >= 30700
+using Kokkos::atan2;
 using Kokkos::cos;
+using Kokkos::log;
 using Kokkos::isfinite;
 using Kokkos::sin;
 using Kokkos::sqrt;
 using Kokkos::tanh;
 #else
+using Kokkos::Experimental::atan2;
 using Kokkos::Experimental::cos;
+using Kokkos::Experimental::log;
 using Kokkos::Experimental::isfinite;
 using Kokkos::Experimental::sin;
 using Kokkos::Experimental::sqrt;

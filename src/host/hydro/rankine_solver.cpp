@@ -1,0 +1,86 @@
+#include "host/hydro/rankine_solver.hpp"
+
+#include "host/hydro/hydrostatics.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shipslosh::hydro {
+
+panel::PanelSet<MemSpace> make_panel_set(const mesh::PanelMesh& input) {
+  const mesh::PanelMesh m = unfold(input);
+  const int n = int(m.panels.size());
+  panel::PanelSet<MemSpace> p;
+  p.vertices = decltype(p.vertices)("panel::vertices", n);
+  p.centroid = decltype(p.centroid)("panel::centroid", n);
+  p.normal = decltype(p.normal)("panel::normal", n);
+  p.area = decltype(p.area)("panel::area", n);
+  p.size = decltype(p.size)("panel::size", n);
+  auto v = Kokkos::create_mirror_view(p.vertices);
+  auto c = Kokkos::create_mirror_view(p.centroid);
+  auto nn = Kokkos::create_mirror_view(p.normal);
+  auto a = Kokkos::create_mirror_view(p.area);
+  auto s = Kokkos::create_mirror_view(p.size);
+  for (int i = 0; i < n; ++i) {
+    const auto g = mesh::panel_geometry(m, i);
+    double largest = 0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& x = m.vertices[m.panels[i][k]];
+      double d2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        v(i, k, d) = x[d];
+        d2 += (x[d] - g.centroid[d]) * (x[d] - g.centroid[d]);
+      }
+      largest = std::max(largest, std::sqrt(d2));
+    }
+    for (int d = 0; d < 3; ++d) {
+      c(i, d) = g.centroid[d];
+      nn(i, d) = g.normal[d];
+    }
+    a(i) = g.area;
+    s(i) = largest;
+  }
+  Kokkos::deep_copy(p.vertices, v);
+  Kokkos::deep_copy(p.centroid, c);
+  Kokkos::deep_copy(p.normal, nn);
+  Kokkos::deep_copy(p.area, a);
+  Kokkos::deep_copy(p.size, s);
+  return p;
+}
+
+Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho) {
+  const auto panels = make_panel_set(mesh);
+  const int n = panels.count();
+  panel::DenseMatrix<MemSpace> S("panel::S", n, n), D("panel::D", n, n);
+  panel::assemble_rankine_matrices(panels, S, D);
+  auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
+  auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
+  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.centroid);
+  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.normal);
+  auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
+  const Eigen::Map<const Eigen::MatrixXd> Sm(Sh.data(), n, n), Dm(Dh.data(), n, n);
+  // Green's identity at the centroids, fluid outside, n out of the body:
+  // 2 pi phi - sum_j D_ij phi_j = -sum_j S_ij (dphi/dn)_j.
+  const Eigen::MatrixXd lhs = 2 * M_PI * Eigen::MatrixXd::Identity(n, n) - Dm;
+  // Generalised normals of the six rigid modes: n and (x - 0) x n.
+  Eigen::MatrixXd modes(n, 6);
+  for (int i = 0; i < n; ++i) {
+    const double x = c(i, 0), y = c(i, 1), z = c(i, 2);
+    const double nx = nn(i, 0), ny = nn(i, 1), nz = nn(i, 2);
+    modes.row(i) << nx, ny, nz, y * nz - z * ny, z * nx - x * nz, x * ny - y * nx;
+  }
+  const Eigen::MatrixXd phi = lhs.partialPivLu().solve(-Sm * modes);
+  // A_kl = -rho int phi_l n_k dS (the force on the body is -int p n dS, p = -rho dphi/dt).
+  Eigen::Matrix<double, 6, 6> A;
+  for (int k = 0; k < 6; ++k)
+    for (int l = 0; l < 6; ++l) {
+      double sum = 0;
+      for (int i = 0; i < n; ++i) sum += phi(i, l) * modes(i, k) * area(i);
+      A(k, l) = -rho * sum;
+    }
+  return A;
+}
+
+}  // namespace shipslosh::hydro
