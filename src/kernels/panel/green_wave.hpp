@@ -1,0 +1,110 @@
+// The wave part of the deep-water free-surface Green function (time dependence e^{-i omega t}):
+//   G = 1/r + 1/r1 + 2K F(X, Y) + 2 pi i K e^Y J0(X),   X = K R, Y = K (z + zeta) <= 0,
+//   F(X, Y) = PV int_0^inf e^{tY} J0(tX) / (t - 1) dt,
+// with K = omega^2 / g, R the horizontal distance and r1 the distance to the image point.
+// Writing J0(tX) = (1/pi) int_0^pi e^{i t X cos(theta)} d theta turns the principal-value
+// integral into the exponential integral (Delhommeau's route; Capytaine's too):
+//   F = (1/pi) int_0^pi Re[e^z (E1(z) + i pi sign(Im z))] d theta,  z = Y + i X cos(theta),
+//   dF/dY = (1/pi) int Re[e^z E1(z) - 1/z] d theta,  dF/dX = (1/pi) int Re[i cos(theta) (e^z E1(z) - 1/z)],
+// smooth in theta for Y < 0, integrated by Gauss-Legendre. E1 by its series near the origin and
+// along the negative real axis, by the continued fraction elsewhere.
+#pragma once
+
+#include "kernels/common/compat.hpp"
+#include "kernels/common/types.hpp"
+
+namespace shipslosh::panel {
+
+struct Complex {
+  Real re = 0, im = 0;
+};
+KOKKOS_INLINE_FUNCTION Complex operator+(Complex a, Complex b) { return {a.re + b.re, a.im + b.im}; }
+KOKKOS_INLINE_FUNCTION Complex operator-(Complex a, Complex b) { return {a.re - b.re, a.im - b.im}; }
+KOKKOS_INLINE_FUNCTION Complex operator*(Complex a, Complex b) {
+  return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+}
+KOKKOS_INLINE_FUNCTION Complex operator/(Complex a, Complex b) {
+  const Real d = b.re * b.re + b.im * b.im;
+  return {(a.re * b.re + a.im * b.im) / d, (a.im * b.re - a.re * b.im) / d};
+}
+KOKKOS_INLINE_FUNCTION Complex cexp(Complex z) {
+  const Real m = Kokkos::Experimental::exp(z.re);
+  return {m * kmath::cos(z.im), m * kmath::sin(z.im)};
+}
+KOKKOS_INLINE_FUNCTION Complex clog(Complex z) {
+  return {Real(0.5) * kmath::log(z.re * z.re + z.im * z.im), kmath::atan2(z.im, z.re)};
+}
+
+// Exponential integral E1(z), principal branch (cut along the negative real axis).
+KOKKOS_INLINE_FUNCTION Complex expint_e1(Complex z) {
+  const Real modulus = kmath::sqrt(z.re * z.re + z.im * z.im);
+  if (modulus + z.re < Real(15)) {
+    // E1(z) = -gamma - log z - sum_{k>=1} (-z)^k / (k k!): no cancellation while |z| + Re z is
+    // moderate (on the negative real axis E1 is as large as the terms).
+    const Real euler_gamma = 0.57721566490153286061;
+    Complex term{1, 0}, sum{0, 0};
+    for (int k = 1; k < 200; ++k) {
+      term = term * Complex{-z.re / k, -z.im / k};
+      const Complex add = Complex{term.re / k, term.im / k};
+      sum = sum + add;
+      if (kmath::abs(add.re) + kmath::abs(add.im) <= Real(1e-17) * (kmath::abs(sum.re) + kmath::abs(sum.im)))
+        break;
+    }
+    const Complex lz = clog(z);
+    return Complex{-euler_gamma - lz.re - sum.re, -lz.im - sum.im};
+  }
+  // Modified Lentz evaluation of E1(z) = e^{-z} / (z + 1 - 1/(z + 3 - 4/(z + 5 - ...))).
+  const Real tiny = 1e-300;
+  Complex b{z.re + 1, z.im};
+  Complex c{1 / tiny, 0};
+  Complex d = Complex{1, 0} / b;
+  Complex h = d;
+  for (int i = 1; i < 500; ++i) {
+    const Real an = -Real(i) * i;
+    b = Complex{b.re + 2, b.im};
+    d = Complex{1, 0} / (Complex{an * d.re + b.re, an * d.im + b.im});
+    c = b + Complex{an, 0} / c;
+    const Complex del = c * d;
+    h = h * del;
+    if (kmath::abs(del.re - 1) + kmath::abs(del.im) < Real(1e-16)) break;
+  }
+  return h * cexp(Complex{-z.re, -z.im});
+}
+
+struct WaveIntegral {
+  Real F = 0, dF_dX = 0, dF_dY = 0;
+};
+
+// F(X, Y) and its derivatives by an n-point Gauss-Legendre rule (nodes and weights on [-1, 1]),
+// Y < 0. The integrands are symmetric about theta = pi/2 (z -> conj(z)), so only [0, pi/2] is
+// integrated, mapped by theta = (pi/2)(1 - u^2): the nodes crowd towards pi/2, where |z| is
+// smallest and E1's logarithm makes the integrand steep when |Y| is small.
+KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral(Real X, Real Y, const Real* nodes,
+                                                  const Real* weights, int n) {
+  WaveIntegral w;
+  const Real half_pi = Real(0.5) * pi;
+  for (int q = 0; q < n; ++q) {
+    const Real u = Real(0.5) * (nodes[q] + 1);
+    const Real theta = half_pi * (1 - u * u);
+    const Real jacobian = pi * u * Real(0.5);  // d theta = pi u du, du = ds / 2
+    const Real c = kmath::cos(theta);
+    const Complex z{Y, X * c};
+    // The principal value at t = 1 adds i pi sign(Im z) to E1 (half the residue, on the side
+    // the straight path passes the pole); this also continues E1 smoothly across its cut.
+    Complex e1 = expint_e1(z);
+    if (z.im > 0) e1.im += pi;
+    if (z.im < 0) e1.im -= pi;
+    const Complex ez_e1 = cexp(z) * e1;
+    const Complex deriv = ez_e1 - Complex{1, 0} / z;
+    const Real wq = weights[q] * jacobian * 2 / pi;  // both halves, and the 1/pi in front
+    w.F += wq * ez_e1.re;
+    w.dF_dY += wq * deriv.re;
+    w.dF_dX += wq * (-c * deriv.im);  // Re[i c (a + i b)] = -c b
+  }
+  // On the vertical axis z is on E1's branch cut for every theta, with the side set by the sign
+  // of a zero; the derivative is zero there by symmetry.
+  if (X == Real(0)) w.dF_dX = 0;
+  return w;
+}
+
+}  // namespace shipslosh::panel
