@@ -16,6 +16,7 @@ add_library(shipslosh_host
   host/analysis/linear_sloshing.cpp
   host/case/yaml_reader.cpp
   host/hydro/hydrostatics.cpp
+  host/hydro/radiation.cpp
   host/hydro/rankine_solver.cpp
   host/mesh/panel_mesh.cpp
   host/case/tank_case.cpp

@@ -158,6 +158,23 @@ PanelMesh sphere(double R, int m) {
   return out;
 }
 
+PanelMesh cubed_hemisphere(double R, int m) {
+  if (m % 2) throw MeshError("cubed_hemisphere: m must be even");
+  const PanelMesh full = sphere(R, m);
+  PanelMesh half;
+  for (std::size_t n = 0; n < full.panels.size(); ++n) {
+    if (panel_geometry(full, n).centroid[2] >= 0) continue;
+    Panel q;
+    for (int k = 0; k < 4; ++k) {
+      Point v = full.vertices[full.panels[n][k]];
+      if (std::abs(v[2]) < 1e-12 * R) v[2] = 0;  // exactly on the waterline
+      q[k] = add_vertex(half, v);
+    }
+    half.panels.push_back(q);
+  }
+  return half;
+}
+
 PanelMesh symmetrize(const PanelMesh& full, bool also_x) {
   PanelMesh half;
   half.symmetric_y = true;

@@ -52,6 +52,9 @@ PanelMesh hemisphere(double R, int n_theta, int n_phi);
 // sphere of 6 m^2 near-square panels (the quads are not exactly planar; the panel method uses
 // their mean plane).
 PanelMesh sphere(double R, int m);
+// The lower half of that cubed sphere (m even, so that panel edges lie on the waterline): a
+// floating hemisphere of 3 m^2 panels without a pole.
+PanelMesh cubed_hemisphere(double R, int m);
 // Keeps the panels with y >= 0 (and x >= 0 when `also_x`), marking the symmetry; the mesh must be
 // symmetric and have panel edges on the symmetry planes.
 PanelMesh symmetrize(const PanelMesh& full, bool also_x);

@@ -12,6 +12,7 @@ namespace kmath {
 #if KOKKOS_VERSION >= 30700
 using Kokkos::atan2;
 using Kokkos::cos;
+using Kokkos::exp;
 using Kokkos::log;
 using Kokkos::isfinite;
 using Kokkos::sin;
@@ -20,6 +21,7 @@ using Kokkos::tanh;
 #else
 using Kokkos::Experimental::atan2;
 using Kokkos::Experimental::cos;
+using Kokkos::Experimental::exp;
 using Kokkos::Experimental::log;
 using Kokkos::Experimental::isfinite;
 using Kokkos::Experimental::sin;

@@ -28,7 +28,7 @@ KOKKOS_INLINE_FUNCTION Complex operator/(Complex a, Complex b) {
   return {(a.re * b.re + a.im * b.im) / d, (a.im * b.re - a.re * b.im) / d};
 }
 KOKKOS_INLINE_FUNCTION Complex cexp(Complex z) {
-  const Real m = Kokkos::Experimental::exp(z.re);
+  const Real m = kmath::exp(z.re);
   return {m * kmath::cos(z.im), m * kmath::sin(z.im)};
 }
 KOKKOS_INLINE_FUNCTION Complex clog(Complex z) {

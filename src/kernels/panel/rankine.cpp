@@ -8,4 +8,11 @@ void assemble_rankine_matrices(const PanelSet<MemSpace>& panels, const DenseMatr
   assemble_rankine<ExecSpace>(panels, S, D, far_ratio);
 }
 
+void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
+                                    const Vector<MemSpace>& gauss_nodes,
+                                    const Vector<MemSpace>& gauss_weights,
+                                    const ComplexMatrices<MemSpace>& out) {
+  assemble_free_surface<ExecSpace>(panels, K, gauss_nodes, gauss_weights, out);
+}
+
 }  // namespace shipslosh::panel

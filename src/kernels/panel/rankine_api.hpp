@@ -1,6 +1,7 @@
 // Host-callable entry points of the panel kernels.
 #pragma once
 
+#include "kernels/panel/free_surface_green.hpp"
 #include "kernels/panel/rankine.hpp"
 
 namespace shipslosh::panel {
@@ -8,5 +9,12 @@ namespace shipslosh::panel {
 // S(i, j) = int_j 1/r dS and D(i, j) = int_j d(1/r)/dn_j dS at the centroid of panel i.
 void assemble_rankine_matrices(const PanelSet<MemSpace>& panels, const DenseMatrix<MemSpace>& S,
                                const DenseMatrix<MemSpace>& D, Real far_ratio = 4);
+
+// The same with the deep-water free-surface Green function at wavenumber K = omega^2/g; the
+// wave part's theta integral uses the given Gauss-Legendre rule (on [-1, 1]).
+void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
+                                    const Vector<MemSpace>& gauss_nodes,
+                                    const Vector<MemSpace>& gauss_weights,
+                                    const ComplexMatrices<MemSpace>& out);
 
 }  // namespace shipslosh::panel

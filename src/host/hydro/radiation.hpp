@@ -1,0 +1,25 @@
+// Radiation of a floating body in deep water, frequency domain, potential (direct) formulation:
+//   (2 pi I - D(K)) phi_j = -S(K) n_j,  A_kj + i B_kj / omega = -rho int phi_j n_k dS
+// (time dependence e^{-i omega t}; A added mass, B damping), with the free-surface Green function
+// assembled on the device and solved by dense LU on the host (one factorisation, six modes).
+#pragma once
+
+#include "host/mesh/panel_mesh.hpp"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace shipslosh::hydro {
+
+struct RadiationResult {
+  double omega = 0;
+  Eigen::Matrix<double, 6, 6> added_mass, damping;
+};
+
+RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g);
+
+// Gauss-Legendre nodes and weights on [-1, 1].
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
+
+}  // namespace shipslosh::hydro

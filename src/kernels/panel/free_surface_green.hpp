@@ -1,0 +1,99 @@
+// Influence matrices of the deep-water free-surface Green function over flat panels:
+//   G = 1/r + 1/r1 + 2K F(KR, K(z + zeta)) + 2 pi i K e^{K(z + zeta)} J0(KR)  (e^{-i omega t}),
+// S(i, j) = int_j G dS and D(i, j) = int_j dG/dn_xi dS at the centroid of panel i. The Rankine
+// and image parts are integrated exactly (rankine.hpp; the image point mirrors the panel in
+// z = 0); the smooth wave part by the panel's centroid rule.
+#pragma once
+
+#include "kernels/panel/green_wave.hpp"
+#include "kernels/panel/rankine.hpp"
+
+namespace shipslosh::panel {
+
+// J0 and J1 by the rational approximations of Hart et al. (as in Numerical Recipes' bessj0/1),
+// absolute error below 1e-8 for all x >= 0.
+KOKKOS_INLINE_FUNCTION void bessel_j01(Real x, Real& j0, Real& j1) {
+  const Real ax = kmath::abs(x);
+  if (ax < 8) {
+    const Real y = x * x;
+    j0 = (57568490574.0 + y * (-13362590354.0 + y * (651619640.7 + y * (-11214424.18 +
+          y * (77392.33017 + y * (-184.9052456)))))) /
+         (57568490411.0 + y * (1029532985.0 + y * (9494680.718 + y * (59272.64853 +
+          y * (267.8532712 + y * 1.0)))));
+    j1 = x * (72362614232.0 + y * (-7895059235.0 + y * (242396853.1 + y * (-2972611.439 +
+          y * (15704.48260 + y * (-30.16036606)))))) /
+         (144725228442.0 + y * (2300535178.0 + y * (18583304.74 + y * (99447.43394 +
+          y * (376.9991397 + y * 1.0)))));
+  } else {
+    const Real z = 8 / ax, y = z * z;
+    const Real x0 = ax - 0.785398164, x1 = ax - 2.356194491;
+    const Real p0 = 1 + y * (-0.1098628627e-2 + y * (0.2734510407e-4 + y * (-0.2073370639e-5 + y * 0.2093887211e-6)));
+    const Real q0 = -0.1562499995e-1 + y * (0.1430488765e-3 + y * (-0.6911147651e-5 + y * (0.7621095161e-6 - y * 0.934935152e-7)));
+    const Real p1 = 1 + y * (0.183105e-2 + y * (-0.3516396496e-4 + y * (0.2457520174e-5 + y * (-0.240337019e-6))));
+    const Real q1 = 0.04687499995 + y * (-0.2002690873e-3 + y * (0.8449199096e-5 + y * (-0.88228987e-6 + y * 0.105787412e-6)));
+    const Real s = kmath::sqrt(Real(0.636619772) / ax);
+    j0 = s * (kmath::cos(x0) * p0 - z * kmath::sin(x0) * q0);
+    j1 = s * (kmath::cos(x1) * p1 - z * kmath::sin(x1) * q1);
+    if (x < 0) j1 = -j1;
+  }
+}
+
+template <class Mem>
+struct ComplexMatrices {
+  DenseMatrix<Mem> s_re, s_im, d_re, d_im;
+};
+
+template <class Space>
+void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K,
+                           const Vector<typename Space::memory_space>& gauss_nodes,
+                           const Vector<typename Space::memory_space>& gauss_weights,
+                           const ComplexMatrices<typename Space::memory_space>& out) {
+  const auto vert = panels.vertices;
+  const auto cen = panels.centroid, nor = panels.normal;
+  const auto area = panels.area;
+  const int n = panels.count(), nq = int(gauss_nodes.extent(0));
+  const auto gn = gauss_nodes, gw = gauss_weights;
+  const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
+  Kokkos::parallel_for(
+      "panel::free_surface::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
+      KOKKOS_LAMBDA(int i, int j) {
+        const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
+        const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
+        Vec3 v[4], mirrored[4];
+        int nv = 4;
+        for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+        if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) nv = 3;
+        // Rankine part, exact.
+        Real s0, d0;
+        panel_rankine_exact(x, v, nv, nj, s0, d0);
+        if (i == j) d0 = 0;
+        // Image part: the panel mirrored in z = 0, its vertex order reversed so that it stays
+        // counter-clockwise about the mirrored normal.
+        for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
+        const Vec3 nm{nj.x, nj.y, -nj.z};
+        Real s1, d1;
+        panel_rankine_exact(x, mirrored, nv, nm, s1, d1);
+        // Wave part at the centroid xi of panel j.
+        const Real dx = x.x - cen(j, 0), dy = x.y - cen(j, 1);
+        const Real R = kmath::sqrt(dx * dx + dy * dy);
+        const Real X = K * R, Y = K * (x.z + cen(j, 2));
+        const WaveIntegral w = wave_integral(X, Y, gn.data(), gw.data(), nq);
+        Real j0, j1;
+        bessel_j01(X, j0, j1);
+        const Real ey = kmath::exp(Y);
+        const Real g_re = 2 * K * w.F, g_im = 2 * pi * K * ey * j0;
+        // Gradient with respect to xi: dX/dxi_h = -K (x_h - xi_h)/R, dY/dzeta = K.
+        const Real ux = R > 0 ? dx / R : 0, uy = R > 0 ? dy / R : 0;
+        const Real dre_dX = 2 * K * w.dF_dX, dre_dY = 2 * K * w.dF_dY;
+        const Real dim_dX = -2 * pi * K * ey * j1, dim_dY = 2 * pi * K * ey * j0;
+        const Real grad_re_x = -K * ux * dre_dX, grad_re_y = -K * uy * dre_dX, grad_re_z = K * dre_dY;
+        const Real grad_im_x = -K * ux * dim_dX, grad_im_y = -K * uy * dim_dX, grad_im_z = K * dim_dY;
+        const Real a = area(j);
+        sr(i, j) = s0 + s1 + a * g_re;
+        si(i, j) = a * g_im;
+        dr(i, j) = d0 + d1 + a * (grad_re_x * nj.x + grad_re_y * nj.y + grad_re_z * nj.z);
+        di(i, j) = a * (grad_im_x * nj.x + grad_im_y * nj.y + grad_im_z * nj.z);
+      });
+}
+
+}  // namespace shipslosh::panel

@@ -1,0 +1,61 @@
+// Floating hemisphere in heave against Hulme (1982) (issue 4, check 3), deep water, by the
+// potential formulation with the free-surface Green function; plus symmetry and sign checks of
+// the coefficient matrices (issue 4, check 5). Frequencies below the first irregular frequency
+// (ka ~ 2.5; the interior lid that removes it is not implemented yet).
+#include "host/hydro/radiation.hpp"
+#include "host/mesh/panel_mesh.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+using namespace shipslosh;
+
+namespace {
+// ka -> (a33, b33), a33 = A33 / (rho 2/3 pi a^3), b33 = B33 / (rho omega 2/3 pi a^3).
+std::map<double, std::pair<double, double>> hulme_table() {
+  std::ifstream in(std::string(SHIPSLOSH_SOURCE_DIR) + "/tests/data/hulme1982_hemisphere_heave.dat");
+  std::map<double, std::pair<double, double>> t;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double ka, a, b;
+    if (s >> ka >> a >> b) t[ka] = {a, b};
+  }
+  return t;
+}
+}  // namespace
+
+TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][validation]") {
+  const auto table = hulme_table();
+  REQUIRE(table.size() > 20);
+  const double a = 1, rho = 1025, g = 9.81, volume = 2.0 / 3 * M_PI * a * a * a;
+  const auto hemisphere = mesh::cubed_hemisphere(a, 14);  // 588 panels, full body
+  for (double ka : {0.1, 0.5, 1.0, 1.4, 2.0}) {
+    const auto [a_ref, b_ref] = table.at(ka);
+    const double omega = std::sqrt(ka * g / a);
+    const auto r = hydro::radiation(hemisphere, omega, rho, g);
+    const double a33 = r.added_mass(2, 2) / (rho * volume);
+    const double b33 = r.damping(2, 2) / (rho * omega * volume);
+    std::printf("hemisphere %zu panels, ka = %.1f: a33 %.4f (Hulme %.4f, %+.2f %%), b33 %.4f "
+                "(Hulme %.4f, %+.2f %%)\n", hemisphere.size(), ka, a33, a_ref, 100 * (a33 / a_ref - 1),
+                b33, b_ref, 100 * (b33 / b_ref - 1));
+    // Issue 4: within 1 % at ~500 panels on the full body.
+    CHECK(std::abs(a33 / a_ref - 1) < 0.01);
+    CHECK(std::abs(b33 / b_ref - 1) < 0.01);
+    // Reciprocity and energy: A and B symmetric, B_jj >= 0.
+    for (int k = 0; k < 6; ++k) {
+      CHECK(r.damping(k, k) >= -1e-6 * r.damping(2, 2));
+      for (int l = 0; l < 6; ++l) {
+        CHECK(std::abs(r.added_mass(k, l) - r.added_mass(l, k)) < 2e-3 * r.added_mass(2, 2));
+        CHECK(std::abs(r.damping(k, l) - r.damping(l, k)) < 2e-3 * r.damping(2, 2));
+      }
+    }
+  }
+}
