@@ -58,8 +58,6 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
   auto si = Kokkos::create_mirror_view_and_copy(HostSpace(), m.s_im);
   auto dr = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_re);
   auto di = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_im);
-  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.centroid);
-  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.normal);
   auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
   using Cmat = Eigen::MatrixXcd;
   const std::complex<double> I(0, 1);
@@ -69,12 +67,7 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
       S(i, j) = sr(i, j) + I * si(i, j);
       lhs(i, j) = (i == j ? 2 * M_PI : 0.0) - (dr(i, j) + I * di(i, j));
     }
-  Cmat modes(n, 6);
-  for (int i = 0; i < n; ++i) {
-    const double x = c(i, 0), y = c(i, 1), z = c(i, 2);
-    const double nx = nn(i, 0), ny = nn(i, 1), nz = nn(i, 2);
-    modes.row(i) << nx, ny, nz, y * nz - z * ny, z * nx - x * nz, x * ny - y * nx;
-  }
+  const Cmat modes = rigid_body_normals(panels).cast<std::complex<double>>();
   const Cmat phi = lhs.partialPivLu().solve(-S * modes);
   RadiationResult r;
   r.omega = omega;

@@ -50,6 +50,19 @@ panel::PanelSet<MemSpace> make_panel_set(const mesh::PanelMesh& input) {
   return p;
 }
 
+Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels) {
+  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.centroid);
+  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.normal);
+  const int n = panels.count();
+  Eigen::MatrixXd modes(n, 6);
+  for (int i = 0; i < n; ++i) {
+    const double x = c(i, 0), y = c(i, 1), z = c(i, 2);
+    const double nx = nn(i, 0), ny = nn(i, 1), nz = nn(i, 2);
+    modes.row(i) << nx, ny, nz, y * nz - z * ny, z * nx - x * nz, x * ny - y * nx;
+  }
+  return modes;
+}
+
 Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
@@ -57,20 +70,12 @@ Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mes
   panel::assemble_rankine_matrices(panels, S, D);
   auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
   auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
-  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.centroid);
-  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.normal);
   auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
   const Eigen::Map<const Eigen::MatrixXd> Sm(Sh.data(), n, n), Dm(Dh.data(), n, n);
   // Green's identity at the centroids, fluid outside, n out of the body:
   // 2 pi phi - sum_j D_ij phi_j = -sum_j S_ij (dphi/dn)_j.
   const Eigen::MatrixXd lhs = 2 * M_PI * Eigen::MatrixXd::Identity(n, n) - Dm;
-  // Generalised normals of the six rigid modes: n and (x - 0) x n.
-  Eigen::MatrixXd modes(n, 6);
-  for (int i = 0; i < n; ++i) {
-    const double x = c(i, 0), y = c(i, 1), z = c(i, 2);
-    const double nx = nn(i, 0), ny = nn(i, 1), nz = nn(i, 2);
-    modes.row(i) << nx, ny, nz, y * nz - z * ny, z * nx - x * nz, x * ny - y * nx;
-  }
+  const Eigen::MatrixXd modes = rigid_body_normals(panels);
   const Eigen::MatrixXd phi = lhs.partialPivLu().solve(-Sm * modes);
   // A_kl = -rho int phi_l n_k dS (the force on the body is -int p n dS, p = -rho dphi/dt).
   Eigen::Matrix<double, 6, 6> A;

@@ -14,6 +14,10 @@ namespace shipslosh::hydro {
 // Flat panel data in the kernels' memory space (a symmetric mesh is unfolded first).
 panel::PanelSet<MemSpace> make_panel_set(const mesh::PanelMesh& mesh);
 
+// Generalised normals of the six rigid-body modes at the panel centroids, about the origin:
+// (n, x x n), one row per panel.
+Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels);
+
 // Added-mass matrix (6x6, about the origin) of the body in unbounded fluid of density rho.
 Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho);
 

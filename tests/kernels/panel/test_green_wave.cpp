@@ -1,5 +1,6 @@
 // The wave part of the free-surface Green function against direct numerical quadrature of its
 // principal-value integral definition (issue 4: accurate to ~1e-6 across its range).
+#include "host/hydro/radiation.hpp"
 #include "kernels/panel/green_wave.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -12,28 +13,6 @@ using namespace shipslosh;
 
 namespace {
 
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.resize(n);
-  w.resize(n);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(M_PI * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    x[i] = z;
-    w[i] = 2 / ((1 - z * z) * dp * dp);
-  }
-}
-
 // PV int_0^inf e^{tY} J0(tX)/(t-1) dt, and the same with t J0 -> derivatives:
 // dF/dY: e^{tY} t J0(tX)/(t-1); dF/dX: -e^{tY} t J1(tX)/(t-1). The pole is removed by
 // subtracting f(1) on [0, 2] (PV of 1/(t-1) over [0, 2] is zero).
@@ -45,7 +24,7 @@ double direct(double X, double Y, int which) {
     return -e * t * std::cyl_bessel_j(1.0, t * X);
   };
   std::vector<double> gx, gw;
-  gauss_legendre(20, gx, gw);
+  hydro::gauss_legendre(20, gx, gw);
   const double f1 = f(1.0);
   double sum = 0;
   const double h = std::min(0.05, 0.5 / std::max(1.0, X));
@@ -64,7 +43,7 @@ double direct(double X, double Y, int which) {
 
 TEST_CASE("the wave Green function matches quadrature of its definition", "[panel][green]") {
   std::vector<double> nodes, weights;
-  gauss_legendre(96, nodes, weights);
+  hydro::gauss_legendre(96, nodes, weights);
   double worst = 0;
   for (double X : {0.0, 0.3, 1.0, 3.0, 8.0, 20.0})
     for (double Y : {-0.05, -0.3, -1.0, -3.0, -10.0}) {
