@@ -32,7 +32,8 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   }
 }
 
-RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g) {
+FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
+                                const std::vector<double>& headings, double rho, double g) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
   const double K = omega * omega / g;
@@ -68,8 +69,10 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
       lhs(i, j) = (i == j ? 2 * M_PI : 0.0) - (dr(i, j) + I * di(i, j));
     }
   const Cmat modes = rigid_body_normals(panels).cast<std::complex<double>>();
-  const Cmat phi = lhs.partialPivLu().solve(-S * modes);
-  RadiationResult r;
+  const Eigen::PartialPivLU<Cmat> lu = lhs.partialPivLu();
+  const Cmat phi = lu.solve(-S * modes);
+  FrequencyResult result;
+  RadiationResult& r = result.radiation;
   r.omega = omega;
   for (int k = 0; k < 6; ++k)
     for (int l = 0; l < 6; ++l) {
@@ -79,7 +82,52 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
       r.added_mass(k, l) = f.real();
       r.damping(k, l) = omega * f.imag();
     }
-  return r;
+
+  // Incident potential (deep water): phi0 = -(i g / omega) e^{Kz} e^{iK(x cos b + y sin b)}, so
+  // that zeta = (i omega / g) phi0 at z = 0 has unit amplitude; the diffraction potential
+  // cancels its normal velocity on the body and shares the radiation problem's matrix.
+  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.centroid);
+  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.normal);
+  ExcitationResult& e = result.excitation;
+  e.headings = headings;
+  const std::complex<double> pressure_factor = I * omega * rho;  // p = i omega rho phi
+  for (double beta : headings) {
+    Eigen::VectorXcd phi0(n), dphi0(n);
+    for (int i = 0; i < n; ++i) {
+      const double x = c(i, 0), y = c(i, 1), z = c(i, 2);
+      const std::complex<double> wave =
+          -(I * g / omega) * std::exp(K * z) * std::exp(I * K * (x * std::cos(beta) + y * std::sin(beta)));
+      phi0(i) = wave;
+      const std::complex<double> gx = I * K * std::cos(beta) * wave, gy = I * K * std::sin(beta) * wave,
+                                 gz = K * wave;
+      dphi0(i) = gx * nn(i, 0) + gy * nn(i, 1) + gz * nn(i, 2);
+    }
+    const Eigen::VectorXcd phid = lu.solve(S * dphi0);  // dphi_D/dn = -dphi0/dn
+    Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
+    for (int k = 0; k < 6; ++k) {
+      std::complex<double> a = 0, b = 0, h = 0;
+      for (int i = 0; i < n; ++i) {
+        const double w = modes(i, k).real() * area(i);
+        a += phi0(i) * w;
+        b += phid(i) * w;
+        // Haskind: int (phi0 n_k - phi_k dphi0/dn) dS, phi_k the unit-velocity radiation potential.
+        h += (phi0(i) * modes(i, k).real() - phi(i, k) * dphi0(i)) * area(i);
+      }
+      // F = -int p n dS.
+      fk(k) = -pressure_factor * a;
+      diff(k) = -pressure_factor * b;
+      hk(k) = -pressure_factor * h;
+    }
+    e.froude_krylov.push_back(fk);
+    e.diffraction.push_back(diff);
+    e.total.push_back(fk + diff);
+    e.haskind.push_back(hk);
+  }
+  return result;
+}
+
+RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g) {
+  return solve_frequency(mesh, omega, {}, rho, g).radiation;
 }
 
 }  // namespace shipslosh::hydro

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include <complex>
 #include <vector>
 
 namespace shipslosh::hydro {
@@ -16,6 +17,23 @@ struct RadiationResult {
   double omega = 0;
   Eigen::Matrix<double, 6, 6> added_mass, damping;
 };
+
+// Wave excitation per unit incident amplitude, complex amplitudes of e^{-i omega t}, for the
+// incident wave zeta = Re[A e^{i(K(x cos b + y sin b) - omega t)}] (b: direction of travel).
+struct ExcitationResult {
+  std::vector<double> headings;                         // [rad]
+  std::vector<Eigen::Matrix<std::complex<double>, 6, 1>> froude_krylov, diffraction, total;
+  std::vector<Eigen::Matrix<std::complex<double>, 6, 1>> haskind;  // the same from the radiation potentials
+};
+
+struct FrequencyResult {
+  RadiationResult radiation;
+  ExcitationResult excitation;
+};
+
+// One frequency: one assembly, one LU factorisation, the six radiation modes and every heading.
+FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
+                                const std::vector<double>& headings, double rho, double g);
 
 RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g);
 

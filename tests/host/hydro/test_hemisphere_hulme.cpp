@@ -59,3 +59,32 @@ TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][va
     }
   }
 }
+
+TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haskind-Newman",
+          "[hydro][excitation][validation]") {
+  // Issue 4, check 5: Haskind excitation versus diffraction within 2 %, Haskind-Newman damping
+  // B_jj = K omega / (4 pi rho g^2) int |X_j(b)|^2 db within 2 %. The hemisphere is axisymmetric:
+  // |X_3| does not depend on the heading and X_1(b) = X_1(0) cos b.
+  const double a = 1, rho = 1025, g = 9.81;
+  const auto hemisphere = mesh::cubed_hemisphere(a, 12);
+  for (double ka : {0.5, 1.0}) {
+    const double omega = std::sqrt(ka * g / a), K = omega * omega / g;
+    const auto f = hydro::solve_frequency(hemisphere, omega, {0.0, 0.5}, rho, g);
+    for (int h = 0; h < 2; ++h)
+      for (int k : {0, 2}) {
+        const auto direct = f.excitation.total[h](k), haskind = f.excitation.haskind[h](k);
+        INFO("ka " << ka << " heading " << h << " mode " << k << ": " << direct << " vs " << haskind);
+        std::printf("ka = %.1f, heading %d, mode %d: diffraction vs Haskind %.2e\n", ka, h, k,
+                    std::abs(direct - haskind) / std::abs(direct));
+        CHECK(std::abs(direct - haskind) < 0.02 * std::abs(direct));
+      }
+    const double x3 = std::abs(f.excitation.total[0](2)), x1 = std::abs(f.excitation.total[0](0));
+    const double b33 = K * omega * x3 * x3 / (2 * rho * g * g);
+    const double b11 = K * omega * x1 * x1 / (4 * rho * g * g);
+    std::printf("ka = %.1f: |X3| = %.4g N/m, Haskind-Newman B33 %.5g vs %.5g (%+.2f %%), B11 %.5g vs %.5g "
+                "(%+.2f %%)\n", ka, x3, b33, f.radiation.damping(2, 2), 100 * (b33 / f.radiation.damping(2, 2) - 1),
+                b11, f.radiation.damping(0, 0), 100 * (b11 / f.radiation.damping(0, 0) - 1));
+    CHECK(std::abs(b33 / f.radiation.damping(2, 2) - 1) < 0.02);
+    CHECK(std::abs(b11 / f.radiation.damping(0, 0) - 1) < 0.02);
+  }
+}
