@@ -38,7 +38,7 @@ FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
   const int n = panels.count();
   const double K = omega * omega / g;
   std::vector<double> gx, gw;
-  gauss_legendre(96, gx, gw);
+  gauss_legendre(48, gx, gw);
   Vector<MemSpace> nodes("panel::gauss_nodes", gx.size()), weights("panel::gauss_weights", gw.size());
   {
     auto hn = Kokkos::create_mirror_view(nodes);

@@ -6,7 +6,7 @@
 // integral into the exponential integral (Delhommeau's route; Capytaine's too):
 //   F = (1/pi) int_0^pi Re[e^z (E1(z) + i pi sign(Im z))] d theta,  z = Y + i X cos(theta),
 //   dF/dY = (1/pi) int Re[e^z E1(z) - 1/z] d theta,  dF/dX = (1/pi) int Re[i cos(theta) (e^z E1(z) - 1/z)],
-// smooth in theta for Y < 0, integrated by Gauss-Legendre. E1 by its series near the origin and
+// integrated by Gauss-Legendre after removing the singular parts in closed form (below). E1 by its series near the origin and
 // along the negative real axis, by the continued fraction elsewhere.
 #pragma once
 
@@ -76,17 +76,20 @@ struct WaveIntegral {
 };
 
 // F(X, Y) and its derivatives by an n-point Gauss-Legendre rule (nodes and weights on [-1, 1]),
-// Y < 0. The integrands are symmetric about theta = pi/2 (z -> conj(z)), so only [0, pi/2] is
-// integrated, mapped by theta = (pi/2)(1 - u^2): the nodes crowd towards pi/2, where |z| is
-// smallest and E1's logarithm makes the integrand steep when |Y| is small.
+// Y < 0. The parts that are singular as |z| -> 0 are integrated in closed form, with
+// r = sqrt(X^2 + Y^2):
+//   (1/pi) int_0^pi ln|z| dtheta = ln((|Y| + r)/2),   (1/pi) int Re(1/z) dtheta = -1/r,
+//   (1/pi) int Re(i cos(theta) / z) dtheta = (1 - |Y|/r) / X,
+// so the rule only sees the bounded remainders; and since d(e^z E1)/dz = e^z E1 - 1/z,
+//   dF/dY = F + 1/r exactly. The integrands are symmetric about theta = pi/2 (z -> conj z), so
+// [0, pi/2] is integrated, graded towards pi/2 by theta = (pi/2)(1 - u^2).
 KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral(Real X, Real Y, const Real* nodes,
                                                   const Real* weights, int n) {
-  WaveIntegral w;
   const Real half_pi = Real(0.5) * pi;
+  Real regular = 0, regular_x = 0;
   for (int q = 0; q < n; ++q) {
     const Real u = Real(0.5) * (nodes[q] + 1);
     const Real theta = half_pi * (1 - u * u);
-    const Real jacobian = pi * u * Real(0.5);  // d theta = pi u du, du = ds / 2
     const Real c = kmath::cos(theta);
     const Complex z{Y, X * c};
     // The principal value at t = 1 adds i pi sign(Im z) to E1 (half the residue, on the side
@@ -95,15 +98,15 @@ KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral(Real X, Real Y, const Real* no
     if (z.im > 0) e1.im += pi;
     if (z.im < 0) e1.im -= pi;
     const Complex ez_e1 = cexp(z) * e1;
-    const Complex deriv = ez_e1 - Complex{1, 0} / z;
-    const Real wq = weights[q] * jacobian * 2 / pi;  // both halves, and the 1/pi in front
-    w.F += wq * ez_e1.re;
-    w.dF_dY += wq * deriv.re;
-    w.dF_dX += wq * (-c * deriv.im);  // Re[i c (a + i b)] = -c b
+    const Real wq = weights[q] * (pi * u * Real(0.5)) * 2 / pi;  // d theta = pi u du; both halves; 1/pi
+    regular += wq * (ez_e1.re + Real(0.5) * kmath::log(z.re * z.re + z.im * z.im));
+    regular_x += wq * (-c * ez_e1.im);
   }
-  // On the vertical axis z is on E1's branch cut for every theta, with the side set by the sign
-  // of a zero; the derivative is zero there by symmetry.
-  if (X == Real(0)) w.dF_dX = 0;
+  const Real r = kmath::sqrt(X * X + Y * Y);
+  WaveIntegral w;
+  w.F = regular - kmath::log(Real(0.5) * (kmath::abs(Y) + r));
+  w.dF_dY = w.F + 1 / r;
+  w.dF_dX = X > Real(0) ? regular_x - (1 - kmath::abs(Y) / r) / X : Real(0);
   return w;
 }
 
