@@ -126,6 +126,24 @@ FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
   return result;
 }
 
+Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho) {
+  const auto panels = make_panel_set(mesh);
+  const int n = panels.count();
+  panel::DenseMatrix<MemSpace> S("panel::S_inf", n, n), D("panel::D_inf", n, n);
+  panel::assemble_infinite_frequency_matrices(panels, S, D);
+  auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
+  auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
+  auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
+  const Eigen::Map<const Eigen::MatrixXd> Sm(Sh.data(), n, n), Dm(Dh.data(), n, n);
+  const Eigen::MatrixXd modes = rigid_body_normals(panels);
+  const Eigen::MatrixXd lhs = 2 * M_PI * Eigen::MatrixXd::Identity(n, n) - Dm;
+  const Eigen::MatrixXd phi = lhs.partialPivLu().solve(-Sm * modes);
+  Eigen::Matrix<double, 6, 6> A;
+  for (int k = 0; k < 6; ++k)
+    for (int l = 0; l < 6; ++l) A(k, l) = -rho * (phi.col(l).array() * modes.col(k).array() * Eigen::Map<const Eigen::ArrayXd>(area.data(), n)).sum();
+  return A;
+}
+
 RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g) {
   return solve_frequency(mesh, omega, {}, rho, g).radiation;
 }

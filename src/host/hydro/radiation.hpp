@@ -37,6 +37,9 @@ FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
 
 RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g);
 
+// Infinite-frequency added mass (phi = 0 on the free surface), 6x6.
+Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho);
+
 // Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
 

@@ -96,4 +96,32 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
       });
 }
 
+// The infinite-frequency limit: phi = 0 on z = 0, G = 1/r - 1/r1 (Rankine minus image), real.
+template <class Space>
+void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& panels,
+                                 const DenseMatrix<typename Space::memory_space>& S,
+                                 const DenseMatrix<typename Space::memory_space>& D) {
+  const auto vert = panels.vertices;
+  const auto cen = panels.centroid, nor = panels.normal;
+  const int n = panels.count();
+  const auto s_out = S, d_out = D;
+  Kokkos::parallel_for(
+      "panel::infinite_frequency::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
+      KOKKOS_LAMBDA(int i, int j) {
+        const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
+        const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
+        Vec3 v[4], mirrored[4];
+        int nv = 4;
+        for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+        if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) nv = 3;
+        Real s0, d0, s1, d1;
+        panel_rankine_exact(x, v, nv, nj, s0, d0);
+        if (i == j) d0 = 0;
+        for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
+        panel_rankine_exact(x, mirrored, nv, Vec3{nj.x, nj.y, -nj.z}, s1, d1);
+        s_out(i, j) = s0 - s1;
+        d_out(i, j) = d0 - d1;
+      });
+}
+
 }  // namespace shipslosh::panel

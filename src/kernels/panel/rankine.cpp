@@ -15,4 +15,10 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
   assemble_free_surface<ExecSpace>(panels, K, gauss_nodes, gauss_weights, out);
 }
 
+void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
+                                          const DenseMatrix<MemSpace>& S,
+                                          const DenseMatrix<MemSpace>& D) {
+  assemble_infinite_frequency<ExecSpace>(panels, S, D);
+}
+
 }  // namespace shipslosh::panel

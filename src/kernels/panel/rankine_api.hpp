@@ -17,4 +17,9 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
                                     const Vector<MemSpace>& gauss_weights,
                                     const ComplexMatrices<MemSpace>& out);
 
+// The infinite-frequency Green function 1/r - 1/r1.
+void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
+                                          const DenseMatrix<MemSpace>& S,
+                                          const DenseMatrix<MemSpace>& D);
+
 }  // namespace shipslosh::panel

@@ -88,3 +88,12 @@ TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haski
     CHECK(std::abs(b11 / f.radiation.damping(0, 0) - 1) < 0.02);
   }
 }
+
+TEST_CASE("the infinite-frequency limit of a hemisphere", "[hydro][radiation][validation]") {
+  // REFERENCES.md 2: heave a33 -> 0.5 as omega -> infinity (the double-body half sphere).
+  const double rho = 1025, volume = 2.0 / 3 * M_PI;
+  const auto A = hydro::infinite_frequency_added_mass(mesh::cubed_hemisphere(1, 14), rho);
+  const double a33 = A(2, 2) / (rho * volume);
+  std::printf("hemisphere, infinite frequency: a33 %.4f (exact 0.5)\n", a33);
+  CHECK(std::abs(a33 / 0.5 - 1) < 0.01);
+}
