@@ -20,6 +20,7 @@ add_library(shipslosh_host
   host/hydro/rankine_solver.cpp
   host/mesh/panel_mesh.cpp
   host/case/tank_case.cpp
+  host/case/hydro_case.cpp
   host/io/hdf5.cpp
   host/io/recorder.cpp
   host/io/xdmf.cpp
@@ -27,7 +28,8 @@ add_library(shipslosh_host
   host/jobs/motion.cpp
   host/jobs/tank_job.cpp
   host/jobs/run_info.cpp
-  host/jobs/bench_job.cpp)
+  host/jobs/bench_job.cpp
+  host/jobs/hydro_job.cpp)
 target_include_directories(shipslosh_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shipslosh_host

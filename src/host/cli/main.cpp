@@ -1,9 +1,11 @@
 // shipslosh: one executable, one subcommand per job (DESIGN.md, "Jobs").
 // Exit codes: 0 success, 2 bad input (case file or command line), 3 the run failed
 // (diverged, I/O error), 4 the job is not available in this version.
+#include "host/case/hydro_case.hpp"
 #include "host/case/tank_case.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/jobs/bench_job.hpp"
+#include "host/jobs/hydro_job.hpp"
 #include "host/jobs/run_info.hpp"
 #include "host/jobs/tank_job.hpp"
 #include "kernels/slosh/solver.hpp"
@@ -59,6 +61,22 @@ int run_tank(const CommonOptions& o, bool resume) {
               s.steps, s.steps ? double(s.pressure_iterations) / s.steps : 0.0, s.wall_seconds,
               s.cell_updates_per_second);
   std::printf("liquid volume drift over the run: %.2e (relative)\n", s.volume_drift);
+  return 0;
+}
+
+int run_hydro(const CommonOptions& o) {
+  const auto c = shipslosh::config::load_hydro_case(o.case_file, o.overrides);
+  const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  Kokkos::ScopeGuard guard;
+  std::fprintf(stderr, "shipslosh hydro: %s, %zu panels, %zu frequencies, %zu headings, on %s\n",
+               c.body_name.c_str(), c.mesh.size(), c.frequencies.size(), c.headings.size(),
+               shipslosh::jobs::default_backend().c_str());
+  const auto s = shipslosh::jobs::run_hydro_job(c, out, true);
+  if (s.cached)
+    std::printf("%s is up to date (same mesh, frequencies, headings and depth): kept\n", s.result_file.c_str());
+  else
+    std::printf("wrote %s (%d frequencies, %.2f s per frequency)\n", s.result_file.c_str(), s.frequencies,
+                s.seconds_per_frequency);
   return 0;
 }
 
@@ -123,11 +141,12 @@ int main(int argc, char** argv) {
   try {
     if (*tank) return run_tank(tank_opts, resume);
     if (*bench) return run_bench(bench_out, bench_quick);
-    for (auto* cmd : {hydro, run, sweep}) {
+    if (*hydro) return run_hydro(hydro_opts);
+    for (auto* cmd : {run, sweep}) {
       if (*cmd) {
         std::fprintf(stderr,
                      "shipslosh %s: this job is not available in this version yet (see the "
-                     "issue tracker); `shipslosh tank` and `shipslosh bench` are.\n",
+                     "issue tracker); `tank`, `hydro` and `bench` are.\n",
                      cmd->get_name().c_str());
         return exit_unavailable;
       }

@@ -101,7 +101,7 @@ double read_real_attribute(hid_t object, const std::string& name) {
 }
 
 void write_dataset(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-                   const double* data, const std::string& units) {
+                   const double* data, const std::string& units, const std::string& description) {
   require_group(file, parent_of(path));
   H5Space space(H5Screate_simple(int(shape.size()), shape.data(), nullptr), "create a dataspace");
   H5Dataset ds(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
@@ -109,6 +109,22 @@ void write_dataset(hid_t file, const std::string& path, const std::vector<hsize_
                "create dataset " + path);
   check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + path);
   write_string_attribute(ds.get(), "units", units);
+  if (!description.empty()) write_string_attribute(ds.get(), "description", description);
+}
+
+void write_string_dataset(hid_t file, const std::string& path, const std::string& value,
+                          const std::string& description) {
+  require_group(file, parent_of(path));
+  H5Type type(H5Tcopy(H5T_C_S1), "copy the string type");
+  check(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), "size a string type");
+  H5Space space(H5Screate(H5S_SCALAR), "create a scalar dataspace");
+  H5Dataset ds(H5Dcreate2(file, path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               "create dataset " + path);
+  const char empty = '\0';
+  check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? &empty : value.data()),
+        "write " + path);
+  write_string_attribute(ds.get(), "units", "");
+  if (!description.empty()) write_string_attribute(ds.get(), "description", description);
 }
 
 std::vector<double> read_dataset(hid_t file, const std::string& path, std::vector<hsize_t>& shape) {

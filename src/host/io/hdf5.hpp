@@ -69,7 +69,10 @@ double read_real_attribute(hid_t object, const std::string& name);
 
 // A contiguous double dataset of the given shape (row-major), with its `units` attribute.
 void write_dataset(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-                   const double* data, const std::string& units);
+                   const double* data, const std::string& units, const std::string& description = "");
+// A scalar string dataset (BEMIO stores names and "infinite" depth this way).
+void write_string_dataset(hid_t file, const std::string& path, const std::string& value,
+                          const std::string& description = "");
 // Reads a double dataset; `shape` receives its extent.
 std::vector<double> read_dataset(hid_t file, const std::string& path, std::vector<hsize_t>& shape);
 

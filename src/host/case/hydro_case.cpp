@@ -1,0 +1,120 @@
+#include "host/case/hydro_case.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace shipslosh::config {
+
+namespace {
+
+mesh::PanelMesh read_body_mesh(Section& m, std::string& description, const std::string& dir) {
+  const bool from_file = m.has("file");
+  const std::string generator = m.text("generator", from_file ? std::optional<std::string>("file") : std::nullopt,
+                                       {"file", "box", "cylinder", "hemisphere"});
+  mesh::PanelMesh out;
+  try {
+    if (generator == "file") {
+      const std::string name = m.text("file");
+      const std::string path = (!name.empty() && name[0] == '/') ? name : dir + "/" + name;
+      description = path;
+      out = mesh::read_mesh(path);
+    } else if (generator == "box") {
+      const double L = m.real("length", Range::positive()), B = m.real("breadth", Range::positive()),
+                   T = m.real("draft", Range::positive());
+      const auto n = m.int3("panels", Range::closed(1, 1000));
+      out = mesh::box(L, B, T, n[0], n[1], n[2]);
+      description = "box";
+    } else if (generator == "cylinder") {
+      const double R = m.real("radius", Range::positive()), T = m.real("draft", Range::positive());
+      const auto n = m.int3("panels", Range::closed(1, 2000));
+      out = mesh::vertical_cylinder(R, T, n[0], n[1], n[2]);
+      description = "cylinder";
+    } else {
+      const double R = m.real("radius", Range::positive());
+      const int d = m.integer("divisions", Range::closed(2, 200), 14);
+      if (d % 2) m.fail("divisions", "must be even (panel edges on the waterline)");
+      out = mesh::cubed_hemisphere(R, d);
+      description = "hemisphere";
+    }
+  } catch (const mesh::MeshError& e) {
+    m.fail(from_file ? "file" : "generator", e.what());
+  }
+  const bool clip = m.boolean("clip_above_waterline", false);
+  const bool fix = m.boolean("fix_normals", false);
+  try {
+    mesh::check_mesh(out, clip, fix);
+  } catch (const mesh::MeshError& e) {
+    m.fail(from_file ? "file" : "generator", std::string("bad mesh: ") + e.what());
+  }
+  m.finish();
+  return out;
+}
+
+// An evenly spaced set {min, max, count}, ascending.
+std::vector<double> read_range(Section& parent, const std::string& key, Range range) {
+  Section grid = parent.section(key, true);
+  const double lo = grid.real("min", range), hi = grid.real("max", range);
+  const int count = grid.integer("count", Range::closed(1, 100000));
+  if (hi < lo) grid.fail("max", "must not be below min");
+  if (count > 1 && hi == lo) grid.fail("count", "several values need max > min");
+  grid.finish();
+  std::vector<double> v;
+  for (int k = 0; k < count; ++k) v.push_back(count == 1 ? lo : lo + (hi - lo) * k / (count - 1));
+  return v;
+}
+
+}  // namespace
+
+HydroCase load_hydro_case(const std::string& path, const std::vector<std::string>& overrides) {
+  CaseDocument doc = CaseDocument::load(path);
+  for (const auto& o : overrides) doc.apply_override(o);
+  HydroCase c;
+  c.source = path;
+  Section root(doc, doc.root(), "");
+  root.text("job", std::nullopt, {"hydro"});
+  c.title = root.text("title", std::string("hydro"));
+  Section body = root.section("body", true);
+  c.body_name = body.text("name", std::string("body"));
+  Section m = body.section("mesh", true);
+  c.mesh = read_body_mesh(m, c.mesh_description, doc.directory());
+  c.mass = body.real("mass", Range::positive(), -1.0);
+  c.centre_of_gravity = body.vec3("centre_of_gravity", Range(), std::array<double, 3>{0, 0, 0});
+  c.radii_of_gyration = body.vec3("radii_of_gyration", Range::non_negative(), std::array<double, 3>{0, 0, 0});
+  body.finish();
+  Section env = root.section("environment");
+  c.density = env.real("density", Range::positive(), 1025.0);
+  c.gravity = env.real("gravity", Range::positive(), 9.81);
+  const std::string depth = env.text("depth", std::string("infinite"));
+  if (depth != "infinite")
+    env.fail("depth", "only deep water (infinite) is available in this version");
+  env.finish();
+  c.frequencies = read_range(root, "frequencies", Range::positive());
+  for (double deg : read_range(root, "headings", Range::closed(-360, 360))) c.headings.push_back(deg * M_PI / 180);
+  Section out = root.section("output");
+  c.roll_damping = out.real("roll_damping", Range::closed(0, 1), 0.0);
+  c.irf_duration = out.real("irf_duration", Range::non_negative(), 0.0);
+  out.finish();
+  root.finish();
+  // The effective case, as read (generators and files recorded by name).
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap << YAML::Key << "job" << YAML::Value << "hydro" << YAML::Key << "title" << YAML::Value
+    << c.title << YAML::Key << "body" << YAML::Value << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+    << c.body_name << YAML::Key << "mesh" << YAML::Value << c.mesh_description << YAML::Key << "panels"
+    << YAML::Value << c.mesh.size() << YAML::Key << "mass" << YAML::Value << c.mass << YAML::Key
+    << "centre_of_gravity" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.centre_of_gravity[0]
+    << c.centre_of_gravity[1] << c.centre_of_gravity[2] << YAML::EndSeq << YAML::EndMap << YAML::Key
+    << "density" << YAML::Value << c.density << YAML::Key << "gravity" << YAML::Value << c.gravity
+    << YAML::Key << "frequencies" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double w : c.frequencies) e << w;
+  e << YAML::EndSeq << YAML::Key << "headings_rad" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double h : c.headings) e << h;
+  e << YAML::EndSeq << YAML::EndMap;
+  c.yaml = e.c_str();
+  return c;
+}
+
+}  // namespace shipslosh::config

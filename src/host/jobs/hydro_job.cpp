@@ -1,0 +1,230 @@
+#include "host/jobs/hydro_job.hpp"
+
+#include "host/hydro/hydrostatics.hpp"
+#include "host/hydro/radiation.hpp"
+#include "host/io/hdf5.hpp"
+#include "host/io/progress.hpp"
+#include "host/jobs/run_info.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace shipslosh::jobs {
+
+namespace {
+
+// FNV-1a over the mesh coordinates and the problem's parameters: the database's cache key.
+std::string cache_key(const config::HydroCase& c) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t n) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 1099511628211ull;
+  };
+  const mesh::PanelMesh full = hydro::unfold(c.mesh);
+  for (const auto& panel : full.panels)
+    for (int k = 0; k < 4; ++k) mix(full.vertices[panel[k]].data(), 3 * sizeof(double));
+  mix(c.frequencies.data(), c.frequencies.size() * sizeof(double));
+  mix(c.headings.data(), c.headings.size() * sizeof(double));
+  const double params[2] = {c.density, c.gravity};
+  mix(params, sizeof params);
+  std::ostringstream s;
+  s << std::hex << h << "-deep";
+  return s.str();
+}
+
+// (6, 6, nf) in C order from per-frequency 6x6 matrices, scaled.
+std::vector<double> stack(const std::vector<Eigen::Matrix<double, 6, 6>>& m, const std::vector<double>& scale) {
+  const std::size_t nf = m.size();
+  std::vector<double> out(36 * nf);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (std::size_t f = 0; f < nf; ++f) out[(i * 6 + j) * nf + f] = m[f](i, j) * scale[f];
+  return out;
+}
+
+}  // namespace
+
+HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir, bool progress) {
+  HydroRunSummary summary;
+  summary.result_file = out_dir + "/hydro.h5";
+  summary.frequencies = int(c.frequencies.size());
+  const std::string key = cache_key(c);
+  if (std::filesystem::exists(summary.result_file)) {
+    try {
+      io::H5File old = io::open_file_read(summary.result_file);
+      io::H5Group root = io::require_group(old.get(), "/");
+      if (io::read_string_attribute(root.get(), "cache_key") == key) {
+        summary.cached = true;
+        return summary;
+      }
+    } catch (const io::Hdf5Error&) {
+      // unreadable or older layout: compute again
+    }
+  }
+  std::filesystem::create_directories(out_dir);
+  const double rho = c.density, g = c.gravity;
+  const hydro::Hydrostatics hs = hydro::compute_hydrostatics(c.mesh);
+  hydro::MassProperties mass;
+  mass.mass = c.mass > 0 ? c.mass : rho * hs.volume;
+  mass.centre_of_gravity = c.centre_of_gravity;
+  const Eigen::Matrix<double, 6, 6> C = hydro::restoring_matrix(hs, mass, rho, g);
+
+  // Rigid-body mass matrix about the origin; radii of gyration about G default to the usual
+  // ship estimates 0.35 B (roll) and 0.25 L (pitch, yaw) from the mesh's extents.
+  const mesh::PanelMesh full = hydro::unfold(c.mesh);
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& v : full.vertices)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], v[d]);
+      hi[d] = std::max(hi[d], v[d]);
+    }
+  std::array<double, 3> k = c.radii_of_gyration;
+  if (k[0] <= 0) k[0] = 0.35 * (hi[1] - lo[1]);
+  if (k[1] <= 0) k[1] = 0.25 * (hi[0] - lo[0]);
+  if (k[2] <= 0) k[2] = 0.25 * (hi[0] - lo[0]);
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  const double m = mass.mass;
+  const Eigen::Vector3d rg(c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2]);
+  Eigen::Matrix3d skew;
+  skew << 0, -rg.z(), rg.y(), rg.z(), 0, -rg.x(), -rg.y(), rg.x(), 0;
+  M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  M.topRightCorner<3, 3>() = -m * skew;
+  M.bottomLeftCorner<3, 3>() = m * skew;
+  const Eigen::Matrix3d inertia_g = m * Eigen::Vector3d(k[0] * k[0], k[1] * k[1], k[2] * k[2]).asDiagonal();
+  M.bottomRightCorner<3, 3>() = inertia_g + m * (rg.squaredNorm() * Eigen::Matrix3d::Identity() - rg * rg.transpose());
+
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::Matrix<double, 6, 6> a_inf = hydro::infinite_frequency_added_mass(c.mesh, rho);
+  const std::size_t nf = c.frequencies.size(), nh = c.headings.size();
+  std::vector<Eigen::Matrix<double, 6, 6>> A(nf), B(nf);
+  std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> X(nf), FK(nf), SC(nf), RAO(nf);
+  io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
+  for (std::size_t f = 0; f < nf; ++f) {
+    const double w = c.frequencies[f];
+    const hydro::FrequencyResult r = hydro::solve_frequency(c.mesh, w, c.headings, rho, g);
+    A[f] = r.radiation.added_mass;
+    B[f] = r.radiation.damping;
+    X[f] = r.excitation.total;
+    FK[f] = r.excitation.froude_krylov;
+    SC[f] = r.excitation.diffraction;
+    // RAO = [-w^2 (M + A) - i w (B + B_roll) + C]^-1 X  (e^{-i omega t}); the roll damping is a
+    // fraction of the critical value with this frequency's added inertia.
+    Eigen::Matrix<double, 6, 6> Bv = Eigen::Matrix<double, 6, 6>::Zero();
+    if (C(3, 3) > 0) Bv(3, 3) = 2 * c.roll_damping * std::sqrt(C(3, 3) * (M(3, 3) + A[f](3, 3)));
+    const Eigen::Matrix<std::complex<double>, 6, 6> H =
+        (-w * w * (M + A[f])).cast<std::complex<double>>() - std::complex<double>(0, w) * (B[f] + Bv) +
+        C.cast<std::complex<double>>();
+    const auto lu = H.partialPivLu();
+    for (std::size_t h = 0; h < nh; ++h) RAO[f].push_back(lu.solve(X[f][h]));
+    if (progress) bar.update(double(f + 1), long(f + 1));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds_per_frequency = nf ? seconds / nf : 0;
+  if (progress) bar.finish(double(nf), long(nf));
+
+  // Radiation impulse response K(t) = (2/pi) int B(w) cos(w t) dw over the computed range.
+  const double duration = c.irf_duration > 0 ? c.irf_duration : 20 * 2 * M_PI / c.frequencies.front();
+  const double dt = M_PI / (4 * c.frequencies.back());
+  const std::size_t nt = std::size_t(duration / dt) + 1;
+  std::vector<double> times(nt), irf(36 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    times[t] = t * dt;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double sum = 0;
+        for (std::size_t f = 0; f + 1 < nf; ++f) {
+          const double w0 = c.frequencies[f], w1 = c.frequencies[f + 1];
+          sum += 0.5 * (w1 - w0) * (B[f](i, j) * std::cos(w0 * times[t]) + B[f + 1](i, j) * std::cos(w1 * times[t]));
+        }
+        irf[(i * 6 + j) * nt + t] = 2 / M_PI * sum / rho;
+      }
+  }
+
+  const std::string tmp = summary.result_file + ".partial";
+  {
+    io::H5File file = io::create_file(tmp);
+    write_run_attributes(file.get(), "hydro", c.yaml, c.source);
+    {
+      io::H5Group root = io::require_group(file.get(), "/");
+      io::write_string_attribute(root.get(), "cache_key", key);
+      io::write_string_attribute(root.get(), "convention",
+                                 "BEMIO: excitation for e^{+i omega t}; A/rho, B/(rho omega), X/(rho g), C/(rho g), K/rho");
+    }
+    const hid_t id = file.get();
+    std::vector<double> periods, headings_deg;
+    for (double w : c.frequencies) periods.push_back(2 * M_PI / w);
+    for (double h : c.headings) headings_deg.push_back(h * 180 / M_PI);
+    io::write_dataset(id, "/simulation_parameters/w", {nf}, c.frequencies.data(), "rad/s", "Wave frequencies");
+    io::write_dataset(id, "/simulation_parameters/T", {nf}, periods.data(), "s", "Wave periods");
+    io::write_dataset(id, "/simulation_parameters/wave_dir", {nh}, headings_deg.data(), "deg", "Wave headings");
+    io::write_string_dataset(id, "/simulation_parameters/water_depth", "infinite", "Water depth");
+    io::write_dataset(id, "/simulation_parameters/rho", {1}, &rho, "kg/m^3", "Water density");
+    io::write_dataset(id, "/simulation_parameters/g", {1}, &g, "m/s^2", "Gravitational acceleration");
+    const double scaled = 0;
+    io::write_dataset(id, "/simulation_parameters/scaled", {1}, &scaled, "", "Data is not scaled");
+    const std::string b = "/body1";
+    io::write_string_dataset(id, b + "/properties/name", c.body_name, "Body name");
+    const double number = 1;
+    io::write_dataset(id, b + "/properties/body_number", {1}, &number, "", "Body number");
+    io::write_dataset(id, b + "/properties/cg", {3}, c.centre_of_gravity.data(), "m", "Centre of gravity");
+    io::write_dataset(id, b + "/properties/cb", {3}, hs.centre_of_buoyancy.data(), "m", "Centre of buoyancy");
+    io::write_dataset(id, b + "/properties/disp_vol", {1}, &hs.volume, "m^3", "Displaced volume");
+    io::write_dataset(id, b + "/properties/mass", {1}, &m, "kg", "Mass (shipslosh)");
+    std::vector<double> rows(36);
+    auto write6x6 = [&](const std::string& path, const Eigen::Matrix<double, 6, 6>& mat, double scale,
+                        const std::string& units, const std::string& what) {
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) rows[i * 6 + j] = mat(i, j) * scale;
+      io::write_dataset(id, path, {6, 6}, rows.data(), units, what);
+    };
+    write6x6(b + "/hydro_coeffs/linear_restoring_stiffness", C, 1 / (rho * g), "m^2, m^3, m^4",
+             "Hydrostatic restoring stiffness / (rho g)");
+    write6x6(b + "/hydro_coeffs/added_mass/inf_freq", a_inf, 1 / rho, "m^3, m^4, m^5",
+             "Infinite-frequency added mass / rho");
+    write6x6(b + "/properties/mass_matrix", M, 1, "kg, kg m, kg m^2", "Rigid-body mass matrix about the origin (shipslosh)");
+    io::write_dataset(id, b + "/hydro_coeffs/added_mass/all", {6, 6, nf},
+                      stack(A, std::vector<double>(nf, 1 / rho)).data(), "m^3, m^4, m^5", "Added mass / rho");
+    std::vector<double> b_scale;
+    for (double w : c.frequencies) b_scale.push_back(1 / (rho * w));
+    io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/all", {6, 6, nf}, stack(B, b_scale).data(),
+                      "m^3, m^4, m^5", "Radiation damping / (rho omega)");
+    io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/impulse_response_fun/K", {6, 6, nt}, irf.data(),
+                      "m^2/s^2 (translation) ...", "Radiation impulse response function / rho");
+    io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/impulse_response_fun/t", {nt}, times.data(), "s",
+                      "Time of the impulse response function");
+    auto write_complex = [&](const std::string& base, const std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>>& v,
+                             double scale, bool to_plus_convention, const std::string& units, const std::string& what) {
+      std::vector<double> re(6 * nh * nf), im(re.size()), mag(re.size()), ph(re.size());
+      for (int i = 0; i < 6; ++i)
+        for (std::size_t h = 0; h < nh; ++h)
+          for (std::size_t f = 0; f < nf; ++f) {
+            std::complex<double> z = v[f][h](i) * scale;
+            if (to_plus_convention) z = std::conj(z);
+            const std::size_t at = (i * nh + h) * nf + f;
+            re[at] = z.real();
+            im[at] = z.imag();
+            mag[at] = std::abs(z);
+            ph[at] = std::arg(z);
+          }
+      io::write_dataset(id, base + "/re", {6, nh, nf}, re.data(), units, what + ", real part");
+      io::write_dataset(id, base + "/im", {6, nh, nf}, im.data(), units, what + ", imaginary part");
+      io::write_dataset(id, base + "/mag", {6, nh, nf}, mag.data(), units, what + ", magnitude");
+      io::write_dataset(id, base + "/phase", {6, nh, nf}, ph.data(), "rad", what + ", phase");
+    };
+    write_complex(b + "/hydro_coeffs/excitation", X, 1 / (rho * g), true, "m^2, m^3", "Excitation force / (rho g)");
+    write_complex(b + "/hydro_coeffs/excitation/froude-krylov", FK, 1 / (rho * g), true, "m^2, m^3",
+                  "Froude-Krylov force / (rho g)");
+    write_complex(b + "/hydro_coeffs/excitation/scattering", SC, 1 / (rho * g), true, "m^2, m^3",
+                  "Scattering (diffraction) force / (rho g)");
+    write_complex(b + "/rao", RAO, 1, true, "m/m, rad/m", "Response amplitude operator (shipslosh)");
+  }
+  std::filesystem::rename(tmp, summary.result_file);
+  return summary;
+}
+
+}  // namespace shipslosh::jobs

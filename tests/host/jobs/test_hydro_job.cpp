@@ -1,0 +1,118 @@
+// The `hydro` job end to end: the BEMIO layout, units and descriptions, the physics it must keep
+// (symmetric A and B, heave RAO -> 1 in long waves), the cache, and bad hydro cases.
+#include "host/io/hdf5.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+using namespace shipslosh::io;
+
+namespace {
+struct Result {
+  int code;
+  std::string out;
+};
+Result run(const std::string& args) {
+  const std::string cmd = std::string(SHIPSLOSH_EXE) + " " + args + " 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+const char* small_case = R"(job: hydro
+body:
+  name: ball
+  mesh: {generator: hemisphere, radius: 1.0, divisions: 6}
+  centre_of_gravity: [0, 0, -0.375]
+frequencies: {min: 0.5, max: 3.0, count: 4}
+headings: {min: 0, max: 90, count: 2}
+)";
+}  // namespace
+
+TEST_CASE("the hydro job writes a BEMIO database", "[hydro][job]") {
+  const std::string dir = "/tmp/shipslosh_hydro_" + std::to_string(getpid());
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  std::ofstream(dir + "/case.yaml") << small_case;
+  const Result r = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  H5File f = open_file_read(dir + "/out/hydro.h5");
+  std::vector<hsize_t> shape;
+  const auto w = read_dataset(f.get(), "/simulation_parameters/w", shape);
+  CHECK(shape == std::vector<hsize_t>{4});
+  const auto a = read_dataset(f.get(), "/body1/hydro_coeffs/added_mass/all", shape);
+  CHECK(shape == std::vector<hsize_t>{6, 6, 4});
+  const auto b = read_dataset(f.get(), "/body1/hydro_coeffs/radiation_damping/all", shape);
+  const auto x = read_dataset(f.get(), "/body1/hydro_coeffs/excitation/re", shape);
+  CHECK(shape == std::vector<hsize_t>{6, 2, 4});
+  const auto rao = read_dataset(f.get(), "/body1/rao/mag", shape);
+  const auto k = read_dataset(f.get(), "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", shape);
+  CHECK(shape[0] == 6);
+  CHECK(shape[2] > 10);
+  // Every dataset has units and a description.
+  for (const char* path : {"/simulation_parameters/w", "/body1/hydro_coeffs/added_mass/all",
+                           "/body1/hydro_coeffs/excitation/phase", "/body1/properties/name"}) {
+    H5Dataset ds(H5Dopen2(f.get(), path, H5P_DEFAULT), "open");
+    INFO(path);
+    CHECK_NOTHROW(read_string_attribute(ds.get(), "units"));
+    CHECK_FALSE(read_string_attribute(ds.get(), "description").empty());
+  }
+  // Symmetric coefficient matrices; the heave RAO tends to 1 in long waves (ka = 0.025 here).
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int q = 0; q < 4; ++q) {
+        const double aij = a[(i * 6 + j) * 4 + q], aji = a[(j * 6 + i) * 4 + q];
+        CHECK(std::abs(aij - aji) < 5e-3 * std::abs(a[(2 * 6 + 2) * 4 + q]));
+      }
+  CHECK(std::abs(rao[(2 * 2 + 0) * 4 + 0] - 1) < 0.01);
+  // Run again: the database is up to date and kept.
+  const Result again = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
+  CHECK(again.code == 0);
+  CHECK(again.out.find("is up to date") != std::string::npos);
+  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
+  const std::string dir = "/tmp/shipslosh_hydro_bad_" + std::to_string(getpid());
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  struct Bad {
+    std::string text, where, key, what;
+  };
+  const Bad table[] = {
+      {"job: hydro\nbody:\n  mesh: {file: missing_hull.gdf}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+       "headings: {min: 0, max: 0, count: 1}\n",
+       ":3:", "body.mesh.file", "cannot open the mesh file"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1, divisions: 7}\n"
+       "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
+       ":3:", "body.mesh.divisions", "must be even"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: 30}\n"
+       "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
+       ":4:", "environment.depth", "only deep water"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 2, max: 1, count: 2}\n"
+       "headings: {min: 0, max: 0, count: 1}\n",
+       ":4:", "frequencies.max", "must not be below min"},
+  };
+  int n = 0;
+  for (const auto& b : table) {
+    const std::string file = dir + "/bad" + std::to_string(n++) + ".yaml";
+    std::ofstream(file) << b.text;
+    const Result r = run("hydro " + file + " --out " + dir + "/out");
+    INFO(r.out);
+    CHECK(r.code == 2);
+    CHECK(r.out.find(file + b.where) != std::string::npos);
+    CHECK(r.out.find(" " + b.key + ": ") != std::string::npos);
+    CHECK(r.out.find(b.what) != std::string::npos);
+    CHECK(access((dir + "/out").c_str(), F_OK) != 0);
+  }
+  std::system(("rm -rf " + dir).c_str());
+}
