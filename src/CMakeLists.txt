@@ -19,6 +19,8 @@ add_library(shipslosh_host
   host/hydro/radiation.cpp
   host/hydro/rankine_solver.cpp
   host/mesh/panel_mesh.cpp
+  host/ship/waves.cpp
+  host/ship/cummins.cpp
   host/case/tank_case.cpp
   host/case/hydro_case.cpp
   host/io/hdf5.cpp

@@ -1,0 +1,48 @@
+#include "host/ship/waves.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace shipslosh::ship {
+
+double jonswap_density(double omega, double hs, double tp, double gamma) {
+  if (omega <= 0) return 0;
+  const double wp = 2 * M_PI / tp;
+  const double pm = 5.0 / 16 * hs * hs * std::pow(wp, 4) * std::pow(omega, -5) * std::exp(-1.25 * std::pow(wp / omega, 4));
+  const double sigma = omega <= wp ? 0.07 : 0.09;
+  const double r = std::exp(-(omega - wp) * (omega - wp) / (2 * sigma * sigma * wp * wp));
+  return (1 - 0.287 * std::log(gamma)) * pm * std::pow(gamma, r);
+}
+
+WaveField WaveField::regular(double amplitude, double omega, double heading, double g) {
+  return WaveField({{amplitude, omega, 0, heading}}, g);
+}
+
+WaveField WaveField::jonswap(const JonswapSpec& s, double g) {
+  if (s.components < 1 || s.hs <= 0 || s.tp <= 0 || s.gamma < 1)
+    throw std::invalid_argument("jonswap: needs components >= 1, Hs > 0, Tp > 0, gamma >= 1");
+  const double wp = 2 * M_PI / s.tp;
+  const double w0 = s.omega_min_factor * wp, w1 = s.omega_max_factor * wp;
+  const double dw = (w1 - w0) / s.components;
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<WaveComponent> c;
+  for (int n = 0; n < s.components; ++n) {
+    const double w = w0 + (n + unit(rng)) * dw;
+    const double phase = 2 * M_PI * unit(rng);
+    c.push_back({std::sqrt(2 * jonswap_density(w, s.hs, s.tp, s.gamma) * dw), w, phase, s.heading});
+  }
+  return WaveField(std::move(c), g);
+}
+
+double WaveField::elevation(double t, double x, double y) const {
+  double z = 0;
+  for (const auto& c : components_) {
+    const double k = c.omega * c.omega / g_;
+    z += c.amplitude * std::cos(c.omega * t - k * (x * std::cos(c.heading) + y * std::sin(c.heading)) - c.phase);
+  }
+  return z;
+}
+
+}  // namespace shipslosh::ship

@@ -1,0 +1,50 @@
+// Incident waves for the time-domain ship model (DESIGN.md, "Ship in the time domain"): regular
+// waves and irregular seas from a JONSWAP spectrum (DNV-RP-C205), as sums of deep-water components
+//   zeta(t, x, y) = sum_n a_n cos(omega_n t - k_n (x cos b + y sin b) - eps_n),  k_n = omega_n^2 / g.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace shipslosh::ship {
+
+struct WaveComponent {
+  double amplitude = 0;  // [m]
+  double omega = 0;      // [rad/s]
+  double phase = 0;      // eps [rad]
+  double heading = 0;    // direction of travel from +x [rad]
+};
+
+struct JonswapSpec {
+  double hs = 1;            // significant wave height [m]
+  double tp = 10;           // peak period [s]
+  double gamma = 3.3;       // peak enhancement
+  double heading = 0;       // [rad]
+  int components = 200;
+  double omega_min_factor = 0.3, omega_max_factor = 4.0;  // range in units of omega_p
+  std::uint64_t seed = 1;
+};
+
+// S(omega) [m^2 s / rad] of DNV-RP-C205: S_J = (1 - 0.287 ln gamma) S_PM gamma^exp(...),
+// S_PM = (5/16) Hs^2 wp^4 w^-5 exp(-1.25 (wp/w)^4), sigma = 0.07 (w <= wp) or 0.09.
+double jonswap_density(double omega, double hs, double tp, double gamma);
+
+class WaveField {
+ public:
+  WaveField() = default;
+  explicit WaveField(std::vector<WaveComponent> components, double g = 9.81)
+      : components_(std::move(components)), g_(g) {}
+  static WaveField regular(double amplitude, double omega, double heading, double g = 9.81);
+  // Equal frequency spacing with random phases (seeded: the same seed gives the same sea);
+  // each component's frequency is jittered inside its bin so the record does not repeat.
+  static WaveField jonswap(const JonswapSpec& spec, double g = 9.81);
+
+  double elevation(double t, double x = 0, double y = 0) const;
+  const std::vector<WaveComponent>& components() const { return components_; }
+
+ private:
+  std::vector<WaveComponent> components_;
+  double g_ = 9.81;
+};
+
+}  // namespace shipslosh::ship

@@ -1,0 +1,137 @@
+// The time-domain ship model's building blocks (issue 5): Cummins' integrator with a memory
+// kernel against its frequency-domain solution, free roll decay with 2.5 % critical damping,
+// and JONSWAP seas.
+#include "host/ship/cummins.hpp"
+#include "host/ship/waves.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <vector>
+
+using namespace shipslosh::ship;
+
+TEST_CASE("Cummins' integrator reproduces the frequency-domain response with memory", "[ship][cummins]") {
+  // Heave with K(t) = k0 exp(-lambda t): its transform int K e^{i w t} dt = k0 / (lambda - i w),
+  // so the steady amplitude is |F0 / (C - w^2 M - i w (B + k0 / (lambda - i w)))|.
+  const double m = 2.0, c = 50.0, bv = 0.4, k0 = 3.0, lambda = 1.5;
+  const double wn = std::sqrt(c / m), omega = 0.7 * wn, period = 2 * M_PI / omega, F0 = 10;
+  CumminsModel model;
+  model.dt = period / 200;
+  model.inertia(2, 2) = m;
+  model.stiffness = Matrix6::Identity();
+  model.stiffness(2, 2) = c;
+  model.damping(2, 2) = bv;
+  for (double t = 0; t < 30 / lambda; t += model.dt) {
+    Matrix6 k = Matrix6::Zero();
+    k(2, 2) = k0 * std::exp(-lambda * t);
+    model.kernel.push_back(k);
+  }
+  CumminsIntegrator ship(model, Vector6::Zero(), Vector6::Zero(), Vector6::Zero());
+  auto force = [&](double t) {
+    const double ramp = t < 5 * period ? 0.5 * (1 - std::cos(M_PI * t / (5 * period))) : 1.0;
+    Vector6 f = Vector6::Zero();
+    f(2) = ramp * F0 * std::cos(omega * t);
+    return f;
+  };
+  double peak = 0;
+  while (ship.time() < 60 * period) {
+    ship.step(force(ship.time() + model.dt));
+    if (ship.time() > 50 * period) peak = std::max(peak, std::abs(ship.position()(2)));
+  }
+  const std::complex<double> I(0, 1);
+  const std::complex<double> memory = k0 / (lambda - I * omega);
+  const double expected = F0 / std::abs(c - omega * omega * m - I * omega * (bv + memory));
+  std::printf("Cummins with memory: steady heave %.6f, frequency domain %.6f (%+.3f %%)\n", peak, expected,
+              100 * (peak / expected - 1));
+  CHECK(std::abs(peak / expected - 1) < 0.01);
+}
+
+TEST_CASE("free roll decay with 2.5 % of critical damping has the right decrement", "[ship][decay]") {
+  // Issue 5, check 2: logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) within 1 %.
+  const double inertia = 4.0e6, c44 = 6.0e7, zeta = 0.025;
+  CumminsModel model;
+  const double wn = std::sqrt(c44 / inertia), period = 2 * M_PI / wn;
+  model.dt = period / 100;
+  model.inertia(3, 3) = inertia;
+  model.stiffness = Matrix6::Identity();
+  model.stiffness(3, 3) = c44;
+  model.damping(3, 3) = 2 * zeta * std::sqrt(c44 * inertia);
+  Vector6 x0 = Vector6::Zero();
+  x0(3) = 0.1;
+  CumminsIntegrator ship(model, x0, Vector6::Zero(), Vector6::Zero());
+  std::vector<double> peaks;
+  double prev2 = 0.1, prev1 = 0.1;
+  while (ship.time() < 12 * period) {
+    ship.step(Vector6::Zero());
+    const double now = ship.position()(3);
+    // A local maximum of roll, refined by the parabola through three samples.
+    if (prev1 > prev2 && prev1 >= now && prev1 > 0) {
+      const double denom = prev2 - 2 * prev1 + now;
+      peaks.push_back(prev1 - 0.125 * (prev2 - now) * (prev2 - now) / denom);
+    }
+    prev2 = prev1;
+    prev1 = now;
+  }
+  REQUIRE(peaks.size() >= 8);
+  const double decrement = std::log(peaks[1] / peaks.back()) / double(peaks.size() - 2);
+  const double expected = 2 * M_PI * zeta / std::sqrt(1 - zeta * zeta);
+  std::printf("roll decay: decrement %.5f, expected %.5f (%+.3f %%)\n", decrement, expected,
+              100 * (decrement / expected - 1));
+  CHECK(std::abs(decrement / expected - 1) < 0.01);
+}
+
+TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship][waves]") {
+  // Issue 5, check 3, with the REFERENCES.md sea state: Hs = 7.5 m, Tp = 15 s, gamma = 3.3.
+  JonswapSpec spec;
+  spec.hs = 7.5;
+  spec.tp = 15;
+  spec.components = 400;
+  spec.seed = 42;
+  const WaveField sea = WaveField::jonswap(spec);
+  // Hm0 of the discretised spectrum, and of a 12-hour record sampled at 1 s.
+  double m0 = 0;
+  for (const auto& c : sea.components()) m0 += 0.5 * c.amplitude * c.amplitude;
+  const int n = 43200;
+  double sum2 = 0;
+  std::vector<double> record(n);
+  for (int k = 0; k < n; ++k) {
+    record[k] = sea.elevation(k * 1.0);
+    sum2 += record[k] * record[k];
+  }
+  const double hm0_spectrum = 4 * std::sqrt(m0), hm0_record = 4 * std::sqrt(sum2 / n);
+  // Tp from the record: Welch periodogram (segments of 2048 s, Hann window).
+  const int seg = 2048;
+  std::vector<double> power(seg / 2, 0.0);
+  for (int start = 0; start + seg <= n; start += seg / 2)
+    for (int f = 1; f < seg / 2; ++f) {
+      std::complex<double> acc = 0;
+      for (int k = 0; k < seg; ++k) {
+        const double hann = 0.5 * (1 - std::cos(2 * M_PI * k / (seg - 1)));
+        acc += hann * record[start + k] * std::exp(std::complex<double>(0, -2 * M_PI * f * k / seg));
+      }
+      power[f] += std::norm(acc);
+    }
+  // The peak frequency by Young's (1995) fourth-power weighting, f_p = int f S^4 / int S^4: the
+  // raw periodogram peak of one record wanders by a bin or two, this estimate does not.
+  double num = 0, den = 0;
+  for (int f = 1; f < seg / 2; ++f) {
+    const double p4 = std::pow(power[f], 4);
+    num += f * p4;
+    den += p4;
+  }
+  const double tp_record = seg / (num / den);
+  std::printf("JONSWAP: Hm0 %.3f m (spectrum %.3f m; REFERENCES.md 7.508), Tp %.2f s from the record\n",
+              hm0_record, hm0_spectrum, tp_record);
+  CHECK(std::abs(hm0_spectrum / 7.508 - 1) < 0.01);
+  CHECK(std::abs(hm0_record / 7.5 - 1) < 0.02);
+  CHECK(std::abs(tp_record / 15 - 1) < 0.02);
+  // The same seed gives the same series; another seed another one.
+  const WaveField same = WaveField::jonswap(spec);
+  spec.seed = 43;
+  const WaveField other = WaveField::jonswap(spec);
+  CHECK(same.elevation(123.4) == sea.elevation(123.4));
+  CHECK(other.elevation(123.4) != sea.elevation(123.4));
+}
