@@ -97,3 +97,22 @@ TEST_CASE("the infinite-frequency limit of a hemisphere", "[hydro][radiation][va
   std::printf("hemisphere, infinite frequency: a33 %.4f (exact 0.5)\n", a33);
   CHECK(std::abs(a33 / 0.5 - 1) < 0.01);
 }
+
+TEST_CASE("a symmetric half mesh gives the full mesh's coefficients", "[hydro][symmetry]") {
+  // The half (y >= 0) of a box barge, mirrored by the solver, against the full barge.
+  const auto full = mesh::box(4, 2, 1, 8, 4, 2);
+  const auto half = mesh::symmetrize(full, false);
+  REQUIRE(half.size() * 2 == full.size());
+  const double omega = 2.0, rho = 1025, g = 9.81;
+  const auto a = hydro::solve_frequency(full, omega, {0.3}, rho, g);
+  const auto b = hydro::solve_frequency(half, omega, {0.3}, rho, g);
+  for (int k = 0; k < 6; ++k) {
+    for (int l = 0; l < 6; ++l) {
+      CHECK(std::abs(a.radiation.added_mass(k, l) - b.radiation.added_mass(k, l)) <
+            1e-8 * std::abs(a.radiation.added_mass(2, 2)));
+      CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) <
+            1e-8 * std::abs(a.radiation.damping(2, 2)));
+    }
+    CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) < 1e-8 * std::abs(a.excitation.total[0](2)));
+  }
+}
