@@ -12,7 +12,9 @@
 using namespace shipslosh;
 
 TEST_CASE("the wave Green function matches quadrature of its definition", "[panel][green]") {
-  const double worst = testing::worst_error({0.0, 0.3, 1.0, 3.0, 8.0, 20.0}, {-0.05, -0.3, -1.0, -3.0, -10.0});
+  // A few points here (the direct quadrature is slow under the sanitizers); the whole range in
+  // test_green_wave_range.cpp (validation) and near the free surface in the slow test.
+  const double worst = testing::worst_error({0.0, 1.0, 8.0}, {-0.3, -3.0});
   std::printf("wave Green function: largest error against direct quadrature %.2e\n", worst);
 }
 
