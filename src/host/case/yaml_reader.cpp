@@ -235,11 +235,7 @@ double Section::real(const std::string& key, Range range, std::optional<double> 
     missing(key);
   }
   const double v = to_real(n, child_path(key));
-  if (!range.contains(v)) {
-    std::ostringstream m;
-    m << v << " is outside the allowed range " << range.describe();
-    throw InputError(doc_->where(n, child_path(key)), child_path(key), m.str());
-  }
+  check_range(n, child_path(key), v, range);
   return v;
 }
 
@@ -252,11 +248,7 @@ int Section::integer(const std::string& key, Range range, std::optional<int> fal
   long v = 0;
   if (!n.IsScalar() || !YAML::convert<long>::decode(n, v))
     throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected an integer");
-  if (!range.contains(double(v))) {
-    std::ostringstream m;
-    m << v << " is outside the allowed range " << range.describe();
-    throw InputError(doc_->where(n, child_path(key)), child_path(key), m.str());
-  }
+  check_range(n, child_path(key), double(v), range);
   return int(v);
 }
 
@@ -296,6 +288,25 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
   return v;
 }
 
+void Section::check_range(const YAML::Node& node, const std::string& path, double v, Range range) const {
+  if (range.contains(v)) return;
+  std::ostringstream m;
+  m << v << " is outside the allowed range " << range.describe();
+  throw InputError(doc_->where(node, path), path, m.str());
+}
+
+std::vector<double> Section::real_list(const YAML::Node& n, const std::string& p, std::size_t count,
+                                       Range range, const char* expected) const {
+  if (!n.IsSequence() || n.size() != count) throw InputError(doc_->where(n, p), p, expected);
+  std::vector<double> v(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::string pc = p + "." + std::to_string(c);
+    v[c] = to_real(n[c], pc);
+    check_range(n[c], pc, v[c], range);
+  }
+  return v;
+}
+
 std::array<double, 3> Section::vec3(const std::string& key, Range range,
                                     std::optional<std::array<double, 3>> fallback) {
   const YAML::Node n = value(key);
@@ -303,20 +314,8 @@ std::array<double, 3> Section::vec3(const std::string& key, Range range,
     if (fallback) return *fallback;
     missing(key);
   }
-  const std::string p = child_path(key);
-  if (!n.IsSequence() || n.size() != 3)
-    throw InputError(doc_->where(n, p), p, "expected a list of three numbers [x, y, z]");
-  std::array<double, 3> v{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    const std::string pc = p + "." + std::to_string(c);
-    v[c] = to_real(n[c], pc);
-    if (!range.contains(v[c])) {
-      std::ostringstream m;
-      m << v[c] << " is outside the allowed range " << range.describe();
-      throw InputError(doc_->where(n[c], pc), pc, m.str());
-    }
-  }
-  return v;
+  const auto v = real_list(n, child_path(key), 3, range, "expected a list of three numbers [x, y, z]");
+  return {v[0], v[1], v[2]};
 }
 
 std::array<int, 3> Section::int3(const std::string& key, Range range) {
@@ -331,11 +330,7 @@ std::array<int, 3> Section::int3(const std::string& key, Range range) {
     long x = 0;
     if (!n[c].IsScalar() || !YAML::convert<long>::decode(n[c], x))
       throw InputError(doc_->where(n[c], pc), pc, "expected an integer");
-    if (!range.contains(double(x))) {
-      std::ostringstream m;
-      m << x << " is outside the allowed range " << range.describe();
-      throw InputError(doc_->where(n[c], pc), pc, m.str());
-    }
+    check_range(n[c], pc, double(x), range);
     v[c] = int(x);
   }
   return v;
@@ -349,20 +344,9 @@ std::array<double, 2> Section::interval(const std::string& key, Range range,
     missing(key);
   }
   const std::string p = child_path(key);
-  if (!n.IsSequence() || n.size() != 2)
-    throw InputError(doc_->where(n, p), p, "expected an interval [from, to]");
-  std::array<double, 2> v{};
-  for (std::size_t c = 0; c < 2; ++c) {
-    const std::string pc = p + "." + std::to_string(c);
-    v[c] = to_real(n[c], pc);
-    if (!range.contains(v[c])) {
-      std::ostringstream m;
-      m << v[c] << " is outside the allowed range " << range.describe();
-      throw InputError(doc_->where(n[c], pc), pc, m.str());
-    }
-  }
+  const auto v = real_list(n, p, 2, range, "expected an interval [from, to]");
   if (!(v[0] < v[1])) throw InputError(doc_->where(n, p), p, "the interval must have from < to");
-  return v;
+  return {v[0], v[1]};
 }
 
 Section Section::section(const std::string& key, bool required) {

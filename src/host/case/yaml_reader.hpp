@@ -99,6 +99,9 @@ class Section {
   YAML::Node value(const std::string& key);
   std::string child_path(const std::string& key) const;
   double to_real(const YAML::Node& node, const std::string& path) const;
+  void check_range(const YAML::Node& node, const std::string& path, double v, Range range) const;
+  std::vector<double> real_list(const YAML::Node& n, const std::string& path, std::size_t count,
+                                Range range, const char* expected) const;
 
   const CaseDocument* doc_;
   YAML::Node node_;

@@ -38,6 +38,16 @@ KOKKOS_INLINE_FUNCTION void bessel_j01(Real x, Real& j0, Real& j1) {
   }
 }
 
+// Panel j's vertices (3 for a triangle, whose last vertex repeats) and their mirror images in
+// z = 0 in reversed order, so that the image stays counter-clockwise about the mirrored normal.
+template <class VertexView>
+KOKKOS_INLINE_FUNCTION int load_panel(const VertexView& vert, int j, Vec3* v, Vec3* mirrored) {
+  for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+  const int nv = (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) ? 3 : 4;
+  for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
+  return nv;
+}
+
 template <class Mem>
 struct ComplexMatrices {
   DenseMatrix<Mem> s_re, s_im, d_re, d_im;
@@ -60,16 +70,12 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
         Vec3 v[4], mirrored[4];
-        int nv = 4;
-        for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
-        if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) nv = 3;
+        const int nv = load_panel(vert, j, v, mirrored);
         // Rankine part, exact.
         Real s0, d0;
         panel_rankine_exact(x, v, nv, nj, s0, d0);
         if (i == j) d0 = 0;
-        // Image part: the panel mirrored in z = 0, its vertex order reversed so that it stays
-        // counter-clockwise about the mirrored normal.
-        for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
+        // Image part: the panel mirrored in z = 0.
         const Vec3 nm{nj.x, nj.y, -nj.z};
         Real s1, d1;
         panel_rankine_exact(x, mirrored, nv, nm, s1, d1);
@@ -111,13 +117,10 @@ void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& p
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
         Vec3 v[4], mirrored[4];
-        int nv = 4;
-        for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
-        if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) nv = 3;
+        const int nv = load_panel(vert, j, v, mirrored);
         Real s0, d0, s1, d1;
         panel_rankine_exact(x, v, nv, nj, s0, d0);
         if (i == j) d0 = 0;
-        for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
         panel_rankine_exact(x, mirrored, nv, Vec3{nj.x, nj.y, -nj.z}, s1, d1);
         s_out(i, j) = s0 - s1;
         d_out(i, j) = d0 - d1;

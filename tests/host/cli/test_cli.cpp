@@ -2,6 +2,8 @@
 #include "host/io/hdf5.hpp"
 #include "host/jobs/run_info.hpp"
 
+#include "cli_runner.hpp"
+
 #include <catch2/catch_test_macros.hpp>
 
 #include <sys/wait.h>
@@ -12,19 +14,8 @@
 #include <string>
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-Result run(const std::string& args) {
-  const std::string cmd = std::string(SHIPSLOSH_EXE) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = shipslosh::testing::CliResult;
+Result run(const std::string& args) { return shipslosh::testing::run_cli(args); }
 }  // namespace
 
 TEST_CASE("the version flag names the project, Kokkos and the backends", "[cli]") {

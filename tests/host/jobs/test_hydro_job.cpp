@@ -2,6 +2,8 @@
 // (symmetric A and B, heave RAO -> 1 in long waves), the cache, and bad hydro cases.
 #include "host/io/hdf5.hpp"
 
+#include "cli_runner.hpp"
+
 #include <catch2/catch_test_macros.hpp>
 
 #include <sys/wait.h>
@@ -16,19 +18,8 @@
 using namespace shipslosh::io;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-Result run(const std::string& args) {
-  const std::string cmd = std::string(SHIPSLOSH_EXE) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = shipslosh::testing::CliResult;
+Result run(const std::string& args) { return shipslosh::testing::run_cli(args); }
 const char* small_case = R"(job: hydro
 body:
   name: ball
