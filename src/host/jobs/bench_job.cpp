@@ -1,6 +1,10 @@
 #include "host/jobs/bench_job.hpp"
 
 #include "host/analysis/linear_sloshing.hpp"
+#include "host/hydro/radiation.hpp"
+#include "host/hydro/rankine_solver.hpp"
+#include "host/mesh/panel_mesh.hpp"
+#include "kernels/panel/rankine_api.hpp"
 #include "host/jobs/run_info.hpp"
 #include "kernels/common/stream.hpp"
 #include "kernels/slosh/solver.hpp"
@@ -9,6 +13,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+
+#include <Eigen/Dense>
 #include <sstream>
 
 namespace shipslosh::jobs {
@@ -134,6 +140,45 @@ PeerComparison compare_with_peer() {
   return c;
 }
 
+PanelBenchmark benchmark_panels(int divisions) {
+  PanelBenchmark b;
+  const mesh::PanelMesh hull = mesh::cubed_hemisphere(1.0, divisions);
+  b.panels = int(hull.size());
+  const auto panels = hydro::make_panel_set(hull);
+  const int n = panels.count();
+  auto timed = [](auto&& f) {
+    Kokkos::fence();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    Kokkos::fence();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  panel::DenseMatrix<MemSpace> S("bench::S", n, n), D("bench::D", n, n);
+  b.rankine_seconds = timed([&] { panel::assemble_infinite_frequency_matrices(panels, S, D); });
+  std::vector<double> gx, gw;
+  hydro::gauss_legendre(48, gx, gw);
+  Vector<MemSpace> nodes("bench::nodes", gx.size()), weights("bench::weights", gw.size());
+  auto hn = Kokkos::create_mirror_view(nodes);
+  auto hw = Kokkos::create_mirror_view(weights);
+  for (std::size_t q = 0; q < gx.size(); ++q) {
+    hn(q) = gx[q];
+    hw(q) = gw[q];
+  }
+  Kokkos::deep_copy(nodes, hn);
+  Kokkos::deep_copy(weights, hw);
+  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("bench::sr", n, n), panel::DenseMatrix<MemSpace>("bench::si", n, n),
+                                     panel::DenseMatrix<MemSpace>("bench::dr", n, n), panel::DenseMatrix<MemSpace>("bench::di", n, n)};
+  b.free_surface_seconds = timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, nodes, weights, m); });
+  const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
+  b.lu_seconds = timed([&] {
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
+    volatile double sink = std::abs(lu.matrixLU()(0, 0));
+    (void)sink;
+  });
+  b.frequency_seconds = timed([&] { hydro::solve_frequency(hull, std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  return b;
+}
+
 BenchReport run_slosh_benchmarks(bool quick) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
@@ -166,6 +211,8 @@ BenchReport run_slosh_benchmarks(bool quick) {
   }
   report.batch = compare_batch(64, 80, 40, quick ? 5 : 100);
   if (!quick) report.peer = compare_with_peer();
+  for (int divisions : quick ? std::vector<int>{10} : std::vector<int>{14, 26})  // 588, 2028 panels
+    report.panel.push_back(benchmark_panels(divisions));
   return report;
 }
 
@@ -199,6 +246,15 @@ std::string to_table(const BenchReport& r) {
                   100 * p.linear_error, 100 * p.peer_linear_error);
     s << line;
   }
+  for (const auto& p : r.panel) {
+    const double pairs = double(p.panels) * p.panels;
+    std::snprintf(line, sizeof line,
+                  "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s), "
+                  "LU %.3f s, one frequency %.3f s\n",
+                  p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
+                  pairs / p.free_surface_seconds, p.lu_seconds, p.frequency_seconds);
+    s << line;
+  }
   return s.str();
 }
 
@@ -222,7 +278,14 @@ std::string to_json(const BenchReport& r) {
     << ", \"separate_seconds\": " << r.batch.separate_seconds << "},\n";
   s << "  \"peer\": {\"steps\": " << r.peer.steps << ", \"wall_seconds\": " << r.peer.wall_seconds
     << ", \"cpu_seconds\": " << r.peer.cpu_seconds << ", \"linear_error\": " << r.peer.linear_error
-    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << "}\n}\n";
+    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << "},\n  \"panel\": [";
+  for (std::size_t k = 0; k < r.panel.size(); ++k) {
+    const auto& p = r.panel[k];
+    s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds
+      << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"lu_seconds\": " << p.lu_seconds
+      << ", \"frequency_seconds\": " << p.frequency_seconds << "}";
+  }
+  s << "]\n}\n";
   return s.str();
 }
 

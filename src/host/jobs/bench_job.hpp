@@ -35,12 +35,22 @@ struct PeerComparison {
   double peer_linear_error = 0.003;
 };
 
+// The panel method on a floating hemisphere (cubed layout) at one frequency (ka = 1).
+struct PanelBenchmark {
+  int panels = 0;
+  double rankine_seconds = 0;       // exact Rankine + image assembly (infinite-frequency kernel)
+  double free_surface_seconds = 0;  // the full Green function's assembly (Rankine + image + wave)
+  double lu_seconds = 0;            // complex LU of the N x N system (Eigen, host)
+  double frequency_seconds = 0;     // one whole frequency: assembly, LU, 6 modes, 1 heading
+};
+
 struct BenchReport {
   double triad_gb_per_s = 0;
   int threads = 1;
   std::vector<BenchResult> results;
   BatchComparison batch;
   PeerComparison peer;
+  std::vector<PanelBenchmark> panel;
 };
 
 // `quick` runs fewer steps (for tests and CI).
