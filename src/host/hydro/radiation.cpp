@@ -32,24 +32,28 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   }
 }
 
+void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights) {
+  std::vector<double> gx, gw;
+  gauss_legendre(48, gx, gw);
+  nodes = Vector<MemSpace>("panel::gauss_nodes", gx.size());
+  weights = Vector<MemSpace>("panel::gauss_weights", gw.size());
+  auto hn = Kokkos::create_mirror_view(nodes);
+  auto hw = Kokkos::create_mirror_view(weights);
+  for (std::size_t q = 0; q < gx.size(); ++q) {
+    hn(q) = gx[q];
+    hw(q) = gw[q];
+  }
+  Kokkos::deep_copy(nodes, hn);
+  Kokkos::deep_copy(weights, hw);
+}
+
 FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
                                 const std::vector<double>& headings, double rho, double g) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
   const double K = omega * omega / g;
-  std::vector<double> gx, gw;
-  gauss_legendre(48, gx, gw);
-  Vector<MemSpace> nodes("panel::gauss_nodes", gx.size()), weights("panel::gauss_weights", gw.size());
-  {
-    auto hn = Kokkos::create_mirror_view(nodes);
-    auto hw = Kokkos::create_mirror_view(weights);
-    for (std::size_t q = 0; q < gx.size(); ++q) {
-      hn(q) = gx[q];
-      hw(q) = gw[q];
-    }
-    Kokkos::deep_copy(nodes, hn);
-    Kokkos::deep_copy(weights, hw);
-  }
+  Vector<MemSpace> nodes, weights;
+  wave_part_rule(nodes, weights);
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", n, n),
                                      panel::DenseMatrix<MemSpace>("panel::S_im", n, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_re", n, n),
@@ -131,17 +135,7 @@ Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh&
   const int n = panels.count();
   panel::DenseMatrix<MemSpace> S("panel::S_inf", n, n), D("panel::D_inf", n, n);
   panel::assemble_infinite_frequency_matrices(panels, S, D);
-  auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
-  auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
-  auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
-  const Eigen::Map<const Eigen::MatrixXd> Sm(Sh.data(), n, n), Dm(Dh.data(), n, n);
-  const Eigen::MatrixXd modes = rigid_body_normals(panels);
-  const Eigen::MatrixXd lhs = 2 * M_PI * Eigen::MatrixXd::Identity(n, n) - Dm;
-  const Eigen::MatrixXd phi = lhs.partialPivLu().solve(-Sm * modes);
-  Eigen::Matrix<double, 6, 6> A;
-  for (int k = 0; k < 6; ++k)
-    for (int l = 0; l < 6; ++l) A(k, l) = -rho * (phi.col(l).array() * modes.col(k).array() * Eigen::Map<const Eigen::ArrayXd>(area.data(), n)).sum();
-  return A;
+  return added_mass_from_real_kernel(panels, S, D, rho);
 }
 
 RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g) {

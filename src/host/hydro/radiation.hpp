@@ -5,6 +5,7 @@
 #pragma once
 
 #include "host/mesh/panel_mesh.hpp"
+#include "kernels/common/types.hpp"
 
 #include <Eigen/Dense>
 
@@ -39,6 +40,9 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
 
 // Infinite-frequency added mass (phi = 0 on the free surface), 6x6.
 Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho);
+
+// The Gauss-Legendre rule (48 points) of the wave part's theta integral, in device memory.
+void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights);
 
 // Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);

@@ -63,11 +63,10 @@ Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels) {
   return modes;
 }
 
-Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho) {
-  const auto panels = make_panel_set(mesh);
+Eigen::Matrix<double, 6, 6> added_mass_from_real_kernel(const panel::PanelSet<MemSpace>& panels,
+                                                        const panel::DenseMatrix<MemSpace>& S,
+                                                        const panel::DenseMatrix<MemSpace>& D, double rho) {
   const int n = panels.count();
-  panel::DenseMatrix<MemSpace> S("panel::S", n, n), D("panel::D", n, n);
-  panel::assemble_rankine_matrices(panels, S, D);
   auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
   auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
   auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels.area);
@@ -78,14 +77,16 @@ Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mes
   const Eigen::MatrixXd modes = rigid_body_normals(panels);
   const Eigen::MatrixXd phi = lhs.partialPivLu().solve(-Sm * modes);
   // A_kl = -rho int phi_l n_k dS (the force on the body is -int p n dS, p = -rho dphi/dt).
-  Eigen::Matrix<double, 6, 6> A;
-  for (int k = 0; k < 6; ++k)
-    for (int l = 0; l < 6; ++l) {
-      double sum = 0;
-      for (int i = 0; i < n; ++i) sum += phi(i, l) * modes(i, k) * area(i);
-      A(k, l) = -rho * sum;
-    }
-  return A;
+  const Eigen::Map<const Eigen::VectorXd> dS(area.data(), n);
+  return -rho * modes.transpose() * dS.asDiagonal() * phi;
+}
+
+Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho) {
+  const auto panels = make_panel_set(mesh);
+  const int n = panels.count();
+  panel::DenseMatrix<MemSpace> S("panel::S", n, n), D("panel::D", n, n);
+  panel::assemble_rankine_matrices(panels, S, D);
+  return added_mass_from_real_kernel(panels, S, D, rho);
 }
 
 }  // namespace shipslosh::hydro

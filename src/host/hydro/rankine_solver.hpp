@@ -18,6 +18,12 @@ panel::PanelSet<MemSpace> make_panel_set(const mesh::PanelMesh& mesh);
 // (n, x x n), one row per panel.
 Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels);
 
+// Added mass (6x6, about the origin) from real influence matrices S, D of any Green function
+// (Rankine for unbounded fluid, Rankine minus image for infinite frequency).
+Eigen::Matrix<double, 6, 6> added_mass_from_real_kernel(const panel::PanelSet<MemSpace>& panels,
+                                                        const panel::DenseMatrix<MemSpace>& S,
+                                                        const panel::DenseMatrix<MemSpace>& D, double rho);
+
 // Added-mass matrix (6x6, about the origin) of the body in unbounded fluid of density rho.
 Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho);
 

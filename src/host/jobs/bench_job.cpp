@@ -155,17 +155,8 @@ PanelBenchmark benchmark_panels(int divisions) {
   };
   panel::DenseMatrix<MemSpace> S("bench::S", n, n), D("bench::D", n, n);
   b.rankine_seconds = timed([&] { panel::assemble_infinite_frequency_matrices(panels, S, D); });
-  std::vector<double> gx, gw;
-  hydro::gauss_legendre(48, gx, gw);
-  Vector<MemSpace> nodes("bench::nodes", gx.size()), weights("bench::weights", gw.size());
-  auto hn = Kokkos::create_mirror_view(nodes);
-  auto hw = Kokkos::create_mirror_view(weights);
-  for (std::size_t q = 0; q < gx.size(); ++q) {
-    hn(q) = gx[q];
-    hw(q) = gw[q];
-  }
-  Kokkos::deep_copy(nodes, hn);
-  Kokkos::deep_copy(weights, hw);
+  Vector<MemSpace> nodes, weights;
+  hydro::wave_part_rule(nodes, weights);
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("bench::sr", n, n), panel::DenseMatrix<MemSpace>("bench::si", n, n),
                                      panel::DenseMatrix<MemSpace>("bench::dr", n, n), panel::DenseMatrix<MemSpace>("bench::di", n, n)};
   b.free_surface_seconds = timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, nodes, weights, m); });
