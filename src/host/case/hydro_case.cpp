@@ -13,7 +13,7 @@ namespace {
 mesh::PanelMesh read_body_mesh(Section& m, std::string& description, const std::string& dir) {
   const bool from_file = m.has("file");
   const std::string generator = m.text("generator", from_file ? std::optional<std::string>("file") : std::nullopt,
-                                       {"file", "box", "cylinder", "hemisphere"});
+                                       {"file", "box", "cylinder", "hemisphere", "ship"});
   mesh::PanelMesh out;
   try {
     if (generator == "file") {
@@ -32,6 +32,16 @@ mesh::PanelMesh read_body_mesh(Section& m, std::string& description, const std::
       const auto n = m.int3("panels", Range::closed(1, 2000));
       out = mesh::vertical_cylinder(R, T, n[0], n[1], n[2]);
       description = "cylinder";
+    } else if (generator == "ship") {
+      const double L = m.real("length", Range::positive()), B = m.real("breadth", Range::positive()),
+                   T = m.real("draft", Range::positive());
+      const double cb = m.real("block_coefficient", Range::open(0.25, 1));
+      const double cm = m.real("midship_coefficient", Range::open(0.5, 1));
+      if (!(cb / cm > 0.5 && cb / cm < 1))
+        m.fail("block_coefficient", "the prismatic coefficient Cb / Cm must lie in (0.5, 1)");
+      const auto n = m.int2("panels", Range::closed(2, 1000));
+      out = mesh::ship_hull(L, B, T, cb, cm, n[0], n[1]);
+      description = "ship";
     } else {
       const double R = m.real("radius", Range::positive());
       const int d = m.integer("divisions", Range::closed(2, 200), 14);
@@ -51,19 +61,6 @@ mesh::PanelMesh read_body_mesh(Section& m, std::string& description, const std::
   }
   m.finish();
   return out;
-}
-
-// An evenly spaced set {min, max, count}, ascending.
-std::vector<double> read_range(Section& parent, const std::string& key, Range range) {
-  Section grid = parent.section(key, true);
-  const double lo = grid.real("min", range), hi = grid.real("max", range);
-  const int count = grid.integer("count", Range::closed(1, 100000));
-  if (hi < lo) grid.fail("max", "must not be below min");
-  if (count > 1 && hi == lo) grid.fail("count", "several values need max > min");
-  grid.finish();
-  std::vector<double> v;
-  for (int k = 0; k < count; ++k) v.push_back(count == 1 ? lo : lo + (hi - lo) * k / (count - 1));
-  return v;
 }
 
 }  // namespace

@@ -57,16 +57,8 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
 
 const char* dof_name(int dof) { return dof_names.at(dof).c_str(); }
 
-TankCase parse_tank_case(const CaseDocument& doc) {
-  TankCase c;
-  c.source = doc.file();
-  Section root(doc, doc.root(), "");
-  c.title = root.text("title", std::string("tank"));
-  const std::string job = root.text("job", std::string("tank"), {"tank"});
-  (void)job;
-
-  Section tank = root.section("tank", true);
-  TankSpec& t = c.tank;
+TankSpec parse_tank_spec(Section& tank, bool allow_full) {
+  TankSpec t;
   t.name = tank.text("name", std::string("tank"));
   if (t.name.empty() || t.name.find_first_of("/ \t") != std::string::npos)
     tank.fail("name", "must be a non-empty name without '/' or spaces");
@@ -74,14 +66,14 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   t.breadth = tank.real("breadth", Range::positive());
   t.height = tank.real("height", Range::positive());
   t.position = tank.vec3("position", Range(), std::array<double, 3>{0, 0, 0});
-  t.filling = tank.real("filling", Range::open(0, 1));
+  t.filling = tank.real("filling", allow_full ? Range{0, 1, true, false} : Range::open(0, 1));
   t.cells = tank.int3("cells", Range::closed(1, 4096));
   const double cell_count = double(t.cells[0]) * t.cells[1] * t.cells[2];
   if (cell_count > 2e8) tank.fail("cells", "more than 2e8 cells");
   if (t.cells[2] < 2) tank.fail("cells", "the vertical axis needs at least 2 cells");
   if (t.filling * t.cells[2] < 1)
     tank.fail("filling", "the liquid is less than one cell deep; refine the grid or raise the filling");
-  if ((1 - t.filling) * t.cells[2] < 1)
+  if (t.filling < 1 && (1 - t.filling) * t.cells[2] < 1)
     tank.fail("filling", "leaves less than one cell of gas above the liquid; refine the grid or lower the filling");
   const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
   const std::array<double, 3> upper{0.5 * t.length, 0.5 * t.breadth, t.height};
@@ -140,6 +132,31 @@ TankCase parse_tank_case(const CaseDocument& doc) {
     t.pressure_probes.push_back(s);
   }
   tank.finish();
+  return t;
+}
+
+void parse_step_settings(Section& solver, SolverSpec& s) {
+  s.cfl = solver.real("cfl", Range{0, 0.5, true, false}, 0.3);
+  s.gravity_cfl = solver.real("gravity_cfl", Range{0, 1, true, false}, 0.5);
+  s.max_dt = solver.real("max_dt", Range::positive(), 0.01);
+  s.min_dt = solver.real("min_dt", Range::positive(), 1e-8);
+  if (s.min_dt >= s.max_dt) solver.fail("min_dt", "must be smaller than solver.max_dt");
+  s.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
+  s.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
+  s.pressure_preconditioner =
+      solver.text("pressure_preconditioner", std::string("multigrid"), {"multigrid", "jacobi"});
+}
+
+TankCase parse_tank_case(const CaseDocument& doc) {
+  TankCase c;
+  c.source = doc.file();
+  Section root(doc, doc.root(), "");
+  c.title = root.text("title", std::string("tank"));
+  const std::string job = root.text("job", std::string("tank"), {"tank"});
+  (void)job;
+
+  Section tank = root.section("tank", true);
+  c.tank = parse_tank_spec(tank, false);
 
   Section fluid = root.section("fluid");
   c.fluid.density = fluid.real("density", Range::positive(), 1000.0);
@@ -170,15 +187,7 @@ TankCase parse_tank_case(const CaseDocument& doc) {
 
   Section solver = root.section("solver", true);
   c.solver.end_time = solver.real("end_time", Range::positive());
-  c.solver.cfl = solver.real("cfl", Range{0, 0.5, true, false}, 0.3);
-  c.solver.gravity_cfl = solver.real("gravity_cfl", Range{0, 1, true, false}, 0.5);
-  c.solver.max_dt = solver.real("max_dt", Range::positive(), 0.01);
-  c.solver.min_dt = solver.real("min_dt", Range::positive(), 1e-8);
-  if (c.solver.min_dt >= c.solver.max_dt) solver.fail("min_dt", "must be smaller than solver.max_dt");
-  c.solver.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
-  c.solver.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
-  c.solver.pressure_preconditioner =
-      solver.text("pressure_preconditioner", std::string("multigrid"), {"multigrid", "jacobi"});
+  parse_step_settings(solver, c.solver);
   solver.finish();
 
   Section output = root.section("output");

@@ -107,6 +107,11 @@ struct TankCase {
 // Reads and validates a tank case; `overrides` are --set key.path=value assignments.
 TankCase load_tank_case(const std::string& path, const std::vector<std::string>& overrides = {});
 TankCase parse_tank_case(const CaseDocument& doc);
+// One tank's section (geometry, fill, grid, members, probes); `allow_full`: filling 1 allowed (a
+// pressed-full tank; the `tank` job needs a free surface).
+TankSpec parse_tank_spec(Section& tank, bool allow_full);
+// The sloshing core's stepping and pressure-solver keys of a `solver` section (not end_time).
+void parse_step_settings(Section& solver, SolverSpec& s);
 // The effective case (every default filled in), as YAML.
 std::string to_yaml(const TankCase& c);
 

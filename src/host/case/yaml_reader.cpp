@@ -288,6 +288,41 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
   return v;
 }
 
+std::vector<std::string> Section::texts(const std::string& key, const std::vector<std::string>& choices) {
+  const YAML::Node n = value(key);
+  const std::string p = child_path(key);
+  if (!n || n.IsNull()) missing(key);
+  std::vector<YAML::Node> items;
+  if (n.IsScalar())
+    items.push_back(n);
+  else if (n.IsSequence())
+    for (std::size_t k = 0; k < n.size(); ++k) items.push_back(n[k]);
+  else
+    throw InputError(doc_->where(n, p), p, "expected a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string pk = p + "." + std::to_string(k);
+    if (!items[k].IsScalar()) throw InputError(doc_->where(items[k], pk), pk, "expected a string");
+    const std::string v = items[k].Scalar();
+    std::string all;
+    bool ok = false;
+    for (const auto& c : choices) {
+      ok = ok || c == v;
+      all += (all.empty() ? "" : ", ") + c;
+    }
+    if (!ok) throw InputError(doc_->where(items[k], pk), pk, "'" + v + "' is not one of: " + all);
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> Section::reals(const std::string& key, std::size_t count, Range range) {
+  const YAML::Node n = value(key);
+  if (!n || n.IsNull()) missing(key);
+  const std::string expected = "expected a list of " + std::to_string(count) + " numbers";
+  return real_list(n, child_path(key), count, range, expected.c_str());
+}
+
 void Section::check_range(const YAML::Node& node, const std::string& path, double v, Range range) const {
   if (range.contains(v)) return;
   std::ostringstream m;
@@ -318,14 +353,13 @@ std::array<double, 3> Section::vec3(const std::string& key, Range range,
   return {v[0], v[1], v[2]};
 }
 
-std::array<int, 3> Section::int3(const std::string& key, Range range) {
+std::vector<int> Section::int_list(const std::string& key, std::size_t count, Range range, const char* expected) {
   const YAML::Node n = value(key);
   const std::string p = child_path(key);
   if (!n || n.IsNull()) missing(key);
-  if (!n.IsSequence() || n.size() != 3)
-    throw InputError(doc_->where(n, p), p, "expected a list of three integers [nx, ny, nz]");
-  std::array<int, 3> v{};
-  for (std::size_t c = 0; c < 3; ++c) {
+  if (!n.IsSequence() || n.size() != count) throw InputError(doc_->where(n, p), p, expected);
+  std::vector<int> v(count);
+  for (std::size_t c = 0; c < count; ++c) {
     const std::string pc = p + "." + std::to_string(c);
     long x = 0;
     if (!n[c].IsScalar() || !YAML::convert<long>::decode(n[c], x))
@@ -334,6 +368,16 @@ std::array<int, 3> Section::int3(const std::string& key, Range range) {
     v[c] = int(x);
   }
   return v;
+}
+
+std::array<int, 3> Section::int3(const std::string& key, Range range) {
+  const auto v = int_list(key, 3, range, "expected a list of three integers [nx, ny, nz]");
+  return {v[0], v[1], v[2]};
+}
+
+std::array<int, 2> Section::int2(const std::string& key, Range range) {
+  const auto v = int_list(key, 2, range, "expected a list of two integers");
+  return {v[0], v[1]};
 }
 
 std::array<double, 2> Section::interval(const std::string& key, Range range,
@@ -379,5 +423,19 @@ void Section::finish() const {
     }
   }
 }
+
+// An evenly spaced set {min, max, count}, ascending.
+std::vector<double> read_range(Section& parent, const std::string& key, Range range) {
+  Section grid = parent.section(key, true);
+  const double lo = grid.real("min", range), hi = grid.real("max", range);
+  const int count = grid.integer("count", Range::closed(1, 100000));
+  if (hi < lo) grid.fail("max", "must not be below min");
+  if (count > 1 && hi == lo) grid.fail("count", "several values need max > min");
+  grid.finish();
+  std::vector<double> v;
+  for (int k = 0; k < count; ++k) v.push_back(count == 1 ? lo : lo + (hi - lo) * k / (count - 1));
+  return v;
+}
+
 
 }  // namespace shipslosh::config

@@ -80,6 +80,11 @@ class Section {
   std::array<double, 3> vec3(const std::string& key, Range range,
                              std::optional<std::array<double, 3>> fallback = std::nullopt);
   std::array<int, 3> int3(const std::string& key, Range range);
+  // A list of exactly `count` numbers.
+  std::vector<double> reals(const std::string& key, std::size_t count, Range range);
+  // A list of strings (one string reads as a list of one), each one of `choices`.
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& choices);
+  std::array<int, 2> int2(const std::string& key, Range range);
   // An interval [a, b] with a < b, both in `range`.
   std::array<double, 2> interval(const std::string& key, Range range,
                                  std::optional<std::array<double, 2>> fallback = std::nullopt);
@@ -100,6 +105,7 @@ class Section {
   std::string child_path(const std::string& key) const;
   double to_real(const YAML::Node& node, const std::string& path) const;
   void check_range(const YAML::Node& node, const std::string& path, double v, Range range) const;
+  std::vector<int> int_list(const std::string& key, std::size_t count, Range range, const char* expected);
   std::vector<double> real_list(const YAML::Node& n, const std::string& path, std::size_t count,
                                 Range range, const char* expected) const;
 
@@ -108,5 +114,8 @@ class Section {
   std::string path_;
   std::set<std::string> consumed_;
 };
+
+// An evenly spaced set `key: {min, max, count}` of values in `range`, ascending.
+std::vector<double> read_range(Section& parent, const std::string& key, Range range);
 
 }  // namespace shipslosh::config

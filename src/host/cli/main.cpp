@@ -2,17 +2,20 @@
 // Exit codes: 0 success, 2 bad input (case file or command line), 3 the run failed
 // (diverged, I/O error), 4 the job is not available in this version.
 #include "host/case/hydro_case.hpp"
+#include "host/case/run_case.hpp"
 #include "host/case/tank_case.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/jobs/bench_job.hpp"
 #include "host/jobs/hydro_job.hpp"
 #include "host/jobs/run_info.hpp"
+#include "host/jobs/run_job.hpp"
 #include "host/jobs/tank_job.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -80,6 +83,51 @@ int run_hydro(const CommonOptions& o) {
   return 0;
 }
 
+int run_coupled(const CommonOptions& o) {
+  using shipslosh::config::TankMode;
+  const auto c = shipslosh::config::load_run_case(o.case_file, o.overrides);
+  const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  Kokkos::ScopeGuard guard;
+  std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n", c.title.c_str(),
+               c.tanks.size(), c.waves.type.c_str(), c.modes.size(), c.end_time,
+               shipslosh::jobs::default_backend().c_str());
+  shipslosh::jobs::JobOptions options;
+  options.out_dir = out;
+  const auto s = shipslosh::jobs::run_coupled_job(c, options);
+  std::printf("wrote %s (%zu runs)\n", s.result_file.c_str(), s.runs.size());
+  std::printf("roll natural frequency of the frozen ship %.4f rad/s, B44 = %.4g N m s\n", s.roll_natural_frequency,
+              s.roll_damping_coefficient);
+  double lo = 1e300, hi = -1e300;
+  for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
+  const double length = hi - lo, g = c.ship.hydro.gravity;
+  if (c.waves.type == "regular") {
+    std::printf("%10s %12s %10s %16s %16s %16s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)", "heave/A",
+                "roll FD frozen");
+    for (const auto& r : s.runs) {
+      const double slope = r.omega * r.omega / g;
+      std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f\n", r.omega, r.omega * std::sqrt(length / g),
+                  shipslosh::config::mode_name(r.mode), std::abs(r.response[3]) / slope, std::abs(r.response[2]),
+                  std::abs(r.reference[3]) / slope);
+    }
+    // The roll reduction at the frozen ship's roll peak, when both modes ran.
+    double peak = -1, at = 0;
+    for (const auto& r : s.runs)
+      if (r.mode == TankMode::frozen && std::abs(r.response[3]) / r.omega / r.omega > peak)
+        peak = std::abs(r.response[3]) / r.omega / r.omega, at = r.omega;
+    for (const auto& r : s.runs)
+      if (peak > 0 && r.mode == TankMode::coupled && r.omega == at)
+        std::printf("roll reduction by the tanks at the roll peak (omega = %.4f rad/s): %.1f %%\n", at,
+                    100 * (1 - std::abs(r.response[3]) / r.omega / r.omega / peak));
+  } else {
+    for (const auto& r : s.runs)
+      std::printf("%s: std of heave %.4g m, roll %.4g deg, pitch %.4g deg\n", shipslosh::config::mode_name(r.mode),
+                  r.std_dev[2], r.std_dev[3] * 180 / M_PI, r.std_dev[4] * 180 / M_PI);
+  }
+  std::printf("%.1f s wall: hydro %.1f s, tanks %.1f s (%ld sub-steps), ship %.1f s, output %.1f s\n",
+              s.wall_seconds, s.hydro_seconds, s.tank_seconds, s.tank_substeps, s.ship_seconds, s.io_seconds);
+  return 0;
+}
+
 int run_bench(const std::string& out_dir, bool quick) {
   Kokkos::ScopeGuard guard;
   const auto report = shipslosh::jobs::run_slosh_benchmarks(quick);
@@ -142,11 +190,12 @@ int main(int argc, char** argv) {
     if (*tank) return run_tank(tank_opts, resume);
     if (*bench) return run_bench(bench_out, bench_quick);
     if (*hydro) return run_hydro(hydro_opts);
-    for (auto* cmd : {run, sweep}) {
+    if (*run) return run_coupled(run_opts);
+    for (auto* cmd : {sweep}) {
       if (*cmd) {
         std::fprintf(stderr,
                      "shipslosh %s: this job is not available in this version yet (see the "
-                     "issue tracker); `tank`, `hydro` and `bench` are.\n",
+                     "issue tracker); `tank`, `hydro`, `run` and `bench` are.\n",
                      cmd->get_name().c_str());
         return exit_unavailable;
       }

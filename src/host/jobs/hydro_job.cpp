@@ -129,7 +129,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
 
   // Radiation impulse response K(t) = (2/pi) int B(w) cos(w t) dw over the computed range.
   const double duration = c.irf_duration > 0 ? c.irf_duration : 20 * 2 * M_PI / c.frequencies.front();
-  const double dt = M_PI / (4 * c.frequencies.back());
+  // Twenty samples per period of the highest frequency: fine enough to interpolate linearly.
+  const double dt = M_PI / (10 * c.frequencies.back());
   const std::size_t nt = std::size_t(duration / dt) + 1;
   std::vector<double> times(nt), irf(36 * nt);
   for (std::size_t t = 0; t < nt; ++t) {

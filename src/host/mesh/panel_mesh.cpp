@@ -88,6 +88,76 @@ PanelMesh box(double L, double B, double T, int nx, int ny, int nz) {
   return m;
 }
 
+double superellipse_exponent(double fraction) {
+  if (!(fraction > 0.5 && fraction < 1))
+    throw MeshError("a superellipse's area fraction must lie in (0.5, 1), got " + std::to_string(fraction));
+  // Area fraction Gamma(1 + 1/n)^2 / Gamma(1 + 2/n), increasing in n from 1/2 (n = 1) to 1.
+  auto area = [](double n) { return std::exp(2 * std::lgamma(1 + 1 / n) - std::lgamma(1 + 2 / n)); };
+  double lo = 1, hi = 2;
+  while (area(hi) < fraction) hi *= 2;
+  for (int k = 0; k < 200 && hi - lo > 1e-13 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (area(mid) < fraction ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, int ns) {
+  if (nx < 2 || ns < 2) throw MeshError("ship hull: need at least 2 panels along the length and round the section");
+  if (!(Cm > 0.5 && Cm < 1)) throw MeshError("ship hull: the midship coefficient must lie in (0.5, 1)");
+  const double Cp = Cb / Cm;
+  if (!(Cp > 0.5 && Cp < 1))
+    throw MeshError("ship hull: the prismatic coefficient Cb / Cm = " + std::to_string(Cp) + " must lie in (0.5, 1)");
+  const double n = superellipse_exponent(Cm), p = superellipse_exponent(Cp);
+  auto half_breadth = [&](double x) {
+    const double r = std::min(1.0, std::abs(2 * x / L));
+    return 0.5 * B * std::pow(std::max(0.0, 1 - std::pow(r, p)), 1 / p);
+  };
+  // The unit quarter section from the waterline (1, 0) to the keel (0, -1), sampled densely and
+  // cut at equal arc length; stations scale its y by b(x), so every station has the same shape.
+  const int dense = 4000;
+  std::vector<std::array<double, 2>> curve(dense + 1);
+  std::vector<double> arc(dense + 1, 0.0);
+  for (int k = 0; k <= dense; ++k) {
+    const double t = 0.5 * M_PI * k / dense;
+    curve[k] = {std::pow(std::cos(t), 2 / n), -std::pow(std::sin(t), 2 / n)};
+    if (k > 0)
+      arc[k] = arc[k - 1] + std::hypot(0.5 * B * (curve[k][0] - curve[k - 1][0]), T * (curve[k][1] - curve[k - 1][1]));
+  }
+  std::vector<std::array<double, 2>> section(ns + 1);
+  for (int j = 0; j <= ns; ++j) {
+    const double s = arc.back() * j / ns;
+    const auto it = std::lower_bound(arc.begin(), arc.end(), s);
+    const std::size_t k = std::clamp<std::size_t>(std::size_t(it - arc.begin()), 1, dense);
+    const double w = (s - arc[k - 1]) / std::max(1e-300, arc[k] - arc[k - 1]);
+    section[j] = {(1 - w) * curve[k - 1][0] + w * curve[k][0], (1 - w) * curve[k - 1][1] + w * curve[k][1]};
+  }
+  section.front() = {1, 0};
+  section.back() = {0, -1};
+  PanelMesh m;
+  auto at = [&](int i, int j, double side) {
+    const double x = -0.5 * L * std::cos(M_PI * i / nx);  // cosine spacing: finer at the ends
+    return Point{x, side * half_breadth(x) * section[j][0], T * section[j][1]};
+  };
+  for (int side : {1, -1})
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ns; ++j) {
+        const Point a = at(i, j, side), b = at(i + 1, j, side), c = at(i + 1, j + 1, side), d = at(i, j + 1, side);
+        const Point mid = scale(0.25, add(add(a, b), add(c, d)));
+        // Outward for a convex body: the gradient of the ellipsoid through the hull's extremes.
+        const Point out{mid[0] / (0.25 * L * L), mid[1] / (0.25 * B * B), (mid[2] + 0.5 * T) / (0.25 * T * T)};
+        const bool collapsed_ab = norm(sub(a, b)) < 1e-12 * L, collapsed_cd = norm(sub(c, d)) < 1e-12 * L;
+        if (collapsed_ab && collapsed_cd) continue;
+        if (collapsed_ab)
+          add_oriented(m, {a, c, d}, out);
+        else if (collapsed_cd)
+          add_oriented(m, {a, b, c}, out);
+        else
+          add_oriented(m, {a, b, c, d}, out);
+      }
+  return m;
+}
+
 PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r) {
   PanelMesh m;
   auto ring = [&](double r, int i, double z) {

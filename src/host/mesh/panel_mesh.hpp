@@ -55,6 +55,15 @@ PanelMesh sphere(double R, int m);
 // The lower half of that cubed sphere (m even, so that panel edges lie on the waterline): a
 // floating hemisphere of 3 m^2 panels without a pole.
 PanelMesh cubed_hemisphere(double R, int m);
+// A parametric ship hull of length L, beam B, draft T, block and midship coefficients Cb, Cm:
+// superelliptic sections |y / b(x)|^n + |z / T|^n = 1 (n from Cm) under a superelliptic
+// waterline |2x / L|^p + |2y / B|^p = 1 (p from the prismatic coefficient Cp = Cb / Cm), which
+// gives exactly Cb and Cm; convex, with vertical knife ends. Origin at midship on the waterline.
+// nx panels along the length (clustered towards the ends), ns round each half-section (equal arc
+// length). Cm in (0.5, 1), Cb / Cm in (0.5, 1).
+PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, int ns);
+// The exponent n of a superellipse whose area is `fraction` of its bounding rectangle's.
+double superellipse_exponent(double fraction);
 // Keeps the panels with y >= 0 (and x >= 0 when `also_x`), marking the symmetry; the mesh must be
 // symmetric and have panel edges on the symmetry planes.
 PanelMesh symmetrize(const PanelMesh& full, bool also_x);

@@ -1,0 +1,121 @@
+#include "host/case/run_case.hpp"
+
+#include "host/hydro/hydrostatics.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace shipslosh::config {
+
+const char* mode_name(TankMode m) { return m == TankMode::coupled ? "coupled" : "frozen"; }
+
+namespace {
+
+std::array<double, 6> vec6(Section& s, const std::string& key) {
+  if (!s.has(key)) return {};
+  const std::vector<double> v = s.reals(key, 6, Range());
+  std::array<double, 6> out{};
+  for (int c = 0; c < 6; ++c) out[c] = v[c];
+  return out;
+}
+
+}  // namespace
+
+RunCase load_run_case(const std::string& path, const std::vector<std::string>& overrides) {
+  CaseDocument doc = CaseDocument::load(path);
+  for (const auto& o : overrides) doc.apply_override(o);
+  RunCase c;
+  c.source = path;
+  Section root(doc, doc.root(), "");
+  root.text("job", std::string("run"), {"run"});
+  c.title = root.text("title", std::string("run"));
+
+  Section ship = root.section("ship", true);
+  {
+    const std::string name = ship.text("hydro_case");
+    c.ship.hydro_case_file = (!name.empty() && name[0] == '/') ? name : doc.directory() + "/" + name;
+    if (!std::filesystem::exists(c.ship.hydro_case_file))
+      ship.fail("hydro_case", "no such file: " + c.ship.hydro_case_file);
+    c.ship.hydro = load_hydro_case(c.ship.hydro_case_file);
+    c.ship.roll_damping = ship.real("roll_damping", Range::closed(0, 1), 0.025);
+    c.ship.quadratic_roll_damping = ship.real("quadratic_roll_damping", Range::non_negative(), 0.0);
+    c.ship.initial_motion = vec6(ship, "initial_motion");
+    c.ship.external_force = vec6(ship, "external_force");
+  }
+  const double g = c.ship.hydro.gravity;
+
+  Section waves = root.section("waves", true);
+  WaveSpec& w = c.waves;
+  w.type = waves.text("type", std::nullopt, {"regular", "jonswap", "none"});
+  w.heading = waves.real("heading", Range::closed(-360, 360), 90.0) * M_PI / 180;
+  w.ramp_time = waves.real("ramp_time", Range::non_negative(), 0.0);
+  const auto& db_w = c.ship.hydro.frequencies;
+  const Range in_database = Range::closed(db_w.front(), db_w.back());
+  if (w.type == "regular") {
+    w.amplitude = waves.real("amplitude", Range::positive());
+    if (waves.has("frequency") == waves.has("frequencies"))
+      waves.fail("frequency", "give either frequency or frequencies {min, max, count}");
+    if (waves.has("frequency"))
+      w.frequencies = {waves.real("frequency", in_database)};
+    else
+      w.frequencies = read_range(waves, "frequencies", in_database);
+  } else if (w.type == "jonswap") {
+    w.hs = waves.real("hs", Range::positive());
+    w.tp = waves.real("tp", Range::positive());
+    w.gamma = waves.real("gamma", Range::closed(1, 10), 3.3);
+    w.components = waves.integer("components", Range::closed(1, 100000), 200);
+    w.seed = waves.integer("seed", Range::closed(0, 2147483647), 1);
+    const double wp = 2 * M_PI / w.tp;
+    w.omega_min = waves.real("omega_min", in_database, std::max(db_w.front(), 0.5 * wp));
+    w.omega_max = waves.real("omega_max", in_database, std::min(db_w.back(), 3.0 * wp));
+    if (w.omega_max <= w.omega_min) waves.fail("omega_max", "must be above omega_min");
+  }
+  waves.finish();
+
+  Section liquid = root.section("liquid");
+  c.liquid.density = liquid.real("density", Range::positive(), 1000.0);
+  c.liquid.viscosity = liquid.real("viscosity", Range::non_negative(), 0.0);
+  c.liquid.gravity = g;
+  liquid.finish();
+
+  double liquid_mass = 0;
+  for (Section& t : root.list("tanks")) {
+    c.tanks.push_back(parse_tank_spec(t, true));
+    const TankSpec& s = c.tanks.back();
+    for (std::size_t k = 0; k + 1 < c.tanks.size(); ++k)
+      if (c.tanks[k].name == s.name) t.fail("name", "two tanks are called '" + s.name + "'");
+    liquid_mass += c.liquid.density * s.length * s.breadth * s.height * s.filling;
+  }
+  const double displacement = c.ship.hydro.mass > 0
+                                  ? c.ship.hydro.mass
+                                  : c.ship.hydro.density * hydro::compute_hydrostatics(c.ship.hydro.mesh).volume;
+  if (liquid_mass >= displacement)
+    root.fail("tanks", "the tanks' liquid (" + std::to_string(liquid_mass) + " kg) is not lighter than the loaded ship (" +
+                           std::to_string(displacement) + " kg): the hydro case's mass is the loaded ship's");
+
+  if (root.has("modes")) {
+    c.modes.clear();
+    for (const std::string& m : root.texts("modes", {"coupled", "frozen"}))
+      c.modes.push_back(m == "coupled" ? TankMode::coupled : TankMode::frozen);
+    if (c.modes.empty()) root.fail("modes", "needs at least one of coupled, frozen");
+  }
+
+  Section solver = root.section("solver", true);
+  c.end_time = solver.real("end_time", Range::positive());
+  c.dt = solver.real("dt", Range::positive(), 0.05);
+  if (c.dt > 0.5 * c.end_time) solver.fail("dt", "is longer than half of solver.end_time");
+  parse_step_settings(solver, c.tank_solver);
+  solver.finish();
+
+  Section output = root.section("output");
+  c.interval = output.real("interval", Range::positive(), std::max(c.dt, 0.1));
+  if (c.interval < c.dt * (1 - 1e-9)) output.fail("interval", "is shorter than the coupling step solver.dt");
+  c.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
+  c.steady_periods = output.real("steady_periods", Range::positive(), 5.0);
+  output.finish();
+  root.finish();
+  c.yaml = YAML::Dump(doc.root());
+  return c;
+}
+
+}  // namespace shipslosh::config

@@ -1,0 +1,58 @@
+// The `run` job's case: a ship (its hull and loaded mass properties through a `hydro` case), its
+// tanks, the waves, and how the tanks are treated: computed and coupled, or frozen as rigid
+// masses. Several wave frequencies and modes make a batch of runs advanced together.
+// Every key, its unit and range: docs/case-format.md.
+#pragma once
+
+#include "host/case/hydro_case.hpp"
+#include "host/case/tank_case.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace shipslosh::config {
+
+enum class TankMode { coupled, frozen };
+const char* mode_name(TankMode m);
+
+struct ShipSpec {
+  std::string hydro_case_file;         // resolved path of the hull's `hydro` case
+  HydroCase hydro;                     // mesh, loaded mass properties, database frequencies
+  double roll_damping = 0.025;         // linear, fraction of critical [-]
+  double quadratic_roll_damping = 0;   // B44q [N m s^2]: moment -B44q |p| p
+  std::array<double, 6> initial_motion{};   // about the origin [m, rad]
+  std::array<double, 6> external_force{};   // constant, ramped with the waves [N, N m]
+};
+
+struct WaveSpec {
+  std::string type = "regular";        // regular, jonswap or none
+  double amplitude = 0;                // [m] (regular)
+  std::vector<double> frequencies;     // [rad/s] (regular: one run per frequency)
+  double heading = 0.5 * M_PI;         // direction of travel from +x [rad]
+  double ramp_time = 0;                // [s], half-cosine ramp of the excitation
+  double hs = 0, tp = 0, gamma = 3.3;  // JONSWAP [m, s, -]
+  int components = 200;
+  double omega_min = 0, omega_max = 0; // JONSWAP component range [rad/s]
+  long seed = 1;
+};
+
+struct RunCase {
+  std::string source, title;
+  ShipSpec ship;
+  WaveSpec waves;
+  std::vector<TankSpec> tanks;
+  FluidSpec liquid;                    // the cargo (tank) liquid
+  std::vector<TankMode> modes{TankMode::coupled};
+  double end_time = 1;                 // [s]
+  double dt = 0.05;                    // coupling (ship) step [s]
+  SolverSpec tank_solver;              // sub-stepping and pressure solver of every tank
+  double interval = 0.1;               // [s] between recorded samples
+  double snapshot_interval = 0;        // [s], 0 = none
+  double steady_periods = 5;           // regular waves: periods at the end used for amplitudes
+  std::string yaml;                    // the effective case
+};
+
+RunCase load_run_case(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace shipslosh::config

@@ -1,0 +1,651 @@
+#include "host/jobs/run_job.hpp"
+
+#include "host/hydro/hydrostatics.hpp"
+#include "host/io/hdf5.hpp"
+#include "host/io/progress.hpp"
+#include "host/io/recorder.hpp"
+#include "host/jobs/hydro_job.hpp"
+#include "host/jobs/motion.hpp"
+#include "host/jobs/run_info.hpp"
+#include "host/ship/waves.hpp"
+#include "kernels/slosh/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace shipslosh::jobs {
+
+namespace {
+
+using Solver = slosh::SloshSolver<ExecSpace>;
+using ship::Matrix6;
+using ship::Vector6;
+using ship::Vector6c;
+using Clock = std::chrono::steady_clock;
+using cplx = std::complex<double>;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d s;
+  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return s;
+}
+
+// Rigid-body mass matrix about the origin of a body of mass m, centre r and inertia I_c about r.
+Matrix6 rigid_mass_matrix(double m, const Eigen::Vector3d& r, const Eigen::Matrix3d& inertia_c) {
+  Matrix6 M = Matrix6::Zero();
+  M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  M.topRightCorner<3, 3>() = -m * skew(r);
+  M.bottomLeftCorner<3, 3>() = m * skew(r);
+  M.bottomRightCorner<3, 3>() = inertia_c + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  return M;
+}
+
+// The gravity terms a weight m g at r adds to the restoring matrix about the origin (WAMIT form).
+Matrix6 weight_restoring(double m, const Eigen::Vector3d& r, double g) {
+  Matrix6 C = Matrix6::Zero();
+  C(3, 3) = C(4, 4) = -m * g * r.z();
+  C(3, 5) = m * g * r.x();
+  C(4, 5) = m * g * r.y();
+  return C;
+}
+
+// Motions of the origin -> motions of the point r of the body (small rotations).
+template <class V>
+V at_point(const V& x, const Eigen::Vector3d& r) {
+  V out = x;
+  const auto theta = x.template tail<3>();
+  out.template head<3>() += theta.cross(r.cast<typename V::Scalar>());
+  return out;
+}
+
+// Force and moment about the origin -> the same about r.
+template <class V>
+V moment_about(const V& f, const Eigen::Vector3d& r) {
+  V out = f;
+  out.template tail<3>() -= r.cast<typename V::Scalar>().cross(f.template head<3>());
+  return out;
+}
+
+Eigen::Matrix3d rotation_of(const Vector6& x) {
+  return (Eigen::AngleAxisd(x[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(x[4], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(x[3], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// The liquid of one computed tank, frozen: mass, centre (ship frame), mass matrix about the origin.
+struct FrozenLiquid {
+  double mass = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Matrix6 mass_matrix = Matrix6::Zero();
+};
+
+FrozenLiquid frozen_liquid(const config::TankSpec& t, double density) {
+  FrozenLiquid f;
+  const double h = t.filling * t.height;
+  f.mass = density * t.length * t.breadth * h;
+  f.centre = Eigen::Vector3d(t.position[0], t.position[1], t.position[2] + 0.5 * h);
+  const double a = t.length, b = t.breadth;
+  const Eigen::Matrix3d ic =
+      f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
+  f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
+  return f;
+}
+
+// Least-squares amplitude of x(t) ~ Re[z e^{-i w t}] = Re z cos wt + Im z sin wt, accumulated.
+struct HarmonicFit {
+  double cc = 0, ss = 0, cs = 0;
+  Vector6 xc = Vector6::Zero(), xs = Vector6::Zero();
+  void add(double t, double w, const Vector6& x) {
+    const double c = std::cos(w * t), s = std::sin(w * t);
+    cc += c * c;
+    ss += s * s;
+    cs += c * s;
+    xc += c * x;
+    xs += s * x;
+  }
+  Vector6c amplitude() const {
+    const double det = cc * ss - cs * cs;
+    Vector6c z;
+    for (int i = 0; i < 6; ++i) {
+      const double re = (ss * xc[i] - cs * xs[i]) / det, im = (cc * xs[i] - cs * xc[i]) / det;
+      z[i] = cplx(re, im);
+    }
+    return z;
+  }
+};
+
+// One ship of the batch: its model, its state, its waves and what is recorded of it.
+struct ShipRun {
+  std::string name, prefix;           // prefix: "" or "/runs/<name>"
+  config::TankMode mode = config::TankMode::coupled;
+  double omega = 0;
+  std::unique_ptr<ship::CumminsIntegrator> integrator;
+  std::vector<double> excitation_omega;  // per wave component
+  std::vector<Vector6c> excitation_coefficient;  // a e^{i eps} X(omega, beta)
+  ship::WaveField waves;
+  Vector6 previous_acceleration = Vector6::Zero();
+  Vector6 tank_remainder = Vector6::Zero();  // the explicit tank loads of the last step (about O)
+  Vector6 tank_dynamic = Vector6::Zero();    // the tanks' dynamic loads (about O, earth axes)
+  Vector6 excitation_now = Vector6::Zero();
+  HarmonicFit fit_motion, fit_tank, fit_excitation;
+  // statistics of the motions of G
+  Vector6 sum = Vector6::Zero(), sum2 = Vector6::Zero(), peak = Vector6::Zero();
+  long count = 0;
+  // output series
+  int s_motion = -1, s_velocity = -1, s_acceleration = -1, s_exc = -1, s_rad = -1, s_slosh = -1, s_wave = -1;
+};
+
+// The motion of run r over the coming step, from its state at the step's start: a cubic whose
+// acceleration continues the last step's rate of change (second-order prediction).
+struct StepPrediction {
+  Vector6 x, v, a, jerk;
+  double t0 = 0;
+  MotionSample at(double t) const {
+    const double s = t - t0;
+    MotionSample m;
+    for (int i = 0; i < 6; ++i) {
+      m.position[i] = x[i] + v[i] * s + 0.5 * a[i] * s * s + jerk[i] * s * s * s / 6;
+      m.velocity[i] = v[i] + a[i] * s + 0.5 * jerk[i] * s * s;
+      m.acceleration[i] = a[i] + jerk[i] * s;
+    }
+    return m;
+  }
+};
+
+Vector6 to_vector(const std::array<double, 6>& a) {
+  Vector6 v;
+  for (int i = 0; i < 6; ++i) v[i] = a[i];
+  return v;
+}
+
+// A group of same-sized tanks (of any runs) in one batched solver.
+struct TankGroup {
+  std::vector<int> run, tank;             // per batch entry
+  std::unique_ptr<Solver> solver;
+  std::vector<slosh::TankLoads> rest;     // loads of the liquid at rest (ship frame = earth)
+  std::vector<std::array<int, 2>> series; // force, moment series per entry
+};
+
+void write_snapshot(io::ResultFile& file, const Solver& solver, int b, const std::string& base, int index, double time) {
+  const auto& g = solver.shape();
+  const auto& s = solver.fields();
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), s.fraction);
+  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
+  std::vector<double> fv, pv;
+  for (int i = 1; i <= g.nx; ++i)
+    for (int j = 1; j <= g.ny; ++j)
+      for (int k = 1; k <= g.nz; ++k) {
+        fv.push_back(f(b, i, j, k));
+        pv.push_back(p(b, i, j, k));
+      }
+  const std::string at = base + "/snapshots/" + std::to_string(index);
+  const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
+  io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");
+  io::write_dataset(file.id(), at + "/pressure", shape, pv.data(), "Pa");
+  io::H5Group group = io::require_group(file.id(), at);
+  io::write_real_attribute(group.get(), "time", time);
+}
+
+}  // namespace
+
+// Ogilvie: A(w) = A_inf - (1/w) int_0^inf K(t) sin(w t) dt. The impulse response is built from
+// B(w) over the database's frequencies only; the missing high-frequency tail changes the integral
+// by an amount nearly independent of w well below the last frequency, i.e. it acts as a shift of
+// A_inf. The time-domain model therefore takes A_inf from the relation itself, averaged over the
+// lower three quarters of the range: then its added mass matches A(w) where the response is
+// computed (measured on the anti-roll-tank hull: roll A_inf 2.94e9 from the panels, 3.10e9 from
+// the relation; the panel value left the roll RAO 2-4 % low, docs/validation.md).
+Matrix6 time_domain_infinite_added_mass(const ship::HydroDatabase& db, const std::vector<Matrix6>& kernel, double dt) {
+  Matrix6 sum = Matrix6::Zero();
+  int count = 0;
+  const double upper = db.omega.front() + 0.75 * (db.omega.back() - db.omega.front());
+  for (std::size_t f = 0; f < db.omega.size(); ++f) {
+    const double w = db.omega[f];
+    if (w > upper && count > 0) break;
+    Matrix6 integral = Matrix6::Zero();
+    for (std::size_t k = 0; k + 1 < kernel.size(); ++k)
+      integral += 0.5 * dt * (kernel[k] * std::sin(w * k * dt) + kernel[k + 1] * std::sin(w * (k + 1) * dt));
+    sum += db.added_mass[f] + integral / w;
+    ++count;
+  }
+  if (kernel.size() < 2 || count == 0) return db.added_mass_infinite;
+  return sum / count;
+}
+
+CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options) {
+  const auto job_start = Clock::now();
+  CoupledRunSummary summary;
+  summary.result_file = options.out_dir + "/results.h5";
+  std::filesystem::create_directories(options.out_dir);
+  {
+    std::ofstream effective(options.out_dir + "/case.effective.yaml");
+    effective << c.yaml << "\n";
+  }
+
+  // The hull's database: computed once, cached beside the results (keyed by mesh and frequencies).
+  const auto hydro_start = Clock::now();
+  const HydroRunSummary hydro_run = run_hydro_job(c.ship.hydro, options.out_dir + "/hydro", options.progress);
+  const ship::HydroDatabase db = ship::read_hydro_database(hydro_run.result_file);
+  summary.hydro_seconds = seconds_since(hydro_start);
+  if (options.progress)
+    std::fprintf(stderr, "hydro database %s (%s)\n", hydro_run.result_file.c_str(),
+                 hydro_run.cached ? "cached" : "computed");
+  const double g = db.gravity;
+  const Eigen::Vector3d cog(db.centre_of_gravity[0], db.centre_of_gravity[1], db.centre_of_gravity[2]);
+
+  // Mass bookkeeping (docs/coupling.md): the hydro case's mass properties are the loaded ship's,
+  // its liquid frozen; the computed tanks' liquid leaves the ship's rigid mass and restoring and
+  // comes back through the tank loads. The frozen liquid inertia stays on the ship's side of the
+  // equation (implicit) and only the remainder of the tank loads is exchanged explicitly.
+  const Matrix6 loaded_mass = db.mass_matrix, loaded_restoring = db.restoring;
+  std::vector<FrozenLiquid> liquid;
+  Matrix6 liquid_weight_restoring = Matrix6::Zero();
+  for (const auto& t : c.tanks) {
+    liquid.push_back(frozen_liquid(t, c.liquid.density));
+    liquid_weight_restoring += weight_restoring(liquid.back().mass, liquid.back().centre, g);
+  }
+  // The radiation memory at the coupling step, over the hydro case's impulse-response duration.
+  const std::vector<Matrix6> kernel = ship::impulse_response(db, c.dt, db.irf_time.back());
+  const Matrix6 added_mass_infinite = time_domain_infinite_added_mass(db, kernel, c.dt);
+  const Matrix6 inertia = loaded_mass + added_mass_infinite;
+
+  // Linear roll damping, a fraction of critical at the frozen ship's roll natural frequency.
+  double wn = db.omega[db.omega.size() / 2];
+  if (loaded_restoring(3, 3) <= 0) throw std::runtime_error("the loaded ship has no positive roll restoring (GM <= 0)");
+  for (int it = 0; it < 50; ++it) {
+    const double wc = std::clamp(wn, db.omega.front(), db.omega.back());
+    wn = std::sqrt(loaded_restoring(3, 3) / (loaded_mass(3, 3) + db.added_mass_at(wc)(3, 3)));
+  }
+  const double wn_clamped = std::clamp(wn, db.omega.front(), db.omega.back());
+  const double b44 = 2 * c.ship.roll_damping *
+                     std::sqrt(loaded_restoring(3, 3) * (loaded_mass(3, 3) + db.added_mass_at(wn_clamped)(3, 3)));
+  summary.roll_natural_frequency = wn;
+  summary.roll_damping_coefficient = b44;
+  Matrix6 viscous = Matrix6::Zero();
+  viscous(3, 3) = b44;
+
+  ship::CumminsModel base_model;
+  base_model.inertia = inertia;
+  base_model.damping = viscous;
+  base_model.dt = c.dt;
+  base_model.kernel = kernel;
+
+  // The runs: one per mode and wave frequency.
+  std::vector<double> omegas = c.waves.type == "regular" ? c.waves.frequencies : std::vector<double>{0.0};
+  std::vector<ShipRun> runs;
+  for (const auto mode : c.modes)
+    for (std::size_t f = 0; f < omegas.size(); ++f) {
+      ShipRun r;
+      r.mode = mode;
+      r.omega = omegas[f];
+      const bool single = c.modes.size() == 1 && omegas.size() == 1;
+      r.name = single ? "" : std::string(config::mode_name(mode)) + "_" + std::to_string(f);
+      r.prefix = single ? "" : "/runs/" + r.name;
+      if (c.waves.type == "regular") {
+        r.waves = ship::WaveField::regular(c.waves.amplitude, r.omega, c.waves.heading, g);
+      } else if (c.waves.type == "jonswap") {
+        ship::JonswapSpec js;
+        js.hs = c.waves.hs;
+        js.tp = c.waves.tp;
+        js.gamma = c.waves.gamma;
+        js.heading = c.waves.heading;
+        js.components = c.waves.components;
+        js.seed = std::uint64_t(c.waves.seed);
+        const double wp = 2 * M_PI / js.tp;
+        js.omega_min_factor = c.waves.omega_min / wp;
+        js.omega_max_factor = c.waves.omega_max / wp;
+        r.waves = ship::WaveField::jonswap(js, g);
+      }
+      for (const auto& comp : r.waves.components()) {
+        r.excitation_omega.push_back(comp.omega);
+        r.excitation_coefficient.push_back(comp.amplitude * std::exp(cplx(0, comp.phase)) *
+                                           db.excitation_at(comp.omega, comp.heading));
+      }
+      runs.push_back(std::move(r));
+    }
+  const int nruns = int(runs.size());
+
+  auto ramp = [&](double t) {
+    const double T = c.waves.ramp_time;
+    return (T > 0 && t < T) ? 0.5 * (1 - std::cos(M_PI * t / T)) : 1.0;
+  };
+  auto excitation = [&](const ShipRun& r, double t) {
+    Vector6 f = ramp(t) * to_vector(c.ship.external_force);
+    Vector6c sum = Vector6c::Zero();
+    for (std::size_t k = 0; k < r.excitation_omega.size(); ++k)
+      sum += r.excitation_coefficient[k] * std::exp(cplx(0, -r.excitation_omega[k] * t));
+    return Vector6(f + ramp(t) * sum.real());
+  };
+
+  // Tank groups: every computed tank of every coupled run, batched by size and grid.
+  std::vector<TankGroup> groups;
+  {
+    std::map<std::string, int> by_shape;
+    for (int r = 0; r < nruns; ++r) {
+      if (runs[r].mode != config::TankMode::coupled) continue;
+      for (std::size_t t = 0; t < c.tanks.size(); ++t) {
+        const auto& s = c.tanks[t];
+        std::ostringstream key;
+        key.precision(17);
+        key << s.cells[0] << "x" << s.cells[1] << "x" << s.cells[2] << ":" << s.length << "," << s.breadth << "," << s.height;
+        auto [it, added] = by_shape.emplace(key.str(), int(groups.size()));
+        if (added) groups.emplace_back();
+        groups[it->second].run.push_back(r);
+        groups[it->second].tank.push_back(int(t));
+      }
+    }
+  }
+  slosh::PressureSolverSettings pressure;
+  pressure.tolerance = c.tank_solver.pressure_tolerance;
+  pressure.max_iterations = c.tank_solver.pressure_max_iterations;
+  pressure.preconditioner = c.tank_solver.pressure_preconditioner == "jacobi" ? slosh::Preconditioner::jacobi
+                                                                             : slosh::Preconditioner::multigrid;
+  slosh::TimeStepSettings stepping;
+  stepping.cfl = c.tank_solver.cfl;
+  stepping.gravity_cfl = c.tank_solver.gravity_cfl;
+  stepping.max_dt = c.tank_solver.max_dt;
+  stepping.min_dt = c.tank_solver.min_dt;
+  const std::array<double, 3> origin{0, 0, 0};
+  for (auto& grp : groups) {
+    const auto& s = c.tanks[grp.tank.front()];
+    slosh::GridShape shape;
+    shape.nb = int(grp.run.size());
+    shape.nx = s.cells[0];
+    shape.ny = s.cells[1];
+    shape.nz = s.cells[2];
+    shape.lx = s.length;
+    shape.ly = s.breadth;
+    shape.lz = s.height;
+    grp.solver = std::make_unique<Solver>(shape, slosh::FluidParameters{c.liquid.density, c.liquid.viscosity},
+                                          pressure, stepping);
+    std::vector<double> level;
+    std::vector<slosh::TankKinematics> kin;
+    std::vector<slosh::FacePatch> patches;
+    for (int b = 0; b < shape.nb; ++b) {
+      const auto& t = c.tanks[grp.tank[b]];
+      level.push_back(t.filling * t.height);
+      kin.push_back(tank_kinematics(MotionSample{}, origin, t.position, g));
+      for (const auto& p : member_patches(t, b)) patches.push_back(p);
+    }
+    grp.solver->fill(level, kin);
+    grp.solver->set_face_patches(patches);
+    grp.rest = grp.solver->loads();
+  }
+
+  // Each run's initial state; its tanks' liquid starts at rest in the ship frame.
+  for (auto& r : runs) {
+    ship::CumminsModel model = base_model;
+    model.stiffness = r.mode == config::TankMode::coupled ? Matrix6(loaded_restoring - liquid_weight_restoring)
+                                                          : loaded_restoring;
+    const Vector6 x0 = to_vector(c.ship.initial_motion);
+    Vector6 f0 = excitation(r, 0);
+    if (r.mode == config::TankMode::coupled) f0 -= liquid_weight_restoring * x0;  // the tanks' static share
+    r.integrator = std::make_unique<ship::CumminsIntegrator>(model, x0, Vector6::Zero(), f0);
+    r.previous_acceleration = r.integrator->acceleration();
+  }
+
+  // Output.
+  io::ResultFile file(summary.result_file);
+  write_run_attributes(file.id(), "run", c.yaml, c.source);
+  {
+    io::H5Group root = io::require_group(file.id(), "/");
+    io::write_string_attribute(root.get(), "hydro_database", hydro_run.result_file);
+    io::write_real_attribute(root.get(), "roll_natural_frequency", wn);
+    io::write_real_attribute(root.get(), "roll_damping_coefficient", b44);
+    io::write_dataset(file.id(), "/ship/added_mass_infinite", {6, 6}, added_mass_infinite.data(), "kg, kg m, kg m^2",
+                      "A_inf of the time-domain model (from Ogilvie's relation; symmetric, so either order)");
+    io::write_dataset(file.id(), "/ship/added_mass_infinite_panel", {6, 6}, db.added_mass_infinite.data(),
+                      "kg, kg m, kg m^2", "A_inf of the panel method");
+    io::write_string_attribute(root.get(), "motion_reference",
+                               "motions of the centre of gravity G (translations, earth axes) and rotations");
+  }
+  const int s_time = file.add_series("/time", 1, "s");
+  for (auto& r : runs) {
+    r.s_motion = file.add_series(r.prefix + "/ship/motion", 6, "m, m, m, rad, rad, rad");
+    r.s_velocity = file.add_series(r.prefix + "/ship/velocity", 6, "m/s, rad/s");
+    r.s_acceleration = file.add_series(r.prefix + "/ship/acceleration", 6, "m/s^2, rad/s^2");
+    r.s_exc = file.add_series(r.prefix + "/ship/force/excitation", 6, "N, N m (about G)");
+    r.s_rad = file.add_series(r.prefix + "/ship/force/radiation", 6, "N, N m (about G)");
+    r.s_slosh = file.add_series(r.prefix + "/ship/force/slosh", 6, "N, N m (about G)");
+    r.s_wave = file.add_series(r.prefix + "/waves/elevation", 1, "m");
+    io::H5Group group = io::require_group(file.id(), r.prefix.empty() ? "/" : r.prefix);
+    io::write_string_attribute(group.get(), "mode", config::mode_name(r.mode));
+    io::write_real_attribute(group.get(), "wave_frequency", r.omega);
+  }
+  for (auto& grp : groups)
+    for (std::size_t b = 0; b < grp.run.size(); ++b) {
+      const std::string base = runs[grp.run[b]].prefix + "/tanks/" + c.tanks[grp.tank[b]].name;
+      grp.series.push_back({file.add_series(base + "/force", 3, "N (ship axes, dynamic part)"),
+                            file.add_series(base + "/moment", 3, "N m (ship axes, about G, dynamic part)")});
+    }
+
+  const long nsteps = std::lround(c.end_time / c.dt);
+  const long sample_every = std::max(1L, std::lround(c.interval / c.dt));
+  const double period = c.waves.type == "regular" ? 2 * M_PI / omegas.front() : 0;
+  int snapshot_index = 0;
+  double next_snapshot = 0;
+  auto record = [&](double t) {
+    const auto io_start = Clock::now();
+    file.append(s_time, t);
+    for (auto& r : runs) {
+      const Vector6 xg = at_point(r.integrator->position(), cog), vg = at_point(r.integrator->velocity(), cog),
+                   ag = at_point(r.integrator->acceleration(), cog);
+      file.append(r.s_motion, xg.data());
+      file.append(r.s_velocity, vg.data());
+      file.append(r.s_acceleration, ag.data());
+      const Vector6 exc = moment_about(r.excitation_now, cog), rad = moment_about(r.integrator->radiation_force(), cog),
+                   slosh = moment_about(r.tank_dynamic, cog);
+      file.append(r.s_exc, exc.data());
+      file.append(r.s_rad, rad.data());
+      file.append(r.s_slosh, slosh.data());
+      file.append(r.s_wave, r.waves.components().empty() ? 0.0 : ramp(t) * r.waves.elevation(t));
+    }
+    for (auto& grp : groups) {
+      const auto loads = t > 0 ? grp.solver->loads() : grp.rest;
+      for (std::size_t b = 0; b < grp.run.size(); ++b) {
+        double f[3], m[3];
+        const Eigen::Vector3d r_g = cog;  // moment about G in ship axes: M_O - r_G x F
+        Eigen::Vector3d F(loads[b].force[0] - grp.rest[b].force[0], loads[b].force[1] - grp.rest[b].force[1],
+                          loads[b].force[2] - grp.rest[b].force[2]);
+        Eigen::Vector3d M(loads[b].moment[0] - grp.rest[b].moment[0], loads[b].moment[1] - grp.rest[b].moment[1],
+                          loads[b].moment[2] - grp.rest[b].moment[2]);
+        M -= r_g.cross(F);
+        for (int k = 0; k < 3; ++k) {
+          f[k] = F[k];
+          m[k] = M[k];
+        }
+        file.append(grp.series[b][0], f);
+        file.append(grp.series[b][1], m);
+      }
+    }
+    file.end_row();
+    if (c.snapshot_interval > 0 && t >= next_snapshot - 1e-9 * c.dt) {
+      for (auto& grp : groups)
+        for (std::size_t b = 0; b < grp.run.size(); ++b)
+          write_snapshot(file, *grp.solver, int(b), runs[grp.run[b]].prefix + "/tanks/" + c.tanks[grp.tank[b]].name,
+                         snapshot_index, t);
+      ++snapshot_index;
+      next_snapshot += c.snapshot_interval;
+    }
+    summary.io_seconds += seconds_since(io_start);
+  };
+  for (auto& r : runs) r.excitation_now = excitation(r, 0);
+  record(0);
+
+  io::Progress bar(nruns > 1 ? "run (" + std::to_string(nruns) + " ships)" : "run", c.end_time);
+  std::vector<StepPrediction> prediction(runs.size());
+  for (long n = 0; n < nsteps; ++n) {
+    const double t0 = n * c.dt, t1 = (n + 1) * c.dt;
+    for (int r = 0; r < nruns; ++r) {
+      auto& p = prediction[r];
+      const auto& in = *runs[r].integrator;
+      p.t0 = t0;
+      p.x = in.position();
+      p.v = in.velocity();
+      p.a = in.acceleration();
+      p.jerk = n > 0 ? Vector6((in.acceleration() - runs[r].previous_acceleration) / c.dt) : Vector6::Zero();
+    }
+    // Tanks: each advances under its run's predicted motion.
+    const auto tank_start = Clock::now();
+    for (auto& grp : groups) {
+      auto kinematics_at = [&](double t, std::vector<slosh::TankKinematics>& out) {
+        out.resize(grp.run.size());
+        for (std::size_t b = 0; b < grp.run.size(); ++b)
+          out[b] = tank_kinematics(prediction[grp.run[b]].at(t), origin, c.tanks[grp.tank[b]].position, g);
+      };
+      grp.solver->advance(t0, c.dt, kinematics_at);
+      summary.tank_substeps += grp.solver->last_substeps();
+    }
+    for (auto& r : runs) {
+      r.tank_remainder.setZero();
+      r.tank_dynamic.setZero();
+    }
+    for (auto& grp : groups) {
+      const auto loads = grp.solver->loads();
+      for (std::size_t b = 0; b < grp.run.size(); ++b) {
+        ShipRun& r = runs[grp.run[b]];
+        const MotionSample m = prediction[grp.run[b]].at(t1);
+        Vector6 xp, ap;
+        for (int i = 0; i < 6; ++i) {
+          xp[i] = m.position[i];
+          ap[i] = m.acceleration[i];
+        }
+        const Eigen::Matrix3d R = rotation_of(xp);
+        const auto& L = loads[b];
+        const auto& L0 = grp.rest[b];
+        const Eigen::Vector3d F = R * Eigen::Vector3d(L.force[0], L.force[1], L.force[2]) -
+                                  Eigen::Vector3d(L0.force[0], L0.force[1], L0.force[2]);
+        const Eigen::Vector3d M = R * Eigen::Vector3d(L.moment[0], L.moment[1], L.moment[2]) -
+                                  Eigen::Vector3d(L0.moment[0], L0.moment[1], L0.moment[2]);
+        Vector6 dynamic;
+        dynamic << F, M;
+        r.tank_dynamic += dynamic;
+        r.tank_remainder += dynamic + liquid[grp.tank[b]].mass_matrix * ap;
+      }
+    }
+    summary.tank_seconds += seconds_since(tank_start);
+
+    const auto ship_start = Clock::now();
+    for (auto& r : runs) {
+      r.excitation_now = excitation(r, t1);
+      Vector6 force = r.excitation_now + r.tank_remainder;
+      if (c.ship.quadratic_roll_damping > 0) {
+        const double p = r.integrator->velocity()[3] + c.dt * r.integrator->acceleration()[3];
+        force[3] -= c.ship.quadratic_roll_damping * std::abs(p) * p;
+      }
+      r.previous_acceleration = r.integrator->acceleration();
+      r.integrator->step(force);
+      const Vector6 x = r.integrator->position();
+      for (int i = 0; i < 6; ++i)
+        if (!std::isfinite(x[i])) {
+          std::ostringstream msg;
+          msg << "the ship motion became non-finite at t = " << t1 << " s (run " << (r.name.empty() ? "single" : r.name)
+              << ", " << config::dof_name(i) << ")";
+          throw slosh::SolverDiverged(msg.str());
+        }
+      const Vector6 xg = at_point(x, cog);
+      if (t1 >= c.end_time - c.steady_periods * period - 1e-9 && period > 0) {
+        r.fit_motion.add(t1, r.omega, x);
+        r.fit_tank.add(t1, r.omega, r.tank_dynamic);
+        r.fit_excitation.add(t1, r.omega, r.excitation_now);
+      }
+      if (t1 >= c.waves.ramp_time) {
+        r.sum += xg;
+        r.sum2 += xg.cwiseProduct(xg);
+        r.peak = r.peak.cwiseMax(xg.cwiseAbs());
+        ++r.count;
+      }
+    }
+    summary.ship_seconds += seconds_since(ship_start);
+    if ((n + 1) % sample_every == 0) record(t1);
+    if (options.progress) bar.update(t1, n + 1);
+  }
+  if (options.progress) bar.finish(c.end_time, nsteps);
+
+  // Steady-state amplitudes and statistics.
+  std::vector<double> table;
+  for (auto& r : runs) {
+    RunResult res;
+    res.name = r.name;
+    res.mode = r.mode;
+    res.omega = r.omega;
+    if (period > 0) {
+      const double a = c.waves.amplitude;
+      res.response = at_point(Vector6c(r.fit_motion.amplitude() / a), cog);
+      res.tank_load = moment_about(Vector6c(r.fit_tank.amplitude() / a), cog);
+      res.excitation = moment_about(Vector6c(r.fit_excitation.amplitude() / a), cog);
+      const Eigen::Matrix<cplx, 6, 6> H =
+          (-r.omega * r.omega * (loaded_mass + db.added_mass_at(r.omega))).cast<cplx>() -
+          cplx(0, r.omega) * (db.damping_at(r.omega) + viscous).cast<cplx>() + loaded_restoring.cast<cplx>();
+      res.reference = at_point(Vector6c(H.partialPivLu().solve(db.excitation_at(r.omega, c.waves.heading))), cog);
+    }
+    for (int i = 0; i < 6; ++i) {
+      const double mean = r.count ? r.sum[i] / r.count : 0;
+      res.mean[i] = mean;
+      res.std_dev[i] = r.count ? std::sqrt(std::max(0.0, r.sum2[i] / r.count - mean * mean)) : 0;
+      res.max_abs[i] = r.peak[i];
+    }
+    summary.runs.push_back(res);
+  }
+  {
+    const auto io_start = Clock::now();
+    const hsize_t nr = hsize_t(runs.size());
+    std::vector<double> omega, mode, amp(6 * nr), phase(6 * nr), ref_amp(6 * nr), ref_phase(6 * nr), tank_amp(6 * nr),
+        tank_phase(6 * nr), exc_amp(6 * nr), exc_phase(6 * nr), stdev(6 * nr), mean(6 * nr), peak(6 * nr);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const auto& res = summary.runs[k];
+      omega.push_back(res.omega);
+      mode.push_back(res.mode == config::TankMode::coupled ? 1 : 0);
+      for (int i = 0; i < 6; ++i) {
+        amp[k * 6 + i] = std::abs(res.response[i]);
+        phase[k * 6 + i] = std::arg(res.response[i]);
+        ref_amp[k * 6 + i] = std::abs(res.reference[i]);
+        ref_phase[k * 6 + i] = std::arg(res.reference[i]);
+        tank_amp[k * 6 + i] = std::abs(res.tank_load[i]);
+        tank_phase[k * 6 + i] = std::arg(res.tank_load[i]);
+        exc_amp[k * 6 + i] = std::abs(res.excitation[i]);
+        exc_phase[k * 6 + i] = std::arg(res.excitation[i]);
+        stdev[k * 6 + i] = res.std_dev[i];
+        mean[k * 6 + i] = res.mean[i];
+        peak[k * 6 + i] = res.max_abs[i];
+      }
+    }
+    const hid_t id = file.id();
+    io::write_dataset(id, "/sweep/parameters/omega", {nr}, omega.data(), "rad/s", "Wave frequency of each run (0: not regular)");
+    io::write_dataset(id, "/sweep/parameters/coupled", {nr}, mode.data(), "1", "1: tanks computed and coupled, 0: tanks frozen");
+    if (period > 0) {
+      const std::string per = "per unit wave amplitude, complex amplitude of e^{-i omega t} over the last steady periods";
+      io::write_dataset(id, "/sweep/results/rao_amplitude", {nr, 6}, amp.data(), "m/m, rad/m", "Motion of G " + per);
+      io::write_dataset(id, "/sweep/results/rao_phase", {nr, 6}, phase.data(), "rad", "Phase of the motion of G");
+      io::write_dataset(id, "/sweep/results/reference_amplitude", {nr, 6}, ref_amp.data(), "m/m, rad/m",
+                        "Frequency-domain RAO of the frozen ship (same roll damping)");
+      io::write_dataset(id, "/sweep/results/reference_phase", {nr, 6}, ref_phase.data(), "rad", "Its phase");
+      io::write_dataset(id, "/sweep/results/tank_load_amplitude", {nr, 6}, tank_amp.data(), "N/m, N m/m",
+                        "Dynamic tank force and moment about G " + per);
+      io::write_dataset(id, "/sweep/results/tank_load_phase", {nr, 6}, tank_phase.data(), "rad", "Its phase");
+      io::write_dataset(id, "/sweep/results/excitation_amplitude", {nr, 6}, exc_amp.data(), "N/m, N m/m",
+                        "Wave excitation about G " + per);
+      io::write_dataset(id, "/sweep/results/excitation_phase", {nr, 6}, exc_phase.data(), "rad", "Its phase");
+    }
+    io::write_dataset(id, "/sweep/results/motion_mean", {nr, 6}, mean.data(), "m, rad", "Mean motion of G after the ramp");
+    io::write_dataset(id, "/sweep/results/motion_std", {nr, 6}, stdev.data(), "m, rad", "Standard deviation after the ramp");
+    io::write_dataset(id, "/sweep/results/motion_max", {nr, 6}, peak.data(), "m, rad", "Largest |motion| after the ramp");
+    summary.io_seconds += seconds_since(io_start);
+  }
+  file.commit();
+  summary.wall_seconds = seconds_since(job_start);
+  return summary;
+}
+
+}  // namespace shipslosh::jobs
