@@ -26,6 +26,7 @@ add_dependencies(test_jobs_unit shipslosh)
 shipslosh_test(test_hydro_unit unit host/mesh/test_panel_mesh.cpp host/hydro/test_hydrostatics.cpp
   kernels/panel/test_rankine.cpp kernels/panel/test_green_wave.cpp)
 shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp)
+shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp
   kernels/panel/test_sphere_added_mass.cpp kernels/panel/test_green_wave_range.cpp)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp

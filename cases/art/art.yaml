@@ -21,7 +21,7 @@ tanks:
     height: 4.2
     position: [0, 0, 2.0]                        # centre of the tank bottom, ship frame
     filling: 0.5                                 # first mode 0.355 rad/s, w sqrt(L/g) = 1.50
-    cells: [1, 80, 16]
+    cells: [1, 60, 12]
 liquid:
   density: 1000
 modes: [frozen, coupled]

@@ -39,7 +39,16 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
     c.ship.hydro = load_hydro_case(c.ship.hydro_case_file);
     c.ship.roll_damping = ship.real("roll_damping", Range::closed(0, 1), 0.025);
     c.ship.quadratic_roll_damping = ship.real("quadratic_roll_damping", Range::non_negative(), 0.0);
+    if (ship.has("dofs")) {
+      c.ship.free_dofs.fill(false);
+      for (const std::string& d : ship.texts("dofs", {"surge", "sway", "heave", "roll", "pitch", "yaw"}))
+        for (int k = 0; k < 6; ++k)
+          if (d == dof_name(k)) c.ship.free_dofs[k] = true;
+    }
     c.ship.initial_motion = vec6(ship, "initial_motion");
+    for (int k = 0; k < 6; ++k)
+      if (!c.ship.free_dofs[k] && c.ship.initial_motion[k] != 0)
+        ship.fail("initial_motion", std::string("sets ") + dof_name(k) + ", which ship.dofs holds at zero");
     c.ship.external_force = vec6(ship, "external_force");
   }
   const double g = c.ship.hydro.gravity;
@@ -104,6 +113,7 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   c.end_time = solver.real("end_time", Range::positive());
   c.dt = solver.real("dt", Range::positive(), 0.05);
   if (c.dt > 0.5 * c.end_time) solver.fail("dt", "is longer than half of solver.end_time");
+  c.coupling_iterations = solver.integer("coupling_iterations", Range::closed(1, 10), 1);
   parse_step_settings(solver, c.tank_solver);
   solver.finish();
 

@@ -21,6 +21,7 @@ struct ShipSpec {
   HydroCase hydro;                     // mesh, loaded mass properties, database frequencies
   double roll_damping = 0.025;         // linear, fraction of critical [-]
   double quadratic_roll_damping = 0;   // B44q [N m s^2]: moment -B44q |p| p
+  std::array<bool, 6> free_dofs{true, true, true, true, true, true};  // the others held at zero
   std::array<double, 6> initial_motion{};   // about the origin [m, rad]
   std::array<double, 6> external_force{};   // constant, ramped with the waves [N, N m]
 };
@@ -46,6 +47,7 @@ struct RunCase {
   std::vector<TankMode> modes{TankMode::coupled};
   double end_time = 1;                 // [s]
   double dt = 0.05;                    // coupling (ship) step [s]
+  int coupling_iterations = 1;         // passes of the tanks per step (2: implicit exchange)
   SolverSpec tank_solver;              // sub-stepping and pressure solver of every tank
   double interval = 0.1;               // [s] between recorded samples
   double snapshot_interval = 0;        // [s], 0 = none

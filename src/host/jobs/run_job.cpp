@@ -88,6 +88,10 @@ struct FrozenLiquid {
   double mass = 0;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   Matrix6 mass_matrix = Matrix6::Zero();
+  // A tank with one cell along x (or y) is rigid along that axis, but its loads carry the body
+  // force at the cell centre only: the liquid's own inertia m a^2 / 12 from that extent (in pitch
+  // and yaw for x, roll and yaw for y) is missing from them and is added here, rigidly.
+  Matrix6 single_cell_inertia = Matrix6::Zero();
 };
 
 FrozenLiquid frozen_liquid(const config::TankSpec& t, double density) {
@@ -99,28 +103,34 @@ FrozenLiquid frozen_liquid(const config::TankSpec& t, double density) {
   const Eigen::Matrix3d ic =
       f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
   f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
+  if (t.cells[0] == 1) {
+    f.single_cell_inertia(4, 4) += f.mass * a * a / 12;
+    f.single_cell_inertia(5, 5) += f.mass * a * a / 12;
+  }
+  if (t.cells[1] == 1) {
+    f.single_cell_inertia(3, 3) += f.mass * b * b / 12;
+    f.single_cell_inertia(5, 5) += f.mass * b * b / 12;
+  }
   return f;
 }
 
-// Least-squares amplitude of x(t) ~ Re[z e^{-i w t}] = Re z cos wt + Im z sin wt, accumulated.
+// Least-squares amplitude of x(t) ~ c0 + c1 (t - t_ref) + Re[z e^{-i w t}] (z = c2 + i c3),
+// accumulated sample by sample. The mean and trend take up the drift of the unrestrained motions
+// (surge, sway, yaw keep the velocity the ramp gave them), which would otherwise leak into z.
 struct HarmonicFit {
-  double cc = 0, ss = 0, cs = 0;
-  Vector6 xc = Vector6::Zero(), xs = Vector6::Zero();
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  Eigen::Matrix<double, 4, 6> rhs = Eigen::Matrix<double, 4, 6>::Zero();
+  double t_ref = -1;
   void add(double t, double w, const Vector6& x) {
-    const double c = std::cos(w * t), s = std::sin(w * t);
-    cc += c * c;
-    ss += s * s;
-    cs += c * s;
-    xc += c * x;
-    xs += s * x;
+    if (t_ref < 0) t_ref = t;
+    const Eigen::Vector4d basis(1, t - t_ref, std::cos(w * t), std::sin(w * t));
+    normal += basis * basis.transpose();
+    rhs += basis * x.transpose();
   }
   Vector6c amplitude() const {
-    const double det = cc * ss - cs * cs;
+    const Eigen::Matrix<double, 4, 6> c = normal.ldlt().solve(rhs);
     Vector6c z;
-    for (int i = 0; i < 6; ++i) {
-      const double re = (ss * xc[i] - cs * xs[i]) / det, im = (cc * xs[i] - cs * xc[i]) / det;
-      z[i] = cplx(re, im);
-    }
+    for (int i = 0; i < 6; ++i) z[i] = cplx(c(2, i), c(3, i));
     return z;
   }
 };
@@ -134,7 +144,6 @@ struct ShipRun {
   std::vector<double> excitation_omega;  // per wave component
   std::vector<Vector6c> excitation_coefficient;  // a e^{i eps} X(omega, beta)
   ship::WaveField waves;
-  Vector6 previous_acceleration = Vector6::Zero();
   Vector6 tank_remainder = Vector6::Zero();  // the explicit tank loads of the last step (about O)
   Vector6 tank_dynamic = Vector6::Zero();    // the tanks' dynamic loads (about O, earth axes)
   Vector6 excitation_now = Vector6::Zero();
@@ -146,8 +155,14 @@ struct ShipRun {
   int s_motion = -1, s_velocity = -1, s_acceleration = -1, s_exc = -1, s_rad = -1, s_slosh = -1, s_wave = -1;
 };
 
-// The motion of run r over the coming step, from its state at the step's start: a cubic whose
-// acceleration continues the last step's rate of change (second-order prediction).
+// The motion of a run over the coming step, as its tanks see it. First pass: constant
+// acceleration from the step's start. The tanks' remainder load is then exchanged one step late;
+// an error in it is passed on with gain |M_liquid - M_frozen| / (M + A_inf) < 1, so the exchange
+// is stable for any cargo mass. (A linearly extrapolated acceleration multiplies that gain by up
+// to 3 for a step-to-step oscillation, and diverged with cargo 3.2 times the dry mass.) A
+// coupling iteration takes the step again with the acceleration varying linearly to the trial
+// value at the step's end: the exchange becomes implicit (second order) and stays stable, since
+// the same gain below one makes the iteration contract.
 struct StepPrediction {
   Vector6 x, v, a, jerk;
   double t0 = 0;
@@ -235,7 +250,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
 
   // The hull's database: computed once, cached beside the results (keyed by mesh and frequencies).
   const auto hydro_start = Clock::now();
-  const HydroRunSummary hydro_run = run_hydro_job(c.ship.hydro, options.out_dir + "/hydro", options.progress);
+  const HydroRunSummary hydro_run = run_hydro_job(
+      c.ship.hydro, options.hydro_dir.empty() ? options.out_dir + "/hydro" : options.hydro_dir, options.progress);
   const ship::HydroDatabase db = ship::read_hydro_database(hydro_run.result_file);
   summary.hydro_seconds = seconds_since(hydro_start);
   if (options.progress)
@@ -280,6 +296,23 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   base_model.damping = viscous;
   base_model.dt = c.dt;
   base_model.kernel = kernel;
+  // Degrees of freedom held at zero: their rows and columns leave the equations.
+  auto restrict_dofs = [&](Matrix6& m, double diagonal) {
+    for (int i = 0; i < 6; ++i)
+      if (!c.ship.free_dofs[i]) {
+        m.row(i).setZero();
+        m.col(i).setZero();
+        m(i, i) = diagonal;
+      }
+  };
+  restrict_dofs(base_model.inertia, 1.0);
+  restrict_dofs(base_model.damping, 0.0);
+  for (auto& k : base_model.kernel) restrict_dofs(k, 0.0);
+  auto free_only = [&](Vector6 f) {
+    for (int i = 0; i < 6; ++i)
+      if (!c.ship.free_dofs[i]) f[i] = 0;
+    return f;
+  };
 
   // The runs: one per mode and wave frequency.
   std::vector<double> omegas = c.waves.type == "regular" ? c.waves.frequencies : std::vector<double>{0.0};
@@ -388,11 +421,11 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     ship::CumminsModel model = base_model;
     model.stiffness = r.mode == config::TankMode::coupled ? Matrix6(loaded_restoring - liquid_weight_restoring)
                                                           : loaded_restoring;
+    restrict_dofs(model.stiffness, 0.0);
     const Vector6 x0 = to_vector(c.ship.initial_motion);
     Vector6 f0 = excitation(r, 0);
     if (r.mode == config::TankMode::coupled) f0 -= liquid_weight_restoring * x0;  // the tanks' static share
-    r.integrator = std::make_unique<ship::CumminsIntegrator>(model, x0, Vector6::Zero(), f0);
-    r.previous_acceleration = r.integrator->acceleration();
+    r.integrator = std::make_unique<ship::CumminsIntegrator>(model, x0, Vector6::Zero(), free_only(f0));
   }
 
   // Output.
@@ -402,6 +435,11 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     io::H5Group root = io::require_group(file.id(), "/");
     io::write_string_attribute(root.get(), "hydro_database", hydro_run.result_file);
     io::write_real_attribute(root.get(), "roll_natural_frequency", wn);
+    double lo = 1e300, hi = -1e300;
+    for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
+    io::write_real_attribute(root.get(), "ship_length", hi - lo);
+    io::write_real_attribute(root.get(), "gravity", g);
+    io::write_real_attribute(root.get(), "wave_amplitude", c.waves.amplitude);
     io::write_real_attribute(root.get(), "roll_damping_coefficient", b44);
     io::write_dataset(file.id(), "/ship/added_mass_infinite", {6, 6}, added_mass_infinite.data(), "kg, kg m, kg m^2",
                       "A_inf of the time-domain model (from Ogilvie's relation; symmetric, so either order)");
@@ -485,6 +523,65 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
 
   io::Progress bar(nruns > 1 ? "run (" + std::to_string(nruns) + " ships)" : "run", c.end_time);
   std::vector<StepPrediction> prediction(runs.size());
+  // Every tank group over one coupling step, then each run's tank loads: the dynamic part and
+  // the remainder exchanged with the ship (the dynamic part plus the frozen inertia's share).
+  auto advance_tanks = [&](double t0, double t1) {
+      // Tanks: each advances under its run's predicted motion.
+      for (auto& grp : groups) {
+        auto kinematics_at = [&](double t, std::vector<slosh::TankKinematics>& out) {
+          out.resize(grp.run.size());
+          for (std::size_t b = 0; b < grp.run.size(); ++b)
+            out[b] = tank_kinematics(prediction[grp.run[b]].at(t), origin, c.tanks[grp.tank[b]].position, g);
+        };
+        grp.solver->advance(t0, c.dt, kinematics_at);
+        summary.tank_substeps += grp.solver->last_substeps();
+      }
+      for (auto& r : runs) {
+        r.tank_remainder.setZero();
+        r.tank_dynamic.setZero();
+      }
+      for (auto& grp : groups) {
+        // The last sub-step's loads with the kinematics they were computed for (its midpoint), not
+        // extrapolated to the step's end: the sloshing core's extrapolation (second order for a
+        // tank under prescribed motion) puts the rigid-body part half a sub-step ahead, and fed back
+        // through the ship that lead is a derivative feedback that diverges once the liquid is about
+        // a third of the ship's mass (measured: surge of a beam-sea ship with 3.2 x its dry mass).
+        const auto loads = grp.solver->substep_loads();
+        const double t_loads = t1 - 0.5 * grp.solver->last_step().dt;
+        for (std::size_t b = 0; b < grp.run.size(); ++b) {
+          ShipRun& r = runs[grp.run[b]];
+          const MotionSample m = prediction[grp.run[b]].at(t_loads);
+          Vector6 xp, ap;
+          for (int i = 0; i < 6; ++i) {
+            xp[i] = m.position[i];
+            ap[i] = m.acceleration[i];
+          }
+          const Eigen::Matrix3d R = rotation_of(xp);
+          const auto& L = loads[b];
+          const auto& L0 = grp.rest[b];
+          const Eigen::Vector3d F = R * Eigen::Vector3d(L.force[0], L.force[1], L.force[2]) -
+                                    Eigen::Vector3d(L0.force[0], L0.force[1], L0.force[2]);
+          const Eigen::Vector3d M = R * Eigen::Vector3d(L.moment[0], L.moment[1], L.moment[2]) -
+                                    Eigen::Vector3d(L0.moment[0], L0.moment[1], L0.moment[2]);
+          Vector6 dynamic;
+          dynamic << F, M;
+          const FrozenLiquid& fl = liquid[grp.tank[b]];
+          dynamic -= fl.single_cell_inertia * ap;
+          r.tank_dynamic += dynamic;
+          r.tank_remainder += dynamic + fl.mass_matrix * ap;
+        }
+      }
+  };
+  // The force on run r at the end of the step, but for the radiation memory.
+  auto ship_force = [&](ShipRun& r, double t1) {
+    r.excitation_now = excitation(r, t1);
+    Vector6 force = r.excitation_now + r.tank_remainder;
+    if (c.ship.quadratic_roll_damping > 0) {
+      const double p = r.integrator->velocity()[3] + c.dt * r.integrator->acceleration()[3];
+      force[3] -= c.ship.quadratic_roll_damping * std::abs(p) * p;
+    }
+    return free_only(force);
+  };
   for (long n = 0; n < nsteps; ++n) {
     const double t0 = n * c.dt, t1 = (n + 1) * c.dt;
     for (int r = 0; r < nruns; ++r) {
@@ -494,47 +591,24 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       p.x = in.position();
       p.v = in.velocity();
       p.a = in.acceleration();
-      p.jerk = n > 0 ? Vector6((in.acceleration() - runs[r].previous_acceleration) / c.dt) : Vector6::Zero();
+      p.jerk.setZero();
     }
-    // Tanks: each advances under its run's predicted motion.
-    const auto tank_start = Clock::now();
-    for (auto& grp : groups) {
-      auto kinematics_at = [&](double t, std::vector<slosh::TankKinematics>& out) {
-        out.resize(grp.run.size());
-        for (std::size_t b = 0; b < grp.run.size(); ++b)
-          out[b] = tank_kinematics(prediction[grp.run[b]].at(t), origin, c.tanks[grp.tank[b]].position, g);
-      };
-      grp.solver->advance(t0, c.dt, kinematics_at);
-      summary.tank_substeps += grp.solver->last_substeps();
-    }
-    for (auto& r : runs) {
-      r.tank_remainder.setZero();
-      r.tank_dynamic.setZero();
-    }
-    for (auto& grp : groups) {
-      const auto loads = grp.solver->loads();
-      for (std::size_t b = 0; b < grp.run.size(); ++b) {
-        ShipRun& r = runs[grp.run[b]];
-        const MotionSample m = prediction[grp.run[b]].at(t1);
-        Vector6 xp, ap;
-        for (int i = 0; i < 6; ++i) {
-          xp[i] = m.position[i];
-          ap[i] = m.acceleration[i];
+    for (int pass = 0; pass < c.coupling_iterations; ++pass) {
+      const auto tank_start = Clock::now();
+      if (pass > 0) {
+        // Again from the step's start, along the motion of the trial accelerations.
+        for (auto& grp : groups) grp.solver->rewind();
+        for (int r = 0; r < nruns; ++r) {
+          const Vector6 trial = runs[r].integrator->trial_acceleration(ship_force(runs[r], t1));
+          prediction[r].jerk = (trial - prediction[r].a) / c.dt;
         }
-        const Eigen::Matrix3d R = rotation_of(xp);
-        const auto& L = loads[b];
-        const auto& L0 = grp.rest[b];
-        const Eigen::Vector3d F = R * Eigen::Vector3d(L.force[0], L.force[1], L.force[2]) -
-                                  Eigen::Vector3d(L0.force[0], L0.force[1], L0.force[2]);
-        const Eigen::Vector3d M = R * Eigen::Vector3d(L.moment[0], L.moment[1], L.moment[2]) -
-                                  Eigen::Vector3d(L0.moment[0], L0.moment[1], L0.moment[2]);
-        Vector6 dynamic;
-        dynamic << F, M;
-        r.tank_dynamic += dynamic;
-        r.tank_remainder += dynamic + liquid[grp.tank[b]].mass_matrix * ap;
+      } else if (c.coupling_iterations > 1) {
+        for (auto& grp : groups) grp.solver->remember();
       }
+      advance_tanks(t0, t1);
+      summary.tank_seconds += seconds_since(tank_start);
+      if (groups.empty()) break;
     }
-    summary.tank_seconds += seconds_since(tank_start);
 
     const auto ship_start = Clock::now();
     for (auto& r : runs) {
@@ -544,8 +618,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
         const double p = r.integrator->velocity()[3] + c.dt * r.integrator->acceleration()[3];
         force[3] -= c.ship.quadratic_roll_damping * std::abs(p) * p;
       }
-      r.previous_acceleration = r.integrator->acceleration();
-      r.integrator->step(force);
+        r.integrator->step(free_only(force));
       const Vector6 x = r.integrator->position();
       for (int i = 0; i < 6; ++i)
         if (!std::isfinite(x[i])) {

@@ -12,6 +12,7 @@ struct JobOptions {
   std::string out_dir = "out";
   bool progress = true;
   bool resume = false;   // continue from DIR/checkpoint.h5 and DIR/results.h5.partial
+  std::string hydro_dir; // `run`: where the hull's database is cached (default DIR/hydro)
 };
 
 struct TankRunSummary {

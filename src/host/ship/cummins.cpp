@@ -44,6 +44,13 @@ Vector6 CumminsIntegrator::memory_explicit(std::size_t n_next) const {
   return r;
 }
 
+Vector6 CumminsIntegrator::trial_acceleration(const Vector6& force_next) const {
+  const double dt = model_.dt;
+  const Vector6 v_pred = v_ + 0.5 * dt * a_;
+  const Vector6 x_pred = x_ + dt * v_ + 0.25 * dt * dt * a_;
+  return lhs_.solve(force_next - effective_damping_ * v_pred - model_.stiffness * x_pred - memory_explicit(steps_ + 1));
+}
+
 void CumminsIntegrator::step(const Vector6& force_next) {
   const double dt = model_.dt;
   const std::size_t n_next = steps_ + 1;

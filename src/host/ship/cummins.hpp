@@ -33,6 +33,8 @@ class CumminsIntegrator {
                     const Vector6& force0);
   // Advances one step to t + dt, with the external force at the new time.
   void step(const Vector6& force_next);
+  // The acceleration at t + dt that step(force_next) would give, without taking the step.
+  Vector6 trial_acceleration(const Vector6& force_next) const;
 
   const Vector6& position() const { return x_; }
   const Vector6& velocity() const { return v_; }

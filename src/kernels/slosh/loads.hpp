@@ -55,27 +55,33 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       const auto& open = a == 0 ? ox : (a == 1 ? oy : oz);
       if (open(b, fi, fj, fk)) continue;
       const Real area = h[0] * h[1] * h[2] / h[a];
-      Vec3 at = xc;
-      Real pw;
+      auto add_face = [&](Real pw, Vec3 at) {
+        if (a == 0) at.x += sd * Real(0.5) * h[0];
+        if (a == 1) at.y += sd * Real(0.5) * h[1];
+        if (a == 2) at.z += sd * Real(0.5) * h[2];
+        const Vec3 force{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
+                         a == 2 ? sd * pw * area : Real(0)};
+        const Vec3 moment = cross(at - ref, force);
+        acc[load::fx] += force.x;
+        acc[load::fy] += force.y;
+        acc[load::fz] += force.z;
+        acc[load::mx] += moment.x;
+        acc[load::my] += moment.y;
+        acc[load::mz] += moment.z;
+      };
       if (top && a != 2) {
+        // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
+        // difference rho f_a h_a / 2 uniform over the wet height (without it a one-cell axis
+        // would lose the top cell's share of m f_a).
         const Real wet = (theta + Real(0.5)) * h[2];
-        pw = pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta);
+        Vec3 at = xc;
         at.z = xc.z - Real(0.5) * h[2] + wet / Real(3);
+        add_face(pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta), at);
+        at.z = xc.z - Real(0.5) * h[2] + wet / Real(2);
+        add_face(rho * fcomp[a] * sd * Real(0.5) * h[a] * wet / h[2], at);
       } else {
-        pw = pc + rho * fcomp[a] * sd * Real(0.5) * h[a];
+        add_face(pc + rho * fcomp[a] * sd * Real(0.5) * h[a], xc);
       }
-      if (a == 0) at.x += sd * Real(0.5) * h[0];
-      if (a == 1) at.y += sd * Real(0.5) * h[1];
-      if (a == 2) at.z += sd * Real(0.5) * h[2];
-      const Vec3 force{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
-                       a == 2 ? sd * pw * area : Real(0)};
-      const Vec3 moment = cross(at - ref, force);
-      acc[load::fx] += force.x;
-      acc[load::fy] += force.y;
-      acc[load::fz] += force.z;
-      acc[load::mx] += moment.x;
-      acc[load::my] += moment.y;
-      acc[load::mz] += moment.z;
     }
   };
   batch_cell_sum<Space>("slosh::loads", g, load::count, cell, out);

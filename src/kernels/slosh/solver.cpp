@@ -426,6 +426,64 @@ void from_host_vector(const View& v, const std::vector<Real>& data, const char* 
 }  // namespace
 
 template <class Space>
+void SloshSolver<Space>::remember() {
+  Backup& b = backup_;
+  if (!b.valid) {
+    auto like = [](const auto& v) {
+      return std::decay_t<decltype(v)>(Kokkos::ViewAllocateWithoutInitializing(v.label() + "::backup"), v.layout());
+    };
+    b.u = like(fields_.u);
+    b.v = like(fields_.v);
+    b.w = like(fields_.w);
+    b.fraction = like(fields_.fraction);
+    b.pressure = like(fields_.pressure);
+    b.phi = like(fields_.phi);
+    b.kinematics = like(fields_.kinematics);
+    b.load_step = like(load_step_);
+    b.load_prev = like(load_prev_);
+    b.valid = true;
+  }
+  Kokkos::deep_copy(b.u, fields_.u);
+  Kokkos::deep_copy(b.v, fields_.v);
+  Kokkos::deep_copy(b.w, fields_.w);
+  Kokkos::deep_copy(b.fraction, fields_.fraction);
+  Kokkos::deep_copy(b.pressure, fields_.pressure);
+  Kokkos::deep_copy(b.phi, fields_.phi);
+  Kokkos::deep_copy(b.kinematics, fields_.kinematics);
+  Kokkos::deep_copy(b.load_step, load_step_);
+  Kokkos::deep_copy(b.load_prev, load_prev_);
+  b.kin_current = kin_current_;
+  b.dt_step = dt_step_;
+  b.dt_prev = dt_prev_;
+  b.time = time_;
+  b.total_steps = total_steps_;
+  b.total_iterations = total_iterations_;
+  b.sweep_parity = sweep_parity_;
+}
+
+template <class Space>
+void SloshSolver<Space>::rewind() {
+  const Backup& b = backup_;
+  if (!b.valid) throw std::logic_error("SloshSolver::rewind without remember");
+  Kokkos::deep_copy(fields_.u, b.u);
+  Kokkos::deep_copy(fields_.v, b.v);
+  Kokkos::deep_copy(fields_.w, b.w);
+  Kokkos::deep_copy(fields_.fraction, b.fraction);
+  Kokkos::deep_copy(fields_.pressure, b.pressure);
+  Kokkos::deep_copy(fields_.phi, b.phi);
+  Kokkos::deep_copy(fields_.kinematics, b.kinematics);
+  Kokkos::deep_copy(load_step_, b.load_step);
+  Kokkos::deep_copy(load_prev_, b.load_prev);
+  kin_current_ = b.kin_current;
+  dt_step_ = b.dt_step;
+  dt_prev_ = b.dt_prev;
+  time_ = b.time;
+  total_steps_ = b.total_steps;
+  total_iterations_ = b.total_iterations;
+  sweep_parity_ = b.sweep_parity;
+}
+
+template <class Space>
 SloshState SloshSolver<Space>::save_state() const {
   SloshState s;
   s.u = to_host_vector(fields_.u);

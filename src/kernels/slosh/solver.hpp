@@ -110,6 +110,10 @@ class SloshSolver {
   void read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure);
 
   SloshState save_state() const;
+  // A copy of the state kept in Space's memory, to take a step again (a coupling iteration):
+  // device-to-device copies only, nothing through the host.
+  void remember();
+  void rewind();
   // Restores a state saved from a solver of the same shape (members are set separately).
   void restore_state(const SloshState& state);
 
@@ -151,6 +155,15 @@ class SloshSolver {
   long total_iterations_ = 0;
   StepStatistics last_;
   Real time_ = 0;  // simulated time of the state (set by advance)
+  struct Backup {
+    GridField<memory_space> u, v, w, fraction, pressure, phi;
+    BatchArray<memory_space> kinematics, load_step, load_prev;
+    std::vector<TankKinematics> kin_current;
+    Real dt_step = 0, dt_prev = 0, time = 0;
+    long total_steps = 0, total_iterations = 0;
+    int sweep_parity = 0;
+    bool valid = false;
+  } backup_;
   Real gravity_magnitude_ = 9.81;
 };
 

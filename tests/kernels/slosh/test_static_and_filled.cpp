@@ -124,12 +124,14 @@ TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direc
   // The surface does not move: the discrete hydrostatic state is an equilibrium.
   CHECK(fine.surface_departure < 1e-12);
   CHECK(std::abs(fine.fz_error) < 1e-10);
-  // The lateral force and the moment come from the wall faces of the cut surface cells, whose
-  // wet height the vertical height function gives to O(h tan phi): a discretisation error
-  // that falls at second order (measured 2.6e-5 -> 6.5e-6 of the weight).
-  CHECK(std::abs(coarse.fy_error) < 1e-4);
-  CHECK(std::abs(fine.fy_error) < 0.35 * std::abs(coarse.fy_error));
-  CHECK(std::abs(coarse.mx_error) < 1e-4);
+  // The lateral force comes from the wall faces; with the wall-to-centre difference rho f h / 2
+  // carried over the wet height of the cut surface cells too, it is exact (it was 2.6e-5 of the
+  // weight at 80x48 when the surface cells' faces carried the vertical profile only). The moment
+  // keeps an O(h^2) error from where on the wet height the lateral body force acts (measured
+  // 1.6e-8 -> 4.0e-9, order 2).
+  CHECK(std::abs(coarse.fy_error) < 1e-12);
+  CHECK(std::abs(fine.fy_error) < 1e-12);
+  CHECK(std::abs(coarse.mx_error) < 1e-6);
   CHECK(std::abs(fine.mx_error) < 0.35 * std::abs(coarse.mx_error));
 }
 

@@ -1,0 +1,219 @@
+// The coupled ship-and-tanks model (issue 5, validation 1, 2, 4, 5 and 7) on a small parametric
+// hull: the time-domain ship against its frequency-domain RAOs, roll decay against the damping it
+// was given, a pressed-full tank against the same liquid frozen, the free-surface loss of GM of a
+// slack tank, and a cargo three times the dry ship's mass under halved coupling steps.
+#include "host/case/run_case.hpp"
+#include "host/io/hdf5.hpp"
+#include "host/jobs/run_job.hpp"
+#include "host/ship/hydro_database.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace shipslosh;
+
+namespace {
+
+// 100 m x 20 m x 6 m hull of 120 panels, loaded KG 1.5 m below the waterline (GM 2.2 m).
+const char* hull_case = R"(job: hydro
+body:
+  name: hull
+  mesh: {generator: ship, length: 100, breadth: 20, draft: 6, block_coefficient: 0.6,
+         midship_coefficient: 0.95, panels: [12, 5]}
+  centre_of_gravity: [0, 0, -1.5]
+  radii_of_gyration: [7.0, 25.0, 25.0]
+frequencies: {min: 0.1, max: 1.2, count: 45}
+headings: {min: 90, max: 180, count: 3}
+output: {irf_duration: 60}
+)";
+
+std::string test_dir() {
+  static const std::string dir = [] {
+    const std::string d = "/tmp/shipslosh_coupled_" + std::to_string(getpid());
+    std::system(("rm -rf " + d + " && mkdir -p " + d).c_str());
+    std::ofstream(d + "/hull.yaml") << hull_case;
+    return d;
+  }();
+  return dir;
+}
+
+jobs::CoupledRunSummary run_case(const std::string& name, const std::string& yaml) {
+  const std::string dir = test_dir();
+  std::ofstream(dir + "/" + name + ".yaml") << "job: run\n" << yaml;
+  const config::RunCase c = config::load_run_case(dir + "/" + name + ".yaml");
+  jobs::JobOptions options;
+  options.out_dir = dir + "/" + name;
+  options.hydro_dir = dir + "/hydro";
+  options.progress = false;
+  return jobs::run_coupled_job(c, options);
+}
+
+// Column `dof` of the (nt, 6) series at `path` of a run's result file, and the time.
+std::vector<double> series(const std::string& name, const std::string& path, int dof, std::vector<double>* time = nullptr) {
+  io::H5File f = io::open_file_read(test_dir() + "/" + name + "/results.h5");
+  std::vector<hsize_t> shape;
+  const auto v = io::read_dataset(f.get(), path, shape);
+  if (time) *time = io::read_dataset(f.get(), "/time", shape);
+  std::vector<double> out;
+  for (std::size_t n = 0; n < v.size() / 6; ++n) out.push_back(v[n * 6 + dof]);
+  return out;
+}
+
+ship::HydroDatabase database() { return ship::read_hydro_database(test_dir() + "/hydro/hydro.h5"); }
+
+}  // namespace
+
+TEST_CASE("regular waves without tanks: the time-domain response equals the frequency-domain RAO",
+          "[run][validation]") {
+  // Bow-quartering seas move heave, roll and pitch at once; 1500 s leaves the damped roll
+  // transient far below 1e-3 of itself. What remains is the time-domain model's own error (A_inf
+  // from Ogilvie's relation, the radiation memory at dt, Newmark's period error): 0.3 % and
+  // 0.005 rad at most, up to 2/3 of the database's highest frequency. (Closer to it the impulse
+  // response, cut off with B(w) there, costs more: 0.5 % and 0.02 rad at 3/4, docs/validation.md.)
+  const auto s = run_case("rao", R"(ship: {hydro_case: hull.yaml}
+waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.4, max: 0.8, count: 3}, heading: 135, ramp_time: 40}
+modes: frozen
+solver: {end_time: 1500, dt: 0.05}
+output: {interval: 1.0, steady_periods: 10}
+)");
+  REQUIRE(s.runs.size() == 3);
+  for (const auto& r : s.runs)
+    for (int dof : {2, 3, 4}) {
+      const double ref = std::abs(r.reference[dof]);
+      std::printf("regular waves, omega %.3f, %s: time domain %.5g, frequency domain %.5g (%+.3f %%), phase %+.4f rad\n",
+                  r.omega, config::dof_name(dof), std::abs(r.response[dof]), ref,
+                  100 * (std::abs(r.response[dof]) / ref - 1), std::arg(r.response[dof] / r.reference[dof]));
+      CHECK(std::abs(std::abs(r.response[dof]) / ref - 1) < 0.01);
+      CHECK(std::abs(std::arg(r.response[dof] / r.reference[dof])) < 0.01);
+    }
+}
+
+TEST_CASE("free roll decay: the logarithmic decrement of the damping it was given", "[run][validation]") {
+  // Roll alone (the ship's other motions held): linear roll damping 2.5 % of critical, and the
+  // radiation damping B44(w_n) of the database adds its own small share, so the expected
+  // decrement is that of their sum. (Free in sway, the roll-sway coupling of the radiation adds
+  // damping of its own: 9.5 % more on this hull; the linear 6-DOF model is not a 1-DOF roll.)
+  const double zeta = 0.025;
+  const auto s = run_case("decay", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.025, dofs: [roll], initial_motion: [0, 0, 0, 0.05, 0, 0]}
+waves: {type: none}
+modes: frozen
+solver: {end_time: 120, dt: 0.02}
+output: {interval: 0.02}
+)");
+  REQUIRE(s.runs.size() == 1);
+  std::vector<double> t;
+  const auto roll = series("decay", "/ship/motion", 3, &t);
+  std::vector<double> peaks;
+  for (std::size_t n = 1; n + 1 < roll.size(); ++n)
+    if (roll[n] > roll[n - 1] && roll[n] >= roll[n + 1] && roll[n] > 0) {
+      // The parabola through the three samples: its vertex is the peak.
+      const double a = 0.5 * (roll[n + 1] - 2 * roll[n] + roll[n - 1]), b = 0.5 * (roll[n + 1] - roll[n - 1]);
+      peaks.push_back(roll[n] - b * b / (4 * a));
+    }
+  REQUIRE(peaks.size() >= 6);
+  const int periods = 5;
+  const double delta = std::log(peaks[0] / peaks[periods]) / periods;
+  const double measured = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
+  const auto db = database();
+  const double b_rad = db.damping_at(s.roll_natural_frequency)(3, 3);
+  const double expected = zeta * (1 + b_rad / s.roll_damping_coefficient);
+  std::printf("roll decay: zeta measured %.5f, expected %.5f (2.5 %% + radiation %.5f), %+.2f %%\n", measured, expected,
+              expected - zeta, 100 * (measured / expected - 1));
+  CHECK(std::abs(measured / expected - 1) < 0.01);
+}
+
+TEST_CASE("a pressed-full tank acts as the same liquid frozen, in translation", "[run][validation]") {
+  // The ship in translation only (the liquid's rotational inertia is Zhukovsky's, not rigid, so
+  // rotations would differ by design), bow-quartering seas for surge, sway and heave at once.
+  const auto s = run_case("full", R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, heave]}
+waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.5, max: 0.8, count: 2}, heading: 135, ramp_time: 30}
+tanks:
+  - {name: full, length: 20, breadth: 12, height: 3, position: [10, 2, -4], filling: 1.0, cells: [8, 6, 4]}
+modes: [frozen, coupled]
+solver: {end_time: 300, dt: 0.05, max_dt: 0.05}
+output: {interval: 0.5, steady_periods: 8}
+)");
+  REQUIRE(s.runs.size() == 4);
+  for (int f = 0; f < 2; ++f)
+    for (int dof : {0, 1, 2}) {
+      const auto& frozen = s.runs[f];
+      const auto& coupled = s.runs[2 + f];
+      const double ratio = std::abs(coupled.response[dof]) / std::abs(frozen.response[dof]);
+      std::printf("full tank, omega %.3f, %s: coupled / frozen = %.6f\n", frozen.omega, config::dof_name(dof), ratio);
+      CHECK(std::abs(ratio - 1) < 0.01);
+    }
+}
+
+TEST_CASE("static heel with a slack tank shows the free-surface loss of GM", "[run][validation]") {
+  // A constant roll moment (ramped over 60 s, heavy roll damping to settle): the heel of the
+  // coupled ship over that of the frozen one gives the loss rho_l g i_t of roll restoring.
+  const double moment = 2.0e6;  // N m: about 0.01 rad
+  const auto s = run_case("heel", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
+waves: {type: none, ramp_time: 60}
+tanks:
+  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 24, 12]}
+modes: [frozen, coupled]
+solver: {end_time: 200, dt: 0.05, max_dt: 0.05}
+output: {interval: 0.5}
+)");
+  REQUIRE(s.runs.size() == 2);
+  auto settled = [&](const std::string& run) {
+    std::vector<double> t;
+    const auto roll = series("heel", "/runs/" + run + "/ship/motion", 3, &t);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= 150) sum += roll[k], ++n;
+    return sum / n;
+  };
+  const double heel_frozen = settled("frozen_0"), heel_coupled = settled("coupled_0");
+  const double c44_frozen = moment / heel_frozen, c44_coupled = moment / heel_coupled;
+  const double i_t = 20.0 * 12 * 12 * 12 / 12, expected_loss = 1000 * 9.81 * i_t;
+  std::printf("static heel: frozen %.6f rad, coupled %.6f rad; restoring loss %.5g N m/rad vs rho_l g i_t %.5g (%+.2f %%)\n",
+              heel_frozen, heel_coupled, c44_frozen - c44_coupled, expected_loss,
+              100 * ((c44_frozen - c44_coupled) / expected_loss - 1));
+  CHECK(std::abs((c44_frozen - c44_coupled) / expected_loss - 1) < 0.02);
+}
+
+TEST_CASE("cargo three times the dry mass: bounded and converged as the coupling step halves",
+          "[run][validation]") {
+  // Two deep tanks carry 76 % of the displacement (3.2 times the dry ship), beam seas. The frozen
+  // inertia on the ship's side keeps the exchange stable (without it, or with the sloshing core's
+  // loads extrapolated to the step's end, this case diverges within a minute of ship time). With
+  // one coupling iteration the exchange is implicit: halving the step moves the amplitudes by
+  // less than 1 % (measured 0.5 %); the explicit exchange (one pass) is first order, 2.6 % away.
+  auto run = [&](const std::string& name, double dt, int iterations) {
+    char yaml[1024];
+    std::snprintf(yaml, sizeof yaml, R"(ship: {hydro_case: hull.yaml}
+waves: {type: regular, amplitude: 1.0, frequency: 0.6, heading: 90, ramp_time: 30}
+tanks:
+  - {name: fore, length: 40, breadth: 8, height: 16, position: [25, 0, -5], filling: 0.55, cells: [1, 8, 16]}
+  - {name: aft, length: 40, breadth: 8, height: 16, position: [-25, 0, -5], filling: 0.55, cells: [1, 8, 16]}
+modes: coupled
+solver: {end_time: 200, dt: %g, max_dt: 0.05, coupling_iterations: %d}
+output: {interval: 0.5, steady_periods: 6}
+)",
+                  dt, iterations);
+    return run_case(name, yaml).runs.at(0);
+  };
+  const auto coarse = run("heavy_dt2", 0.1, 2), fine = run("heavy_dt1", 0.05, 2), explicit_fine = run("heavy_explicit", 0.05, 1);
+  for (int dof : {1, 2, 3}) {
+    const double a = std::abs(coarse.response[dof]), b = std::abs(fine.response[dof]);
+    const double e = std::abs(explicit_fine.response[dof]);
+    std::printf("heavy cargo, %s: dt 0.1 s %.5g, dt 0.05 s %.5g (%+.2f %%), explicit at 0.05 s %.5g (%+.2f %%), max |x| %.4g\n",
+                config::dof_name(dof), a, b, 100 * (a / b - 1), e, 100 * (e / b - 1), fine.max_abs[dof]);
+    CHECK(std::abs(a / b - 1) < 0.01);
+    CHECK(std::abs(e / b - 1) < 0.04);
+  }
+  CHECK(fine.max_abs[3] < 0.5);   // bounded: the steady roll is 0.30 rad per metre of wave
+  CHECK(fine.max_abs[0] < 0.05);  // and beam seas do not drive surge
+}
