@@ -32,3 +32,4 @@ solver:
 output:
   interval: 0.5
   steady_periods: 5
+  snapshot_interval: 200

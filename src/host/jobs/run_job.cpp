@@ -60,20 +60,22 @@ Matrix6 weight_restoring(double m, const Eigen::Vector3d& r, double g) {
   return C;
 }
 
-// Motions of the origin -> motions of the point r of the body (small rotations).
+// Motions of the origin -> motions of the point r of the body (small rotations): u + theta x r.
+// (As skew-matrix products: Eigen's cross() of complex vectors returns the conjugate.)
 template <class V>
 V at_point(const V& x, const Eigen::Vector3d& r) {
+  using S = typename V::Scalar;
   V out = x;
-  const auto theta = x.template tail<3>();
-  out.template head<3>() += theta.cross(r.cast<typename V::Scalar>());
+  out.template head<3>() -= skew(r).cast<S>() * x.template tail<3>();
   return out;
 }
 
-// Force and moment about the origin -> the same about r.
+// Force and moment about the origin -> the same about r: M - r x F.
 template <class V>
 V moment_about(const V& f, const Eigen::Vector3d& r) {
+  using S = typename V::Scalar;
   V out = f;
-  out.template tail<3>() -= r.cast<typename V::Scalar>().cross(f.template head<3>());
+  out.template tail<3>() -= skew(r).cast<S>() * f.template head<3>();
   return out;
 }
 
@@ -466,6 +468,12 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       const std::string base = runs[grp.run[b]].prefix + "/tanks/" + c.tanks[grp.tank[b]].name;
       grp.series.push_back({file.add_series(base + "/force", 3, "N (ship axes, dynamic part)"),
                             file.add_series(base + "/moment", 3, "N m (ship axes, about G, dynamic part)")});
+      const auto& t = c.tanks[grp.tank[b]];
+      io::H5Group group = io::require_group(file.id(), base);
+      const std::pair<const char*, double> attributes[] = {
+          {"x", t.position[0]}, {"y", t.position[1]}, {"z", t.position[2]}, {"length", t.length},
+          {"breadth", t.breadth}, {"height", t.height}, {"still_level", t.filling * t.height}};
+      for (const auto& [name, value] : attributes) io::write_real_attribute(group.get(), name, value);
     }
 
   const long nsteps = std::lround(c.end_time / c.dt);
