@@ -50,13 +50,18 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
       if (!c.ship.free_dofs[k] && c.ship.initial_motion[k] != 0)
         ship.fail("initial_motion", std::string("sets ") + dof_name(k) + ", which ship.dofs holds at zero");
     c.ship.external_force = vec6(ship, "external_force");
+    ship.finish();
   }
   const double g = c.ship.hydro.gravity;
 
   Section waves = root.section("waves", true);
   WaveSpec& w = c.waves;
   w.type = waves.text("type", std::nullopt, {"regular", "jonswap", "none"});
-  w.heading = waves.real("heading", Range::closed(-360, 360), 90.0) * M_PI / 180;
+  {
+    const auto& h = c.ship.hydro.headings;
+    const double lo = h.front() * 180 / M_PI, hi = h.back() * 180 / M_PI;
+    w.heading = waves.real("heading", Range::closed(lo - 1e-9, hi + 1e-9), 90.0) * M_PI / 180;
+  }
   w.ramp_time = waves.real("ramp_time", Range::non_negative(), 0.0);
   const auto& db_w = c.ship.hydro.frequencies;
   const Range in_database = Range::closed(db_w.front(), db_w.back());

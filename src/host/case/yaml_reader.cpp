@@ -418,8 +418,16 @@ void Section::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (!consumed_.count(key)) {
+      // The nearest key this section reads (optional ones included), if it is a likely typo.
+      std::string nearest;
+      std::size_t best = 3;
+      for (const auto& known : consumed_) {
+        const std::size_t d = edit_distance(key, known);
+        if (d < best && !node_[known]) best = d, nearest = known;
+      }
       throw InputError(doc_->where(it->first, child_path(key)), child_path(key),
-                       "unknown key '" + key + "' (see docs/case-format.md)");
+                       "unknown key '" + key + "'" +
+                           (nearest.empty() ? " (see docs/case-format.md)" : " (did you mean '" + nearest + "'?)"));
     }
   }
 }

@@ -163,3 +163,81 @@ TEST_CASE("bad case files stop the tank job with file, line and key", "[case][cl
   }
   fs::remove_all(root);
 }
+
+namespace {
+// The `run` job's bad cases: a valid hull and run case, each row replacing the run case whole.
+const char* run_hull = R"(job: hydro
+body:
+  mesh: {generator: box, length: 10, breadth: 4, draft: 2, panels: [4, 2, 2]}
+  centre_of_gravity: [0, 0, -0.5]
+frequencies: {min: 0.5, max: 2.0, count: 4}
+headings: {min: 90, max: 90, count: 1}
+)";
+
+struct BadRun {
+  std::string label, text, expect_line, expect_key, expect_text;
+};
+
+const std::vector<BadRun> run_table = {
+    {"missing hull case", "ship: {hydro_case: nowhere.yaml}\nwaves: {type: none}\nsolver: {end_time: 1}\n", ":1:",
+     "ship.hydro_case", "no such file"},
+    {"unknown wave type", "ship: {hydro_case: hull.yaml}\nwaves: {type: choppy}\nsolver: {end_time: 1}\n", ":2:",
+     "waves.type", "not one of"},
+    {"frequency outside the database",
+     "ship: {hydro_case: hull.yaml}\nwaves: {type: regular, amplitude: 1, frequency: 3.0}\nsolver: {end_time: 1}\n",
+     ":2:", "waves.frequency", "[0.5, 2]"},
+    {"frequency and frequencies",
+     "ship: {hydro_case: hull.yaml}\nwaves: {type: regular, amplitude: 1, frequency: 1.0, frequencies: {min: 1, max: 2, count: 2}}\nsolver: {end_time: 1}\n",
+     ":2:", "waves.frequency", "either"},
+    {"unknown degree of freedom",
+     "ship: {hydro_case: hull.yaml, dofs: [roll, wobble]}\nwaves: {type: none}\nsolver: {end_time: 1}\n", ":1:",
+     "ship.dofs.1", "not one of"},
+    {"initial motion on a held dof",
+     "ship: {hydro_case: hull.yaml, dofs: [roll], initial_motion: [0, 0, 0.1, 0, 0, 0]}\nwaves: {type: none}\nsolver: {end_time: 1}\n",
+     ":1:", "ship.initial_motion", "holds at zero"},
+    {"cargo heavier than the ship",
+     "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\ntanks:\n  - {name: t, length: 10, breadth: 4, height: 4, filling: 0.8, cells: [1, 4, 10]}\nsolver: {end_time: 1}\n",
+     ":4:", "tanks", "not lighter"},
+    {"two tanks of one name",
+     "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\ntanks:\n  - {name: t, length: 1, breadth: 1, height: 1, filling: 0.5, cells: [1, 4, 4]}\n  - {name: t, length: 1, breadth: 1, height: 1, filling: 0.5, cells: [1, 4, 4]}\nsolver: {end_time: 1}\n",
+     ":5:", "tanks.1.name", "two tanks"},
+    {"heading outside the database", "ship: {hydro_case: hull.yaml}\nwaves: {type: regular, amplitude: 1, frequency: 1.0, heading: 180}\nsolver: {end_time: 1}\n",
+     ":2:", "waves.heading", "outside the allowed range"},
+    {"unknown mode", "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\nmodes: [frozen, liquid]\nsolver: {end_time: 1}\n",
+     ":3:", "modes.1", "not one of"},
+    {"misspelt key", "ship: {hydro_case: hull.yaml, roll_dampin: 0.1}\nwaves: {type: none}\nsolver: {end_time: 1}\n", ":1:",
+     "ship.roll_dampin", "roll_damping"},
+    {"coupling step longer than the run", "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\nsolver: {end_time: 1, dt: 0.8}\n",
+     ":3:", "solver.dt", "half"},
+};
+}  // namespace
+
+TEST_CASE("bad case files stop the run job with file, line and key", "[case][cli]") {
+  const fs::path root = fs::temp_directory_path() / ("shipslosh_bad_runs_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "hull.yaml") << run_hull;
+  int index = 0;
+  for (const auto& b : run_table) {
+    DYNAMIC_SECTION(b.label) {
+      const fs::path case_file = root / ("case" + std::to_string(index) + ".yaml");
+      std::ofstream(case_file) << b.text;
+      const fs::path out = root / ("out" + std::to_string(index));
+      const fs::path err = root / ("stderr" + std::to_string(index) + ".txt");
+      const std::string cmd = std::string(SHIPSLOSH_EXE) + " run " + case_file.string() + " --out " + out.string() +
+                              " > /dev/null 2> " + err.string();
+      const int status = std::system(cmd.c_str());
+      const std::string message = slurp(err);
+      INFO("message: " << message);
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 2);
+      CHECK(message.find(case_file.string() + b.expect_line) != std::string::npos);
+      CHECK(message.find(" " + b.expect_key + ": ") != std::string::npos);
+      CHECK(message.find(b.expect_text) != std::string::npos);
+      CHECK(std::count(message.begin(), message.end(), '\n') == 1);
+      CHECK_FALSE(fs::exists(out));
+    }
+    ++index;
+  }
+  fs::remove_all(root);
+}

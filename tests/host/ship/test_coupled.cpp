@@ -217,3 +217,58 @@ output: {interval: 0.5, steady_periods: 6}
   CHECK(fine.max_abs[3] < 0.5);   // bounded: the steady roll is 0.30 rad per metre of wave
   CHECK(fine.max_abs[0] < 0.05);  // and beam seas do not drive surge
 }
+
+TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak", "[run][validation][case]") {
+  // cases/art/art.yaml at three frequencies round the roll peak, 500 s. Measured with the full
+  // case (11 frequencies, 600 s): roll cut by 90.7 % at the peak, the tank's roll moment 176 deg
+  // from the wave's there, and the frozen ship within 1.2 % of its frequency-domain RAO.
+  const std::string dir = test_dir() + "/art";
+  const config::RunCase c = config::load_run_case(
+      std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/art/art.yaml",
+      {"waves.frequencies.min=0.3315", "waves.frequencies.max=0.3789", "waves.frequencies.count=3",
+       "solver.end_time=500", "output.snapshot_interval=0"});
+  jobs::JobOptions options;
+  options.out_dir = dir;
+  options.progress = false;
+  const auto s = jobs::run_coupled_job(c, options);
+  REQUIRE(s.runs.size() == 6);
+  const auto& frozen = s.runs[1];
+  const auto& coupled = s.runs[4];
+  REQUIRE(frozen.mode == config::TankMode::frozen);
+  REQUIRE(coupled.mode == config::TankMode::coupled);
+  const double reduction = 1 - std::abs(coupled.response[3]) / std::abs(frozen.response[3]);
+  const double phase = std::abs(std::arg(coupled.tank_load[3] / coupled.excitation[3])) * 180 / M_PI;
+  std::printf("anti-roll tank at w = %.4f: roll %.4g -> %.4g rad/m (%.1f %% less), tank-to-wave moment phase %.1f deg; "
+              "frozen vs frequency domain %+.2f %%\n",
+              frozen.omega, std::abs(frozen.response[3]), std::abs(coupled.response[3]), 100 * reduction, phase,
+              100 * (std::abs(frozen.response[3]) / std::abs(frozen.reference[3]) - 1));
+  CHECK(reduction > 0.8);
+  CHECK(phase > 160);
+  CHECK(std::abs(std::abs(frozen.response[3]) / std::abs(frozen.reference[3]) - 1) < 0.03);
+  // Away from the peak the tank helps less: the reduction falls on both sides.
+  for (int k : {0, 2}) {
+    const double r = 1 - std::abs(s.runs[3 + k].response[3]) / std::abs(s.runs[k].response[3]);
+    CHECK(r < reduction);
+  }
+}
+
+TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line", "[run][validation][case]") {
+  // 17 tanks in three batched solvers (centre, wing and slop tanks), JONSWAP seas, 300 s. The
+  // cargo is rigid in heave (same heave as frozen), and its free surfaces lower GM: more roll.
+  const std::string dir = test_dir() + "/vlcc";
+  const std::string cmd = std::string(SHIPSLOSH_EXE) + " run " + SHIPSLOSH_SOURCE_DIR + "/cases/vlcc/vlcc_ci.yaml --out " +
+                          dir + " > " + test_dir() + "/vlcc.log 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  io::H5File f = io::open_file_read(dir + "/results.h5");
+  std::vector<hsize_t> shape;
+  const auto stdev = io::read_dataset(f.get(), "/sweep/results/motion_std", shape);
+  REQUIRE(shape == std::vector<hsize_t>{2, 6});
+  for (const char* tank : {"c1", "c5", "w3p", "w3s", "slop_p"})
+    CHECK(io::exists(f.get(), std::string("/runs/coupled_0/tanks/") + tank + "/force"));
+  const double heave_frozen = stdev[2], heave_coupled = stdev[6 + 2];
+  const double roll_frozen = stdev[3], roll_coupled = stdev[6 + 3];
+  std::printf("VLCC (CI size): heave std %.4f -> %.4f m, roll std %.4f -> %.4f deg (frozen -> coupled)\n",
+              heave_frozen, heave_coupled, roll_frozen * 180 / M_PI, roll_coupled * 180 / M_PI);
+  CHECK(std::abs(heave_coupled / heave_frozen - 1) < 0.02);
+  CHECK(roll_coupled > roll_frozen);
+}
