@@ -127,6 +127,7 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   if (c.interval < c.dt * (1 - 1e-9)) output.fail("interval", "is shorter than the coupling step solver.dt");
   c.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
   c.steady_periods = output.real("steady_periods", Range::positive(), 5.0);
+  c.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
   output.finish();
   root.finish();
   c.yaml = YAML::Dump(doc.root());

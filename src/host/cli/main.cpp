@@ -83,7 +83,7 @@ int run_hydro(const CommonOptions& o) {
   return 0;
 }
 
-int run_coupled(const CommonOptions& o) {
+int run_coupled(const CommonOptions& o, bool resume) {
   using shipslosh::config::TankMode;
   const auto c = shipslosh::config::load_run_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
@@ -93,6 +93,7 @@ int run_coupled(const CommonOptions& o) {
                shipslosh::jobs::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
+  options.resume = resume;
   const auto s = shipslosh::jobs::run_coupled_job(c, options);
   std::printf("wrote %s (%zu runs)\n", s.result_file.c_str(), s.runs.size());
   std::printf("roll natural frequency of the frozen ship %.4f rad/s, B44 = %.4g N m s\n", s.roll_natural_frequency,
@@ -162,6 +163,9 @@ int main(int argc, char** argv) {
   add_case_options(hydro, hydro_opts);
   auto* run = app.add_subcommand("run", "coupled ship and tanks in waves, time domain");
   add_case_options(run, run_opts);
+  bool run_resume = false;
+  run->add_flag("--resume", run_resume,
+                "continue an interrupted run from DIR/checkpoint.h5 (same case, same --set)");
   auto* sweep = app.add_subcommand("sweep", "a batched grid of runs over case parameters");
   add_case_options(sweep, sweep_opts);
   auto* bench = app.add_subcommand("bench", "performance benchmarks of the sloshing core");
@@ -190,7 +194,7 @@ int main(int argc, char** argv) {
     if (*tank) return run_tank(tank_opts, resume);
     if (*bench) return run_bench(bench_out, bench_quick);
     if (*hydro) return run_hydro(hydro_opts);
-    if (*run) return run_coupled(run_opts);
+    if (*run) return run_coupled(run_opts, run_resume);
     for (auto* cmd : {sweep}) {
       if (*cmd) {
         std::fprintf(stderr,

@@ -121,6 +121,18 @@ FrozenLiquid frozen_liquid(const config::TankSpec& t, double density) {
 // (surge, sway, yaw keep the velocity the ramp gave them), which would otherwise leak into z.
 struct HarmonicFit {
   Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  // (normal, rhs, t_ref) as a flat list, for checkpoints.
+  void save(std::vector<double>& out) const {
+    out.insert(out.end(), normal.data(), normal.data() + 16);
+    out.insert(out.end(), rhs.data(), rhs.data() + 24);
+    out.push_back(t_ref);
+  }
+  void load(const std::vector<double>& in, std::size_t& at) {
+    if (at + 41 > in.size()) throw std::runtime_error("checkpoint: a fit record is too short");
+    for (int k = 0; k < 16; ++k) normal.data()[k] = in[at++];
+    for (int k = 0; k < 24; ++k) rhs.data()[k] = in[at++];
+    t_ref = in[at++];
+  }
   Eigen::Matrix<double, 4, 6> rhs = Eigen::Matrix<double, 4, 6>::Zero();
   double t_ref = -1;
   void add(double t, double w, const Vector6& x) {
@@ -214,6 +226,64 @@ void write_snapshot(io::ResultFile& file, const Solver& solver, int b, const std
   io::write_real_attribute(group.get(), "time", time);
 }
 
+// A checkpoint: named lists of numbers and the case it belongs to, written under a temporary
+// name and renamed, so a kill during the write leaves the previous one.
+using Named = std::map<std::string, std::vector<double>>;
+
+void write_checkpoint(const std::string& path, const std::string& case_yaml, const Named& data) {
+  const std::string tmp = path + ".partial";
+  {
+    io::H5File f = io::create_file(tmp);
+    io::H5Group root = io::require_group(f.get(), "/");
+    io::write_string_attribute(root.get(), "case", case_yaml);
+    std::string records;
+    for (const auto& entry : data) records += entry.first + "\n";
+    io::write_string_attribute(root.get(), "records", records);
+    for (const auto& [name, v] : data) {
+      const double none = 0;
+      io::write_dataset(f.get(), "/" + name, {hsize_t(v.size())}, v.empty() ? &none : v.data(), "-");
+      io::H5Dataset ds(H5Dopen2(f.get(), ("/" + name).c_str(), H5P_DEFAULT), "open " + name);
+      io::write_real_attribute(ds.get(), "count", double(v.size()));
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Named read_checkpoint(const std::string& path, std::string& case_yaml) {
+  Named data;
+  io::H5File f = io::open_file_read(path);
+  io::H5Group root = io::require_group(f.get(), "/");
+  case_yaml = io::read_string_attribute(root.get(), "case");
+  std::vector<std::string> names;
+  {
+    std::istringstream list(io::read_string_attribute(root.get(), "records"));
+    for (std::string name; std::getline(list, name);)
+      if (!name.empty()) names.push_back(name);
+  }
+  for (const auto& name : names) {
+    std::vector<hsize_t> shape;
+    auto v = io::read_dataset(f.get(), "/" + name, shape);
+    io::H5Dataset ds(H5Dopen2(f.get(), ("/" + name).c_str(), H5P_DEFAULT), "open " + name);
+    v.resize(std::size_t(std::lround(io::read_real_attribute(ds.get(), "count"))));
+    data[name] = std::move(v);
+  }
+  return data;
+}
+
+template <int N>
+void put(std::vector<double>& out, const Eigen::Matrix<double, N, 1>& v) {
+  out.insert(out.end(), v.data(), v.data() + N);
+}
+template <int N>
+Eigen::Matrix<double, N, 1> take(const std::vector<double>& in, std::size_t& at) {
+  if (at + N > in.size()) throw std::runtime_error("checkpoint: a record is too short");
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = in[at++];
+  return v;
+}
+
+long nsteps_total(const config::RunCase& c) { return std::lround(c.end_time / c.dt); }
+
 }  // namespace
 
 // Ogilvie: A(w) = A_inf - (1/w) int_0^inf K(t) sin(w t) dt. The impulse response is built from
@@ -244,6 +314,24 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   const auto job_start = Clock::now();
   CoupledRunSummary summary;
   summary.result_file = options.out_dir + "/results.h5";
+  const std::string checkpoint_path = options.out_dir + "/checkpoint.h5";
+  Named resume_from;
+  if (options.resume) {
+    // Everything about resuming is checked before any file is touched.
+    if (!std::filesystem::exists(checkpoint_path))
+      throw config::InputError(checkpoint_path, "",
+                               std::filesystem::exists(summary.result_file)
+                                   ? "no checkpoint: the run in this directory is complete"
+                                   : "no checkpoint to resume from; run without --resume");
+    std::string yaml;
+    resume_from = read_checkpoint(checkpoint_path, yaml);
+    if (yaml != c.yaml)
+      throw config::InputError(checkpoint_path, "",
+                               "the case differs from the one this checkpoint was written for "
+                               "(see case.effective.yaml); run without --resume to start over");
+    if (!std::filesystem::exists(summary.result_file + ".partial"))
+      throw config::InputError(summary.result_file + ".partial", "", "the partial results to continue are missing");
+  }
   std::filesystem::create_directories(options.out_dir);
   {
     std::ofstream effective(options.out_dir + "/case.effective.yaml");
@@ -431,9 +519,12 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   }
 
   // Output.
-  io::ResultFile file(summary.result_file);
-  write_run_attributes(file.id(), "run", c.yaml, c.source);
-  {
+  const long resume_rows = options.resume ? std::lround(resume_from.at("job").at(1)) : 0;
+  std::unique_ptr<io::ResultFile> result_file = options.resume ? io::ResultFile::resume(summary.result_file, resume_rows)
+                                                               : std::make_unique<io::ResultFile>(summary.result_file);
+  io::ResultFile& file = *result_file;
+  if (!options.resume) {
+    write_run_attributes(file.id(), "run", c.yaml, c.source);
     io::H5Group root = io::require_group(file.id(), "/");
     io::write_string_attribute(root.get(), "hydro_database", hydro_run.result_file);
     io::write_real_attribute(root.get(), "roll_natural_frequency", wn);
@@ -459,6 +550,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     r.s_rad = file.add_series(r.prefix + "/ship/force/radiation", 6, "N, N m (about G)");
     r.s_slosh = file.add_series(r.prefix + "/ship/force/slosh", 6, "N, N m (about G)");
     r.s_wave = file.add_series(r.prefix + "/waves/elevation", 1, "m");
+    if (options.resume) continue;
     io::H5Group group = io::require_group(file.id(), r.prefix.empty() ? "/" : r.prefix);
     io::write_string_attribute(group.get(), "mode", config::mode_name(r.mode));
     io::write_real_attribute(group.get(), "wave_frequency", r.omega);
@@ -468,6 +560,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       const std::string base = runs[grp.run[b]].prefix + "/tanks/" + c.tanks[grp.tank[b]].name;
       grp.series.push_back({file.add_series(base + "/force", 3, "N (ship axes, dynamic part)"),
                             file.add_series(base + "/moment", 3, "N m (ship axes, about G, dynamic part)")});
+      if (options.resume) continue;
       const auto& t = c.tanks[grp.tank[b]];
       io::H5Group group = io::require_group(file.id(), base);
       const std::pair<const char*, double> attributes[] = {
@@ -476,7 +569,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       for (const auto& [name, value] : attributes) io::write_real_attribute(group.get(), name, value);
     }
 
-  const long nsteps = std::lround(c.end_time / c.dt);
+  const long nsteps = nsteps_total(c);
   const long sample_every = std::max(1L, std::lround(c.interval / c.dt));
   const double period = c.waves.type == "regular" ? 2 * M_PI / omegas.front() : 0;
   int snapshot_index = 0;
@@ -527,7 +620,96 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     summary.io_seconds += seconds_since(io_start);
   };
   for (auto& r : runs) r.excitation_now = excitation(r, 0);
-  record(0);
+
+  // A checkpoint holds the ships' integrators, fits and statistics, every tank's state and where
+  // the loop stands; the result file's rows up to it are kept on resuming.
+  auto save_checkpoint = [&](long next_step) {
+    file.flush();
+    Named data;
+    data["job"] = {double(next_step), double(file.rows_on_disk()), double(snapshot_index), next_snapshot,
+                   double(summary.tank_substeps)};
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const ShipRun& r = runs[k];
+      const auto st = r.integrator->state();
+      std::vector<double> v;
+      put(v, st.x), put(v, st.v), put(v, st.a), put(v, st.memory);
+      v.push_back(double(st.steps));
+      v.push_back(st.t);
+      put(v, r.tank_remainder), put(v, r.tank_dynamic), put(v, r.excitation_now);
+      put(v, r.sum), put(v, r.sum2), put(v, r.peak);
+      v.push_back(double(r.count));
+      r.fit_motion.save(v), r.fit_tank.save(v), r.fit_excitation.save(v);
+      data["run" + std::to_string(k)] = v;
+      std::vector<double> h;
+      for (const auto& x : st.history) put(h, x);
+      data["history" + std::to_string(k)] = h;
+    }
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const slosh::SloshState st = groups[k].solver->save_state();
+      const std::string g = "group" + std::to_string(k) + "_";
+      data[g + "u"] = st.u, data[g + "v"] = st.v, data[g + "w"] = st.w;
+      data[g + "fraction"] = st.fraction, data[g + "pressure"] = st.pressure;
+      data[g + "kinematics"] = st.kinematics, data[g + "load_step"] = st.load_step, data[g + "load_prev"] = st.load_prev;
+      data[g + "scalars"] = {st.dt_step, st.dt_prev, st.time, double(st.total_steps), double(st.total_iterations),
+                             double(st.sweep_parity)};
+    }
+    write_checkpoint(checkpoint_path, c.yaml, data);
+  };
+  long first_step = 0;
+  if (options.resume) {
+    const auto& job = resume_from.at("job");
+    first_step = std::lround(job.at(0));
+    snapshot_index = int(std::lround(job.at(2)));
+    next_snapshot = job.at(3);
+    summary.tank_substeps = std::lround(job.at(4));
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      ShipRun& r = runs[k];
+      const auto& v = resume_from.at("run" + std::to_string(k));
+      std::size_t at = 0;
+      ship::CumminsIntegrator::State st;
+      st.x = take<6>(v, at), st.v = take<6>(v, at), st.a = take<6>(v, at), st.memory = take<6>(v, at);
+      st.steps = std::size_t(std::lround(v.at(at++)));
+      st.t = v.at(at++);
+      r.tank_remainder = take<6>(v, at), r.tank_dynamic = take<6>(v, at), r.excitation_now = take<6>(v, at);
+      r.sum = take<6>(v, at), r.sum2 = take<6>(v, at), r.peak = take<6>(v, at);
+      r.count = std::lround(v.at(at++));
+      r.fit_motion.load(v, at), r.fit_tank.load(v, at), r.fit_excitation.load(v, at);
+      const auto& h = resume_from.at("history" + std::to_string(k));
+      for (std::size_t n = 0; n < h.size();) st.history.push_back(take<6>(h, n));
+      r.integrator->restore(st);
+    }
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const std::string g = "group" + std::to_string(k) + "_";
+      slosh::SloshState st;
+      st.u = resume_from.at(g + "u"), st.v = resume_from.at(g + "v"), st.w = resume_from.at(g + "w");
+      st.fraction = resume_from.at(g + "fraction"), st.pressure = resume_from.at(g + "pressure");
+      st.kinematics = resume_from.at(g + "kinematics");
+      st.load_step = resume_from.at(g + "load_step"), st.load_prev = resume_from.at(g + "load_prev");
+      const auto& sc = resume_from.at(g + "scalars");
+      st.dt_step = sc.at(0), st.dt_prev = sc.at(1), st.time = sc.at(2);
+      st.total_steps = std::lround(sc.at(3)), st.total_iterations = std::lround(sc.at(4));
+      st.sweep_parity = int(std::lround(sc.at(5)));
+      groups[k].solver->restore_state(st);
+    }
+    // Snapshots written after the checkpoint are computed again.
+    for (auto& grp : groups)
+      for (std::size_t b = 0; b < grp.run.size(); ++b)
+        for (int k = snapshot_index;; ++k) {
+          const std::string path =
+              runs[grp.run[b]].prefix + "/tanks/" + c.tanks[grp.tank[b]].name + "/snapshots/" + std::to_string(k);
+          if (!io::exists(file.id(), path)) break;
+          io::check(H5Ldelete(file.id(), path.c_str(), H5P_DEFAULT), "delete " + path);
+        }
+    if (options.progress)
+      std::fprintf(stderr, "resuming at t = %g s (step %ld of %ld)\n", first_step * c.dt, first_step, nsteps_total(c));
+  } else {
+    record(0);
+  }
+  // Test hook: SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=n ends the process abruptly after sample n, as a
+  // kill would (no flush, no cleanup), so the resume path can be tested deterministically.
+  const char* crash_env = std::getenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
+  const long crash_after = crash_env ? std::atol(crash_env) : -1;
+  auto last_checkpoint = Clock::now();
 
   io::Progress bar(nruns > 1 ? "run (" + std::to_string(nruns) + " ships)" : "run", c.end_time);
   std::vector<StepPrediction> prediction(runs.size());
@@ -590,7 +772,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     }
     return free_only(force);
   };
-  for (long n = 0; n < nsteps; ++n) {
+  for (long n = first_step; n < nsteps; ++n) {
     const double t0 = n * c.dt, t1 = (n + 1) * c.dt;
     for (int r = 0; r < nruns; ++r) {
       auto& p = prediction[r];
@@ -649,7 +831,14 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       }
     }
     summary.ship_seconds += seconds_since(ship_start);
-    if ((n + 1) % sample_every == 0) record(t1);
+    if ((n + 1) % sample_every == 0) {
+      record(t1);
+      if (crash_after >= 0 && (n + 1) / sample_every >= crash_after) std::_Exit(9);
+      if (c.checkpoint_interval > 0 && n + 1 < nsteps && seconds_since(last_checkpoint) >= c.checkpoint_interval) {
+        save_checkpoint(n + 1);
+        last_checkpoint = Clock::now();
+      }
+    }
     if (options.progress) bar.update(t1, n + 1);
   }
   if (options.progress) bar.finish(c.end_time, nsteps);
@@ -725,6 +914,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     summary.io_seconds += seconds_since(io_start);
   }
   file.commit();
+  std::filesystem::remove(checkpoint_path);
   summary.wall_seconds = seconds_since(job_start);
   return summary;
 }

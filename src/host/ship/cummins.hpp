@@ -36,6 +36,18 @@ class CumminsIntegrator {
   // The acceleration at t + dt that step(force_next) would give, without taking the step.
   Vector6 trial_acceleration(const Vector6& force_next) const;
 
+  // Everything needed to continue exactly where it stopped (checkpoints).
+  struct State {
+    Vector6 x, v, a, memory;
+    std::vector<Vector6> history;
+    std::size_t steps = 0;
+    double t = 0;
+  };
+  State state() const { return {x_, v_, a_, memory_, history_, steps_, t_}; }
+  void restore(const State& s) {
+    x_ = s.x, v_ = s.v, a_ = s.a, memory_ = s.memory, history_ = s.history, steps_ = s.steps, t_ = s.t;
+  }
+
   const Vector6& position() const { return x_; }
   const Vector6& velocity() const { return v_; }
   const Vector6& acceleration() const { return a_; }

@@ -272,3 +272,38 @@ TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line
   CHECK(std::abs(heave_coupled / heave_frozen - 1) < 0.02);
   CHECK(roll_coupled > roll_frozen);
 }
+
+TEST_CASE("a coupled run killed mid-way resumes to the same result", "[run][validation][resume]") {
+  // Checkpoint at every sample; the test hook kills the process (no flush, no cleanup) after
+  // sample 60 of 120; `--resume` continues from the last checkpoint. Every recorded series and
+  // the fitted amplitudes equal those of the run that was never interrupted, bit for bit.
+  const std::string dir = test_dir();
+  std::ofstream(dir + "/resume.yaml") << R"(job: run
+ship: {hydro_case: hull.yaml}
+waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.5, max: 0.7, count: 2}, heading: 90, ramp_time: 10}
+tanks:
+  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6]}
+modes: [frozen, coupled]
+solver: {end_time: 60, dt: 0.1, max_dt: 0.05}
+output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady_periods: 2}
+)";
+  const std::string exe = std::string(SHIPSLOSH_EXE) + " run " + dir + "/resume.yaml ";
+  REQUIRE(std::system((exe + "--out " + dir + "/whole > /dev/null 2>&1").c_str()) == 0);
+  const int crashed = std::system(("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=60 " + exe + "--out " + dir +
+                                   "/broken > /dev/null 2>&1").c_str());
+  REQUIRE(crashed != 0);
+  CHECK_FALSE(std::ifstream(dir + "/broken/results.h5").good());
+  REQUIRE(std::system((exe + "--out " + dir + "/broken --resume > /dev/null 2>&1").c_str()) == 0);
+  io::H5File a = io::open_file_read(dir + "/whole/results.h5");
+  io::H5File b = io::open_file_read(dir + "/broken/results.h5");
+  for (const char* path : {"/time", "/runs/coupled_1/ship/motion", "/runs/coupled_1/tanks/slack/force",
+                           "/runs/frozen_0/ship/force/radiation", "/runs/coupled_0/tanks/slack/snapshots/2/fraction",
+                           "/sweep/results/rao_amplitude", "/sweep/results/tank_load_phase"}) {
+    std::vector<hsize_t> sa, sb;
+    const auto va = io::read_dataset(a.get(), path, sa), vb = io::read_dataset(b.get(), path, sb);
+    INFO(path);
+    CHECK(sa == sb);
+    CHECK(va == vb);
+  }
+  CHECK_FALSE(std::ifstream(dir + "/broken/checkpoint.h5").good());
+}
