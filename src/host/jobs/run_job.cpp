@@ -206,26 +206,6 @@ struct TankGroup {
   std::vector<std::array<int, 2>> series; // force, moment series per entry
 };
 
-void write_snapshot(io::ResultFile& file, const Solver& solver, int b, const std::string& base, int index, double time) {
-  const auto& g = solver.shape();
-  const auto& s = solver.fields();
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), s.fraction);
-  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
-  std::vector<double> fv, pv;
-  for (int i = 1; i <= g.nx; ++i)
-    for (int j = 1; j <= g.ny; ++j)
-      for (int k = 1; k <= g.nz; ++k) {
-        fv.push_back(f(b, i, j, k));
-        pv.push_back(p(b, i, j, k));
-      }
-  const std::string at = base + "/snapshots/" + std::to_string(index);
-  const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
-  io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");
-  io::write_dataset(file.id(), at + "/pressure", shape, pv.data(), "Pa");
-  io::H5Group group = io::require_group(file.id(), at);
-  io::write_real_attribute(group.get(), "time", time);
-}
-
 // A checkpoint: named lists of numbers and the case it belongs to, written under a temporary
 // name and renamed, so a kill during the write leaves the previous one.
 using Named = std::map<std::string, std::vector<double>>;

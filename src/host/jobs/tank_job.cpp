@@ -30,30 +30,6 @@ int cell_index(double x, double length, int n) {
   return std::clamp(i, 1, n);
 }
 
-// The volume fraction and pressure of tank b, interior cells, as (nx, ny, nz) arrays.
-void write_snapshot(io::ResultFile& file, const Solver& solver, const std::string& tank, int index,
-                    double time) {
-  const auto& g = solver.shape();
-  const auto& s = solver.fields();
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), s.fraction);
-  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
-  std::vector<double> fv, pv;
-  fv.reserve(g.cells_per_tank());
-  pv.reserve(g.cells_per_tank());
-  for (int i = 1; i <= g.nx; ++i)
-    for (int j = 1; j <= g.ny; ++j)
-      for (int k = 1; k <= g.nz; ++k) {
-        fv.push_back(f(0, i, j, k));
-        pv.push_back(p(0, i, j, k));
-      }
-  const std::string base = "/tanks/" + tank + "/snapshots/" + std::to_string(index);
-  const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
-  io::write_dataset(file.id(), base + "/fraction", shape, fv.data(), "1");
-  io::write_dataset(file.id(), base + "/pressure", shape, pv.data(), "Pa");
-  io::H5Group group = io::require_group(file.id(), base);
-  io::write_real_attribute(group.get(), "time", time);
-}
-
 // What a checkpoint holds besides the solver state: where the job loop stands.
 struct Checkpoint {
   slosh::SloshState state;
@@ -134,6 +110,29 @@ Checkpoint read_checkpoint(const std::string& path) {
 }
 
 }  // namespace
+
+void write_snapshot(io::ResultFile& file, const slosh::SloshSolver<ExecSpace>& solver, int b, const std::string& base,
+                    int index, double time) {
+  const auto& g = solver.shape();
+  const auto& s = solver.fields();
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), s.fraction);
+  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
+  std::vector<double> fv, pv;
+  fv.reserve(g.cells_per_tank());
+  pv.reserve(g.cells_per_tank());
+  for (int i = 1; i <= g.nx; ++i)
+    for (int j = 1; j <= g.ny; ++j)
+      for (int k = 1; k <= g.nz; ++k) {
+        fv.push_back(f(b, i, j, k));
+        pv.push_back(p(b, i, j, k));
+      }
+  const std::string at = base + "/snapshots/" + std::to_string(index);
+  const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
+  io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");
+  io::write_dataset(file.id(), at + "/pressure", shape, pv.data(), "Pa");
+  io::H5Group group = io::require_group(file.id(), at);
+  io::write_real_attribute(group.get(), "time", time);
+}
 
 std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index) {
   const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
@@ -302,7 +301,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   snaps.spacing = {shape.dx(), shape.dy(), shape.dz()};
   snaps.fields = {"fraction", "pressure"};
   auto snapshot = [&](double time) {
-    write_snapshot(file, solver, t.name, int(snaps.times.size()), time);
+    write_snapshot(file, solver, 0, "/tanks/" + t.name, int(snaps.times.size()), time);
     snaps.times.push_back(time);
   };
 

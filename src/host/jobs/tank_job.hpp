@@ -2,6 +2,7 @@
 #pragma once
 
 #include "host/case/tank_case.hpp"
+#include "host/io/recorder.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <string>
@@ -27,6 +28,11 @@ struct TankRunSummary {
 };
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options);
+
+// Snapshot `index` of tank b of the solver's batch under `base` (e.g. "/tanks/<name>"): its volume
+// fraction and pressure over the interior cells as (nx, ny, nz) arrays, and the time.
+void write_snapshot(io::ResultFile& file, const slosh::SloshSolver<ExecSpace>& solver, int b, const std::string& base,
+                    int index, double time);
 
 // The faces a tank's members close (and their openings re-open), for tank `tank_index` of a batch.
 std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index);
