@@ -2,6 +2,8 @@
 // section 1), used by the validation tests and the benchmarks.
 #pragma once
 
+#include <array>
+
 namespace shipslosh::analysis {
 
 // First natural frequency omega_n of the n-th mode, omega_n^2 = g k_n tanh(k_n h), k_n = n pi / l.
@@ -35,5 +37,20 @@ double stokes_joukowski_inertia(double l, double h, double rho);
 //   M_O = -J_SJ theta'' - m g (h/2) theta - (rho l / 2) sum c_n [S_n zeta_n'' + g zeta_n].
 double forced_roll_moment(double t, double theta0, double sigma, double l, double h, double g,
                           double rho, int modes = 60);
+
+// A 2-D tank across the ship (breadth l along y, liquid depth h, length along x) rolling and
+// swaying with the ship, steady state at frequency sigma, linear and inviscid (the same modal
+// equations as above, forced together: zeta_n'' + w_n^2 zeta_n = -(w_n^2/g) c_n [y_s'' + g phi +
+// S_n phi''], y_s the sway of O', the centre of the still surface). Returns T with
+// (F_y, F_z, M_x)^T = T (y, z, phi)^T for the dynamic loads of the liquid on the ship, in earth
+// axes about the ship's reference point O, which lies `surface_height` below O'; (y, z, phi) are
+// the motions of O. The liquid's weight enters through M_x (its rest value removed).
+struct TankSection {
+  double breadth = 1, depth = 0.5, length = 1;  // l, h, L_x [m]
+  double surface_height = 0;                    // height of O' above O [m]
+  double density = 1000;                        // [kg/m^3]
+};
+std::array<std::array<double, 3>, 3> tank_transfer(const TankSection& tank, double sigma, double g,
+                                                   int modes = 80);
 
 }  // namespace shipslosh::analysis

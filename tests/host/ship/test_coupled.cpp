@@ -2,6 +2,7 @@
 // hull: the time-domain ship against its frequency-domain RAOs, roll decay against the damping it
 // was given, a pressed-full tank against the same liquid frozen, the free-surface loss of GM of a
 // slack tank, and a cargo three times the dry ship's mass under halved coupling steps.
+#include "host/analysis/linear_sloshing.hpp"
 #include "host/case/run_case.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/jobs/run_job.hpp"
@@ -229,6 +230,7 @@ TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak"
        "solver.end_time=400", "output.snapshot_interval=0", "modes=[frozen,coupled]"});
   jobs::JobOptions options;
   options.out_dir = dir;
+  options.hydro_dir = test_dir() + "/art_hydro";
   options.progress = false;
   const auto s = jobs::run_coupled_job(c, options);
   REQUIRE(s.runs.size() == 6);
@@ -303,4 +305,67 @@ output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady
     CHECK(va == vb);
   }
   CHECK_FALSE(std::ifstream(dir + "/broken/checkpoint.h5").good());
+}
+
+TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship with the tank's modal equations",
+          "[run][validation][case]") {
+  // cases/art/art.yaml at A/L = 0.0005, tank coupled. The reference is the frequency-domain ship
+  // (dry mass and restoring, A(w), B(w), the same roll damping) with the tank's loads from the
+  // linear modal equations (analysis::tank_transfer, inviscid). Away from the crest of the upper
+  // coupled peak and the anti-resonance the two agree (measured within 1.9 %, amplitudes fitted
+  // over the last 15 periods of 600 s); at the crest near w sqrt(L/g) = 1.8 the inviscid model
+  // has no tank damping at all and rises to twice the computed peak, and in the anti-resonance
+  // (1.3-1.5), where roll is a few percent of the frozen ship's, they differ by 4-17 %
+  // (docs/validation.md).
+  const double L = 175.0, g = 9.81;
+  std::vector<double> nondimensional = {1.0, 1.2, 1.6, 2.0};
+  const std::string dir = test_dir() + "/art_small";
+  std::vector<jobs::RunResult> runs;
+  double b44 = 0;
+  for (double nd : nondimensional) {
+    const config::RunCase c = config::load_run_case(
+        std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/art/art.yaml",
+        {"waves.frequencies.min=" + std::to_string(nd * std::sqrt(g / L)), "waves.frequencies.max=" + std::to_string(nd * std::sqrt(g / L)),
+         "waves.frequencies.count=1", "waves.amplitude=0.0875", "modes=coupled", "output.snapshot_interval=0",
+         "output.steady_periods=15"});
+    jobs::JobOptions options;
+    options.out_dir = dir;
+    options.hydro_dir = test_dir() + "/art_hydro";
+    options.progress = false;
+    const auto s = jobs::run_coupled_job(c, options);
+    runs.push_back(s.runs.at(0));
+    b44 = s.roll_damping_coefficient;
+  }
+  const auto db = ship::read_hydro_database(test_dir() + "/art_hydro/hydro.h5");
+  // The tank of cases/art/art.yaml and the mass bookkeeping of docs/coupling.md, written out here.
+  const double l = 40.0, Lx = 10.0, h = 0.5 * 4.2, z_bottom = 2.0, rho_l = 1000.0;
+  const double m = rho_l * l * Lx * h, zc = z_bottom + 0.5 * h;
+  ship::Matrix6 liquid = ship::Matrix6::Zero(), weight = ship::Matrix6::Zero();
+  liquid.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  liquid(0, 4) = m * zc, liquid(1, 3) = -m * zc, liquid(4, 0) = m * zc, liquid(3, 1) = -m * zc;
+  liquid(3, 3) = m * (l * l + h * h) / 12 + m * zc * zc;
+  liquid(4, 4) = m * (Lx * Lx + h * h) / 12 + m * zc * zc;
+  liquid(5, 5) = m * (Lx * Lx + l * l) / 12;
+  weight(3, 3) = weight(4, 4) = -m * g * zc;
+  const ship::Matrix6 dry_mass = db.mass_matrix - liquid, dry_restoring = db.restoring - weight;
+  analysis::TankSection tank;
+  tank.breadth = l, tank.depth = h, tank.length = Lx, tank.surface_height = z_bottom + h, tank.density = rho_l;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const double w = runs[k].omega;
+    using cplx = std::complex<double>;
+    Eigen::Matrix<cplx, 6, 6> H = (-w * w * (dry_mass + db.added_mass_at(w))).cast<cplx>() -
+                                  cplx(0, w) * db.damping_at(w).cast<cplx>() + dry_restoring.cast<cplx>();
+    H(3, 3) -= cplx(0, w) * b44;
+    const auto T = analysis::tank_transfer(tank, w, g);
+    const int dofs[3] = {1, 2, 3};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) H(dofs[i], dofs[j]) -= T[i][j];
+    const ship::Vector6c x = H.partialPivLu().solve(db.excitation_at(w, M_PI / 2));
+    const double slope = w * w / g;
+    // The run reports motions of G; roll is the same at every point.
+    const double computed = std::abs(runs[k].response[3]) / slope, linear = std::abs(x[3]) / slope;
+    std::printf("anti-roll tank, A/L = 0.0005, w sqrt(L/g) = %.2f: roll/(kA) computed %.4f, linear modal %.4f (%+.2f %%)\n",
+                nondimensional[k], computed, linear, 100 * (computed / linear - 1));
+    CHECK(std::abs(computed / linear - 1) < 0.05);
+  }
 }
