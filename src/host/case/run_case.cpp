@@ -56,7 +56,7 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
 
   Section waves = root.section("waves", true);
   WaveSpec& w = c.waves;
-  w.type = waves.text("type", std::nullopt, {"regular", "jonswap", "none"});
+  w.type = waves.text("type", std::nullopt, {"regular", "jonswap", "pierson_moskowitz", "ittc", "none"});
   {
     const auto& h = c.ship.hydro.headings;
     const double lo = h.front() * 180 / M_PI, hi = h.back() * 180 / M_PI;
@@ -73,10 +73,16 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
       w.frequencies = {waves.real("frequency", in_database)};
     else
       w.frequencies = read_range(waves, "frequencies", in_database);
-  } else if (w.type == "jonswap") {
+  } else if (w.type != "none") {
+    // JONSWAP (DNV-RP-C205); Pierson-Moskowitz is its gamma = 1; the ITTC two-parameter spectrum
+    // (A / w^5) exp(-B / w^4), A = 173 Hs^2 / T1^4, B = 691 / T1^4, is Pierson-Moskowitz with
+    // 1.25 wp^4 = B, i.e. Tp = 2 pi T1 / (691 / 1.25)^(1/4) = 1.2957 T1.
     w.hs = waves.real("hs", Range::positive());
-    w.tp = waves.real("tp", Range::positive());
-    w.gamma = waves.real("gamma", Range::closed(1, 10), 3.3);
+    if (w.type == "ittc")
+      w.tp = 2 * M_PI / std::pow(691.0 / 1.25, 0.25) * waves.real("t1", Range::positive());
+    else
+      w.tp = waves.real("tp", Range::positive());
+    w.gamma = w.type == "jonswap" ? waves.real("gamma", Range::closed(1, 10), 3.3) : 1.0;
     w.components = waves.integer("components", Range::closed(1, 100000), 200);
     w.seed = waves.integer("seed", Range::closed(0, 2147483647), 1);
     const double wp = 2 * M_PI / w.tp;

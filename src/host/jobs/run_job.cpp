@@ -397,7 +397,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       r.prefix = single ? "" : "/runs/" + r.name;
       if (c.waves.type == "regular") {
         r.waves = ship::WaveField::regular(c.waves.amplitude, r.omega, c.waves.heading, g);
-      } else if (c.waves.type == "jonswap") {
+      } else if (c.waves.type != "none") {  // jonswap, pierson_moskowitz, ittc
         ship::JonswapSpec js;
         js.hs = c.waves.hs;
         js.tp = c.waves.tp;

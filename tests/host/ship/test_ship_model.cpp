@@ -135,3 +135,16 @@ TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship
   CHECK(same.elevation(123.4) == sea.elevation(123.4));
   CHECK(other.elevation(123.4) != sea.elevation(123.4));
 }
+
+TEST_CASE("Pierson-Moskowitz and ITTC spectra are JONSWAP with gamma = 1", "[ship][waves]") {
+  // The ITTC two-parameter spectrum S = (173 Hs^2 / T1^4) w^-5 exp(-691 / (T1^4 w^4)); the run
+  // case maps it to gamma = 1 and Tp = 1.2957 T1 (docs/case-format.md). The published constants
+  // are rounded (173 for (5/16) 552.8 = 172.75): agreement to 0.2 % everywhere.
+  const double hs = 5.0, t1 = 10.0, tp = 2 * M_PI / std::pow(691.0 / 1.25, 0.25) * t1;
+  CHECK(std::abs(tp / t1 - 1.2957) < 1e-4);
+  for (double w = 0.3; w < 2.0; w += 0.1) {
+    const double ittc = 173 * hs * hs / std::pow(t1, 4) / std::pow(w, 5) * std::exp(-691 / std::pow(t1, 4) / std::pow(w, 4));
+    INFO("omega " << w);
+    CHECK(std::abs(shipslosh::ship::jonswap_density(w, hs, tp, 1.0) / ittc - 1) < 2e-3);
+  }
+}
