@@ -134,6 +134,10 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   c.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
   c.steady_periods = output.real("steady_periods", Range::positive(), 5.0);
   c.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
+  for (Section& p : output.list("wave_points")) {
+    c.wave_points.push_back({p.real("x", Range()), p.real("y", Range())});
+    p.finish();
+  }
   output.finish();
   root.finish();
   c.yaml = YAML::Dump(doc.root());

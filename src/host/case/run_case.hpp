@@ -51,6 +51,7 @@ struct RunCase {
   SolverSpec tank_solver;              // sub-stepping and pressure solver of every tank
   double interval = 0.1;               // [s] between recorded samples
   double snapshot_interval = 0;        // [s], 0 = none
+  std::vector<std::array<double, 2>> wave_points;  // (x, y) [m], earth frame: incident elevation recorded
   double checkpoint_interval = 60;     // [s] of wall time between checkpoints, 0 = none
   double steady_periods = 5;           // regular waves: periods at the end used for amplitudes
   std::string yaml;                    // the effective case

@@ -166,7 +166,7 @@ struct ShipRun {
   Vector6 sum = Vector6::Zero(), sum2 = Vector6::Zero(), peak = Vector6::Zero();
   long count = 0;
   // output series
-  int s_motion = -1, s_velocity = -1, s_acceleration = -1, s_exc = -1, s_rad = -1, s_slosh = -1, s_wave = -1;
+  int s_motion = -1, s_velocity = -1, s_acceleration = -1, s_exc = -1, s_rad = -1, s_slosh = -1, s_wave = -1, s_wave_points = -1;
 };
 
 // The motion of a run over the coming step, as its tanks see it. First pass: constant
@@ -530,6 +530,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     r.s_rad = file.add_series(r.prefix + "/ship/force/radiation", 6, "N, N m (about G)");
     r.s_slosh = file.add_series(r.prefix + "/ship/force/slosh", 6, "N, N m (about G)");
     r.s_wave = file.add_series(r.prefix + "/waves/elevation", 1, "m");
+    if (!c.wave_points.empty())
+      r.s_wave_points = file.add_series(r.prefix + "/waves/elevation_at_points", int(c.wave_points.size()), "m");
     if (options.resume) continue;
     io::H5Group group = io::require_group(file.id(), r.prefix.empty() ? "/" : r.prefix);
     io::write_string_attribute(group.get(), "mode", config::mode_name(r.mode));
@@ -569,6 +571,12 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       file.append(r.s_rad, rad.data());
       file.append(r.s_slosh, slosh.data());
       file.append(r.s_wave, r.waves.components().empty() ? 0.0 : ramp(t) * r.waves.elevation(t));
+      if (r.s_wave_points >= 0) {
+        std::vector<double> eta;
+        for (const auto& p : c.wave_points)
+          eta.push_back(r.waves.components().empty() ? 0.0 : ramp(t) * r.waves.elevation(t, p[0], p[1]));
+        file.append(r.s_wave_points, eta.data());
+      }
     }
     for (auto& grp : groups) {
       const auto loads = t > 0 ? grp.solver->loads() : grp.rest;

@@ -84,9 +84,25 @@ TEST_CASE("regular waves without tanks: the time-domain response equals the freq
 waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.4, max: 0.8, count: 3}, heading: 135, ramp_time: 40}
 modes: frozen
 solver: {end_time: 1500, dt: 0.05}
-output: {interval: 1.0, steady_periods: 10}
+output: {interval: 1.0, steady_periods: 10, wave_points: [{x: 0, y: 0}, {x: 30, y: -20}]}
 )");
   REQUIRE(s.runs.size() == 3);
+  {
+    // The incident wave at the points: A cos(w t - k (x cos b + y sin b)) once the ramp is over.
+    io::H5File f = io::open_file_read(test_dir() + "/rao/results.h5");
+    std::vector<hsize_t> shape;
+    const auto t = io::read_dataset(f.get(), "/time", shape);
+    const auto eta = io::read_dataset(f.get(), "/runs/frozen_1/waves/elevation_at_points", shape);
+    REQUIRE(shape == std::vector<hsize_t>{t.size(), 2});
+    const double w = s.runs[1].omega, k = w * w / 9.81, b = 135 * M_PI / 180;
+    double worst = 0;
+    for (std::size_t n = 0; n < t.size(); ++n) {
+      if (t[n] < 40) continue;
+      worst = std::max(worst, std::abs(eta[2 * n] - std::cos(w * t[n])));
+      worst = std::max(worst, std::abs(eta[2 * n + 1] - std::cos(w * t[n] - k * (30 * std::cos(b) - 20 * std::sin(b)))));
+    }
+    CHECK(worst < 1e-9);
+  }
   for (const auto& r : s.runs)
     for (int dof : {2, 3, 4}) {
       const double ref = std::abs(r.reference[dof]);
