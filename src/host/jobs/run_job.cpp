@@ -298,19 +298,10 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   Named resume_from;
   if (options.resume) {
     // Everything about resuming is checked before any file is touched.
-    if (!std::filesystem::exists(checkpoint_path))
-      throw config::InputError(checkpoint_path, "",
-                               std::filesystem::exists(summary.result_file)
-                                   ? "no checkpoint: the run in this directory is complete"
-                                   : "no checkpoint to resume from; run without --resume");
+    require_checkpoint(checkpoint_path, summary.result_file);
     std::string yaml;
     resume_from = read_checkpoint(checkpoint_path, yaml);
-    if (yaml != c.yaml)
-      throw config::InputError(checkpoint_path, "",
-                               "the case differs from the one this checkpoint was written for "
-                               "(see case.effective.yaml); run without --resume to start over");
-    if (!std::filesystem::exists(summary.result_file + ".partial"))
-      throw config::InputError(summary.result_file + ".partial", "", "the partial results to continue are missing");
+    require_resumable(checkpoint_path, summary.result_file, yaml, c.yaml);
   }
   std::filesystem::create_directories(options.out_dir);
   {

@@ -111,6 +111,23 @@ Checkpoint read_checkpoint(const std::string& path) {
 
 }  // namespace
 
+void require_checkpoint(const std::string& checkpoint_path, const std::string& result_file) {
+  if (!std::filesystem::exists(checkpoint_path))
+    throw config::InputError(checkpoint_path, "",
+                             std::filesystem::exists(result_file) ? "no checkpoint: the run in this directory is complete"
+                                                                  : "no checkpoint to resume from; run without --resume");
+}
+
+void require_resumable(const std::string& checkpoint_path, const std::string& result_file,
+                       const std::string& checkpoint_case, const std::string& case_yaml) {
+  if (checkpoint_case != case_yaml)
+    throw config::InputError(checkpoint_path, "",
+                             "the case differs from the one this checkpoint was written for "
+                             "(see case.effective.yaml); run without --resume to start over");
+  if (!std::filesystem::exists(result_file + ".partial"))
+    throw config::InputError(result_file + ".partial", "", "the partial results to continue are missing");
+}
+
 void write_snapshot(io::ResultFile& file, const slosh::SloshSolver<ExecSpace>& solver, int b, const std::string& base,
                     int index, double time) {
   const auto& g = solver.shape();
@@ -172,19 +189,9 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   Checkpoint resume_from;
   if (options.resume) {
     // Everything about resuming is checked before any file is touched.
-    if (!std::filesystem::exists(checkpoint_path)) {
-      throw config::InputError(checkpoint_path, "",
-                               std::filesystem::exists(summary.result_file)
-                                   ? "no checkpoint: the run in this directory is complete"
-                                   : "no checkpoint to resume from; run without --resume");
-    }
+    require_checkpoint(checkpoint_path, summary.result_file);
     resume_from = read_checkpoint(checkpoint_path);
-    if (resume_from.case_yaml != case_yaml)
-      throw config::InputError(checkpoint_path, "",
-                               "the case differs from the one this checkpoint was written for "
-                               "(see case.effective.yaml); run without --resume to start over");
-    if (!std::filesystem::exists(summary.result_file + ".partial"))
-      throw config::InputError(summary.result_file + ".partial", "", "the partial results to continue are missing");
+    require_resumable(checkpoint_path, summary.result_file, resume_from.case_yaml, case_yaml);
   }
   std::filesystem::create_directories(options.out_dir);
   {
