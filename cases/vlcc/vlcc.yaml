@@ -8,9 +8,11 @@ title: VLCC in JONSWAP seas, 17 tanks at 80 % filling
 ship:
   hydro_case: hull.yaml
   roll_damping: 0.025
-  # Yaw held: free in yaw, the coupled ship's roll grows past ~1000 s and the hour diverges
-  # (an open problem, README.md and docs/validation.md); the other five motions are free.
-  dofs: [surge, sway, heave, roll, pitch]
+  # At zero speed nothing restores surge, sway and yaw, and the linear ship only holds about a
+  # fixed mean heading: soft springs of 300 s (far below the waves' frequencies) keep it there
+  # (docs/coupling.md, "Station keeping"). Without them the sloshing's slow yaw moments turn the
+  # ship and its roll grows (docs/validation.md).
+  station_keeping_period: 300
 waves:
   type: jonswap
   hs: 7.5

@@ -8,6 +8,7 @@ title: VLCC in JONSWAP seas, 17 tanks at 80 % filling (CI size)
 ship:
   hydro_case: hull.yaml
   roll_damping: 0.025
+  station_keeping_period: 300   # soft springs on surge, sway and yaw (vlcc.yaml)
 waves:
   type: jonswap
   hs: 7.5

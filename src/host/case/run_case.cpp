@@ -59,6 +59,8 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
     c.ship.state_space_radiation = ship.text("radiation", std::string("convolution"), {"convolution", "state_space"}) == "state_space";
     c.ship.state_space_tolerance = ship.real("state_space_tolerance", Range::open(0, 1), 1e-3);
     c.ship.state_space_order = ship.integer("state_space_order", Range::closed(1, 200), 40);
+    c.ship.station_keeping_period = ship.real("station_keeping_period", Range::non_negative(), 0.0);
+    c.ship.station_keeping_damping = ship.real("station_keeping_damping", Range::closed(0, 10), 0.5);
     ship.finish();
   }
   const double g = c.ship.hydro.gravity;

@@ -27,6 +27,10 @@ struct ShipSpec {
   bool state_space_radiation = false;       // memory from a fitted state space, not the convolution
   double state_space_tolerance = 1e-3;      // relative L2 error of each fitted K_ij
   int state_space_order = 40;               // largest order of each pair
+  // Soft springs and dampers on surge, sway and yaw (none when the period is 0): a ship at zero
+  // speed has no restoring there, and the linear model only holds about a fixed mean heading.
+  double station_keeping_period = 0;        // undamped natural period of each of the three [s]
+  double station_keeping_damping = 0.5;     // fraction of critical [-]
 };
 
 struct WaveSpec {

@@ -291,6 +291,17 @@ Matrix6 time_domain_infinite_added_mass(const ship::HydroDatabase& db, const std
   return sum / count;
 }
 
+FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite, const std::vector<Matrix6>& kernel,
+                                            double dt, double omega) {
+  Matrix6 sine = Matrix6::Zero(), cosine = Matrix6::Zero();
+  for (std::size_t k = 0; k + 1 < kernel.size(); ++k) {
+    const double t0 = k * dt, t1 = (k + 1) * dt;
+    sine += 0.5 * dt * (kernel[k] * std::sin(omega * t0) + kernel[k + 1] * std::sin(omega * t1));
+    cosine += 0.5 * dt * (kernel[k] * std::cos(omega * t0) + kernel[k + 1] * std::cos(omega * t1));
+  }
+  return {added_mass_infinite - sine / omega, cosine};
+}
+
 CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options) {
   const auto job_start = Clock::now();
   CoupledRunSummary summary;
@@ -388,6 +399,20 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   summary.roll_damping_coefficient = b44;
   Matrix6 viscous = Matrix6::Zero();
   viscous(3, 3) = b44;
+  // Station keeping (docs/coupling.md): a spring and damper on each horizontal mode, sized by the
+  // loaded ship's inertia in that mode at the spring's own frequency, as the time-domain model
+  // feels it (the database's A(w) is 1.4-1.7 % off the period at 60 s with a 60 s memory), so its
+  // natural period is the one asked for.
+  Matrix6 station_keeping = Matrix6::Zero();
+  if (c.ship.station_keeping_period > 0) {
+    const double wm = 2 * M_PI / c.ship.station_keeping_period;
+    const Matrix6 low_frequency_inertia =
+        loaded_mass + time_domain_hydrodynamics(added_mass_infinite, state_space ? felt_kernel : kernel, c.dt, wm).added_mass;
+    for (int i : {0, 1, 5}) {
+      station_keeping(i, i) = low_frequency_inertia(i, i) * wm * wm;
+      viscous(i, i) += 2 * c.ship.station_keeping_damping * wm * low_frequency_inertia(i, i);
+    }
+  }
 
   ship::CumminsModel base_model;
   base_model.inertia = inertia;
@@ -510,8 +535,9 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   // Each run's initial state; its tanks' liquid starts at rest in the ship frame.
   for (auto& r : runs) {
     ship::CumminsModel model = base_model;
-    model.stiffness = r.mode == config::TankMode::coupled ? Matrix6(loaded_restoring - liquid_weight_restoring)
-                                                          : loaded_restoring;
+    model.stiffness = station_keeping + (r.mode == config::TankMode::coupled
+                                             ? Matrix6(loaded_restoring - liquid_weight_restoring)
+                                             : loaded_restoring);
     restrict_dofs(model.stiffness, 0.0);
     const Vector6 x0 = to_vector(c.ship.initial_motion);
     Vector6 f0 = excitation(r, 0);
@@ -881,7 +907,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       res.excitation = moment_about(Vector6c(r.fit_excitation.amplitude() / a), cog);
       const Eigen::Matrix<cplx, 6, 6> H =
           (-r.omega * r.omega * (loaded_mass + db.added_mass_at(r.omega))).cast<cplx>() -
-          cplx(0, r.omega) * (db.damping_at(r.omega) + viscous).cast<cplx>() + loaded_restoring.cast<cplx>();
+          cplx(0, r.omega) * (db.damping_at(r.omega) + viscous).cast<cplx>() +
+          (loaded_restoring + station_keeping).cast<cplx>();
       res.reference = at_point(Vector6c(H.partialPivLu().solve(db.excitation_at(r.omega, c.waves.heading))), cog);
     }
     for (int i = 0; i < 6; ++i) {

@@ -42,6 +42,15 @@ struct CoupledRunSummary {
 ship::Matrix6 time_domain_infinite_added_mass(const ship::HydroDatabase& db, const std::vector<ship::Matrix6>& kernel,
                                               double dt);
 
+// What the time-domain ship feels at frequency w: A_inf - (1/w) int K sin(wt) dt and
+// int K cos(wt) dt over the truncated impulse response (the database's A(w), B(w) but for the
+// truncation; they part at low frequency, where the memory is short of a period).
+struct FeltHydrodynamics {
+  ship::Matrix6 added_mass, damping;
+};
+FeltHydrodynamics time_domain_hydrodynamics(const ship::Matrix6& added_mass_infinite,
+                                            const std::vector<ship::Matrix6>& kernel, double dt, double omega);
+
 CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options);
 
 }  // namespace shipslosh::jobs

@@ -268,6 +268,92 @@ output: {interval: 0.02}
   CHECK(std::abs(measured / expected - 1) < 0.01);
 }
 
+TEST_CASE("station keeping: the spring's static offset, its period and its damping", "[run][validation]") {
+  // A zero-speed ship has no restoring in surge, sway and yaw; ship.station_keeping_period adds a
+  // spring and damper to each, sized with M + A(w) at the spring's frequency. Its static offset
+  // under a constant load is exact (the radiation memory has no static stiffness); its free decay
+  // has the period asked for, and the damping asked for plus the radiation's B(w) share, as the
+  // roll decay does. T = 60 s lies inside the database (w = 0.105 rad/s >= 0.1).
+  const double period = 60, zeta = 0.05, force = 2e5, moment = 3e6;
+  const double wm = 2 * M_PI / period;
+  // The inertia the time-domain ship feels at w: M + A_inf - (1/w) int K sin(wt) dt, its memory
+  // truncated (at 60 s the database's A(w) would put the period 1.4-1.7 % off).
+  auto felt_inertia = [](double w, double dt) {
+    const auto db = database();
+    const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
+    return ship::Matrix6(db.mass_matrix +
+                         jobs::time_domain_hydrodynamics(jobs::time_domain_infinite_added_mass(db, kernel, dt), kernel, dt, w).added_mass);
+  };
+  {
+    run_case("keep_static", R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, yaw], station_keeping_period: 60,
+       station_keeping_damping: 0.5, external_force: [1.0e5, 2.0e5, 0, 0, 0, 3.0e6]}
+waves: {type: none, ramp_time: 30}
+modes: frozen
+solver: {end_time: 600, dt: 0.05}
+output: {interval: 1.0}
+)");
+    const double offsets[3] = {series("keep_static", "/ship/motion", 0).back(), series("keep_static", "/ship/motion", 1).back(),
+                               series("keep_static", "/ship/motion", 5).back()};
+    const auto inertia = felt_inertia(wm, 0.05);
+    const double loads[3] = {0.5 * force, force, moment};
+    const int dofs[3] = {0, 1, 5};
+    for (int k = 0; k < 3; ++k) {
+      const double expected = loads[k] / (inertia(dofs[k], dofs[k]) * wm * wm);
+      std::printf("station keeping, %s: static offset %.6g, F / k = %.6g (%+.2e)\n", config::dof_name(dofs[k]), offsets[k],
+                  expected, offsets[k] / expected - 1);
+      CHECK(std::abs(offsets[k] / expected - 1) < 1e-4);
+    }
+  }
+  for (const auto& [dof, name] : {std::pair{1, "sway"}, std::pair{5, "yaw"}}) {
+    const std::string initial = dof == 1 ? "[0, 1.0, 0, 0, 0, 0]" : "[0, 0, 0, 0, 0, 0.05]";
+    const std::string label = std::string("keep_decay_") + name;
+    run_case(label, std::string("ship: {hydro_case: hull.yaml, dofs: [") + name +
+                        "], station_keeping_period: 60, station_keeping_damping: 0.05, initial_motion: " + initial +
+                        "}\nwaves: {type: none}\nmodes: frozen\nsolver: {end_time: 400, dt: 0.05}\noutput: {interval: 0.05}\n");
+    std::vector<double> t;
+    const auto x = series(label, "/ship/motion", dof, &t);
+    std::vector<double> peak_time, peak_value;
+    for (std::size_t n = 1; n + 1 < x.size(); ++n)
+      if (x[n] > x[n - 1] && x[n] >= x[n + 1] && x[n] > 0) {
+        const double a = 0.5 * (x[n + 1] - 2 * x[n] + x[n - 1]), b = 0.5 * (x[n + 1] - x[n - 1]);
+        peak_value.push_back(x[n] - b * b / (4 * a));
+        peak_time.push_back(t[n] - b / (2 * a) * (t[n + 1] - t[n]));
+      }
+    REQUIRE(peak_value.size() >= 5);
+    // The decay is that of the root s of s^2 (M + A_inf) + s (c + K(s)) + k = 0, K(s) the Laplace
+    // transform of the truncated memory: its tail weighs e^{zeta w t} more than at real w, so the
+    // damping cannot be read off B(w) as the lightly damped roll's can.
+    const auto db = database();
+    const double dt = 0.05;
+    const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
+    const double a_inf = jobs::time_domain_infinite_added_mass(db, kernel, dt)(dof, dof);
+    const double inertia = felt_inertia(wm, dt)(dof, dof);
+    const double mass = db.mass_matrix(dof, dof) + a_inf, stiffness = inertia * wm * wm, damper = 2 * zeta * wm * inertia;
+    auto characteristic = [&](std::complex<double> z) {
+      std::complex<double> memory = 0;
+      for (std::size_t k = 0; k + 1 < kernel.size(); ++k)
+        memory += 0.5 * dt * (kernel[k](dof, dof) * std::exp(-z * (k * dt)) + kernel[k + 1](dof, dof) * std::exp(-z * ((k + 1) * dt)));
+      return z * z * mass + z * (damper + memory) + stiffness;
+    };
+    std::complex<double> root(-zeta * wm, wm);
+    for (int it = 0; it < 50; ++it) {
+      const std::complex<double> h = 1e-7 * wm, slope = (characteristic(root + h) - characteristic(root - h)) / (2.0 * h);
+      root -= characteristic(root) / slope;
+    }
+    const int periods = 4;
+    const double damped_period = (peak_time[periods] - peak_time[0]) / periods;
+    const double delta = std::log(peak_value[0] / peak_value[periods]) / periods;
+    const double measured_zeta = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
+    const double expected_zeta = -root.real() / std::abs(root);
+    const double expected_period = 2 * M_PI / root.imag();
+    std::printf("station keeping, %s decay: period %.4f s (expected %.4f, %+.3f %%), zeta %.5f (expected %.5f, %+.2f %%)\n",
+                name, damped_period, expected_period, 100 * (damped_period / expected_period - 1), measured_zeta,
+                expected_zeta, 100 * (measured_zeta / expected_zeta - 1));
+    CHECK(std::abs(damped_period / expected_period - 1) < 0.002);
+    CHECK(std::abs(measured_zeta / expected_zeta - 1) < 0.02);
+  }
+}
+
 TEST_CASE("a pressed-full tank acts as the same liquid frozen, in translation", "[run][validation]") {
   // The ship in translation only (the liquid's rotational inertia is Zhukovsky's, not rigid, so
   // rotations would differ by design), bow-quartering seas for surge, sway and heave at once.
