@@ -12,9 +12,11 @@ mesh::PanelMesh unfold(const mesh::PanelMesh& m) {
     for (std::size_t p = 0; p < n; ++p) {
       mesh::Panel q;
       const mesh::Panel& src = full.panels[p];
-      // A mirror image reverses the orientation: reverse the vertex order to keep n outward.
+      // A mirror image reverses the orientation: reverse the vertex order to keep n outward, and
+      // keep the diagonal v0-v2 (a warped quad's centroid and mean plane are taken from the two
+      // triangles it splits into), so the mirror panel is exactly the image of its original.
       const bool triangle = src[3] == src[2];
-      const int order_quad[4] = {3, 2, 1, 0}, order_tri[4] = {2, 1, 0, 0};
+      const int order_quad[4] = {2, 1, 0, 3}, order_tri[4] = {2, 1, 0, 0};
       for (int k = 0; k < 4; ++k) {
         mesh::Point v = full.vertices[src[triangle ? order_tri[k] : order_quad[k]]];
         v[axis] = -v[axis];

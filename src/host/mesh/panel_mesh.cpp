@@ -69,12 +69,25 @@ PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t index) {
   const double twice = norm(n);
   g.area = 0.5 * twice;
   g.normal = twice > 0 ? scale(1 / twice, n) : Point{0, 0, 0};
-  // Area-weighted centroids of the triangles (a, b, c) and (a, c, d).
-  const double a1 = 0.5 * norm(cross(sub(b, a), sub(c, a)));
-  const double a2 = 0.5 * norm(cross(sub(c, a), sub(d, a)));
-  const Point c1 = scale(1.0 / 3, add(add(a, b), c)), c2 = scale(1.0 / 3, add(add(a, c), d));
-  g.centroid = a1 + a2 > 0 ? scale(1 / (a1 + a2), add(scale(a1, c1), scale(a2, c2)))
-                           : scale(0.25, add(add(a, b), add(c, d)));
+  // Area-weighted centroid of the two triangles either diagonal splits the quad into, the two
+  // splits averaged: exact for a flat panel, and for a warped one the same whichever vertex comes
+  // first (a mirrored or relabelled panel keeps its centroid, so symmetric meshes stay symmetric).
+  auto split_centroid = [](const Point& p, const Point& q, const Point& r, const Point& s, Point& out) {
+    const double a1 = 0.5 * norm(cross(sub(q, p), sub(r, p)));
+    const double a2 = 0.5 * norm(cross(sub(r, p), sub(s, p)));
+    const Point c1 = scale(1.0 / 3, add(add(p, q), r)), c2 = scale(1.0 / 3, add(add(p, r), s));
+    if (!(a1 + a2 > 0)) return false;
+    out = scale(1 / (a1 + a2), add(scale(a1, c1), scale(a2, c2)));
+    return true;
+  };
+  Point first, second;
+  const bool triangle = p[3] == p[2];
+  const bool ok_first = split_centroid(a, b, c, d, first);
+  const bool ok_second = triangle ? false : split_centroid(b, c, d, a, second);
+  g.centroid = ok_first && ok_second ? scale(0.5, add(first, second))
+               : ok_first            ? first
+               : ok_second           ? second
+                                     : scale(0.25, add(add(a, b), add(c, d)));
   return g;
 }
 
