@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <memory>
 
 namespace shipslosh::hydro {
 
@@ -48,6 +50,42 @@ void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights) {
   Kokkos::deep_copy(weights, hw);
 }
 
+panel::WaveTable<MemSpace> direct_wave_rule() {
+  panel::WaveTable<MemSpace> t;
+  wave_part_rule(t.nodes, t.weights);
+  return t;
+}
+
+const panel::WaveTable<MemSpace>& wave_green_table() {
+  // Kept until Kokkos finalizes (its Views must go before that, not at exit).
+  static std::unique_ptr<panel::WaveTable<MemSpace>> kept;
+  static const panel::WaveTable<MemSpace>& table = [] () -> const panel::WaveTable<MemSpace>& {
+    kept = std::make_unique<panel::WaveTable<MemSpace>>(direct_wave_rule());
+    panel::WaveTable<MemSpace>& t = *kept;
+    // The 4-point interpolation errs by ~0.023 h^4 f'''': with f'''' ~ 10 at r ~ 1.4 (the 1/r
+    // parts; measured 1.1-1.7e-6 at h = 0.05 there) the polar grid runs to r = 2 with steps of
+    // 0.025 r and 0.022 r, the Cartesian one (f'''' a few times smaller past r = 2) at 0.04. The
+    // polar grid also takes the rho ln rho of the remainders near the origin.
+    const double h = 0.04;
+    t.x_step = t.y_step = h;
+    t.x_first = -2 * h;
+    t.x_count = int(std::lround(50 / h)) + 5;
+    t.y_min = -16;
+    t.y_count = int(std::lround(16 / h)) + 1;
+    t.polar_radius = 2.0;
+    t.s_min = std::log(1e-4);
+    t.s_step = 0.025;
+    t.s_count = int(std::ceil((std::log(2.6) - t.s_min) / t.s_step)) + 1;
+    t.a_step = 0.5 * M_PI / 72;
+    t.a_first = -2 * t.a_step;
+    t.a_count = 72 + 3;
+    panel::build_wave_table_grids(t);
+    Kokkos::push_finalize_hook([] { kept.reset(); });
+    return t;
+  }();
+  return table;
+}
+
 mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh) {
   const mesh::PanelMesh body = unfold(mesh);
   double area = 0;
@@ -55,11 +93,44 @@ mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh) {
   return mesh::waterplane_lid(body, std::sqrt(area / double(body.size())));
 }
 
-FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid)
+namespace {
+
+// A y-symmetric mesh unfolded in x only (when marked so), still marked symmetric in y: unfolding
+// it then puts the y >= 0 half first and each panel's mirror image half the count later.
+mesh::PanelMesh mirror_halves_last(const mesh::PanelMesh& mesh) {
+  mesh::PanelMesh half = mesh;
+  half.symmetric_y = false;
+  half = unfold(half);
+  half.symmetric_y = true;
+  return half;
+}
+
+// The mesh as the solver uses it: a full mesh that is its own mirror image in y, with no panel
+// across y = 0, becomes its y >= 0 half marked symmetric (the answer is the same, the systems
+// half the size); with a lid (never symmetric) the mesh stays as it is.
+mesh::PanelMesh with_symmetry_marked(const mesh::PanelMesh& mesh, bool lid) {
+  if (lid || mesh.symmetric_y || !mesh::mirror_symmetric_y(mesh)) return mesh;
+  try {
+    mesh::PanelMesh half = mesh::symmetrize(mesh, false);
+    half.symmetric_x = mesh.symmetric_x;
+    if (2 * half.size() == mesh.size()) return half;
+  } catch (const mesh::MeshError&) {
+    // a panel across y = 0: solved whole
+  }
+  return mesh;
+}
+
+}  // namespace
+
+FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
+    : FrequencySolver(Prepared{}, use_symmetry ? with_symmetry_marked(mesh, lid) : mesh, lid, use_symmetry) {}
+
+FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
     : body_panels_(int(unfold(mesh).size())),
-      panels_(lid ? make_panel_set(mesh, irregular_frequency_lid(mesh)) : make_panel_set(mesh)) {
+      mirror_half_(mesh.symmetric_y && !lid && use_symmetry ? body_panels_ / 2 : 0),
+      panels_(lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
+                  : make_panel_set(mesh.symmetric_y ? mirror_halves_last(mesh) : mesh)) {
   const int n = panels_.count();
-  wave_part_rule(nodes_, weights_);
   rankine_image_s_ = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
   rankine_image_d_ = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
   panel::assemble_rankine_image_matrices(panels_, rankine_image_s_, rankine_image_d_);
@@ -76,31 +147,67 @@ FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid)
 
 FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings, double rho,
                                        double g) const {
-  const int n = panels_.count(), nb = body_panels_;
+  const int n = panels_.count(), nb = body_panels_, h = mirror_half_;
+  const int rows = h > 0 ? h : n;
   const double K = omega * omega / g;
-  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", n, n),
-                                     panel::DenseMatrix<MemSpace>("panel::S_im", n, n),
-                                     panel::DenseMatrix<MemSpace>("panel::D_re", n, n),
-                                     panel::DenseMatrix<MemSpace>("panel::D_im", n, n)};
-  panel::assemble_free_surface_matrices(panels_, K, nodes_, weights_, rankine_image_s_, rankine_image_d_, m, nb);
+  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", rows, n),
+                                     panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
+                                     panel::DenseMatrix<MemSpace>("panel::D_re", rows, n),
+                                     panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
+  panel::assemble_free_surface_matrices(panels_, K, wave_green_table(), rankine_image_s_, rankine_image_d_, m, nb,
+                                        rows);
   auto sr = Kokkos::create_mirror_view_and_copy(HostSpace(), m.s_re);
   auto si = Kokkos::create_mirror_view_and_copy(HostSpace(), m.s_im);
   auto dr = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_re);
   auto di = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_im);
   using Cmat = Eigen::MatrixXcd;
+  using Cvec = Eigen::VectorXcd;
   const std::complex<double> I(0, 1);
-  // Sources on the body only. A dipole layer on z = 0 is K times a source layer there (the
-  // Rankine-image part has no vertical derivative on z = 0): the interior field is continuous
-  // across the lid, so its rows have no jump term, only the layers' values.
-  Cmat S(n, nb), lhs(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      if (j < nb) S(i, j) = sr(i, j) + I * si(i, j);
-      lhs(i, j) = (i == j ? (i < nb ? 2 * M_PI : -4 * M_PI) : 0.0) - (dr(i, j) + I * di(i, j));
-    }
-  const Cmat modes = modes_.cast<std::complex<double>>();
-  const Eigen::PartialPivLU<Cmat> lu = lhs.partialPivLu();
-  const Cmat phi = lu.solve(-S * modes).topRows(nb);
+  auto source = [&](int i, int j) { return std::complex<double>(sr(i, j), si(i, j)); };
+  auto system = [&](int i, int j) {
+    return (i == j ? (i < nb ? 2 * M_PI : -4 * M_PI) : 0.0) - std::complex<double>(dr(i, j), di(i, j));
+  };
+  // phi on the body for a normal velocity v there, phi = L^-1 (-S v): one system of all the
+  // panels, or the two of the halves, v split into its parts even and odd in y.
+  std::function<Cmat(const Cmat&)> potential;
+  Eigen::PartialPivLU<Cmat> lu, lu_even, lu_odd;
+  Cmat S, S_even, S_odd;
+  if (h == 0) {
+    // Sources on the body only. A dipole layer on z = 0 is K times a source layer there (the
+    // Rankine-image part has no vertical derivative on z = 0): the interior field is continuous
+    // across the lid, so its rows have no jump term, only the layers' values.
+    S.resize(n, nb);
+    Cmat lhs(n, n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        if (j < nb) S(i, j) = source(i, j);
+        lhs(i, j) = system(i, j);
+      }
+    lu.compute(lhs);
+    potential = [&](const Cmat& v) -> Cmat { return lu.solve(-S * v).topRows(nb); };
+  } else {
+    S_even.resize(h, h);
+    S_odd.resize(h, h);
+    Cmat even(h, h), odd(h, h);
+    for (int b = 0; b < h; ++b)
+      for (int a = 0; a < h; ++a) {
+        S_even(a, b) = source(a, b) + source(a, b + h);
+        S_odd(a, b) = source(a, b) - source(a, b + h);
+        even(a, b) = system(a, b) + system(a, b + h);
+        odd(a, b) = system(a, b) - system(a, b + h);
+      }
+    lu_even.compute(even);
+    lu_odd.compute(odd);
+    potential = [&](const Cmat& v) -> Cmat {
+      const Cmat v_even = 0.5 * (v.topRows(h) + v.bottomRows(h)), v_odd = 0.5 * (v.topRows(h) - v.bottomRows(h));
+      const Cmat p_even = lu_even.solve(-S_even * v_even), p_odd = lu_odd.solve(-S_odd * v_odd);
+      Cmat phi(nb, v.cols());
+      phi.topRows(h) = p_even + p_odd;
+      phi.bottomRows(h) = p_even - p_odd;
+      return phi;
+    };
+  }
+  const Cmat phi = potential(modes_.cast<std::complex<double>>());
   FrequencyResult result;
   RadiationResult& r = result.radiation;
   r.omega = omega;
@@ -131,7 +238,7 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
                                  gz = K * wave;
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
-    const Eigen::VectorXcd phid = lu.solve(S * dphi0).head(nb);  // dphi_D/dn = -dphi0/dn
+    const Cvec phid = potential(-dphi0);  // dphi_D/dn = -dphi0/dn
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
     for (int k = 0; k < 6; ++k) {
       std::complex<double> a = 0, b = 0, h = 0;

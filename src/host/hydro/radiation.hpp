@@ -8,6 +8,7 @@
 #include "kernels/common/types.hpp"
 
 #include "kernels/panel/rankine.hpp"
+#include "kernels/panel/wave_table.hpp"
 
 #include <Eigen/Dense>
 
@@ -48,17 +49,28 @@ struct FrequencyResult {
 //   [   -D_IB,      -D_II] [phi'] = [-S_IB q],   D_II = K S_II (on z = 0 a dipole is K x a source),
 // whose solution has phi' = 0 and the body's phi unchanged; the interior field, zero on all of
 // its boundary, can no longer resonate, so the system stays regular at every frequency.
+//
+// A mesh symmetric in y (marked so, or a full mesh that is its own mirror image with panel edges
+// on y = 0) without a lid is solved as two systems of half the size: the
+// potentials even and odd in y (surge, heave, pitch and the even part of each diffraction
+// problem; sway, roll, yaw and the odd part), each with the matrices L(a, b) +- L(a, b'), b' the
+// mirror of b. Half the panel pairs are assembled and the two LUs cost a quarter of one.
 class FrequencySolver {
  public:
-  explicit FrequencySolver(const mesh::PanelMesh& mesh, bool lid = false);
+  // `use_symmetry` false solves a symmetric mesh whole (the reference the halves are tested on).
+  explicit FrequencySolver(const mesh::PanelMesh& mesh, bool lid = false, bool use_symmetry = true);
   FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
   int panels() const { return body_panels_; }
   int lid_panels() const { return panels_.count() - body_panels_; }
+  // The unknowns of each system solved (half the panels for a y-symmetric mesh).
+  int system_size() const { return mirror_half_ > 0 ? mirror_half_ : panels_.count(); }
 
  private:
   int body_panels_ = 0;
+  int mirror_half_ = 0;  // > 0: panels mirror_half_ + a are the y-mirrors of panels a
+  struct Prepared {};
+  FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry);
   panel::PanelSet<MemSpace> panels_;
-  Vector<MemSpace> nodes_, weights_;
   panel::DenseMatrix<MemSpace> rankine_image_s_, rankine_image_d_;
   Eigen::MatrixXd modes_;                      // generalised normals, one row per panel
   std::vector<double> area_;
@@ -79,6 +91,12 @@ Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh&
 
 // The Gauss-Legendre rule (48 points) of the wave part's theta integral, in device memory.
 void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights);
+
+// The wave part's table (kernels/panel/wave_table.hpp), built on first use and kept for the
+// process: Cartesian X in [0, 50], Y in [-16, 0] at h = 0.04; polar r in [1e-4, 2].
+const panel::WaveTable<MemSpace>& wave_green_table();
+// The same rule without grids: every evaluation direct (the reference the table is tested on).
+panel::WaveTable<MemSpace> direct_wave_rule();
 
 // Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);

@@ -155,14 +155,17 @@ PanelBenchmark benchmark_panels(int divisions) {
   };
   panel::DenseMatrix<MemSpace> S("bench::S", n, n), D("bench::D", n, n);
   b.rankine_seconds = timed([&] { panel::assemble_infinite_frequency_matrices(panels, S, D); });
-  Vector<MemSpace> nodes, weights;
-  hydro::wave_part_rule(nodes, weights);
+  static bool table_built = false;  // the first hemisphere pays for the table
+  b.table_seconds = table_built ? 0.0 : timed([&] { hydro::wave_green_table(); });
+  table_built = true;
+  const panel::WaveTable<MemSpace> direct = hydro::direct_wave_rule();
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("bench::sr", n, n), panel::DenseMatrix<MemSpace>("bench::si", n, n),
                                      panel::DenseMatrix<MemSpace>("bench::dr", n, n), panel::DenseMatrix<MemSpace>("bench::di", n, n)};
   panel::DenseMatrix<MemSpace> Sri("bench::S_rankine_image", n, n), Dri("bench::D_rankine_image", n, n);
   panel::assemble_rankine_image_matrices(panels, Sri, Dri);
   b.free_surface_seconds =
-      timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, nodes, weights, Sri, Dri, m, n); });
+      timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, hydro::wave_green_table(), Sri, Dri, m, n, n); });
+  b.direct_wave_seconds = timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, direct, Sri, Dri, m, n, n); });
   const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
   b.lu_seconds = timed([&] {
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
@@ -245,10 +248,12 @@ std::string to_table(const BenchReport& r) {
   for (const auto& p : r.panel) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
-                  "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s), "
-                  "LU %.3f s, one frequency %.3f s\n",
+                  "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
-                  pairs / p.free_surface_seconds, p.lu_seconds, p.frequency_seconds);
+                  pairs / p.free_surface_seconds, p.direct_wave_seconds, pairs / p.direct_wave_seconds, p.lu_seconds,
+                  p.frequency_seconds,
+                  p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
     s << line;
   }
   return s.str();
@@ -278,7 +283,8 @@ std::string to_json(const BenchReport& r) {
   for (std::size_t k = 0; k < r.panel.size(); ++k) {
     const auto& p = r.panel[k];
     s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds
-      << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"lu_seconds\": " << p.lu_seconds
+      << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"direct_wave_seconds\": " << p.direct_wave_seconds
+      << ", \"table_seconds\": " << p.table_seconds << ", \"lu_seconds\": " << p.lu_seconds
       << ", \"frequency_seconds\": " << p.frequency_seconds << "}";
   }
   s << "]\n}\n";

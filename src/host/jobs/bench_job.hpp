@@ -39,7 +39,9 @@ struct PeerComparison {
 struct PanelBenchmark {
   int panels = 0;
   double rankine_seconds = 0;       // exact Rankine + image assembly (infinite-frequency kernel)
-  double free_surface_seconds = 0;  // the full Green function's assembly (Rankine + image + wave)
+  double free_surface_seconds = 0;  // the full Green function's assembly, wave part tabulated
+  double direct_wave_seconds = 0;   // the same with every wave part by the direct 48-point rule
+  double table_seconds = 0;         // building the wave part's table (once per process)
   double lu_seconds = 0;            // complex LU of the N x N system (Eigen, host)
   double frequency_seconds = 0;     // one whole frequency: assembly, LU, 6 modes, 1 heading
 };

@@ -33,7 +33,9 @@ std::string cache_key(const config::HydroCase& c) {
   const double params[2] = {c.density, c.gravity};
   mix(params, sizeof params);
   std::ostringstream s;
-  s << std::hex << h << "-deep" << (c.irregular_frequency_lid ? "-lid" : "");
+  // The revision of the panel method: a database written by an older one is computed again
+  // (2: the tabulated wave part and the warped quads' centroid, 2026-12-15).
+  s << std::hex << h << "-deep" << (c.irregular_frequency_lid ? "-lid" : "") << "-r2";
   return s.str();
 }
 

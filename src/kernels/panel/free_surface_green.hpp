@@ -7,6 +7,7 @@
 #pragma once
 
 #include "kernels/panel/green_wave.hpp"
+#include "kernels/panel/wave_table.hpp"
 #include "kernels/panel/rankine.hpp"
 
 namespace shipslosh::panel {
@@ -97,12 +98,13 @@ struct WaveSourceDipole {
   Complex source, dipole;
 };
 
+template <class Table>
 KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi, const Vec3& nj, Real K,
-                                                   const Real* nodes, const Real* weights, int nq) {
+                                                   const Table& table) {
   const Real dx = x.x - xi.x, dy = x.y - xi.y;
   const Real R = kmath::sqrt(dx * dx + dy * dy);
   const Real X = K * R, Y = K * (x.z + xi.z);
-  const WaveIntegral w = wave_integral(X, Y, nodes, weights, nq);
+  const WaveIntegral w = wave_integral_tabulated(table, X, Y);
   Real j0, j1;
   bessel_j01(X, j0, j1);
   const Real ey = kmath::exp(Y);
@@ -117,13 +119,13 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi
   return r;
 }
 
-template <class VertexView>
+template <class VertexView, class Table>
 KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const VertexView& vert, int j, const Vec3& cj,
                                                         const Vec3& nj, Real area_j, Real size_j, Real K,
-                                                        const Real* nodes, const Real* weights, int nq) {
+                                                        const Table& table) {
   const Vec3 d = x - cj;
   if (dot(d, d) > 9 * size_j * size_j) {
-    const WaveSourceDipole g = wave_point(x, cj, nj, K, nodes, weights, nq);
+    const WaveSourceDipole g = wave_point(x, cj, nj, K, table);
     return {Complex{area_j * g.source.re, area_j * g.source.im}, Complex{area_j * g.dipole.re, area_j * g.dipole.im}};
   }
   const Real gp[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
@@ -141,33 +143,33 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const Ver
       const Vec3 dt = Real(0.25) * ((1 - s) * (v[3] - v[0]) + (1 + s) * (v[2] - v[1]));
       const Vec3 c = cross(ds, dt);
       const Real weight = gq[a] * gq[b] * kmath::sqrt(dot(c, c));
-      const WaveSourceDipole g = wave_point(x, p, nj, K, nodes, weights, nq);
+      const WaveSourceDipole g = wave_point(x, p, nj, K, table);
       sum.source = sum.source + Complex{weight * g.source.re, weight * g.source.im};
       sum.dipole = sum.dipole + Complex{weight * g.dipole.re, weight * g.dipole.im};
     }
   return sum;
 }
 
-// The full matrices at wavenumber K: the Rankine-image part (above) plus the wave part at the
-// centroid of panel j. Panels from `first_lid` on are an interior lid at z = 0 (irregular
+// The matrices at wavenumber K, collocation rows 0 .. rows - 1 (all n, or the half of a mirror-
+// symmetric body whose mirror images follow it): the Rankine-image part (above) plus the wave
+// part at the centroid of panel j. Panels from `first_lid` on are an interior lid at z = 0 (irregular
 // frequencies): between two of them S is integrated as above and D = K S, the free-surface
 // condition dG/dzeta = K G (the Rankine-image part has no vertical derivative there).
 template <class Space>
 void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K,
-                           const Vector<typename Space::memory_space>& gauss_nodes,
-                           const Vector<typename Space::memory_space>& gauss_weights,
+                           const WaveTable<typename Space::memory_space>& wave_table,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_s,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_d,
-                           const ComplexMatrices<typename Space::memory_space>& out, int first_lid) {
+                           const ComplexMatrices<typename Space::memory_space>& out, int first_lid, int rows) {
   const auto cen = panels.centroid, nor = panels.normal;
   const auto area = panels.area, size = panels.size;
   const auto vert = panels.vertices;
-  const int n = panels.count(), nq = int(gauss_nodes.extent(0));
-  const auto gn = gauss_nodes, gw = gauss_weights;
+  const int n = panels.count();
+  const auto table = wave_table;
   const auto s_ri = rankine_image_s, d_ri = rankine_image_d;
   const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
   Kokkos::parallel_for(
-      "panel::free_surface::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
+      "panel::free_surface::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, n}),
       KOKKOS_LAMBDA(int i, int j) {
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
@@ -177,9 +179,9 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
         const Vec3 cj{cen(j, 0), cen(j, 1), cen(j, 2)};
         WaveSourceDipole g;
         if (i >= first_lid || j >= first_lid) {
-          g = wave_over_panel(x, vert, j, cj, nj, area(j), size(j), K, gn.data(), gw.data(), nq);
+          g = wave_over_panel(x, vert, j, cj, nj, area(j), size(j), K, table);
         } else {
-          g = wave_point(x, cj, nj, K, gn.data(), gw.data(), nq);
+          g = wave_point(x, cj, nj, K, table);
           g.source = Complex{area(j) * g.source.re, area(j) * g.source.im};
           g.dipole = Complex{area(j) * g.dipole.re, area(j) * g.dipole.im};
         }

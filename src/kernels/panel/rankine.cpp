@@ -13,15 +13,14 @@ void assemble_rankine_image_matrices(const PanelSet<MemSpace>& panels, const Den
   assemble_rankine_image<ExecSpace>(panels, S, D);
 }
 
-void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
-                                    const Vector<MemSpace>& gauss_nodes,
-                                    const Vector<MemSpace>& gauss_weights,
+void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, const WaveTable<MemSpace>& wave_table,
                                     const DenseMatrix<MemSpace>& rankine_image_s,
                                     const DenseMatrix<MemSpace>& rankine_image_d,
-                                    const ComplexMatrices<MemSpace>& out, int first_lid) {
-  assemble_free_surface<ExecSpace>(panels, K, gauss_nodes, gauss_weights, rankine_image_s, rankine_image_d, out,
-                                   first_lid);
+                                    const ComplexMatrices<MemSpace>& out, int first_lid, int rows) {
+  assemble_free_surface<ExecSpace>(panels, K, wave_table, rankine_image_s, rankine_image_d, out, first_lid, rows);
 }
+
+void build_wave_table_grids(WaveTable<MemSpace>& table) { build_wave_table<ExecSpace>(table); }
 
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,

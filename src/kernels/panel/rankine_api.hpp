@@ -15,16 +15,18 @@ void assemble_rankine_image_matrices(const PanelSet<MemSpace>& panels, const Den
                                      const DenseMatrix<MemSpace>& D);
 
 // The deep-water free-surface Green function at wavenumber K = omega^2/g: that part plus the
-// wave part, whose theta integral uses the given Gauss-Legendre rule (on [-1, 1]). Panels from
-// `first_lid` on are an interior lid on z = 0 (count() for none).
-void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K,
-                                    const Vector<MemSpace>& gauss_nodes,
-                                    const Vector<MemSpace>& gauss_weights,
+// wave part, from the table (or, where it has no grid, its direct rule). Panels from
+// `first_lid` on are an interior lid on z = 0 (count() for none). Only the first `rows`
+// collocation rows are assembled (out has that many rows).
+void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, const WaveTable<MemSpace>& wave_table,
                                     const DenseMatrix<MemSpace>& rankine_image_s,
                                     const DenseMatrix<MemSpace>& rankine_image_d,
-                                    const ComplexMatrices<MemSpace>& out, int first_lid);
+                                    const ComplexMatrices<MemSpace>& out, int first_lid, int rows);
 
 // The infinite-frequency Green function 1/r - 1/r1.
+// Fills the table's grids (its rule and sizes set) on the default execution space.
+void build_wave_table_grids(WaveTable<MemSpace>& table);
+
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,
                                           const DenseMatrix<MemSpace>& D);

@@ -102,21 +102,31 @@ TEST_CASE("the infinite-frequency limit of a hemisphere", "[hydro][radiation][va
 }
 
 TEST_CASE("a symmetric half mesh gives the full mesh's coefficients", "[hydro][symmetry]") {
-  // The half (y >= 0) of a box barge, mirrored by the solver, against the full barge.
+  // The half (y >= 0) and the quarter (also x >= 0) of a box barge against the full barge solved
+  // whole, at an oblique heading (every mode excited). The half and the quarter are solved as two
+  // systems of half the unknowns (even and odd in y): the same answer to round-off. The full
+  // mesh given as it is is found symmetric and solved in halves too.
   const auto full = mesh::box(4, 2, 1, 8, 4, 2);
-  const auto half = mesh::symmetrize(full, false);
-  REQUIRE(half.size() * 2 == full.size());
   const double omega = 2.0, rho = 1025, g = 9.81;
-  const auto a = hydro::solve_frequency(full, omega, {0.3}, rho, g);
-  const auto b = hydro::solve_frequency(half, omega, {0.3}, rho, g);
-  for (int k = 0; k < 6; ++k) {
-    for (int l = 0; l < 6; ++l) {
-      CHECK(std::abs(a.radiation.added_mass(k, l) - b.radiation.added_mass(k, l)) <
-            1e-8 * std::abs(a.radiation.added_mass(2, 2)));
-      CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) <
-            1e-8 * std::abs(a.radiation.damping(2, 2)));
+  const hydro::FrequencySolver whole(full, false, false);
+  REQUIRE(whole.system_size() == int(full.size()));
+  CHECK(hydro::FrequencySolver(full).system_size() * 2 == int(full.size()));
+  const auto a = whole.solve(omega, {0.3}, rho, g);
+  for (const bool quarter : {false, true}) {
+    const auto half = mesh::symmetrize(full, quarter);
+    REQUIRE(half.size() * (quarter ? 4 : 2) == full.size());
+    const hydro::FrequencySolver solver(half);
+    CHECK(solver.system_size() * 2 == int(full.size()));
+    const auto b = solver.solve(omega, {0.3}, rho, g);
+    for (int k = 0; k < 6; ++k) {
+      for (int l = 0; l < 6; ++l) {
+        CHECK(std::abs(a.radiation.added_mass(k, l) - b.radiation.added_mass(k, l)) <
+              1e-8 * std::abs(a.radiation.added_mass(2, 2)));
+        CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) <
+              1e-8 * std::abs(a.radiation.damping(2, 2)));
+      }
+      CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) < 1e-8 * std::abs(a.excitation.total[0](2)));
     }
-    CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) < 1e-8 * std::abs(a.excitation.total[0](2)));
   }
 }
 
