@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <optional>
 #include <memory>
 
 namespace shipslosh::hydro {
@@ -105,19 +106,32 @@ mesh::PanelMesh mirror_halves_last(const mesh::PanelMesh& mesh) {
   return half;
 }
 
-// The mesh as the solver uses it: a full mesh that is its own mirror image in y, with no panel
-// across y = 0, becomes its y >= 0 half marked symmetric (the answer is the same, the systems
-// half the size); with a lid (never symmetric) the mesh stays as it is.
+// The mesh as the solver uses it: a full mesh that is its own mirror image in y (and then also
+// in x), with no panel across the plane, becomes its half (quarter) marked symmetric: the answer
+// is the same, the systems smaller. With a lid (never symmetric) the mesh stays as it is.
 mesh::PanelMesh with_symmetry_marked(const mesh::PanelMesh& mesh, bool lid) {
-  if (lid || mesh.symmetric_y || !mesh::mirror_symmetric_y(mesh)) return mesh;
-  try {
-    mesh::PanelMesh half = mesh::symmetrize(mesh, false);
-    half.symmetric_x = mesh.symmetric_x;
-    if (2 * half.size() == mesh.size()) return half;
-  } catch (const mesh::MeshError&) {
-    // a panel across y = 0: solved whole
-  }
+  if (lid || mesh.symmetric_y || mesh.symmetric_x || !mesh::mirror_symmetric(mesh, 1)) return mesh;
+  auto part = [&](bool also_x) -> std::optional<mesh::PanelMesh> {
+    try {
+      mesh::PanelMesh p = mesh::symmetrize(mesh, also_x);
+      if ((also_x ? 4 : 2) * p.size() == mesh.size()) return p;
+    } catch (const mesh::MeshError&) {
+      // a panel across a plane of symmetry
+    }
+    return std::nullopt;
+  };
+  if (mesh::mirror_symmetric(mesh, 0))
+    if (auto quarter = part(true)) return *quarter;
+  if (auto half = part(false)) return *half;
   return mesh;
+}
+
+// The sign of image k of a panel (bit 0: mirrored in y, bit 1: in x) in the potential of parity
+// class c (bit 0: odd in y, bit 1: odd in x).
+double image_sign(int c, int k) {
+  int odd = c & k;
+  odd ^= odd >> 1;
+  return (odd & 1) ? -1.0 : 1.0;
 }
 
 }  // namespace
@@ -127,9 +141,11 @@ FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use
 
 FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
     : body_panels_(int(unfold(mesh).size())),
-      mirror_half_(mesh.symmetric_y && !lid && use_symmetry ? body_panels_ / 2 : 0),
+      images_(lid || !use_symmetry || !mesh.symmetric_y ? 1 : mesh.symmetric_x ? 4 : 2),
+      // Quarter meshes unfold as [Q, its y-mirror, the x-mirrors of both]: image k of panel a is
+      // a + k q. A y-half is unfolded in x first, so that its y-mirror follows the whole half.
       panels_(lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
-                  : make_panel_set(mesh.symmetric_y ? mirror_halves_last(mesh) : mesh)) {
+                  : make_panel_set(mesh.symmetric_y && images_ != 4 ? mirror_halves_last(mesh) : mesh)) {
   const int n = panels_.count();
   rankine_image_s_ = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
   rankine_image_d_ = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
@@ -147,8 +163,8 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
 
 FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings, double rho,
                                        double g) const {
-  const int n = panels_.count(), nb = body_panels_, h = mirror_half_;
-  const int rows = h > 0 ? h : n;
+  const int n = panels_.count(), nb = body_panels_, images = images_, q = nb / images;
+  const int rows = images > 1 ? q : n;
   const double K = omega * omega / g;
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
@@ -168,42 +184,47 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     return (i == j ? (i < nb ? 2 * M_PI : -4 * M_PI) : 0.0) - std::complex<double>(dr(i, j), di(i, j));
   };
   // phi on the body for a normal velocity v there, phi = L^-1 (-S v): one system of all the
-  // panels, or the two of the halves, v split into its parts even and odd in y.
+  // panels, or one per parity class of the symmetric part (v projected on each class, the
+  // class's potential spread back over the images with their signs).
   std::function<Cmat(const Cmat&)> potential;
-  Eigen::PartialPivLU<Cmat> lu, lu_even, lu_odd;
-  Cmat S, S_even, S_odd;
-  if (h == 0) {
+  std::vector<Eigen::PartialPivLU<Cmat>> lu(static_cast<std::size_t>(images));
+  std::vector<Cmat> S(static_cast<std::size_t>(images));
+  if (images == 1) {
     // Sources on the body only. A dipole layer on z = 0 is K times a source layer there (the
     // Rankine-image part has no vertical derivative on z = 0): the interior field is continuous
     // across the lid, so its rows have no jump term, only the layers' values.
-    S.resize(n, nb);
+    S[0].resize(n, nb);
     Cmat lhs(n, n);
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        if (j < nb) S(i, j) = source(i, j);
+        if (j < nb) S[0](i, j) = source(i, j);
         lhs(i, j) = system(i, j);
       }
-    lu.compute(lhs);
-    potential = [&](const Cmat& v) -> Cmat { return lu.solve(-S * v).topRows(nb); };
+    lu[0].compute(lhs);
+    potential = [&](const Cmat& v) -> Cmat { return lu[0].solve(-S[0] * v).topRows(nb); };
   } else {
-    S_even.resize(h, h);
-    S_odd.resize(h, h);
-    Cmat even(h, h), odd(h, h);
-    for (int b = 0; b < h; ++b)
-      for (int a = 0; a < h; ++a) {
-        S_even(a, b) = source(a, b) + source(a, b + h);
-        S_odd(a, b) = source(a, b) - source(a, b + h);
-        even(a, b) = system(a, b) + system(a, b + h);
-        odd(a, b) = system(a, b) - system(a, b + h);
+    for (int c = 0; c < images; ++c) {
+      Cmat lhs = Cmat::Zero(q, q);
+      S[std::size_t(c)] = Cmat::Zero(q, q);
+      for (int k = 0; k < images; ++k) {
+        const double sign = image_sign(c, k);
+        for (int b = 0; b < q; ++b)
+          for (int a = 0; a < q; ++a) {
+            S[std::size_t(c)](a, b) += sign * source(a, b + k * q);
+            lhs(a, b) += sign * system(a, b + k * q);
+          }
       }
-    lu_even.compute(even);
-    lu_odd.compute(odd);
+      lu[std::size_t(c)].compute(lhs);
+    }
     potential = [&](const Cmat& v) -> Cmat {
-      const Cmat v_even = 0.5 * (v.topRows(h) + v.bottomRows(h)), v_odd = 0.5 * (v.topRows(h) - v.bottomRows(h));
-      const Cmat p_even = lu_even.solve(-S_even * v_even), p_odd = lu_odd.solve(-S_odd * v_odd);
-      Cmat phi(nb, v.cols());
-      phi.topRows(h) = p_even + p_odd;
-      phi.bottomRows(h) = p_even - p_odd;
+      Cmat phi = Cmat::Zero(nb, v.cols());
+      for (int c = 0; c < images; ++c) {
+        Cmat part = Cmat::Zero(q, v.cols());
+        for (int k = 0; k < images; ++k) part += (image_sign(c, k) / images) * v.middleRows(k * q, q);
+        if (part.isZero(0.0)) continue;  // a mode of another parity
+        const Cmat p = lu[std::size_t(c)].solve(-S[std::size_t(c)] * part);
+        for (int k = 0; k < images; ++k) phi.middleRows(k * q, q) += image_sign(c, k) * p;
+      }
       return phi;
     };
   }

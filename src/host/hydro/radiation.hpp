@@ -51,10 +51,11 @@ struct FrequencyResult {
 // its boundary, can no longer resonate, so the system stays regular at every frequency.
 //
 // A mesh symmetric in y (marked so, or a full mesh that is its own mirror image with panel edges
-// on y = 0) without a lid is solved as two systems of half the size: the
-// potentials even and odd in y (surge, heave, pitch and the even part of each diffraction
-// problem; sway, roll, yaw and the odd part), each with the matrices L(a, b) +- L(a, b'), b' the
-// mirror of b. Half the panel pairs are assembled and the two LUs cost a quarter of one.
+// on y = 0) without a lid is solved as two systems of half the size: the potentials even and odd
+// in y (surge, heave, pitch and the even part of each diffraction problem; sway, roll, yaw and
+// the odd part), each with the matrices L(a, b) +- L(a, b'), b' the mirror of b. Half the panel
+// pairs are assembled and the two LUs cost a quarter of one. Symmetric in x as well: four
+// systems of a quarter of the size (a sixteenth of the LU, a quarter of the pairs).
 class FrequencySolver {
  public:
   // `use_symmetry` false solves a symmetric mesh whole (the reference the halves are tested on).
@@ -63,11 +64,11 @@ class FrequencySolver {
   int panels() const { return body_panels_; }
   int lid_panels() const { return panels_.count() - body_panels_; }
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
-  int system_size() const { return mirror_half_ > 0 ? mirror_half_ : panels_.count(); }
+  int system_size() const { return images_ > 1 ? body_panels_ / images_ : panels_.count(); }
 
  private:
   int body_panels_ = 0;
-  int mirror_half_ = 0;  // > 0: panels mirror_half_ + a are the y-mirrors of panels a
+  int images_ = 1;  // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
   struct Prepared {};
   FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry);
   panel::PanelSet<MemSpace> panels_;

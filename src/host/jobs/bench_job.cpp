@@ -140,7 +140,7 @@ PeerComparison compare_with_peer() {
   return c;
 }
 
-PanelBenchmark benchmark_panels(int divisions) {
+PanelBenchmark benchmark_panels(int divisions, bool components) {
   PanelBenchmark b;
   const mesh::PanelMesh hull = mesh::cubed_hemisphere(1.0, divisions);
   b.panels = int(hull.size());
@@ -165,16 +165,20 @@ PanelBenchmark benchmark_panels(int divisions) {
   panel::assemble_rankine_image_matrices(panels, Sri, Dri);
   b.free_surface_seconds =
       timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, hydro::wave_green_table(), Sri, Dri, m, n, n); });
-  b.direct_wave_seconds = timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, direct, Sri, Dri, m, n, n); });
-  const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
-  b.lu_seconds = timed([&] {
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
-    volatile double sink = std::abs(lu.matrixLU()(0, 0));
-    (void)sink;
-  });
+  if (components) {
+    b.direct_wave_seconds =
+        timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, direct, Sri, Dri, m, n, n); });
+    const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
+    b.lu_seconds = timed([&] {
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
+      volatile double sink = std::abs(lu.matrixLU()(0, 0));
+      (void)sink;
+    });
+  }
   // Per frequency, once the mesh's Rankine-image part is assembled (as the hydro job runs).
-  const hydro::FrequencySolver solver(hull);
+  const hydro::FrequencySolver solver(hull), whole(hull, false, false);
   b.frequency_seconds = timed([&] { solver.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  b.frequency_whole_seconds = timed([&] { whole.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   return b;
 }
 
@@ -217,11 +221,16 @@ BenchReport run_slosh_benchmarks(bool quick) {
 
 std::string to_table(const BenchReport& r) {
   std::ostringstream s;
-  char line[256];
-  std::snprintf(line, sizeof line, "backend %s, %d threads, triad bandwidth %.2f GB/s\n",
-                default_backend().c_str(), r.threads, r.triad_gb_per_s);
+  char line[512];
+  std::snprintf(line, sizeof line, "backend %s, %d threads", default_backend().c_str(), r.threads);
   s << line;
-  s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction\n";
+  if (r.triad_gb_per_s > 0) {
+    std::snprintf(line, sizeof line, ", triad bandwidth %.2f GB/s", r.triad_gb_per_s);
+    s << line;
+  }
+  s << "\n";
+  if (!r.results.empty())
+    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction\n";
   for (const auto& b : r.results) {
     std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %.3f\n",
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
@@ -234,7 +243,7 @@ std::string to_table(const BenchReport& r) {
                 "batch: %d tanks of %dx%d, %ld steps: batched %.3f s, one by one %.3f s (%.1fx)\n",
                 b.tanks, b.ny, b.nz, b.steps, b.batched_seconds, b.separate_seconds,
                 b.batched_seconds > 0 ? b.separate_seconds / b.batched_seconds : 0.0);
-  s << line;
+  if (b.steps > 0) s << line;
   if (r.peer.steps > 0) {
     const auto& p = r.peer;
     std::snprintf(line, sizeof line,
@@ -249,10 +258,11 @@ std::string to_table(const BenchReport& r) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
                   "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
-                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s%s\n",
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s in y-halves, %.3f s whole%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
-                  pairs / p.free_surface_seconds, p.direct_wave_seconds, pairs / p.direct_wave_seconds, p.lu_seconds,
-                  p.frequency_seconds,
+                  pairs / p.free_surface_seconds, p.direct_wave_seconds,
+                  p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds, p.frequency_seconds,
+                  p.frequency_whole_seconds,
                   p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
     s << line;
   }
@@ -285,7 +295,8 @@ std::string to_json(const BenchReport& r) {
     s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds
       << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"direct_wave_seconds\": " << p.direct_wave_seconds
       << ", \"table_seconds\": " << p.table_seconds << ", \"lu_seconds\": " << p.lu_seconds
-      << ", \"frequency_seconds\": " << p.frequency_seconds << "}";
+      << ", \"frequency_seconds\": " << p.frequency_seconds
+      << ", \"frequency_whole_seconds\": " << p.frequency_whole_seconds << "}";
   }
   s << "]\n}\n";
   return s.str();

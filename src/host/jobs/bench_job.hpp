@@ -43,8 +43,13 @@ struct PanelBenchmark {
   double direct_wave_seconds = 0;   // the same with every wave part by the direct 48-point rule
   double table_seconds = 0;         // building the wave part's table (once per process)
   double lu_seconds = 0;            // complex LU of the N x N system (Eigen, host)
-  double frequency_seconds = 0;     // one whole frequency: assembly, LU, 6 modes, 1 heading
+  double frequency_seconds = 0;     // one whole frequency: assembly, LU, 6 modes, 1 heading (y-halves)
+  double frequency_whole_seconds = 0;  // the same solved as one system (symmetry not used)
 };
+
+// The panel method on a floating hemisphere of 3 m^2 panels (cubed layout) at ka = 1; the direct
+// wave part and the LU of random matrices only with `components` (they grow as N^2 and N^3).
+PanelBenchmark benchmark_panels(int divisions, bool components = true);
 
 struct BenchReport {
   double triad_gb_per_s = 0;

@@ -565,8 +565,10 @@ MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double
 
 namespace shipslosh::mesh {
 
-bool mirror_symmetric_y(const PanelMesh& mesh) {
-  if (mesh.symmetric_y) return true;
+bool mirror_symmetric_y(const PanelMesh& mesh) { return mirror_symmetric(mesh, 1); }
+
+bool mirror_symmetric(const PanelMesh& mesh, int axis) {
+  if (axis == 1 ? mesh.symmetric_y : mesh.symmetric_x) return true;
   if (mesh.panels.empty()) return false;
   double size = 0;
   for (const auto& v : mesh.vertices)
@@ -574,13 +576,13 @@ bool mirror_symmetric_y(const PanelMesh& mesh) {
   const double tol = 1e-6 * std::max(size, 1e-300);
   // Panels by the mean of their corners (independent of how a warped quad would be split),
   // quantised; each must find a panel whose corners are its own mirrored.
-  auto corners = [&](std::size_t p, double ysign) {
+  auto corners = [&](std::size_t p, double sign) {
     std::vector<Point> c;
     const Panel& q = mesh.panels[p];
     for (int k = 0; k < 4; ++k)
       if (k < 3 || q[3] != q[2]) {
         Point v = mesh.vertices[std::size_t(q[k])];
-        v[1] *= ysign;
+        v[std::size_t(axis)] *= sign;
         c.push_back(v);
       }
     return c;

@@ -79,6 +79,8 @@ PanelMesh waterplane_lid(const PanelMesh& full_body, double panel_size);
 // panel of the same area): then its excitation at heading -beta is that at beta with sway, roll
 // and yaw reversed. Tolerance 1e-6 of the body's size.
 bool mirror_symmetric_y(const PanelMesh& mesh);
+// The same for the plane x = 0 (axis 0) or y = 0 (axis 1).
+bool mirror_symmetric(const PanelMesh& mesh, int axis);
 
 // Readers and a writer. WAMIT .gdf (ULEN GRAV / ISX ISY / NPAN / 4 vertices per panel) and
 // Nemoh .dat (nodes, then panels, each list ended by a zero line); STL, ASCII or binary.

@@ -103,20 +103,20 @@ TEST_CASE("the infinite-frequency limit of a hemisphere", "[hydro][radiation][va
 
 TEST_CASE("a symmetric half mesh gives the full mesh's coefficients", "[hydro][symmetry]") {
   // The half (y >= 0) and the quarter (also x >= 0) of a box barge against the full barge solved
-  // whole, at an oblique heading (every mode excited). The half and the quarter are solved as two
-  // systems of half the unknowns (even and odd in y): the same answer to round-off. The full
-  // mesh given as it is is found symmetric and solved in halves too.
+  // whole, at an oblique heading (every mode excited). The half is solved as two systems of half
+  // the unknowns (even and odd in y), the quarter as four of a quarter (even and odd in x and
+  // y): the same answer to round-off. The full mesh given as it is is found symmetric in both.
   const auto full = mesh::box(4, 2, 1, 8, 4, 2);
   const double omega = 2.0, rho = 1025, g = 9.81;
   const hydro::FrequencySolver whole(full, false, false);
   REQUIRE(whole.system_size() == int(full.size()));
-  CHECK(hydro::FrequencySolver(full).system_size() * 2 == int(full.size()));
+  CHECK(hydro::FrequencySolver(full).system_size() * 4 == int(full.size()));
   const auto a = whole.solve(omega, {0.3}, rho, g);
   for (const bool quarter : {false, true}) {
     const auto half = mesh::symmetrize(full, quarter);
     REQUIRE(half.size() * (quarter ? 4 : 2) == full.size());
     const hydro::FrequencySolver solver(half);
-    CHECK(solver.system_size() * 2 == int(full.size()));
+    CHECK(solver.system_size() * (quarter ? 4 : 2) == int(full.size()));
     const auto b = solver.solve(omega, {0.3}, rho, g);
     for (int k = 0; k < 6; ++k) {
       for (int l = 0; l < 6; ++l) {
