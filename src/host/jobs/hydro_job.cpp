@@ -158,6 +158,7 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       io::H5Group root = io::require_group(file.get(), "/");
       io::write_string_attribute(root.get(), "cache_key", key);
       io::write_real_attribute(root.get(), "irregular_frequency_lid_panels", solver.lid_panels());
+      io::write_real_attribute(root.get(), "unknowns_per_system", solver.system_size());
       io::write_string_attribute(root.get(), "convention",
                                  "BEMIO: excitation for e^{+i omega t}; A/rho, B/(rho omega), X/(rho g), C/(rho g), K/rho");
     }
