@@ -3,6 +3,7 @@
 // (six modes, one heading) solved in its two y-halves and as one system. The direct wave part
 // and the random-matrix LU are skipped at 3888 panels (minutes). `bench_panel_method [out.json]`.
 #include "host/jobs/bench_job.hpp"
+#include "kernels/common/types.hpp"
 
 #include <Kokkos_Core.hpp>
 
