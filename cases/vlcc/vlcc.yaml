@@ -2,7 +2,7 @@
 # Tp 15 s, 17 cargo tanks at 80 % filling (5 centre tanks with transverse webs, 5 pairs of wing
 # tanks with swash bulkheads at mid-length, 2 slop tanks), crude oil of 850 kg/m^3 (cargo about
 # 2.6 times the dry ship's mass). Heave, roll and pitch with the cargo frozen and coupled.
-# Full resolution, one hour of sea (about an hour and a half on 2 cores).
+# Full resolution, one hour of sea (about 35 minutes on 2 cores).
 job: run
 title: VLCC in JONSWAP seas, 17 tanks at 80 % filling
 ship:

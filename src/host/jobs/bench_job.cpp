@@ -258,7 +258,7 @@ std::string to_table(const BenchReport& r) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
                   "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
-                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s in y-halves, %.3f s whole%s\n",
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
                   pairs / p.free_surface_seconds, p.direct_wave_seconds,
                   p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds, p.frequency_seconds,

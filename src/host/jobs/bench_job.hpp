@@ -43,7 +43,7 @@ struct PanelBenchmark {
   double direct_wave_seconds = 0;   // the same with every wave part by the direct 48-point rule
   double table_seconds = 0;         // building the wave part's table (once per process)
   double lu_seconds = 0;            // complex LU of the N x N system (Eigen, host)
-  double frequency_seconds = 0;     // one whole frequency: assembly, LU, 6 modes, 1 heading (y-halves)
+  double frequency_seconds = 0;     // one frequency: assembly, LU, 6 modes, 1 heading, by symmetry
   double frequency_whole_seconds = 0;  // the same solved as one system (symmetry not used)
 };
 
