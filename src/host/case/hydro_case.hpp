@@ -25,6 +25,7 @@ struct HydroCase {
   double roll_damping = 0;                   // fraction of critical, for the RAOs
   double irf_duration = 0;                   // [s]; 0: 20 periods of the lowest frequency
   bool irregular_frequency_lid = false;      // remove irregular frequencies with an interior lid
+  double gmres_tolerance = 0;                // > 0: GMRES on the device to this residual, not LU
   std::string yaml;                          // the effective case
 };
 

@@ -7,9 +7,12 @@
 #include <Kokkos_Core.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <complex>
 #include <functional>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <memory>
 
 namespace shipslosh::hydro {
@@ -189,7 +192,48 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   std::function<Cmat(const Cmat&)> potential;
   std::vector<Eigen::PartialPivLU<Cmat>> lu(static_cast<std::size_t>(images));
   std::vector<Cmat> S(static_cast<std::size_t>(images));
-  if (images == 1) {
+  std::vector<panel::ComplexMatrix<MemSpace>> device_lhs, device_source;
+  last_gmres_iterations_ = 0;
+  if (gmres_tolerance_ > 0) {
+    // The systems stay on the device; each right-hand side goes there, GMRES runs there, and
+    // only its potential comes back.
+    const int size = images > 1 ? q : n, source_cols = images > 1 ? q : nb;
+    for (int c = 0; c < images; ++c) {
+      device_lhs.emplace_back("panel::gmres_A", size, size);
+      device_source.emplace_back("panel::gmres_S", size, source_cols);
+      panel::build_parity_system_matrices(m, nb, images, c, device_lhs.back(), device_source.back());
+    }
+    potential = [&, size, source_cols](const Cmat& v) -> Cmat {
+      Cmat phi = Cmat::Zero(nb, v.cols());
+      panel::ComplexVector<MemSpace> in("panel::gmres_v", source_cols), rhs("panel::gmres_b", size),
+          x("panel::gmres_x", size);
+      auto in_host = Kokkos::create_mirror_view(in);
+      auto x_host = Kokkos::create_mirror_view(x);
+      for (int c = 0; c < images; ++c)
+        for (int col = 0; col < v.cols(); ++col) {
+          Cvec part = Cvec::Zero(source_cols);
+          if (images == 1) part = v.col(col);
+          for (int k = 0; images > 1 && k < images; ++k) part += (image_sign(c, k) / images) * v.col(col).segment(k * q, q);
+          if (part.isZero(0.0)) continue;
+          for (int i = 0; i < source_cols; ++i) in_host(i) = panel::Cplx(-part(i).real(), -part(i).imag());
+          Kokkos::deep_copy(in, in_host);
+          panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
+          Kokkos::deep_copy(x, panel::Cplx(0, 0));
+          const panel::GmresReport report =
+              panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, 2000);
+          if (!report.converged)
+            throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
+                                     std::to_string(report.relative_residual) + " after " +
+                                     std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
+          last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
+          Kokkos::deep_copy(x_host, x);
+          for (int k = 0; k < images; ++k)
+            for (int a = 0; a < (images > 1 ? q : nb); ++a)
+              phi(k * q + a, col) += (images > 1 ? image_sign(c, k) : 1.0) * std::complex<double>(x_host(a).real(), x_host(a).imag());
+        }
+      return phi;
+    };
+  } else if (images == 1) {
     // Sources on the body only. A dipole layer on z = 0 is K times a source layer there (the
     // Rankine-image part has no vertical derivative on z = 0): the interior field is continuous
     // across the lid, so its rows have no jump term, only the layers' values.

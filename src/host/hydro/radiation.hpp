@@ -63,11 +63,17 @@ class FrequencySolver {
   FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
   int panels() const { return body_panels_; }
   int lid_panels() const { return panels_.count() - body_panels_; }
+  // Solve each system by GMRES with the matrix on the device (to |r| <= tolerance |b|) instead of
+  // the host LU; 0 restores the LU. Reports the largest iteration count of the last solve().
+  void use_gmres(double tolerance) { gmres_tolerance_ = tolerance; }
+  int last_gmres_iterations() const { return last_gmres_iterations_; }
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
   int system_size() const { return images_ > 1 ? body_panels_ / images_ : panels_.count(); }
 
  private:
   int body_panels_ = 0;
+  double gmres_tolerance_ = 0;
+  mutable int last_gmres_iterations_ = 0;
   int images_ = 1;  // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
   struct Prepared {};
   FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry);

@@ -179,6 +179,10 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   const hydro::FrequencySolver solver(hull), whole(hull, false, false);
   b.frequency_seconds = timed([&] { solver.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   b.frequency_whole_seconds = timed([&] { whole.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  hydro::FrequencySolver iterative(hull, false, false);
+  iterative.use_gmres(1e-10);
+  b.frequency_gmres_seconds = timed([&] { iterative.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  b.gmres_iterations = iterative.last_gmres_iterations();
   return b;
 }
 
@@ -258,11 +262,11 @@ std::string to_table(const BenchReport& r) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
                   "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
-                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole%s\n",
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole, %.3f s whole by GMRES (%d iterations)%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
                   pairs / p.free_surface_seconds, p.direct_wave_seconds,
                   p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds, p.frequency_seconds,
-                  p.frequency_whole_seconds,
+                  p.frequency_whole_seconds, p.frequency_gmres_seconds, p.gmres_iterations,
                   p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
     s << line;
   }
@@ -296,7 +300,9 @@ std::string to_json(const BenchReport& r) {
       << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"direct_wave_seconds\": " << p.direct_wave_seconds
       << ", \"table_seconds\": " << p.table_seconds << ", \"lu_seconds\": " << p.lu_seconds
       << ", \"frequency_seconds\": " << p.frequency_seconds
-      << ", \"frequency_whole_seconds\": " << p.frequency_whole_seconds << "}";
+      << ", \"frequency_whole_seconds\": " << p.frequency_whole_seconds
+      << ", \"frequency_gmres_seconds\": " << p.frequency_gmres_seconds << ", \"gmres_iterations\": " << p.gmres_iterations
+      << "}";
   }
   s << "]\n}\n";
   return s.str();

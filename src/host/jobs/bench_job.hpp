@@ -45,6 +45,8 @@ struct PanelBenchmark {
   double lu_seconds = 0;            // complex LU of the N x N system (Eigen, host)
   double frequency_seconds = 0;     // one frequency: assembly, LU, 6 modes, 1 heading, by symmetry
   double frequency_whole_seconds = 0;  // the same solved as one system (symmetry not used)
+  double frequency_gmres_seconds = 0;  // one system, by GMRES on the device (residual 1e-10)
+  int gmres_iterations = 0;            // the most any right-hand side needed
 };
 
 // The panel method on a floating hemisphere of 3 m^2 panels (cubed layout) at ka = 1; the direct

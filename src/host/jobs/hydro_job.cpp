@@ -107,7 +107,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> X(nf), FK(nf), SC(nf), RAO(nf);
   io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
   // The Rankine-image part, once for all frequencies.
-  const hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid);
+  hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid);
+  solver.use_gmres(c.gmres_tolerance);
   for (std::size_t f = 0; f < nf; ++f) {
     const double w = c.frequencies[f];
     const hydro::FrequencyResult r = solver.solve(w, c.headings, rho, g);

@@ -8,6 +8,7 @@
 
 #include "kernels/panel/green_wave.hpp"
 #include "kernels/panel/wave_table.hpp"
+#include "kernels/panel/dense_gmres.hpp"
 #include "kernels/panel/rankine.hpp"
 
 namespace shipslosh::panel {
@@ -214,6 +215,46 @@ void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& p
                           s0, d0, s1, d1);
         s_out(i, j) = s0 - s1;
         d_out(i, j) = d0 - d1;
+      });
+}
+
+}  // namespace shipslosh::panel
+
+namespace shipslosh::panel {
+
+// The system of one parity class of a body with `images` mirror images (1: none; 2: y; 4: x and
+// y, image k of panel a being a + k q, q = body panels / images), from matrices assembled over
+// its first rows: A(a, b) = sum_k s_k (diag(a) delta(a, b + k q) - D(a, b + k q)) and
+// S(a, b) = sum_k s_k S(a, b + k q), s_k = -1 where class and image share an odd number of
+// mirrors. With one image A is every row and column (a lid's included: diag -4 pi there) and S
+// the body's columns.
+template <class Space>
+void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m, int body_panels, int images,
+                         int parity_class, const ComplexMatrix<typename Space::memory_space>& A,
+                         const ComplexMatrix<typename Space::memory_space>& S) {
+  const int rows = int(A.extent(0)), cols = int(A.extent(1)), s_cols = int(S.extent(1));
+  const int q = images > 1 ? body_panels / images : 0, nb = body_panels;
+  const auto sr = m.s_re, si = m.s_im, dr = m.d_re, di = m.d_im;
+  Kokkos::parallel_for(
+      "panel::parity_system", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, cols}),
+      KOKKOS_LAMBDA(int a, int b) {
+        const Real pi2 = 2 * Real(3.14159265358979323846);
+        if (images == 1) {
+          A(a, b) = Cplx((a == b ? (a < nb ? pi2 : -2 * pi2) : Real(0)) - dr(a, b), -di(a, b));
+          if (b < s_cols) S(a, b) = Cplx(sr(a, b), si(a, b));
+          return;
+        }
+        Cplx lhs(0, 0), src(0, 0);
+        for (int k = 0; k < images; ++k) {
+          int odd = parity_class & k;
+          odd ^= odd >> 1;
+          const Real sign = (odd & 1) ? Real(-1) : Real(1);
+          const int j = b + k * q;
+          lhs += sign * Cplx((a == j ? pi2 : Real(0)) - dr(a, j), -di(a, j));
+          src += sign * Cplx(sr(a, j), si(a, j));
+        }
+        A(a, b) = lhs;
+        S(a, b) = src;
       });
 }
 

@@ -22,6 +22,21 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, co
 
 void build_wave_table_grids(WaveTable<MemSpace>& table) { build_wave_table<ExecSpace>(table); }
 
+void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images, int parity_class,
+                                  const ComplexMatrix<MemSpace>& A, const ComplexMatrix<MemSpace>& S) {
+  build_parity_system<ExecSpace>(m, body_panels, images, parity_class, A, S);
+}
+
+void complex_matrix_vector(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& x,
+                           const ComplexVector<MemSpace>& y) {
+  complex_matvec<ExecSpace>(A, x, y);
+}
+
+GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& b,
+                        const ComplexVector<MemSpace>& x, Real tolerance, int restart, int max_iterations) {
+  return gmres<ExecSpace>(A, b, x, tolerance, restart, max_iterations);
+}
+
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,
                                           const DenseMatrix<MemSpace>& D) {

@@ -24,6 +24,15 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, co
                                     const ComplexMatrices<MemSpace>& out, int first_lid, int rows);
 
 // The infinite-frequency Green function 1/r - 1/r1.
+// The system matrices of one parity class (kernels/panel/free_surface_green.hpp).
+void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images, int parity_class,
+                                  const ComplexMatrix<MemSpace>& A, const ComplexMatrix<MemSpace>& S);
+// y = A x, and GMRES on A x = b (kernels/panel/dense_gmres.hpp).
+void complex_matrix_vector(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& x,
+                           const ComplexVector<MemSpace>& y);
+GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& b,
+                        const ComplexVector<MemSpace>& x, Real tolerance, int restart, int max_iterations);
+
 // Fills the table's grids (its rule and sizes set) on the default execution space.
 void build_wave_table_grids(WaveTable<MemSpace>& table);
 

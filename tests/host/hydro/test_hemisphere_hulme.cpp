@@ -230,3 +230,39 @@ TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(
   std::printf("Ogilvie: heave A_inf within %.3f %% over the lower half of the range\n", 100 * worst);
   CHECK(worst < 0.01);
 }
+
+TEST_CASE("GMRES with the matrix on the device gives the LU's answer", "[hydro][gmres]") {
+  // Issue 4: both solvers, the same answer. The hemisphere solved in its four quarters, the same
+  // hemisphere with the irregular-frequency lid (one system of body and lid panels, -4 pi on the
+  // lid's diagonal), and a ship hull in its two y-halves; an oblique heading. GMRES to a relative
+  // residual of 1e-10: A, B and X agree to 1e-8 of the largest diagonal term.
+  const double rho = 1025, g = 9.81;
+  struct Body {
+    const char* name;
+    mesh::PanelMesh mesh;
+    bool lid;
+    double omega;
+  };
+  const std::vector<Body> bodies = {
+      {"hemisphere, quarters", mesh::cubed_hemisphere(1, 10), false, std::sqrt(1.0 * g)},
+      {"hemisphere with lid", mesh::cubed_hemisphere(1, 10), true, std::sqrt(2.57 * g)},
+      {"ship hull, halves", mesh::ship_hull(100, 20, 6, 0.6, 0.95, 12, 5), false, 0.7},
+  };
+  for (const auto& b : bodies) {
+    const hydro::FrequencySolver lu(b.mesh, b.lid);
+    hydro::FrequencySolver iterative(b.mesh, b.lid);
+    iterative.use_gmres(1e-10);
+    const auto x = lu.solve(b.omega, {0.4}, rho, g), y = iterative.solve(b.omega, {0.4}, rho, g);
+    const double a_scale = x.radiation.added_mass.diagonal().cwiseAbs().maxCoeff();
+    const double b_scale = x.radiation.damping.diagonal().cwiseAbs().maxCoeff();
+    const double x_scale = x.excitation.total[0].cwiseAbs().maxCoeff();
+    const double da = (x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() / a_scale;
+    const double db = (x.radiation.damping - y.radiation.damping).cwiseAbs().maxCoeff() / b_scale;
+    const double dx = (x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() / x_scale;
+    std::printf("GMRES vs LU, %s (%d unknowns per system): %d iterations at most; A %.1e, B %.1e, X %.1e\n", b.name,
+                lu.system_size(), iterative.last_gmres_iterations(), da, db, dx);
+    CHECK(da < 1e-8);
+    CHECK(db < 1e-8);
+    CHECK(dx < 1e-8);
+  }
+}

@@ -92,6 +92,12 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 2, max: 1, count: 2}\n"
        "headings: {min: 0, max: 0, count: 1}\n",
        ":4:", "frequencies.max", "must not be below min"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+       "headings: {min: 0, max: 0, count: 1}\nsolver: {linear_solver: cg}\n",
+       ":6:", "solver.linear_solver", "not one of"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+       "headings: {min: 0, max: 0, count: 1}\nsolver: {gmres_tolerance: 1e-8}\n",
+       ":6:", "solver.gmres_tolerance", "linear_solver: gmres only"},
   };
   int n = 0;
   for (const auto& b : table) {
