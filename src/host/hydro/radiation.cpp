@@ -6,14 +6,14 @@
 
 #include <Kokkos_Core.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <memory>
 
 namespace shipslosh::hydro {
 
@@ -129,14 +129,6 @@ mesh::PanelMesh with_symmetry_marked(const mesh::PanelMesh& mesh, bool lid) {
   return mesh;
 }
 
-// The sign of image k of a panel (bit 0: mirrored in y, bit 1: in x) in the potential of parity
-// class c (bit 0: odd in y, bit 1: odd in x).
-double image_sign(int c, int k) {
-  int odd = c & k;
-  odd ^= odd >> 1;
-  return (odd & 1) ? -1.0 : 1.0;
-}
-
 }  // namespace
 
 FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
@@ -175,103 +167,76 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
                                      panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
   panel::assemble_free_surface_matrices(panels_, K, wave_green_table(), rankine_image_s_, rankine_image_d_, m, nb,
                                         rows);
-  auto sr = Kokkos::create_mirror_view_and_copy(HostSpace(), m.s_re);
-  auto si = Kokkos::create_mirror_view_and_copy(HostSpace(), m.s_im);
-  auto dr = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_re);
-  auto di = Kokkos::create_mirror_view_and_copy(HostSpace(), m.d_im);
   using Cmat = Eigen::MatrixXcd;
   using Cvec = Eigen::VectorXcd;
   const std::complex<double> I(0, 1);
-  auto source = [&](int i, int j) { return std::complex<double>(sr(i, j), si(i, j)); };
-  auto system = [&](int i, int j) {
-    return (i == j ? (i < nb ? 2 * M_PI : -4 * M_PI) : 0.0) - std::complex<double>(dr(i, j), di(i, j));
-  };
-  // phi on the body for a normal velocity v there, phi = L^-1 (-S v): one system of all the
-  // panels, or one per parity class of the symmetric part (v projected on each class, the
-  // class's potential spread back over the images with their signs).
-  std::function<Cmat(const Cmat&)> potential;
-  std::vector<Eigen::PartialPivLU<Cmat>> lu(static_cast<std::size_t>(images));
-  std::vector<Cmat> S(static_cast<std::size_t>(images));
+  // Each parity class's system on the device (kernels/panel/free_surface_green.hpp): all the
+  // panels when there is no symmetry (the lid's included), else the first q. Sources on the body
+  // only: a dipole layer on z = 0 is K times a source layer there (the Rankine-image part has no
+  // vertical derivative on z = 0), so the lid's rows have no jump term, only the layers' values.
+  const int size = images > 1 ? q : n, width = images > 1 ? q : nb;
   std::vector<panel::ComplexMatrix<MemSpace>> device_lhs, device_source;
+  for (int c = 0; c < images; ++c) {
+    device_lhs.emplace_back("panel::system", size, size);
+    device_source.emplace_back("panel::source", size, width);
+    panel::build_parity_system_matrices(m, nb, images, c, device_lhs.back(), device_source.back());
+  }
+  // The potential of class c for its projected normal velocity v: L^-1 (-S v), by the host LU
+  // (the class's matrices copied over once) or by GMRES with them left on the device.
+  std::function<Cmat(int, const Cmat&)> solve_class;
+  std::vector<Eigen::PartialPivLU<Cmat>> lu;
+  std::vector<Cmat> source;
   last_gmres_iterations_ = 0;
+  auto to_host = [](const panel::ComplexMatrix<MemSpace>& a) {
+    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
+    Cmat out(h.extent(0), h.extent(1));
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (std::size_t j = 0; j < h.extent(1); ++j) out(i, j) = {h(i, j).real(), h(i, j).imag()};
+    return out;
+  };
   if (gmres_tolerance_ > 0) {
-    // The systems stay on the device; each right-hand side goes there, GMRES runs there, and
-    // only its potential comes back.
-    const int size = images > 1 ? q : n, source_cols = images > 1 ? q : nb;
-    for (int c = 0; c < images; ++c) {
-      device_lhs.emplace_back("panel::gmres_A", size, size);
-      device_source.emplace_back("panel::gmres_S", size, source_cols);
-      panel::build_parity_system_matrices(m, nb, images, c, device_lhs.back(), device_source.back());
-    }
-    potential = [&, size, source_cols](const Cmat& v) -> Cmat {
-      Cmat phi = Cmat::Zero(nb, v.cols());
-      panel::ComplexVector<MemSpace> in("panel::gmres_v", source_cols), rhs("panel::gmres_b", size),
-          x("panel::gmres_x", size);
+    solve_class = [&](int c, const Cmat& v) -> Cmat {
+      Cmat out(size, v.cols());
+      panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size), x("panel::gmres_x", size);
       auto in_host = Kokkos::create_mirror_view(in);
       auto x_host = Kokkos::create_mirror_view(x);
-      for (int c = 0; c < images; ++c)
-        for (int col = 0; col < v.cols(); ++col) {
-          Cvec part = Cvec::Zero(source_cols);
-          if (images == 1) part = v.col(col);
-          for (int k = 0; images > 1 && k < images; ++k) part += (image_sign(c, k) / images) * v.col(col).segment(k * q, q);
-          if (part.isZero(0.0)) continue;
-          for (int i = 0; i < source_cols; ++i) in_host(i) = panel::Cplx(-part(i).real(), -part(i).imag());
-          Kokkos::deep_copy(in, in_host);
-          panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
-          Kokkos::deep_copy(x, panel::Cplx(0, 0));
-          const panel::GmresReport report =
-              panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, 2000);
-          if (!report.converged)
-            throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
-                                     std::to_string(report.relative_residual) + " after " +
-                                     std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
-          last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
-          Kokkos::deep_copy(x_host, x);
-          for (int k = 0; k < images; ++k)
-            for (int a = 0; a < (images > 1 ? q : nb); ++a)
-              phi(k * q + a, col) += (images > 1 ? image_sign(c, k) : 1.0) * std::complex<double>(x_host(a).real(), x_host(a).imag());
-        }
-      return phi;
-    };
-  } else if (images == 1) {
-    // Sources on the body only. A dipole layer on z = 0 is K times a source layer there (the
-    // Rankine-image part has no vertical derivative on z = 0): the interior field is continuous
-    // across the lid, so its rows have no jump term, only the layers' values.
-    S[0].resize(n, nb);
-    Cmat lhs(n, n);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        if (j < nb) S[0](i, j) = source(i, j);
-        lhs(i, j) = system(i, j);
+      for (int col = 0; col < v.cols(); ++col) {
+        for (int i = 0; i < width; ++i) in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
+        Kokkos::deep_copy(in, in_host);
+        panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
+        Kokkos::deep_copy(x, panel::Cplx(0, 0));
+        const panel::GmresReport report = panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, 2000);
+        if (!report.converged)
+          throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
+                                   std::to_string(report.relative_residual) + " after " +
+                                   std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
+        last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
+        Kokkos::deep_copy(x_host, x);
+        for (int i = 0; i < size; ++i) out(i, col) = {x_host(i).real(), x_host(i).imag()};
       }
-    lu[0].compute(lhs);
-    potential = [&](const Cmat& v) -> Cmat { return lu[0].solve(-S[0] * v).topRows(nb); };
+      return out;
+    };
   } else {
     for (int c = 0; c < images; ++c) {
-      Cmat lhs = Cmat::Zero(q, q);
-      S[std::size_t(c)] = Cmat::Zero(q, q);
-      for (int k = 0; k < images; ++k) {
-        const double sign = image_sign(c, k);
-        for (int b = 0; b < q; ++b)
-          for (int a = 0; a < q; ++a) {
-            S[std::size_t(c)](a, b) += sign * source(a, b + k * q);
-            lhs(a, b) += sign * system(a, b + k * q);
-          }
-      }
-      lu[std::size_t(c)].compute(lhs);
+      lu.emplace_back(to_host(device_lhs[std::size_t(c)]));
+      source.push_back(to_host(device_source[std::size_t(c)]));
     }
-    potential = [&](const Cmat& v) -> Cmat {
-      Cmat phi = Cmat::Zero(nb, v.cols());
-      for (int c = 0; c < images; ++c) {
-        Cmat part = Cmat::Zero(q, v.cols());
-        for (int k = 0; k < images; ++k) part += (image_sign(c, k) / images) * v.middleRows(k * q, q);
-        if (part.isZero(0.0)) continue;  // a mode of another parity
-        const Cmat p = lu[std::size_t(c)].solve(-S[std::size_t(c)] * part);
-        for (int k = 0; k < images; ++k) phi.middleRows(k * q, q) += image_sign(c, k) * p;
-      }
-      return phi;
-    };
+    solve_class = [&](int c, const Cmat& v) -> Cmat { return lu[std::size_t(c)].solve(-source[std::size_t(c)] * v); };
   }
+  // phi on the body for a normal velocity v there: v projected on each parity class, the class's
+  // potential spread back over the images with their signs (one class of all panels without
+  // symmetry).
+  auto potential = [&](const Cmat& v) -> Cmat {
+    Cmat phi = Cmat::Zero(nb, v.cols());
+    for (int c = 0; c < images; ++c) {
+      Cmat part = Cmat::Zero(width, v.cols());
+      for (int k = 0; k < images; ++k) part += (panel::image_sign(c, k) / images) * v.middleRows(k * q, width);
+      if (part.isZero(0.0)) continue;  // a mode of another parity
+      const Cmat p = solve_class(c, part);
+      for (int k = 0; k < images; ++k) phi.middleRows(k * q, width) += panel::image_sign(c, k) * p.topRows(width);
+    }
+    return phi;
+  };
   const Cmat phi = potential(modes_.cast<std::complex<double>>());
   FrequencyResult result;
   RadiationResult& r = result.radiation;

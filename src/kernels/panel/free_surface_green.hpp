@@ -222,6 +222,14 @@ void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& p
 
 namespace shipslosh::panel {
 
+// The sign of image k of a panel (bit 0: mirrored in y, bit 1: in x) in the potential of parity
+// class c (bit 0: odd in y, bit 1: odd in x): -1 when they share an odd number of mirrors.
+KOKKOS_INLINE_FUNCTION Real image_sign(int parity_class, int image) {
+  int odd = parity_class & image;
+  odd ^= odd >> 1;
+  return (odd & 1) ? Real(-1) : Real(1);
+}
+
 // The system of one parity class of a body with `images` mirror images (1: none; 2: y; 4: x and
 // y, image k of panel a being a + k q, q = body panels / images), from matrices assembled over
 // its first rows: A(a, b) = sum_k s_k (diag(a) delta(a, b + k q) - D(a, b + k q)) and
@@ -246,9 +254,7 @@ void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m,
         }
         Cplx lhs(0, 0), src(0, 0);
         for (int k = 0; k < images; ++k) {
-          int odd = parity_class & k;
-          odd ^= odd >> 1;
-          const Real sign = (odd & 1) ? Real(-1) : Real(1);
+          const Real sign = image_sign(parity_class, k);
           const int j = b + k * q;
           lhs += sign * Cplx((a == j ? pi2 : Real(0)) - dr(a, j), -di(a, j));
           src += sign * Cplx(sr(a, j), si(a, j));
