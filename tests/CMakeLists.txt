@@ -28,7 +28,8 @@ shipslosh_test(test_hydro_unit unit host/mesh/test_panel_mesh.cpp host/hydro/tes
 shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp)
 shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp
-  kernels/panel/test_sphere_added_mass.cpp kernels/panel/test_green_wave_range.cpp)
+  kernels/panel/test_sphere_added_mass.cpp kernels/panel/test_green_wave_range.cpp
+  kernels/panel/test_finite_depth_green.cpp host/hydro/test_finite_depth_cylinder.cpp)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
   kernels/slosh/test_symmetry.cpp)
@@ -36,4 +37,4 @@ shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.c
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
   kernels/slosh/test_violent_conservation.cpp)
 shipslosh_test(test_slow slow kernels/slosh/test_convergence_slow.cpp
-  kernels/panel/test_green_wave_slow.cpp)
+  kernels/panel/test_green_wave_slow.cpp host/hydro/test_finite_depth_cylinder_slow.cpp)

@@ -97,7 +97,21 @@ mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh) {
   return mesh::waterplane_lid(body, std::sqrt(area / double(body.size())));
 }
 
+double wavenumber(double omega, double g, double depth) {
+  const double K = omega * omega / g;
+  return std::isfinite(depth) ? panel::finite_depth_parameters(depth, K, 0).k0 : K;
+}
+
 namespace {
+
+// The correction's depth parameter: 0 in deep water. A body reaching the bottom is an error.
+double checked_depth(double depth, double height) {
+  if (!std::isfinite(depth)) return 0;
+  if (!(depth > height))
+    throw std::invalid_argument("water depth " + std::to_string(depth) + " m does not exceed the body's draft " +
+                                std::to_string(height) + " m");
+  return depth;
+}
 
 // A y-symmetric mesh unfolded in x only (when marked so), still marked symmetric in y: unfolding
 // it then puts the y >= 0 half first and each panel's mirror image half the count later.
@@ -131,10 +145,10 @@ mesh::PanelMesh with_symmetry_marked(const mesh::PanelMesh& mesh, bool lid) {
 
 }  // namespace
 
-FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
-    : FrequencySolver(Prepared{}, use_symmetry ? with_symmetry_marked(mesh, lid) : mesh, lid, use_symmetry) {}
+FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth)
+    : FrequencySolver(Prepared{}, use_symmetry ? with_symmetry_marked(mesh, lid) : mesh, lid, use_symmetry, depth) {}
 
-FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry)
+FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth)
     : body_panels_(int(unfold(mesh).size())),
       images_(lid || !use_symmetry || !mesh.symmetric_y ? 1 : mesh.symmetric_x ? 4 : 2),
       // Quarter meshes unfold as [Q, its y-mirror, the x-mirrors of both]: image k of panel a is
@@ -144,7 +158,9 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
   const int n = panels_.count();
   rankine_image_s_ = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
   rankine_image_d_ = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
-  panel::assemble_rankine_image_matrices(panels_, rankine_image_s_, rankine_image_d_);
+  for (const auto& v : mesh.vertices) height_ = std::max(height_, -v[2]);
+  depth_ = depth;
+  panel::assemble_rankine_image_matrices(panels_, rankine_image_s_, rankine_image_d_, checked_depth(depth, height_));
   modes_ = rigid_body_normals(panels_).topRows(body_panels_);
   auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels_.area);
   auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels_.centroid);
@@ -161,11 +177,12 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   const int n = panels_.count(), nb = body_panels_, images = images_, q = nb / images;
   const int rows = images > 1 ? q : n;
   const double K = omega * omega / g;
+  const panel::FiniteDepth fd = panel::finite_depth_parameters(checked_depth(depth_, height_), K, height_);
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
-  panel::assemble_free_surface_matrices(panels_, K, wave_green_table(), rankine_image_s_, rankine_image_d_, m, nb,
+  panel::assemble_free_surface_matrices(panels_, K, fd, wave_green_table(), rankine_image_s_, rankine_image_d_, m, nb,
                                         rows);
   using Cmat = Eigen::MatrixXcd;
   using Cvec = Eigen::VectorXcd;
@@ -250,9 +267,22 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       r.damping(k, l) = omega * f.imag();
     }
 
-  // Incident potential (deep water): phi0 = -(i g / omega) e^{Kz} e^{iK(x cos b + y sin b)}, so
-  // that zeta = (i omega / g) phi0 at z = 0 has unit amplitude; the diffraction potential
-  // cancels its normal velocity on the body and shares the radiation problem's matrix.
+  // Incident potential: phi0 = -(i g / omega) Z(z) e^{ik(x cos b + y sin b)}, Z = e^{Kz} in deep
+  // water, cosh k(z + h) / cosh kh in depth h (k = k0), so that zeta = (i omega / g) phi0 at
+  // z = 0 has unit amplitude; the diffraction potential cancels its normal velocity on the body
+  // and shares the radiation problem's matrix.
+  const double k = fd.active() ? fd.k0 : K;
+  // Z and dZ/dz, written with decaying exponentials only (no overflow at large kh).
+  auto vertical = [&](double z, double& Z, double& dZ) {
+    if (!fd.active()) {
+      Z = std::exp(K * z);
+      dZ = K * Z;
+      return;
+    }
+    const double h = fd.depth, e = std::exp(k * z), b = std::exp(-2 * k * (z + h)), c = 1 + std::exp(-2 * k * h);
+    Z = e * (1 + b) / c;
+    dZ = k * e * (1 - b) / c;
+  };
   ExcitationResult& e = result.excitation;
   e.headings = headings;
   const std::complex<double> pressure_factor = I * omega * rho;  // p = i omega rho phi
@@ -261,11 +291,14 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     for (int i = 0; i < nb; ++i) {
       const auto& c = centroid_[std::size_t(i)];
       const auto& nn = normal_[std::size_t(i)];
-      const std::complex<double> wave =
-          -(I * g / omega) * std::exp(K * c[2]) * std::exp(I * K * (c[0] * std::cos(beta) + c[1] * std::sin(beta)));
+      double Z, dZ;
+      vertical(c[2], Z, dZ);
+      const std::complex<double> horizontal =
+          -(I * g / omega) * std::exp(I * k * (c[0] * std::cos(beta) + c[1] * std::sin(beta)));
+      const std::complex<double> wave = Z * horizontal;
       phi0(i) = wave;
-      const std::complex<double> gx = I * K * std::cos(beta) * wave, gy = I * K * std::sin(beta) * wave,
-                                 gz = K * wave;
+      const std::complex<double> gx = I * k * std::cos(beta) * wave, gy = I * k * std::sin(beta) * wave,
+                                 gz = dZ * horizontal;
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
     const Cvec phid = potential(-dphi0);  // dphi_D/dn = -dphi0/dn
@@ -293,20 +326,23 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
 }
 
 FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
-                                const std::vector<double>& headings, double rho, double g, bool lid) {
-  return FrequencySolver(mesh, lid).solve(omega, headings, rho, g);
+                                const std::vector<double>& headings, double rho, double g, bool lid, double depth) {
+  return FrequencySolver(mesh, lid, true, depth).solve(omega, headings, rho, g);
 }
 
-Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho) {
+Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho, double depth) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
+  double height = 0;
+  for (const auto& v : mesh.vertices) height = std::max(height, -v[2]);
   panel::DenseMatrix<MemSpace> S("panel::S_inf", n, n), D("panel::D_inf", n, n);
-  panel::assemble_infinite_frequency_matrices(panels, S, D);
+  panel::assemble_infinite_frequency_matrices(panels, S, D,
+                                              panel::finite_depth_parameters(checked_depth(depth, height), 0, height));
   return added_mass_from_real_kernel(panels, S, D, rho);
 }
 
-RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g) {
-  return solve_frequency(mesh, omega, {}, rho, g).radiation;
+RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g, double depth) {
+  return solve_frequency(mesh, omega, {}, rho, g, false, depth).radiation;
 }
 
 }  // namespace shipslosh::hydro

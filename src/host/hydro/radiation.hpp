@@ -1,4 +1,5 @@
-// Radiation of a floating body in deep water, frequency domain, potential (direct) formulation:
+// Radiation of a floating body in deep water or in depth h, frequency domain, potential (direct)
+// formulation:
 //   (2 pi I - D(K)) phi_j = -S(K) n_j,  A_kj + i B_kj / omega = -rho int phi_j n_k dS
 // (time dependence e^{-i omega t}; A added mass, B damping), with the free-surface Green function
 // assembled on the device and solved by dense LU on the host (one factorisation, six modes).
@@ -15,9 +16,16 @@
 #include <array>
 
 #include <complex>
+#include <limits>
 #include <vector>
 
 namespace shipslosh::hydro {
+
+// Water depth for deep water.
+constexpr double deep_water = std::numeric_limits<double>::infinity();
+
+// The propagating wavenumber k of k tanh(k h) = omega^2 / g (omega^2 / g itself in deep water).
+double wavenumber(double omega, double g, double depth);
 
 struct RadiationResult {
   double omega = 0;
@@ -25,7 +33,8 @@ struct RadiationResult {
 };
 
 // Wave excitation per unit incident amplitude, complex amplitudes of e^{-i omega t}, for the
-// incident wave zeta = Re[A e^{i(K(x cos b + y sin b) - omega t)}] (b: direction of travel).
+// incident wave zeta = Re[A e^{i(k(x cos b + y sin b) - omega t)}] (b: direction of travel; k the
+// wavenumber at the depth).
 struct ExcitationResult {
   std::vector<double> headings;                         // [rad]
   std::vector<Eigen::Matrix<std::complex<double>, 6, 1>> froude_krylov, diffraction, total;
@@ -50,6 +59,10 @@ struct FrequencyResult {
 // whose solution has phi' = 0 and the body's phi unchanged; the interior field, zero on all of
 // its boundary, can no longer resonate, so the system stays regular at every frequency.
 //
+// In depth h (finite `depth`) the Green function has the bottom's image in its frequency-
+// independent part and a smooth correction per frequency (kernels/panel/finite_depth_green.hpp);
+// the body must lie above the bottom.
+//
 // A mesh symmetric in y (marked so, or a full mesh that is its own mirror image with panel edges
 // on y = 0) without a lid is solved as two systems of half the size: the potentials even and odd
 // in y (surge, heave, pitch and the even part of each diffraction problem; sway, roll, yaw and
@@ -59,7 +72,8 @@ struct FrequencyResult {
 class FrequencySolver {
  public:
   // `use_symmetry` false solves a symmetric mesh whole (the reference the halves are tested on).
-  explicit FrequencySolver(const mesh::PanelMesh& mesh, bool lid = false, bool use_symmetry = true);
+  explicit FrequencySolver(const mesh::PanelMesh& mesh, bool lid = false, bool use_symmetry = true,
+                           double depth = deep_water);
   FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
   int panels() const { return body_panels_; }
   int lid_panels() const { return panels_.count() - body_panels_; }
@@ -75,8 +89,10 @@ class FrequencySolver {
   double gmres_tolerance_ = 0;
   mutable int last_gmres_iterations_ = 0;
   int images_ = 1;  // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
+  double depth_ = deep_water;
+  double height_ = 0;  // the body's vertical extent (its draft)
   struct Prepared {};
-  FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry);
+  FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth);
   panel::PanelSet<MemSpace> panels_;
   panel::DenseMatrix<MemSpace> rankine_image_s_, rankine_image_d_;
   Eigen::MatrixXd modes_;                      // generalised normals, one row per panel
@@ -86,15 +102,19 @@ class FrequencySolver {
 
 // One frequency of a mesh (a FrequencySolver used once).
 FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
-                                const std::vector<double>& headings, double rho, double g, bool lid = false);
+                                const std::vector<double>& headings, double rho, double g, bool lid = false,
+                                double depth = deep_water);
 
 // The lid a FrequencySolver puts on a mesh: panels of the body's mean panel size.
 mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh);
 
-RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g);
+RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g,
+                          double depth = deep_water);
 
-// Infinite-frequency added mass (phi = 0 on the free surface), 6x6.
-Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho);
+// Infinite-frequency added mass (phi = 0 on the free surface; in depth h also dphi/dn = 0 on the
+// bottom), 6x6.
+Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho,
+                                                          double depth = deep_water);
 
 // The Gauss-Legendre rule (48 points) of the wave part's theta integral, in device memory.
 void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights);

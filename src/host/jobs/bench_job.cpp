@@ -164,10 +164,10 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   panel::DenseMatrix<MemSpace> Sri("bench::S_rankine_image", n, n), Dri("bench::D_rankine_image", n, n);
   panel::assemble_rankine_image_matrices(panels, Sri, Dri);
   b.free_surface_seconds =
-      timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, hydro::wave_green_table(), Sri, Dri, m, n, n); });
+      timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{}, hydro::wave_green_table(), Sri, Dri, m, n, n); });
   if (components) {
     b.direct_wave_seconds =
-        timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, direct, Sri, Dri, m, n, n); });
+        timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{}, direct, Sri, Dri, m, n, n); });
     const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
     b.lu_seconds = timed([&] {
       const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);

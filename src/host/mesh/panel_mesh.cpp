@@ -171,8 +171,12 @@ PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, 
   return m;
 }
 
-PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r) {
+PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r, bool graded) {
   PanelMesh m;
+  // Graded: cosine spacing down the side (fine at the waterline and at the corner) and sine
+  // spacing across the bottom (fine at the rim), where the potential's gradient is singular.
+  auto depth_at = [&](int j) { return graded ? -T * 0.5 * (1 - std::cos(M_PI * j / n_z)) : -T * j / n_z; };
+  auto radius_at = [&](int k) { return graded ? R * std::sin(0.5 * M_PI * k / n_r) : R * k / n_r; };
   auto ring = [&](double r, int i, double z) {
     const double th = 2 * M_PI * i / n_theta;
     return Point{r * std::cos(th), r * std::sin(th), z};
@@ -181,11 +185,11 @@ PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r) {
     const double th = 2 * M_PI * (i + 0.5) / n_theta;
     const Point out{std::cos(th), std::sin(th), 0};
     for (int j = 0; j < n_z; ++j) {
-      const double z0 = -T * j / n_z, z1 = -T * (j + 1) / n_z;
+      const double z0 = depth_at(j), z1 = depth_at(j + 1);
       add_oriented(m, {ring(R, i, z0), ring(R, i + 1, z0), ring(R, i + 1, z1), ring(R, i, z1)}, out);
     }
     for (int k = 0; k < n_r; ++k) {
-      const double r0 = R * k / n_r, r1 = R * (k + 1) / n_r;
+      const double r0 = radius_at(k), r1 = radius_at(k + 1);
       if (k == 0)
         add_oriented(m, {Point{0, 0, -T}, ring(r1, i, -T), ring(r1, i + 1, -T)}, {0, 0, -1});
       else

@@ -44,8 +44,9 @@ class MeshError : public std::runtime_error {
 // Box of length L (x), breadth B (y) and draft T, centred on the origin in x and y.
 PanelMesh box(double L, double B, double T, int nx, int ny, int nz);
 // Vertical circular cylinder of radius R and draft T: n_theta panels round, n_z down the side,
-// n_r rings on the bottom (the centre ring of triangles).
-PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r);
+// n_r rings on the bottom (the centre ring of triangles); `graded` refines towards the bottom
+// corner (and the waterline) by cosine spacing.
+PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r, bool graded = false);
 // Floating hemisphere of radius R (the lower half of a sphere centred on the waterline).
 PanelMesh hemisphere(double R, int n_theta, int n_phi);
 // Sphere of radius R centred on the origin (for problems without a free surface): a cubed

@@ -1,45 +1,19 @@
-// Influence matrices of the deep-water free-surface Green function over flat panels:
+// Influence matrices of the free-surface Green function over flat panels, deep water:
 //   G = 1/r + 1/r1 + 2K F(KR, K(z + zeta)) + 2 pi i K e^{K(z + zeta)} J0(KR)  (e^{-i omega t}),
-// S(i, j) = int_j G dS and D(i, j) = int_j dG/dn_xi dS at the centroid of panel i. The Rankine
-// and image parts are integrated exactly (rankine.hpp; the image point mirrors the panel in
-// z = 0) once per mesh, since they do not depend on the frequency; the smooth wave part by the
-// panel's centroid rule, per frequency.
+// and in depth h the same plus the bottom's image 1/r2 and the smooth correction C of
+// finite_depth_green.hpp. S(i, j) = int_j G dS and D(i, j) = int_j dG/dn_xi dS at the centroid of
+// panel i. The Rankine and image parts are integrated exactly (rankine.hpp; the images mirror
+// the panel in z = 0 and in z = -h) once per mesh, since they do not depend on the frequency; the
+// smooth wave part and C by the panel's centroid rule, per frequency.
 #pragma once
 
+#include "kernels/panel/finite_depth_green.hpp"
 #include "kernels/panel/green_wave.hpp"
 #include "kernels/panel/wave_table.hpp"
 #include "kernels/panel/dense_gmres.hpp"
 #include "kernels/panel/rankine.hpp"
 
 namespace shipslosh::panel {
-
-// J0 and J1 by the rational approximations of Hart et al. (as in Numerical Recipes' bessj0/1),
-// absolute error below 1e-8 for all x >= 0.
-KOKKOS_INLINE_FUNCTION void bessel_j01(Real x, Real& j0, Real& j1) {
-  const Real ax = kmath::abs(x);
-  if (ax < 8) {
-    const Real y = x * x;
-    j0 = (57568490574.0 + y * (-13362590354.0 + y * (651619640.7 + y * (-11214424.18 +
-          y * (77392.33017 + y * (-184.9052456)))))) /
-         (57568490411.0 + y * (1029532985.0 + y * (9494680.718 + y * (59272.64853 +
-          y * (267.8532712 + y * 1.0)))));
-    j1 = x * (72362614232.0 + y * (-7895059235.0 + y * (242396853.1 + y * (-2972611.439 +
-          y * (15704.48260 + y * (-30.16036606)))))) /
-         (144725228442.0 + y * (2300535178.0 + y * (18583304.74 + y * (99447.43394 +
-          y * (376.9991397 + y * 1.0)))));
-  } else {
-    const Real z = 8 / ax, y = z * z;
-    const Real x0 = ax - 0.785398164, x1 = ax - 2.356194491;
-    const Real p0 = 1 + y * (-0.1098628627e-2 + y * (0.2734510407e-4 + y * (-0.2073370639e-5 + y * 0.2093887211e-6)));
-    const Real q0 = -0.1562499995e-1 + y * (0.1430488765e-3 + y * (-0.6911147651e-5 + y * (0.7621095161e-6 - y * 0.934935152e-7)));
-    const Real p1 = 1 + y * (0.183105e-2 + y * (-0.3516396496e-4 + y * (0.2457520174e-5 + y * (-0.240337019e-6))));
-    const Real q1 = 0.04687499995 + y * (-0.2002690873e-3 + y * (0.8449199096e-5 + y * (-0.88228987e-6 + y * 0.105787412e-6)));
-    const Real s = kmath::sqrt(Real(0.636619772) / ax);
-    j0 = s * (kmath::cos(x0) * p0 - z * kmath::sin(x0) * q0);
-    j1 = s * (kmath::cos(x1) * p1 - z * kmath::sin(x1) * q1);
-    if (x < 0) j1 = -j1;
-  }
-}
 
 // Panel j's vertices (3 for a triangle, whose last vertex repeats) and their mirror images in
 // z = 0 in reversed order, so that the image stays counter-clockwise about the mirrored normal.
@@ -49,6 +23,16 @@ KOKKOS_INLINE_FUNCTION int load_panel(const VertexView& vert, int j, Vec3* v, Ve
   const int nv = (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) ? 3 : 4;
   for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
   return nv;
+}
+
+// Source and dipole integrals of panel j's image in the bottom z = -h at x.
+template <class VertexView>
+KOKKOS_INLINE_FUNCTION void bottom_image(const Vec3& x, const VertexView& vert, int j, const Vec3& nj, Real depth,
+                                         Real& s2, Real& d2) {
+  Vec3 v[4], mirrored[4];
+  const int nv = load_panel(vert, j, v, mirrored);
+  for (int k = 0; k < nv; ++k) mirrored[k].z -= 2 * depth;  // z -> -z - 2h, still reversed
+  panel_rankine_exact(x, mirrored, nv, Vec3{nj.x, nj.y, -nj.z}, s2, d2);
 }
 
 // Source and dipole integrals of panel j at x (its Rankine part, the dipole's principal value 0
@@ -68,12 +52,12 @@ struct ComplexMatrices {
   DenseMatrix<Mem> s_re, s_im, d_re, d_im;
 };
 
-// The frequency-independent part, Rankine plus image (1/r + 1/r1), both exact: assembled once
-// per mesh and reused at every frequency.
+// The frequency-independent part, Rankine plus image (1/r + 1/r1), and in depth h > 0 the
+// bottom's image 1/r2, all exact: assembled once per mesh and reused at every frequency.
 template <class Space>
 void assemble_rankine_image(const PanelSet<typename Space::memory_space>& panels,
                             const DenseMatrix<typename Space::memory_space>& S,
-                            const DenseMatrix<typename Space::memory_space>& D) {
+                            const DenseMatrix<typename Space::memory_space>& D, Real depth) {
   const auto vert = panels.vertices;
   const auto cen = panels.centroid, nor = panels.normal;
   const int n = panels.count();
@@ -82,10 +66,12 @@ void assemble_rankine_image(const PanelSet<typename Space::memory_space>& panels
       "panel::rankine_image::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
       KOKKOS_LAMBDA(int i, int j) {
         Real s0, d0, s1, d1;
-        rankine_and_image(Vec3{cen(i, 0), cen(i, 1), cen(i, 2)}, vert, j, Vec3{nor(j, 0), nor(j, 1), nor(j, 2)}, i == j,
-                          s0, d0, s1, d1);
-        s_out(i, j) = s0 + s1;
-        d_out(i, j) = d0 + d1;
+        const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)}, nj{nor(j, 0), nor(j, 1), nor(j, 2)};
+        rankine_and_image(x, vert, j, nj, i == j, s0, d0, s1, d1);
+        Real s2 = 0, d2 = 0;
+        if (depth > 0) bottom_image(x, vert, j, nj, depth, s2, d2);
+        s_out(i, j) = s0 + s1 + s2;
+        d_out(i, j) = d0 + d1 + d2;
       });
 }
 
@@ -117,6 +103,20 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi
   r.source = Complex{2 * K * w.F, 2 * pi * K * ey * j0};
   r.dipole = Complex{-K * ux * dre_dX * nj.x - K * uy * dre_dX * nj.y + K * dre_dY * nj.z,
                      -K * ux * dim_dX * nj.x - K * uy * dim_dX * nj.y + K * dim_dY * nj.z};
+  return r;
+}
+
+// The finite-depth correction C at x from a unit source at xi, and its derivative along n_j.
+KOKKOS_INLINE_FUNCTION WaveSourceDipole depth_point(const Vec3& x, const Vec3& xi, const Vec3& nj, const FiniteDepth& fd) {
+  const Real dx = x.x - xi.x, dy = x.y - xi.y;
+  const Real R = kmath::sqrt(dx * dx + dy * dy);
+  const DepthCorrection c = finite_depth_correction(fd, R, x.z, xi.z);
+  // dR/dxi_h = -(x_h - xi_h) / R.
+  const Real ux = R > 0 ? dx / R : 0, uy = R > 0 ? dy / R : 0;
+  const Real horizontal = -(ux * nj.x + uy * nj.y);
+  WaveSourceDipole r;
+  r.source = c.value;
+  r.dipole = Complex{c.d_R.re * horizontal + c.d_zeta.re * nj.z, c.d_R.im * horizontal + c.d_zeta.im * nj.z};
   return r;
 }
 
@@ -153,11 +153,11 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const Ver
 
 // The matrices at wavenumber K, collocation rows 0 .. rows - 1 (all n, or the half of a mirror-
 // symmetric body whose mirror images follow it): the Rankine-image part (above) plus the wave
-// part at the centroid of panel j. Panels from `first_lid` on are an interior lid at z = 0 (irregular
+// part at the centroid of panel j, and in finite depth (fd active) the correction C there. Panels from `first_lid` on are an interior lid at z = 0 (irregular
 // frequencies): between two of them S is integrated as above and D = K S, the free-surface
 // condition dG/dzeta = K G (the Rankine-image part has no vertical derivative there).
 template <class Space>
-void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K,
+void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K, const FiniteDepth fd,
                            const WaveTable<typename Space::memory_space>& wave_table,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_s,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_d,
@@ -186,6 +186,11 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
           g.source = Complex{area(j) * g.source.re, area(j) * g.source.im};
           g.dipole = Complex{area(j) * g.dipole.re, area(j) * g.dipole.im};
         }
+        if (fd.active()) {
+          const WaveSourceDipole c = depth_point(x, cj, nj, fd);
+          g.source = g.source + Complex{area(j) * c.source.re, area(j) * c.source.im};
+          g.dipole = g.dipole + Complex{area(j) * c.dipole.re, area(j) * c.dipole.im};
+        }
         sr(i, j) = s_ri(i, j) + g.source.re;
         si(i, j) = g.source.im;
         if (j >= first_lid) {
@@ -198,23 +203,32 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
       });
 }
 
-// The infinite-frequency limit: phi = 0 on z = 0, G = 1/r - 1/r1 (Rankine minus image), real.
+// The infinite-frequency limit: phi = 0 on z = 0, G = 1/r - 1/r1 (Rankine minus image), real;
+// in finite depth (fd its infinite-frequency parameters) plus 1/r2 and the smooth correction.
 template <class Space>
 void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& panels,
                                  const DenseMatrix<typename Space::memory_space>& S,
-                                 const DenseMatrix<typename Space::memory_space>& D) {
+                                 const DenseMatrix<typename Space::memory_space>& D, const FiniteDepth fd) {
   const auto vert = panels.vertices;
   const auto cen = panels.centroid, nor = panels.normal;
+  const auto area = panels.area;
   const int n = panels.count();
   const auto s_out = S, d_out = D;
   Kokkos::parallel_for(
       "panel::infinite_frequency::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
       KOKKOS_LAMBDA(int i, int j) {
         Real s0, d0, s1, d1;
-        rankine_and_image(Vec3{cen(i, 0), cen(i, 1), cen(i, 2)}, vert, j, Vec3{nor(j, 0), nor(j, 1), nor(j, 2)}, i == j,
-                          s0, d0, s1, d1);
+        const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)}, nj{nor(j, 0), nor(j, 1), nor(j, 2)};
+        rankine_and_image(x, vert, j, nj, i == j, s0, d0, s1, d1);
         s_out(i, j) = s0 - s1;
         d_out(i, j) = d0 - d1;
+        if (fd.active()) {
+          Real s2, d2;
+          bottom_image(x, vert, j, nj, fd.depth, s2, d2);
+          const WaveSourceDipole c = depth_point(x, Vec3{cen(j, 0), cen(j, 1), cen(j, 2)}, nj, fd);
+          s_out(i, j) += s2 + area(j) * c.source.re;
+          d_out(i, j) += d2 + area(j) * c.dipole.re;
+        }
       });
 }
 

@@ -71,6 +71,34 @@ KOKKOS_INLINE_FUNCTION Complex expint_e1(Complex z) {
   return h * cexp(Complex{-z.re, -z.im});
 }
 
+// J0 and J1 by the rational approximations of Hart et al. (as in Numerical Recipes' bessj0/1),
+// absolute error below 1e-8 for all x >= 0.
+KOKKOS_INLINE_FUNCTION void bessel_j01(Real x, Real& j0, Real& j1) {
+  const Real ax = kmath::abs(x);
+  if (ax < 8) {
+    const Real y = x * x;
+    j0 = (57568490574.0 + y * (-13362590354.0 + y * (651619640.7 + y * (-11214424.18 +
+          y * (77392.33017 + y * (-184.9052456)))))) /
+         (57568490411.0 + y * (1029532985.0 + y * (9494680.718 + y * (59272.64853 +
+          y * (267.8532712 + y * 1.0)))));
+    j1 = x * (72362614232.0 + y * (-7895059235.0 + y * (242396853.1 + y * (-2972611.439 +
+          y * (15704.48260 + y * (-30.16036606)))))) /
+         (144725228442.0 + y * (2300535178.0 + y * (18583304.74 + y * (99447.43394 +
+          y * (376.9991397 + y * 1.0)))));
+  } else {
+    const Real z = 8 / ax, y = z * z;
+    const Real x0 = ax - 0.785398164, x1 = ax - 2.356194491;
+    const Real p0 = 1 + y * (-0.1098628627e-2 + y * (0.2734510407e-4 + y * (-0.2073370639e-5 + y * 0.2093887211e-6)));
+    const Real q0 = -0.1562499995e-1 + y * (0.1430488765e-3 + y * (-0.6911147651e-5 + y * (0.7621095161e-6 - y * 0.934935152e-7)));
+    const Real p1 = 1 + y * (0.183105e-2 + y * (-0.3516396496e-4 + y * (0.2457520174e-5 + y * (-0.240337019e-6))));
+    const Real q1 = 0.04687499995 + y * (-0.2002690873e-3 + y * (0.8449199096e-5 + y * (-0.88228987e-6 + y * 0.105787412e-6)));
+    const Real s = kmath::sqrt(Real(0.636619772) / ax);
+    j0 = s * (kmath::cos(x0) * p0 - z * kmath::sin(x0) * q0);
+    j1 = s * (kmath::cos(x1) * p1 - z * kmath::sin(x1) * q1);
+    if (x < 0) j1 = -j1;
+  }
+}
+
 struct WaveIntegral {
   Real F = 0, dF_dX = 0, dF_dY = 0;
 };

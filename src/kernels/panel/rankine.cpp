@@ -9,15 +9,16 @@ void assemble_rankine_matrices(const PanelSet<MemSpace>& panels, const DenseMatr
 }
 
 void assemble_rankine_image_matrices(const PanelSet<MemSpace>& panels, const DenseMatrix<MemSpace>& S,
-                                     const DenseMatrix<MemSpace>& D) {
-  assemble_rankine_image<ExecSpace>(panels, S, D);
+                                     const DenseMatrix<MemSpace>& D, Real depth) {
+  assemble_rankine_image<ExecSpace>(panels, S, D, depth);
 }
 
-void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, const WaveTable<MemSpace>& wave_table,
+void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, const FiniteDepth& fd,
+                                    const WaveTable<MemSpace>& wave_table,
                                     const DenseMatrix<MemSpace>& rankine_image_s,
                                     const DenseMatrix<MemSpace>& rankine_image_d,
                                     const ComplexMatrices<MemSpace>& out, int first_lid, int rows) {
-  assemble_free_surface<ExecSpace>(panels, K, wave_table, rankine_image_s, rankine_image_d, out, first_lid, rows);
+  assemble_free_surface<ExecSpace>(panels, K, fd, wave_table, rankine_image_s, rankine_image_d, out, first_lid, rows);
 }
 
 void build_wave_table_grids(WaveTable<MemSpace>& table) { build_wave_table<ExecSpace>(table); }
@@ -39,8 +40,8 @@ GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<Me
 
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,
-                                          const DenseMatrix<MemSpace>& D) {
-  assemble_infinite_frequency<ExecSpace>(panels, S, D);
+                                          const DenseMatrix<MemSpace>& D, const FiniteDepth& fd) {
+  assemble_infinite_frequency<ExecSpace>(panels, S, D, fd);
 }
 
 }  // namespace shipslosh::panel
