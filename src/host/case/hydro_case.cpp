@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 namespace shipslosh::config {
@@ -32,7 +33,7 @@ mesh::PanelMesh read_body_mesh(Section& m, std::string& description, const std::
     } else if (generator == "cylinder") {
       const double R = m.real("radius", Range::positive()), T = m.real("draft", Range::positive());
       const auto n = m.int3("panels", Range::closed(1, 2000));
-      out = mesh::vertical_cylinder(R, T, n[0], n[1], n[2]);
+      out = mesh::vertical_cylinder(R, T, n[0], n[1], n[2], m.boolean("graded", false));
       description = "cylinder";
     } else if (generator == "ship") {
       const double L = m.real("length", Range::positive()), B = m.real("breadth", Range::positive()),
@@ -86,9 +87,24 @@ HydroCase load_hydro_case(const std::string& path, const std::vector<std::string
   Section env = root.section("environment");
   c.density = env.real("density", Range::positive(), 1025.0);
   c.gravity = env.real("gravity", Range::positive(), 9.81);
+  // "infinite" or a depth in metres below the body's deepest point.
   const std::string depth = env.text("depth", std::string("infinite"));
-  if (depth != "infinite")
-    env.fail("depth", "only deep water (infinite) is available in this version");
+  if (depth != "infinite") {
+    std::size_t used = 0;
+    double h = 0;
+    try {
+      h = std::stod(depth, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != depth.size() || !std::isfinite(h) || !(h > 0))
+      env.fail("depth", "expected 'infinite' or a positive depth in metres, got '" + depth + "'");
+    double draft = 0;
+    for (const auto& v : c.mesh.vertices) draft = std::max(draft, -v[2]);
+    if (!(h > draft))
+      env.fail("depth", "the water depth " + depth + " m must exceed the body's draft (" + std::to_string(draft) + " m)");
+    c.depth = h;
+  }
   env.finish();
   c.frequencies = read_range(root, "frequencies", Range::positive());
   for (double deg : read_range(root, "headings", Range::closed(-360, 360))) c.headings.push_back(deg * M_PI / 180);
@@ -121,7 +137,9 @@ HydroCase load_hydro_case(const std::string& path, const std::vector<std::string
     << "centre_of_gravity" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.centre_of_gravity[0]
     << c.centre_of_gravity[1] << c.centre_of_gravity[2] << YAML::EndSeq << YAML::EndMap << YAML::Key
     << "density" << YAML::Value << c.density << YAML::Key << "gravity" << YAML::Value << c.gravity
-    << YAML::Key << "frequencies" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    << YAML::Key << "depth" << YAML::Value;
+  if (std::isfinite(c.depth)) e << c.depth; else e << "infinite";
+  e << YAML::Key << "frequencies" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (double w : c.frequencies) e << w;
   e << YAML::EndSeq << YAML::Key << "headings_rad" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (double h : c.headings) e << h;

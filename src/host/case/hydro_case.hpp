@@ -6,6 +6,7 @@
 #include "host/mesh/panel_mesh.hpp"
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct HydroCase {
   std::array<double, 3> centre_of_gravity{};  // [m]
   std::array<double, 3> radii_of_gyration{};  // [m] about G; 0: the body's own estimate
   double density = 1025, gravity = 9.81;
+  double depth = std::numeric_limits<double>::infinity();  // water depth [m]; infinite: deep water
   std::vector<double> frequencies;           // [rad/s], ascending
   std::vector<double> headings;              // [rad]
   double roll_damping = 0;                   // fraction of critical, for the RAOs

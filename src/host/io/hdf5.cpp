@@ -127,6 +127,15 @@ void write_string_dataset(hid_t file, const std::string& path, const std::string
   if (!description.empty()) write_string_attribute(ds.get(), "description", description);
 }
 
+bool is_string_dataset(hid_t file, const std::string& path) {
+  H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path);
+  const hid_t type = H5Dget_type(ds.get());
+  if (type < 0) throw Hdf5Error("HDF5: cannot get the type of " + path);
+  const bool text = H5Tget_class(type) == H5T_STRING;
+  H5Tclose(type);
+  return text;
+}
+
 std::vector<double> read_dataset(hid_t file, const std::string& path, std::vector<hsize_t>& shape) {
   H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path);
   H5Space space(H5Dget_space(ds.get()), "get the dataspace of " + path);

@@ -75,6 +75,8 @@ void write_string_dataset(hid_t file, const std::string& path, const std::string
                           const std::string& description = "");
 // Reads a double dataset; `shape` receives its extent.
 std::vector<double> read_dataset(hid_t file, const std::string& path, std::vector<hsize_t>& shape);
+// Whether a dataset holds text (BEMIO's "infinite" water depth) rather than numbers.
+bool is_string_dataset(hid_t file, const std::string& path);
 
 // A 1-D or 2-D (rows x columns) double dataset that grows along its first axis.
 class ExtendibleDataset {

@@ -30,12 +30,13 @@ std::string cache_key(const config::HydroCase& c) {
     for (int k = 0; k < 4; ++k) mix(full.vertices[panel[k]].data(), 3 * sizeof(double));
   mix(c.frequencies.data(), c.frequencies.size() * sizeof(double));
   mix(c.headings.data(), c.headings.size() * sizeof(double));
-  const double params[2] = {c.density, c.gravity};
+  const double params[3] = {c.density, c.gravity, std::isfinite(c.depth) ? c.depth : -1.0};
   mix(params, sizeof params);
   std::ostringstream s;
   // The revision of the panel method: a database written by an older one is computed again
   // (2: the tabulated wave part and the warped quads' centroid, 2026-12-15).
-  s << std::hex << h << "-deep" << (c.irregular_frequency_lid ? "-lid" : "") << "-r2";
+  s << std::hex << h << (std::isfinite(c.depth) ? "-finite" : "-deep") << (c.irregular_frequency_lid ? "-lid" : "")
+    << "-r2";
   return s.str();
 }
 
@@ -101,13 +102,13 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   M.bottomRightCorner<3, 3>() = inertia_g + m * (rg.squaredNorm() * Eigen::Matrix3d::Identity() - rg * rg.transpose());
 
   const auto start = std::chrono::steady_clock::now();
-  const Eigen::Matrix<double, 6, 6> a_inf = hydro::infinite_frequency_added_mass(c.mesh, rho);
+  const Eigen::Matrix<double, 6, 6> a_inf = hydro::infinite_frequency_added_mass(c.mesh, rho, c.depth);
   const std::size_t nf = c.frequencies.size(), nh = c.headings.size();
   std::vector<Eigen::Matrix<double, 6, 6>> A(nf), B(nf);
   std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> X(nf), FK(nf), SC(nf), RAO(nf);
   io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
   // The Rankine-image part, once for all frequencies.
-  hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid);
+  hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid, true, c.depth);
   solver.use_gmres(c.gmres_tolerance);
   for (std::size_t f = 0; f < nf; ++f) {
     const double w = c.frequencies[f];
@@ -170,7 +171,10 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
     io::write_dataset(id, "/simulation_parameters/w", {nf}, c.frequencies.data(), "rad/s", "Wave frequencies");
     io::write_dataset(id, "/simulation_parameters/T", {nf}, periods.data(), "s", "Wave periods");
     io::write_dataset(id, "/simulation_parameters/wave_dir", {nh}, headings_deg.data(), "deg", "Wave headings");
-    io::write_string_dataset(id, "/simulation_parameters/water_depth", "infinite", "Water depth");
+    if (std::isfinite(c.depth))
+      io::write_dataset(id, "/simulation_parameters/water_depth", {1}, &c.depth, "m", "Water depth");
+    else
+      io::write_string_dataset(id, "/simulation_parameters/water_depth", "infinite", "Water depth");
     io::write_dataset(id, "/simulation_parameters/rho", {1}, &rho, "kg/m^3", "Water density");
     io::write_dataset(id, "/simulation_parameters/g", {1}, &g, "m/s^2", "Gravitational acceleration");
     const double scaled = 0;

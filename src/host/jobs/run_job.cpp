@@ -456,6 +456,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
         js.omega_max_factor = c.waves.omega_max / wp;
         r.waves = ship::WaveField::jonswap(js, g);
       }
+      r.waves.set_depth(db.depth);
       for (const auto& comp : r.waves.components()) {
         r.excitation_omega.push_back(comp.omega);
         r.excitation_coefficient.push_back(comp.amplitude * std::exp(cplx(0, comp.phase)) *

@@ -129,6 +129,9 @@ HydroDatabase read_hydro_database(const std::string& path) {
     auto scalar = [&](const std::string& name) { return io::read_dataset(id, name, shape).at(0); };
     db.density = scalar("/simulation_parameters/rho");
     db.gravity = scalar("/simulation_parameters/g");
+    // BEMIO: the string "infinite" in deep water, else the depth in metres.
+    if (!io::is_string_dataset(id, "/simulation_parameters/water_depth"))
+      db.depth = scalar("/simulation_parameters/water_depth");
     db.omega = io::read_dataset(id, "/simulation_parameters/w", shape);
     for (double d : io::read_dataset(id, "/simulation_parameters/wave_dir", shape)) db.headings.push_back(d * M_PI / 180);
     const std::size_t nf = db.omega.size(), nh = db.headings.size();

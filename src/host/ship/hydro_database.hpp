@@ -6,6 +6,7 @@
 #include "host/ship/cummins.hpp"
 
 #include <array>
+#include <limits>
 #include <complex>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 struct HydroDatabase {
   double density = 1025, gravity = 9.81;
+  double depth = std::numeric_limits<double>::infinity();  // water depth [m]
   std::vector<double> omega;                    // [rad/s], ascending
   std::vector<double> headings;                 // [rad], ascending
   std::vector<Matrix6> added_mass, damping;     // per frequency

@@ -1,5 +1,7 @@
 #include "host/ship/waves.hpp"
 
+#include "host/hydro/radiation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -68,10 +70,17 @@ WaveField WaveField::jonswap(const JonswapSpec& s, double g) {
   return WaveField(std::move(c), g);
 }
 
+void WaveField::set_depth(double depth) {
+  wavenumbers_.clear();
+  if (!std::isfinite(depth)) return;
+  for (const auto& c : components_) wavenumbers_.push_back(hydro::wavenumber(c.omega, g_, depth));
+}
+
 double WaveField::elevation(double t, double x, double y) const {
   double z = 0;
-  for (const auto& c : components_) {
-    const double k = c.omega * c.omega / g_;
+  for (std::size_t n = 0; n < components_.size(); ++n) {
+    const WaveComponent& c = components_[n];
+    const double k = wavenumbers_.empty() ? c.omega * c.omega / g_ : wavenumbers_[n];
     z += c.amplitude * std::cos(c.omega * t - k * (x * std::cos(c.heading) + y * std::sin(c.heading)) - c.phase);
   }
   return z;

@@ -1,6 +1,7 @@
 // Incident waves for the time-domain ship model (DESIGN.md, "Ship in the time domain"): regular
-// waves and irregular seas from a JONSWAP spectrum (DNV-RP-C205), as sums of deep-water components
-//   zeta(t, x, y) = sum_n a_n cos(omega_n t - k_n (x cos b + y sin b) - eps_n),  k_n = omega_n^2 / g.
+// waves and irregular seas from a JONSWAP spectrum (DNV-RP-C205), as sums of components
+//   zeta(t, x, y) = sum_n a_n cos(omega_n t - k_n (x cos b + y sin b) - eps_n),
+// k_n tanh(k_n h) = omega_n^2 / g (k_n = omega_n^2 / g in deep water, the default).
 #pragma once
 
 #include <cstdint>
@@ -52,12 +53,15 @@ class WaveField {
   // spreading, every (frequency, direction) bin is a component with its own frequency and phase.
   static WaveField jonswap(const JonswapSpec& spec, double g = 9.81);
 
+  // Water depth [m] for the dispersion relation (infinite: deep water), as the hull's database.
+  void set_depth(double depth);
   double elevation(double t, double x = 0, double y = 0) const;
   const std::vector<WaveComponent>& components() const { return components_; }
 
  private:
   std::vector<WaveComponent> components_;
   double g_ = 9.81;
+  std::vector<double> wavenumbers_;  // per component; empty: deep water
 };
 
 }  // namespace shipslosh::ship

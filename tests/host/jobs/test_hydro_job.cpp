@@ -73,6 +73,37 @@ TEST_CASE("the hydro job writes a BEMIO database", "[hydro][job]") {
   std::system(("rm -rf " + dir).c_str());
 }
 
+TEST_CASE("the hydro job in finite depth records the depth and keys its cache by it", "[hydro][job][depth]") {
+  const std::string dir = "/tmp/shipslosh_hydro_depth_" + std::to_string(getpid());
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  auto write_case = [&](const std::string& depth) {
+    std::ofstream(dir + "/case.yaml") << "job: hydro\nbody:\n  mesh: {generator: cylinder, radius: 1, draft: 0.5, "
+                                         "panels: [24, 3, 5], graded: true}\nenvironment: {depth: " << depth
+                                      << "}\nfrequencies: {min: 1, max: 3, count: 3}\nheadings: {min: 0, max: 0, count: 1}\n";
+  };
+  write_case("10");
+  const Result r = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  std::vector<hsize_t> shape;
+  std::vector<double> a10;
+  {
+    H5File f = open_file_read(dir + "/out/hydro.h5");
+    const auto h = read_dataset(f.get(), "/simulation_parameters/water_depth", shape);
+    CHECK(h == std::vector<double>{10.0});
+    a10 = read_dataset(f.get(), "/body1/hydro_coeffs/added_mass/all", shape);
+  }
+  // Another depth is another database (not the cached one), and a different answer at K h = 1.
+  write_case("1.0");
+  const Result again = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
+  CHECK(again.code == 0);
+  CHECK(again.out.find("is up to date") == std::string::npos);
+  H5File f = open_file_read(dir + "/out/hydro.h5");
+  const auto a1 = read_dataset(f.get(), "/body1/hydro_coeffs/added_mass/all", shape);
+  CHECK(std::abs(a1[(2 * 6 + 2) * 3] / a10[(2 * 6 + 2) * 3] - 1) > 0.05);
+  std::system(("rm -rf " + dir).c_str());
+}
+
 TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
   const std::string dir = "/tmp/shipslosh_hydro_bad_" + std::to_string(getpid());
   std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
@@ -86,9 +117,15 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1, divisions: 7}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
        ":3:", "body.mesh.divisions", "must be even"},
-      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: 30}\n"
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: 0.8}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
-       ":4:", "environment.depth", "only deep water"},
+       ":4:", "environment.depth", "must exceed the body's draft"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: shallow}\n"
+       "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
+       ":4:", "environment.depth", "expected 'infinite' or a positive depth"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: -5}\n"
+       "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
+       ":4:", "environment.depth", "expected 'infinite' or a positive depth"},
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 2, max: 1, count: 2}\n"
        "headings: {min: 0, max: 0, count: 1}\n",
        ":4:", "frequencies.max", "must not be below min"},

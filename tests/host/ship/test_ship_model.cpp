@@ -11,6 +11,7 @@
 #include <complex>
 #include <memory>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 using namespace shipslosh::ship;
@@ -297,4 +298,24 @@ TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates alon
   CHECK(std::abs(correlation - continuous) < 0.05);
   // Spreading needs bins, and bins need spreading.
   CHECK_THROWS_AS(cosine_power_spreading(0, 5), std::invalid_argument);
+}
+
+TEST_CASE("waves in finite depth are longer: the dispersion relation of the depth", "[ship][waves][depth]") {
+  // A 10 s wave in 20 m of water: k tanh(k h) = omega^2 / g gives L = (g T^2 / 2 pi) tanh(kh),
+  // shorter than deep water's 156.1 m.
+  const double g = 9.81, omega = 2 * M_PI / 10, h = 20;
+  WaveField deep = WaveField::regular(1.0, omega, 0.0, g), shallow = deep;
+  shallow.set_depth(h);
+  double k = omega * omega / g;
+  for (int it = 0; it < 200; ++it) k = omega * omega / (g * std::tanh(k * h));
+  const double length = 2 * M_PI / k, deep_length = 2 * M_PI * g / (omega * omega);
+  CHECK(std::abs(length / (deep_length * std::tanh(k * h)) - 1) < 1e-12);
+  for (double t : {0.0, 1.3, 4.1}) {
+    // One finite-depth wavelength downstream the shallow wave repeats; the deep one does not.
+    CHECK(std::abs(shallow.elevation(t, length) - shallow.elevation(t, 0)) < 1e-9);
+    CHECK(std::abs(deep.elevation(t, deep_length) - deep.elevation(t, 0)) < 1e-9);
+    CHECK(std::abs(deep.elevation(t, length) - deep.elevation(t, 0)) > 0.1);
+  }
+  shallow.set_depth(std::numeric_limits<double>::infinity());
+  CHECK(shallow.elevation(2.0, 37.0) == deep.elevation(2.0, 37.0));
 }
