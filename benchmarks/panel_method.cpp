@@ -1,6 +1,7 @@
 // Panel-method benchmark (issue 4's figures of merit): on floating hemispheres of 588, 2028 and
 // 3888 panels at ka = 1, the Rankine and wave parts' pair rates, the LU, and one whole frequency
-// (six modes, one heading) solved in its two y-halves and as one system. The direct wave part
+// (six modes, one heading) solved by symmetry (LU or GMRES), as one system (LU or GMRES), and by
+// symmetry in water three radii deep. The direct wave part
 // and the random-matrix LU are skipped at 3888 panels (minutes). `bench_panel_method [out.json]`.
 #include "host/jobs/bench_job.hpp"
 #include "kernels/common/types.hpp"

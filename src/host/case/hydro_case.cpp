@@ -117,10 +117,11 @@ HydroCase load_hydro_case(const std::string& path, const std::vector<std::string
       solver.fail("irregular_frequency_lid", e.what());
     }
   }
-  if (solver.text("linear_solver", std::string("lu"), {"lu", "gmres"}) == "gmres")
+  c.linear_solver = solver.text("linear_solver", std::string("auto"), {"auto", "lu", "gmres"});
+  if (c.linear_solver != "lu")
     c.gmres_tolerance = solver.real("gmres_tolerance", Range::open(0, 1e-2), 1e-10);
   else if (solver.has("gmres_tolerance"))
-    solver.fail("gmres_tolerance", "applies to solver.linear_solver: gmres only");
+    solver.fail("gmres_tolerance", "applies to solver.linear_solver: gmres or auto only");
   solver.finish();
   Section out = root.section("output");
   c.roll_damping = out.real("roll_damping", Range::closed(0, 1), 0.0);

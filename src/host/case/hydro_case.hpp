@@ -27,7 +27,8 @@ struct HydroCase {
   double roll_damping = 0;                   // fraction of critical, for the RAOs
   double irf_duration = 0;                   // [s]; 0: 20 periods of the lowest frequency
   bool irregular_frequency_lid = false;      // remove irregular frequencies with an interior lid
-  double gmres_tolerance = 0;                // > 0: GMRES on the device to this residual, not LU
+  std::string linear_solver = "auto";        // lu, gmres, or auto (GMRES for large systems)
+  double gmres_tolerance = 0;                // GMRES's residual (gmres and auto)
   std::string yaml;                          // the effective case
 };
 

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -199,10 +198,10 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     panel::build_parity_system_matrices(m, nb, images, c, device_lhs.back(), device_source.back());
   }
   // The potential of class c for its projected normal velocity v: L^-1 (-S v), by the host LU
-  // (the class's matrices copied over once) or by GMRES with them left on the device.
-  std::function<Cmat(int, const Cmat&)> solve_class;
-  std::vector<Eigen::PartialPivLU<Cmat>> lu;
-  std::vector<Cmat> source;
+  // (the class's matrices copied over once, on first use) or by GMRES with them left on the
+  // device.
+  std::vector<std::optional<Eigen::PartialPivLU<Cmat>>> lu(static_cast<std::size_t>(images));
+  std::vector<Cmat> source(static_cast<std::size_t>(images));
   last_gmres_iterations_ = 0;
   auto to_host = [](const panel::ComplexMatrix<MemSpace>& a) {
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
@@ -211,35 +210,44 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       for (std::size_t j = 0; j < h.extent(1); ++j) out(i, j) = {h(i, j).real(), h(i, j).imag()};
     return out;
   };
-  if (gmres_tolerance_ > 0) {
-    solve_class = [&](int c, const Cmat& v) -> Cmat {
-      Cmat out(size, v.cols());
-      panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size), x("panel::gmres_x", size);
-      auto in_host = Kokkos::create_mirror_view(in);
-      auto x_host = Kokkos::create_mirror_view(x);
-      for (int col = 0; col < v.cols(); ++col) {
-        for (int i = 0; i < width; ++i) in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
-        Kokkos::deep_copy(in, in_host);
-        panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
-        Kokkos::deep_copy(x, panel::Cplx(0, 0));
-        const panel::GmresReport report = panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, 2000);
-        if (!report.converged)
-          throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
-                                   std::to_string(report.relative_residual) + " after " +
-                                   std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
-        last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
-        Kokkos::deep_copy(x_host, x);
-        for (int i = 0; i < size; ++i) out(i, col) = {x_host(i).real(), x_host(i).imag()};
-      }
-      return out;
-    };
-  } else {
-    for (int c = 0; c < images; ++c) {
-      lu.emplace_back(to_host(device_lhs[std::size_t(c)]));
-      source.push_back(to_host(device_source[std::size_t(c)]));
+  auto solve_by_lu = [&](int c, const Cmat& v) -> Cmat {
+    const std::size_t k = std::size_t(c);
+    if (!lu[k]) {
+      lu[k].emplace(to_host(device_lhs[k]));
+      source[k] = to_host(device_source[k]);
     }
-    solve_class = [&](int c, const Cmat& v) -> Cmat { return lu[std::size_t(c)].solve(-source[std::size_t(c)] * v); };
-  }
+    return lu[k]->solve(-source[k] * v);
+  };
+  // With the fallback, a class whose GMRES stalls (300 iterations) is solved by the LU instead.
+  const int gmres_limit = gmres_fallback_ ? 300 : 2000;
+  auto solve_class = [&](int c, const Cmat& v) -> Cmat {
+    if (gmres_tolerance_ <= 0) return solve_by_lu(c, v);
+    Cmat out(size, v.cols());
+    panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size), x("panel::gmres_x", size);
+    auto in_host = Kokkos::create_mirror_view(in);
+    auto x_host = Kokkos::create_mirror_view(x);
+    for (int col = 0; col < v.cols(); ++col) {
+      for (int i = 0; i < width; ++i) in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
+      Kokkos::deep_copy(in, in_host);
+      panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
+      Kokkos::deep_copy(x, panel::Cplx(0, 0));
+      const panel::GmresReport report =
+          panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, gmres_limit);
+      if (!report.converged) {
+        if (gmres_fallback_) {
+          ++lu_fallbacks_;
+          return solve_by_lu(c, v);
+        }
+        throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
+                                 std::to_string(report.relative_residual) + " after " +
+                                 std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
+      }
+      last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
+      Kokkos::deep_copy(x_host, x);
+      for (int i = 0; i < size; ++i) out(i, col) = {x_host(i).real(), x_host(i).imag()};
+    }
+    return out;
+  };
   // phi on the body for a normal velocity v there: v projected on each parity class, the class's
   // potential spread back over the images with their signs (one class of all panels without
   // symmetry).

@@ -79,15 +79,25 @@ class FrequencySolver {
   int lid_panels() const { return panels_.count() - body_panels_; }
   // Solve each system by GMRES with the matrix on the device (to |r| <= tolerance |b|) instead of
   // the host LU; 0 restores the LU. Reports the largest iteration count of the last solve().
-  void use_gmres(double tolerance) { gmres_tolerance_ = tolerance; }
+  void use_gmres(double tolerance) { gmres_tolerance_ = tolerance, gmres_fallback_ = false; }
+  // GMRES for systems of at least `min_unknowns` (where it is several times the LU's speed: the
+  // LU grows as N^3, GMRES's dozens of iterations as N^2), the LU for smaller ones and for any
+  // system GMRES does not converge on within 300 iterations (then counted in lu_fallbacks()).
+  void use_gmres_when_large(double tolerance, int min_unknowns = 256) {
+    gmres_tolerance_ = system_size() >= min_unknowns ? tolerance : 0, gmres_fallback_ = true;
+  }
+  bool uses_gmres() const { return gmres_tolerance_ > 0; }
   int last_gmres_iterations() const { return last_gmres_iterations_; }
+  int lu_fallbacks() const { return lu_fallbacks_; }
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
   int system_size() const { return images_ > 1 ? body_panels_ / images_ : panels_.count(); }
 
  private:
   int body_panels_ = 0;
   double gmres_tolerance_ = 0;
+  bool gmres_fallback_ = false;
   mutable int last_gmres_iterations_ = 0;
+  mutable int lu_fallbacks_ = 0;
   int images_ = 1;  // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
   double depth_ = deep_water;
   double height_ = 0;  // the body's vertical extent (its draft)

@@ -183,6 +183,11 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   iterative.use_gmres(1e-10);
   b.frequency_gmres_seconds = timed([&] { iterative.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   b.gmres_iterations = iterative.last_gmres_iterations();
+  hydro::FrequencySolver symmetric_iterative(hull);
+  symmetric_iterative.use_gmres(1e-10);
+  b.frequency_symmetric_gmres_seconds = timed([&] { symmetric_iterative.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  const hydro::FrequencySolver finite_depth(hull, false, true, 3.0);
+  b.frequency_depth_seconds = timed([&] { finite_depth.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   return b;
 }
 
@@ -262,12 +267,13 @@ std::string to_table(const BenchReport& r) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
                   "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
-                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole, %.3f s whole by GMRES (%d iterations)%s\n",
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole, %.3f s whole by GMRES (%d iterations), "
+                  "%.3f s by symmetry and GMRES, %.3f s by symmetry in depth 3 R%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
                   pairs / p.free_surface_seconds, p.direct_wave_seconds,
                   p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds, p.frequency_seconds,
                   p.frequency_whole_seconds, p.frequency_gmres_seconds, p.gmres_iterations,
-                  p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
+                  p.frequency_symmetric_gmres_seconds, p.frequency_depth_seconds, p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
     s << line;
   }
   return s.str();
@@ -302,7 +308,8 @@ std::string to_json(const BenchReport& r) {
       << ", \"frequency_seconds\": " << p.frequency_seconds
       << ", \"frequency_whole_seconds\": " << p.frequency_whole_seconds
       << ", \"frequency_gmres_seconds\": " << p.frequency_gmres_seconds << ", \"gmres_iterations\": " << p.gmres_iterations
-      << "}";
+      << ", \"frequency_symmetric_gmres_seconds\": " << p.frequency_symmetric_gmres_seconds
+      << ", \"frequency_depth_seconds\": " << p.frequency_depth_seconds << "}";
   }
   s << "]\n}\n";
   return s.str();

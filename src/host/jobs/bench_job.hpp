@@ -47,6 +47,8 @@ struct PanelBenchmark {
   double frequency_whole_seconds = 0;  // the same solved as one system (symmetry not used)
   double frequency_gmres_seconds = 0;  // one system, by GMRES on the device (residual 1e-10)
   int gmres_iterations = 0;            // the most any right-hand side needed
+  double frequency_symmetric_gmres_seconds = 0;  // by symmetry, each system by GMRES
+  double frequency_depth_seconds = 0;            // by symmetry (LU), in water 3 radii deep
 };
 
 // The panel method on a floating hemisphere of 3 m^2 panels (cubed layout) at ka = 1; the direct

@@ -109,7 +109,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
   // The Rankine-image part, once for all frequencies.
   hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid, true, c.depth);
-  solver.use_gmres(c.gmres_tolerance);
+  if (c.linear_solver == "gmres") solver.use_gmres(c.gmres_tolerance);
+  if (c.linear_solver == "auto") solver.use_gmres_when_large(c.gmres_tolerance);
   for (std::size_t f = 0; f < nf; ++f) {
     const double w = c.frequencies[f];
     const hydro::FrequencyResult r = solver.solve(w, c.headings, rho, g);
@@ -161,6 +162,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       io::write_string_attribute(root.get(), "cache_key", key);
       io::write_real_attribute(root.get(), "irregular_frequency_lid_panels", solver.lid_panels());
       io::write_real_attribute(root.get(), "unknowns_per_system", solver.system_size());
+      io::write_string_attribute(root.get(), "linear_solver", solver.uses_gmres() ? "gmres" : "lu");
+      io::write_real_attribute(root.get(), "lu_fallbacks", solver.lu_fallbacks());
       io::write_string_attribute(root.get(), "convention",
                                  "BEMIO: excitation for e^{+i omega t}; A/rho, B/(rho omega), X/(rho g), C/(rho g), K/rho");
     }

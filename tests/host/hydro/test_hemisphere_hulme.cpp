@@ -265,4 +265,17 @@ TEST_CASE("GMRES with the matrix on the device gives the LU's answer", "[hydro][
     CHECK(db < 1e-8);
     CHECK(dx < 1e-8);
   }
+  // The job's default (`auto`): GMRES only for large systems, and the LU for a system GMRES does
+  // not solve. A residual of 1e-300 cannot be reached: every class falls back, with the LU's answer.
+  const auto mesh = mesh::cubed_hemisphere(1, 10);
+  hydro::FrequencySolver small(mesh), stalled(mesh);
+  small.use_gmres_when_large(1e-10);
+  CHECK_FALSE(small.uses_gmres());  // 75 unknowns per system
+  stalled.use_gmres_when_large(1e-300, 1);
+  REQUIRE(stalled.uses_gmres());
+  const double omega = std::sqrt(1.0 * g);
+  const auto x = hydro::FrequencySolver(mesh).solve(omega, {0.4}, rho, g), y = stalled.solve(omega, {0.4}, rho, g);
+  CHECK(stalled.lu_fallbacks() > 0);
+  CHECK((x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() == 0);
+  CHECK((x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() == 0);
 }

@@ -133,8 +133,8 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
        "headings: {min: 0, max: 0, count: 1}\nsolver: {linear_solver: cg}\n",
        ":6:", "solver.linear_solver", "not one of"},
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: 2, count: 2}\n"
-       "headings: {min: 0, max: 0, count: 1}\nsolver: {gmres_tolerance: 1e-8}\n",
-       ":6:", "solver.gmres_tolerance", "linear_solver: gmres only"},
+       "headings: {min: 0, max: 0, count: 1}\nsolver: {linear_solver: lu, gmres_tolerance: 1e-8}\n",
+       ":6:", "solver.gmres_tolerance", "linear_solver: gmres or auto only"},
   };
   int n = 0;
   for (const auto& b : table) {
