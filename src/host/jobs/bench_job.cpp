@@ -105,7 +105,7 @@ PeerComparison compare_with_peer() {
   const slosh::GridShape grid{1, 1, 100, 60, 0.1, l, 0.6};
   slosh::PressureSolverSettings pressure;
   slosh::TimeStepSettings stepping;
-  stepping.max_dt = 0.005;  // as cases/tank/sway_2d.yaml
+  stepping.max_dt = 0.01;  // as cases/tank/sway_2d.yaml
   slosh::SloshSolver<ExecSpace> solver(grid, {1000, 0}, pressure, stepping);
   auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
     out.assign(1, slosh::TankKinematics{});

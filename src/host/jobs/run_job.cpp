@@ -772,13 +772,13 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
         r.tank_dynamic.setZero();
       }
       for (auto& grp : groups) {
-        // The last sub-step's loads with the kinematics they were computed for (its midpoint), not
+        // The last sub-step's loads with the kinematics they were computed for (its start), not
         // extrapolated to the step's end: the sloshing core's extrapolation (second order for a
         // tank under prescribed motion) puts the rigid-body part half a sub-step ahead, and fed back
         // through the ship that lead is a derivative feedback that diverges once the liquid is about
         // a third of the ship's mass (measured: surge of a beam-sea ship with 3.2 x its dry mass).
         const auto loads = grp.solver->substep_loads();
-        const double t_loads = t1 - 0.5 * grp.solver->last_step().dt;
+        const double t_loads = t1 - grp.solver->last_step().dt;
         for (std::size_t b = 0; b < grp.run.size(); ++b) {
           ShipRun& r = runs[grp.run[b]];
           const MotionSample m = prediction[grp.run[b]].at(t_loads);

@@ -226,14 +226,19 @@ template <class Space>
 StepStatistics SloshSolver<Space>::step(Real dt) {
   ProfilingRegion region("slosh::step");
   classify_cells<Space>(shape_, fields_);
-  predict_velocity<Space>(shape_, fields_, fluid_, dt);
+  // The velocity lives half a step from the surface (advance()): it moves from t_{n-1/2} to
+  // t_{n+1/2}, the mean of the last sub-step and this one, which keeps the leapfrog second
+  // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
+  // 1.37 % with dt, 0.63 % with the mean).
+  const Real dt_velocity = dt_step_ > 0 ? Real(0.5) * (dt_step_ + dt) : dt;
+  predict_velocity<Space>(shape_, fields_, fluid_, dt_velocity);
   assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars);
-  warm_start_potential<Space>(shape_, fields_, dt / fluid_.density);
+  warm_start_potential<Space>(shape_, fields_, dt_velocity / fluid_.density);
   const PressureSolveResult solve =
-      solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt,
+      solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
                                pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
                                                                                       : nullptr);
-  project_velocity<Space>(shape_, fields_, fluid_, dt);
+  project_velocity<Space>(shape_, fields_, fluid_, dt_velocity);
   // Loads of this sub-step: its pressure on the surface geometry it was solved on.
   Kokkos::deep_copy(load_prev_, load_step_);
   compute_loads<Space>(shape_, fields_, fluid_, load_step_);
@@ -276,7 +281,7 @@ template <class Space>
 StepStatistics SloshSolver<Space>::step_at(Real t, const KinematicsAt& kinematics) {
   const Real dt = stable_dt();
   std::vector<TankKinematics> kin(shape_.nb);
-  kinematics(t + 0.5 * dt, kin);
+  kinematics(t, kin);  // at the surface's time, as advance() does
   upload_kinematics(kin);
   time_ = t;
   const StepStatistics s = step(dt);
@@ -299,7 +304,12 @@ void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kine
     } else if (remaining < 2 * dt) {
       dt = 0.5 * remaining;  // two even sub-steps rather than one full and one sliver
     }
-    kinematics(t + done + 0.5 * dt, kin);
+    // The body force at the start of the sub-step, the time of the surface the pressure is solved
+    // on: the step is then a leapfrog (velocity half a step from the surface, u^{n+1/2} =
+    // u^{n-1/2} + dt (f(t_n) - grad p(eta_n))/rho, eta_{n+1} = eta_n + dt u^{n+1/2}), second order
+    // in time. At the midpoint the forcing led the surface by dt/2, a first-order phase error
+    // (forced sway at 100x60: 1.45 % at dt = 5 ms, 0.74 % now, independent of dt to 10 ms).
+    kinematics(t + done, kin);
     upload_kinematics(kin);
     time_ = t + done;
     step(dt);

@@ -82,7 +82,7 @@ template <class Space>
 class SloshSolver {
  public:
   using memory_space = typename Space::memory_space;
-  // Kinematics of every tank at time t (the host evaluates them at each sub-step's midpoint).
+  // Kinematics of every tank at time t (evaluated at each sub-step's start, see advance()).
   using KinematicsAt = std::function<void(Real t, std::vector<TankKinematics>& out)>;
 
   SloshSolver(const GridShape& shape, const FluidParameters& fluid,
@@ -127,7 +127,7 @@ class SloshSolver {
 
   // One sub-step of length dt with the kinematics already on the device (public for tests).
   StepStatistics step(Real dt);
-  // One sub-step of the stable length from time t, kinematics evaluated at its midpoint.
+  // One sub-step of the stable length from time t, kinematics evaluated at its start (advance()).
   StepStatistics step_at(Real t, const KinematicsAt& kinematics);
   void upload_kinematics(const std::vector<TankKinematics>& kin);
   // Largest stable dt for the current velocity field and kinematics; also detects NaN.

@@ -413,7 +413,10 @@ TEST_CASE("cargo three times the dry mass: bounded and converged as the coupling
   // inertia on the ship's side keeps the exchange stable (without it, or with the sloshing core's
   // loads extrapolated to the step's end, this case diverges within a minute of ship time). With
   // one coupling iteration the exchange is implicit: halving the step moves the amplitudes by
-  // less than 1 % (measured 0.5 %); the explicit exchange (one pass) is first order, 2.6 % away.
+  // less than 1 % (measured 0.37 %, 0.03 %, 0.06 % in sway, heave, roll). The explicit exchange
+  // (one pass) was 2.6 % away while the tanks took their body force at each sub-step's midpoint;
+  // at its start (the leapfrog, kernels/slosh/solver.cpp) a tank that needs one sub-step per
+  // coupling step sees only the state at t_n, and one pass gives the two passes' answer (0.00 %).
   auto run = [&](const std::string& name, double dt, int iterations) {
     char yaml[1024];
     std::snprintf(yaml, sizeof yaml, R"(ship: {hydro_case: hull.yaml}
