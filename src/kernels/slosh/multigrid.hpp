@@ -108,6 +108,33 @@ void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int co
       });
 }
 
+// The coarsest level's whole smoothing, `pairs` red-black pairs in the order (0, 1) and then
+// `pairs` in (1, 0), in one launch with a thread per tank: the level has a few cells, and its
+// 4 x pairs launches of smooth_colour cost more than their work. Cells of one colour do not
+// depend on each other, so the serial order gives smooth_colour's result exactly.
+template <class Space>
+void smooth_coarsest(const MultigridLevel<typename Space::memory_space>& L, int pairs) {
+  const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b;
+  const auto liquid = L.liquid;
+  const GridShape g = L.shape;
+  Kokkos::parallel_for(
+      "slosh::multigrid::smooth_coarsest", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(const int b) {
+        for (int half = 0; half < 4 * pairs; ++half) {
+          // Colours 0, 1 for the first 2 pairs half-sweeps, then 1, 0.
+          const int colour = half < 2 * pairs ? (half & 1) : 1 - (half & 1);
+          for (int i = 1; i <= g.nx; ++i)
+            for (int j = 1; j <= g.ny; ++j)
+              for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= g.nz; k += 2) {
+                if (!liquid(b, i, j, k)) continue;
+                const Real off = lx(b, i, j, k) * x(b, i + 1, j, k) + lx(b, i - 1, j, k) * x(b, i - 1, j, k) +
+                                 ly(b, i, j, k) * x(b, i, j + 1, k) + ly(b, i, j - 1, k) * x(b, i, j - 1, k) +
+                                 lz(b, i, j, k) * x(b, i, j, k + 1) + lz(b, i, j, k - 1) * x(b, i, j, k - 1);
+                x(b, i, j, k) = (rhs(b, i, j, k) + off) / d(b, i, j, k);
+              }
+        }
+      });
+}
+
 template <class Space>
 void residual(const MultigridLevel<typename Space::memory_space>& L) {
   const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b, r = L.r;
@@ -251,6 +278,12 @@ class MultigridPreconditioner {
   void cycle(int l) {
     const MultigridLevel<Mem>& L = levels_[l];
     const bool coarsest = l + 1 == int(levels_.size());
+    // A small coarsest level in one launch (a level that could not coarsen further but is still
+    // large keeps the parallel half-sweeps).
+    if (coarsest && L.shape.cells_per_tank() <= 4096) {
+      mg::smooth_coarsest<Space>(L, settings_.coarsest_sweeps);
+      return;
+    }
     const int sweeps = coarsest ? settings_.coarsest_sweeps : settings_.smoothing_sweeps;
     for (int s = 0; s < sweeps; ++s) {
       mg::smooth_colour<Space>(L, 0);
