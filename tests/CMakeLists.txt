@@ -29,7 +29,8 @@ shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp)
 shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp
   kernels/panel/test_sphere_added_mass.cpp kernels/panel/test_green_wave_range.cpp
-  kernels/panel/test_finite_depth_green.cpp host/hydro/test_finite_depth_cylinder.cpp)
+  kernels/panel/test_finite_depth_green.cpp host/hydro/test_finite_depth_cylinder.cpp
+  host/hydro/test_field_potential.cpp)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
   kernels/slosh/test_symmetry.cpp)

@@ -125,6 +125,12 @@ HydroCase load_hydro_case(const std::string& path, const std::vector<std::string
   solver.finish();
   Section out = root.section("output");
   c.roll_damping = out.real("roll_damping", Range::closed(0, 1), 0.0);
+  // Points in the fluid where the hydro.h5 gets the wave field (z = 0: the free-surface elevation).
+  const double lowest = std::isfinite(c.depth) ? -c.depth : -1e300;
+  for (Section& p : out.list("field_points")) {
+    c.field_points.push_back({p.real("x", Range()), p.real("y", Range()), p.real("z", Range::closed(lowest, 0), 0.0)});
+    p.finish();
+  }
   c.irf_duration = out.real("irf_duration", Range::non_negative(), 0.0);
   out.finish();
   root.finish();

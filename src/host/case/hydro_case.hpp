@@ -26,6 +26,7 @@ struct HydroCase {
   std::vector<double> headings;              // [rad]
   double roll_damping = 0;                   // fraction of critical, for the RAOs
   double irf_duration = 0;                   // [s]; 0: 20 periods of the lowest frequency
+  std::vector<std::array<double, 3>> field_points;  // [m], in the fluid: the wave field there
   bool irregular_frequency_lid = false;      // remove irregular frequencies with an interior lid
   std::string linear_solver = "auto";        // lu, gmres, or auto (GMRES for large systems)
   double gmres_tolerance = 0;                // GMRES's residual (gmres and auto)

@@ -294,7 +294,10 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   ExcitationResult& e = result.excitation;
   e.headings = headings;
   const std::complex<double> pressure_factor = I * omega * rho;  // p = i omega rho phi
-  for (double beta : headings) {
+  const int nh = int(headings.size());
+  Cmat phid_all(nb, nh), dphi0_all(nb, nh);
+  for (int h = 0; h < nh; ++h) {
+    const double beta = headings[std::size_t(h)];
     Eigen::VectorXcd phi0(nb), dphi0(nb);
     for (int i = 0; i < nb; ++i) {
       const auto& c = centroid_[std::size_t(i)];
@@ -310,6 +313,8 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
     const Cvec phid = potential(-dphi0);  // dphi_D/dn = -dphi0/dn
+    phid_all.col(h) = phid;
+    dphi0_all.col(h) = dphi0;
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
     for (int k = 0; k < 6; ++k) {
       std::complex<double> a = 0, b = 0, h = 0;
@@ -329,6 +334,42 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     e.diffraction.push_back(diff);
     e.total.push_back(fk + diff);
     e.haskind.push_back(hk);
+  }
+  if (!field_points_.empty()) {
+    // phi(x) = (D phi - S dphi/dn) / (4 pi) at each point, from the body's panels.
+    const int np = int(field_points_.size());
+    Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace> points("panel::field_points", np);
+    auto host_points = Kokkos::create_mirror_view(points);
+    for (int p = 0; p < np; ++p)
+      for (int c = 0; c < 3; ++c) host_points(p, c) = field_points_[std::size_t(p)][std::size_t(c)];
+    Kokkos::deep_copy(points, host_points);
+    panel::ComplexMatrices<MemSpace> f{panel::DenseMatrix<MemSpace>("panel::field_S_re", np, nb),
+                                       panel::DenseMatrix<MemSpace>("panel::field_S_im", np, nb),
+                                       panel::DenseMatrix<MemSpace>("panel::field_D_re", np, nb),
+                                       panel::DenseMatrix<MemSpace>("panel::field_D_im", np, nb)};
+    panel::assemble_field_matrices(panels_, points, K, fd, wave_green_table(), nb, f);
+    auto pull = [&](const panel::DenseMatrix<MemSpace>& re, const panel::DenseMatrix<MemSpace>& im) {
+      auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), re);
+      auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), im);
+      Cmat out(np, nb);
+      for (int p = 0; p < np; ++p)
+        for (int j = 0; j < nb; ++j) out(p, j) = {hr(p, j), hi(p, j)};
+      return out;
+    };
+    const Cmat Sx = pull(f.s_re, f.s_im), Dx = pull(f.d_re, f.d_im);
+    const double inv4pi = 1 / (4 * M_PI);
+    result.field_radiation = inv4pi * (Dx * phi - Sx * modes_.cast<std::complex<double>>());
+    result.field_wave = inv4pi * (Dx * phid_all + Sx * dphi0_all);
+    for (int p = 0; p < np; ++p) {
+      const auto& x = field_points_[std::size_t(p)];
+      double Z, dZ;
+      vertical(x[2], Z, dZ);
+      for (int h = 0; h < nh; ++h) {
+        const double beta = headings[std::size_t(h)];
+        result.field_wave(p, h) +=
+            Z * (-(I * g / omega) * std::exp(I * k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
+      }
+    }
   }
   return result;
 }

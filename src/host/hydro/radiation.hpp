@@ -44,6 +44,11 @@ struct ExcitationResult {
 struct FrequencyResult {
   RadiationResult radiation;
   ExcitationResult excitation;
+  // Potentials at the solver's field points (FrequencySolver::set_field_points), complex
+  // amplitudes of e^{-i omega t}: radiation per unit velocity of each mode (points x 6), and the
+  // incident plus diffracted wave per unit incident amplitude (points x headings). On z = 0 the
+  // free-surface elevation is (i omega / g) phi, the pressure anywhere i omega rho phi.
+  Eigen::MatrixXcd field_radiation, field_wave;
 };
 
 // The panel method for one mesh: the frequency-independent Rankine-image matrices are assembled
@@ -77,6 +82,11 @@ class FrequencySolver {
   FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
   int panels() const { return body_panels_; }
   int lid_panels() const { return panels_.count() - body_panels_; }
+  // Points in the fluid (z <= 0, off the body) where solve() also gives the potentials, by the
+  // representation phi(x) = (int phi dG/dn dS - int G dphi/dn dS) / (4 pi) of the direct solution:
+  // the field consistent with the forces (a source distribution solved on the same panels is
+  // about 1 % off on this mesh family, REFERENCES.md section 2).
+  void set_field_points(const std::vector<std::array<double, 3>>& points) { field_points_ = points; }
   // Solve each system by GMRES with the matrix on the device (to |r| <= tolerance |b|) instead of
   // the host LU; 0 restores the LU. Reports the largest iteration count of the last solve().
   void use_gmres(double tolerance) { gmres_tolerance_ = tolerance, gmres_fallback_ = false; }
@@ -108,6 +118,7 @@ class FrequencySolver {
   Eigen::MatrixXd modes_;                      // generalised normals, one row per panel
   std::vector<double> area_;
   std::vector<std::array<double, 3>> centroid_, normal_;
+  std::vector<std::array<double, 3>> field_points_;
 };
 
 // One frequency of a mesh (a FrequencySolver used once).

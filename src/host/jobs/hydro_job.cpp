@@ -32,6 +32,13 @@ std::string cache_key(const config::HydroCase& c) {
   mix(c.headings.data(), c.headings.size() * sizeof(double));
   const double params[3] = {c.density, c.gravity, std::isfinite(c.depth) ? c.depth : -1.0};
   mix(params, sizeof params);
+  // Everything else the file holds depends on: the mass properties (restoring, RAOs), the RAOs'
+  // roll damping, the impulse response's length, the field points.
+  const double body[9] = {c.mass, c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2],
+                          c.radii_of_gyration[0], c.radii_of_gyration[1], c.radii_of_gyration[2], c.roll_damping,
+                          c.irf_duration};
+  mix(body, sizeof body);
+  for (const auto& x : c.field_points) mix(x.data(), 3 * sizeof(double));
   std::ostringstream s;
   // The revision of the panel method: a database written by an older one is computed again
   // (2: the tabulated wave part and the warped quads' centroid, 2026-12-15).
@@ -109,6 +116,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
   // The Rankine-image part, once for all frequencies.
   hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid, true, c.depth);
+  solver.set_field_points(c.field_points);
+  std::vector<Eigen::MatrixXcd> field_radiation(nf), field_wave(nf);
   if (c.linear_solver == "gmres") solver.use_gmres(c.gmres_tolerance);
   if (c.linear_solver == "auto") solver.use_gmres_when_large(c.gmres_tolerance);
   for (std::size_t f = 0; f < nf; ++f) {
@@ -119,6 +128,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
     X[f] = r.excitation.total;
     FK[f] = r.excitation.froude_krylov;
     SC[f] = r.excitation.diffraction;
+    field_radiation[f] = r.field_radiation;
+    field_wave[f] = r.field_wave;
     // RAO = [-w^2 (M + A) - i w (B + B_roll) + C]^-1 X  (e^{-i omega t}); the roll damping is a
     // fraction of the critical value with this frequency's added inertia.
     Eigen::Matrix<double, 6, 6> Bv = Eigen::Matrix<double, 6, 6>::Zero();
@@ -237,6 +248,33 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
     write_complex(b + "/hydro_coeffs/excitation/scattering", SC, 1 / (rho * g), true, "m^2, m^3",
                   "Scattering (diffraction) force / (rho g)");
     write_complex(b + "/rao", RAO, 1, true, "m/m, rad/m", "Response amplitude operator (shipslosh)");
+    if (!c.field_points.empty()) {
+      // The dynamic pressure p = i omega rho phi over rho g (on z = 0 the elevation), e^{+i omega t}
+      // like the excitation: per unit velocity of each mode, and per unit incident amplitude.
+      const std::size_t np = c.field_points.size();
+      std::vector<double> xyz;
+      for (const auto& x : c.field_points) xyz.insert(xyz.end(), x.begin(), x.end());
+      const std::string fb = b + "/shipslosh_field";
+      io::write_dataset(id, fb + "/points", {np, 3}, xyz.data(), "m", "Field points (output.field_points)");
+      auto write_field = [&](const std::string& name, const std::vector<Eigen::MatrixXcd>& v, std::size_t columns,
+                             const std::string& units, const std::string& what) {
+        std::vector<double> re(columns * np * nf), im(re.size());
+        for (std::size_t m = 0; m < columns; ++m)
+          for (std::size_t p = 0; p < np; ++p)
+            for (std::size_t f = 0; f < nf; ++f) {
+              const std::complex<double> z =
+                  std::conj(std::complex<double>(0, c.frequencies[f] / g) * v[f](Eigen::Index(p), Eigen::Index(m)));
+              re[(m * np + p) * nf + f] = z.real();
+              im[(m * np + p) * nf + f] = z.imag();
+            }
+        io::write_dataset(id, fb + "/" + name + "/re", {columns, np, nf}, re.data(), units, what + ", real part");
+        io::write_dataset(id, fb + "/" + name + "/im", {columns, np, nf}, im.data(), units, what + ", imaginary part");
+      };
+      write_field("radiation", field_radiation, 6, "m/(m/s), m/(rad/s)",
+                  "Dynamic pressure / (rho g) per unit velocity of each mode (on z = 0 the elevation)");
+      write_field("wave", field_wave, nh, "m/m",
+                  "Dynamic pressure / (rho g) of the incident and diffracted wave per unit amplitude (on z = 0 the elevation)");
+    }
   }
   std::filesystem::rename(tmp, summary.result_file);
   return summary;

@@ -203,6 +203,45 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
       });
 }
 
+// The same Green function from the body's panels j < body_panels at field points in the fluid
+// (z <= 0, off the body): S(p, j) = int_j G(x_p, xi) dS, D(p, j) = int_j dG/dn_xi dS, for the
+// representation phi(x) = (D phi - S dphi/dn) / (4 pi) of the potential there. The wave part is
+// integrated by the near-field rule within 3 panel sizes of the point (the free-surface points
+// next to the waterline), by the centroid rule beyond.
+template <class Space>
+void assemble_field(const PanelSet<typename Space::memory_space>& panels,
+                    const Kokkos::View<Real* [3], Kokkos::LayoutRight, typename Space::memory_space>& points, Real K,
+                    const FiniteDepth fd, const WaveTable<typename Space::memory_space>& wave_table, int body_panels,
+                    const ComplexMatrices<typename Space::memory_space>& out) {
+  const auto cen = panels.centroid, nor = panels.normal;
+  const auto area = panels.area, size = panels.size;
+  const auto vert = panels.vertices;
+  const auto table = wave_table;
+  const auto at = points;
+  const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
+  const int np = int(points.extent(0));
+  Kokkos::parallel_for(
+      "panel::field::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {np, body_panels}),
+      KOKKOS_LAMBDA(int p, int j) {
+        const Vec3 x{at(p, 0), at(p, 1), at(p, 2)};
+        const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)}, cj{cen(j, 0), cen(j, 1), cen(j, 2)};
+        Real s0, d0, s1, d1;
+        rankine_and_image(x, vert, j, nj, false, s0, d0, s1, d1);
+        Real s2 = 0, d2 = 0;
+        if (fd.active()) bottom_image(x, vert, j, nj, fd.depth, s2, d2);
+        WaveSourceDipole g = wave_over_panel(x, vert, j, cj, nj, area(j), size(j), K, table);
+        if (fd.active()) {
+          const WaveSourceDipole c = depth_point(x, cj, nj, fd);
+          g.source = g.source + Complex{area(j) * c.source.re, area(j) * c.source.im};
+          g.dipole = g.dipole + Complex{area(j) * c.dipole.re, area(j) * c.dipole.im};
+        }
+        sr(p, j) = s0 + s1 + s2 + g.source.re;
+        si(p, j) = g.source.im;
+        dr(p, j) = d0 + d1 + d2 + g.dipole.re;
+        di(p, j) = g.dipole.im;
+      });
+}
+
 // The infinite-frequency limit: phi = 0 on z = 0, G = 1/r - 1/r1 (Rankine minus image), real;
 // in finite depth (fd its infinite-frequency parameters) plus 1/r2 and the smooth correction.
 template <class Space>

@@ -21,6 +21,13 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, co
   assemble_free_surface<ExecSpace>(panels, K, fd, wave_table, rankine_image_s, rankine_image_d, out, first_lid, rows);
 }
 
+void assemble_field_matrices(const PanelSet<MemSpace>& panels,
+                             const Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace>& points, Real K,
+                             const FiniteDepth& fd, const WaveTable<MemSpace>& wave_table, int body_panels,
+                             const ComplexMatrices<MemSpace>& out) {
+  assemble_field<ExecSpace>(panels, points, K, fd, wave_table, body_panels, out);
+}
+
 void build_wave_table_grids(WaveTable<MemSpace>& table) { build_wave_table<ExecSpace>(table); }
 
 void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images, int parity_class,

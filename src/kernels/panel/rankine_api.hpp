@@ -26,6 +26,13 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, co
                                     const DenseMatrix<MemSpace>& rankine_image_d,
                                     const ComplexMatrices<MemSpace>& out, int first_lid, int rows);
 
+// The Green function's source and dipole integrals over the first `body_panels` panels at field
+// points (kernels/panel/free_surface_green.hpp, assemble_field); out is points x body_panels.
+void assemble_field_matrices(const PanelSet<MemSpace>& panels,
+                             const Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace>& points, Real K,
+                             const FiniteDepth& fd, const WaveTable<MemSpace>& wave_table, int body_panels,
+                             const ComplexMatrices<MemSpace>& out);
+
 // The system matrices of one parity class (kernels/panel/free_surface_green.hpp).
 void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images, int parity_class,
                                   const ComplexMatrix<MemSpace>& A, const ComplexMatrix<MemSpace>& S);

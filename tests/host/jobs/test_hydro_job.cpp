@@ -79,7 +79,8 @@ TEST_CASE("the hydro job in finite depth records the depth and keys its cache by
   auto write_case = [&](const std::string& depth) {
     std::ofstream(dir + "/case.yaml") << "job: hydro\nbody:\n  mesh: {generator: cylinder, radius: 1, draft: 0.5, "
                                          "panels: [24, 3, 5], graded: true}\nenvironment: {depth: " << depth
-                                      << "}\nfrequencies: {min: 1, max: 3, count: 3}\nheadings: {min: 0, max: 0, count: 1}\n";
+                                      << "}\nfrequencies: {min: 1, max: 3, count: 3}\nheadings: {min: 0, max: 0, count: 1}\n"
+                                         "output:\n  field_points:\n    - {x: 6, y: 0}\n    - {x: 0, y: 6, z: -0.3}\n";
   };
   write_case("10");
   const Result r = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
@@ -92,6 +93,15 @@ TEST_CASE("the hydro job in finite depth records the depth and keys its cache by
     const auto h = read_dataset(f.get(), "/simulation_parameters/water_depth", shape);
     CHECK(h == std::vector<double>{10.0});
     a10 = read_dataset(f.get(), "/body1/hydro_coeffs/added_mass/all", shape);
+    // The wave field at the two points: 1 heading x 2 points x 3 frequencies; on the free surface
+    // 6 radii from a cylinder of radius 1 the elevation is the unit incident wave plus a little
+    // scattered one.
+    const auto re = read_dataset(f.get(), "/body1/shipslosh_field/wave/re", shape);
+    CHECK(shape == std::vector<hsize_t>{1, 2, 3});
+    const auto im = read_dataset(f.get(), "/body1/shipslosh_field/wave/im", shape);
+    for (int q = 0; q < 3; ++q) CHECK(std::abs(std::hypot(re[q], im[q]) - 1) < 0.2);
+    read_dataset(f.get(), "/body1/shipslosh_field/radiation/re", shape);
+    CHECK(shape == std::vector<hsize_t>{6, 2, 3});
   }
   // Another depth is another database (not the cached one), and a different answer at K h = 1.
   write_case("1.0");
@@ -120,6 +130,10 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: 0.8}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
        ":4:", "environment.depth", "must exceed the body's draft"},
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: 5}\n"
+       "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n"
+       "output:\n  field_points:\n    - {x: 3, y: 0, z: -7}\n",
+       ":9:", "output.field_points.0.z", "outside the allowed range"},
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: shallow}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
        ":4:", "environment.depth", "expected 'infinite' or a positive depth"},
