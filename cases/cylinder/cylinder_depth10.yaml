@@ -14,3 +14,10 @@ environment:
   depth: 10
 frequencies: {min: 1.4007, max: 4.4294, count: 12}   # rad/s
 headings: {min: 0, max: 90, count: 2}                # degrees, direction of travel from +x
+output:
+  # The wave field on the free surface 5 m up-wave, down-wave and abeam (hydro.h5,
+  # /body1/shipslosh_field: on z = 0 the elevation per unit incident amplitude).
+  field_points:
+    - {x: -5, y: 0}
+    - {x: 5, y: 0}
+    - {x: 0, y: 5}

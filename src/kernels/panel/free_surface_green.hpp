@@ -153,9 +153,10 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const Ver
 
 // The matrices at wavenumber K, collocation rows 0 .. rows - 1 (all n, or the half of a mirror-
 // symmetric body whose mirror images follow it): the Rankine-image part (above) plus the wave
-// part at the centroid of panel j, and in finite depth (fd active) the correction C there. Panels from `first_lid` on are an interior lid at z = 0 (irregular
-// frequencies): between two of them S is integrated as above and D = K S, the free-surface
-// condition dG/dzeta = K G (the Rankine-image part has no vertical derivative there).
+// part at the centroid of panel j, and in finite depth (fd active) the correction C there.
+// Panels from `first_lid` on are an interior lid at z = 0 (irregular frequencies): between two
+// of them S is integrated as above and D = K S, the free-surface condition dG/dzeta = K G that
+// the whole G satisfies there (in finite depth too).
 template <class Space>
 void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K, const FiniteDepth fd,
                            const WaveTable<typename Space::memory_space>& wave_table,

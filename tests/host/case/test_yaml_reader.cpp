@@ -1,4 +1,5 @@
 // The case model: defaults, overrides, the effective case, and that the shipped cases load.
+#include "host/case/hydro_case.hpp"
 #include "host/case/tank_case.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -58,6 +59,18 @@ TEST_CASE("every shipped tank case is valid", "[case]") {
     ++count;
   }
   CHECK(count >= 1);
+}
+
+TEST_CASE("every shipped hydro case is valid", "[case]") {
+  const std::filesystem::path root = std::filesystem::path(SHIPSLOSH_SOURCE_DIR) / "cases";
+  for (const char* name : {"hemisphere/hemisphere.yaml", "cylinder/cylinder_depth10.yaml", "art/hull.yaml",
+                           "vlcc/hull.yaml"}) {
+    INFO(name);
+    CHECK_NOTHROW(shipslosh::config::load_hydro_case((root / name).string()));
+  }
+  const auto cylinder = shipslosh::config::load_hydro_case((root / "cylinder/cylinder_depth10.yaml").string());
+  CHECK(cylinder.depth == 10.0);
+  CHECK(cylinder.field_points.size() == 3);
 }
 
 TEST_CASE("ranges describe themselves and test their ends", "[case]") {
