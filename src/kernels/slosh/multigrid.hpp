@@ -27,6 +27,9 @@ struct MultigridSettings {
   Real correction_scale = 2.0;
   int max_levels = 16;
   long coarsest_cells = 16;      // stop coarsening below this many cells per tank
+  // Levels of at most this many cells per tank (and all below them) run their part of the
+  // V-cycle in one launch, a thread per tank (mg::tail_cycle); 0 launches every operation.
+  long tail_cells = 1024;
 };
 
 template <class Mem>
@@ -82,11 +85,64 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
       });
 }
 
+// The operations of a level on one cell, shared by the parallel launches below and by the
+// serial tail of the V-cycle (one thread per tank, MultigridPreconditioner::cycle).
+
+// Gauss-Seidel update of cell (i, j, k).
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void smooth_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
+  if (!L.liquid(b, i, j, k)) return;
+  const auto& x = L.x;
+  const Real off = L.link_x(b, i, j, k) * x(b, i + 1, j, k) + L.link_x(b, i - 1, j, k) * x(b, i - 1, j, k) +
+                   L.link_y(b, i, j, k) * x(b, i, j + 1, k) + L.link_y(b, i, j - 1, k) * x(b, i, j - 1, k) +
+                   L.link_z(b, i, j, k) * x(b, i, j, k + 1) + L.link_z(b, i, j, k - 1) * x(b, i, j, k - 1);
+  x(b, i, j, k) = (L.b(b, i, j, k) + off) / L.diag(b, i, j, k);
+}
+
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void residual_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
+  if (!L.liquid(b, i, j, k)) {
+    L.r(b, i, j, k) = 0;
+    return;
+  }
+  const auto& x = L.x;
+  const Real ax = L.diag(b, i, j, k) * x(b, i, j, k) - L.link_x(b, i, j, k) * x(b, i + 1, j, k) -
+                  L.link_x(b, i - 1, j, k) * x(b, i - 1, j, k) - L.link_y(b, i, j, k) * x(b, i, j + 1, k) -
+                  L.link_y(b, i, j - 1, k) * x(b, i, j - 1, k) - L.link_z(b, i, j, k) * x(b, i, j, k + 1) -
+                  L.link_z(b, i, j, k - 1) * x(b, i, j, k - 1);
+  L.r(b, i, j, k) = L.b(b, i, j, k) - ax;
+}
+
+// Coarse cell (I, J, K): b = P^T r_fine (the sum over its aggregate), x = 0.
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void restrict_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse, int b,
+                                          int I, int J, int K) {
+  const GridShape& fs = fine.shape;
+  const int i0 = fine.coarsen[0] ? 2 * I - 1 : I, i1 = fine.coarsen[0] ? kmin(2 * I, fs.nx) : I;
+  const int j0 = fine.coarsen[1] ? 2 * J - 1 : J, j1 = fine.coarsen[1] ? kmin(2 * J, fs.ny) : J;
+  const int k0 = fine.coarsen[2] ? 2 * K - 1 : K, k1 = fine.coarsen[2] ? kmin(2 * K, fs.nz) : K;
+  Real sum = 0;
+  for (int i = i0; i <= i1; ++i)
+    for (int j = j0; j <= j1; ++j)
+      for (int k = k0; k <= k1; ++k) sum += fine.r(b, i, j, k);
+  coarse.b(b, I, J, K) = sum;
+  coarse.x(b, I, J, K) = 0;
+}
+
+// Fine cell (i, j, k): x += scale * (P x_coarse).
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void prolong_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                         Real scale, int b, int i, int j, int k) {
+  if (!fine.liquid(b, i, j, k)) return;
+  const int I = fine.coarsen[0] ? (i + 1) / 2 : i, J = fine.coarsen[1] ? (j + 1) / 2 : j,
+            K = fine.coarsen[2] ? (k + 1) / 2 : k;
+  fine.x(b, i, j, k) += scale * coarse.x(b, I, J, K);
+}
+
 // One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour).
 template <class Space>
 void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int colour) {
-  const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b;
-  const auto liquid = L.liquid;
+  const MultigridLevel<typename Space::memory_space> level = L;
   const GridShape g = L.shape;
   const long columns = long(g.nb) * g.nx * g.ny;
   // Columns in parallel, every second k of the column (the cells of this colour).
@@ -97,99 +153,95 @@ void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int co
         const int b = int(c / per_tank);
         const long rest = c - b * per_tank;
         const int i = int(rest / g.ny) + 1, j = int(rest % g.ny) + 1;
-        const int k0 = ((i + j + 1) & 1) == colour ? 1 : 2;
-        for (int k = k0; k <= g.nz; k += 2) {
-          if (!liquid(b, i, j, k)) continue;
-          const Real off = lx(b, i, j, k) * x(b, i + 1, j, k) + lx(b, i - 1, j, k) * x(b, i - 1, j, k) +
-                           ly(b, i, j, k) * x(b, i, j + 1, k) + ly(b, i, j - 1, k) * x(b, i, j - 1, k) +
-                           lz(b, i, j, k) * x(b, i, j, k + 1) + lz(b, i, j, k - 1) * x(b, i, j, k - 1);
-          x(b, i, j, k) = (rhs(b, i, j, k) + off) / d(b, i, j, k);
-        }
-      });
-}
-
-// The coarsest level's whole smoothing, `pairs` red-black pairs in the order (0, 1) and then
-// `pairs` in (1, 0), in one launch with a thread per tank: the level has a few cells, and its
-// 4 x pairs launches of smooth_colour cost more than their work. Cells of one colour do not
-// depend on each other, so the serial order gives smooth_colour's result exactly.
-template <class Space>
-void smooth_coarsest(const MultigridLevel<typename Space::memory_space>& L, int pairs) {
-  const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b;
-  const auto liquid = L.liquid;
-  const GridShape g = L.shape;
-  Kokkos::parallel_for(
-      "slosh::multigrid::smooth_coarsest", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(const int b) {
-        for (int half = 0; half < 4 * pairs; ++half) {
-          // Colours 0, 1 for the first 2 pairs half-sweeps, then 1, 0.
-          const int colour = half < 2 * pairs ? (half & 1) : 1 - (half & 1);
-          for (int i = 1; i <= g.nx; ++i)
-            for (int j = 1; j <= g.ny; ++j)
-              for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= g.nz; k += 2) {
-                if (!liquid(b, i, j, k)) continue;
-                const Real off = lx(b, i, j, k) * x(b, i + 1, j, k) + lx(b, i - 1, j, k) * x(b, i - 1, j, k) +
-                                 ly(b, i, j, k) * x(b, i, j + 1, k) + ly(b, i, j - 1, k) * x(b, i, j - 1, k) +
-                                 lz(b, i, j, k) * x(b, i, j, k + 1) + lz(b, i, j, k - 1) * x(b, i, j, k - 1);
-                x(b, i, j, k) = (rhs(b, i, j, k) + off) / d(b, i, j, k);
-              }
-        }
+        for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= g.nz; k += 2) smooth_cell(level, b, i, j, k);
       });
 }
 
 template <class Space>
 void residual(const MultigridLevel<typename Space::memory_space>& L) {
-  const auto d = L.diag, lx = L.link_x, ly = L.link_y, lz = L.link_z, x = L.x, rhs = L.b, r = L.r;
-  const auto liquid = L.liquid;
+  const MultigridLevel<typename Space::memory_space> level = L;
   for_each_cell<Space>(
       "slosh::multigrid::residual", L.shape,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        if (!liquid(b, i, j, k)) {
-          r(b, i, j, k) = 0;
-          return;
-        }
-        const Real ax = d(b, i, j, k) * x(b, i, j, k) - lx(b, i, j, k) * x(b, i + 1, j, k) -
-                        lx(b, i - 1, j, k) * x(b, i - 1, j, k) - ly(b, i, j, k) * x(b, i, j + 1, k) -
-                        ly(b, i, j - 1, k) * x(b, i, j - 1, k) - lz(b, i, j, k) * x(b, i, j, k + 1) -
-                        lz(b, i, j, k - 1) * x(b, i, j, k - 1);
-        r(b, i, j, k) = rhs(b, i, j, k) - ax;
-      });
+      KOKKOS_LAMBDA(int b, int i, int j, int k) { residual_cell(level, b, i, j, k); });
 }
 
-// b_coarse = P^T r_fine (sum over the aggregate); x_coarse = 0.
 template <class Space>
 void restrict_residual(const MultigridLevel<typename Space::memory_space>& fine,
                        const MultigridLevel<typename Space::memory_space>& coarse) {
-  const auto r = fine.r;
-  const auto cb = coarse.b, cxv = coarse.x;
-  const GridShape fs = fine.shape;
-  const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
+  const MultigridLevel<typename Space::memory_space> f = fine, c = coarse;
   for_each_cell<Space>(
       "slosh::multigrid::restrict", coarse.shape,
-      KOKKOS_LAMBDA(int b, int I, int J, int K) {
-        const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
-        const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
-        const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
-        Real sum = 0;
-        for (int i = i0; i <= i1; ++i)
-          for (int j = j0; j <= j1; ++j)
-            for (int k = k0; k <= k1; ++k) sum += r(b, i, j, k);
-        cb(b, I, J, K) = sum;
-        cxv(b, I, J, K) = 0;
-      });
+      KOKKOS_LAMBDA(int b, int I, int J, int K) { restrict_cell(f, c, b, I, J, K); });
 }
 
-// x_fine += scale * P x_coarse.
 template <class Space>
 void prolong_add(const MultigridLevel<typename Space::memory_space>& fine,
                  const MultigridLevel<typename Space::memory_space>& coarse, Real scale) {
-  const auto x = fine.x, cxv = coarse.x;
-  const auto liquid = fine.liquid;
-  const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
+  const MultigridLevel<typename Space::memory_space> f = fine, c = coarse;
   for_each_cell<Space>(
       "slosh::multigrid::prolong", fine.shape,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        if (!liquid(b, i, j, k)) return;
-        const int I = ax ? (i + 1) / 2 : i, J = ay ? (j + 1) / 2 : j, K = az ? (k + 1) / 2 : k;
-        x(b, i, j, k) += scale * cxv(b, I, J, K);
+      KOKKOS_LAMBDA(int b, int i, int j, int k) { prolong_cell(f, c, scale, b, i, j, k); });
+}
+
+// The same operations over a whole tank in one thread.
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void smooth_tank(const MultigridLevel<Mem>& L, int b, int colour) {
+  for (int i = 1; i <= L.shape.nx; ++i)
+    for (int j = 1; j <= L.shape.ny; ++j)
+      for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= L.shape.nz; k += 2) smooth_cell(L, b, i, j, k);
+}
+
+// The small levels of the hierarchy, from the first whose V-cycle part runs in one kernel.
+template <class Mem>
+struct TailLevels {
+  static constexpr int capacity = 8;
+  int count = 0;
+  MultigridLevel<Mem> level[capacity];
+};
+
+// The V-cycle from tail.level[0] down (its b set, its x zero): every smoothing, residual,
+// restriction and prolongation of the small levels in one launch, a thread per tank. The cells of
+// a colour are independent and the other operations pointwise, so it computes exactly what their
+// separate launches do; it saves the launches, which cost more than these levels' work.
+template <class Space>
+void tail_cycle(const TailLevels<typename Space::memory_space>& tail, int sweeps, int coarsest_sweeps, Real scale) {
+  const TailLevels<typename Space::memory_space> t = tail;
+  Kokkos::parallel_for(
+      "slosh::multigrid::tail_cycle", Kokkos::RangePolicy<Space>(0, tail.level[0].shape.nb), KOKKOS_LAMBDA(const int b) {
+        const int last = t.count - 1;
+        for (int l = 0; l < last; ++l) {
+          const auto& L = t.level[l];
+          for (int s = 0; s < sweeps; ++s) {
+            smooth_tank(L, b, 0);
+            smooth_tank(L, b, 1);
+          }
+          for (int i = 1; i <= L.shape.nx; ++i)
+            for (int j = 1; j <= L.shape.ny; ++j)
+              for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
+          const auto& C = t.level[l + 1];
+          for (int i = 1; i <= C.shape.nx; ++i)
+            for (int j = 1; j <= C.shape.ny; ++j)
+              for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
+        }
+        for (int s = 0; s < coarsest_sweeps; ++s) {
+          smooth_tank(t.level[last], b, 0);
+          smooth_tank(t.level[last], b, 1);
+        }
+        for (int s = 0; s < coarsest_sweeps; ++s) {
+          smooth_tank(t.level[last], b, 1);
+          smooth_tank(t.level[last], b, 0);
+        }
+        for (int l = last - 1; l >= 0; --l) {
+          const auto& L = t.level[l];
+          const auto& C = t.level[l + 1];
+          for (int i = 1; i <= L.shape.nx; ++i)
+            for (int j = 1; j <= L.shape.ny; ++j)
+              for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
+          for (int s = 0; s < sweeps; ++s) {
+            smooth_tank(L, b, 1);
+            smooth_tank(L, b, 0);
+          }
+        }
       });
 }
 
@@ -276,14 +328,17 @@ class MultigridPreconditioner {
 
  private:
   void cycle(int l) {
-    const MultigridLevel<Mem>& L = levels_[l];
-    const bool coarsest = l + 1 == int(levels_.size());
-    // A small coarsest level in one launch (a level that could not coarsen further but is still
-    // large keeps the parallel half-sweeps).
-    if (coarsest && L.shape.cells_per_tank() <= 4096) {
-      mg::smooth_coarsest<Space>(L, settings_.coarsest_sweeps);
+    // From the first level small enough, the rest of the V-cycle in one launch.
+    if (long(levels_[l].shape.cells_per_tank()) <= settings_.tail_cells &&
+        int(levels_.size()) - l <= mg::TailLevels<Mem>::capacity) {
+      mg::TailLevels<Mem> tail;
+      tail.count = int(levels_.size()) - l;
+      for (int m = 0; m < tail.count; ++m) tail.level[m] = levels_[std::size_t(l + m)];
+      mg::tail_cycle<Space>(tail, settings_.smoothing_sweeps, settings_.coarsest_sweeps, settings_.correction_scale);
       return;
     }
+    const MultigridLevel<Mem>& L = levels_[l];
+    const bool coarsest = l + 1 == int(levels_.size());
     const int sweeps = coarsest ? settings_.coarsest_sweeps : settings_.smoothing_sweeps;
     for (int s = 0; s < sweeps; ++s) {
       mg::smooth_colour<Space>(L, 0);

@@ -15,8 +15,9 @@ namespace {
 // A half-full tank, at rest, suddenly accelerated sideways and tilted: one step's pressure solve
 // then has a non-trivial solution everywhere. Returns the iteration count and the pressure.
 template <class Space>
-std::pair<int, std::vector<double>> impulsive_solve(const GridShape& g, Preconditioner pc) {
+std::pair<int, std::vector<double>> impulsive_solve(const GridShape& g, Preconditioner pc, long tail_cells = 1024) {
   PressureSolverSettings ps;
+  ps.multigrid.tail_cells = tail_cells;
   ps.tolerance = 1e-10;
   ps.check_every = 1;
   ps.preconditioner = pc;
@@ -73,4 +74,21 @@ TEMPLATE_TEST_CASE("multigrid and Jacobi preconditioning give the same pressure"
   // the largest pressure; the bound below is that estimate with a factor ~3 margin.
   CHECK(diff < 1e-6 * pmax);
   CHECK(n_mg < n_j);
+}
+
+TEMPLATE_TEST_CASE("the V-cycle's small levels in one launch compute what their launches do", "[slosh][pressure]",
+                   SHIPSLOSH_TEST_SPACES) {
+  // mg::tail_cycle runs the levels of at most tail_cells cells per tank serially per tank: red-black
+  // cells of one colour are independent and the rest is pointwise, so the pressure and the
+  // iteration count must be bit for bit those of the separate launches (tail_cells 0), for a batch
+  // of 2-D and of 3-D tanks, and with the whole hierarchy in the tail.
+  using Space = TestType;
+  for (const GridShape& g : {GridShape{3, 1, 60, 36, 0.1, 1.0, 0.6}, GridShape{2, 16, 12, 10, 1.0, 0.8, 0.6}}) {
+    const auto launched = impulsive_solve<Space>(g, Preconditioner::multigrid, 0);
+    for (long tail : {1024L, 100000L}) {
+      const auto in_one = impulsive_solve<Space>(g, Preconditioner::multigrid, tail);
+      CHECK(in_one.first == launched.first);
+      CHECK(in_one.second == launched.second);
+    }
+  }
 }
