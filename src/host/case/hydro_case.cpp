@@ -99,8 +99,7 @@ HydroCase load_hydro_case(const std::string& path, const std::vector<std::string
     }
     if (used != depth.size() || !std::isfinite(h) || !(h > 0))
       env.fail("depth", "expected 'infinite' or a positive depth in metres, got '" + depth + "'");
-    double draft = 0;
-    for (const auto& v : c.mesh.vertices) draft = std::max(draft, -v[2]);
+    const double draft = mesh::draft(c.mesh);
     if (!(h > draft))
       env.fail("depth", "the water depth " + depth + " m must exceed the body's draft (" + std::to_string(draft) + " m)");
     c.depth = h;

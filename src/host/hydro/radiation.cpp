@@ -157,7 +157,7 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
   const int n = panels_.count();
   rankine_image_s_ = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
   rankine_image_d_ = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
-  for (const auto& v : mesh.vertices) height_ = std::max(height_, -v[2]);
+  height_ = mesh::draft(mesh);
   depth_ = depth;
   panel::assemble_rankine_image_matrices(panels_, rankine_image_s_, rankine_image_d_, checked_depth(depth, height_));
   modes_ = rigid_body_normals(panels_).topRows(body_panels_);
@@ -188,8 +188,8 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   const std::complex<double> I(0, 1);
   // Each parity class's system on the device (kernels/panel/free_surface_green.hpp): all the
   // panels when there is no symmetry (the lid's included), else the first q. Sources on the body
-  // only: a dipole layer on z = 0 is K times a source layer there (the Rankine-image part has no
-  // vertical derivative on z = 0), so the lid's rows have no jump term, only the layers' values.
+  // only: a dipole layer on z = 0 is K times a source layer there (G satisfies the free-surface
+  // condition), so the lid's rows have no jump term, only the layers' values.
   const int size = images > 1 ? q : n, width = images > 1 ? q : nb;
   std::vector<panel::ComplexMatrix<MemSpace>> device_lhs, device_source;
   for (int c = 0; c < images; ++c) {
@@ -382,8 +382,7 @@ FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
 Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho, double depth) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
-  double height = 0;
-  for (const auto& v : mesh.vertices) height = std::max(height, -v[2]);
+  const double height = mesh::draft(mesh);
   panel::DenseMatrix<MemSpace> S("panel::S_inf", n, n), D("panel::D_inf", n, n);
   panel::assemble_infinite_frequency_matrices(panels, S, D,
                                               panel::finite_depth_parameters(checked_depth(depth, height), 0, height));

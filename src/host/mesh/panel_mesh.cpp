@@ -571,6 +571,12 @@ namespace shipslosh::mesh {
 
 bool mirror_symmetric_y(const PanelMesh& mesh) { return mirror_symmetric(mesh, 1); }
 
+double draft(const PanelMesh& mesh) {
+  double deepest = 0;
+  for (const auto& v : mesh.vertices) deepest = std::max(deepest, -v[2]);
+  return deepest;
+}
+
 bool mirror_symmetric(const PanelMesh& mesh, int axis) {
   if (axis == 1 ? mesh.symmetric_y : mesh.symmetric_x) return true;
   if (mesh.panels.empty()) return false;

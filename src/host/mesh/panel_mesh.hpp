@@ -82,6 +82,8 @@ PanelMesh waterplane_lid(const PanelMesh& full_body, double panel_size);
 bool mirror_symmetric_y(const PanelMesh& mesh);
 // The same for the plane x = 0 (axis 0) or y = 0 (axis 1).
 bool mirror_symmetric(const PanelMesh& mesh, int axis);
+// The depth of the mesh's deepest vertex below z = 0 [m] (0 for a mesh above it).
+double draft(const PanelMesh& mesh);
 
 // Readers and a writer. WAMIT .gdf (ULEN GRAV / ISX ISY / NPAN / 4 vertices per panel) and
 // Nemoh .dat (nodes, then panels, each list ended by a zero line); STL, ASCII or binary.
