@@ -80,6 +80,9 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
     const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
     const Real fd = f(b, id, jd, kd);
     const Real amount = kmath::abs(cu);
+    // A full or empty donor gives fd * amount by either reconstruction below (amount <= 1):
+    // most cells are one or the other, so the interface normal is computed only at the surface.
+    if (fd == Real(0) || fd == Real(1)) return sgn * fd * amount;
     const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
     const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
     const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);

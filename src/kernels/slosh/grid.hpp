@@ -95,6 +95,22 @@ struct SloshFields {
   }
 };
 
+// One cell's place in every field of its batch. All fields of one grid shape have the same
+// extents, so the stencils that dominate the step (smoothing, residual, operator) compute one
+// offset per cell and step to neighbours by the strides, instead of each View doing its own
+// four-index arithmetic. k is contiguous (LayoutRight).
+struct CellOffsets {
+  long tank = 0, i = 0, j = 0;  // strides of b, i and j; k is contiguous (LayoutRight)
+
+  template <class View>
+  KOKKOS_INLINE_FUNCTION static CellOffsets of(const View& v) {
+    return {long(v.stride_0()), long(v.stride_1()), long(v.stride_2())};
+  }
+  KOKKOS_INLINE_FUNCTION long operator()(int b, int ci, int cj, int ck) const {
+    return b * tank + ci * i + cj * j + ck;
+  }
+};
+
 // Index box [i0, i1) x [j0, j1) x [k0, k1) in every tank of a batch of nb.
 struct CellRange {
   int nb, i0, i1, j0, j1, k0, k1;

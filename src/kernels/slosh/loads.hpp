@@ -39,6 +39,10 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     acc[load::sy] += fc * dv * xc.y;
     acc[load::sz] += fc * dv * xc.z;
     if (!liquid(b, i, j, k)) return;
+    // Only faces closed by a wall or member carry load; most liquid cells have none.
+    if (ox(b, i, j, k) && ox(b, i - 1, j, k) && oy(b, i, j, k) && oy(b, i, j - 1, k) && oz(b, i, j, k) &&
+        oz(b, i, j, k - 1))
+      return;
     const Real pc = p(b, i, j, k);
     const Vec3 fb = body_force(kinv, b, xc, Vec3{});
     const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};

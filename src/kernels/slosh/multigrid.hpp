@@ -88,29 +88,50 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
 // The operations of a level on one cell, shared by the parallel launches below and by the
 // serial tail of the V-cycle (one thread per tank, MultigridPreconditioner::cycle).
 
+// The 7-point operator A x = diag x - sum_m link_m x_m at one cell, by linear offsets. An axis
+// with a single cell has walls on both sides (zero links) and is skipped: in a 2-D tank that
+// spares reading the ghost planes on either side.
+struct PoissonStencil {
+  const Real *diag = nullptr, *link_x = nullptr, *link_y = nullptr, *link_z = nullptr;
+  CellOffsets offsets;
+  bool x_axis = true, y_axis = true;
+
+  template <class Mem>
+  KOKKOS_INLINE_FUNCTION PoissonStencil(const GridShape& g, const GridField<Mem>& d, const GridField<Mem>& lx,
+                 const GridField<Mem>& ly, const GridField<Mem>& lz)
+      : diag(d.data()), link_x(lx.data()), link_y(ly.data()), link_z(lz.data()),
+        offsets(CellOffsets::of(d)), x_axis(g.nx > 1), y_axis(g.ny > 1) {}
+
+  // sum_m link_m x_m over the neighbours m of cell o.
+  KOKKOS_INLINE_FUNCTION Real coupled(const Real* x, long o) const {
+    Real off = link_z[o] * x[o + 1] + link_z[o - 1] * x[o - 1];
+    if (y_axis) off += link_y[o] * x[o + offsets.j] + link_y[o - offsets.j] * x[o - offsets.j];
+    if (x_axis) off += link_x[o] * x[o + offsets.i] + link_x[o - offsets.i] * x[o - offsets.i];
+    return off;
+  }
+  KOKKOS_INLINE_FUNCTION Real apply(const Real* x, long o) const { return diag[o] * x[o] - coupled(x, o); }
+};
+
+template <class Mem>
+KOKKOS_INLINE_FUNCTION PoissonStencil stencil_of(const MultigridLevel<Mem>& L) {
+  return PoissonStencil(L.shape, L.diag, L.link_x, L.link_y, L.link_z);
+}
+
 // Gauss-Seidel update of cell (i, j, k).
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void smooth_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
-  if (!L.liquid(b, i, j, k)) return;
-  const auto& x = L.x;
-  const Real off = L.link_x(b, i, j, k) * x(b, i + 1, j, k) + L.link_x(b, i - 1, j, k) * x(b, i - 1, j, k) +
-                   L.link_y(b, i, j, k) * x(b, i, j + 1, k) + L.link_y(b, i, j - 1, k) * x(b, i, j - 1, k) +
-                   L.link_z(b, i, j, k) * x(b, i, j, k + 1) + L.link_z(b, i, j, k - 1) * x(b, i, j, k - 1);
-  x(b, i, j, k) = (L.b(b, i, j, k) + off) / L.diag(b, i, j, k);
+  const PoissonStencil A = stencil_of(L);
+  const long o = A.offsets(b, i, j, k);
+  if (!L.liquid.data()[o]) return;
+  Real* x = L.x.data();
+  x[o] = (L.b.data()[o] + A.coupled(x, o)) / A.diag[o];
 }
 
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void residual_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
-  if (!L.liquid(b, i, j, k)) {
-    L.r(b, i, j, k) = 0;
-    return;
-  }
-  const auto& x = L.x;
-  const Real ax = L.diag(b, i, j, k) * x(b, i, j, k) - L.link_x(b, i, j, k) * x(b, i + 1, j, k) -
-                  L.link_x(b, i - 1, j, k) * x(b, i - 1, j, k) - L.link_y(b, i, j, k) * x(b, i, j + 1, k) -
-                  L.link_y(b, i, j - 1, k) * x(b, i, j - 1, k) - L.link_z(b, i, j, k) * x(b, i, j, k + 1) -
-                  L.link_z(b, i, j, k - 1) * x(b, i, j, k - 1);
-  L.r(b, i, j, k) = L.b(b, i, j, k) - ax;
+  const PoissonStencil A = stencil_of(L);
+  const long o = A.offsets(b, i, j, k);
+  L.r.data()[o] = L.liquid.data()[o] ? L.b.data()[o] - A.apply(L.x.data(), o) : Real(0);
 }
 
 // Coarse cell (I, J, K): b = P^T r_fine (the sum over its aggregate), x = 0.
@@ -121,22 +142,26 @@ KOKKOS_INLINE_FUNCTION void restrict_cell(const MultigridLevel<Mem>& fine, const
   const int i0 = fine.coarsen[0] ? 2 * I - 1 : I, i1 = fine.coarsen[0] ? kmin(2 * I, fs.nx) : I;
   const int j0 = fine.coarsen[1] ? 2 * J - 1 : J, j1 = fine.coarsen[1] ? kmin(2 * J, fs.ny) : J;
   const int k0 = fine.coarsen[2] ? 2 * K - 1 : K, k1 = fine.coarsen[2] ? kmin(2 * K, fs.nz) : K;
+  const CellOffsets fo = CellOffsets::of(fine.r), co = CellOffsets::of(coarse.b);
+  const Real* r = fine.r.data();
   Real sum = 0;
   for (int i = i0; i <= i1; ++i)
     for (int j = j0; j <= j1; ++j)
-      for (int k = k0; k <= k1; ++k) sum += fine.r(b, i, j, k);
-  coarse.b(b, I, J, K) = sum;
-  coarse.x(b, I, J, K) = 0;
+      for (int k = k0; k <= k1; ++k) sum += r[fo(b, i, j, k)];
+  const long c = co(b, I, J, K);
+  coarse.b.data()[c] = sum;
+  coarse.x.data()[c] = 0;
 }
 
 // Fine cell (i, j, k): x += scale * (P x_coarse).
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void prolong_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
                                          Real scale, int b, int i, int j, int k) {
-  if (!fine.liquid(b, i, j, k)) return;
+  const long o = CellOffsets::of(fine.x)(b, i, j, k);
+  if (!fine.liquid.data()[o]) return;
   const int I = fine.coarsen[0] ? (i + 1) / 2 : i, J = fine.coarsen[1] ? (j + 1) / 2 : j,
             K = fine.coarsen[2] ? (k + 1) / 2 : k;
-  fine.x(b, i, j, k) += scale * coarse.x(b, I, J, K);
+  fine.x.data()[o] += scale * coarse.x.data()[CellOffsets::of(coarse.x)(b, I, J, K)];
 }
 
 // One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour).

@@ -121,12 +121,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   const auto sc = scalars;
   const Real dt2 = dt * dt;
 
-  auto apply = KOKKOS_LAMBDA(const decltype(x)& in, int b, int i, int j, int k) {
-    return diag(b, i, j, k) * in(b, i, j, k) - lx(b, i, j, k) * in(b, i + 1, j, k) -
-           lx(b, i - 1, j, k) * in(b, i - 1, j, k) - ly(b, i, j, k) * in(b, i, j + 1, k) -
-           ly(b, i, j - 1, k) * in(b, i, j - 1, k) - lz(b, i, j, k) * in(b, i, j, k + 1) -
-           lz(b, i, j, k - 1) * in(b, i, j, k - 1);
-  };
+  const mg::PoissonStencil A(g, diag, lx, ly, lz);
+  const CellOffsets at = A.offsets;
 
   const BatchArray<Mem> sums = s.work_sums;
   const BatchArray<Mem> curvature = s.work_curvature;
@@ -138,7 +134,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           x(b, i, j, k) = 0; r(b, i, j, k) = 0; z(b, i, j, k) = 0; p(b, i, j, k) = 0;
           return;
         }
-        const Real ri = rhs(b, i, j, k) - apply(x, b, i, j, k);
+        const Real ri = rhs(b, i, j, k) - A.apply(x.data(), at(b, i, j, k));
         const Real zi = ri / diag(b, i, j, k);
         r(b, i, j, k) = ri; z(b, i, j, k) = zi; p(b, i, j, k) = zi;
         acc[0] += ri * zi;
@@ -151,9 +147,10 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_rz", g, 1,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          if (!liquid(b, i, j, k)) return;
-          if (set_direction) p(b, i, j, k) = z(b, i, j, k);
-          acc[0] += r(b, i, j, k) * z(b, i, j, k);
+          const long o = at(b, i, j, k);
+          if (!liquid.data()[o]) return;
+          if (set_direction) p.data()[o] = z.data()[o];
+          acc[0] += r.data()[o] * z.data()[o];
         },
         rz_out);
   };
@@ -205,10 +202,11 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_apply", g, 1,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          if (!liquid(b, i, j, k)) return;
-          const Real a = apply(p, b, i, j, k);
-          ap(b, i, j, k) = a;
-          acc[0] += p(b, i, j, k) * a;
+          const long o = at(b, i, j, k);
+          if (!liquid.data()[o]) return;
+          const Real a = A.apply(p.data(), o);
+          ap.data()[o] = a;
+          acc[0] += p.data()[o] * a;
         },
         curvature);
     Kokkos::parallel_for(
@@ -219,13 +217,14 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_update", g, 2,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          if (!liquid(b, i, j, k)) return;
+          const long o = at(b, i, j, k);
+          if (!liquid.data()[o]) return;
           const Real alpha = sc(b, poisson::alpha);
-          x(b, i, j, k) += alpha * p(b, i, j, k);
-          const Real ri = r(b, i, j, k) - alpha * ap(b, i, j, k);
-          const Real zi = ri / diag(b, i, j, k);
-          r(b, i, j, k) = ri;
-          z(b, i, j, k) = zi;
+          x.data()[o] += alpha * p.data()[o];
+          const Real ri = r.data()[o] - alpha * ap.data()[o];
+          const Real zi = ri / diag.data()[o];
+          r.data()[o] = ri;
+          z.data()[o] = zi;
           acc[0] += ri * zi;
           acc[1] += ri * ri;
         },
@@ -248,8 +247,9 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     for_each_cell<Space>(
       "slosh::pressure::pcg_direction", g,
         KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          if (!liquid(b, i, j, k)) return;
-          p(b, i, j, k) = z(b, i, j, k) + sc(b, poisson::beta) * p(b, i, j, k);
+          const long o = at(b, i, j, k);
+          if (!liquid.data()[o]) return;
+          p.data()[o] = z.data()[o] + sc(b, poisson::beta) * p.data()[o];
         });
     result.iterations = it;
     if (it % settings.check_every == 0 || it == settings.max_iterations) {
