@@ -46,7 +46,7 @@ constexpr int count = 15;
 namespace poisson {
 // Per-tank scalars kept on the device between CG iterations.
 constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
-              ndirichlet = 7, rhs_sum = 8, count = 9;
+              ndirichlet = 7, rhs_sum = 8, iterations = 9, count = 10;
 }  // namespace poisson
 
 template <class MemorySpace>

@@ -13,6 +13,7 @@
 
 #include "kernels/slosh/grid.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -216,58 +217,114 @@ KOKKOS_INLINE_FUNCTION void smooth_tank(const MultigridLevel<Mem>& L, int b, int
       for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= L.shape.nz; k += 2) smooth_cell(L, b, i, j, k);
 }
 
-// The small levels of the hierarchy, from the first whose V-cycle part runs in one kernel.
+// A V-cycle's levels as the kernels take them (a fixed array: no std containers on the device).
 template <class Mem>
-struct TailLevels {
-  static constexpr int capacity = 8;
+struct LevelArray {
+  static constexpr int capacity = 16;
   int count = 0;
   MultigridLevel<Mem> level[capacity];
 };
 
-// The V-cycle from tail.level[0] down (its b set, its x zero): every smoothing, residual,
-// restriction and prolongation of the small levels in one launch, a thread per tank. The cells of
-// a colour are independent and the other operations pointwise, so it computes exactly what their
-// separate launches do; it saves the launches, which cost more than these levels' work.
+// The V-cycle from levels[0] down (its b set, its x zero) by one thread for tank b: every
+// smoothing, residual, restriction and prolongation in turn. The cells of a colour are
+// independent and the other operations pointwise, so it computes exactly what the separate
+// launches do.
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int count, int b, int sweeps,
+                                         int coarsest_sweeps, Real scale) {
+  const int last = count - 1;
+  for (int l = 0; l < last; ++l) {
+    const auto& L = levels[l];
+    for (int s = 0; s < sweeps; ++s) {
+      smooth_tank(L, b, 0);
+      smooth_tank(L, b, 1);
+    }
+    for (int i = 1; i <= L.shape.nx; ++i)
+      for (int j = 1; j <= L.shape.ny; ++j)
+        for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
+    const auto& C = levels[l + 1];
+    for (int i = 1; i <= C.shape.nx; ++i)
+      for (int j = 1; j <= C.shape.ny; ++j)
+        for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
+  }
+  for (int s = 0; s < coarsest_sweeps; ++s) {
+    smooth_tank(levels[last], b, 0);
+    smooth_tank(levels[last], b, 1);
+  }
+  for (int s = 0; s < coarsest_sweeps; ++s) {
+    smooth_tank(levels[last], b, 1);
+    smooth_tank(levels[last], b, 0);
+  }
+  for (int l = last - 1; l >= 0; --l) {
+    const auto& L = levels[l];
+    const auto& C = levels[l + 1];
+    for (int i = 1; i <= L.shape.nx; ++i)
+      for (int j = 1; j <= L.shape.ny; ++j)
+        for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
+    for (int s = 0; s < sweeps; ++s) {
+      smooth_tank(L, b, 1);
+      smooth_tank(L, b, 0);
+    }
+  }
+}
+
+// The small end of the V-cycle (tail.level[0] and below) in one launch, a thread per tank; it
+// saves the launches, which cost more than these levels' work.
 template <class Space>
-void tail_cycle(const TailLevels<typename Space::memory_space>& tail, int sweeps, int coarsest_sweeps, Real scale) {
-  const TailLevels<typename Space::memory_space> t = tail;
+void tail_cycle(const LevelArray<typename Space::memory_space>& tail, int sweeps, int coarsest_sweeps, Real scale) {
+  const LevelArray<typename Space::memory_space> t = tail;
   Kokkos::parallel_for(
       "slosh::multigrid::tail_cycle", Kokkos::RangePolicy<Space>(0, tail.level[0].shape.nb), KOKKOS_LAMBDA(const int b) {
-        const int last = t.count - 1;
-        for (int l = 0; l < last; ++l) {
-          const auto& L = t.level[l];
-          for (int s = 0; s < sweeps; ++s) {
-            smooth_tank(L, b, 0);
-            smooth_tank(L, b, 1);
-          }
-          for (int i = 1; i <= L.shape.nx; ++i)
-            for (int j = 1; j <= L.shape.ny; ++j)
-              for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
-          const auto& C = t.level[l + 1];
-          for (int i = 1; i <= C.shape.nx; ++i)
-            for (int j = 1; j <= C.shape.ny; ++j)
-              for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
-        }
-        for (int s = 0; s < coarsest_sweeps; ++s) {
-          smooth_tank(t.level[last], b, 0);
-          smooth_tank(t.level[last], b, 1);
-        }
-        for (int s = 0; s < coarsest_sweeps; ++s) {
-          smooth_tank(t.level[last], b, 1);
-          smooth_tank(t.level[last], b, 0);
-        }
-        for (int l = last - 1; l >= 0; --l) {
-          const auto& L = t.level[l];
-          const auto& C = t.level[l + 1];
-          for (int i = 1; i <= L.shape.nx; ++i)
-            for (int j = 1; j <= L.shape.ny; ++j)
-              for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
-          for (int s = 0; s < sweeps; ++s) {
-            smooth_tank(L, b, 1);
-            smooth_tank(L, b, 0);
-          }
-        }
+        serial_cycle(t.level, t.count, b, sweeps, coarsest_sweeps, scale);
       });
+}
+
+// The whole V-cycle by the threads of one team, for tank b: the levels above `serial_from` as
+// team-parallel sweeps over the (i, j) columns with a barrier after each, the rest by one thread
+// (serial_cycle). Same arithmetic as the launches: it only replaces launches by barriers.
+template <class Member, class Mem>
+KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H, int serial_from, int b,
+                                       int sweeps, int coarsest_sweeps, Real scale) {
+  auto each_column = [&](const GridShape& g, const auto& f) {
+    Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny), [&](const int c) {
+      f(c / g.ny + 1, c % g.ny + 1);
+    });
+    team.team_barrier();
+  };
+  auto smooth = [&](const MultigridLevel<Mem>& L, int colour) {
+    each_column(L.shape, [&](int i, int j) {
+      for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= L.shape.nz; k += 2) smooth_cell(L, b, i, j, k);
+    });
+  };
+  for (int l = 0; l < serial_from; ++l) {
+    const auto& L = H.level[l];
+    for (int s = 0; s < sweeps; ++s) {
+      smooth(L, 0);
+      smooth(L, 1);
+    }
+    each_column(L.shape, [&](int i, int j) {
+      for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
+    });
+    const auto& C = H.level[l + 1];
+    each_column(C.shape, [&](int i, int j) {
+      for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
+    });
+  }
+  Kokkos::single(Kokkos::PerTeam(team), [&]() {
+    serial_cycle(H.level + serial_from, H.count - serial_from, b, sweeps, coarsest_sweeps, scale);
+  });
+  team.team_barrier();
+  for (int l = serial_from - 1; l >= 0; --l) {
+    const auto& L = H.level[l];
+    const auto& C = H.level[l + 1];
+    each_column(L.shape, [&](int i, int j) {
+      for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
+    });
+    for (int s = 0; s < sweeps; ++s) {
+      smooth(L, 1);
+      smooth(L, 0);
+    }
+  }
 }
 
 template <class Space>
@@ -291,7 +348,8 @@ class MultigridPreconditioner {
     GridShape g = fine;
     levels_.emplace_back();
     levels_[0].shape = g;
-    for (int l = 1; l < settings.max_levels; ++l) {
+    const int max_levels = std::min(settings.max_levels, mg::LevelArray<Mem>::capacity);
+    for (int l = 1; l < max_levels; ++l) {
       MultigridLevel<Mem>& f = levels_.back();
       const int n[3] = {g.nx, g.ny, g.nz};
       bool any = false;
@@ -343,6 +401,26 @@ class MultigridPreconditioner {
       mg::galerkin_coarsen<Space>(levels_[l - 1], levels_[l]);
   }
 
+  // The hierarchy for the one-kernel solve, its level 0 solving into z from r.
+  mg::LevelArray<Mem> levels_for(const GridField<Mem>& r, const GridField<Mem>& z) {
+    levels_[0].b = r;
+    levels_[0].x = z;
+    return levels_from(0);
+  }
+
+  // The first level whose part of the V-cycle runs on one thread per tank: the first of at most
+  // tail_cells cells, and never below the coarsest.
+  int first_serial_level() const {
+    const int count = int(levels_.size());
+    for (int l = 0; l < count; ++l)
+      if (levels_[std::size_t(l)].shape.cells_per_tank() <= settings_.tail_cells &&
+          count - l <= mg::LevelArray<Mem>::capacity)
+        return l;
+    return count;
+  }
+
+  const MultigridSettings& settings() const { return settings_; }
+
   // z = M^-1 r.
   void apply(const GridField<Mem>& r, const GridField<Mem>& z) {
     levels_[0].b = r;
@@ -354,12 +432,9 @@ class MultigridPreconditioner {
  private:
   void cycle(int l) {
     // From the first level small enough, the rest of the V-cycle in one launch.
-    if (long(levels_[l].shape.cells_per_tank()) <= settings_.tail_cells &&
-        int(levels_.size()) - l <= mg::TailLevels<Mem>::capacity) {
-      mg::TailLevels<Mem> tail;
-      tail.count = int(levels_.size()) - l;
-      for (int m = 0; m < tail.count; ++m) tail.level[m] = levels_[std::size_t(l + m)];
-      mg::tail_cycle<Space>(tail, settings_.smoothing_sweeps, settings_.coarsest_sweeps, settings_.correction_scale);
+    if (l >= first_serial_level()) {
+      mg::tail_cycle<Space>(levels_from(l), settings_.smoothing_sweeps, settings_.coarsest_sweeps,
+                            settings_.correction_scale);
       return;
     }
     const MultigridLevel<Mem>& L = levels_[l];
@@ -379,6 +454,13 @@ class MultigridPreconditioner {
       mg::smooth_colour<Space>(L, 1);
       mg::smooth_colour<Space>(L, 0);
     }
+  }
+
+  mg::LevelArray<Mem> levels_from(int l) const {
+    mg::LevelArray<Mem> a;
+    a.count = int(levels_.size()) - l;
+    for (int m = 0; m < a.count; ++m) a.level[m] = levels_[std::size_t(l + m)];
+    return a;
   }
 
   MultigridSettings settings_;

@@ -8,6 +8,7 @@
 #include "kernels/slosh/free_surface.hpp"
 #include "kernels/slosh/multigrid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shipslosh::slosh {
@@ -20,6 +21,9 @@ struct PressureSolverSettings {
   int check_every = 2;     // residual read back to the host every this many iterations
   Preconditioner preconditioner = Preconditioner::multigrid;
   MultigridSettings multigrid;
+  // Multigrid PCG as one team kernel per solve, a team per tank, barriers in place of launches
+  // (false: a launch per operation, with the host checking convergence every check_every).
+  bool one_kernel = true;
 };
 
 struct PressureSolveResult {
@@ -104,6 +108,139 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       });
 }
 
+// Threads per team for the one-kernel solve: on the host the cores shared among the tanks (a
+// single tank gets them all), on a GPU a block per tank.
+template <class Space>
+int pcg_team_size(int tanks) {
+  if (Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible)
+    return std::max(1, Space().concurrency() / std::max(1, tanks));
+  return 256;
+}
+
+// Multigrid PCG with the whole solve in one kernel: tank b's team runs its iterations, the
+// V-cycle (mg::team_cycle) and its reductions, and stops on its own residual. The arithmetic
+// is that of the launched solve below; what it saves is some 30 launches per iteration and the
+// host's convergence checks.
+template <class Space>
+PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
+                                                 const SloshFields<typename Space::memory_space>& s,
+                                                 const BatchArray<typename Space::memory_space>& scalars,
+                                                 const PressureSolverSettings& settings, Real dt,
+                                                 MultigridPreconditioner<Space>& multigrid) {
+  using Policy = Kokkos::TeamPolicy<Space>;
+  using Member = typename Policy::member_type;
+  const auto liquid = s.liquid;
+  const auto rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir, ap = s.apdir;
+  const auto sc = scalars;
+  const mg::PoissonStencil A(g, s.diag, s.link_x, s.link_y, s.link_z);
+  const CellOffsets at = A.offsets;
+  multigrid.setup(s.diag, s.link_x, s.link_y, s.link_z, liquid);
+  const mg::LevelArray<typename Space::memory_space> levels = multigrid.levels_for(r, z);
+  const int serial_from = std::min(multigrid.first_serial_level(), levels.count - 1);
+  const MultigridSettings mgs = multigrid.settings();
+  const int sweeps = mgs.smoothing_sweeps, coarsest_sweeps = mgs.coarsest_sweeps;
+  const Real scale = mgs.correction_scale;
+  const Real tol2 = settings.tolerance * settings.tolerance / (dt * dt);
+  const int max_iterations = settings.max_iterations;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+
+  Kokkos::parallel_for(
+      "slosh::pressure::pcg_one_kernel", Policy(g.nb, pcg_team_size<Space>(g.nb)),
+      KOKKOS_LAMBDA(const Member& team) {
+        const int b = team.league_rank();
+        // sum over tank b's liquid cells of cell(o), by the team's threads over the columns.
+        auto team_sum = [&](const auto& cell) {
+          Real sum = 0;
+          Kokkos::parallel_reduce(
+              Kokkos::TeamThreadRange(team, nx * ny),
+              [&](const int c, Real& acc) {
+                const int i = c / ny + 1, j = c % ny + 1;
+                for (int k = 1; k <= nz; ++k) {
+                  const long o = at(b, i, j, k);
+                  if (liquid.data()[o]) acc += cell(o);
+                }
+              },
+              sum);
+          team.team_barrier();
+          return sum;
+        };
+        auto team_each = [&](const auto& cell) {
+          Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
+            const int i = c / ny + 1, j = c % ny + 1;
+            for (int k = 1; k <= nz; ++k) cell(at(b, i, j, k));
+          });
+          team.team_barrier();
+        };
+        Real *xp = x.data(), *rp = r.data(), *zp = z.data(), *pp = p.data(), *app = ap.data();
+        const Real* bp = rhs.data();
+        const unsigned char* lp = liquid.data();
+        const Real n = sc(b, poisson::nliquid);
+
+        team_each([&](long o) {
+          if (!lp[o]) xp[o] = rp[o] = zp[o] = pp[o] = 0;
+        });
+        // The V-cycle starts from z = 0 (a fixed preconditioner, as CG needs): the passes
+        // before each cycle clear z.
+        Real rr = team_sum([&](long o) {
+          rp[o] = bp[o] - A.apply(xp, o);
+          zp[o] = 0;
+          return rp[o] * rp[o];
+        });
+        int iterations = 0;
+        if (n > 0 && !(rr / n <= tol2) && rr == rr) {
+          mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale);
+          Real rz = team_sum([&](long o) {
+            pp[o] = zp[o];
+            return rp[o] * zp[o];
+          });
+          while (iterations < max_iterations) {
+            const Real pap = team_sum([&](long o) {
+              app[o] = A.apply(pp, o);
+              return pp[o] * app[o];
+            });
+            const Real alpha = pap > 0 ? rz / pap : Real(0);
+            rr = team_sum([&](long o) {
+              xp[o] += alpha * pp[o];
+              rp[o] -= alpha * app[o];
+              zp[o] = 0;
+              return rp[o] * rp[o];
+            });
+            ++iterations;
+            if (rr / n <= tol2 || !(rr == rr) || alpha == 0) break;
+            mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale);
+            const Real rz_new = team_sum([&](long o) { return rp[o] * zp[o]; });
+            const Real beta = rz > 0 ? rz_new / rz : Real(0);
+            rz = rz_new;
+            team_each([&](long o) {
+              if (lp[o]) pp[o] = zp[o] + beta * pp[o];
+            });
+          }
+        }
+        Kokkos::single(Kokkos::PerTeam(team), [&]() {
+          sc(b, poisson::rr) = rr;
+          sc(b, poisson::iterations) = iterations;
+        });
+      });
+
+  const auto host = s.work_scalars_host;
+  Kokkos::deep_copy(host, scalars);
+  PressureSolveResult result;
+  result.converged = true;
+  for (int b = 0; b < g.nb; ++b) {
+    const Real nl = host(b, poisson::nliquid);
+    const Real rms = nl > 0 ? dt * std::sqrt(host(b, poisson::rr) / nl) : 0;
+    result.iterations = std::max(result.iterations, int(host(b, poisson::iterations)));
+    if (!std::isfinite(rms)) {
+      result.residual = rms;
+      result.converged = false;
+      return result;
+    }
+    result.residual = std::max(result.residual, rms);
+    if (rms > settings.tolerance) result.converged = false;
+  }
+  return result;
+}
+
 // PCG on all tanks at once; each tank has its own alpha, beta and stops on its own. The
 // preconditioner is the multigrid V-cycle when `multigrid` is given, Jacobi otherwise (the
 // baseline it is measured against).
@@ -113,6 +250,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
                                       const BatchArray<typename Space::memory_space>& scalars,
                                       const PressureSolverSettings& settings, Real dt,
                                       MultigridPreconditioner<Space>* multigrid = nullptr) {
+  if (multigrid && settings.one_kernel)
+    return solve_poisson_pcg_one_kernel<Space>(g, s, scalars, settings, dt, *multigrid);
   using Mem = typename Space::memory_space;
   const auto liquid = s.liquid;
   const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
