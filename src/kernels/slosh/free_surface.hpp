@@ -71,18 +71,24 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
   const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
   const GridShape gs = g;
 
+  const Real* const fp = src.data();
+  const Real* const velp = vel.data();
+  Real* const outp = dst.data();
+  const unsigned char* const indp = indicator.data();
+  const CellOffsets at = CellOffsets::of(src);
+  const long ahead = axis == 0 ? at.i : (axis == 1 ? at.j : 1);
+
   // Geometric flux (fraction of a cell volume) through the face between cells a (behind) and
-  // a + e (ahead), for Courant number cu of that face.
-  auto face_flux = [=] KOKKOS_FUNCTION(int b, int i, int j, int k, Real cu) -> Real {
+  // a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
+  auto face_flux = [=] KOKKOS_FUNCTION(int b, int i, int j, int k, long o, Real cu) -> Real {
     if (cu == Real(0)) return Real(0);
     const int sgn = cu > 0 ? 1 : -1;
-    // Donor is the upwind cell.
-    const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
-    const Real fd = f(b, id, jd, kd);
+    const Real fd = fp[cu > 0 ? o : o + ahead];  // the donor is the upwind cell
     const Real amount = kmath::abs(cu);
     // A full or empty donor gives fd * amount by either reconstruction below (amount <= 1):
     // most cells are one or the other, so the interface normal is computed only at the surface.
     if (fd == Real(0) || fd == Real(1)) return sgn * fd * amount;
+    const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
     const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
     const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
     const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
@@ -103,12 +109,13 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
 
   for_each_cell<Space>(
       "slosh::vof::sweep", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const Real u_in = vel(b, i - di, j - dj, k - dk) * courant;
-        const Real u_out = vel(b, i, j, k) * courant;
-        const Real phi_in = face_flux(b, i - di, j - dj, k - dk, u_in);
-        const Real phi_out = face_flux(b, i, j, k, u_out);
-        const Real c = indicator(b, i, j, k) ? Real(1) : Real(0);
-        out(b, i, j, k) = f(b, i, j, k) - (phi_out - phi_in) + c * (u_out - u_in);
+        const long o = at(b, i, j, k);
+        const Real u_in = velp[o - ahead] * courant;
+        const Real u_out = velp[o] * courant;
+        const Real phi_in = face_flux(b, i - di, j - dj, k - dk, o - ahead, u_in);
+        const Real phi_out = face_flux(b, i, j, k, o, u_out);
+        const Real c = indp[o] ? Real(1) : Real(0);
+        outp[o] = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
       });
 }
 

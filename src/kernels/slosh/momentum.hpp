@@ -12,57 +12,61 @@ struct FluidParameters {
 };
 
 
+// The kernel reads the velocity components through raw pointers and one linear offset per face
+// (every field of a batch has the same extents): selecting a View per face, as a component
+// loop inside the kernel would, copies it, and each View does its own index arithmetic.
 template <class Space>
 void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       const FluidParameters& fluid, Real dt) {
-  const auto liquid = s.liquid;
+  const unsigned char* liquid = s.liquid.data();
   const auto kinv = s.kinematics;
-  const auto u = s.u, v = s.v, w = s.w;
+  const Real* const u = s.u.data();
+  const Real* const v = s.v.data();
+  const Real* const w = s.w.data();
+  const CellOffsets at = CellOffsets::of(s.u);
   const GridShape gs = g;
   const Real nu = fluid.viscosity;
   for (int axis = 0; axis < 3; ++axis) {
-    const auto out = axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws);
-    const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
+    Real* const out = (axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws)).data();
+    const unsigned char* open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
+    const Real* const self = axis == 0 ? u : (axis == 1 ? v : w);
     const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
     const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
     for_each_cell<Space>(
         "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const auto self = axis == 0 ? u : (axis == 1 ? v : w);
-          if (!open(b, i, j, k) || !(liquid(b, i, j, k) || liquid(b, i + di, j + dj, k + dk))) {
-            out(b, i, j, k) = self(b, i, j, k);
+          const long stride[3] = {at.i, at.j, 1};
+          const int n[3] = {gs.nx, gs.ny, gs.nz};
+          const long o = at(b, i, j, k);
+          const long across = stride[axis];  // the cell on the other side of this face
+          if (!open[o] || !(liquid[o] || liquid[o + across])) {
+            out[o] = self[o];
             return;
           }
           const Real h[3] = {gs.dx(), gs.dy(), gs.dz()};
-          // Index limits of this component's face array; tangential neighbours outside them
-          // take the face's own value (free slip).
-          const int imax = gs.nx, jmax = gs.ny, kmax = gs.nz;
-          const int imin = axis == 0 ? 0 : 1, jmin = axis == 1 ? 0 : 1, kmin = axis == 2 ? 0 : 1;
-          auto nb_val = [&](int a, int c, int d) {
-            if (a < imin || a > imax || c < jmin || c > jmax || d < kmin || d > kmax)
-              return self(b, i, j, k);
-            return self(b, a, c, d);
-          };
-          // Velocity vector at this face: own component plus the 4-point means of the others.
-          Real vel[3];
-          vel[axis] = self(b, i, j, k);
+          // Velocity vector at this face: own component plus the 4-point means of the others
+          // (an axis of one cell has walls on both sides: that component is zero).
+          Real vel[3] = {0, 0, 0};
+          vel[axis] = self[o];
           for (int other = 0; other < 3; ++other) {
-            if (other == axis) continue;
-            const auto ov = other == 0 ? u : (other == 1 ? v : w);
-            const int oi = other == 0 ? 1 : 0, oj = other == 1 ? 1 : 0, ok = other == 2 ? 1 : 0;
+            if (other == axis || n[other] == 1) continue;
+            const Real* ov = other == 0 ? u : (other == 1 ? v : w);
+            const long so = stride[other];
             // The other component's faces around this face: cells (c) and (c + e_axis), faces
             // (c - e_other) and (c) along `other`.
-            vel[other] = Real(0.25) * (ov(b, i, j, k) + ov(b, i - oi, j - oj, k - ok) +
-                                       ov(b, i + di, j + dj, k + dk) +
-                                       ov(b, i + di - oi, j + dj - oj, k + dk - ok));
+            vel[other] = Real(0.25) * (ov[o] + ov[o - so] + ov[o + across] + ov[o + across - so]);
           }
-          // First-order upwind advection (u . grad) u_axis.
-          const Real uc = self(b, i, j, k);
+          // First-order upwind advection (u . grad) u_axis. Tangential neighbours outside this
+          // component's face array (index 0..n along its axis, 1..n across) take the face's own
+          // value (free slip); along an axis of one cell both do, and the terms vanish.
+          const Real uc = self[o];
+          const int c[3] = {i, j, k};
           Real adv = 0;
           Real lap = 0;
           for (int d = 0; d < 3; ++d) {
-            const int ei = d == 0, ej = d == 1, ek = d == 2;
-            const Real up = nb_val(i + ei, j + ej, k + ek);
-            const Real dn = nb_val(i - ei, j - ej, k - ek);
+            if (n[d] == 1) continue;
+            const int lowest = d == axis ? 0 : 1;
+            const Real up = c[d] + 1 <= n[d] ? self[o + stride[d]] : uc;
+            const Real dn = c[d] - 1 >= lowest ? self[o - stride[d]] : uc;
             const Real grad = vel[d] > 0 ? (uc - dn) / h[d] : (up - uc) / h[d];
             adv += vel[d] * grad;
             lap += (up - Real(2) * uc + dn) / (h[d] * h[d]);
@@ -71,7 +75,7 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
                        axis == 2 ? gs.zf(k) : gs.zc(k)};
           const Vec3 fb = body_force(kinv, b, x, Vec3{vel[0], vel[1], vel[2]});
           const Real fa = axis == 0 ? fb.x : (axis == 1 ? fb.y : fb.z);
-          out(b, i, j, k) = uc + dt * (-adv + fa + nu * lap);
+          out[o] = uc + dt * (-adv + fa + nu * lap);
         });
   }
 }
