@@ -33,7 +33,7 @@ shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme
   host/hydro/test_field_potential.cpp)
 shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
-  kernels/slosh/test_symmetry.cpp)
+  kernels/slosh/test_symmetry.cpp kernels/slosh/test_advection.cpp)
 shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.cpp
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
   kernels/slosh/test_violent_conservation.cpp)

@@ -145,6 +145,7 @@ void parse_step_settings(Section& solver, SolverSpec& s) {
   s.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
   s.pressure_preconditioner =
       solver.text("pressure_preconditioner", std::string("multigrid"), {"multigrid", "jacobi"});
+  s.momentum_advection = solver.text("momentum_advection", std::string("tvd"), {"tvd", "upwind"});
 }
 
 TankCase parse_tank_case(const CaseDocument& doc) {
@@ -283,7 +284,8 @@ std::string to_yaml(const TankCase& c) {
       << c.solver.min_dt << YAML::Key << "pressure_tolerance"
       << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
       << YAML::Value << c.solver.pressure_max_iterations << YAML::Key << "pressure_preconditioner"
-      << YAML::Value << c.solver.pressure_preconditioner << YAML::EndMap;
+      << YAML::Value << c.solver.pressure_preconditioner << YAML::Key << "momentum_advection"
+      << YAML::Value << c.solver.momentum_advection << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
       << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
       << c.output.snapshot_interval << YAML::Key << "checkpoint_interval" << YAML::Value

@@ -86,6 +86,7 @@ struct SolverSpec {
   double pressure_tolerance = 1e-10;
   int pressure_max_iterations = 5000;
   std::string pressure_preconditioner = "multigrid";  // or "jacobi" (the baseline)
+  std::string momentum_advection = "tvd";             // or "upwind" (first order)
 };
 
 struct OutputSpec {

@@ -506,6 +506,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   stepping.gravity_cfl = c.tank_solver.gravity_cfl;
   stepping.max_dt = c.tank_solver.max_dt;
   stepping.min_dt = c.tank_solver.min_dt;
+  stepping.advection =
+      c.tank_solver.momentum_advection == "upwind" ? slosh::Advection::upwind : slosh::Advection::tvd;
   const std::array<double, 3> origin{0, 0, 0};
   for (auto& grp : groups) {
     const auto& s = c.tanks[grp.tank.front()];

@@ -219,6 +219,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   stepping.gravity_cfl = c.solver.gravity_cfl;
   stepping.max_dt = c.solver.max_dt;
   stepping.min_dt = c.solver.min_dt;
+  stepping.advection = c.solver.momentum_advection == "upwind" ? slosh::Advection::upwind : slosh::Advection::tvd;
   Solver solver(shape, fluid, pressure, stepping);
 
   const PrescribedMotion motion(c.motion);

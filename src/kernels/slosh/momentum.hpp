@@ -1,5 +1,6 @@
 // Explicit momentum predictor on the staggered grid: u* = u + dt (-(u.grad)u + f + nu lap u),
-// first-order upwind advection, body force of the accelerating tank frame at the face.
+// upwind-biased advection (TVD, or first-order upwind), body force of the accelerating tank frame
+// at the face.
 #pragma once
 
 #include "kernels/slosh/grid.hpp"
@@ -12,12 +13,28 @@ struct FluidParameters {
 };
 
 
+enum class Advection {
+  tvd,     // MUSCL with Koren's limiter: third order where the velocity is smooth, TVD at extrema
+  upwind,  // first order: its numerical viscosity |u| h / 2 makes the error first order in h
+};
+
+// The value at the face between u0 and u1, reconstructed from the upwind side (um is upwind of
+// u0): u0 + phi(r) (u0 - um) / 2 with Koren's limiter phi(r) = max(0, min(2r, (1 + 2r)/3, 2)),
+// r = (u1 - u0) / (u0 - um); at an extremum (r <= 0) the upwind value.
+KOKKOS_INLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
+  const Real behind = u0 - um, ahead = u1 - u0;
+  if (behind * ahead <= 0) return u0;
+  const Real r = ahead / behind;
+  const Real phi = kmin(Real(2) * r, kmin((Real(1) + Real(2) * r) / Real(3), Real(2)));
+  return u0 + Real(0.5) * phi * behind;
+}
+
 // The kernel reads the velocity components through raw pointers and one linear offset per face
 // (every field of a batch has the same extents): selecting a View per face, as a component
 // loop inside the kernel would, copies it, and each View does its own index arithmetic.
 template <class Space>
 void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                      const FluidParameters& fluid, Real dt) {
+                      const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
   const unsigned char* liquid = s.liquid.data();
   const auto kinv = s.kinematics;
   const Real* const u = s.u.data();
@@ -26,6 +43,7 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
   const CellOffsets at = CellOffsets::of(s.u);
   const GridShape gs = g;
   const Real nu = fluid.viscosity;
+  const bool tvd = advection == Advection::tvd;
   for (int axis = 0; axis < 3; ++axis) {
     Real* const out = (axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws)).data();
     const unsigned char* open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
@@ -55,9 +73,9 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
             // (c - e_other) and (c) along `other`.
             vel[other] = Real(0.25) * (ov[o] + ov[o - so] + ov[o + across] + ov[o + across - so]);
           }
-          // First-order upwind advection (u . grad) u_axis. Tangential neighbours outside this
-          // component's face array (index 0..n along its axis, 1..n across) take the face's own
-          // value (free slip); along an axis of one cell both do, and the terms vanish.
+          // Advection (u . grad) u_axis. Neighbours outside this component's face array (index
+          // 0..n along its axis, 1..n across) take the face's own value (free slip), which makes
+          // the TVD reconstruction first order there; along an axis of one cell the terms vanish.
           const Real uc = self[o];
           const int c[3] = {i, j, k};
           Real adv = 0;
@@ -65,9 +83,22 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
           for (int d = 0; d < 3; ++d) {
             if (n[d] == 1) continue;
             const int lowest = d == axis ? 0 : 1;
-            const Real up = c[d] + 1 <= n[d] ? self[o + stride[d]] : uc;
-            const Real dn = c[d] - 1 >= lowest ? self[o - stride[d]] : uc;
-            const Real grad = vel[d] > 0 ? (uc - dn) / h[d] : (up - uc) / h[d];
+            // The value m cells along +d (m < 0: along -d).
+            auto along = [&](int m) {
+              const int cm = c[d] + m;
+              return cm >= lowest && cm <= n[d] ? self[o + m * stride[d]] : uc;
+            };
+            const Real up = along(1), dn = along(-1);
+            Real grad;
+            if (tvd) {
+              // Faces c + 1/2 and c - 1/2 reconstructed from the side vel[d] comes from.
+              const int w = vel[d] > 0 ? 1 : -1;  // upwind is -w
+              const Real ahead = koren_face(along(-w), uc, along(w));
+              const Real behind = koren_face(along(-2 * w), along(-w), uc);
+              grad = w * (ahead - behind) / h[d];
+            } else {
+              grad = vel[d] > 0 ? (uc - dn) / h[d] : (up - uc) / h[d];
+            }
             adv += vel[d] * grad;
             lap += (up - Real(2) * uc + dn) / (h[d] * h[d]);
           }

@@ -231,7 +231,7 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
   // 1.37 % with dt, 0.63 % with the mean).
   const Real dt_velocity = dt_step_ > 0 ? Real(0.5) * (dt_step_ + dt) : dt;
-  predict_velocity<Space>(shape_, fields_, fluid_, dt_velocity);
+  predict_velocity<Space>(shape_, fields_, fluid_, dt_velocity, stepping_.advection);
   assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars);
   warm_start_potential<Space>(shape_, fields_, dt_velocity / fluid_.density);
   const PressureSolveResult solve =

@@ -37,6 +37,7 @@ struct TimeStepSettings {
   Real max_dt = 1e-2;        // [s]
   Real min_dt = 1e-8;        // [s]: a stable step below this stops the run (a runaway flow)
   int extension_passes = 2;  // gas-face layers filled by velocity extension
+  Advection advection = Advection::tvd;  // momentum advection scheme
 };
 
 struct StepStatistics {

@@ -85,6 +85,8 @@ const std::vector<BadInput> table = {
     {"NaN value", 3, "  length: .nan", {}, ":3:", "tank.length", "finite"},
     {"CFL out of range", 12, "  end_time: 0.05\n  cfl: 0.9", {}, ":13:", "solver.cfl", "outside the allowed range"},
     {"negative end time", 12, "  end_time: -1", {}, ":12:", "solver.end_time", "outside the allowed range"},
+    {"unknown advection scheme", 12, "  end_time: 0.05\n  momentum_advection: central", {}, ":13:",
+     "solver.momentum_advection", "not one of"},
     {"cells not a list", 7, "  cells: 20", {}, ":7:", "tank.cells", "three integers"},
     {"probe outside the tank", 7, "  cells: [1, 20, 12]\n  wave_probes:\n    - {name: p, y: 2.0}", {}, ":9:",
      "tank.wave_probes.0.y", "outside the allowed range"},
