@@ -14,6 +14,7 @@
 #include "kernels/slosh/grid.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -391,6 +392,11 @@ class MultigridPreconditioner {
   // the liquid region moves).
   void setup(const GridField<Mem>& diag, const GridField<Mem>& lx, const GridField<Mem>& ly,
              const GridField<Mem>& lz, const GridFlags<Mem>& liquid) {
+    // The stencils address every field of a level by one offset (CellOffsets).
+    for (const auto* v : {&lx, &ly, &lz})
+      for (int r = 0; r < 4; ++r)
+        if (v->extent(r) != diag.extent(r) || liquid.extent(r) != diag.extent(r))
+          throw std::logic_error("multigrid: the operator's fields differ in shape");
     MultigridLevel<Mem>& f = levels_[0];
     f.diag = diag;
     f.link_x = lx;
