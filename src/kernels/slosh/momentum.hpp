@@ -20,13 +20,14 @@ enum class Advection {
 
 // The value at the face between u0 and u1, reconstructed from the upwind side (um is upwind of
 // u0): u0 + phi(r) (u0 - um) / 2 with Koren's limiter phi(r) = max(0, min(2r, (1 + 2r)/3, 2)),
-// r = (u1 - u0) / (u0 - um); at an extremum (r <= 0) the upwind value.
+// r = (u1 - u0) / (u0 - um); at an extremum (r <= 0) the upwind value. For r > 0 the three
+// terms share the sign of u0 - um, so phi (u0 - um) / 2 = sign * min(|u1 - u0|,
+// |u0 - um + 2 (u1 - u0)| / 6, |u0 - um|), without a division.
 KOKKOS_INLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
   const Real behind = u0 - um, ahead = u1 - u0;
   if (behind * ahead <= 0) return u0;
-  const Real r = ahead / behind;
-  const Real phi = kmin(Real(2) * r, kmin((Real(1) + Real(2) * r) / Real(3), Real(2)));
-  return u0 + Real(0.5) * phi * behind;
+  const Real step = kmin(kmath::abs(ahead), kmin(kmath::abs(behind + Real(2) * ahead) / Real(6), kmath::abs(behind)));
+  return behind > 0 ? u0 + step : u0 - step;
 }
 
 // The kernel reads the velocity components through raw pointers and one linear offset per face
@@ -83,19 +84,19 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
           for (int d = 0; d < 3; ++d) {
             if (n[d] == 1) continue;
             const int lowest = d == axis ? 0 : 1;
-            // The value m cells along +d (m < 0: along -d).
-            auto along = [&](int m) {
-              const int cm = c[d] + m;
-              return cm >= lowest && cm <= n[d] ? self[o + m * stride[d]] : uc;
-            };
-            const Real up = along(1), dn = along(-1);
+            const long sd = stride[d];
+            const Real up = c[d] + 1 <= n[d] ? self[o + sd] : uc;
+            const Real dn = c[d] - 1 >= lowest ? self[o - sd] : uc;
             Real grad;
             if (tvd) {
               // Faces c + 1/2 and c - 1/2 reconstructed from the side vel[d] comes from.
-              const int w = vel[d] > 0 ? 1 : -1;  // upwind is -w
-              const Real ahead = koren_face(along(-w), uc, along(w));
-              const Real behind = koren_face(along(-2 * w), along(-w), uc);
-              grad = w * (ahead - behind) / h[d];
+              if (vel[d] > 0) {
+                const Real dn2 = c[d] - 2 >= lowest ? self[o - 2 * sd] : uc;
+                grad = (koren_face(dn, uc, up) - koren_face(dn2, dn, uc)) / h[d];
+              } else {
+                const Real up2 = c[d] + 2 <= n[d] ? self[o + 2 * sd] : uc;
+                grad = (koren_face(up2, up, uc) - koren_face(up, uc, dn)) / h[d];
+              }
             } else {
               grad = vel[d] > 0 ? (uc - dn) / h[d] : (up - uc) / h[d];
             }
