@@ -9,6 +9,7 @@
 #include "kernels/common/stream.hpp"
 #include "kernels/slosh/solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,6 +67,23 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   return r;
 }
 
+// Memory model of a step: doubles each cell's fields move through memory, counting every array a
+// kernel touches once (red-black half-sweeps read whole cache lines, so each counts as a full
+// pass). With a = the axes of more than one cell, an operator application moves 4 + a doubles
+// (x, b, the diagonal, a link array per axis, the result). A multigrid-PCG iteration: 8 half-
+// sweeps and a residual on each level, restriction and prolongation (3), the levels together
+// 1 / (1 - 2^-a) of the fine one; then the operator and the CG vectors (12: x, r, p, z, Ap).
+// A Jacobi-PCG iteration: the operator, the CG vectors and the diagonal. The rest of the step
+// (predictor, assembly, projection, velocity extension, a VOF sweep per axis): about 20 per axis.
+double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations) {
+  const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
+  const double stencil = 4 + axes;
+  const double levels = 1 / (1 - std::pow(2.0, -axes));
+  const double per_iteration =
+      multigrid ? (9 * stencil + 3) * levels + stencil + 12 : stencil + 13;
+  return per_iteration * iterations + 20.0 * axes;
+}
+
 }  // namespace
 
 BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
@@ -98,6 +116,45 @@ BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
   return c;
 }
 
+namespace {
+
+// The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
+// the output times 0.01, 0.02, ... s of the first 3 periods (grid column 2, 1.5 cells from the
+// wall: the departure is flat there to O(k^2 dy^2)).
+std::vector<double> sway_departure(int ny, int nz, double max_dt) {
+  const double l = 1.0, h = 0.3, g = 9.81, a = 0.005;
+  const double sigma = 0.95 * analysis::natural_frequency(1, l, h, g);
+  const slosh::GridShape grid{1, 1, ny, nz, 0.1, l, 0.6};
+  slosh::TimeStepSettings stepping;
+  stepping.max_dt = max_dt;
+  slosh::SloshSolver<ExecSpace> solver(grid, {1000, 0}, slosh::PressureSolverSettings{}, stepping);
+  auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
+    out.assign(1, slosh::TankKinematics{});
+    out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);
+  };
+  std::vector<slosh::TankKinematics> kin0;
+  at(0, kin0);
+  solver.fill({h}, kin0);
+  solver.set_probes({{0, 1, 2, 1}, {0, 1, grid.ny - 1, 1}}, {});
+  const double y = grid.yc(2), dt_out = 0.01;
+  std::vector<double> departure, wave, pressure_values;
+  for (int n = 1; n * dt_out <= 3 * 2 * M_PI / sigma; ++n) {
+    solver.advance((n - 1) * dt_out, dt_out, at);
+    solver.read_probes(wave, pressure_values);
+    const double ref = analysis::forced_sway_elevation(y, n * dt_out, a, sigma, l, h, g);
+    departure.push_back(0.5 * (wave[0] - wave[1]) - ref);
+  }
+  return departure;
+}
+
+double rms(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s / double(v.size()));
+}
+
+}  // namespace
+
 PeerComparison compare_with_peer() {
   PeerComparison c;
   const double l = 1.0, h = 0.3, g = 9.81, a = 0.005;
@@ -117,7 +174,7 @@ PeerComparison compare_with_peer() {
   solver.set_probes({{0, 1, 2, 1}, {0, 1, grid.ny - 1, 1}}, {});
   const double y = grid.yc(2), three_periods = 3 * 2 * M_PI / sigma, dt_out = 0.01;
   double err2 = 0, ref2 = 0;
-  std::vector<double> wave, pressure_values;
+  std::vector<double> wave, pressure_values, d1, linear;
   Kokkos::fence();
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -130,6 +187,8 @@ PeerComparison compare_with_peer() {
       const double anti = 0.5 * (wave[0] - wave[1]);
       err2 += (anti - ref) * (anti - ref);
       ref2 += ref * ref;
+      d1.push_back(anti - ref);
+      linear.push_back(ref);
     }
   }
   Kokkos::fence();
@@ -137,6 +196,24 @@ PeerComparison compare_with_peer() {
   c.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   c.steps = solver.total_steps();
   c.linear_error = std::sqrt(err2 / ref2);
+
+  // The converged solution: the departure on this grid and two finer ones (the step refined with
+  // the cells), extrapolated with the observed order.
+  const auto d2 = sway_departure(200, 120, 0.005);
+  const auto d3 = sway_departure(400, 240, 0.0025);
+  std::vector<double> d12(d1.size()), d23(d1.size()), converged(d1.size()), error(d1.size());
+  for (std::size_t n = 0; n < d1.size(); ++n) {
+    d12[n] = d1[n] - d2[n];
+    d23[n] = d2[n] - d3[n];
+  }
+  c.observed_order = std::log2(rms(d12) / rms(d23));
+  const double factor = 1 / (std::pow(2.0, c.observed_order) - 1);
+  for (std::size_t n = 0; n < d1.size(); ++n) {
+    converged[n] = d3[n] - factor * d23[n];
+    error[n] = d1[n] - converged[n];
+  }
+  c.converged_departure = rms(converged) / rms(linear);
+  c.converged_error = rms(error) / rms(linear);
   return c;
 }
 
@@ -210,14 +287,14 @@ BenchReport run_slosh_benchmarks(bool quick) {
     for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
       const bool mg = pc == slosh::Preconditioner::multigrid;
       BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
-      // Memory model (doubles moved per cell): a Jacobi-PCG iteration reads 7 coefficients and
-      // 5 vectors and writes 4 (16); a multigrid-PCG iteration adds the V-cycle, dominated by
-      // 8 red-black sweeps and a residual on the fine level, 8 doubles each (about 90 in all);
-      // the rest of the step (predictor, assembly, projection, extension, 3 VOF sweeps) about 60.
-      const double per_iteration = mg ? 90.0 : 16.0;
       const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() *
-                           (per_iteration * r.pressure_iterations_per_step + 60.0) * r.steps;
+                           modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step) * r.steps;
       r.bandwidth_fraction = bytes / r.seconds / (report.triad_gb_per_s * 1e9);
+      // The fields of the step (about 20 doubles per cell with the ghost layers), as 3 arrays.
+      const long field_doubles = 20L * g.nb * (g.nx + 2) * (g.ny + 2) * (g.nz + 2);
+      r.working_set_triad_gb_per_s =
+          measure_triad_bandwidth(field_doubles / 3, int(std::min(2000L, 400'000'000L / field_doubles)));
+      r.working_set_bandwidth_fraction = bytes / r.seconds / (r.working_set_triad_gb_per_s * 1e9);
       report.results.push_back(r);
     }
   }
@@ -239,12 +316,13 @@ std::string to_table(const BenchReport& r) {
   }
   s << "\n";
   if (!r.results.empty())
-    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction\n";
+    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction"
+         "  (of the triad at the working set, GB/s)\n";
   for (const auto& b : r.results) {
-    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %.3f\n",
+    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-12.3f %.3f (%.1f)\n",
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
                   b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step,
-                  b.bandwidth_fraction);
+                  b.bandwidth_fraction, b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
     s << line;
   }
   const auto& b = r.batch;
@@ -261,6 +339,15 @@ std::string to_table(const BenchReport& r) {
                   p.steps, p.wall_seconds, p.cpu_seconds, p.peer_cpu_seconds,
                   p.peer_cpu_seconds / p.cpu_seconds, p.peer_cpu_seconds / p.wall_seconds,
                   100 * p.linear_error, 100 * p.peer_linear_error);
+    s << line;
+    std::snprintf(line, sizeof line,
+                  "peer accuracy: the converged solution departs from linear theory by %.2f %% (order %.2f "
+                  "from 100x60-400x240); this run is %.2f %% from it; interFoam at least %.2f %% (100x60) "
+                  "and %.2f %% (200x120, %.1f s CPU: %.0fx)\n",
+                  100 * p.converged_departure, p.observed_order, 100 * p.converged_error,
+                  100 * std::abs(p.peer_linear_error - p.converged_departure),
+                  100 * std::abs(p.peer_fine_linear_error - p.converged_departure), p.peer_fine_cpu_seconds,
+                  p.peer_fine_cpu_seconds / p.cpu_seconds);
     s << line;
   }
   for (const auto& p : r.panel) {
@@ -291,7 +378,8 @@ std::string to_json(const BenchReport& r) {
       << ", \"seconds\": " << b.seconds << ", \"cell_updates_per_second\": "
       << b.cell_updates_per_second << ", \"pressure_iterations_per_step\": "
       << b.pressure_iterations_per_step << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
-      << "}" << (n + 1 < r.results.size() ? "," : "") << "\n";
+      << ", \"working_set_triad_gb_per_s\": " << b.working_set_triad_gb_per_s
+      << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << "}" << (n + 1 < r.results.size() ? "," : "") << "\n";
   }
   s << "  ],\n  \"batch\": {\"tanks\": " << r.batch.tanks << ", \"ny\": " << r.batch.ny
     << ", \"nz\": " << r.batch.nz << ", \"steps\": " << r.batch.steps
@@ -299,7 +387,9 @@ std::string to_json(const BenchReport& r) {
     << ", \"separate_seconds\": " << r.batch.separate_seconds << "},\n";
   s << "  \"peer\": {\"steps\": " << r.peer.steps << ", \"wall_seconds\": " << r.peer.wall_seconds
     << ", \"cpu_seconds\": " << r.peer.cpu_seconds << ", \"linear_error\": " << r.peer.linear_error
-    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << "},\n  \"panel\": [";
+    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << ", \"converged_departure\": "
+    << r.peer.converged_departure << ", \"observed_order\": " << r.peer.observed_order
+    << ", \"converged_error\": " << r.peer.converged_error << "},\n  \"panel\": [";
   for (std::size_t k = 0; k < r.panel.size(); ++k) {
     const auto& p = r.panel[k];
     s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds

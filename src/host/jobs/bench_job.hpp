@@ -14,9 +14,12 @@ struct BenchResult {
   double seconds = 0;
   double cell_updates_per_second = 0;
   double pressure_iterations_per_step = 0;
-  // Bytes the step would move if every field were read and written once per pressure iteration,
-  // divided by time, over the measured triad bandwidth: how close to the memory limit it runs.
+  // Bytes the step moves by its memory model (bench_job.cpp), divided by time, over the triad
+  // bandwidth: from memory (arrays far beyond the last-level cache) and at the case's own working
+  // set (arrays as large as its fields, which stay in cache for the smaller tanks).
   double bandwidth_fraction = 0;
+  double working_set_triad_gb_per_s = 0;
+  double working_set_bandwidth_fraction = 0;
 };
 
 // 64 small tanks advanced as one batch against the same tanks advanced one by one.
@@ -33,6 +36,15 @@ struct PeerComparison {
   double linear_error = 0;          // antisymmetric wall elevation vs linear theory, 3 periods, RMS
   double peer_cpu_seconds = 36.6;   // interFoam, same machine, REFERENCES.md
   double peer_linear_error = 0.003;
+  double peer_fine_cpu_seconds = 262.6;  // interFoam at 200x120
+  double peer_fine_linear_error = 0.012;
+  // Against the converged solution of the nonlinear problem (Richardson extrapolation of the
+  // departure from linear theory over 100x60, 200x120, 400x240, 3 periods), RMS over the linear
+  // amplitude: this run's error, the observed order, and the converged departure from linear
+  // theory, which bounds interFoam's error from below: |peer_linear_error - converged_departure|.
+  double converged_error = 0;
+  double observed_order = 0;
+  double converged_departure = 0;
 };
 
 // The panel method on a floating hemisphere (cubed layout) at one frequency (ka = 1).

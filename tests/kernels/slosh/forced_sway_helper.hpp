@@ -16,17 +16,32 @@ struct SwayErrors {
   double identity = 0;  // largest |F + m (eta1'' + y_G'')| over the largest |F|
 };
 
-inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
+struct SwayRun {
+  int ny = 100, nz = 60;
+  double max_dt = 0.005;      // [s]
+  double amplitude = 0.005;   // a [m]
+  slosh::Advection advection = slosh::Advection::tvd;
+};
+
+// The antisymmetric wall elevation at the output times 0.01, 0.02, ... s over the first 3
+// periods, and the linear solution at the same point (the column centre 1.5 cells from the wall).
+struct SwaySeries {
+  std::vector<double> elevation, linear;
+};
+
+inline SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nullptr) {
   using namespace shipslosh::slosh;
 
-  const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, a = 0.005;
+  const int ny = run.ny, nz = run.nz;
+  const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, a = run.amplitude;
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
   const double sigma = 0.95 * omega1;
   const GridShape grid{1, 1, ny, nz, 0.1, l, H};
   PressureSolverSettings ps;
   ps.tolerance = 1e-10;
   TimeStepSettings ts;
-  ts.max_dt = max_dt;
+  ts.max_dt = run.max_dt;
+  ts.advection = run.advection;
   SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
   auto at = [&](double t, std::vector<TankKinematics>& out) {
     out.assign(1, TankKinematics{});
@@ -60,6 +75,10 @@ inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
     const double force_ref = grid.lx * analysis::forced_sway_force(t, a, sigma, l, h, g, 1000);
     force_err2 += (loads.force[1] - force_ref) * (loads.force[1] - force_ref);
     force_ref2 += force_ref * force_ref;
+    if (series) {
+      series->elevation.push_back(antisymmetric);
+      series->linear.push_back(ref);
+    }
     sum_err2 += (antisymmetric - ref) * (antisymmetric - ref);
     sum_ref2 += ref * ref;
   }
@@ -77,6 +96,14 @@ inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
   }
   e.identity = identity_error / force_max;
   return e;
+}
+
+inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
+  SwayRun run;
+  run.ny = ny;
+  run.nz = nz;
+  run.max_dt = max_dt;
+  return forced_sway_errors(run);
 }
 
 } // namespace shipslosh::testing
