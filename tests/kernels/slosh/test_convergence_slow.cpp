@@ -9,6 +9,9 @@
 #include <vector>
 
 TEST_CASE("forced sway converges under grid refinement", "[slosh][slow]") {
+  // The force identity is exact for the continuous problem, so its error must fall with the
+  // grid. The elevation's distance from linear theory need not: it tends to the weak
+  // nonlinearity's own departure (0.75 %, the next test), from below with TVD advection.
   double previous = 0;
   for (const auto& [ny, nz] : {std::pair{50, 30}, std::pair{100, 60}, std::pair{200, 120}}) {
     // The time step shrinks with the cells, so that space and time are refined together.
@@ -16,8 +19,8 @@ TEST_CASE("forced sway converges under grid refinement", "[slosh][slow]") {
     const auto e = shipslosh::testing::forced_sway_errors(ny, nz, max_dt);
     std::printf("forced sway %dx%d, dt <= %.4f s: elevation %.2f %%, force %.2f %%, identity %.2f %%\n",
                 ny, nz, max_dt, 100 * e.elevation, 100 * e.force, 100 * e.identity);
-    if (previous > 0) CHECK(e.elevation < previous);
-    previous = e.elevation;
+    if (previous > 0) CHECK(e.identity < previous);
+    previous = e.identity;
   }
 }
 
