@@ -118,31 +118,59 @@ BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
 
 namespace {
 
-// The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
-// the output times 0.01, 0.02, ... s of the first 3 periods (grid column 2, 1.5 cells from the
-// wall: the departure is flat there to O(k^2 dy^2)).
-std::vector<double> sway_departure(int ny, int nz, double max_dt) {
-  const double l = 1.0, h = 0.3, g = 9.81, a = 0.005;
+// The forced sway of REFERENCES.md section 1 (l = 1 m, h = 0.3 m, a = 5 mm, 0.95 omega_1) on a
+// 1 x ny x nz grid, probed at grid column 2 and its mirror (1.5 cells from the walls).
+class SwayCase {
+ public:
+  static constexpr double l = 1.0, h = 0.3, g = 9.81, a = 0.005, dt_out = 0.01;
   const double sigma = 0.95 * analysis::natural_frequency(1, l, h, g);
-  const slosh::GridShape grid{1, 1, ny, nz, 0.1, l, 0.6};
-  slosh::TimeStepSettings stepping;
-  stepping.max_dt = max_dt;
-  slosh::SloshSolver<ExecSpace> solver(grid, {1000, 0}, slosh::PressureSolverSettings{}, stepping);
-  auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
+
+  SwayCase(int ny, int nz, double max_dt)
+      : grid_{1, 1, ny, nz, 0.1, l, 0.6}, solver_(grid_, {1000, 0}, slosh::PressureSolverSettings{}, steps(max_dt)) {
+    std::vector<slosh::TankKinematics> kin0;
+    kinematics(0, kin0);
+    solver_.fill({h}, kin0);
+    solver_.set_probes({{0, 1, 2, 1}, {0, 1, grid_.ny - 1, 1}}, {});
+  }
+  double three_periods() const { return 3 * 2 * M_PI / sigma; }
+  // Advances output interval n (to t = n dt_out).
+  void advance(int n) {
+    solver_.advance((n - 1) * dt_out, dt_out, [this](double t, std::vector<slosh::TankKinematics>& out) {
+      kinematics(t, out);
+    });
+  }
+  // The antisymmetric wall elevation now, and the linear solution there at time t.
+  std::pair<double, double> elevation(double t) {
+    solver_.read_probes(wave_, pressure_);
+    return {0.5 * (wave_[0] - wave_[1]), analysis::forced_sway_elevation(grid_.yc(2), t, a, sigma, l, h, g)};
+  }
+  long steps_taken() const { return solver_.total_steps(); }
+
+ private:
+  static slosh::TimeStepSettings steps(double max_dt) {
+    slosh::TimeStepSettings s;
+    s.max_dt = max_dt;
+    return s;
+  }
+  void kinematics(double t, std::vector<slosh::TankKinematics>& out) const {
     out.assign(1, slosh::TankKinematics{});
     out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);
-  };
-  std::vector<slosh::TankKinematics> kin0;
-  at(0, kin0);
-  solver.fill({h}, kin0);
-  solver.set_probes({{0, 1, 2, 1}, {0, 1, grid.ny - 1, 1}}, {});
-  const double y = grid.yc(2), dt_out = 0.01;
-  std::vector<double> departure, wave, pressure_values;
-  for (int n = 1; n * dt_out <= 3 * 2 * M_PI / sigma; ++n) {
-    solver.advance((n - 1) * dt_out, dt_out, at);
-    solver.read_probes(wave, pressure_values);
-    const double ref = analysis::forced_sway_elevation(y, n * dt_out, a, sigma, l, h, g);
-    departure.push_back(0.5 * (wave[0] - wave[1]) - ref);
+  }
+  slosh::GridShape grid_;
+  slosh::SloshSolver<ExecSpace> solver_;
+  std::vector<double> wave_, pressure_;
+};
+
+// The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
+// the output times of the first 3 periods (1.5 cells from the wall: the departure is flat there
+// to O(k^2 dy^2)).
+std::vector<double> sway_departure(int ny, int nz, double max_dt) {
+  SwayCase sway(ny, nz, max_dt);
+  std::vector<double> departure;
+  for (int n = 1; n * SwayCase::dt_out <= sway.three_periods(); ++n) {
+    sway.advance(n);
+    const auto [elevation, linear] = sway.elevation(n * SwayCase::dt_out);
+    departure.push_back(elevation - linear);
   }
   return departure;
 }
@@ -157,34 +185,17 @@ double rms(const std::vector<double>& v) {
 
 PeerComparison compare_with_peer() {
   PeerComparison c;
-  const double l = 1.0, h = 0.3, g = 9.81, a = 0.005;
-  const double sigma = 0.95 * analysis::natural_frequency(1, l, h, g);
-  const slosh::GridShape grid{1, 1, 100, 60, 0.1, l, 0.6};
-  slosh::PressureSolverSettings pressure;
-  slosh::TimeStepSettings stepping;
-  stepping.max_dt = 0.01;  // as cases/tank/sway_2d.yaml
-  slosh::SloshSolver<ExecSpace> solver(grid, {1000, 0}, pressure, stepping);
-  auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
-    out.assign(1, slosh::TankKinematics{});
-    out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);
-  };
-  std::vector<slosh::TankKinematics> kin0;
-  at(0, kin0);
-  solver.fill({h}, kin0);
-  solver.set_probes({{0, 1, 2, 1}, {0, 1, grid.ny - 1, 1}}, {});
-  const double y = grid.yc(2), three_periods = 3 * 2 * M_PI / sigma, dt_out = 0.01;
+  SwayCase sway(100, 60, 0.01);  // max_dt as cases/tank/sway_2d.yaml
   double err2 = 0, ref2 = 0;
-  std::vector<double> wave, pressure_values, d1, linear;
+  std::vector<double> d1, linear;
   Kokkos::fence();
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  for (int n = 1; n <= 1000; ++n) {
-    solver.advance((n - 1) * dt_out, dt_out, at);
-    const double t = n * dt_out;
-    if (t <= three_periods) {
-      solver.read_probes(wave, pressure_values);
-      const double ref = analysis::forced_sway_elevation(y, t, a, sigma, l, h, g);
-      const double anti = 0.5 * (wave[0] - wave[1]);
+  for (int n = 1; n <= 1000; ++n) {  // 10 s
+    sway.advance(n);
+    const double t = n * SwayCase::dt_out;
+    if (t <= sway.three_periods()) {
+      const auto [anti, ref] = sway.elevation(t);
       err2 += (anti - ref) * (anti - ref);
       ref2 += ref * ref;
       d1.push_back(anti - ref);
@@ -194,7 +205,7 @@ PeerComparison compare_with_peer() {
   Kokkos::fence();
   c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   c.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  c.steps = solver.total_steps();
+  c.steps = sway.steps_taken();
   c.linear_error = std::sqrt(err2 / ref2);
 
   // The converged solution: the departure on this grid and two finer ones (the step refined with

@@ -78,6 +78,8 @@ struct BenchReport {
 
 // `quick` runs fewer steps (for tests and CI).
 BenchReport run_slosh_benchmarks(bool quick);
+// The interFoam comparison alone (REFERENCES.md section 1), with the converged solution.
+PeerComparison compare_with_peer();
 std::string to_json(const BenchReport& r);
 std::string to_table(const BenchReport& r);
 
