@@ -53,6 +53,30 @@ KOKKOS_INLINE_FUNCTION Real interface_theta(const View& f, const GridShape& g, i
   return kclamp(theta, theta_min, Real(1));
 }
 
+// The flux (fraction of a cell volume, sign of the flow) out of donor cell (id, jd, kd), cut by
+// the interface (0 < fd < 1), through its face normal to `axis` (di, dj, dk its unit vector),
+// for |Courant number| `amount`: the one-dimensional (SLIC) reconstruction of the donor.
+// Most donors are (within round-off) full or empty and never come here.
+template <class View>
+KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, int b, int id, int jd,
+                                                      int kd, int di, int dj, int sgn, Real fd, Real amount) {
+  const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
+  const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
+  const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
+  const Real ga = di ? gx : (dj ? gy : gz);
+  const Real others = di ? kmax(kmath::abs(gy), kmath::abs(gz))
+                         : (dj ? kmax(kmath::abs(gx), kmath::abs(gz)) : kmax(kmath::abs(gx), kmath::abs(gy)));
+  Real flux;
+  if (kmath::abs(ga) > others && kmath::abs(ga) > Real(1e-12)) {
+    // Interface normal to the sweep: liquid sits on the side of increasing f.
+    const bool liquid_downstream = (ga > 0) == (sgn > 0);
+    flux = liquid_downstream ? kmin(amount, fd) : kmax(Real(0), amount - (Real(1) - fd));
+  } else {
+    flux = fd * amount;  // interface parallel to the sweep (or a uniform cell)
+  }
+  return sgn * flux;
+}
+
 // One directional sweep of the conservative split VOF of Weymouth & Yue (2010):
 // f_new = f - (Phi_out - Phi_in) + c (U_out - U_in), with c = [f_start >= 1/2] fixed over the
 // step and Phi the geometric flux of a one-dimensional (SLIC) reconstruction of the donor cell.
@@ -85,26 +109,13 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
     const int sgn = cu > 0 ? 1 : -1;
     const Real fd = fp[cu > 0 ? o : o + ahead];  // the donor is the upwind cell
     const Real amount = kmath::abs(cu);
-    // A full or empty donor gives fd * amount by either reconstruction below (amount <= 1):
-    // most cells are one or the other, so the interface normal is computed only at the surface.
-    if (fd == Real(0) || fd == Real(1)) return sgn * fd * amount;
+    // A full or empty donor gives fd * amount by either reconstruction (amount <= 1), and
+    // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most cells are
+    // there (the split transport leaves full cells a few ulps below 1), so the interface normal
+    // is computed only at the surface. Both cells of a face take the same flux: conservative.
+    if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12)) return sgn * fd * amount;
     const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
-    const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
-    const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
-    const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
-    const Real ga = di ? gx : (dj ? gy : gz);
-    const Real others = di ? kmax(kmath::abs(gy), kmath::abs(gz))
-                           : (dj ? kmax(kmath::abs(gx), kmath::abs(gz))
-                                 : kmax(kmath::abs(gx), kmath::abs(gy)));
-    Real flux;
-    if (kmath::abs(ga) > others && kmath::abs(ga) > Real(1e-12)) {
-      // Interface normal to the sweep: liquid sits on the side of increasing f.
-      const bool liquid_downstream = (ga > 0) == (sgn > 0);
-      flux = liquid_downstream ? kmin(amount, fd) : kmax(Real(0), amount - (Real(1) - fd));
-    } else {
-      flux = fd * amount;  // interface parallel to the sweep (or a uniform cell)
-    }
-    return sgn * flux;
+    return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, amount);
   };
 
   for_each_cell<Space>(
@@ -139,48 +150,52 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
 template <class Space>
 void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                      int passes) {
-  const auto liquid = s.liquid;
+  const unsigned char* const liquid = s.liquid.data();
+  const CellOffsets at = CellOffsets::of(s.liquid);
   const GridShape gs = g;
   for (int axis = 0; axis < 3; ++axis) {
-    const auto vel = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
-    const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
-    const auto valid = axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z);
+    Real* const vel = (axis == 0 ? s.u : (axis == 1 ? s.v : s.w)).data();
+    const unsigned char* const open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
+    unsigned char* const valid = (axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z)).data();
     const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
+    const long across = axis == 0 ? at.i : (axis == 1 ? at.j : 1);
     // Faces of this component run over index 0..n along their axis, 1..n across.
     const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
     for_each_cell<Space>(
         "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const bool wet = liquid(b, i, j, k) || liquid(b, i + di, j + dj, k + dk);
-          valid(b, i, j, k) = open(b, i, j, k) && wet ? 1 : (open(b, i, j, k) ? 0 : 255);
+          const long o = at(b, i, j, k);
+          const bool wet = liquid[o] || liquid[o + across];
+          valid[o] = open[o] && wet ? 1 : (open[o] ? 0 : 255);
         });
     for (int pass = 1; pass <= passes; ++pass) {
       for_each_cell<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-            if (valid(b, i, j, k) != 0) return;
+            const long o = at(b, i, j, k);
+            if (valid[o] != 0) return;
             Real sum = 0;
             int n = 0;
-            const int ni[6] = {i - 1, i + 1, i, i, i, i};
-            const int nj[6] = {j, j, j - 1, j + 1, j, j};
-            const int nk[6] = {k, k, k, k, k - 1, k + 1};
-            for (int m = 0; m < 6; ++m) {
-              const int a = ni[m], c = nj[m], d = nk[m];
-              if (a < 1 - di || a > gs.nx || c < 1 - dj || c > gs.ny || d < 1 - dk || d > gs.nz)
-                continue;
-              const unsigned char vm = valid(b, a, c, d);
-              if (vm >= 1 && vm <= pass) {
-                sum += vel(b, a, c, d);
-                ++n;
+            // Neighbours of the same component along each axis, inside its face array.
+            const int c[3] = {i, j, k}, lo[3] = {1 - di, 1 - dj, 1 - dk}, hi[3] = {gs.nx, gs.ny, gs.nz};
+            const long step[3] = {at.i, at.j, 1};
+            for (int d = 0; d < 3; ++d)
+              for (int side = -1; side <= 1; side += 2) {
+                if (c[d] + side < lo[d] || c[d] + side > hi[d]) continue;
+                const long m = o + side * step[d];
+                if (valid[m] >= 1 && valid[m] <= pass) {
+                  sum += vel[m];
+                  ++n;
+                }
               }
-            }
             if (n > 0) {
-              vel(b, i, j, k) = sum / n;
-              valid(b, i, j, k) = static_cast<unsigned char>(pass + 1);
+              vel[o] = sum / n;
+              valid[o] = static_cast<unsigned char>(pass + 1);
             }
           });
     }
     for_each_cell<Space>(
         "slosh::free_surface::extend_clear", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          if (valid(b, i, j, k) == 0 || valid(b, i, j, k) == 255) vel(b, i, j, k) = 0;
+          const long o = at(b, i, j, k);
+          if (valid[o] == 0 || valid[o] == 255) vel[o] = 0;
         });
   }
 }
