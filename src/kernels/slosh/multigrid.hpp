@@ -381,6 +381,11 @@ class MultigridPreconditioner {
       g = c;
     }
     levels_.back().coarsen[0] = levels_.back().coarsen[1] = levels_.back().coarsen[2] = false;
+    // The first level of at most tail_cells cells per tank (the level count if none is).
+    first_serial_ = int(levels_.size());
+    while (first_serial_ > 0 &&
+           levels_[std::size_t(first_serial_ - 1)].shape.cells_per_tank() <= settings.tail_cells)
+      --first_serial_;
     levels_[0].r = GridField<Mem>("slosh::multigrid::L0::r", fine.nb, fine.nx + 2, fine.ny + 2,
                                   fine.nz + 2);
   }
@@ -415,15 +420,8 @@ class MultigridPreconditioner {
   }
 
   // The first level whose part of the V-cycle runs on one thread per tank: the first of at most
-  // tail_cells cells, and never below the coarsest.
-  int first_serial_level() const {
-    const int count = int(levels_.size());
-    for (int l = 0; l < count; ++l)
-      if (levels_[std::size_t(l)].shape.cells_per_tank() <= settings_.tail_cells &&
-          count - l <= mg::LevelArray<Mem>::capacity)
-        return l;
-    return count;
-  }
+  // tail_cells cells per tank (levels shrink), or the level count if none is that small.
+  int first_serial_level() const { return first_serial_; }
 
   const MultigridSettings& settings() const { return settings_; }
 
@@ -471,6 +469,7 @@ class MultigridPreconditioner {
 
   MultigridSettings settings_;
   std::vector<MultigridLevel<Mem>> levels_;
+  int first_serial_ = 0;
 };
 
 }  // namespace shipslosh::slosh
