@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 #include <sstream>
@@ -123,7 +125,8 @@ namespace {
 class SwayCase {
  public:
   static constexpr double l = 1.0, h = 0.3, g = 9.81, a = 0.005, dt_out = 0.01;
-  const double sigma = 0.95 * analysis::natural_frequency(1, l, h, g);
+  static double sway_frequency() { return 0.95 * analysis::natural_frequency(1, l, h, g); }
+  const double sigma = sway_frequency();
 
   SwayCase(int ny, int nz, double max_dt)
       : grid_{1, 1, ny, nz, 0.1, l, 0.6}, solver_(grid_, {1000, 0}, slosh::PressureSolverSettings{}, steps(max_dt)) {
@@ -163,14 +166,29 @@ class SwayCase {
 
 // The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
 // the output times of the first 3 periods (1.5 cells from the wall: the departure is flat there
-// to O(k^2 dy^2)).
-std::vector<double> sway_departure(int ny, int nz, double max_dt) {
+// to O(k^2 dy^2)). With `run`, the whole 10 s is simulated and timed.
+std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run = nullptr) {
   SwayCase sway(ny, nz, max_dt);
   std::vector<double> departure;
-  for (int n = 1; n * SwayCase::dt_out <= sway.three_periods(); ++n) {
+  const int outputs = run ? 1000 : int(sway.three_periods() / SwayCase::dt_out);
+  Kokkos::fence();
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  for (int n = 1; n <= outputs; ++n) {
     sway.advance(n);
-    const auto [elevation, linear] = sway.elevation(n * SwayCase::dt_out);
-    departure.push_back(elevation - linear);
+    if (n * SwayCase::dt_out <= sway.three_periods()) {
+      const auto [elevation, linear] = sway.elevation(n * SwayCase::dt_out);
+      departure.push_back(elevation - linear);
+    }
+  }
+  Kokkos::fence();
+  if (run) {
+    run->solver = "shipslosh";
+    run->ny = ny;
+    run->nz = nz;
+    run->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run->cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    run->steps = sway.steps_taken();
   }
   return departure;
 }
@@ -181,50 +199,112 @@ double rms(const std::vector<double>& v) {
   return std::sqrt(s / double(v.size()));
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read (run benchmarks/peer/interfoam_sway.sh)");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// An interFoam run of benchmarks/peer/interfoam_sway.sh: its cost, and its departure from linear
+// theory at 0.01 m from the wall, interpolated linearly to the output times (its steps are about
+// 8 ms; the interpolation error, (sigma dt)^2 / 8, is 2e-4 of the elevation).
+std::vector<double> interfoam_departure(const std::string& dir, std::size_t outputs, SwayRun& run) {
+  run.solver = "interFoam";
+  run.air_density = std::stod(read_text(dir + "/air_density"));
+  std::istringstream(read_text(dir + "/grid")) >> run.ny >> run.nz;
+  run.cpu_seconds = std::stod(read_text(dir + "/cpu_seconds"));
+  run.steps = std::stol(read_text(dir + "/steps"));
+  std::istringstream csv(read_text(dir + "/elevation.csv"));
+  std::string line;
+  std::getline(csv, line);  // header: t,left,right
+  std::vector<double> t, anti;
+  while (std::getline(csv, line)) {
+    double time, left, right;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &time, &left, &right) != 3)
+      throw std::runtime_error(dir + "/elevation.csv: malformed line '" + line + "'");
+    t.push_back(time);
+    anti.push_back(0.5 * (left - right));
+  }
+  std::vector<double> departure;
+  std::size_t k = 0;
+  for (std::size_t n = 1; n <= outputs; ++n) {
+    const double tn = double(n) * SwayCase::dt_out;
+    while (k + 1 < t.size() && t[k + 1] < tn) ++k;
+    if (k + 1 >= t.size() || t[k] > tn)
+      throw std::runtime_error(dir + "/elevation.csv: does not cover t = " + std::to_string(tn) + " s");
+    const double w = (tn - t[k]) / (t[k + 1] - t[k]);
+    const double elevation = (1 - w) * anti[k] + w * anti[k + 1];
+    departure.push_back(elevation - analysis::forced_sway_elevation(-0.5 * SwayCase::l + 0.01, tn, SwayCase::a,
+                                                                    SwayCase::sway_frequency(), SwayCase::l, SwayCase::h, SwayCase::g));
+  }
+  return departure;
+}
+
 }  // namespace
 
-PeerComparison compare_with_peer() {
+PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
+                                 const std::vector<std::pair<std::string, std::string>>& air_pairs) {
   PeerComparison c;
-  SwayCase sway(100, 60, 0.01);  // max_dt as cases/tank/sway_2d.yaml
-  double err2 = 0, ref2 = 0;
-  std::vector<double> d1, linear;
-  Kokkos::fence();
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
-  for (int n = 1; n <= 1000; ++n) {  // 10 s
-    sway.advance(n);
-    const double t = n * SwayCase::dt_out;
-    if (t <= sway.three_periods()) {
-      const auto [anti, ref] = sway.elevation(t);
-      err2 += (anti - ref) * (anti - ref);
-      ref2 += ref * ref;
-      d1.push_back(anti - ref);
-      linear.push_back(ref);
-    }
+  // Timed: the interFoam grid, then coarser ones (cost against accuracy). max_dt as
+  // cases/tank/sway_2d.yaml; the output interval (10 ms) bounds the step anyway.
+  const std::vector<std::pair<int, int>> timed_grids = {{100, 60}, {80, 48}, {64, 38}, {50, 30}, {40, 24}};
+  std::vector<std::vector<double>> departures;
+  for (auto [ny, nz] : timed_grids) {
+    SwayRun run;
+    departures.push_back(sway_departure(ny, nz, 0.01, &run));
+    c.runs.push_back(run);
   }
-  Kokkos::fence();
-  c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  c.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  c.steps = sway.steps_taken();
-  c.linear_error = std::sqrt(err2 / ref2);
-
-  // The converged solution: the departure on this grid and two finer ones (the step refined with
-  // the cells), extrapolated with the observed order.
+  // The converged solution: the departure on 100x60 and two finer grids, extrapolated with the
+  // observed order.
+  const auto& d1 = departures.front();
   const auto d2 = sway_departure(200, 120, 0.005);
   const auto d3 = sway_departure(400, 240, 0.0025);
-  std::vector<double> d12(d1.size()), d23(d1.size()), converged(d1.size()), error(d1.size());
-  for (std::size_t n = 0; n < d1.size(); ++n) {
+  const std::size_t outputs = std::min({d1.size(), d2.size(), d3.size()});
+  std::vector<double> d12(outputs), d23(outputs), converged(outputs), linear(outputs);
+  for (std::size_t n = 0; n < outputs; ++n) {
     d12[n] = d1[n] - d2[n];
     d23[n] = d2[n] - d3[n];
   }
   c.observed_order = std::log2(rms(d12) / rms(d23));
   const double factor = 1 / (std::pow(2.0, c.observed_order) - 1);
-  for (std::size_t n = 0; n < d1.size(); ++n) {
+  for (std::size_t n = 0; n < outputs; ++n) {
     converged[n] = d3[n] - factor * d23[n];
-    error[n] = d1[n] - converged[n];
+    // The linear solution's RMS, the scale of every error, at the wall probe of 100x60.
+    linear[n] = analysis::forced_sway_elevation(-0.5 * SwayCase::l + 0.015, double(n + 1) * SwayCase::dt_out, SwayCase::a,
+                                                SwayCase::sway_frequency(), SwayCase::l, SwayCase::h, SwayCase::g);
   }
   c.converged_departure = rms(converged) / rms(linear);
-  c.converged_error = rms(error) / rms(linear);
+  for (const auto& dir : interfoam_runs) {
+    SwayRun run;
+    departures.push_back(interfoam_departure(dir, outputs, run));
+    c.runs.push_back(run);
+  }
+  // interFoam solves for the air too, which shifts the first mode (a heavier upper layer lowers
+  // it): two runs differing only in the air density, extrapolated linearly to none.
+  for (const auto& [dir_a, dir_b] : air_pairs) {
+    SwayRun a, b;
+    const auto da = interfoam_departure(dir_a, outputs, a), db = interfoam_departure(dir_b, outputs, b);
+    if (a.ny != b.ny || a.nz != b.nz || a.air_density == b.air_density)
+      throw std::runtime_error("--interfoam-air " + dir_a + " " + dir_b +
+                               ": the two runs must share the grid and differ in the air density");
+    std::vector<double> extrapolated(outputs);
+    for (std::size_t n = 0; n < outputs; ++n)
+      extrapolated[n] = da[n] - a.air_density * (db[n] - da[n]) / (b.air_density - a.air_density);
+    a.solver = "interFoam*";
+    a.air_density = 0;
+    a.cpu_seconds = std::min(a.cpu_seconds, b.cpu_seconds);
+    a.steps = std::min(a.steps, b.steps);
+    departures.push_back(extrapolated);
+    c.runs.push_back(a);
+  }
+  for (std::size_t r = 0; r < c.runs.size(); ++r) {
+    std::vector<double> error(outputs);
+    for (std::size_t n = 0; n < outputs; ++n) error[n] = departures[r][n] - converged[n];
+    c.runs[r].linear_error = rms(std::vector<double>(departures[r].begin(), departures[r].begin() + outputs)) / rms(linear);
+    c.runs[r].converged_error = rms(error) / rms(linear);
+  }
   return c;
 }
 
@@ -342,24 +422,29 @@ std::string to_table(const BenchReport& r) {
                 b.tanks, b.ny, b.nz, b.steps, b.batched_seconds, b.separate_seconds,
                 b.batched_seconds > 0 ? b.separate_seconds / b.batched_seconds : 0.0);
   if (b.steps > 0) s << line;
-  if (r.peer.steps > 0) {
+  if (!r.peer.runs.empty()) {
     const auto& p = r.peer;
     std::snprintf(line, sizeof line,
-                  "peer (sway 100x60, 10 s): %ld steps, %.2f s wall, %.2f s CPU; interFoam %.1f s CPU "
-                  "-> %.1fx (CPU), %.1fx (wall); linear-part error %.2f %% (interFoam %.1f %%)\n",
-                  p.steps, p.wall_seconds, p.cpu_seconds, p.peer_cpu_seconds,
-                  p.peer_cpu_seconds / p.cpu_seconds, p.peer_cpu_seconds / p.wall_seconds,
-                  100 * p.linear_error, 100 * p.peer_linear_error);
+                  "peer (sway of REFERENCES.md section 1, 10 s simulated): the converged solution departs from "
+                  "linear theory by %.2f %% (order %.2f from 100x60-400x240); errors over the first 3 periods; "
+                  "interFoam 100x60 in REFERENCES.md: %.1f s CPU, %.1f %% vs linear\n"
+                  "solver      grid      air kg/m3  steps   CPU s    wall s   vs linear %%  vs converged %%  %.1f s / CPU\n",
+                  100 * p.converged_departure, p.observed_order, p.reference_cpu_seconds,
+                  100 * p.reference_linear_error, p.reference_cpu_seconds);
     s << line;
-    std::snprintf(line, sizeof line,
-                  "peer accuracy: the converged solution departs from linear theory by %.2f %% (order %.2f "
-                  "from 100x60-400x240); this run is %.2f %% from it; interFoam at least %.2f %% (100x60) "
-                  "and %.2f %% (200x120, %.1f s CPU: %.0fx)\n",
-                  100 * p.converged_departure, p.observed_order, 100 * p.converged_error,
-                  100 * std::abs(p.peer_linear_error - p.converged_departure),
-                  100 * std::abs(p.peer_fine_linear_error - p.converged_departure), p.peer_fine_cpu_seconds,
-                  p.peer_fine_cpu_seconds / p.cpu_seconds);
-    s << line;
+    for (const auto& run : p.runs) {
+      std::snprintf(line, sizeof line, "%-11s %4dx%-4d %-10.3g %-7ld %-8.2f %-8s %-12.2f %-15.2f %.1fx\n",
+                    run.solver.c_str(), run.ny, run.nz, run.air_density, run.steps, run.cpu_seconds,
+                    run.wall_seconds > 0 ? std::to_string(run.wall_seconds).substr(0, 6).c_str() : "-",
+                    100 * run.linear_error, 100 * run.converged_error, p.reference_cpu_seconds / run.cpu_seconds);
+      s << line;
+    }
+    for (const auto& run : p.runs)
+      if (run.solver == "interFoam*") {
+        s << "interFoam*: two interFoam runs differing only in the air density, extrapolated to none "
+             "(the cost is the cheaper run's)\n";
+        break;
+      }
   }
   for (const auto& p : r.panel) {
     const double pairs = double(p.panels) * p.panels;
@@ -396,11 +481,16 @@ std::string to_json(const BenchReport& r) {
     << ", \"nz\": " << r.batch.nz << ", \"steps\": " << r.batch.steps
     << ", \"batched_seconds\": " << r.batch.batched_seconds
     << ", \"separate_seconds\": " << r.batch.separate_seconds << "},\n";
-  s << "  \"peer\": {\"steps\": " << r.peer.steps << ", \"wall_seconds\": " << r.peer.wall_seconds
-    << ", \"cpu_seconds\": " << r.peer.cpu_seconds << ", \"linear_error\": " << r.peer.linear_error
-    << ", \"interfoam_cpu_seconds\": " << r.peer.peer_cpu_seconds << ", \"converged_departure\": "
-    << r.peer.converged_departure << ", \"observed_order\": " << r.peer.observed_order
-    << ", \"converged_error\": " << r.peer.converged_error << "},\n  \"panel\": [";
+  s << "  \"peer\": {\"converged_departure\": " << r.peer.converged_departure
+    << ", \"observed_order\": " << r.peer.observed_order << ", \"runs\": [";
+  for (std::size_t k = 0; k < r.peer.runs.size(); ++k) {
+    const auto& run = r.peer.runs[k];
+    s << (k ? ", " : "") << "{\"solver\": \"" << run.solver << "\", \"ny\": " << run.ny << ", \"nz\": " << run.nz
+      << ", \"air_density\": " << run.air_density << ", \"steps\": " << run.steps << ", \"cpu_seconds\": " << run.cpu_seconds
+      << ", \"wall_seconds\": " << run.wall_seconds << ", \"linear_error\": " << run.linear_error
+      << ", \"converged_error\": " << run.converged_error << "}";
+  }
+  s << "]},\n  \"panel\": [";
   for (std::size_t k = 0; k < r.panel.size(); ++k) {
     const auto& p = r.panel[k];
     s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shipslosh::jobs {
@@ -29,22 +30,29 @@ struct BatchComparison {
   double batched_seconds = 0, separate_seconds = 0;
 };
 
-// The interFoam job of REFERENCES.md section 1: the default sway case, 10 s simulated.
-struct PeerComparison {
+// One run of the interFoam job of REFERENCES.md section 1 (the sway case, 10 s simulated): its
+// cost and the accuracy of its antisymmetric wall elevation over the first 3 periods, RMS over the
+// RMS of the linear solution.
+struct SwayRun {
+  std::string solver;  // "shipslosh", "interFoam", "interFoam*" (extrapolated to no air)
+  int ny = 0, nz = 0;
+  double air_density = 0;  // interFoam's upper phase [kg/m^3]; shipslosh has none
   long steps = 0;
-  double wall_seconds = 0, cpu_seconds = 0;
-  double linear_error = 0;          // antisymmetric wall elevation vs linear theory, 3 periods, RMS
-  double peer_cpu_seconds = 36.6;   // interFoam, same machine, REFERENCES.md
-  double peer_linear_error = 0.003;
-  double peer_fine_cpu_seconds = 262.6;  // interFoam at 200x120
-  double peer_fine_linear_error = 0.012;
-  // Against the converged solution of the nonlinear problem (Richardson extrapolation of the
-  // departure from linear theory over 100x60, 200x120, 400x240, 3 periods), RMS over the linear
-  // amplitude: this run's error, the observed order, and the converged departure from linear
-  // theory, which bounds interFoam's error from below: |peer_linear_error - converged_departure|.
-  double converged_error = 0;
+  double cpu_seconds = 0, wall_seconds = 0;
+  double linear_error = 0;     // against linear theory
+  double converged_error = 0;  // against the converged solution of the nonlinear problem
+};
+
+// shipslosh on the interFoam grid and coarser ones, and the interFoam runs given to it, all
+// measured against the converged solution: Richardson extrapolation of shipslosh's departure from
+// linear theory over 100x60, 200x120 and 400x240 (the step refined with the cells).
+struct PeerComparison {
+  std::vector<SwayRun> runs;  // shipslosh, finest first, then interFoam as given
   double observed_order = 0;
-  double converged_departure = 0;
+  double converged_departure = 0;  // of the converged solution from linear theory
+  // interFoam as REFERENCES.md records it (same machine): CPU time and error vs linear theory.
+  double reference_cpu_seconds = 36.6, reference_linear_error = 0.003;
+  double reference_fine_cpu_seconds = 262.6, reference_fine_linear_error = 0.012;
 };
 
 // The panel method on a floating hemisphere (cubed layout) at one frequency (ka = 1).
@@ -78,8 +86,11 @@ struct BenchReport {
 
 // `quick` runs fewer steps (for tests and CI).
 BenchReport run_slosh_benchmarks(bool quick);
-// The interFoam comparison alone (REFERENCES.md section 1), with the converged solution.
-PeerComparison compare_with_peer();
+// The interFoam comparison (REFERENCES.md section 1), with the converged solution. Each of
+// `interfoam_runs` is a directory written by benchmarks/peer/interfoam_sway.sh; each of
+// `air_pairs`, two such runs differing only in the air density, is also extrapolated to no air.
+PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs = {},
+                                 const std::vector<std::pair<std::string, std::string>>& air_pairs = {});
 std::string to_json(const BenchReport& r);
 std::string to_table(const BenchReport& r);
 
