@@ -9,10 +9,10 @@
 # converged solution; `--interfoam-air DIR_A DIR_B` extrapolates two runs that differ only in the
 # air density to none (the problem shipslosh and linear theory solve).
 #
-# Usage: benchmarks/peer/interfoam_sway.sh NX NZ OUT_DIR [maxCo] [air density, kg/m^3]
+# Usage: benchmarks/peer/interfoam_sway.sh NX NZ OUT_DIR [maxCo] [air density, kg/m^3] [maxDeltaT, s]
 # Needs OpenFOAM v1912 (Debian 12: apt-get install openfoam); not part of the build or of CI.
 set -euo pipefail
-nx=${1:?NX}; nz=${2:?NZ}; out=${3:?OUT_DIR}; max_co=${4:-0.5}; air_density=${5:-1}
+nx=${1:?NX}; nz=${2:?NZ}; out=${3:?OUT_DIR}; max_co=${4:-0.5}; air_density=${5:-1}; max_delta_t=${6:-0.01}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export WM_PROJECT_DIR=/usr/share/openfoam
 set +u
@@ -63,7 +63,7 @@ runTimeModifiable no;
 adjustTimeStep yes;
 maxCo $max_co;
 maxAlphaCo $max_co;
-maxDeltaT 0.01;
+maxDeltaT $max_delta_t;
 functions
 {
     left
@@ -204,5 +204,6 @@ echo "$steps" > steps
 echo "$nx $nz" > grid
 echo "$air_density" > air_density
 echo "$max_co" > max_co
+echo "$max_delta_t" > max_delta_t
 /usr/bin/python3 "$here/interfoam_elevation.py" . "$depth" 0.02 "$thickness" > elevation.csv
 echo "interFoam ${nx}x${nz}: $steps steps, $(cat cpu_seconds) s CPU ($(cut -d' ' -f3 time.txt) s wall)"

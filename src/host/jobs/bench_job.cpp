@@ -128,17 +128,19 @@ class SwayCase {
   static double sway_frequency() { return 0.95 * analysis::natural_frequency(1, l, h, g); }
   const double sigma = sway_frequency();
 
-  SwayCase(int ny, int nz, double max_dt)
-      : grid_{1, 1, ny, nz, 0.1, l, 0.6}, solver_(grid_, {1000, 0}, slosh::PressureSolverSettings{}, steps(max_dt)) {
+  // The solver is advanced, and the probes read, every `stride` output intervals.
+  SwayCase(int ny, int nz, double max_dt, int stride = 1)
+      : interval_(stride * dt_out), grid_{1, 1, ny, nz, 0.1, l, 0.6},
+        solver_(grid_, {1000, 0}, slosh::PressureSolverSettings{}, steps(max_dt)) {
     std::vector<slosh::TankKinematics> kin0;
     kinematics(0, kin0);
     solver_.fill({h}, kin0);
     solver_.set_probes({{0, 1, 2, 1}, {0, 1, grid_.ny - 1, 1}}, {});
   }
   double three_periods() const { return 3 * 2 * M_PI / sigma; }
-  // Advances output interval n (to t = n dt_out).
+  // Advances interval n (to t = n stride dt_out).
   void advance(int n) {
-    solver_.advance((n - 1) * dt_out, dt_out, [this](double t, std::vector<slosh::TankKinematics>& out) {
+    solver_.advance((n - 1) * interval_, interval_, [this](double t, std::vector<slosh::TankKinematics>& out) {
       kinematics(t, out);
     });
   }
@@ -159,6 +161,7 @@ class SwayCase {
     out.assign(1, slosh::TankKinematics{});
     out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t);
   }
+  double interval_;
   slosh::GridShape grid_;
   slosh::SloshSolver<ExecSpace> solver_;
   std::vector<double> wave_, pressure_;
@@ -167,17 +170,18 @@ class SwayCase {
 // The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
 // the output times of the first 3 periods (1.5 cells from the wall: the departure is flat there
 // to O(k^2 dy^2)). With `run`, the whole 10 s is simulated and timed.
-std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run = nullptr) {
-  SwayCase sway(ny, nz, max_dt);
+std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run = nullptr, int stride = 1) {
+  SwayCase sway(ny, nz, max_dt, stride);
   std::vector<double> departure;
-  const int outputs = run ? 1000 : int(sway.three_periods() / SwayCase::dt_out);
+  const double interval = stride * SwayCase::dt_out;
+  const int outputs = run ? 1000 / stride : int(sway.three_periods() / interval);
   Kokkos::fence();
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
   for (int n = 1; n <= outputs; ++n) {
     sway.advance(n);
-    if (n * SwayCase::dt_out <= sway.three_periods()) {
-      const auto [elevation, linear] = sway.elevation(n * SwayCase::dt_out);
+    if (n * interval <= sway.three_periods()) {
+      const auto [elevation, linear] = sway.elevation(n * interval);
       departure.push_back(elevation - linear);
     }
   }
@@ -189,6 +193,8 @@ std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run =
     run->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run->cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     run->steps = sway.steps_taken();
+    run->max_dt = max_dt;
+    run->output_stride = stride;
   }
   return departure;
 }
@@ -211,8 +217,11 @@ std::string read_text(const std::string& path) {
 // theory at 0.01 m from the wall, interpolated linearly to the output times (its steps are about
 // 8 ms; the interpolation error, (sigma dt)^2 / 8, is 2e-4 of the elevation).
 std::vector<double> interfoam_departure(const std::string& dir, std::size_t outputs, SwayRun& run) {
-  run.solver = "interFoam";
   run.air_density = std::stod(read_text(dir + "/air_density"));
+  run.max_dt = std::stod(read_text(dir + "/max_delta_t"));
+  std::string courant = read_text(dir + "/max_co");
+  courant.erase(courant.find_last_not_of(" \n") + 1);
+  run.solver = "interFoam Co " + courant;
   std::istringstream(read_text(dir + "/grid")) >> run.ny >> run.nz;
   run.cpu_seconds = std::stod(read_text(dir + "/cpu_seconds"));
   run.steps = std::stol(read_text(dir + "/steps"));
@@ -247,13 +256,20 @@ std::vector<double> interfoam_departure(const std::string& dir, std::size_t outp
 PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
                                  const std::vector<std::pair<std::string, std::string>>& air_pairs) {
   PeerComparison c;
-  // Timed: the interFoam grid, then coarser ones (cost against accuracy). max_dt as
-  // cases/tank/sway_2d.yaml; the output interval (10 ms) bounds the step anyway.
-  const std::vector<std::pair<int, int>> timed_grids = {{100, 60}, {80, 48}, {64, 38}, {50, 30}, {40, 24}};
+  // Timed: the interFoam grid, then coarser ones (cost against accuracy): with max_dt 10 ms as
+  // cases/tank/sway_2d.yaml (and interFoam's maxDeltaT), and with 20 ms, sampled every 20 ms
+  // (the leapfrog is second order in time; the coarse grids' CFL limit is above 10 ms).
+  struct Timed {
+    int ny, nz;
+    double max_dt;
+    int stride;
+  };
+  const std::vector<Timed> timed = {{100, 60, 0.01, 1}, {80, 48, 0.01, 1}, {64, 38, 0.01, 1}, {50, 30, 0.01, 1},
+                                    {40, 24, 0.01, 1},  {64, 38, 0.02, 2}, {50, 30, 0.02, 2}, {40, 24, 0.02, 2}};
   std::vector<std::vector<double>> departures;
-  for (auto [ny, nz] : timed_grids) {
+  for (const auto& t : timed) {
     SwayRun run;
-    departures.push_back(sway_departure(ny, nz, 0.01, &run));
+    departures.push_back(sway_departure(t.ny, t.nz, t.max_dt, &run, t.stride));
     c.runs.push_back(run);
   }
   // The converged solution: the departure on 100x60 and two finer grids, extrapolated with the
@@ -292,18 +308,25 @@ PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
     std::vector<double> extrapolated(outputs);
     for (std::size_t n = 0; n < outputs; ++n)
       extrapolated[n] = da[n] - a.air_density * (db[n] - da[n]) / (b.air_density - a.air_density);
-    a.solver = "interFoam*";
+    a.solver = "interFoam* Co " + a.solver.substr(a.solver.rfind(' ') + 1);
     a.air_density = 0;
     a.cpu_seconds = std::min(a.cpu_seconds, b.cpu_seconds);
     a.steps = std::min(a.steps, b.steps);
     departures.push_back(extrapolated);
     c.runs.push_back(a);
   }
+  // Each run against the converged solution at its own output times (every stride-th one).
   for (std::size_t r = 0; r < c.runs.size(); ++r) {
-    std::vector<double> error(outputs);
-    for (std::size_t n = 0; n < outputs; ++n) error[n] = departures[r][n] - converged[n];
-    c.runs[r].linear_error = rms(std::vector<double>(departures[r].begin(), departures[r].begin() + outputs)) / rms(linear);
-    c.runs[r].converged_error = rms(error) / rms(linear);
+    const std::size_t stride = std::size_t(c.runs[r].output_stride);
+    std::vector<double> error, own, scale;
+    for (std::size_t m = 0; m < departures[r].size() && (m + 1) * stride <= outputs; ++m) {
+      const std::size_t n = (m + 1) * stride - 1;
+      error.push_back(departures[r][m] - converged[n]);
+      own.push_back(departures[r][m]);
+      scale.push_back(linear[n]);
+    }
+    c.runs[r].linear_error = rms(own) / rms(scale);
+    c.runs[r].converged_error = rms(error) / rms(scale);
   }
   return c;
 }
@@ -428,19 +451,18 @@ std::string to_table(const BenchReport& r) {
                   "peer (sway of REFERENCES.md section 1, 10 s simulated): the converged solution departs from "
                   "linear theory by %.2f %% (order %.2f from 100x60-400x240); errors over the first 3 periods; "
                   "interFoam 100x60 in REFERENCES.md: %.1f s CPU, %.1f %% vs linear\n"
-                  "solver      grid      air kg/m3  steps   CPU s    wall s   vs linear %%  vs converged %%  %.1f s / CPU\n",
+                  "solver            grid      max dt  air kg/m3  steps   CPU s    vs linear %%  vs converged %%  %.1f s / CPU\n",
                   100 * p.converged_departure, p.observed_order, p.reference_cpu_seconds,
                   100 * p.reference_linear_error, p.reference_cpu_seconds);
     s << line;
     for (const auto& run : p.runs) {
-      std::snprintf(line, sizeof line, "%-11s %4dx%-4d %-10.3g %-7ld %-8.2f %-8s %-12.2f %-15.2f %.1fx\n",
-                    run.solver.c_str(), run.ny, run.nz, run.air_density, run.steps, run.cpu_seconds,
-                    run.wall_seconds > 0 ? std::to_string(run.wall_seconds).substr(0, 6).c_str() : "-",
+      std::snprintf(line, sizeof line, "%-17s %4dx%-4d %-7.3g %-10.3g %-7ld %-8.2f %-12.2f %-15.2f %.1fx\n",
+                    run.solver.c_str(), run.ny, run.nz, run.max_dt, run.air_density, run.steps, run.cpu_seconds,
                     100 * run.linear_error, 100 * run.converged_error, p.reference_cpu_seconds / run.cpu_seconds);
       s << line;
     }
     for (const auto& run : p.runs)
-      if (run.solver == "interFoam*") {
+      if (run.solver.rfind("interFoam*", 0) == 0) {
         s << "interFoam*: two interFoam runs differing only in the air density, extrapolated to none "
              "(the cost is the cheaper run's)\n";
         break;
@@ -486,6 +508,7 @@ std::string to_json(const BenchReport& r) {
   for (std::size_t k = 0; k < r.peer.runs.size(); ++k) {
     const auto& run = r.peer.runs[k];
     s << (k ? ", " : "") << "{\"solver\": \"" << run.solver << "\", \"ny\": " << run.ny << ", \"nz\": " << run.nz
+      << ", \"max_dt\": " << run.max_dt << ", \"output_stride\": " << run.output_stride
       << ", \"air_density\": " << run.air_density << ", \"steps\": " << run.steps << ", \"cpu_seconds\": " << run.cpu_seconds
       << ", \"wall_seconds\": " << run.wall_seconds << ", \"linear_error\": " << run.linear_error
       << ", \"converged_error\": " << run.converged_error << "}";

@@ -34,11 +34,13 @@ struct BatchComparison {
 // cost and the accuracy of its antisymmetric wall elevation over the first 3 periods, RMS over the
 // RMS of the linear solution.
 struct SwayRun {
-  std::string solver;  // "shipslosh", "interFoam", "interFoam*" (extrapolated to no air)
+  std::string solver;  // "shipslosh", "interFoam Co C" (its maxCo), "interFoam* Co C" (extrapolated to no air)
   int ny = 0, nz = 0;
   double air_density = 0;  // interFoam's upper phase [kg/m^3]; shipslosh has none
   long steps = 0;
   double cpu_seconds = 0, wall_seconds = 0;
+  double max_dt = 0;     // shipslosh's largest step [s]
+  int output_stride = 1;  // the series is sampled every this many 10 ms intervals
   double linear_error = 0;     // against linear theory
   double converged_error = 0;  // against the converged solution of the nonlinear problem
 };
