@@ -1,9 +1,10 @@
 // Sloshing-core benchmark: cell updates per second on standard tanks and the triad memory
-// bandwidth measured in the same run. `bench_slosh_core [--quick | --peer [--interfoam DIR]...]
-// [--interfoam-air DIR_A DIR_B]...] [out.json]`; --peer runs only the interFoam comparison (e.g. with OMP_NUM_THREADS=1, as
-// interFoam was timed), measuring each interFoam run DIR of benchmarks/peer/interfoam_sway.sh
-// against the same converged solution (--interfoam-air DIR_A DIR_B: two runs differing only in
-// the air density, extrapolated to none).
+// bandwidth measured in the same run.
+//   bench_slosh_core [--quick | --peer [--interfoam DIR]... [--interfoam-air DIR_A DIR_B]...] [out.json]
+// --peer runs only the interFoam comparison (e.g. with OMP_NUM_THREADS=1, as interFoam runs),
+// measuring each interFoam run DIR of benchmarks/peer/interfoam_sway.sh against the same
+// converged solution; --interfoam-air: two runs differing only in the air density, extrapolated
+// to none.
 #include "host/jobs/bench_job.hpp"
 
 #include <Kokkos_Core.hpp>

@@ -174,7 +174,8 @@ std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run =
   SwayCase sway(ny, nz, max_dt, stride);
   std::vector<double> departure;
   const double interval = stride * SwayCase::dt_out;
-  const int outputs = run ? 1000 / stride : int(sway.three_periods() / interval);
+  const double duration = run ? 10.0 : sway.three_periods();
+  const int outputs = int(duration / interval + 1e-9);
   Kokkos::fence();
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();

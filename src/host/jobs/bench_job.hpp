@@ -39,7 +39,7 @@ struct SwayRun {
   double air_density = 0;  // interFoam's upper phase [kg/m^3]; shipslosh has none
   long steps = 0;
   double cpu_seconds = 0, wall_seconds = 0;
-  double max_dt = 0;     // shipslosh's largest step [s]
+  double max_dt = 0;      // largest step [s] (shipslosh's max_dt, interFoam's maxDeltaT)
   int output_stride = 1;  // the series is sampled every this many 10 ms intervals
   double linear_error = 0;     // against linear theory
   double converged_error = 0;  // against the converged solution of the nonlinear problem
@@ -52,9 +52,8 @@ struct PeerComparison {
   std::vector<SwayRun> runs;  // shipslosh, finest first, then interFoam as given
   double observed_order = 0;
   double converged_departure = 0;  // of the converged solution from linear theory
-  // interFoam as REFERENCES.md records it (same machine): CPU time and error vs linear theory.
+  // interFoam 100x60 as REFERENCES.md records it (same machine): CPU time, error vs linear theory.
   double reference_cpu_seconds = 36.6, reference_linear_error = 0.003;
-  double reference_fine_cpu_seconds = 262.6, reference_fine_linear_error = 0.012;
 };
 
 // The panel method on a floating hemisphere (cubed layout) at one frequency (ka = 1).

@@ -153,9 +153,8 @@ void extend_velocity(const GridShape& g, const SloshFields<typename Space::memor
   const unsigned char* const liquid = s.liquid.data();
   const CellOffsets at = CellOffsets::of(s.liquid);
   const GridShape gs = g;
-  const int cells_along[3] = {g.nx, g.ny, g.nz};
   for (int axis = 0; axis < 3; ++axis) {
-    if (cells_along[axis] == 1) continue;  // all its faces are walls: the component stays zero
+    if (g.cells(axis) == 1) continue;  // all its faces are walls: the component stays zero
     Real* const vel = (axis == 0 ? s.u : (axis == 1 ? s.v : s.w)).data();
     const unsigned char* const open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
     unsigned char* const valid = (axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z)).data();

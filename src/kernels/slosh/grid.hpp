@@ -21,6 +21,7 @@ struct GridShape {
   KOKKOS_INLINE_FUNCTION Real dy() const { return ly / ny; }
   KOKKOS_INLINE_FUNCTION Real dz() const { return lz / nz; }
   KOKKOS_INLINE_FUNCTION Real cell_volume() const { return dx() * dy() * dz(); }
+  KOKKOS_INLINE_FUNCTION int cells(int axis) const { return axis == 0 ? nx : (axis == 1 ? ny : nz); }
   KOKKOS_INLINE_FUNCTION Real xc(int i) const { return (i - Real(0.5)) * dx() - Real(0.5) * lx; }
   KOKKOS_INLINE_FUNCTION Real yc(int j) const { return (j - Real(0.5)) * dy() - Real(0.5) * ly; }
   KOKKOS_INLINE_FUNCTION Real zc(int k) const { return (k - Real(0.5)) * dz(); }

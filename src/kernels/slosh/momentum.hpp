@@ -45,10 +45,9 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
   const GridShape gs = g;
   const Real nu = fluid.viscosity;
   const bool tvd = advection == Advection::tvd;
-  const int cells_along[3] = {g.nx, g.ny, g.nz};
   for (int axis = 0; axis < 3; ++axis) {
     // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
-    if (cells_along[axis] == 1) continue;
+    if (g.cells(axis) == 1) continue;
     Real* const out = (axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws)).data();
     const unsigned char* open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
     const Real* const self = axis == 0 ? u : (axis == 1 ? v : w);

@@ -411,9 +411,8 @@ void project_velocity(const GridShape& g, const SloshFields<typename Space::memo
   const auto liquid = s.liquid;
   const auto phi = s.phi;
   const GridShape gs = g;
-  const int cells_along[3] = {g.nx, g.ny, g.nz};
   for (int axis = 0; axis < 3; ++axis) {
-    if (cells_along[axis] == 1) continue;  // two walls: the component stays zero
+    if (g.cells(axis) == 1) continue;  // two walls: the component stays zero
     const auto in = axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws);
     const auto out = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
     const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);

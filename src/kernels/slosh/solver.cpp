@@ -248,10 +248,9 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
 
   // Split transport, alternating the sweep order every step (Strang-like symmetry over two steps).
   int axes[3], naxes = 0;
-  const int n_of[3] = {shape_.nx, shape_.ny, shape_.nz};
   for (int a = 0; a < 3; ++a) {
     const int axis = sweep_parity_ ? 2 - a : a;
-    if (n_of[axis] > 1) axes[naxes++] = axis;
+    if (shape_.cells(axis) > 1) axes[naxes++] = axis;
   }
   sweep_parity_ ^= 1;
   for (int n = 0; n < naxes; ++n) {
