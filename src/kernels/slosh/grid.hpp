@@ -151,14 +151,46 @@ void for_each_cell(const char* label, const GridShape& g, const F& f) {
   for_each_cell<Space>(label, interior(g), f);
 }
 
-// Body force per unit mass at tank-frame point (x, y, z) for fluid velocity (u, v, w), batch b.
+// The same with the k loop written by the caller: f(b, i, j) does the whole column, for
+// kernels that set up what is fixed along a column once.
+template <class Space, class F>
+void for_each_column(const char* label, const CellRange& r, const F& f) {
+  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
+  const long columns = long(r.nb) * ni * nj;
+  if (columns <= 0) return;
+  const CellRange box = r;
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      KOKKOS_LAMBDA(const long c) {
+        const long per_tank = long(ni) * nj;
+        const int b = int(c / per_tank);
+        const long rest = c - b * per_tank;
+        f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj));
+      });
+}
+
+// The kinematics of one tank's frame, read once for the body force.
+struct TankFrame {
+  Vec3 gravity, omega, alpha, origin;
+
+  template <class KinView>
+  KOKKOS_INLINE_FUNCTION static TankFrame of(const KinView& k, int b) {
+    return {{k(b, kin::gx), k(b, kin::gy), k(b, kin::gz)},
+            {k(b, kin::ox), k(b, kin::oy), k(b, kin::oz)},
+            {k(b, kin::ax), k(b, kin::ay), k(b, kin::az)},
+            {k(b, kin::rx), k(b, kin::ry), k(b, kin::rz)}};
+  }
+  // Body force per unit mass at tank-frame point x for fluid velocity vel.
+  KOKKOS_INLINE_FUNCTION Vec3 body_force(Vec3 x, Vec3 vel) const {
+    const Vec3 r = origin + x;
+    return gravity - cross(alpha, r) - cross(omega, cross(omega, r)) - Real(2) * cross(omega, vel);
+  }
+};
+
+// Body force per unit mass at tank-frame point x for fluid velocity vel, batch b.
 template <class KinView>
 KOKKOS_INLINE_FUNCTION Vec3 body_force(const KinView& k, int b, Vec3 x, Vec3 vel) {
-  const Vec3 omega{k(b, kin::ox), k(b, kin::oy), k(b, kin::oz)};
-  const Vec3 alpha{k(b, kin::ax), k(b, kin::ay), k(b, kin::az)};
-  const Vec3 r = Vec3{k(b, kin::rx), k(b, kin::ry), k(b, kin::rz)} + x;
-  const Vec3 g{k(b, kin::gx), k(b, kin::gy), k(b, kin::gz)};
-  return g - cross(alpha, r) - cross(omega, cross(omega, r)) - Real(2) * cross(omega, vel);
+  return TankFrame::of(k, b).body_force(x, vel);
 }
 
 }  // namespace shipslosh::slosh

@@ -12,7 +12,6 @@ struct FluidParameters {
   Real viscosity = 0;         // kinematic [m^2/s]
 };
 
-
 enum class Advection {
   tvd,     // MUSCL with Koren's limiter: third order where the velocity is smooth, TVD at extrema
   upwind,  // first order: its numerical viscosity |u| h / 2 makes the error first order in h
@@ -26,91 +25,119 @@ enum class Advection {
 KOKKOS_INLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
   const Real behind = u0 - um, ahead = u1 - u0;
   if (behind * ahead <= 0) return u0;
-  const Real step = kmin(kmath::abs(ahead), kmin(kmath::abs(behind + Real(2) * ahead) / Real(6), kmath::abs(behind)));
+  const Real step = kmin(kmath::abs(ahead), kmin(kmath::abs(behind + Real(2) * ahead) * (Real(1) / Real(6)), kmath::abs(behind)));
   return behind > 0 ? u0 + step : u0 - step;
 }
 
-// The kernel reads the velocity components through raw pointers and one linear offset per face
-// (every field of a batch has the same extents): selecting a View per face, as a component
-// loop inside the kernel would, copies it, and each View does its own index arithmetic.
-template <class Space>
-void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                      const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
-  const unsigned char* liquid = s.liquid.data();
+// The difference of the faces c + 1/2 and c - 1/2 of a component along one direction, each
+// reconstructed from the side the advecting velocity `a` comes from (TVD), or the first-order
+// upwind difference; up/dn are the neighbours at c +- 1, up2/dn2 at c +- 2.
+template <bool Tvd>
+KOKKOS_INLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn, Real up2, Real dn2) {
+  if constexpr (Tvd) {
+    if (a > 0) return koren_face(dn, uc, up) - koren_face(dn2, dn, uc);
+    return koren_face(up2, up, uc) - koren_face(up, uc, dn);
+  } else {
+    return a > 0 ? uc - dn : up - uc;
+  }
+}
+
+// Predictor of the component normal to Axis, a column of faces along k at a time. Axis is a
+// compile-time constant, so the strides and spacings are constants of the kernel; what is fixed
+// along a column (the kinematics, the neighbour offsets along i and j, the face's x and y) is
+// set once per column; the spacings enter as inverses (a division per term cost more than the
+// rest of the face). The velocity components are read through raw pointers at one linear offset
+// per face: all fields of a batch have the same extents. 1.6x faster than a per-face kernel
+// with the axis a run-time value, to round-off the same result (docs/benchmarks.md,
+// 2026-12-17). A branch-free version that GCC vectorises was 2-3x slower: it has to compute
+// both upwind sides and the gas faces too, and the default x86-64 target has two lanes.
+template <class Space, int Axis, bool Tvd>
+void predict_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                       const FluidParameters& fluid, Real dt) {
+  const unsigned char* const liquid = s.liquid.data();
   const auto kinv = s.kinematics;
   const Real* const u = s.u.data();
   const Real* const v = s.v.data();
   const Real* const w = s.w.data();
+  Real* const out = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
+  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
   const CellOffsets at = CellOffsets::of(s.u);
-  const GridShape gs = g;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  const Real hx = g.dx(), hy = g.dy(), hz = g.dz();
+  const Real ihx = 1 / hx, ihy = 1 / hy, ihz = 1 / hz;
+  const Real x0 = -Real(0.5) * g.lx, y0 = -Real(0.5) * g.ly;
   const Real nu = fluid.viscosity;
-  const bool tvd = advection == Advection::tvd;
-  for (int axis = 0; axis < 3; ++axis) {
-    // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
-    if (g.cells(axis) == 1) continue;
-    Real* const out = (axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws)).data();
-    const unsigned char* open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
-    const Real* const self = axis == 0 ? u : (axis == 1 ? v : w);
-    const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
-    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
-    for_each_cell<Space>(
-        "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const long stride[3] = {at.i, at.j, 1};
-          const int n[3] = {gs.nx, gs.ny, gs.nz};
-          const long o = at(b, i, j, k);
-          const long across = stride[axis];  // the cell on the other side of this face
-          if (!open[o] || !(liquid[o] || liquid[o + across])) {
-            out[o] = self[o];
-            return;
-          }
-          const Real h[3] = {gs.dx(), gs.dy(), gs.dz()};
-          // Velocity vector at this face: own component plus the 4-point means of the others
-          // (an axis of one cell has walls on both sides: that component is zero).
-          Real vel[3] = {0, 0, 0};
-          vel[axis] = self[o];
-          for (int other = 0; other < 3; ++other) {
-            if (other == axis || n[other] == 1) continue;
-            const Real* ov = other == 0 ? u : (other == 1 ? v : w);
-            const long so = stride[other];
-            // The other component's faces around this face: cells (c) and (c + e_axis), faces
-            // (c - e_other) and (c) along `other`.
-            vel[other] = Real(0.25) * (ov[o] + ov[o - so] + ov[o + across] + ov[o + across - so]);
-          }
-          // Advection (u . grad) u_axis. Neighbours outside this component's face array (index
-          // 0..n along its axis, 1..n across) take the face's own value (free slip), which makes
-          // the TVD reconstruction first order there; along an axis of one cell the terms vanish.
+  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
+  for_each_column<Space>(
+      "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+        const Real* const self = Axis == 0 ? u : (Axis == 1 ? v : w);
+        const long stride[3] = {at.i, at.j, 1};
+        const long across = stride[Axis];  // the cell on the other side of the face
+        const TankFrame frame = TankFrame::of(kinv, b);
+        // Neighbours of the same component along i and j, fixed over the column: outside this
+        // component's face array (index 0..n along its axis, 1..n across) the face's own value
+        // (free slip; offset 0), which makes the TVD reconstruction first order there. Along an
+        // axis of one cell every offset is 0 and its terms vanish.
+        const int n[2] = {nx, ny}, c[2] = {i, j};
+        long up[2], dn[2], up2[2], dn2[2];
+        for (int d = 0; d < 2; ++d) {
+          const int lowest = d == Axis ? 0 : 1;
+          up[d] = c[d] + 1 <= n[d] ? stride[d] : 0;
+          dn[d] = c[d] - 1 >= lowest ? -stride[d] : 0;
+          up2[d] = c[d] + 2 <= n[d] ? 2 * stride[d] : 0;
+          dn2[d] = c[d] - 2 >= lowest ? -2 * stride[d] : 0;
+        }
+        const int k_lowest = Axis == 2 ? 0 : 1;
+        // The face centre: at a face index along Axis, at a cell centre across it.
+        const Real xf = x0 + (i - (di ? Real(0) : Real(0.5))) * hx;
+        const Real yf = y0 + (j - (dj ? Real(0) : Real(0.5))) * hy;
+        const long base = at(b, i, j, 0);
+        for (int k = faces.k0; k < faces.k1; ++k) {
+          const long o = base + k;
           const Real uc = self[o];
-          const int c[3] = {i, j, k};
-          Real adv = 0;
-          Real lap = 0;
-          for (int d = 0; d < 3; ++d) {
-            if (n[d] == 1) continue;
-            const int lowest = d == axis ? 0 : 1;
-            const long sd = stride[d];
-            const Real up = c[d] + 1 <= n[d] ? self[o + sd] : uc;
-            const Real dn = c[d] - 1 >= lowest ? self[o - sd] : uc;
-            Real grad;
-            if (tvd) {
-              // Faces c + 1/2 and c - 1/2 reconstructed from the side vel[d] comes from.
-              if (vel[d] > 0) {
-                const Real dn2 = c[d] - 2 >= lowest ? self[o - 2 * sd] : uc;
-                grad = (koren_face(dn, uc, up) - koren_face(dn2, dn, uc)) / h[d];
-              } else {
-                const Real up2 = c[d] + 2 <= n[d] ? self[o + 2 * sd] : uc;
-                grad = (koren_face(up2, up, uc) - koren_face(up, uc, dn)) / h[d];
-              }
-            } else {
-              grad = vel[d] > 0 ? (uc - dn) / h[d] : (up - uc) / h[d];
-            }
-            adv += vel[d] * grad;
-            lap += (up - Real(2) * uc + dn) / (h[d] * h[d]);
+          // Faces closed, or with gas on both sides, keep their velocity.
+          if (!open[o] || !(liquid[o] || liquid[o + across])) {
+            out[o] = uc;
+            continue;
           }
-          const Vec3 x{axis == 0 ? gs.xf(i) : gs.xc(i), axis == 1 ? gs.yf(j) : gs.yc(j),
-                       axis == 2 ? gs.zf(k) : gs.zc(k)};
-          const Vec3 fb = body_force(kinv, b, x, Vec3{vel[0], vel[1], vel[2]});
-          const Real fa = axis == 0 ? fb.x : (axis == 1 ? fb.y : fb.z);
-          out[o] = uc + dt * (-adv + fa + nu * lap);
-        });
+          // Velocity vector at the face: own component plus the 4-point means of the others
+          // around it (cells c and c + e_axis, faces c - e_other and c along `other`); along an
+          // axis of one cell that component is zero everywhere.
+          const Real vx = Axis == 0 ? uc : Real(0.25) * (u[o] + u[o - at.i] + u[o + across] + u[o + across - at.i]);
+          const Real vy = Axis == 1 ? uc : Real(0.25) * (v[o] + v[o - at.j] + v[o + across] + v[o + across - at.j]);
+          const Real vz = Axis == 2 ? uc : Real(0.25) * (w[o] + w[o - 1] + w[o + across] + w[o + across - 1]);
+          // Neighbours along k; beyond the face array the face's own value.
+          const Real k_up = k + 1 <= nz ? self[o + 1] : uc, k_dn = k - 1 >= k_lowest ? self[o - 1] : uc;
+          const Real k_upup = k + 2 <= nz ? self[o + 2] : uc, k_dndn = k - 2 >= k_lowest ? self[o - 2] : uc;
+          const Real i_up = self[o + up[0]], i_dn = self[o + dn[0]];
+          const Real j_up = self[o + up[1]], j_dn = self[o + dn[1]];
+          const Real adv = vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx +
+                           vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy +
+                           vz * upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn) * ihz;
+          const Real lap = (i_up - Real(2) * uc + i_dn) * (ihx * ihx) + (j_up - Real(2) * uc + j_dn) * (ihy * ihy) +
+                           (k_up - Real(2) * uc + k_dn) * (ihz * ihz);
+          const Vec3 x{xf, yf, (k - (dk ? Real(0) : Real(0.5))) * hz};
+          const Vec3 fb = frame.body_force(x, Vec3{vx, vy, vz});
+          const Real fa = Axis == 0 ? fb.x : (Axis == 1 ? fb.y : fb.z);
+          const Real predicted = uc + dt * (-adv + fa + nu * lap);
+          out[o] = predicted;
+        }
+      });
+}
+
+template <class Space>
+void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                      const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
+  // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
+  if (advection == Advection::tvd) {
+    if (g.nx > 1) predict_component<Space, 0, true>(g, s, fluid, dt);
+    if (g.ny > 1) predict_component<Space, 1, true>(g, s, fluid, dt);
+    if (g.nz > 1) predict_component<Space, 2, true>(g, s, fluid, dt);
+  } else {
+    if (g.nx > 1) predict_component<Space, 0, false>(g, s, fluid, dt);
+    if (g.ny > 1) predict_component<Space, 1, false>(g, s, fluid, dt);
+    if (g.nz > 1) predict_component<Space, 2, false>(g, s, fluid, dt);
   }
 }
 
