@@ -383,7 +383,7 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   return b;
 }
 
-BenchReport run_slosh_benchmarks(bool quick) {
+BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
   // Arrays well beyond the last-level cache (480 MB on the CI machine) for the DRAM figure.
@@ -413,6 +413,7 @@ BenchReport run_slosh_benchmarks(bool quick) {
       report.results.push_back(r);
     }
   }
+  if (tanks_only) return report;
   report.batch = compare_batch(64, 80, 40, quick ? 5 : 100);
   if (!quick) report.peer = compare_with_peer();
   for (int divisions : quick ? std::vector<int>{10} : std::vector<int>{14, 26})  // 588, 2028 panels
