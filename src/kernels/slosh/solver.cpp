@@ -66,30 +66,34 @@ void warm_start_potential(const GridShape& g, const SloshFields<typename Space::
 }
 
 // Largest |u_axis| / h_axis over all faces, and the number of non-finite velocities or fractions.
+// Over (b, i, j) columns with the k loop inside, as for_each_cell: per-cell index arithmetic
+// (three divisions) cost more than the reads.
 template <class Space>
 void speed_and_health(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       Real& max_rate, long& bad) {
-  const auto u = s.u, v = s.v, w = s.w, f = s.fraction;
-  const GridShape gs = g;
+  const Real* const u = s.u.data();
+  const Real* const v = s.v.data();
+  const Real* const w = s.w.data();
+  const Real* const f = s.fraction.data();
+  const CellOffsets at = CellOffsets::of(s.u);
+  const int ny = g.ny, nz = g.nz;
   const Real idx = 1 / g.dx(), idy = 1 / g.dy(), idz = 1 / g.dz();
-  const long per_tank = g.cells_per_tank();
+  const long per_tank = long(g.nx) * g.ny;
   Kokkos::parallel_reduce(
       "slosh::health", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, g.nb * per_tank),
-      KOKKOS_LAMBDA(const long n, Real& rate, long& nbad) {
-        const int b = int(n / per_tank);
-        long rest = n - b * per_tank;
-        const int i = int(rest / (long(gs.ny) * gs.nz)) + 1;
-        rest -= long(i - 1) * gs.ny * gs.nz;
-        const int j = int(rest / gs.nz) + 1;
-        const int k = int(rest - long(j - 1) * gs.nz) + 1;
-        const Real a = kmath::abs(u(b, i, j, k)) * idx, c = kmath::abs(v(b, i, j, k)) * idy,
-                   d = kmath::abs(w(b, i, j, k)) * idz;
-        const Real sum = a + c + d + f(b, i, j, k);
-        if (!kmath::isfinite(sum)) {
-          ++nbad;
-          return;
+      KOKKOS_LAMBDA(const long c, Real& rate, long& nbad) {
+        const int b = int(c / per_tank);
+        const long rest = c - b * per_tank;
+        const long base = at(b, int(rest / ny) + 1, int(rest % ny) + 1, 0);
+        for (int k = 1; k <= nz; ++k) {
+          const long o = base + k;
+          const Real a = kmath::abs(u[o]) * idx, e = kmath::abs(v[o]) * idy, d = kmath::abs(w[o]) * idz;
+          if (!kmath::isfinite(a + e + d + f[o])) {
+            ++nbad;
+            continue;
+          }
+          rate = kmax(rate, kmax(a, kmax(e, d)));
         }
-        rate = kmax(rate, kmax(a, kmax(c, d)));
       },
       Kokkos::Max<Real>(max_rate), Kokkos::Sum<long>(bad));
 }
