@@ -144,61 +144,70 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
       });
 }
 
-// Velocity extension: faces without a liquid neighbour take the mean of their already valid
-// neighbours of the same component, `passes` layers deep; faces still invalid are zeroed, so that
-// stale gas velocities never reach the CFL limit or the transport.
-template <class Space>
-void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                     int passes) {
+// Velocity extension of the component normal to Axis: faces without a liquid neighbour take the
+// mean of their already valid neighbours of the same component, `passes` layers deep; the rest
+// of the gas faces are zero, so that stale gas velocities never reach the CFL limit or the
+// transport. valid: 1 wet, p + 1 extended in pass p, 0 not (yet), 255 closed.
+template <class Space, int Axis>
+void extend_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                      int passes) {
   const unsigned char* const liquid = s.liquid.data();
   const CellOffsets at = CellOffsets::of(s.liquid);
-  const GridShape gs = g;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (g.cells(axis) == 1) continue;  // all its faces are walls: the component stays zero
-    Real* const vel = (axis == 0 ? s.u : (axis == 1 ? s.v : s.w)).data();
-    const unsigned char* const open = (axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z)).data();
-    unsigned char* const valid = (axis == 0 ? s.valid_x : (axis == 1 ? s.valid_y : s.valid_z)).data();
-    const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
-    const long across = axis == 0 ? at.i : (axis == 1 ? at.j : 1);
-    // Faces of this component run over index 0..n along their axis, 1..n across.
-    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
-    for_each_cell<Space>(
-        "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const long o = at(b, i, j, k);
-          const bool wet = liquid[o] || liquid[o + across];
-          valid[o] = open[o] && wet ? 1 : (open[o] ? 0 : 255);
-        });
-    for (int pass = 1; pass <= passes; ++pass) {
-      for_each_cell<Space>(
-        "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-            const long o = at(b, i, j, k);
-            if (valid[o] != 0) return;
+  Real* const vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  unsigned char* const valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  const long across = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  // Faces of this component run over index 0..n along their axis, 1..n across.
+  const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
+  // Gas and closed faces start at zero; the passes overwrite those they reach.
+  for_each_cell<Space>(
+      "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const long o = at(b, i, j, k);
+        const bool wet = liquid[o] || liquid[o + across];
+        valid[o] = open[o] && wet ? 1 : (open[o] ? 0 : 255);
+        if (!(open[o] && wet)) vel[o] = 0;
+      });
+  for (int pass = 1; pass <= passes; ++pass) {
+    for_each_column<Space>(
+        "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+          // Neighbours along i and j inside the face array, fixed over the column (an offset
+          // of 0 is the face itself, never valid when it is looked at).
+          const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
+          const long j_up = j + 1 <= ny ? at.j : 0, j_dn = j - 1 >= 1 - dj ? -at.j : 0;
+          const long base = at(b, i, j, 0);
+          // valid in [1, pass]: set before this pass.
+          auto usable = [&](long m) { return static_cast<unsigned char>(valid[m] - 1) < pass; };
+          for (int k = 1 - dk; k <= nz; ++k) {
+            const long o = base + k;
+            if (valid[o] != 0) continue;
+            const long k_up = k + 1 <= nz ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
+            const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up};  // the order of the sum
             Real sum = 0;
             int n = 0;
-            // Neighbours of the same component along each axis, inside its face array.
-            const int c[3] = {i, j, k}, lo[3] = {1 - di, 1 - dj, 1 - dk}, hi[3] = {gs.nx, gs.ny, gs.nz};
-            const long step[3] = {at.i, at.j, 1};
-            for (int d = 0; d < 3; ++d)
-              for (int side = -1; side <= 1; side += 2) {
-                if (c[d] + side < lo[d] || c[d] + side > hi[d]) continue;
-                const long m = o + side * step[d];
-                if (valid[m] >= 1 && valid[m] <= pass) {
-                  sum += vel[m];
-                  ++n;
-                }
+            for (int m = 0; m < 6; ++m) {
+              if (neighbour[m] != 0 && usable(o + neighbour[m])) {
+                sum += vel[o + neighbour[m]];
+                ++n;
               }
+            }
             if (n > 0) {
               vel[o] = sum / n;
               valid[o] = static_cast<unsigned char>(pass + 1);
             }
-          });
-    }
-    for_each_cell<Space>(
-        "slosh::free_surface::extend_clear", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const long o = at(b, i, j, k);
-          if (valid[o] == 0 || valid[o] == 255) vel[o] = 0;
+          }
         });
   }
+}
+
+template <class Space>
+void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                     int passes) {
+  // Along an axis of one cell all its faces are walls: the component stays zero.
+  if (g.nx > 1) extend_component<Space, 0>(g, s, passes);
+  if (g.ny > 1) extend_component<Space, 1>(g, s, passes);
+  if (g.nz > 1) extend_component<Space, 2>(g, s, passes);
 }
 
 }  // namespace shipslosh::slosh
