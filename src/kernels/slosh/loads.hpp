@@ -30,23 +30,31 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
   const GridShape gs = g;
   const Real rho = fluid.density;
   const bool vertical_axis = g.nz > 1;
+  // Spacings, face areas and the cell volume computed once: inside the loop the compiler
+  // recomputes them (two divisions each) after every store to the sums.
+  const Real hx = g.dx(), hy = g.dy(), hz = g.dz(), dv = g.cell_volume();
+  const Real area_x = hx * hy * hz / hx, area_y = hx * hy * hz / hy, area_z = hx * hy * hz / hz;
+  const Real half_lx = Real(0.5) * g.lx, half_ly = Real(0.5) * g.ly;
+  const Real* const fp = f.data();
+  const unsigned char* const lq = liquid.data();
+  const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
+  const CellOffsets at = CellOffsets::of(f);
   auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-    const Real dv = gs.cell_volume();
-    const Real fc = f(b, i, j, k);
-    const Vec3 xc{gs.xc(i), gs.yc(j), gs.zc(k)};
+    const long o = at(b, i, j, k);
+    const Real fc = fp[o];
+    // The cell centre, as GridShape::xc, yc, zc.
+    const Vec3 xc{(i - Real(0.5)) * hx - half_lx, (j - Real(0.5)) * hy - half_ly, (k - Real(0.5)) * hz};
     acc[load::volume] += fc * dv;
     acc[load::sx] += fc * dv * xc.x;
     acc[load::sy] += fc * dv * xc.y;
     acc[load::sz] += fc * dv * xc.z;
-    if (!liquid(b, i, j, k)) return;
+    if (!lq[o]) return;
     // Only faces closed by a wall or member carry load; most liquid cells have none.
-    if (ox(b, i, j, k) && ox(b, i - 1, j, k) && oy(b, i, j, k) && oy(b, i, j - 1, k) && oz(b, i, j, k) &&
-        oz(b, i, j, k - 1))
-      return;
+    if (oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) return;
     const Real pc = p(b, i, j, k);
     const Vec3 fb = body_force(kinv, b, xc, Vec3{});
     const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};
-    const Real h[3] = {gs.dx(), gs.dy(), gs.dz()};
+    const Real h[3] = {hx, hy, hz};
     const Real fcomp[3] = {fb.x, fb.y, fb.z};
     // Surface cell: gas (and an open face) above.
     const bool top = vertical_axis && oz(b, i, j, k) && !liquid(b, i, j, k + 1);
@@ -58,7 +66,7 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       const int fk = a == 2 ? (sd > 0 ? k : k - 1) : k;
       const auto& open = a == 0 ? ox : (a == 1 ? oy : oz);
       if (open(b, fi, fj, fk)) continue;
-      const Real area = h[0] * h[1] * h[2] / h[a];
+      const Real area = a == 0 ? area_x : (a == 1 ? area_y : area_z);
       auto add_face = [&](Real pw, Vec3 at) {
         if (a == 0) at.x += sd * Real(0.5) * h[0];
         if (a == 1) at.y += sd * Real(0.5) * h[1];

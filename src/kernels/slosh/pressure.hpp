@@ -46,46 +46,51 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   const GridShape gs = g;
   const Real inv2[3] = {1 / (g.dx() * g.dx()), 1 / (g.dy() * g.dy()), 1 / (g.dz() * g.dz())};
   const Real ix2 = inv2[0], iy2 = inv2[1], iz2 = inv2[2];
+  const Real hx = g.dx(), hy = g.dy(), hz = g.dz();  // once, not per cell (see compute_loads)
+
+  // Raw pointers at one offset per cell (all fields share the extents): the View indexing of
+  // some twenty accesses per cell cost more than the arithmetic.
+  const unsigned char* const lq = liquid.data();
+  const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
+  Real *const lxp = lx.data(), *const lyp = ly.data(), *const lzp = lz.data();
+  Real *const diagp = diag.data(), *const rhsp = rhs.data();
+  const Real *const usp = us.data(), *const vsp = vs.data(), *const wsp = ws.data();
+  const CellOffsets at = CellOffsets::of(s.fraction);
 
   // Links on faces 0..n (faces on walls and at gas stay zero).
   for_each_cell<Space>(
       "slosh::pressure::links", CellRange{g.nb, 0, g.nx + 1, 0, g.ny + 1, 0, g.nz + 1},
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const bool in = i >= 1 && j >= 1 && k >= 1;
-        const bool c = in && liquid(b, i, j, k);
-        lx(b, i, j, k) = (c && j >= 1 && k >= 1 && ox(b, i, j, k) && liquid(b, i + 1, j, k)) ? ix2 : 0;
-        ly(b, i, j, k) = (c && oy(b, i, j, k) && liquid(b, i, j + 1, k)) ? iy2 : 0;
-        lz(b, i, j, k) = (c && oz(b, i, j, k) && liquid(b, i, j, k + 1)) ? iz2 : 0;
+        const long o = at(b, i, j, k);
+        const bool c = i >= 1 && j >= 1 && k >= 1 && lq[o];
+        lxp[o] = (c && oxp[o] && lq[o + at.i]) ? ix2 : 0;
+        lyp[o] = (c && oyp[o] && lq[o + at.j]) ? iy2 : 0;
+        lzp[o] = (c && ozp[o] && lq[o + 1]) ? iz2 : 0;
       });
 
   auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-    if (!liquid(b, i, j, k)) {
-      diag(b, i, j, k) = 1;  // keeps the preconditioner finite; vectors are zero there
-      rhs(b, i, j, k) = 0;
+    const long o = at(b, i, j, k);
+    if (!lq[o]) {
+      diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
+      rhsp[o] = 0;
       return;
     }
-    Real d = lx(b, i, j, k) + lx(b, i - 1, j, k) + ly(b, i, j, k) + ly(b, i, j - 1, k) +
-             lz(b, i, j, k) + lz(b, i, j, k - 1);
+    Real d = lxp[o] + lxp[o - at.i] + lyp[o] + lyp[o - at.j] + lzp[o] + lzp[o - 1];
     int ndir = 0;
     // Open faces towards gas: Dirichlet phi = 0 at distance theta * h.
-    const unsigned char open_face[6] = {ox(b, i, j, k), ox(b, i - 1, j, k), oy(b, i, j, k),
-                                        oy(b, i, j - 1, k), oz(b, i, j, k), oz(b, i, j, k - 1)};
-    const int axis_of[6] = {0, 0, 1, 1, 2, 2};
-    const int dir_of[6] = {1, -1, 1, -1, 1, -1};
+    const unsigned char open_face[6] = {oxp[o], oxp[o - at.i], oyp[o], oyp[o - at.j], ozp[o], ozp[o - 1]};
+    const long step[3] = {at.i, at.j, 1};
     const Real h2inv[3] = {ix2, iy2, iz2};
     for (int m = 0; m < 6; ++m) {
       if (!open_face[m]) continue;
-      const int a = axis_of[m], sd = dir_of[m];
-      const int ni = i + (a == 0 ? sd : 0), nj = j + (a == 1 ? sd : 0), nk = k + (a == 2 ? sd : 0);
-      if (liquid(b, ni, nj, nk)) continue;
+      const int a = m / 2, sd = (m % 2) ? -1 : 1;
+      if (lq[o + sd * step[a]]) continue;
       d += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
       ++ndir;
     }
-    diag(b, i, j, k) = d;
-    const Real div = (us(b, i, j, k) - us(b, i - 1, j, k)) / gs.dx() +
-                     (vs(b, i, j, k) - vs(b, i, j - 1, k)) / gs.dy() +
-                     (ws(b, i, j, k) - ws(b, i, j, k - 1)) / gs.dz();
-    rhs(b, i, j, k) = -div;
+    diagp[o] = d;
+    const Real div = (usp[o] - usp[o - at.i]) / hx + (vsp[o] - vsp[o - at.j]) / hy + (wsp[o] - wsp[o - 1]) / hz;
+    rhsp[o] = -div;
     acc[0] += 1;
     acc[1] += ndir;
     acc[2] += -div;
@@ -403,43 +408,54 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   return result;
 }
 
+// u = u* - grad(phi) for the component normal to Axis, on the faces touching liquid; a face
+// between liquid and gas takes the ghost-fluid gradient to phi = 0 at the interface. Raw
+// pointers at one offset per face, as the predictor.
+template <class Space, int Axis>
+void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
+  const auto f = s.fraction;
+  const unsigned char* const lq = s.liquid.data();
+  const Real* const phi = s.phi.data();
+  const Real* const in = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
+  Real* const out = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  const CellOffsets at = CellOffsets::of(s.phi);
+  const long across = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
+  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
+  const GridShape gs = g;
+  for_each_cell<Space>(
+      "slosh::pressure::project", faces_of(g, Axis), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const long o = at(b, i, j, k);
+        if (!open[o]) {
+          out[o] = 0;
+          return;
+        }
+        const bool la = lq[o], lb = lq[o + across];
+        Real grad = 0;
+        if (la && lb) {
+          grad = (phi[o + across] - phi[o]) / h;
+        } else if (la) {
+          grad = -phi[o] / (interface_theta(f, gs, b, i, j, k, Axis, 1) * h);
+        } else if (lb) {
+          grad = phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
+        } else {
+          return;  // gas face: filled by the velocity extension
+        }
+        out[o] = in[o] - grad;
+      });
+}
+
 // u = u* - grad(phi) on faces touching liquid; p = rho phi / dt in liquid, 0 in gas.
 template <class Space>
 void project_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       const FluidParameters& fluid, Real dt) {
-  const auto f = s.fraction;
   const auto liquid = s.liquid;
   const auto phi = s.phi;
-  const GridShape gs = g;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (g.cells(axis) == 1) continue;  // two walls: the component stays zero
-    const auto in = axis == 0 ? s.us : (axis == 1 ? s.vs : s.ws);
-    const auto out = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
-    const auto open = axis == 0 ? s.open_x : (axis == 1 ? s.open_y : s.open_z);
-    const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
-    const Real h = axis == 0 ? g.dx() : (axis == 1 ? g.dy() : g.dz());
-    const CellRange faces{g.nb, 1 - di, g.nx + 1, 1 - dj, g.ny + 1, 1 - dk, g.nz + 1};
-    for_each_cell<Space>(
-        "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          if (!open(b, i, j, k)) {
-            out(b, i, j, k) = 0;
-            return;
-          }
-          const bool la = liquid(b, i, j, k), lb = liquid(b, i + di, j + dj, k + dk);
-          Real grad = 0;
-          if (la && lb) {
-            grad = (phi(b, i + di, j + dj, k + dk) - phi(b, i, j, k)) / h;
-          } else if (la) {
-            grad = -phi(b, i, j, k) / (interface_theta(f, gs, b, i, j, k, axis, 1) * h);
-          } else if (lb) {
-            grad = phi(b, i + di, j + dj, k + dk) /
-                   (interface_theta(f, gs, b, i + di, j + dj, k + dk, axis, -1) * h);
-          } else {
-            return;  // gas face: filled by the velocity extension
-          }
-          out(b, i, j, k) = in(b, i, j, k) - grad;
-        });
-  }
+  // Along an axis of one cell both faces are walls: that component stays zero.
+  if (g.nx > 1) project_component<Space, 0>(g, s);
+  if (g.ny > 1) project_component<Space, 1>(g, s);
+  if (g.nz > 1) project_component<Space, 2>(g, s);
   const auto pressure = s.pressure;
   const Real scale = fluid.density / dt;
   for_each_cell<Space>(
