@@ -134,12 +134,10 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
 template <class Space>
 void classify_cells(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
   const auto f = s.fraction;
-  const auto f0 = s.fraction_start;
   const auto liquid = s.liquid;
   for_each_cell<Space>(
       "slosh::free_surface::classify", g,
       KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        f0(b, i, j, k) = f(b, i, j, k);
         liquid(b, i, j, k) = f(b, i, j, k) >= liquid_threshold ? 1 : 0;
       });
 }

@@ -55,7 +55,7 @@ struct SloshFields {
   GridField<MemorySpace> u, v, w;          // face velocities [m/s]
   GridField<MemorySpace> us, vs, ws;       // predicted velocities
   GridField<MemorySpace> fraction;         // liquid volume fraction
-  GridField<MemorySpace> fraction_start;   // fraction at the start of the step
+  GridField<MemorySpace> fraction_start;   // the other buffer of the split transport
   GridField<MemorySpace> pressure;         // gauge pressure [Pa], zero in gas
   GridField<MemorySpace> phi;              // pressure potential p dt / rho [m^2/s]
   GridFlags<MemorySpace> liquid;           // cell belongs to the pressure solve (f >= 1/2)

@@ -32,10 +32,12 @@ struct PressureSolveResult {
   bool converged = false;
 };
 
-// Build links, diagonal and right-hand side; returns nothing, per-tank counts land in `scalars`.
+// Build links, diagonal and right-hand side; per-tank counts land in `scalars`. Also starts the
+// solve from the last pressure, phi = potential_scale p (phi = p dt / rho: the last pressure is a
+// good guess), in the same pass.
 template <class Space>
 void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                      const BatchArray<typename Space::memory_space>& scalars) {
+                      const BatchArray<typename Space::memory_space>& scalars, Real potential_scale) {
   using Mem = typename Space::memory_space;
   const auto f = s.fraction;
   const auto liquid = s.liquid;
@@ -55,6 +57,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   Real *const lxp = lx.data(), *const lyp = ly.data(), *const lzp = lz.data();
   Real *const diagp = diag.data(), *const rhsp = rhs.data();
   const Real *const usp = us.data(), *const vsp = vs.data(), *const wsp = ws.data();
+  const Real* const pressure = s.pressure.data();
+  Real* const phi = s.phi.data();
   const CellOffsets at = CellOffsets::of(s.fraction);
 
   // Links on faces 0..n (faces on walls and at gas stay zero).
@@ -73,8 +77,10 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     if (!lq[o]) {
       diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
       rhsp[o] = 0;
+      phi[o] = 0;
       return;
     }
+    phi[o] = potential_scale * pressure[o];
     Real d = lxp[o] + lxp[o - at.i] + lyp[o] + lyp[o - at.j] + lzp[o] + lzp[o - 1];
     int ndir = 0;
     // Open faces towards gas: Dirichlet phi = 0 at distance theta * h.

@@ -52,19 +52,6 @@ void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_
       });
 }
 
-// phi = p dt / rho is the pressure potential of this step: the last pressure is a good guess.
-template <class Space>
-void warm_start_potential(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                          Real scale) {
-  const auto p = s.pressure, phi = s.phi;
-  const auto liquid = s.liquid;
-  for_each_cell<Space>(
-      "slosh::pressure::warm_start", g,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        phi(b, i, j, k) = liquid(b, i, j, k) ? scale * p(b, i, j, k) : Real(0);
-      });
-}
-
 // Largest |u_axis| / h_axis over all faces, and the number of non-finite velocities or fractions.
 // Over (b, i, j) columns with the k loop inside, as for_each_cell: per-cell index arithmetic
 // (three divisions) cost more than the reads.
@@ -236,8 +223,7 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   // 1.37 % with dt, 0.63 % with the mean).
   const Real dt_velocity = dt_step_ > 0 ? Real(0.5) * (dt_step_ + dt) : dt;
   predict_velocity<Space>(shape_, fields_, fluid_, dt_velocity, stepping_.advection);
-  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars);
-  warm_start_potential<Space>(shape_, fields_, dt_velocity / fluid_.density);
+  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars, dt_velocity / fluid_.density);
   const PressureSolveResult solve =
       solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
                                pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
