@@ -159,17 +159,42 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   // Faces of this component run over index 0..n along their axis, 1..n across.
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
-  // Gas and closed faces start at zero; the passes overwrite those they reach.
-  for_each_cell<Space>(
-      "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const long o = at(b, i, j, k);
-        const bool wet = liquid[o] || liquid[o + across];
-        valid[o] = open[o] && wet ? 1 : (open[o] ? 0 : 255);
-        if (!(open[o] && wet)) vel[o] = 0;
+  const auto band = s.wet_band;
+  // Gas and closed faces start at zero; the passes overwrite those they reach. Each column
+  // records the k range of its wet faces.
+  for_each_column<Space>(
+      "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+        const long base = at(b, i, j, 0);
+        int lowest = nz + 1, highest = -1;
+        for (int k = 1 - dk; k <= nz; ++k) {
+          const long o = base + k;
+          const bool wet = open[o] && (liquid[o] || liquid[o + across]);
+          valid[o] = wet ? 1 : (open[o] ? 0 : 255);
+          if (wet) {
+            lowest = kmin(lowest, k);
+            highest = kmax(highest, k);
+          } else {
+            vel[o] = 0;
+          }
+        }
+        band(b, i, j, 0) = lowest;
+        band(b, i, j, 1) = highest;
       });
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+          // A face reached in pass p lies within p steps of a wet face: within `passes` of the
+          // wet k range of a column at most `passes` away in i and in j. Outside that, nothing
+          // can change (the same result as looking at every face, without the gas far above).
+          int k0 = nz + 1, k1 = -1;
+          for (int ii = kmax(1 - di, i - passes); ii <= kmin(nx, i + passes); ++ii)
+            for (int jj = kmax(1 - dj, j - passes); jj <= kmin(ny, j + passes); ++jj) {
+              k0 = kmin(k0, band(b, ii, jj, 0));
+              k1 = kmax(k1, band(b, ii, jj, 1));
+            }
+          if (k1 < k0) return;  // no wet face within reach
+          k0 = kmax(1 - dk, k0 - passes);
+          k1 = kmin(nz, k1 + passes);
           // Neighbours along i and j inside the face array, fixed over the column (an offset
           // of 0 is the face itself, never valid when it is looked at).
           const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
@@ -177,7 +202,7 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           const long base = at(b, i, j, 0);
           // valid in [1, pass]: set before this pass.
           auto usable = [&](long m) { return static_cast<unsigned char>(valid[m] - 1) < pass; };
-          for (int k = 1 - dk; k <= nz; ++k) {
+          for (int k = k0; k <= k1; ++k) {
             const long o = base + k;
             if (valid[o] != 0) continue;
             const long k_up = k + 1 <= nz ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
