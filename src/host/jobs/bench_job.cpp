@@ -14,7 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <cstdint>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -24,8 +26,78 @@ namespace shipslosh::jobs {
 
 namespace {
 
+// Time per kernel label from the Kokkos tools launch callbacks. On the host backends a launch
+// returns when its work is done, so begin to end is the kernel's own time; launches do not nest.
+namespace kernel_clock {
+std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_launches;
+std::map<std::string, std::pair<double, long>> totals;  // seconds, calls
+void begin(const char* label, std::uint32_t, std::uint64_t* id) {
+  *id = open_launches.size();
+  open_launches.emplace_back(label, std::chrono::steady_clock::now());
+}
+void end(std::uint64_t) {
+  const auto& [label, start] = open_launches.back();
+  auto& total = totals[label];
+  total.first += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++total.second;
+  open_launches.pop_back();
+}
+void install(bool on) {
+  namespace T = Kokkos::Tools::Experimental;
+  T::set_begin_parallel_for_callback(on ? begin : nullptr);
+  T::set_end_parallel_for_callback(on ? end : nullptr);
+  T::set_begin_parallel_reduce_callback(on ? begin : nullptr);
+  T::set_end_parallel_reduce_callback(on ? end : nullptr);
+  T::set_begin_parallel_scan_callback(on ? begin : nullptr);
+  T::set_end_parallel_scan_callback(on ? end : nullptr);
+}
+}  // namespace kernel_clock
+
+// Memory model of a step, kernel by kernel: the doubles (flags count 1/8) each moves per cell of
+// the tank, every array a kernel touches counted once (neighbours come from cache; red-black
+// half-sweeps read whole cache lines, so each counts as a full pass); `axes` is the number of
+// axes of more than one cell, one predictor, projection, extension and VOF launch per axis.
+// A Poisson operator application moves 4 + axes doubles (x, b, the diagonal, a link array per
+// axis, the result). Multigrid-PCG per iteration: 8 half-sweeps and a residual on each level,
+// restriction and prolongation (3), the levels together 1 / (1 - 2^-axes) of the fine one; then
+// the operator and the CG vectors (12: x, r, p, z, Ap). Jacobi-PCG per iteration: the operator,
+// the CG vectors and the diagonal. Both start with a residual (the operator and z).
+std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape& g, bool multigrid,
+                                                         double iterations) {
+  const double flag = 1.0 / 8;
+  const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
+  const double stencil = 4 + axes;
+  const double r = std::pow(2.0, -axes);
+  const double per_iteration = multigrid ? (9 * stencil + 3) / (1 - r) + stencil + 12 : stencil + 13;
+  std::map<std::string, double> m = {
+      {"slosh::health", 4},                                       // u, v, w, f
+      {"slosh::free_surface::classify", 1 + flag},                // f -> liquid
+      {"slosh::momentum::predict", axes * (4 + 2 * flag)},        // u, v, w, open, liquid -> u*
+      {"slosh::pressure::links", 3 + 4 * flag},                   // liquid, 3 open -> 3 links
+      {"slosh::pressure::assemble", 10 + 4 * flag},               // + u*, v*, w*, p -> diag, rhs, phi
+      {"slosh::pressure::neumann_compatibility", flag},
+      {multigrid ? "slosh::pressure::pcg_one_kernel" : "slosh::pressure::pcg",
+       per_iteration * iterations + stencil + 1 + flag},
+      {"slosh::pressure::project", axes * (3 + 2 * flag)},        // open, liquid, phi, u* -> u
+      {"slosh::pressure::from_potential", 2 + flag},              // liquid, phi -> p
+      {"slosh::loads", 1 + 4 * flag},                             // f, liquid, 3 open
+      {"slosh::free_surface::extend_mark", axes * 3 * flag},      // liquid, open -> valid
+      {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
+      {"slosh::vof::sweep", axes * (3 + flag)},                   // f, velocity, liquid -> f
+  };
+  // Galerkin coarsening: each level reads its operator and flags, writes the next (2^-axes as large).
+  if (multigrid) m["slosh::multigrid::coarsen"] = (4 + flag) * (1 + r) / (1 - r);
+  return m;
+}
+
+double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations) {
+  double sum = 0;
+  for (const auto& [label, doubles] : modelled_doubles_by_kernel(g, multigrid, iterations)) sum += doubles;
+  return sum;
+}
+
 BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitude_g, long steps,
-                     slosh::Preconditioner preconditioner) {
+                     slosh::Preconditioner preconditioner, bool per_kernel = false) {
   slosh::FluidParameters fluid{1000, 0};
   slosh::PressureSolverSettings pressure;
   pressure.tolerance = 1e-10;
@@ -50,12 +122,17 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   const long iterations0 = solver.total_pressure_iterations();
   const long steps0 = solver.total_steps();
   Kokkos::fence();
+  if (per_kernel) {
+    kernel_clock::totals.clear();
+    kernel_clock::install(true);
+  }
   const auto start = std::chrono::steady_clock::now();
   while (solver.total_steps() - steps0 < steps) {
     solver.advance(t, 2e-3, at);
     t += 2e-3;
   }
   Kokkos::fence();
+  if (per_kernel) kernel_clock::install(false);
   BenchResult r;
   r.name = name;
   r.nb = g.nb;
@@ -67,23 +144,6 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   r.cell_updates_per_second = double(g.nb) * g.cells_per_tank() * r.steps / r.seconds;
   r.pressure_iterations_per_step = double(solver.total_pressure_iterations() - iterations0) / r.steps;
   return r;
-}
-
-// Memory model of a step: doubles each cell's fields move through memory, counting every array a
-// kernel touches once (red-black half-sweeps read whole cache lines, so each counts as a full
-// pass). With a = the axes of more than one cell, an operator application moves 4 + a doubles
-// (x, b, the diagonal, a link array per axis, the result). A multigrid-PCG iteration: 8 half-
-// sweeps and a residual on each level, restriction and prolongation (3), the levels together
-// 1 / (1 - 2^-a) of the fine one; then the operator and the CG vectors (12: x, r, p, z, Ap).
-// A Jacobi-PCG iteration: the operator, the CG vectors and the diagonal. The rest of the step
-// (predictor, assembly, projection, velocity extension, a VOF sweep per axis): about 20 per axis.
-double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations) {
-  const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
-  const double stencil = 4 + axes;
-  const double levels = 1 / (1 - std::pow(2.0, -axes));
-  const double per_iteration =
-      multigrid ? (9 * stencil + 3) * levels + stencil + 12 : stencil + 13;
-  return per_iteration * iterations + 20.0 * axes;
 }
 
 }  // namespace
@@ -387,7 +447,9 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
   // Arrays well beyond the last-level cache (480 MB on the CI machine) for the DRAM figure.
-  report.triad_gb_per_s = measure_triad_bandwidth(quick ? 10'000'000 : 60'000'000, quick ? 3 : 10);
+  const long triad_doubles = quick ? 10'000'000 : 60'000'000;
+  const int triad_repeats = quick ? 3 : 10;
+  report.triad_gb_per_s = measure_triad_bandwidth(triad_doubles, triad_repeats);
   struct Case {
     std::string name;
     slosh::GridShape shape;
@@ -401,15 +463,41 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
   for (auto& [name, g, steps] : cases) {
     for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
       const bool mg = pc == slosh::Preconditioner::multigrid;
+      // This machine's memory bandwidth drifts by a quarter from one minute to the next: each
+      // case is measured against the triad taken just before and just after it, the larger.
+      const double triad_before = measure_triad_bandwidth(triad_doubles, triad_repeats);
       BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
+      r.triad_gb_per_s = std::max(triad_before, measure_triad_bandwidth(triad_doubles, triad_repeats));
       const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() *
                            modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step) * r.steps;
-      r.bandwidth_fraction = bytes / r.seconds / (report.triad_gb_per_s * 1e9);
+      r.bandwidth_fraction = bytes / r.seconds / (r.triad_gb_per_s * 1e9);
       // The fields of the step (about 20 doubles per cell with the ghost layers), as 3 arrays.
       const long field_doubles = 20L * g.nb * (g.nx + 2) * (g.ny + 2) * (g.nz + 2);
       r.working_set_triad_gb_per_s =
           measure_triad_bandwidth(field_doubles / 3, int(std::min(2000L, 400'000'000L / field_doubles)));
       r.working_set_bandwidth_fraction = bytes / r.seconds / (r.working_set_triad_gb_per_s * 1e9);
+      // Where the multigrid step's time goes, from a second run timed launch by launch (the
+      // callbacks cost a little; the figures above are from the run without them). Host only:
+      // device launches return before their work is done.
+      if (mg && Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible) {
+        const BenchResult profiled = run_case(r.name, g, 0.01, steps, pc, true);
+        const auto model = modelled_doubles_by_kernel(g, mg, profiled.pressure_iterations_per_step);
+        const double cells = double(g.nb) * g.cells_per_tank();
+        for (const auto& [label, total] : kernel_clock::totals) {
+          KernelShare k;
+          k.label = label;
+          k.calls_per_step = double(total.second) / profiled.steps;
+          k.seconds_per_step = total.first / profiled.steps;
+          const auto doubles = model.find(label);
+          if (doubles != model.end() && k.seconds_per_step > 0) {
+            k.modelled_gb_per_s = sizeof(double) * cells * doubles->second / k.seconds_per_step / 1e9;
+            k.bandwidth_fraction = k.modelled_gb_per_s / r.triad_gb_per_s;
+          }
+          r.kernels.push_back(k);
+        }
+        std::sort(r.kernels.begin(), r.kernels.end(),
+                  [](const KernelShare& a, const KernelShare& b) { return a.seconds_per_step > b.seconds_per_step; });
+      }
       report.results.push_back(r);
     }
   }
@@ -432,14 +520,31 @@ std::string to_table(const BenchReport& r) {
   }
   s << "\n";
   if (!r.results.empty())
-    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  bw-fraction"
+    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  triad GB/s  bw-fraction"
          "  (of the triad at the working set, GB/s)\n";
   for (const auto& b : r.results) {
-    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-12.3f %.3f (%.1f)\n",
+    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-11.1f %-12.3f %.3f (%.1f)\n",
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
-                  b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step,
+                  b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step, b.triad_gb_per_s,
                   b.bandwidth_fraction, b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
     s << line;
+  }
+  for (const auto& b : r.results) {
+    if (b.kernels.empty()) continue;
+    double total = 0;
+    for (const auto& k : b.kernels) total += k.seconds_per_step;
+    std::snprintf(line, sizeof line, "%s kernel by kernel (a second run, timed per launch): %.1f us per step in kernels\n",
+                  b.name.c_str(), 1e6 * total);
+    s << line;
+    s << "  kernel                                   calls/step  us/step    share   model GB/s  of triad\n";
+    for (const auto& k : b.kernels) {
+      char fraction[16] = "-";
+      if (k.modelled_gb_per_s > 0) std::snprintf(fraction, sizeof fraction, "%.3f", k.bandwidth_fraction);
+      std::snprintf(line, sizeof line, "  %-40s %-11.2f %-10.1f %-7.3f %-11.1f %s\n", k.label.c_str(),
+                    k.calls_per_step, 1e6 * k.seconds_per_step, k.seconds_per_step / total,
+                    k.modelled_gb_per_s, fraction);
+      s << line;
+    }
   }
   const auto& b = r.batch;
   std::snprintf(line, sizeof line,
@@ -497,9 +602,17 @@ std::string to_json(const BenchReport& r) {
       << ", \"ny\": " << b.ny << ", \"nz\": " << b.nz << ", \"steps\": " << b.steps
       << ", \"seconds\": " << b.seconds << ", \"cell_updates_per_second\": "
       << b.cell_updates_per_second << ", \"pressure_iterations_per_step\": "
-      << b.pressure_iterations_per_step << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
+      << b.pressure_iterations_per_step << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
+      << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
       << ", \"working_set_triad_gb_per_s\": " << b.working_set_triad_gb_per_s
-      << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << "}" << (n + 1 < r.results.size() ? "," : "") << "\n";
+      << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << ", \"kernels\": [";
+    for (std::size_t m = 0; m < b.kernels.size(); ++m) {
+      const auto& k = b.kernels[m];
+      s << (m ? ", " : "") << "{\"label\": \"" << k.label << "\", \"calls_per_step\": " << k.calls_per_step
+        << ", \"seconds_per_step\": " << k.seconds_per_step << ", \"modelled_gb_per_s\": " << k.modelled_gb_per_s
+        << ", \"bandwidth_fraction\": " << k.bandwidth_fraction << "}";
+    }
+    s << "]}" << (n + 1 < r.results.size() ? "," : "") << "\n";
   }
   s << "  ],\n  \"batch\": {\"tanks\": " << r.batch.tanks << ", \"ny\": " << r.batch.ny
     << ", \"nz\": " << r.batch.nz << ", \"steps\": " << r.batch.steps

@@ -8,6 +8,16 @@
 
 namespace shipslosh::jobs {
 
+// One kernel's share of a step: its time (Kokkos tools launch callbacks, host backends) and the
+// bytes its memory model moves (bench_job.cpp), over the triad bandwidth.
+struct KernelShare {
+  std::string label;
+  double calls_per_step = 0;
+  double seconds_per_step = 0;
+  double modelled_gb_per_s = 0;   // 0: no model (small or per-tank kernels)
+  double bandwidth_fraction = 0;  // of the DRAM triad
+};
+
 struct BenchResult {
   std::string name;
   int nb = 1, nx = 1, ny = 1, nz = 1;
@@ -19,8 +29,10 @@ struct BenchResult {
   // bandwidth: from memory (arrays far beyond the last-level cache) and at the case's own working
   // set (arrays as large as its fields, which stay in cache for the smaller tanks).
   double bandwidth_fraction = 0;
+  double triad_gb_per_s = 0;  // DRAM triad around this case (the larger of before and after)
   double working_set_triad_gb_per_s = 0;
   double working_set_bandwidth_fraction = 0;
+  std::vector<KernelShare> kernels;  // multigrid cases, from a second run timed per kernel
 };
 
 // 64 small tanks advanced as one batch against the same tanks advanced one by one.
