@@ -130,33 +130,9 @@ inline CellRange faces_of(const GridShape& g, int axis) {
   return {g.nb, axis == 0 ? 0 : 1, g.nx + 1, axis == 1 ? 0 : 1, g.ny + 1, axis == 2 ? 0 : 1, g.nz + 1};
 }
 
-// f(b, i, j, k) over a box: parallel over the (b, i, j) columns, sequential in k inside a column
-// (k is the contiguous index of LayoutRight, so the inner loop streams and vectorises; it also
-// spares MDRange's tile bookkeeping, which dominated these small stencils).
-template <class Space, class F>
-void for_each_cell(const char* label, const CellRange& r, const F& f) {
-  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
-  const long columns = long(r.nb) * ni * nj;
-  if (columns <= 0) return;
-  const CellRange box = r;
-  Kokkos::parallel_for(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
-      KOKKOS_LAMBDA(const long c) {
-        const long per_tank = long(ni) * nj;
-        const int b = int(c / per_tank);
-        const long rest = c - b * per_tank;
-        const int i = box.i0 + int(rest / nj), j = box.j0 + int(rest % nj);
-        for (int k = box.k0; k < box.k1; ++k) f(b, i, j, k);
-      });
-}
-
-template <class Space, class F>
-void for_each_cell(const char* label, const GridShape& g, const F& f) {
-  for_each_cell<Space>(label, interior(g), f);
-}
-
-// The same with the k loop written by the caller: f(b, i, j) does the whole column, for
-// kernels that set up what is fixed along a column once.
+// f(b, i, j) for every (b, i, j) column of a box, in parallel: the kernel runs the column's k loop
+// itself (k is the contiguous index of LayoutRight, so the loop streams), and can set up what is
+// fixed along a column once.
 template <class Space, class F>
 void for_each_column(const char* label, const CellRange& r, const F& f) {
   const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
@@ -171,6 +147,21 @@ void for_each_column(const char* label, const CellRange& r, const F& f) {
         const long rest = c - b * per_tank;
         f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj));
       });
+}
+
+// f(b, i, j, k) over a box: parallel over the (b, i, j) columns, sequential in k inside a column
+// (it spares MDRange's tile bookkeeping, which dominated these small stencils).
+template <class Space, class F>
+void for_each_cell(const char* label, const CellRange& r, const F& f) {
+  const int k0 = r.k0, k1 = r.k1;
+  for_each_column<Space>(label, r, KOKKOS_LAMBDA(int b, int i, int j) {
+    for (int k = k0; k < k1; ++k) f(b, i, j, k);
+  });
+}
+
+template <class Space, class F>
+void for_each_cell(const char* label, const GridShape& g, const F& f) {
+  for_each_cell<Space>(label, interior(g), f);
 }
 
 // The kinematics of one tank's frame, read once for the body force.
