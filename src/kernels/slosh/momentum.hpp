@@ -49,9 +49,12 @@ KOKKOS_INLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn,
 // rest of the face). The velocity components are read through raw pointers at one linear offset
 // per face: all fields of a batch have the same extents. 1.6x faster than a per-face kernel
 // with the axis a run-time value, to round-off the same result (docs/benchmarks.md,
-// 2026-12-17). A branch-free version that GCC vectorises was 2-3x slower: it has to compute
-// both upwind sides and the gas faces too, and the default x86-64 target has two lanes.
-template <class Space, int Axis, bool Tvd>
+// 2026-12-17). The frame's force apart from Coriolis is affine along the column, so a face
+// costs an add and a multiply for it and Coriolis only its own component; the Laplacian is
+// compiled in only for a viscous liquid: together another 1.2-1.3x. A branch-free version
+// that GCC vectorises was 2-3x slower: it has to compute both upwind sides and the gas faces
+// too, and the default x86-64 target has two lanes.
+template <class Space, int Axis, bool Tvd, bool Viscous>
 void predict_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                        const FluidParameters& fluid, Real dt) {
   const unsigned char* const liquid = s.liquid.data();
@@ -92,6 +95,15 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         // The face centre: at a face index along Axis, at a cell centre across it.
         const Real xf = x0 + (i - (di ? Real(0) : Real(0.5))) * hx;
         const Real yf = y0 + (j - (dj ? Real(0) : Real(0.5))) * hy;
+        // The frame's position-dependent force (gravity, angular and centripetal acceleration)
+        // is affine in the face position, so along the column it is f0 + k * fk.
+        const Real z_offset = dk ? Real(0) : Real(0.5);
+        const Vec3 coriolis_free{0, 0, 0};
+        const Vec3 f_at0 = frame.body_force(Vec3{xf, yf, -z_offset * hz}, coriolis_free);
+        const Vec3 f_at1 = frame.body_force(Vec3{xf, yf, (1 - z_offset) * hz}, coriolis_free);
+        const Real f0 = Axis == 0 ? f_at0.x : (Axis == 1 ? f_at0.y : f_at0.z);
+        const Real fk = (Axis == 0 ? f_at1.x : (Axis == 1 ? f_at1.y : f_at1.z)) - f0;
+        const Real two_ox = 2 * frame.omega.x, two_oy = 2 * frame.omega.y, two_oz = 2 * frame.omega.z;
         const long base = at(b, i, j, 0);
         for (int k = faces.k0; k < faces.k1; ++k) {
           const long o = base + k;
@@ -115,29 +127,39 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           const Real adv = vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx +
                            vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy +
                            vz * upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn) * ihz;
-          const Real lap = (i_up - Real(2) * uc + i_dn) * (ihx * ihx) + (j_up - Real(2) * uc + j_dn) * (ihy * ihy) +
-                           (k_up - Real(2) * uc + k_dn) * (ihz * ihz);
-          const Vec3 x{xf, yf, (k - (dk ? Real(0) : Real(0.5))) * hz};
-          const Vec3 fb = frame.body_force(x, Vec3{vx, vy, vz});
-          const Real fa = Axis == 0 ? fb.x : (Axis == 1 ? fb.y : fb.z);
-          const Real predicted = uc + dt * (-adv + fa + nu * lap);
-          out[o] = predicted;
+          // Coriolis, -2 (Omega x u), this component only.
+          const Real coriolis = Axis == 0 ? two_oz * vy - two_oy * vz
+                                          : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
+          Real rate = f0 + Real(k) * fk + coriolis - adv;
+          if constexpr (Viscous) {
+            const Real lap = (i_up - Real(2) * uc + i_dn) * (ihx * ihx) + (j_up - Real(2) * uc + j_dn) * (ihy * ihy) +
+                             (k_up - Real(2) * uc + k_dn) * (ihz * ihz);
+            rate += nu * lap;
+          }
+          out[o] = uc + dt * rate;
         }
       });
+}
+
+template <class Space, bool Tvd, bool Viscous>
+void predict_components(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                        const FluidParameters& fluid, Real dt) {
+  if (g.nx > 1) predict_component<Space, 0, Tvd, Viscous>(g, s, fluid, dt);
+  if (g.ny > 1) predict_component<Space, 1, Tvd, Viscous>(g, s, fluid, dt);
+  if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous>(g, s, fluid, dt);
 }
 
 template <class Space>
 void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
   // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
+  const bool viscous = fluid.viscosity != 0;
   if (advection == Advection::tvd) {
-    if (g.nx > 1) predict_component<Space, 0, true>(g, s, fluid, dt);
-    if (g.ny > 1) predict_component<Space, 1, true>(g, s, fluid, dt);
-    if (g.nz > 1) predict_component<Space, 2, true>(g, s, fluid, dt);
+    if (viscous) predict_components<Space, true, true>(g, s, fluid, dt);
+    else predict_components<Space, true, false>(g, s, fluid, dt);
   } else {
-    if (g.nx > 1) predict_component<Space, 0, false>(g, s, fluid, dt);
-    if (g.ny > 1) predict_component<Space, 1, false>(g, s, fluid, dt);
-    if (g.nz > 1) predict_component<Space, 2, false>(g, s, fluid, dt);
+    if (viscous) predict_components<Space, false, true>(g, s, fluid, dt);
+    else predict_components<Space, false, false>(g, s, fluid, dt);
   }
 }
 
