@@ -81,26 +81,23 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // f_new = f - (Phi_out - Phi_in) + c (U_out - U_in), with c = [f_start >= 1/2] fixed over the
 // step and Phi the geometric flux of a one-dimensional (SLIC) reconstruction of the donor cell.
 // Reads `src`, writes `dst`: never in place.
-template <class Space>
-void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                           int axis, Real dt,
+template <class Space, int Axis>
+void advect_fraction_along(const GridShape& g, const SloshFields<typename Space::memory_space>& s, Real dt,
                            const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst) {
   const auto f = src;
-  const auto out = dst;
-  const auto vel = axis == 0 ? s.u : (axis == 1 ? s.v : s.w);
-  const auto indicator = s.liquid;
-  const Real h = axis == 0 ? g.dx() : (axis == 1 ? g.dy() : g.dz());
+  const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const Real courant = dt / h;
-  const int di = axis == 0 ? 1 : 0, dj = axis == 1 ? 1 : 0, dk = axis == 2 ? 1 : 0;
+  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
   const GridShape gs = g;
+  const int nz = g.nz;
 
   const Real* const fp = src.data();
-  const Real* const velp = vel.data();
+  const Real* const velp = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
   Real* const outp = dst.data();
-  const unsigned char* const indp = indicator.data();
+  const unsigned char* const indp = s.liquid.data();
   const CellOffsets at = CellOffsets::of(src);
-  const long ahead = axis == 0 ? at.i : (axis == 1 ? at.j : 1);
+  const long ahead = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
 
   // Geometric flux (fraction of a cell volume) through the face between cells a (behind) and
   // a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
@@ -118,16 +115,32 @@ void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space:
     return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, amount);
   };
 
-  for_each_cell<Space>(
-      "slosh::vof::sweep", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const long o = at(b, i, j, k);
-        const Real u_in = velp[o - ahead] * courant;
-        const Real u_out = velp[o] * courant;
-        const Real phi_in = face_flux(b, i - di, j - dj, k - dk, o - ahead, u_in);
-        const Real phi_out = face_flux(b, i, j, k, o, u_out);
-        const Real c = indp[o] ? Real(1) : Real(0);
-        outp[o] = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+  // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
+  for_each_column<Space>(
+      "slosh::vof::sweep", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
+        const long base = at(b, i, j, 0);
+        Real phi_in = dk ? face_flux(b, i, j, 0, base, velp[base] * courant) : Real(0);
+        for (int k = 1; k <= nz; ++k) {
+          const long o = base + k;
+          const Real u_in = velp[o - ahead] * courant;
+          const Real u_out = velp[o] * courant;
+          if constexpr (!dk) phi_in = face_flux(b, i - di, j - dj, k, o - ahead, u_in);
+          const Real phi_out = face_flux(b, i, j, k, o, u_out);
+          const Real c = indp[o] ? Real(1) : Real(0);
+          outp[o] = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+          if constexpr (dk) phi_in = phi_out;
+        }
       });
+}
+
+template <class Space>
+void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                           int axis, Real dt,
+                           const GridField<typename Space::memory_space>& src,
+                           const GridField<typename Space::memory_space>& dst) {
+  if (axis == 0) advect_fraction_along<Space, 0>(g, s, dt, src, dst);
+  else if (axis == 1) advect_fraction_along<Space, 1>(g, s, dt, src, dst);
+  else advect_fraction_along<Space, 2>(g, s, dt, src, dst);
 }
 
 // Classify cells at the start of a step: liquid (in the pressure solve) when f >= 1/2.
