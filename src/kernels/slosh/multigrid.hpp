@@ -39,7 +39,7 @@ struct MultigridLevel {
   GridShape shape;
   bool coarsen[3] = {false, false, false};  // axis coarsened towards the next level
   GridField<Mem> diag, link_x, link_y, link_z;
-  GridField<Mem> x, b, r;
+  GridField<Mem> x, b;
   GridFlags<Mem> liquid;
 };
 
@@ -129,27 +129,26 @@ KOKKOS_INLINE_FUNCTION void smooth_cell(const MultigridLevel<Mem>& L, int b, int
   x[o] = (L.b.data()[o] + A.coupled(x, o)) / A.diag[o];
 }
 
+// Coarse cell (I, J, K): b = P^T (b - A x)_fine, the fine residual summed over its aggregate
+// (computed here, not stored: a pass over the fine level less), x = 0.
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void residual_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
-  const PoissonStencil A = stencil_of(L);
-  const long o = A.offsets(b, i, j, k);
-  L.r.data()[o] = L.liquid.data()[o] ? L.b.data()[o] - A.apply(L.x.data(), o) : Real(0);
-}
-
-// Coarse cell (I, J, K): b = P^T r_fine (the sum over its aggregate), x = 0.
-template <class Mem>
-KOKKOS_INLINE_FUNCTION void restrict_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse, int b,
-                                          int I, int J, int K) {
+KOKKOS_INLINE_FUNCTION void restrict_residual_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                                   int b, int I, int J, int K) {
   const GridShape& fs = fine.shape;
   const int i0 = fine.coarsen[0] ? 2 * I - 1 : I, i1 = fine.coarsen[0] ? kmin(2 * I, fs.nx) : I;
   const int j0 = fine.coarsen[1] ? 2 * J - 1 : J, j1 = fine.coarsen[1] ? kmin(2 * J, fs.ny) : J;
   const int k0 = fine.coarsen[2] ? 2 * K - 1 : K, k1 = fine.coarsen[2] ? kmin(2 * K, fs.nz) : K;
-  const CellOffsets fo = CellOffsets::of(fine.r), co = CellOffsets::of(coarse.b);
-  const Real* r = fine.r.data();
+  const PoissonStencil A = stencil_of(fine);
+  const CellOffsets co = CellOffsets::of(coarse.b);
+  const Real *x = fine.x.data(), *rhs = fine.b.data();
+  const unsigned char* liquid = fine.liquid.data();
   Real sum = 0;
   for (int i = i0; i <= i1; ++i)
     for (int j = j0; j <= j1; ++j)
-      for (int k = k0; k <= k1; ++k) sum += r[fo(b, i, j, k)];
+      for (int k = k0; k <= k1; ++k) {
+        const long o = A.offsets(b, i, j, k);
+        if (liquid[o]) sum += rhs[o] - A.apply(x, o);
+      }
   const long c = co(b, I, J, K);
   coarse.b.data()[c] = sum;
   coarse.x.data()[c] = 0;
@@ -185,20 +184,12 @@ void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int co
 }
 
 template <class Space>
-void residual(const MultigridLevel<typename Space::memory_space>& L) {
-  const MultigridLevel<typename Space::memory_space> level = L;
-  for_each_cell<Space>(
-      "slosh::multigrid::residual", L.shape,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) { residual_cell(level, b, i, j, k); });
-}
-
-template <class Space>
 void restrict_residual(const MultigridLevel<typename Space::memory_space>& fine,
                        const MultigridLevel<typename Space::memory_space>& coarse) {
   const MultigridLevel<typename Space::memory_space> f = fine, c = coarse;
   for_each_cell<Space>(
       "slosh::multigrid::restrict", coarse.shape,
-      KOKKOS_LAMBDA(int b, int I, int J, int K) { restrict_cell(f, c, b, I, J, K); });
+      KOKKOS_LAMBDA(int b, int I, int J, int K) { restrict_residual_cell(f, c, b, I, J, K); });
 }
 
 template <class Space>
@@ -240,13 +231,10 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
       smooth_tank(L, b, 0);
       smooth_tank(L, b, 1);
     }
-    for (int i = 1; i <= L.shape.nx; ++i)
-      for (int j = 1; j <= L.shape.ny; ++j)
-        for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
     const auto& C = levels[l + 1];
     for (int i = 1; i <= C.shape.nx; ++i)
       for (int j = 1; j <= C.shape.ny; ++j)
-        for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
+        for (int k = 1; k <= C.shape.nz; ++k) restrict_residual_cell(L, C, b, i, j, k);
   }
   for (int s = 0; s < coarsest_sweeps; ++s) {
     smooth_tank(levels[last], b, 0);
@@ -303,12 +291,9 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
       smooth(L, 0);
       smooth(L, 1);
     }
-    each_column(L.shape, [&](int i, int j) {
-      for (int k = 1; k <= L.shape.nz; ++k) residual_cell(L, b, i, j, k);
-    });
     const auto& C = H.level[l + 1];
     each_column(C.shape, [&](int i, int j) {
-      for (int k = 1; k <= C.shape.nz; ++k) restrict_cell(L, C, b, i, j, k);
+      for (int k = 1; k <= C.shape.nz; ++k) restrict_residual_cell(L, C, b, i, j, k);
     });
   }
   Kokkos::single(Kokkos::PerTeam(team), [&]() {
@@ -375,7 +360,6 @@ class MultigridPreconditioner {
       L.link_z = field("link_z");
       L.x = field("x");
       L.b = field("b");
-      L.r = field("r");
       L.liquid = GridFlags<Mem>(tag + "liquid", c.nb, c.nx + 2, c.ny + 2, c.nz + 2);
       levels_.push_back(L);
       g = c;
@@ -386,8 +370,6 @@ class MultigridPreconditioner {
     while (first_serial_ > 0 &&
            levels_[std::size_t(first_serial_ - 1)].shape.cells_per_tank() <= settings.tail_cells)
       --first_serial_;
-    levels_[0].r = GridField<Mem>("slosh::multigrid::L0::r", fine.nb, fine.nx + 2, fine.ny + 2,
-                                  fine.nz + 2);
   }
 
   int levels() const { return int(levels_.size()); }
@@ -449,7 +431,6 @@ class MultigridPreconditioner {
       mg::smooth_colour<Space>(L, 1);
     }
     if (!coarsest) {
-      mg::residual<Space>(L);
       mg::restrict_residual<Space>(L, levels_[l + 1]);
       cycle(l + 1);
       mg::prolong_add<Space>(L, levels_[l + 1], settings_.correction_scale);
