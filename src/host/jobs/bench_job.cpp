@@ -58,8 +58,9 @@ void install(bool on) {
 // half-sweeps read whole cache lines, so each counts as a full pass); `axes` is the number of
 // axes of more than one cell, one predictor, projection, extension and VOF launch per axis.
 // A Poisson operator application moves 4 + axes doubles (x, b, the diagonal, a link array per
-// axis, the result). Multigrid-PCG per iteration: 8 half-sweeps and a residual on each level,
-// restriction and prolongation (3), the levels together 1 / (1 - 2^-axes) of the fine one; then
+// axis, the result). Multigrid-PCG per iteration: 8 half-sweeps on each level, the restriction
+// of the residual it computes (the operator without a result) and the prolongation (x twice),
+// the levels together 1 / (1 - 2^-axes) of the fine one; then
 // the operator and the CG vectors (12: x, r, p, z, Ap). Jacobi-PCG per iteration: the operator,
 // the CG vectors and the diagonal. Both start with a residual (the operator and z).
 std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape& g, bool multigrid,
@@ -68,7 +69,7 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
   const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
   const double stencil = 4 + axes;
   const double r = std::pow(2.0, -axes);
-  const double per_iteration = multigrid ? (9 * stencil + 3) / (1 - r) + stencil + 12 : stencil + 13;
+  const double per_iteration = multigrid ? (9 * stencil + 1) / (1 - r) + stencil + 12 : stencil + 13;
   std::map<std::string, double> m = {
       {"slosh::health", 4},                                       // u, v, w, f
       {"slosh::free_surface::classify", 1 + flag},                // f -> liquid

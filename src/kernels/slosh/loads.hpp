@@ -39,6 +39,9 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
   const unsigned char* const lq = liquid.data();
   const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
   const CellOffsets at = CellOffsets::of(f);
+  // An axis of one cell: both its faces are tank walls.
+  const bool thin_x = g.nx == 1, thin_y = g.ny == 1, thin_z = g.nz == 1;
+  const bool any_thin = thin_x || thin_y || thin_z;
   auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
     const long o = at(b, i, j, k);
     const Real fc = fp[o];
@@ -49,18 +52,41 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     acc[load::sy] += fc * dv * xc.y;
     acc[load::sz] += fc * dv * xc.z;
     if (!lq[o]) return;
-    // Only faces closed by a wall or member carry load; most liquid cells have none.
-    if (oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) return;
+    // Only faces closed by a wall or member carry load; most liquid cells have none, except the
+    // two walls of an axis of one cell, which every liquid cell has (summed in closed form below).
+    if (!any_thin && oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) return;
     const Real pc = p(b, i, j, k);
     const Vec3 fb = body_force(kinv, b, xc, Vec3{});
     const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};
     const Real h[3] = {hx, hy, hz};
     const Real fcomp[3] = {fb.x, fb.y, fb.z};
+    const bool thin[3] = {thin_x, thin_y, thin_z};
     // Surface cell: gas (and an open face) above.
     const bool top = vertical_axis && oz(b, i, j, k) && !liquid(b, i, j, k + 1);
     const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
     for (int m = 0; m < 6; ++m) {
       const int a = m / 2, sd = (m % 2) ? -1 : 1;
+      if (thin[a]) {
+        // The two walls of an axis of one cell, together: the cell-centre pressure cancels
+        // between them, and so does the surface cell's hydrostatic profile (equal and opposite
+        // at the same height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on
+        // each, a force rho f_a times the wet volume along the axis, through the centre of the
+        // wet part of the cell (a force along the axis has no moment from the offset along it).
+        if (sd < 0) continue;
+        const Real wet_share = top ? theta + Real(0.5) : Real(1);
+        Vec3 centre = xc;
+        if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
+        const Real push = rho * fcomp[a] * dv * wet_share;
+        const Vec3 force{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)};
+        const Vec3 moment = cross(centre - ref, force);
+        acc[load::fx] += force.x;
+        acc[load::fy] += force.y;
+        acc[load::fz] += force.z;
+        acc[load::mx] += moment.x;
+        acc[load::my] += moment.y;
+        acc[load::mz] += moment.z;
+        continue;
+      }
       const int fi = a == 0 ? (sd > 0 ? i : i - 1) : i;
       const int fj = a == 1 ? (sd > 0 ? j : j - 1) : j;
       const int fk = a == 2 ? (sd > 0 ? k : k - 1) : k;
