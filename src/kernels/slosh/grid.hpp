@@ -169,14 +169,14 @@ struct TankFrame {
   Vec3 gravity, omega, alpha, origin;
 
   template <class KinView>
-  KOKKOS_INLINE_FUNCTION static TankFrame of(const KinView& k, int b) {
+  KOKKOS_FORCEINLINE_FUNCTION static TankFrame of(const KinView& k, int b) {
     return {{k(b, kin::gx), k(b, kin::gy), k(b, kin::gz)},
             {k(b, kin::ox), k(b, kin::oy), k(b, kin::oz)},
             {k(b, kin::ax), k(b, kin::ay), k(b, kin::az)},
             {k(b, kin::rx), k(b, kin::ry), k(b, kin::rz)}};
   }
   // Body force per unit mass at tank-frame point x for fluid velocity vel.
-  KOKKOS_INLINE_FUNCTION Vec3 body_force(Vec3 x, Vec3 vel) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec3 body_force(Vec3 x, Vec3 vel) const {
     const Vec3 r = origin + x;
     return gravity - cross(alpha, r) - cross(omega, cross(omega, r)) - Real(2) * cross(omega, vel);
   }
