@@ -64,6 +64,16 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     // Surface cell: gas (and an open face) above.
     const bool top = vertical_axis && oz(b, i, j, k) && !liquid(b, i, j, k + 1);
     const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
+    // A force acting at a point: into the sums with its moment about the reference point.
+    auto add_load = [&](const Vec3& force, const Vec3& at) {
+      const Vec3 moment = cross(at - ref, force);
+      acc[load::fx] += force.x;
+      acc[load::fy] += force.y;
+      acc[load::fz] += force.z;
+      acc[load::mx] += moment.x;
+      acc[load::my] += moment.y;
+      acc[load::mz] += moment.z;
+    };
     for (int m = 0; m < 6; ++m) {
       const int a = m / 2, sd = (m % 2) ? -1 : 1;
       if (thin[a]) {
@@ -77,14 +87,7 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
         Vec3 centre = xc;
         if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
         const Real push = rho * fcomp[a] * dv * wet_share;
-        const Vec3 force{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)};
-        const Vec3 moment = cross(centre - ref, force);
-        acc[load::fx] += force.x;
-        acc[load::fy] += force.y;
-        acc[load::fz] += force.z;
-        acc[load::mx] += moment.x;
-        acc[load::my] += moment.y;
-        acc[load::mz] += moment.z;
+        add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
         continue;
       }
       const int fi = a == 0 ? (sd > 0 ? i : i - 1) : i;
@@ -97,15 +100,9 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
         if (a == 0) at.x += sd * Real(0.5) * h[0];
         if (a == 1) at.y += sd * Real(0.5) * h[1];
         if (a == 2) at.z += sd * Real(0.5) * h[2];
-        const Vec3 force{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
-                         a == 2 ? sd * pw * area : Real(0)};
-        const Vec3 moment = cross(at - ref, force);
-        acc[load::fx] += force.x;
-        acc[load::fy] += force.y;
-        acc[load::fz] += force.z;
-        acc[load::mx] += moment.x;
-        acc[load::my] += moment.y;
-        acc[load::mz] += moment.z;
+        add_load(Vec3{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
+                      a == 2 ? sd * pw * area : Real(0)},
+                 at);
       };
       if (top && a != 2) {
         // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
