@@ -1,8 +1,9 @@
 // Sums of several quantities per tank of a batch in one parallel pass.
 //
-// Kokkos array reductions (value_type = Real[]) need a functor; this one wraps a cell lambda
-// f(b, i, j, k, acc) that adds its contributions into acc[0 .. ncomp). Both join overloads are
-// provided because Kokkos 3.4 silently ignores a non-volatile-only join.
+// Kokkos array reductions (value_type = Real[]) need a functor; this one wraps a column lambda
+// f(b, i, j, acc) (or a cell lambda f(b, i, j, k, acc)) that adds its contributions into
+// acc[0 .. ncomp). Both join overloads are provided because Kokkos 3.4 silently ignores a
+// non-volatile-only join.
 #pragma once
 
 #include "kernels/slosh/grid.hpp"
@@ -12,24 +13,22 @@
 
 namespace shipslosh::slosh {
 
-template <class CellFunctor>
-struct BatchCellSum {
+template <class ColumnFunctor>
+struct BatchColumnSum {
   using value_type = Real[];
   using size_type = int;
 
   int value_count;  // nb * ncomp, read by Kokkos
   int ncomp;
-  int nx, ny, nz;
-  CellFunctor cell;
+  int nx, ny;
+  ColumnFunctor column;
 
-  // One (b, i, j) column per index, k looped inside (see for_each_cell).
-  KOKKOS_INLINE_FUNCTION void operator()(const long column, value_type sum) const {
+  // One interior (b, i, j) column per index; the functor loops over k itself.
+  KOKKOS_INLINE_FUNCTION void operator()(const long index, value_type sum) const {
     const long per_tank = long(nx) * ny;
-    const int b = int(column / per_tank);
-    const long rest = column - b * per_tank;
-    const int i = int(rest / ny) + 1, j = int(rest % ny) + 1;
-    Real* acc = sum + b * ncomp;
-    for (int k = 1; k <= nz; ++k) cell(b, i, j, k, acc);
+    const int b = int(index / per_tank);
+    const long rest = index - b * per_tank;
+    column(b, int(rest / ny) + 1, int(rest % ny) + 1, sum + b * ncomp);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
     for (int n = 0; n < value_count; ++n) sum[n] = 0;
@@ -42,19 +41,34 @@ struct BatchCellSum {
   }
 };
 
-// result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
-template <class Space, class CellFunctor>
-void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
-                    const BatchArray<typename Space::memory_space>& result) {
+// result(b, c) = the sums that column(b, i, j, acc) adds into acc[0 .. ncomp) over the interior
+// columns of tank b; result is (nb, ncomp). For sums that set up something once per column.
+template <class Space, class ColumnFunctor>
+void batch_column_sum(const char* label, const GridShape& g, int ncomp, const ColumnFunctor& column,
+                      const BatchArray<typename Space::memory_space>& result) {
   // The reduction fills nb * ncomp contiguous values: the result must have exactly that shape.
   if (int(result.extent(0)) != g.nb || int(result.extent(1)) != ncomp)
     throw std::invalid_argument(std::string(label) + ": result must be (nb, ncomp)");
-  BatchCellSum<CellFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, g.nz, cell};
+  BatchColumnSum<ColumnFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, column};
   const long n = long(g.nb) * g.nx * g.ny;
   Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>>
       flat(result.data(), result.size());
   Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, n),
                           functor, flat);
+}
+
+// result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
+// cell(b, i, j, k, acc) adds its contributions into acc; a column's cells run in k order.
+template <class Space, class CellFunctor>
+void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
+                    const BatchArray<typename Space::memory_space>& result) {
+  const int nz = g.nz;
+  batch_column_sum<Space>(
+      label, g, ncomp,
+      KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+        for (int k = 1; k <= nz; ++k) cell(b, i, j, k, acc);
+      },
+      result);
 }
 
 // Two sums in one team reduction (Kokkos reduces a type with += and a reduction identity).

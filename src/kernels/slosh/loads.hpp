@@ -23,103 +23,115 @@ template <class Space>
 void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                    const FluidParameters& fluid, const BatchArray<typename Space::memory_space>& out) {
   const auto f = s.fraction;
-  const auto liquid = s.liquid;
-  const auto p = s.pressure;
-  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
   const auto kinv = s.kinematics;
   const GridShape gs = g;
   const Real rho = fluid.density;
   const bool vertical_axis = g.nz > 1;
+  const int nz = g.nz;
   // Spacings, face areas and the cell volume computed once: inside the loop the compiler
   // recomputes them (two divisions each) after every store to the sums.
   const Real hx = g.dx(), hy = g.dy(), hz = g.dz(), dv = g.cell_volume();
   const Real area_x = hx * hy * hz / hx, area_y = hx * hy * hz / hy, area_z = hx * hy * hz / hz;
   const Real half_lx = Real(0.5) * g.lx, half_ly = Real(0.5) * g.ly;
   const Real* const fp = f.data();
-  const unsigned char* const lq = liquid.data();
-  const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
+  const Real* const pp = s.pressure.data();
+  const unsigned char* const lq = s.liquid.data();
+  const unsigned char *const oxp = s.open_x.data(), *const oyp = s.open_y.data(), *const ozp = s.open_z.data();
   const CellOffsets at = CellOffsets::of(f);
   // An axis of one cell: both its faces are tank walls.
   const bool thin_x = g.nx == 1, thin_y = g.ny == 1, thin_z = g.nz == 1;
   const bool any_thin = thin_x || thin_y || thin_z;
-  auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-    const long o = at(b, i, j, k);
-    const Real fc = fp[o];
-    // The cell centre, as GridShape::xc, yc, zc.
-    const Vec3 xc{(i - Real(0.5)) * hx - half_lx, (j - Real(0.5)) * hy - half_ly, (k - Real(0.5)) * hz};
-    acc[load::volume] += fc * dv;
-    acc[load::sx] += fc * dv * xc.x;
-    acc[load::sy] += fc * dv * xc.y;
-    acc[load::sz] += fc * dv * xc.z;
-    if (!lq[o]) return;
-    // Only faces closed by a wall or member carry load; most liquid cells have none, except the
-    // two walls of an axis of one cell, which every liquid cell has (summed in closed form below).
-    if (!any_thin && oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) return;
-    const Real pc = p(b, i, j, k);
-    const Vec3 fb = body_force(kinv, b, xc, Vec3{});
+  // A column at a time: the frame, the reference point and the body force, which is affine
+  // along the column, are set up once (per cell they cost more than the rest in a 2-D tank,
+  // where every liquid cell carries the two walls of its one-cell axis).
+  auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+    const TankFrame frame = TankFrame::of(kinv, b);
     const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};
+    const Real x = (i - Real(0.5)) * hx - half_lx, y = (j - Real(0.5)) * hy - half_ly;
+    // The body force at the cell centre of layer k is f_bottom + (k - 1/2) f_step.
+    const Vec3 f_bottom = frame.body_force(Vec3{x, y, 0}, Vec3{});
+    const Vec3 f_step = frame.body_force(Vec3{x, y, hz}, Vec3{}) - f_bottom;
+    const long base = at(b, i, j, 0);
+    const long stride[3] = {at.i, at.j, 1};
+    const unsigned char* const open_of[3] = {oxp, oyp, ozp};
     const Real h[3] = {hx, hy, hz};
-    const Real fcomp[3] = {fb.x, fb.y, fb.z};
+    const Real area[3] = {area_x, area_y, area_z};
     const bool thin[3] = {thin_x, thin_y, thin_z};
-    // Surface cell: gas (and an open face) above.
-    const bool top = vertical_axis && oz(b, i, j, k) && !liquid(b, i, j, k + 1);
-    const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
+    Real sum[load::count];
+    for (int n = 0; n < load::count; ++n) sum[n] = 0;
     // A force acting at a point: into the sums with its moment about the reference point.
-    auto add_load = [&](const Vec3& force, const Vec3& at) {
-      const Vec3 moment = cross(at - ref, force);
-      acc[load::fx] += force.x;
-      acc[load::fy] += force.y;
-      acc[load::fz] += force.z;
-      acc[load::mx] += moment.x;
-      acc[load::my] += moment.y;
-      acc[load::mz] += moment.z;
+    auto add_load = [&](const Vec3& force, const Vec3& point) {
+      const Vec3 moment = cross(point - ref, force);
+      sum[load::fx] += force.x;
+      sum[load::fy] += force.y;
+      sum[load::fz] += force.z;
+      sum[load::mx] += moment.x;
+      sum[load::my] += moment.y;
+      sum[load::mz] += moment.z;
     };
-    for (int m = 0; m < 6; ++m) {
-      const int a = m / 2, sd = (m % 2) ? -1 : 1;
-      if (thin[a]) {
-        // The two walls of an axis of one cell, together: the cell-centre pressure cancels
-        // between them, and so does the surface cell's hydrostatic profile (equal and opposite
-        // at the same height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on
-        // each, a force rho f_a times the wet volume along the axis, through the centre of the
-        // wet part of the cell (a force along the axis has no moment from the offset along it).
-        if (sd < 0) continue;
-        const Real wet_share = top ? theta + Real(0.5) : Real(1);
-        Vec3 centre = xc;
-        if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
-        const Real push = rho * fcomp[a] * dv * wet_share;
-        add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
-        continue;
-      }
-      const int fi = a == 0 ? (sd > 0 ? i : i - 1) : i;
-      const int fj = a == 1 ? (sd > 0 ? j : j - 1) : j;
-      const int fk = a == 2 ? (sd > 0 ? k : k - 1) : k;
-      const auto& open = a == 0 ? ox : (a == 1 ? oy : oz);
-      if (open(b, fi, fj, fk)) continue;
-      const Real area = a == 0 ? area_x : (a == 1 ? area_y : area_z);
-      auto add_face = [&](Real pw, Vec3 at) {
-        if (a == 0) at.x += sd * Real(0.5) * h[0];
-        if (a == 1) at.y += sd * Real(0.5) * h[1];
-        if (a == 2) at.z += sd * Real(0.5) * h[2];
-        add_load(Vec3{a == 0 ? sd * pw * area : Real(0), a == 1 ? sd * pw * area : Real(0),
-                      a == 2 ? sd * pw * area : Real(0)},
-                 at);
-      };
-      if (top && a != 2) {
-        // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
-        // difference rho f_a h_a / 2 uniform over the wet height (without it a one-cell axis
-        // would lose the top cell's share of m f_a).
-        const Real wet = (theta + Real(0.5)) * h[2];
-        Vec3 at = xc;
-        at.z = xc.z - Real(0.5) * h[2] + wet / Real(3);
-        add_face(pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta), at);
-        at.z = xc.z - Real(0.5) * h[2] + wet / Real(2);
-        add_face(rho * fcomp[a] * sd * Real(0.5) * h[a] * wet / h[2], at);
-      } else {
-        add_face(pc + rho * fcomp[a] * sd * Real(0.5) * h[a], xc);
+    for (int k = 1; k <= nz; ++k) {
+      const long o = base + k;
+      const Real fc = fp[o];
+      const Vec3 xc{x, y, (k - Real(0.5)) * hz};  // as GridShape::xc, yc, zc
+      sum[load::volume] += fc * dv;
+      sum[load::sx] += fc * dv * xc.x;
+      sum[load::sy] += fc * dv * xc.y;
+      sum[load::sz] += fc * dv * xc.z;
+      if (!lq[o]) continue;
+      // Only faces closed by a wall or member carry load; most liquid cells have none, except
+      // the two walls of an axis of one cell, which every liquid cell has (summed in closed form
+      // below).
+      if (!any_thin && oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) continue;
+      const Real pc = pp[o];
+      const Vec3 fb = f_bottom + (k - Real(0.5)) * f_step;
+      const Real fcomp[3] = {fb.x, fb.y, fb.z};
+      // Surface cell: gas (and an open face) above.
+      const bool top = vertical_axis && ozp[o] && !lq[o + 1];
+      const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
+      for (int m = 0; m < 6; ++m) {
+        const int a = m / 2, sd = (m % 2) ? -1 : 1;
+        if (thin[a]) {
+          // The two walls of an axis of one cell, together: the cell-centre pressure cancels
+          // between them, and so does the surface cell's hydrostatic profile (equal and opposite
+          // at the same height); what is left is the wall-to-centre difference, rho f_a h_a / 2
+          // on each, a force rho f_a times the wet volume along the axis, through the centre of
+          // the wet part of the cell (a force along the axis has no moment from the offset along
+          // it).
+          if (sd < 0) continue;
+          const Real wet_share = top ? theta + Real(0.5) : Real(1);
+          Vec3 centre = xc;
+          if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
+          const Real push = rho * fcomp[a] * dv * wet_share;
+          add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
+          continue;
+        }
+        // The face on side sd of the cell along a: stored at the cell's index, or the one below.
+        if (open_of[a][sd > 0 ? o : o - stride[a]]) continue;
+        auto add_face = [&](Real pw, Vec3 point) {
+          if (a == 0) point.x += sd * Real(0.5) * h[0];
+          if (a == 1) point.y += sd * Real(0.5) * h[1];
+          if (a == 2) point.z += sd * Real(0.5) * h[2];
+          const Real push = sd * pw * area[a];
+          add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, point);
+        };
+        if (top && a != 2) {
+          // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
+          // difference rho f_a h_a / 2 uniform over the wet height (without it a one-cell axis
+          // would lose the top cell's share of m f_a).
+          const Real wet = (theta + Real(0.5)) * h[2];
+          Vec3 point = xc;
+          point.z = xc.z - Real(0.5) * h[2] + wet / Real(3);
+          add_face(pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta), point);
+          point.z = xc.z - Real(0.5) * h[2] + wet / Real(2);
+          add_face(rho * fcomp[a] * sd * Real(0.5) * h[a] * wet / h[2], point);
+        } else {
+          add_face(pc + rho * fcomp[a] * sd * Real(0.5) * h[a], xc);
+        }
       }
     }
+    for (int n = 0; n < load::count; ++n) acc[n] += sum[n];
   };
-  batch_cell_sum<Space>("slosh::loads", g, load::count, cell, out);
+  batch_column_sum<Space>("slosh::loads", g, load::count, column, out);
 }
 
 // Probes. A wave probe reads the liquid height of the cell column (b, i, j): sum_k f dz.
