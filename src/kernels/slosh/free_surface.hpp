@@ -178,7 +178,7 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
   for_each_column<Space>(
       "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j) {
         const long base = at(b, i, j, 0);
-        int lowest = nz + 1, highest = -1;
+        int lowest = nz + 1, highest = -1, wet_faces = 0;
         for (int k = 1 - dk; k <= nz; ++k) {
           const long o = base + k;
           const bool wet = open[o] && (liquid[o] || liquid[o + across]);
@@ -186,12 +186,14 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           if (wet) {
             lowest = kmin(lowest, k);
             highest = kmax(highest, k);
+            ++wet_faces;
           } else {
             vel[o] = 0;
           }
         }
         band(b, i, j, 0) = lowest;
         band(b, i, j, 1) = highest;
+        band(b, i, j, 2) = wet_faces == highest - lowest + 1 ? 1 : 0;
       });
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
@@ -215,9 +217,9 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           const long base = at(b, i, j, 0);
           // valid in [1, pass]: set before this pass.
           auto usable = [&](long m) { return static_cast<unsigned char>(valid[m] - 1) < pass; };
-          for (int k = k0; k <= k1; ++k) {
+          auto fill = [&](int k) {
             const long o = base + k;
-            if (valid[o] != 0) continue;
+            if (valid[o] != 0) return;
             const long k_up = k + 1 <= nz ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
             const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up};  // the order of the sum
             Real sum = 0;
@@ -232,6 +234,15 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
               vel[o] = sum / n;
               valid[o] = static_cast<unsigned char>(pass + 1);
             }
+          };
+          // Where the column's own wet faces are one unbroken run, every face of it is valid:
+          // only the faces below and above it can change.
+          if (band(b, i, j, 2)) {
+            const int own_lowest = band(b, i, j, 0), own_highest = band(b, i, j, 1);
+            for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
+            for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
+          } else {
+            for (int k = k0; k <= k1; ++k) fill(k);
           }
         });
   }

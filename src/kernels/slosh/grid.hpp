@@ -67,7 +67,7 @@ struct SloshFields {
   GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
   GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
   // Per face column (b, i, j): the lowest and highest k of a wet face of the component being
-  // extended (the passes look only within reach of them).
+  // extended (the passes look only within reach of them), and 1 if every face between is wet.
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
@@ -94,7 +94,7 @@ struct SloshFields {
     liquid = flags("slosh::liquid");
     open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
     valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
-    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, 2);
+    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, 3);
     diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
     link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
     rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");
