@@ -80,10 +80,9 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
       {"slosh::pressure::neumann_compatibility", flag},
       {multigrid ? "slosh::pressure::pcg_one_kernel" : "slosh::pressure::pcg",
        per_iteration * iterations + stencil + 7 + flag},
-      {"slosh::pressure::project", axes * (3 + 2 * flag)},        // open, liquid, phi, u* -> u
+      {"slosh::pressure::project", axes * (3 + 3 * flag)},        // open, liquid, phi, u* -> u, valid
       {"slosh::pressure::from_potential", 2 + flag},              // liquid, phi -> p
       {"slosh::loads", 1 + 4 * flag},                             // f, liquid, 3 open
-      {"slosh::free_surface::extend_mark", axes * 3 * flag},      // liquid, open -> valid
       {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
       {"slosh::vof::sweep", axes * (3 + flag)},                   // f, velocity, liquid -> f
   };

@@ -158,43 +158,21 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
 // Velocity extension of the component normal to Axis: faces without a liquid neighbour take the
 // mean of their already valid neighbours of the same component, `passes` layers deep; the rest
 // of the gas faces are zero, so that stale gas velocities never reach the CFL limit or the
-// transport. valid: 1 wet, p + 1 extended in pass p, 0 not (yet), 255 closed.
+// transport. valid: 1 wet, p + 1 extended in pass p, 0 not (yet), 255 closed. The projection
+// (project_component) marks the faces, zeroes the gas ones and records each column's run of wet
+// faces: this runs right after it.
 template <class Space, int Axis>
 void extend_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       int passes) {
-  const unsigned char* const liquid = s.liquid.data();
   const CellOffsets at = CellOffsets::of(s.liquid);
   Real* const vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
   unsigned char* const valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  const long across = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   // Faces of this component run over index 0..n along their axis, 1..n across.
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
   const auto band = s.wet_band;
-  // Gas and closed faces start at zero; the passes overwrite those they reach. Each column
-  // records the k range of its wet faces.
-  for_each_column<Space>(
-      "slosh::free_surface::extend_mark", faces, KOKKOS_LAMBDA(int b, int i, int j) {
-        const long base = at(b, i, j, 0);
-        int lowest = nz + 1, highest = -1, wet_faces = 0;
-        for (int k = 1 - dk; k <= nz; ++k) {
-          const long o = base + k;
-          const bool wet = open[o] && (liquid[o] || liquid[o + across]);
-          valid[o] = wet ? 1 : (open[o] ? 0 : 255);
-          if (wet) {
-            lowest = kmin(lowest, k);
-            highest = kmax(highest, k);
-            ++wet_faces;
-          } else {
-            vel[o] = 0;
-          }
-        }
-        band(b, i, j, 0) = lowest;
-        band(b, i, j, 1) = highest;
-        band(b, i, j, 2) = wet_faces == highest - lowest + 1 ? 1 : 0;
-      });
+  constexpr int lowest_at = 3 * Axis, highest_at = 3 * Axis + 1, unbroken_at = 3 * Axis + 2;
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
@@ -204,8 +182,8 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           int k0 = nz + 1, k1 = -1;
           for (int ii = kmax(1 - di, i - passes); ii <= kmin(nx, i + passes); ++ii)
             for (int jj = kmax(1 - dj, j - passes); jj <= kmin(ny, j + passes); ++jj) {
-              k0 = kmin(k0, band(b, ii, jj, 0));
-              k1 = kmax(k1, band(b, ii, jj, 1));
+              k0 = kmin(k0, band(b, ii, jj, lowest_at));
+              k1 = kmax(k1, band(b, ii, jj, highest_at));
             }
           if (k1 < k0) return;  // no wet face within reach
           k0 = kmax(1 - dk, k0 - passes);
@@ -237,8 +215,8 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           };
           // Where the column's own wet faces are one unbroken run, every face of it is valid:
           // only the faces below and above it can change.
-          if (band(b, i, j, 2)) {
-            const int own_lowest = band(b, i, j, 0), own_highest = band(b, i, j, 1);
+          if (band(b, i, j, unbroken_at)) {
+            const int own_lowest = band(b, i, j, lowest_at), own_highest = band(b, i, j, highest_at);
             for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
             for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
           } else {

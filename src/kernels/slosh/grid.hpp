@@ -66,8 +66,9 @@ struct SloshFields {
   GridFlags<MemorySpace> liquid;           // cell belongs to the pressure solve (f >= 1/2)
   GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
   GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
-  // Per face column (b, i, j): the lowest and highest k of a wet face of the component being
-  // extended (the passes look only within reach of them), and 1 if every face between is wet.
+  // Per face column (b, i, j) and component a, at 3a, 3a + 1, 3a + 2: the lowest and highest k
+  // of a wet face (the extension's passes look only within reach of them), and 1 if every face
+  // between is wet. Written by the projection.
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
@@ -94,7 +95,7 @@ struct SloshFields {
     liquid = flags("slosh::liquid");
     open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
     valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
-    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, 3);
+    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, 9);
     diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
     link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
     rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");

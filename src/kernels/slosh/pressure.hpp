@@ -501,7 +501,9 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
 
 // u = u* - grad(phi) for the component normal to Axis, on the faces touching liquid; a face
 // between liquid and gas takes the ghost-fluid gradient to phi = 0 at the interface. Raw
-// pointers at one offset per face, as the predictor.
+// pointers at one offset per face, as the predictor. The same pass marks the faces for the
+// velocity extension (free_surface.hpp): valid 1 wet, 0 gas (its velocity zeroed), 255 closed,
+// and each column's run of wet faces (one launch fewer per axis than a separate mark).
 template <class Space, int Axis>
 void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
   const auto f = s.fraction;
@@ -510,30 +512,47 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
   const Real* const in = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
   Real* const out = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
   const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  unsigned char* const valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+  const auto band = s.wet_band;
   const CellOffsets at = CellOffsets::of(s.phi);
   const long across = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
   const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const GridShape gs = g;
-  for_each_cell<Space>(
-      "slosh::pressure::project", faces_of(g, Axis), KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const long o = at(b, i, j, k);
-        if (!open[o]) {
-          out[o] = 0;
-          return;
+  const CellRange faces = faces_of(g, Axis);
+  for_each_column<Space>(
+      "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+        const long base = at(b, i, j, 0);
+        int lowest = faces.k1, highest = -1, wet_faces = 0;
+        for (int k = faces.k0; k < faces.k1; ++k) {
+          const long o = base + k;
+          if (!open[o]) {
+            out[o] = 0;
+            valid[o] = 255;
+            continue;
+          }
+          const bool la = lq[o], lb = lq[o + across];
+          Real grad = 0;
+          if (la && lb) {
+            grad = (phi[o + across] - phi[o]) / h;
+          } else if (la) {
+            grad = -phi[o] / (interface_theta(f, gs, b, i, j, k, Axis, 1) * h);
+          } else if (lb) {
+            grad = phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
+          } else {
+            out[o] = 0;  // gas face: filled by the velocity extension, or zero
+            valid[o] = 0;
+            continue;
+          }
+          out[o] = in[o] - grad;
+          valid[o] = 1;
+          lowest = kmin(lowest, k);
+          highest = kmax(highest, k);
+          ++wet_faces;
         }
-        const bool la = lq[o], lb = lq[o + across];
-        Real grad = 0;
-        if (la && lb) {
-          grad = (phi[o + across] - phi[o]) / h;
-        } else if (la) {
-          grad = -phi[o] / (interface_theta(f, gs, b, i, j, k, Axis, 1) * h);
-        } else if (lb) {
-          grad = phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
-        } else {
-          return;  // gas face: filled by the velocity extension
-        }
-        out[o] = in[o] - grad;
+        band(b, i, j, 3 * Axis) = lowest;
+        band(b, i, j, 3 * Axis + 1) = highest;
+        band(b, i, j, 3 * Axis + 2) = wet_faces == highest - lowest + 1 ? 1 : 0;
       });
 }
 
