@@ -172,7 +172,8 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
   // Faces of this component run over index 0..n along their axis, 1..n across.
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
   const auto band = s.wet_band;
-  constexpr int lowest_at = 3 * Axis, highest_at = 3 * Axis + 1, unbroken_at = 3 * Axis + 2;
+  constexpr int lowest_at = wet_run::lowest(Axis), highest_at = wet_run::highest(Axis);
+  constexpr int unbroken_at = wet_run::unbroken(Axis);
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {

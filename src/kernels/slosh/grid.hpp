@@ -53,6 +53,14 @@ constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid 
               count = 12;
 }  // namespace poisson
 
+// Where component `axis` keeps its run of wet faces in SloshFields::wet_band's last index.
+namespace wet_run {
+KOKKOS_INLINE_FUNCTION constexpr int lowest(int axis) { return 3 * axis; }
+KOKKOS_INLINE_FUNCTION constexpr int highest(int axis) { return 3 * axis + 1; }
+KOKKOS_INLINE_FUNCTION constexpr int unbroken(int axis) { return 3 * axis + 2; }
+constexpr int count = 9;
+}  // namespace wet_run
+
 template <class MemorySpace>
 struct SloshFields {
   GridField<MemorySpace> u, v, w;          // face velocities [m/s]
@@ -66,9 +74,9 @@ struct SloshFields {
   GridFlags<MemorySpace> liquid;           // cell belongs to the pressure solve (f >= 1/2)
   GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
   GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
-  // Per face column (b, i, j) and component a, at 3a, 3a + 1, 3a + 2: the lowest and highest k
-  // of a wet face (the extension's passes look only within reach of them), and 1 if every face
-  // between is wet. Written by the projection.
+  // Per face column (b, i, j) and component (wet_run): the lowest and highest k of a wet face
+  // (the extension's passes look only within reach of them), and 1 if every face between is
+  // wet. Written by the projection.
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
@@ -95,7 +103,7 @@ struct SloshFields {
     liquid = flags("slosh::liquid");
     open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
     valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
-    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, 9);
+    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, wet_run::count);
     diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
     link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
     rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");

@@ -550,9 +550,9 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
           highest = kmax(highest, k);
           ++wet_faces;
         }
-        band(b, i, j, 3 * Axis) = lowest;
-        band(b, i, j, 3 * Axis + 1) = highest;
-        band(b, i, j, 3 * Axis + 2) = wet_faces == highest - lowest + 1 ? 1 : 0;
+        band(b, i, j, wet_run::lowest(Axis)) = lowest;
+        band(b, i, j, wet_run::highest(Axis)) = highest;
+        band(b, i, j, wet_run::unbroken(Axis)) = wet_faces == highest - lowest + 1 ? 1 : 0;
       });
 }
 
