@@ -22,10 +22,12 @@ enum class Advection {
 // r = (u1 - u0) / (u0 - um); at an extremum (r <= 0) the upwind value. For r > 0 the three
 // terms share the sign of u0 - um, so phi (u0 - um) / 2 = sign * min(|u1 - u0|,
 // |u0 - um + 2 (u1 - u0)| / 6, |u0 - um|), without a division.
-KOKKOS_INLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
+KOKKOS_FORCEINLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
   const Real behind = u0 - um, ahead = u1 - u0;
   if (behind * ahead <= 0) return u0;
-  const Real step = kmin(kmath::abs(ahead), kmin(kmath::abs(behind + Real(2) * ahead) * (Real(1) / Real(6)), kmath::abs(behind)));
+  // Same signs: |behind + 2 ahead| = |behind| + 2 |ahead|, to the bit.
+  const Real b = kmath::abs(behind), a = kmath::abs(ahead);
+  const Real step = kmin(a, kmin((b + Real(2) * a) * (Real(1) / Real(6)), b));
   return behind > 0 ? u0 + step : u0 - step;
 }
 
@@ -33,7 +35,7 @@ KOKKOS_INLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
 // reconstructed from the side the advecting velocity `a` comes from (TVD), or the first-order
 // upwind difference; up/dn are the neighbours at c +- 1, up2/dn2 at c +- 2.
 template <bool Tvd>
-KOKKOS_INLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn, Real up2, Real dn2) {
+KOKKOS_FORCEINLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn, Real up2, Real dn2) {
   if constexpr (Tvd) {
     if (a > 0) return koren_face(dn, uc, up) - koren_face(dn2, dn, uc);
     return koren_face(up2, up, uc) - koren_face(up, uc, dn);
