@@ -100,26 +100,27 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   Real* const phi = s.phi.data();
   const CellOffsets at = CellOffsets::of(s.fraction);
 
-  // Links on faces 0..n (faces on walls and at gas stay zero).
-  for_each_cell<Space>(
-      "slosh::pressure::links", CellRange{g.nb, 0, g.nx + 1, 0, g.ny + 1, 0, g.nz + 1},
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const long o = at(b, i, j, k);
-        const bool c = i >= 1 && j >= 1 && k >= 1 && lq[o];
-        lxp[o] = (c && oxp[o] && lq[o + at.i]) ? ix2 : 0;
-        lyp[o] = (c && oyp[o] && lq[o + at.j]) ? iy2 : 0;
-        lzp[o] = (c && ozp[o] && lq[o + 1]) ? iz2 : 0;
-      });
-
+  // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
+  // the allocation: a ghost cell is never liquid) and reads those of its lower faces from the
+  // same flags, in the one pass that also builds its diagonal and right-hand side.
   auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
     const long o = at(b, i, j, k);
     if (!lq[o]) {
+      lxp[o] = lyp[o] = lzp[o] = 0;
       diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
       surfacep[o] = 0;
       rhsp[o] = 0;
       phi[o] = 0;
       return;
     }
+    const Real link_up[3] = {oxp[o] && lq[o + at.i] ? ix2 : Real(0), oyp[o] && lq[o + at.j] ? iy2 : Real(0),
+                             ozp[o] && lq[o + 1] ? iz2 : Real(0)};
+    const Real link_down[3] = {oxp[o - at.i] && lq[o - at.i] ? ix2 : Real(0),
+                               oyp[o - at.j] && lq[o - at.j] ? iy2 : Real(0),
+                               ozp[o - 1] && lq[o - 1] ? iz2 : Real(0)};
+    lxp[o] = link_up[0];
+    lyp[o] = link_up[1];
+    lzp[o] = link_up[2];
     const Real p_last = pressure[o], p_before = pressure_prev[o], p_before2 = pressure_prev2[o];
     phi[o] = potential_scale * (p_before == 0    ? p_last
                                 : p_before2 == 0 ? l_last * p_last + l_before * p_before
@@ -137,7 +138,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       surface += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
       ++ndir;
     }
-    diagp[o] = lxp[o] + lxp[o - at.i] + lyp[o] + lyp[o - at.j] + lzp[o] + lzp[o - 1] + surface;
+    diagp[o] = link_up[0] + link_down[0] + link_up[1] + link_down[1] + link_up[2] + link_down[2] + surface;
     surfacep[o] = surface;
     const Real div = (usp[o] - usp[o - at.i]) / hx + (vsp[o] - vsp[o - at.j]) / hy + (wsp[o] - wsp[o - 1]) / hz;
     rhsp[o] = -div;
@@ -157,11 +158,14 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       });
   // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
   // exactly compatible (zero mean) so that CG converges to the mean-free solution.
-  for_each_cell<Space>(
-      "slosh::pressure::neumann_compatibility", g,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        if (liquid(b, i, j, k) && scalars(b, poisson::ndirichlet) == 0)
-          rhs(b, i, j, k) -= scalars(b, poisson::rhs_sum) / scalars(b, poisson::nliquid);
+  // (Every other tank leaves at its column's first read.)
+  const int nz = g.nz;
+  for_each_column<Space>(
+      "slosh::pressure::neumann_compatibility", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
+        if (scalars(b, poisson::ndirichlet) != 0) return;
+        const Real mean = scalars(b, poisson::rhs_sum) / scalars(b, poisson::nliquid);
+        for (int k = 1; k <= nz; ++k)
+          if (liquid(b, i, j, k)) rhs(b, i, j, k) -= mean;
       });
 }
 
@@ -504,8 +508,12 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
 // pointers at one offset per face, as the predictor. The same pass marks the faces for the
 // velocity extension (free_surface.hpp): valid 1 wet, 0 gas (its velocity zeroed), 255 closed,
 // and each column's run of wet faces (one launch fewer per axis than a separate mark).
-template <class Space, int Axis>
-void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
+// WritePressure (the last component projected): a column that is also a column of cells writes
+// their pressures, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with `scale`
+// = rho / dt.
+template <class Space, int Axis, bool WritePressure>
+void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                       Real scale) {
   const auto f = s.fraction;
   const unsigned char* const lq = s.liquid.data();
   const Real* const phi = s.phi.data();
@@ -520,6 +528,11 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
   const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const GridShape gs = g;
   const CellRange faces = faces_of(g, Axis);
+  Real* const pressure = s.pressure.data();
+  Real* const pressure_prev = s.pressure_prev.data();
+  Real* const pressure_prev2 = s.pressure_prev2.data();
+  const auto sc = s.poisson_scalars;
+  const int nz = g.nz;
   for_each_column<Space>(
       "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j) {
         const long base = at(b, i, j, 0);
@@ -553,6 +566,16 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         band(b, i, j, wet_run::lowest(Axis)) = lowest;
         band(b, i, j, wet_run::highest(Axis)) = highest;
         band(b, i, j, wet_run::unbroken(Axis)) = wet_faces == highest - lowest + 1 ? 1 : 0;
+        if constexpr (WritePressure) {
+          if (i < 1 || j < 1) return;  // a column of x or y faces on the low wall: no cells
+          const bool accepted_start = sc(b, poisson::iterations) == 0;
+          for (int k = 1; k <= nz; ++k) {
+            const long o = base + k;
+            const Real p_new = lq[o] ? scale * phi[o] : Real(0);
+            pressure[o] = p_new;
+            if (accepted_start) pressure_prev[o] = pressure_prev2[o] = p_new;
+          }
+        }
       });
 }
 
@@ -566,22 +589,19 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
 template <class Space>
 void project_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                       const FluidParameters& fluid, Real dt) {
-  const auto liquid = s.liquid;
-  const auto phi = s.phi;
-  // Along an axis of one cell both faces are walls: that component stays zero.
-  if (g.nx > 1) project_component<Space, 0>(g, s);
-  if (g.ny > 1) project_component<Space, 1>(g, s);
-  if (g.nz > 1) project_component<Space, 2>(g, s);
-  const auto pressure = s.pressure, pressure_prev = s.pressure_prev, pressure_prev2 = s.pressure_prev2;
-  const auto sc = s.poisson_scalars;
   const Real scale = fluid.density / dt;
-  for_each_cell<Space>(
-      "slosh::pressure::from_potential", g,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
-        const Real p_new = liquid(b, i, j, k) ? scale * phi(b, i, j, k) : Real(0);
-        pressure(b, i, j, k) = p_new;
-        if (sc(b, poisson::iterations) == 0) pressure_prev(b, i, j, k) = pressure_prev2(b, i, j, k) = p_new;
-      });
+  // Along an axis of one cell both faces are walls: that component stays zero. The last
+  // component projected also writes the pressures (no pass of their own).
+  const bool x = g.nx > 1, y = g.ny > 1, z = g.nz > 1;
+  if (x) {
+    if (y || z) project_component<Space, 0, false>(g, s, scale);
+    else project_component<Space, 0, true>(g, s, scale);
+  }
+  if (y) {
+    if (z) project_component<Space, 1, false>(g, s, scale);
+    else project_component<Space, 1, true>(g, s, scale);
+  }
+  if (z) project_component<Space, 2, true>(g, s, scale);
 }
 
 }  // namespace shipslosh::slosh
