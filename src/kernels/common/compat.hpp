@@ -5,6 +5,7 @@
 #include <Kokkos_Core.hpp>
 
 #include <cstdio>
+#include <limits>
 
 namespace shipslosh {
 
@@ -41,6 +42,8 @@ template <class T>
 KOKKOS_INLINE_FUNCTION T kclamp(T v, T lo, T hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 constexpr double pi = 3.14159265358979323846;
+// A constant, so kernels on every backend can use it.
+constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // Nested profiling regions, visible in Kokkos tools.
 class ProfilingRegion {

@@ -80,14 +80,20 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // One directional sweep of the conservative split VOF of Weymouth & Yue (2010):
 // f_new = f - (Phi_out - Phi_in) + c (U_out - U_in), with c = [f_start >= 1/2] fixed over the
 // step and Phi the geometric flux of a one-dimensional (SLIC) reconstruction of the donor cell.
-// Reads `src`, writes `dst`: never in place.
-template <class Space, int Axis>
+// Reads `src`, writes `dst`: never in place. The last sweep of a step also classifies the cells
+// for the next (Classify: liquid = [f_new >= 1/2], what classify_cells would do in a pass of its
+// own): a cell reads its own flag, as c, before it writes it, and no other cell reads it here.
+// Into `rate` goes the largest |velocity| / h of the faces it reads (each cell's upper face: the
+// faces 1..n of speed_and_health), +infinity if one of them or a new fraction is not finite.
+template <class Space, int Axis, bool Classify>
 void advect_fraction_along(const GridShape& g, const SloshFields<typename Space::memory_space>& s, Real dt,
                            const GridField<typename Space::memory_space>& src,
-                           const GridField<typename Space::memory_space>& dst) {
+                           const GridField<typename Space::memory_space>& dst,
+                           const Kokkos::View<Real, typename Space::memory_space>& rate) {
   const auto f = src;
   const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const Real courant = dt / h;
+  const Real inv_h = 1 / h;
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
   const GridShape gs = g;
   const int nz = g.nz;
@@ -95,7 +101,7 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
   const Real* const fp = src.data();
   const Real* const velp = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
   Real* const outp = dst.data();
-  const unsigned char* const indp = s.liquid.data();
+  unsigned char* const indp = s.liquid.data();
   const CellOffsets at = CellOffsets::of(src);
   const long ahead = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
 
@@ -116,10 +122,12 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
   };
 
   // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
-  for_each_column<Space>(
-      "slosh::vof::sweep", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
+  column_max<Space>(
+      "slosh::vof::sweep", interior(g),
+      KOKKOS_LAMBDA(int b, int i, int j) {
         const long base = at(b, i, j, 0);
         Real phi_in = dk ? face_flux(b, i, j, 0, base, velp[base] * courant) : Real(0);
+        Real largest = 0, sum = 0;  // sum: not finite if a velocity or new fraction is not
         for (int k = 1; k <= nz; ++k) {
           const long o = base + k;
           const Real u_in = velp[o - ahead] * courant;
@@ -127,20 +135,37 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
           if constexpr (!dk) phi_in = face_flux(b, i - di, j - dj, k, o - ahead, u_in);
           const Real phi_out = face_flux(b, i, j, k, o, u_out);
           const Real c = indp[o] ? Real(1) : Real(0);
-          outp[o] = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+          const Real f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+          outp[o] = f_new;
+          if constexpr (Classify) indp[o] = f_new >= liquid_threshold ? 1 : 0;
           if constexpr (dk) phi_in = phi_out;
+          const Real speed = kmath::abs(velp[o]) * inv_h;
+          largest = kmax(largest, speed);
+          sum += speed + f_new;
         }
-      });
+        return kmath::isfinite(sum) ? largest : Real(infinity);
+      },
+      rate);
 }
 
+// The step's n-th sweep (its rate into s.sweep_rate[n]); classify: the last (see
+// advect_fraction_along).
 template <class Space>
 void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                            int axis, Real dt,
                            const GridField<typename Space::memory_space>& src,
-                           const GridField<typename Space::memory_space>& dst) {
-  if (axis == 0) advect_fraction_along<Space, 0>(g, s, dt, src, dst);
-  else if (axis == 1) advect_fraction_along<Space, 1>(g, s, dt, src, dst);
-  else advect_fraction_along<Space, 2>(g, s, dt, src, dst);
+                           const GridField<typename Space::memory_space>& dst, int n = 0,
+                           bool classify = false) {
+  const auto& rate = s.sweep_rate[n];
+  if (classify) {
+    if (axis == 0) advect_fraction_along<Space, 0, true>(g, s, dt, src, dst, rate);
+    else if (axis == 1) advect_fraction_along<Space, 1, true>(g, s, dt, src, dst, rate);
+    else advect_fraction_along<Space, 2, true>(g, s, dt, src, dst, rate);
+  } else {
+    if (axis == 0) advect_fraction_along<Space, 0, false>(g, s, dt, src, dst, rate);
+    else if (axis == 1) advect_fraction_along<Space, 1, false>(g, s, dt, src, dst, rate);
+    else advect_fraction_along<Space, 2, false>(g, s, dt, src, dst, rate);
+  }
 }
 
 // Classify cells at the start of a step: liquid (in the pressure solve) when f >= 1/2.

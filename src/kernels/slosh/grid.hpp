@@ -87,6 +87,11 @@ struct SloshFields {
   // Per-tank reduction results, allocated once (a step allocates nothing).
   BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
   BatchArray<MemorySpace> poisson_scalars;                           // (nb, poisson::count)
+  // The transport's n-th sweep of a step: the largest |velocity| / spacing of its component over
+  // the batch, +infinity if that component or the new fraction is not finite anywhere (the
+  // next step's time-step limit and health check, without a pass of their own).
+  Vector<MemorySpace> sweep_rates;               // (3): one allocation, one copy to the host
+  Kokkos::View<Real, MemorySpace> sweep_rate[3];  // its elements, as reduction results
   typename BatchArray<MemorySpace>::HostMirror work_scalars_host;    // its host mirror
 
   SloshFields() = default;
@@ -116,6 +121,9 @@ struct SloshFields {
     work_curvature = BatchArray<MemorySpace>("slosh::work::curvature", n0, 1);
     work_rz = BatchArray<MemorySpace>("slosh::work::rz", n0, 2);
     poisson_scalars = BatchArray<MemorySpace>("slosh::pressure::scalars", n0, poisson::count);
+    sweep_rates = Vector<MemorySpace>("slosh::vof::sweep_rates", 3);
+    for (int n = 0; n < 3; ++n)
+      sweep_rate[n] = Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(sweep_rates.data() + n);
     work_scalars_host = Kokkos::create_mirror_view(poisson_scalars);
   }
 };
@@ -167,6 +175,25 @@ void for_each_column(const char* label, const CellRange& r, const F& f) {
         const long rest = c - b * per_tank;
         f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj));
       });
+}
+
+// The largest f(b, i, j) over the (b, i, j) columns of a box, into `result` (a one-element View in
+// the space's memory: nothing comes back to the host until it is asked for).
+template <class Space, class F>
+void column_max(const char* label, const CellRange& r, const F& f,
+                const Kokkos::View<Real, typename Space::memory_space>& result) {
+  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
+  const long columns = long(r.nb) * ni * nj;
+  const CellRange box = r;
+  Kokkos::parallel_reduce(
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      KOKKOS_LAMBDA(const long c, Real& largest) {
+        const long per_tank = long(ni) * nj;
+        const int b = int(c / per_tank);
+        const long rest = c - b * per_tank;
+        largest = kmax(largest, f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj)));
+      },
+      Kokkos::Max<Real, typename Space::memory_space>(result));
 }
 
 // f(b, i, j, k) over a box: parallel over the (b, i, j) columns, sequential in k inside a column

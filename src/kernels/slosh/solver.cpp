@@ -1,7 +1,7 @@
 // The sub-step of the sloshing core (DESIGN.md, "Sloshing core"):
-// classify -> momentum predictor -> Poisson assembly -> PCG -> projection -> velocity extension
-// -> conservative split VOF transport, with the time step chosen from the advective CFL and the
-// gravity-wave limit.
+// momentum predictor -> Poisson assembly -> PCG -> projection -> velocity extension
+// -> conservative split VOF transport, whose last sweep classifies the cells for the next step,
+// with the time step chosen from the advective CFL and the gravity-wave limit.
 #include "kernels/slosh/solver.hpp"
 
 #include <algorithm>
@@ -154,13 +154,23 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   Kokkos::deep_copy(down, down_h);
   fill_to_level<Space>(shape_, fields_, lev, down, fluid_.density);
   classify_cells<Space>(shape_, fields_);
+  cells_classified_ = true;
+  sweep_rates_current_ = false;
 }
 
 template <class Space>
 Real SloshSolver<Space>::stable_dt() {
   Real rate = 0;
   long bad = 0;
-  speed_and_health<Space>(shape_, fields_, rate, bad);
+  if (sweep_rates_current_) {
+    // The last step's sweeps found each component's largest rate (and whether anything is not
+    // finite) on the way; a pass of their own only to count and place bad cells.
+    Kokkos::deep_copy(sweep_rates_host_, fields_.sweep_rates);
+    for (int n = 0; n < 3; ++n) rate = std::max(rate, sweep_rates_host_(n));
+    if (!(rate < infinity)) speed_and_health<Space>(shape_, fields_, rate, bad);
+  } else {
+    speed_and_health<Space>(shape_, fields_, rate, bad);
+  }
   if (bad > 0) throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
   last_.max_speed = rate;
   const Real hmin = std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
@@ -217,7 +227,9 @@ found:
 template <class Space>
 StepStatistics SloshSolver<Space>::step(Real dt) {
   ProfilingRegion region("slosh::step");
-  classify_cells<Space>(shape_, fields_);
+  // The cells of this step's fraction: classified by the last step's last sweep, or by whatever
+  // set the fraction (fill, restore_state, rewind).
+  if (!cells_classified_) classify_cells<Space>(shape_, fields_);
   // The velocity lives half a step from the surface (advance()): it moves from t_{n-1/2} to
   // t_{n+1/2}, the mean of the last sub-step and this one, which keeps the leapfrog second
   // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
@@ -259,9 +271,13 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   sweep_parity_ ^= 1;
   for (int n = 0; n < naxes; ++n) {
     advect_fraction_sweep<Space>(shape_, fields_, axes[n], dt, fields_.fraction,
-                                 fields_.fraction_start);
+                                 fields_.fraction_start, n, n == naxes - 1);
     std::swap(fields_.fraction, fields_.fraction_start);
   }
+  cells_classified_ = true;  // by the last sweep (with no sweep, the fraction did not change)
+  // The sweeps' rates cover every component that moves (the others stay zero; unused slots
+  // keep the zero of their allocation).
+  sweep_rates_current_ = naxes > 0;
 
   ++total_steps_;
   total_iterations_ += solve.iterations;
@@ -502,6 +518,9 @@ void SloshSolver<Space>::rewind() {
   total_steps_ = b.total_steps;
   total_iterations_ = b.total_iterations;
   sweep_parity_ = b.sweep_parity;
+  classify_cells<Space>(shape_, fields_);
+  cells_classified_ = true;
+  sweep_rates_current_ = false;
 }
 
 template <class Space>
@@ -564,6 +583,8 @@ void SloshSolver<Space>::restore_state(const SloshState& s) {
   total_iterations_ = s.total_iterations;
   sweep_parity_ = s.sweep_parity;
   classify_cells<Space>(shape_, fields_);
+  cells_classified_ = true;
+  sweep_rates_current_ = false;
 }
 
 // One instantiation per enabled backend: tests run the kernels on every one of them.

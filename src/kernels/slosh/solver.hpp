@@ -152,6 +152,9 @@ class SloshSolver {
   Kokkos::View<int* [4], memory_space> wave_cells_, pressure_cells_;
   Vector<memory_space> wave_values_, pressure_values_;
   int sweep_parity_ = 0;
+  bool cells_classified_ = false;  // `liquid` is that of the current fraction
+  bool sweep_rates_current_ = false;  // fields_.sweep_rates are those of the current state
+  Kokkos::View<Real*, HostSpace> sweep_rates_host_{"slosh::vof::sweep_rates_host", 3};
   int last_substeps_ = 0;
   long total_steps_ = 0;
   long total_iterations_ = 0;
