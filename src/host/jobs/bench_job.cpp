@@ -63,7 +63,9 @@ void install(bool on) {
 // the levels together 1 / (1 - 2^-axes) of the fine one; then
 // the operator, the CG vectors (12: x, r, p, z, Ap) and the deflation's surface weights w in the
 // r.z pass. Jacobi-PCG per iteration: the operator, the CG vectors, w and the diagonal. Both start
-// with a residual (the operator) and its deflation (x, r, w, z, p: 7).
+// with a residual (the operator) and its deflation (x, r, w, z, p: 7). The cells' classification
+// and the time-step limit with the health check are done by the transport's sweeps (no pass of
+// their own after the first step).
 std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape& g, bool multigrid,
                                                          double iterations) {
   const double flag = 1.0 / 8;
@@ -72,19 +74,16 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
   const double r = std::pow(2.0, -axes);
   const double per_iteration = multigrid ? (9 * stencil + 1) / (1 - r) + stencil + 13 : stencil + 14;
   std::map<std::string, double> m = {
-      {"slosh::health", 4},                                       // u, v, w, f
-      {"slosh::free_surface::classify", 1 + flag},                // f -> liquid
       {"slosh::momentum::predict", axes * (4 + 2 * flag)},        // u, v, w, open, liquid -> u*
-      {"slosh::pressure::links", 3 + 4 * flag},                   // liquid, 3 open -> 3 links
-      {"slosh::pressure::assemble", 13 + 4 * flag},               // + u*, v*, w*, 3 p -> diag, w, rhs, phi
-      {"slosh::pressure::neumann_compatibility", flag},
+      // liquid, 3 open, u*, v*, w*, 3 p -> 3 links, diag, w, rhs, phi (the neumann_compatibility
+      // pass after it reads nothing in a tank with a free surface)
+      {"slosh::pressure::assemble", 16 + 4 * flag},
       {multigrid ? "slosh::pressure::pcg_one_kernel" : "slosh::pressure::pcg",
        per_iteration * iterations + stencil + 7 + flag},
-      {"slosh::pressure::project", axes * (3 + 3 * flag)},        // open, liquid, phi, u* -> u, valid
-      {"slosh::pressure::from_potential", 2 + flag},              // liquid, phi -> p
+      {"slosh::pressure::project", axes * (3 + 3 * flag) + 1},    // open, liquid, phi, u* -> u, valid; p
       {"slosh::loads", 1 + 4 * flag},                             // f, liquid, 3 open
       {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
-      {"slosh::vof::sweep", axes * (3 + flag)},                   // f, velocity, liquid -> f
+      {"slosh::vof::sweep", axes * (3 + flag) + flag},            // f, velocity, liquid -> f; the last -> liquid
   };
   // Galerkin coarsening: each level reads its operator and flags, writes the next (2^-axes as large).
   if (multigrid) m["slosh::multigrid::coarsen"] = (4 + flag) * (1 + r) / (1 - r);
@@ -444,7 +443,7 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   return b;
 }
 
-BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
+BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string& only) {
   BenchReport report;
   report.threads = ExecSpace().concurrency();
   // Arrays well beyond the last-level cache (480 MB on the CI machine) for the DRAM figure.
@@ -464,6 +463,7 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
   for (auto& [name, g, steps] : cases) {
     for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
       const bool mg = pc == slosh::Preconditioner::multigrid;
+      if (!only.empty() && (name + (mg ? "/mg" : "/jacobi")).find(only) == std::string::npos) continue;
       // This machine's memory bandwidth drifts by a quarter from one minute to the next: each
       // case is measured against the triad taken just before and just after it, the larger.
       const double triad_before = measure_triad_bandwidth(triad_doubles, triad_repeats);
@@ -502,7 +502,7 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only) {
       report.results.push_back(r);
     }
   }
-  if (tanks_only) return report;
+  if (tanks_only || !only.empty()) return report;
   report.batch = compare_batch(64, 80, 40, quick ? 5 : 100);
   if (!quick) report.peer = compare_with_peer();
   for (int divisions : quick ? std::vector<int>{10} : std::vector<int>{14, 26})  // 588, 2028 panels

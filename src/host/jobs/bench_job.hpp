@@ -99,7 +99,9 @@ struct BenchReport {
 
 // `quick` runs fewer steps (for tests and CI); `tanks_only` stops after the three standard tanks
 // (no batch, peer or panel runs: the loop of tuning the sloshing core).
-BenchReport run_slosh_benchmarks(bool quick, bool tanks_only = false);
+// only: run just the tank cases whose name ("3d_tank_64^3/mg", ...) contains it (implies tanks
+// only); empty runs every case.
+BenchReport run_slosh_benchmarks(bool quick, bool tanks_only = false, const std::string& only = "");
 // The interFoam comparison (REFERENCES.md section 1), with the converged solution. Each of
 // `interfoam_runs` is a directory written by benchmarks/peer/interfoam_sway.sh; each of
 // `air_pairs`, two such runs differing only in the air density, is also extrapolated to no air.

@@ -1,0 +1,114 @@
+// The sloshing step's kernels one at a time, each repeated on one frozen, developed state: the
+// loop of tuning a kernel (bench_slosh_core's whole-step figures move by a quarter from one
+// minute to the next on a shared machine; a kernel timed many times in a row, the fastest and
+// the median, does not).
+//   bench_slosh_kernels [nx ny nz [repeats]]     (default 64 64 64, 40)
+// Every kernel here is idempotent on the state it is given (it writes only what it does not
+// read), so repeating it measures it without changing what it works on. They run in an order
+// that keeps the state the solver's: the projection first (from the step's own predicted
+// velocity and potential: it recomputes the same velocity), the predictor and the assembly
+// last (they overwrite the predicted velocity and the potential's start).
+#include "kernels/slosh/free_surface.hpp"
+#include "kernels/slosh/loads.hpp"
+#include "kernels/slosh/momentum.hpp"
+#include "kernels/slosh/pressure.hpp"
+#include "kernels/slosh/solver.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace shipslosh;
+using namespace shipslosh::slosh;
+
+struct Timing {
+  double fastest = 0, median = 0;  // seconds per call
+};
+
+Timing time_repeated(int repeats, const std::function<void()>& kernel) {
+  kernel();  // first touch of whatever it writes
+  Kokkos::fence();
+  std::vector<double> seconds;
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    kernel();
+    Kokkos::fence();
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return {seconds.front(), seconds[seconds.size() / 2]};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard guard(argc, argv);
+  const int nx = argc > 3 ? std::atoi(argv[1]) : 64, ny = argc > 3 ? std::atoi(argv[2]) : 64;
+  const int nz = argc > 3 ? std::atoi(argv[3]) : 64;
+  const int repeats = argc > 4 ? std::atoi(argv[4]) : 40;
+  if (nx < 1 || ny < 1 || nz < 2 || repeats < 1) {
+    std::fprintf(stderr, "usage: bench_slosh_kernels [nx ny nz [repeats]]\n");
+    return 1;
+  }
+  // The state of bench_slosh_core's tanks: half full, a lateral forcing near the first mode.
+  GridShape g{1, nx, ny, nz, nx > 1 ? 1.0 : 0.1, 1.0, nx > 1 ? 1.0 : 0.6};
+  FluidParameters fluid{1000, 0};
+  PressureSolverSettings pressure;
+  pressure.tolerance = 1e-10;
+  TimeStepSettings stepping;
+  stepping.max_dt = 2e-3;
+  SloshSolver<ExecSpace> solver(g, fluid, pressure, stepping);
+  std::vector<TankKinematics> kin(g.nb);
+  solver.fill(std::vector<Real>(g.nb, 0.5 * g.lz), kin);
+  const double k1 = M_PI / g.ly, omega = std::sqrt(9.81 * k1 * std::tanh(k1 * 0.5 * g.lz));
+  auto at = [&](double t, std::vector<TankKinematics>& out) {
+    out.assign(g.nb, TankKinematics{});
+    for (auto& k : out) k.apparent_gravity[1] = -0.01 * 9.81 * std::sin(omega * t);
+  };
+  // Half a second of forcing: a moving surface, past the start from rest.
+  const double dt = 2e-3;
+  for (int n = 0; n < 250; ++n) solver.advance(n * dt, dt, at);
+  Kokkos::fence();
+
+  const SloshFields<ExecSpace::memory_space>& s = solver.fields();
+  BatchArray<ExecSpace::memory_space> loads("bench::loads", g.nb, load::count);
+  const Real potential_scale = dt / fluid.density;
+  struct Row {
+    std::string name;
+    std::function<void()> kernel;
+  };
+  const std::vector<Row> rows = {
+      {"stable_dt (the sweeps' rates)", [&] { solver.stable_dt(); }},
+      {"classify", [&] { classify_cells<ExecSpace>(g, s); }},
+      {"project + extend", [&] {
+         project_velocity<ExecSpace>(g, s, fluid, dt);
+         extend_velocity<ExecSpace>(g, s, stepping.extension_passes);
+       }},
+      {"vof sweep x", [&] { advect_fraction_sweep<ExecSpace>(g, s, 0, dt, s.fraction, s.fraction_start); }},
+      {"vof sweep y", [&] { advect_fraction_sweep<ExecSpace>(g, s, 1, dt, s.fraction, s.fraction_start); }},
+      {"vof sweep z", [&] { advect_fraction_sweep<ExecSpace>(g, s, 2, dt, s.fraction, s.fraction_start); }},
+      {"loads", [&] { compute_loads<ExecSpace>(g, s, fluid, loads); }},
+      {"predict (all components)", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt); }},
+      {"predict, first-order upwind", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt, Advection::upwind); }},
+      {"assemble (links, cells, counts)",
+       [&] { assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{}); }},
+  };
+  std::printf("%d x %d x %d cells, %d threads, %d repeats; microseconds per call\n", nx, ny, nz,
+              ExecSpace().concurrency(), repeats);
+  std::printf("  %-34s %10s %10s\n", "kernel", "fastest", "median");
+  for (const Row& row : rows) {
+    if ((row.name == "vof sweep x" && nx == 1) || (row.name == "vof sweep y" && ny == 1)) continue;
+    const Timing t = time_repeated(repeats, row.kernel);
+    std::printf("  %-34s %10.1f %10.1f\n", row.name.c_str(), 1e6 * t.fastest, 1e6 * t.median);
+  }
+  return 0;
+}
