@@ -51,39 +51,50 @@ inline int coarse_count(int n, bool coarsen) { return coarsen ? (n + 1) / 2 : n;
 template <class Space>
 void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
                       const MultigridLevel<typename Space::memory_space>& coarse) {
-  const auto fd = fine.diag, fx = fine.link_x, fy = fine.link_y, fz = fine.link_z;
-  const auto fl = fine.liquid;
-  const auto cd = coarse.diag, cx = coarse.link_x, cy = coarse.link_y, cz = coarse.link_z;
-  const auto cl = coarse.liquid;
+  // Raw pointers at one offset per cell, as the fine-level stencils: the four-index View
+  // accesses of the 2x2x2 aggregate cost more than its arithmetic (2x the launch).
+  const Real *const fd = fine.diag.data(), *const fx = fine.link_x.data(), *const fy = fine.link_y.data(),
+             *const fz = fine.link_z.data();
+  const unsigned char* const fl = fine.liquid.data();
+  Real *const cd = coarse.diag.data(), *const cx = coarse.link_x.data(), *const cy = coarse.link_y.data(),
+       *const cz = coarse.link_z.data();
+  unsigned char* const cl = coarse.liquid.data();
+  const CellOffsets fine_at = CellOffsets::of(fine.diag), coarse_at = CellOffsets::of(coarse.diag);
   const GridShape fs = fine.shape;
+  const int coarse_nz = coarse.shape.nz;
   const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
-  for_each_cell<Space>(
-      "slosh::multigrid::coarsen", coarse.shape,
-      KOKKOS_LAMBDA(int b, int I, int J, int K) {
+  for_each_column<Space>(
+      "slosh::multigrid::coarsen", interior(coarse.shape), KOKKOS_LAMBDA(int b, int I, int J) {
         const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
         const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
-        const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
-        Real d = 0, lx = 0, ly = 0, lz = 0;
-        bool any = false;
-        for (int i = i0; i <= i1; ++i)
-          for (int j = j0; j <= j1; ++j)
-            for (int k = k0; k <= k1; ++k) {
-              if (!fl(b, i, j, k)) continue;
-              any = true;
-              d += fd(b, i, j, k);
-              // Links inside the aggregate cancel against the diagonal (twice: A_ij and A_ji).
-              if (i < i1) d -= 2 * fx(b, i, j, k);
-              if (j < j1) d -= 2 * fy(b, i, j, k);
-              if (k < k1) d -= 2 * fz(b, i, j, k);
-              if (i == i1) lx += fx(b, i, j, k);
-              if (j == j1) ly += fy(b, i, j, k);
-              if (k == k1) lz += fz(b, i, j, k);
+        for (int K = 1; K <= coarse_nz; ++K) {
+          const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
+          Real d = 0, lx = 0, ly = 0, lz = 0;
+          bool any = false;
+          for (int i = i0; i <= i1; ++i)
+            for (int j = j0; j <= j1; ++j) {
+              const long column = fine_at(b, i, j, 0);
+              for (int k = k0; k <= k1; ++k) {
+                const long o = column + k;
+                if (!fl[o]) continue;
+                any = true;
+                d += fd[o];
+                // Links inside the aggregate cancel against the diagonal (twice: A_ij and A_ji).
+                if (i < i1) d -= 2 * fx[o];
+                if (j < j1) d -= 2 * fy[o];
+                if (k < k1) d -= 2 * fz[o];
+                if (i == i1) lx += fx[o];
+                if (j == j1) ly += fy[o];
+                if (k == k1) lz += fz[o];
+              }
             }
-        cl(b, I, J, K) = any ? 1 : 0;
-        cd(b, I, J, K) = any ? d : Real(1);
-        cx(b, I, J, K) = lx;
-        cy(b, I, J, K) = ly;
-        cz(b, I, J, K) = lz;
+          const long c = coarse_at(b, I, J, K);
+          cl[c] = any ? 1 : 0;
+          cd[c] = any ? d : Real(1);
+          cx[c] = lx;
+          cy[c] = ly;
+          cz[c] = lz;
+        }
       });
 }
 
