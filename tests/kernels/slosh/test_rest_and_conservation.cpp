@@ -8,6 +8,7 @@
 #include <catch2/catch_test_macros.hpp>
 
 #include <cmath>
+#include <string>
 
 using namespace shipslosh;
 using namespace shipslosh::slosh;
@@ -123,5 +124,53 @@ TEMPLATE_TEST_CASE("a non-finite state stops the solver with where and when", "[
     CHECK(message.find("non-finite") != std::string::npos);
     CHECK(message.find("(t = 0.0") != std::string::npos);
     CHECK(message.find("tank 0, cell (") != std::string::npos);
+  }
+}
+
+// The time-step limit and the health check come from the transport's sweeps (each reduces its
+// component's largest |u|/h on the way): the same rate, to the bit, as the separate pass that
+// runs after the state was set from outside, in 3-D and along an axis of one cell; and a
+// fraction that turns non-finite in a step stops the solver at the next.
+TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-finite fraction",
+                   "[slosh][errors]", SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  for (const GridShape& g : {GridShape{1, 6, 7, 8, 0.8, 0.7, 0.6}, GridShape{2, 1, 12, 8, 0.1, 1.0, 0.6}}) {
+    SloshSolver<Space> solver(g, {1000, 0}, PressureSolverSettings{}, TimeStepSettings{});
+    std::vector<TankKinematics> kin(g.nb);
+    solver.fill(std::vector<Real>(g.nb, 0.3), kin);
+    auto swayed = [&](double t, std::vector<TankKinematics>& out) {
+      out.assign(g.nb, TankKinematics{});
+      for (int b = 0; b < g.nb; ++b) {
+        out[b].apparent_gravity[0] = 0.3 * std::sin(9 * t);
+        out[b].apparent_gravity[1] = (b + 1) * 0.5 * std::sin(7 * t);
+        out[b].apparent_gravity[2] = -9.81;
+      }
+    };
+    for (int n = 0; n < 20; ++n) solver.advance(n * 0.01, 0.01, swayed);
+    solver.stable_dt();
+    const Real from_sweeps = solver.last_step().max_speed;
+    solver.restore_state(solver.save_state());  // set from outside: the separate pass
+    solver.stable_dt();
+    const Real from_pass = solver.last_step().max_speed;
+    CHECK(from_sweeps > 0);
+    CHECK(from_sweeps == from_pass);
+
+    // One liquid cell's fraction poisoned behind the solver's back after a step (whose sweeps'
+    // rates say healthy): the next step's sweeps carry it, and the step after it refuses.
+    solver.advance(0.2, 0.01, swayed);
+    const long poisoned_after = solver.total_steps();
+    auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+    f(g.nb - 1, 1, g.ny / 2, 1) = std::nan("");
+    Kokkos::deep_copy(solver.fields().fraction, f);
+    try {
+      for (int n = 21; n < 24; ++n) solver.advance(n * 0.01, 0.01, swayed);
+      FAIL("no error");
+    } catch (const SolverDiverged& e) {
+      const std::string message = e.what();
+      INFO(message);
+      CHECK(message.find("non-finite velocity or fraction") != std::string::npos);
+      CHECK(message.find("after " + std::to_string(poisoned_after + 1) + " steps") != std::string::npos);
+      CHECK(message.find("tank " + std::to_string(g.nb - 1) + ", cell (") != std::string::npos);
+    }
   }
 }
