@@ -107,12 +107,19 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         const Real fk = (Axis == 0 ? f_at1.x : (Axis == 1 ? f_at1.y : f_at1.z)) - f0;
         const Real two_ox = 2 * frame.omega.x, two_oy = 2 * frame.omega.y, two_oz = 2 * frame.omega.z;
         const long base = at(b, i, j, 0);
+        // Along k, the face k + 1/2 reconstructed at this face from one side is the face
+        // k' - 1/2 of the next face from the same side, with the same three values (away from
+        // the column's ends, where a missing neighbour is replaced by each face's own value):
+        // carried, it spares one of the two Koren faces of the k direction.
+        Real carried_from_below = 0, carried_from_above = 0;
+        bool have_from_below = false, have_from_above = false;
         for (int k = faces.k0; k < faces.k1; ++k) {
           const long o = base + k;
           const Real uc = self[o];
           // Faces closed, or with gas on both sides, keep their velocity.
           if (!open[o] || !(liquid[o] || liquid[o + across])) {
             out[o] = uc;
+            have_from_below = have_from_above = false;
             continue;
           }
           // Velocity vector at the face: own component plus the 4-point means of the others
@@ -126,9 +133,29 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           const Real k_upup = k + 2 <= nz ? self[o + 2] : uc, k_dndn = k - 2 >= k_lowest ? self[o - 2] : uc;
           const Real i_up = self[o + up[0]], i_dn = self[o + dn[0]];
           const Real j_up = self[o + up[1]], j_dn = self[o + dn[1]];
+          Real k_difference;
+          if constexpr (Tvd) {
+            // upwind_difference along k, with the carried face where it is the same.
+            if (vz > 0) {
+              const Real lower = have_from_below && k - 2 >= k_lowest ? carried_from_below
+                                                                      : koren_face(k_dndn, k_dn, uc);
+              carried_from_below = koren_face(k_dn, uc, k_up);
+              k_difference = carried_from_below - lower;
+              have_from_below = true;
+              have_from_above = false;
+            } else {
+              const Real lower = have_from_above && k + 1 <= nz ? carried_from_above : koren_face(k_up, uc, k_dn);
+              carried_from_above = koren_face(k_upup, k_up, uc);
+              k_difference = carried_from_above - lower;
+              have_from_above = true;
+              have_from_below = false;
+            }
+          } else {
+            k_difference = upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn);
+          }
           const Real adv = vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx +
                            vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy +
-                           vz * upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn) * ihz;
+                           vz * k_difference * ihz;
           // Coriolis, -2 (Omega x u), this component only.
           const Real coriolis = Axis == 0 ? two_oz * vy - two_oy * vz
                                           : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
