@@ -147,6 +147,17 @@ struct CellOffsets {
 // Index box [i0, i1) x [j0, j1) x [k0, k1) in every tank of a batch of nb.
 struct CellRange {
   int nb, i0, i1, j0, j1, k0, k1;
+
+  // The (b, i, j) columns, numbered with j fastest: their count, and column c's indices.
+  KOKKOS_INLINE_FUNCTION long columns() const { return long(nb) * (i1 - i0) * (j1 - j0); }
+  KOKKOS_INLINE_FUNCTION void column(long c, int& b, int& i, int& j) const {
+    const int nj = j1 - j0;
+    const long per_tank = long(i1 - i0) * nj;
+    b = int(c / per_tank);
+    const long rest = c - b * per_tank;
+    i = i0 + int(rest / nj);
+    j = j0 + int(rest % nj);
+  }
 };
 
 KOKKOS_INLINE_FUNCTION CellRange interior(const GridShape& g) {
@@ -163,17 +174,14 @@ inline CellRange faces_of(const GridShape& g, int axis) {
 // fixed along a column once.
 template <class Space, class F>
 void for_each_column(const char* label, const CellRange& r, const F& f) {
-  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
-  const long columns = long(r.nb) * ni * nj;
-  if (columns <= 0) return;
+  if (r.columns() <= 0) return;
   const CellRange box = r;
   Kokkos::parallel_for(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
       KOKKOS_LAMBDA(const long c) {
-        const long per_tank = long(ni) * nj;
-        const int b = int(c / per_tank);
-        const long rest = c - b * per_tank;
-        f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj));
+        int b, i, j;
+        box.column(c, b, i, j);
+        f(b, i, j);
       });
 }
 
@@ -182,16 +190,13 @@ void for_each_column(const char* label, const CellRange& r, const F& f) {
 template <class Space, class F>
 void column_max(const char* label, const CellRange& r, const F& f,
                 const Kokkos::View<Real, typename Space::memory_space>& result) {
-  const int ni = r.i1 - r.i0, nj = r.j1 - r.j0;
-  const long columns = long(r.nb) * ni * nj;
   const CellRange box = r;
   Kokkos::parallel_reduce(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
       KOKKOS_LAMBDA(const long c, Real& largest) {
-        const long per_tank = long(ni) * nj;
-        const int b = int(c / per_tank);
-        const long rest = c - b * per_tank;
-        largest = kmax(largest, f(b, box.i0 + int(rest / nj), box.j0 + int(rest % nj)));
+        int b, i, j;
+        box.column(c, b, i, j);
+        largest = kmax(largest, f(b, i, j));
       },
       Kokkos::Max<Real, typename Space::memory_space>(result));
 }

@@ -64,15 +64,15 @@ void speed_and_health(const GridShape& g, const SloshFields<typename Space::memo
   const Real* const w = s.w.data();
   const Real* const f = s.fraction.data();
   const CellOffsets at = CellOffsets::of(s.u);
-  const int ny = g.ny, nz = g.nz;
+  const int nz = g.nz;
   const Real idx = 1 / g.dx(), idy = 1 / g.dy(), idz = 1 / g.dz();
-  const long per_tank = long(g.nx) * g.ny;
+  const CellRange cells = interior(g);
   Kokkos::parallel_reduce(
-      "slosh::health", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, g.nb * per_tank),
+      "slosh::health", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, cells.columns()),
       KOKKOS_LAMBDA(const long c, Real& rate, long& nbad) {
-        const int b = int(c / per_tank);
-        const long rest = c - b * per_tank;
-        const long base = at(b, int(rest / ny) + 1, int(rest % ny) + 1, 0);
+        int b, i, j;
+        cells.column(c, b, i, j);
+        const long base = at(b, i, j, 0);
         for (int k = 1; k <= nz; ++k) {
           const long o = base + k;
           const Real a = kmath::abs(u[o]) * idx, e = kmath::abs(v[o]) * idy, d = kmath::abs(w[o]) * idz;
