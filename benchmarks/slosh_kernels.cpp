@@ -7,7 +7,8 @@
 // read), so repeating it measures it without changing what it works on. They run in an order
 // that keeps the state the solver's: the projection first (from the step's own predicted
 // velocity and potential: it recomputes the same velocity), the predictor and the assembly
-// last (they overwrite the predicted velocity and the potential's start).
+// last (they overwrite the predicted velocity and the potential's start), then the pressure solve
+// from the start the assembly writes, and the V-cycle on the residual it leaves.
 #include "kernels/slosh/free_surface.hpp"
 #include "kernels/slosh/loads.hpp"
 #include "kernels/slosh/momentum.hpp"
@@ -86,6 +87,14 @@ int main(int argc, char** argv) {
     std::string name;
     std::function<void()> kernel;
   };
+  // The pressure solve from the same start every time: the assembly writes the start (from the
+  // last pressures) and the system; its own time is the row above it.
+  MultigridPreconditioner<ExecSpace> multigrid(g, pressure.multigrid);
+  int solve_iterations = 0;
+  auto solve = [&] {
+    assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
+    solve_iterations = solve_poisson_pcg<ExecSpace>(g, s, s.poisson_scalars, pressure, dt, &multigrid).iterations;
+  };
   const std::vector<Row> rows = {
       {"stable_dt (the sweeps' rates)", [&] { solver.stable_dt(); }},
       {"classify", [&] { classify_cells<ExecSpace>(g, s); }},
@@ -101,6 +110,8 @@ int main(int argc, char** argv) {
       {"predict, first-order upwind", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt, Advection::upwind); }},
       {"assemble (links, cells, counts)",
        [&] { assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{}); }},
+      {"assemble + multigrid-PCG solve", solve},
+      {"multigrid V-cycle (launched)", [&] { multigrid.apply(s.res, s.zvec); }},
   };
   std::printf("%d x %d x %d cells, %d threads, %d repeats; microseconds per call\n", nx, ny, nz,
               ExecSpace().concurrency(), repeats);
@@ -110,5 +121,6 @@ int main(int argc, char** argv) {
     const Timing t = time_repeated(repeats, row.kernel);
     std::printf("  %-34s %10.1f %10.1f\n", row.name.c_str(), 1e6 * t.fastest, 1e6 * t.median);
   }
+  std::printf("  (the solve: %d PCG iterations from the last pressure)\n", solve_iterations);
   return 0;
 }
