@@ -196,9 +196,15 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   // Faces of this component run over index 0..n along their axis, 1..n across.
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
-  const auto band = s.wet_band;
+  const auto& band = s.wet_band;
   constexpr int lowest_at = wet_run::lowest(Axis), highest_at = wet_run::highest(Axis);
   constexpr int unbroken_at = wet_run::unbroken(Axis);
+  // The window below is read through a raw pointer, a column's runs `per_column` apart and the
+  // rows of i `per_row` apart: through the four-index View it cost as much as the filling.
+  const int* const band_data = band.data();
+  constexpr long per_column = wet_run::count;
+  const long per_row = long(band.extent(2)) * per_column;
+  const long per_tank = long(band.extent(1)) * per_row;
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
@@ -206,11 +212,14 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           // wet k range of a column at most `passes` away in i and in j. Outside that, nothing
           // can change (the same result as looking at every face, without the gas far above).
           int k0 = nz + 1, k1 = -1;
-          for (int ii = kmax(1 - di, i - passes); ii <= kmin(nx, i + passes); ++ii)
-            for (int jj = kmax(1 - dj, j - passes); jj <= kmin(ny, j + passes); ++jj) {
-              k0 = kmin(k0, band(b, ii, jj, lowest_at));
-              k1 = kmax(k1, band(b, ii, jj, highest_at));
+          const int j_first = kmax(1 - dj, j - passes), j_last = kmin(ny, j + passes);
+          for (int ii = kmax(1 - di, i - passes); ii <= kmin(nx, i + passes); ++ii) {
+            const int* run = band_data + b * per_tank + ii * per_row + j_first * per_column;
+            for (int jj = j_first; jj <= j_last; ++jj, run += per_column) {
+              k0 = kmin(k0, run[lowest_at]);
+              k1 = kmax(k1, run[highest_at]);
             }
+          }
           if (k1 < k0) return;  // no wet face within reach
           k0 = kmax(1 - dk, k0 - passes);
           k1 = kmin(nz, k1 + passes);
@@ -241,8 +250,9 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
           };
           // Where the column's own wet faces are one unbroken run, every face of it is valid:
           // only the faces below and above it can change.
-          if (band(b, i, j, unbroken_at)) {
-            const int own_lowest = band(b, i, j, lowest_at), own_highest = band(b, i, j, highest_at);
+          const int* const own = band_data + b * per_tank + i * per_row + j * per_column;
+          if (own[unbroken_at]) {
+            const int own_lowest = own[lowest_at], own_highest = own[highest_at];
             for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
             for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
           } else {
