@@ -67,7 +67,7 @@ void install(bool on) {
 // and the time-step limit with the health check are done by the transport's sweeps (no pass of
 // their own after the first step).
 std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape& g, bool multigrid,
-                                                         double iterations) {
+                                                         double iterations, double rebuilds) {
   const double flag = 1.0 / 8;
   const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
   const double stencil = 4 + axes;
@@ -85,14 +85,17 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
       {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
       {"slosh::vof::sweep", axes * (3 + flag) + flag},            // f, velocity, liquid -> f; the last -> liquid
   };
-  // Galerkin coarsening: each level reads its operator and flags, writes the next (2^-axes as large).
-  if (multigrid) m["slosh::multigrid::coarsen"] = (4 + flag) * (1 + r) / (1 - r);
+  // Galerkin coarsening, `rebuilds` times per step (MultigridSettings::rebuild_every): each
+  // level reads its operator and flags, writes the next (2^-axes as large).
+  if (multigrid) m["slosh::multigrid::coarsen"] = rebuilds * (4 + flag) * (1 + r) / (1 - r);
   return m;
 }
 
-double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations) {
+double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations,
+                                 double rebuilds) {
   double sum = 0;
-  for (const auto& [label, doubles] : modelled_doubles_by_kernel(g, multigrid, iterations)) sum += doubles;
+  for (const auto& [label, doubles] : modelled_doubles_by_kernel(g, multigrid, iterations, rebuilds))
+    sum += doubles;
   return sum;
 }
 
@@ -120,6 +123,7 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
     t += 2e-3;
   }
   const long iterations0 = solver.total_pressure_iterations();
+  const long rebuilds0 = solver.preconditioner_rebuilds();
   const long steps0 = solver.total_steps();
   Kokkos::fence();
   if (per_kernel) {
@@ -143,6 +147,7 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.cell_updates_per_second = double(g.nb) * g.cells_per_tank() * r.steps / r.seconds;
   r.pressure_iterations_per_step = double(solver.total_pressure_iterations() - iterations0) / r.steps;
+  r.preconditioner_rebuilds_per_step = double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
   return r;
 }
 
@@ -469,8 +474,9 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
       const double triad_before = measure_triad_bandwidth(triad_doubles, triad_repeats);
       BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
       r.triad_gb_per_s = std::max(triad_before, measure_triad_bandwidth(triad_doubles, triad_repeats));
-      const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() *
-                           modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step) * r.steps;
+      const double doubles_per_cell =
+          modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step, r.preconditioner_rebuilds_per_step);
+      const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() * doubles_per_cell * r.steps;
       r.bandwidth_fraction = bytes / r.seconds / (r.triad_gb_per_s * 1e9);
       // The fields of the step (about 20 doubles per cell with the ghost layers), as 3 arrays.
       const long field_doubles = 20L * g.nb * (g.nx + 2) * (g.ny + 2) * (g.nz + 2);
@@ -482,7 +488,8 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
       // device launches return before their work is done.
       if (mg && Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible) {
         const BenchResult profiled = run_case(r.name, g, 0.01, steps, pc, true);
-        const auto model = modelled_doubles_by_kernel(g, mg, profiled.pressure_iterations_per_step);
+        const auto model = modelled_doubles_by_kernel(g, mg, profiled.pressure_iterations_per_step,
+                                                       profiled.preconditioner_rebuilds_per_step);
         const double cells = double(g.nb) * g.cells_per_tank();
         for (const auto& [label, total] : kernel_clock::totals) {
           KernelShare k;
@@ -603,7 +610,8 @@ std::string to_json(const BenchReport& r) {
       << ", \"ny\": " << b.ny << ", \"nz\": " << b.nz << ", \"steps\": " << b.steps
       << ", \"seconds\": " << b.seconds << ", \"cell_updates_per_second\": "
       << b.cell_updates_per_second << ", \"pressure_iterations_per_step\": "
-      << b.pressure_iterations_per_step << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
+      << b.pressure_iterations_per_step << ", \"preconditioner_rebuilds_per_step\": "
+      << b.preconditioner_rebuilds_per_step << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
       << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
       << ", \"working_set_triad_gb_per_s\": " << b.working_set_triad_gb_per_s
       << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << ", \"kernels\": [";

@@ -25,6 +25,7 @@ struct BenchResult {
   double seconds = 0;
   double cell_updates_per_second = 0;
   double pressure_iterations_per_step = 0;
+  double preconditioner_rebuilds_per_step = 0;  // multigrid coarse hierarchies built per step
   // Bytes the step moves by its memory model (bench_job.cpp), divided by time, over the triad
   // bandwidth: from memory (arrays far beyond the last-level cache) and at the case's own working
   // set (arrays as large as its fields, which stay in cache for the smaller tanks).

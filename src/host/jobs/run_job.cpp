@@ -691,6 +691,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       data[g + "fraction"] = st.fraction, data[g + "pressure"] = st.pressure;
       data[g + "pressure_prev"] = st.pressure_prev, data[g + "pressure_prev2"] = st.pressure_prev2;
       data[g + "kinematics"] = st.kinematics, data[g + "load_step"] = st.load_step, data[g + "load_prev"] = st.load_prev;
+      data[g + "preconditioner"] = st.preconditioner;
       data[g + "scalars"] = {st.dt_step, st.dt_prev, st.time, double(st.total_steps), double(st.total_iterations),
                              double(st.sweep_parity), st.dt_prev2};
     }
@@ -740,6 +741,9 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       st.total_steps = std::lround(sc.at(3)), st.total_iterations = std::lround(sc.at(4));
       st.sweep_parity = int(std::lround(sc.at(5)));
       if (sc.size() > 6 && !st.pressure_prev2.empty()) st.dt_prev2 = sc.at(6);
+      // Checkpoints from before session 19 keep no preconditioner: rebuilt at the next solve.
+      const auto preconditioner = resume_from.find(g + "preconditioner");
+      if (preconditioner != resume_from.end()) st.preconditioner = preconditioner->second;
       groups[k].solver->restore_state(st);
     }
     // Snapshots written after the checkpoint are computed again.

@@ -77,6 +77,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     write_vector(f.get(), "/state/kinematics", c.state.kinematics);
     write_vector(f.get(), "/state/load_step", c.state.load_step);
     write_vector(f.get(), "/state/load_prev", c.state.load_prev);
+    write_vector(f.get(), "/state/preconditioner", c.state.preconditioner);
     write_vector(f.get(), "/job/snapshot_times", c.snapshot_times);
   }
   std::filesystem::rename(tmp, path);
@@ -115,6 +116,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.state.kinematics = read_vector(f.get(), "/state/kinematics");
   c.state.load_step = read_vector(f.get(), "/state/load_step");
   c.state.load_prev = read_vector(f.get(), "/state/load_prev");
+  // Checkpoints from before session 19 keep no preconditioner: rebuilt at the next solve.
+  if (io::exists(f.get(), "/state/preconditioner"))
+    c.state.preconditioner = read_vector(f.get(), "/state/preconditioner");
   c.snapshot_times = read_vector(f.get(), "/job/snapshot_times");
   c.snapshot_times.resize(std::size_t(std::lround(real("snapshots"))));
   return c;

@@ -32,6 +32,12 @@ struct MultigridSettings {
   // Levels of at most this many cells per tank (and all below them) run their part of the
   // V-cycle in one launch, a thread per tank (mg::tail_cycle); 0 launches every operation.
   long tail_cells = 1024;
+  // The coarse levels only precondition: built from the operator of an earlier solve they stay
+  // symmetric positive definite (see setup), and CG still stops at its tolerance. They are
+  // rebuilt every this many solves, and for the solve after one that needed more iterations
+  // than the first after the last rebuild; 1 rebuilds them for every solve. Measured: 8 leaves
+  // the iteration counts of the benchmark tanks unchanged (docs/benchmarks.md, session 19).
+  int rebuild_every = 8;
 };
 
 template <class Mem>
@@ -386,8 +392,13 @@ class MultigridPreconditioner {
   int levels() const { return int(levels_.size()); }
   const MultigridLevel<Mem>& level(int l) const { return levels_.at(l); }
 
-  // Level 0 takes the fine operator; coarse levels are rebuilt from it (every pressure solve:
-  // the liquid region moves).
+  // Level 0 takes the fine operator; the coarse levels are rebuilt from it when due
+  // (rebuild_every). Between rebuilds they are the Galerkin products of an earlier fine operator,
+  // on its liquid cells, while the smoothing, the restriction and the prolongation use the
+  // current one. The V-cycle stays a fixed symmetric positive definite operator, which is all
+  // CG needs: its coarse correction P B P^T has P restricted to the current liquid cells and B
+  // the (symmetric positive definite) V-cycle of the older coarse operator; a coarse cell whose
+  // fine cells are all gas now receives no residual and passes none back.
   void setup(const GridField<Mem>& diag, const GridField<Mem>& lx, const GridField<Mem>& ly,
              const GridField<Mem>& lz, const GridFlags<Mem>& liquid) {
     // The stencils address every field of a level by one offset (CellOffsets).
@@ -401,8 +412,81 @@ class MultigridPreconditioner {
     f.link_y = ly;
     f.link_z = lz;
     f.liquid = liquid;
+    if (!rebuild_due()) return;
     for (std::size_t l = 1; l < levels_.size(); ++l)
       mg::galerkin_coarsen<Space>(levels_[l - 1], levels_[l]);
+    cycle_ = RebuildCycle{};
+    cycle_.built = true;
+    ++rebuilds_;
+  }
+
+  // Coarse hierarchies built since construction (the benchmark's memory model counts them).
+  long rebuilds() const { return rebuilds_; }
+
+  // The iteration count of the solve just done with this hierarchy.
+  void record_solve(int iterations) {
+    if (cycle_.solves == 0) cycle_.first_iterations = iterations;
+    else if (iterations > cycle_.first_iterations) cycle_.stale = true;
+    ++cycle_.solves;
+  }
+
+  // A new liquid state or new members (fill, restore without a saved hierarchy): rebuilt at the
+  // next solve.
+  void invalidate() { cycle_ = RebuildCycle{}; }
+
+  bool rebuild_due() const {
+    return !cycle_.built || cycle_.stale || cycle_.solves >= std::max(1, settings_.rebuild_every);
+  }
+
+  // The coarse levels and where they are in their rebuild cycle, for a checkpoint: a run
+  // resumed from it preconditions with the same operators as the run that wrote it, and so
+  // continues bit for bit. Per level below the fine one: diagonal, three links, liquid flags.
+  std::vector<Real> save() const {
+    std::vector<Real> out = {Real(cycle_.built), Real(cycle_.stale), Real(cycle_.solves),
+                             Real(cycle_.first_iterations)};
+    if (!cycle_.built) return out;
+    for (std::size_t l = 1; l < levels_.size(); ++l) {
+      const MultigridLevel<Mem>& L = levels_[l];
+      for (const auto* field : {&L.diag, &L.link_x, &L.link_y, &L.link_z}) {
+        const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), *field);
+        out.insert(out.end(), host.data(), host.data() + host.size());
+      }
+      const auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), L.liquid);
+      for (std::size_t n = 0; n < flags.size(); ++n) out.push_back(Real(flags.data()[n]));
+    }
+    return out;
+  }
+
+  // Restores what save() wrote for a hierarchy of the same shape; empty (a checkpoint from
+  // before session 19): rebuilt at the next solve.
+  void restore(const std::vector<Real>& saved) {
+    invalidate();
+    if (saved.empty()) return;
+    std::size_t expected = 4;
+    for (std::size_t l = 1; l < levels_.size(); ++l) expected += 5 * levels_[l].diag.size();
+    const bool built = saved.size() >= 4 && saved[0] != 0;
+    if (saved.size() < 4 || (built && saved.size() != expected) || (!built && saved.size() != 4))
+      throw std::invalid_argument("multigrid: the saved hierarchy has " + std::to_string(saved.size()) +
+                                  " values, this grid's has " + std::to_string(built ? expected : 4));
+    if (!built) return;
+    std::size_t at = 4;
+    for (std::size_t l = 1; l < levels_.size(); ++l) {
+      const MultigridLevel<Mem>& L = levels_[l];
+      for (const auto* field : {&L.diag, &L.link_x, &L.link_y, &L.link_z}) {
+        const auto host = Kokkos::create_mirror_view(*field);
+        std::copy(saved.begin() + long(at), saved.begin() + long(at + host.size()), host.data());
+        Kokkos::deep_copy(*field, host);
+        at += host.size();
+      }
+      const auto flags = Kokkos::create_mirror_view(L.liquid);
+      for (std::size_t n = 0; n < flags.size(); ++n) flags.data()[n] = saved[at + n] != 0 ? 1 : 0;
+      Kokkos::deep_copy(L.liquid, flags);
+      at += flags.size();
+    }
+    cycle_.built = true;
+    cycle_.stale = saved[1] != 0;
+    cycle_.solves = long(saved[2]);
+    cycle_.first_iterations = int(saved[3]);
   }
 
   // The hierarchy for the one-kernel solve, its level 0 solving into z from r.
@@ -459,9 +543,19 @@ class MultigridPreconditioner {
     return a;
   }
 
+  // Where the coarse levels are in their rebuild cycle (setup, record_solve).
+  struct RebuildCycle {
+    bool built = false;        // the coarse levels hold a Galerkin hierarchy
+    bool stale = false;        // a solve needed more iterations than the first after the build
+    long solves = 0;           // solves since the build
+    int first_iterations = 0;  // iterations of the first of them
+  };
+
   MultigridSettings settings_;
   std::vector<MultigridLevel<Mem>> levels_;
   int first_serial_ = 0;
+  RebuildCycle cycle_;
+  long rebuilds_ = 0;
 };
 
 }  // namespace shipslosh::slosh

@@ -139,6 +139,7 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
                                       const std::vector<TankKinematics>& kin) {
   if (height.size() != std::size_t(shape_.nb) * shape_.nx * shape_.ny)
     throw std::invalid_argument("fill_columns: expected nb * nx * ny column heights");
+  multigrid_.invalidate();
   upload_kinematics(kin);
   Kokkos::View<Real***, memory_space> lev("slosh::init::level", shape_.nb, shape_.nx, shape_.ny);
   Vector<memory_space> down("slosh::init::g", shape_.nb);
@@ -249,6 +250,7 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
       solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
                                pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
                                                                                       : nullptr);
+  if (pressure_.preconditioner == Preconditioner::multigrid) multigrid_.record_solve(solve.iterations);
   // The pressure history moves back by handles, as the fraction's two buffers do: the
   // projection writes the new pressure into the oldest one's storage.
   std::swap(fields_.pressure_prev2, fields_.pressure_prev);
@@ -379,6 +381,7 @@ std::vector<TankLoads> SloshSolver<Space>::substep_loads() {
 
 template <class Space>
 void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches) {
+  multigrid_.invalidate();
   auto ox = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_x);
   auto oy = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_y);
   auto oz = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_z);
@@ -543,6 +546,7 @@ SloshState SloshSolver<Space>::save_state() const {
   s.total_steps = total_steps_;
   s.total_iterations = total_iterations_;
   s.sweep_parity = sweep_parity_;
+  s.preconditioner = multigrid_.save();
   return s;
 }
 
@@ -582,6 +586,7 @@ void SloshSolver<Space>::restore_state(const SloshState& s) {
   total_steps_ = s.total_steps;
   total_iterations_ = s.total_iterations;
   sweep_parity_ = s.sweep_parity;
+  multigrid_.restore(s.preconditioner);
   classify_cells<Space>(shape_, fields_);
   cells_classified_ = true;
   sweep_rates_current_ = false;

@@ -72,6 +72,9 @@ struct SloshState {
   Real dt_step = 0, dt_prev = 0, dt_prev2 = 0, time = 0;
   long total_steps = 0, total_iterations = 0;
   int sweep_parity = 0;
+  // The multigrid preconditioner's coarse levels and rebuild cycle (MultigridPreconditioner::
+  // save; empty: rebuilt at the next solve).
+  std::vector<Real> preconditioner;
 };
 
 // Thrown when the state becomes non-finite: the message says which tank and when.
@@ -126,6 +129,8 @@ class SloshSolver {
   StepStatistics last_step() const { return last_; }
   long total_steps() const { return total_steps_; }
   long total_pressure_iterations() const { return total_iterations_; }
+  // Multigrid coarse hierarchies built so far (MultigridSettings::rebuild_every).
+  long preconditioner_rebuilds() const { return multigrid_.rebuilds(); }
 
   // One sub-step of length dt with the kinematics already on the device (public for tests).
   StepStatistics step(Real dt);
