@@ -88,10 +88,13 @@ int main(int argc, char** argv) {
     std::function<void()> kernel;
   };
   // The pressure solve from the same start every time: the assembly writes the start (from the
-  // last pressures) and the system; its own time is the row above it.
+  // last pressures) and the system; its own time is the row above it. Each solve rebuilds the
+  // coarse levels, as one in rebuild_every of the step's solves does (comparable with the rows
+  // of sessions before 19, which rebuilt them for every solve).
   MultigridPreconditioner<ExecSpace> multigrid(g, pressure.multigrid);
   int solve_iterations = 0;
   auto solve = [&] {
+    multigrid.invalidate();
     assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
     solve_iterations = solve_poisson_pcg<ExecSpace>(g, s, s.poisson_scalars, pressure, dt, &multigrid).iterations;
   };
