@@ -462,12 +462,14 @@ class MultigridPreconditioner {
   void restore(const std::vector<Real>& saved) {
     invalidate();
     if (saved.empty()) return;
+    // Four counters, then (if built) five arrays per coarse level.
+    const bool built = saved[0] != 0;
     std::size_t expected = 4;
-    for (std::size_t l = 1; l < levels_.size(); ++l) expected += 5 * levels_[l].diag.size();
-    const bool built = saved.size() >= 4 && saved[0] != 0;
-    if (saved.size() < 4 || (built && saved.size() != expected) || (!built && saved.size() != 4))
+    if (built)
+      for (std::size_t l = 1; l < levels_.size(); ++l) expected += 5 * levels_[l].diag.size();
+    if (saved.size() != expected)
       throw std::invalid_argument("multigrid: the saved hierarchy has " + std::to_string(saved.size()) +
-                                  " values, this grid's has " + std::to_string(built ? expected : 4));
+                                  " values, this grid's has " + std::to_string(expected));
     if (!built) return;
     std::size_t at = 4;
     for (std::size_t l = 1; l < levels_.size(); ++l) {
