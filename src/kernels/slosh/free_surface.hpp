@@ -98,48 +98,55 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
   const GridShape gs = g;
   const int nz = g.nz;
 
-  const Real* const fp = src.data();
-  const Real* const velp = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-  Real* const outp = dst.data();
-  unsigned char* const indp = s.liquid.data();
+  const Real* const fraction_in = src.data();
+  const Real* const velocity = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+  Real* const fraction_out = dst.data();
+  unsigned char* const indicator = s.liquid.data();
   const CellOffsets at = CellOffsets::of(src);
-  const long ahead = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
-
-  // Geometric flux (fraction of a cell volume) through the face between cells a (behind) and
-  // a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
-  auto face_flux = [=] KOKKOS_FUNCTION(int b, int i, int j, int k, long o, Real cu) -> Real {
-    if (cu == Real(0)) return Real(0);
-    const int sgn = cu > 0 ? 1 : -1;
-    const Real fd = fp[cu > 0 ? o : o + ahead];  // the donor is the upwind cell
-    const Real amount = kmath::abs(cu);
-    // A full or empty donor gives fd * amount by either reconstruction (amount <= 1), and
-    // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most cells are
-    // there (the split transport leaves full cells a few ulps below 1), so the interface normal
-    // is computed only at the surface. Both cells of a face take the same flux: conservative.
-    if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12)) return sgn * fd * amount;
-    const int id = cu > 0 ? i : i + di, jd = cu > 0 ? j : j + dj, kd = cu > 0 ? k : k + dk;
-    return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, amount);
-  };
+  const long ahead_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
 
   // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
   column_max<Space>(
       "slosh::vof::sweep", interior(g),
       KOKKOS_LAMBDA(int b, int i, int j) {
+        // What the loop reads, in locals: the stores of fractions (and of flags, which may alias
+        // any object) would make the compiler load every captured value again after each cell.
+        const Real* const fp = fraction_in;
+        const Real* const velp = velocity;
+        Real* const outp = fraction_out;
+        unsigned char* const indp = indicator;
+        const long ahead = ahead_offset;
+        const Real cell_courant = courant, cell_inv_h = inv_h;
+        // Geometric flux (fraction of a cell volume) through the face between cells a (behind)
+        // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
+        auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
+          const Real fd = fp[cu > 0 ? o : o + ahead];  // the donor is the upwind cell
+          // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and
+          // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most
+          // cells are there (the split transport leaves full cells a few ulps below 1), so the
+          // interface normal is computed only at the surface. Both cells of a face take the same
+          // flux: conservative. (fd * cu is sign(cu) fd |cu| to the bit, and 0 for cu = 0.)
+          if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12)) return fd * cu;
+          if (cu == Real(0)) return Real(0);
+          const int sgn = cu > 0 ? 1 : -1;
+          const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj, kd = cu > 0 ? ka : ka + dk;
+          return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu));
+        };
         const long base = at(b, i, j, 0);
-        Real phi_in = dk ? face_flux(b, i, j, 0, base, velp[base] * courant) : Real(0);
+        Real phi_in = dk ? face_flux(i, j, 0, base, velp[base] * cell_courant) : Real(0);
         Real largest = 0, sum = 0;  // sum: not finite if a velocity or new fraction is not
         for (int k = 1; k <= nz; ++k) {
           const long o = base + k;
-          const Real u_in = velp[o - ahead] * courant;
-          const Real u_out = velp[o] * courant;
-          if constexpr (!dk) phi_in = face_flux(b, i - di, j - dj, k, o - ahead, u_in);
-          const Real phi_out = face_flux(b, i, j, k, o, u_out);
+          const Real u_in = velp[o - ahead] * cell_courant;
+          const Real u_out = velp[o] * cell_courant;
+          if constexpr (!dk) phi_in = face_flux(i - di, j - dj, k, o - ahead, u_in);
+          const Real phi_out = face_flux(i, j, k, o, u_out);
           const Real c = indp[o] ? Real(1) : Real(0);
           const Real f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
           outp[o] = f_new;
           if constexpr (Classify) indp[o] = f_new >= liquid_threshold ? 1 : 0;
           if constexpr (dk) phi_in = phi_out;
-          const Real speed = kmath::abs(velp[o]) * inv_h;
+          const Real speed = kmath::abs(velp[o]) * cell_inv_h;
           largest = kmax(largest, speed);
           sum += speed + f_new;
         }

@@ -95,60 +95,79 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   const Real* const pressure = s.pressure.data();
   const Real* const pressure_prev = s.pressure_prev.data();
   const Real* const pressure_prev2 = s.pressure_prev2.data();
-  const Real q_last = start.last, q_before = start.before, q_before2 = start.before2;
-  const Real l_last = start.linear_last, l_before = start.linear_before;
   Real* const phi = s.phi.data();
   const CellOffsets at = CellOffsets::of(s.fraction);
+  const int nz = g.nz;
 
   // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
   // the allocation: a ghost cell is never liquid) and reads those of its lower faces from the
-  // same flags, in the one pass that also builds its diagonal and right-hand side.
-  auto cell = KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-    const long o = at(b, i, j, k);
-    if (!lq[o]) {
-      lxp[o] = lyp[o] = lzp[o] = 0;
-      diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
-      surfacep[o] = 0;
-      rhsp[o] = 0;
-      phi[o] = 0;
-      return;
-    }
-    const Real link_up[3] = {oxp[o] && lq[o + at.i] ? ix2 : Real(0), oyp[o] && lq[o + at.j] ? iy2 : Real(0),
-                             ozp[o] && lq[o + 1] ? iz2 : Real(0)};
-    const Real link_down[3] = {oxp[o - at.i] && lq[o - at.i] ? ix2 : Real(0),
-                               oyp[o - at.j] && lq[o - at.j] ? iy2 : Real(0),
-                               ozp[o - 1] && lq[o - 1] ? iz2 : Real(0)};
-    lxp[o] = link_up[0];
-    lyp[o] = link_up[1];
-    lzp[o] = link_up[2];
-    const Real p_last = pressure[o], p_before = pressure_prev[o], p_before2 = pressure_prev2[o];
-    phi[o] = potential_scale * (p_before == 0    ? p_last
-                                : p_before2 == 0 ? l_last * p_last + l_before * p_before
-                                                 : q_last * p_last + q_before * p_before + q_before2 * p_before2);
-    Real surface = 0;  // the Dirichlet part of the diagonal, (A 1)_o
-    int ndir = 0;
-    // Open faces towards gas: Dirichlet phi = 0 at distance theta * h.
-    const unsigned char open_face[6] = {oxp[o], oxp[o - at.i], oyp[o], oyp[o - at.j], ozp[o], ozp[o - 1]};
-    const long step[3] = {at.i, at.j, 1};
+  // same flags, in the one pass that also builds its diagonal and right-hand side. A column at a
+  // time, with the lambda's scalars copied into locals and the sums kept in locals: the cells'
+  // stores of Reals may, for the compiler, alias the Reals of the closure (and the reduction's
+  // sums), which it would otherwise load again after every store.
+  auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
     const Real h2inv[3] = {ix2, iy2, iz2};
-    for (int m = 0; m < 6; ++m) {
-      if (!open_face[m]) continue;
-      const int a = m / 2, sd = (m % 2) ? -1 : 1;
-      if (lq[o + sd * step[a]]) continue;
-      surface += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
-      ++ndir;
+    const Real dx = hx, dy = hy, dz = hz;
+    const Real scale = potential_scale;
+    const PressureStart w = start;  // the extrapolation's weights
+    const long si = at.i, sj = at.j;
+    // The sums continue from the reduction's (the same additions in the same order as cell by
+    // cell into it: the same bits).
+    Real n_liquid = acc[0], n_dirichlet = acc[1], div_sum = acc[2], surface_sum = acc[3];
+    const long base = at(b, i, j, 0);
+    for (int k = 1; k <= nz; ++k) {
+      const long o = base + k;
+      if (!lq[o]) {
+        lxp[o] = lyp[o] = lzp[o] = 0;
+        diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
+        surfacep[o] = 0;
+        rhsp[o] = 0;
+        phi[o] = 0;
+        continue;
+      }
+      // The six faces (x+, x-, y+, y-, z+, z-): open, and liquid beyond.
+      const bool open_face[6] = {oxp[o] != 0, oxp[o - si] != 0, oyp[o] != 0, oyp[o - sj] != 0, ozp[o] != 0, ozp[o - 1] != 0};
+      const bool wet_beyond[6] = {lq[o + si] != 0, lq[o - si] != 0, lq[o + sj] != 0, lq[o - sj] != 0, lq[o + 1] != 0, lq[o - 1] != 0};
+      Real link[6];
+      bool towards_gas = false;
+      for (int m = 0; m < 6; ++m) {
+        link[m] = open_face[m] && wet_beyond[m] ? h2inv[m / 2] : Real(0);
+        towards_gas |= open_face[m] && !wet_beyond[m];
+      }
+      lxp[o] = link[0];
+      lyp[o] = link[2];
+      lzp[o] = link[4];
+      const Real p_last = pressure[o], p_before = pressure_prev[o], p_before2 = pressure_prev2[o];
+      phi[o] = scale * (p_before == 0    ? p_last
+                        : p_before2 == 0 ? w.linear_last * p_last + w.linear_before * p_before
+                                         : w.last * p_last + w.before * p_before + w.before2 * p_before2);
+      Real surface = 0;  // the Dirichlet part of the diagonal, (A 1)_o
+      int ndir = 0;
+      // Open faces towards gas (only at the surface): Dirichlet phi = 0 at distance theta * h.
+      if (towards_gas) {
+        for (int m = 0; m < 6; ++m) {
+          if (!open_face[m] || wet_beyond[m]) continue;
+          const int a = m / 2, sd = (m % 2) ? -1 : 1;
+          surface += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
+          ++ndir;
+        }
+      }
+      diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + surface;
+      surfacep[o] = surface;
+      const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy + (wsp[o] - wsp[o - 1]) / dz;
+      rhsp[o] = -div;
+      n_liquid += 1;
+      n_dirichlet += ndir;
+      div_sum += -div;
+      surface_sum += surface;
     }
-    diagp[o] = link_up[0] + link_down[0] + link_up[1] + link_down[1] + link_up[2] + link_down[2] + surface;
-    surfacep[o] = surface;
-    const Real div = (usp[o] - usp[o - at.i]) / hx + (vsp[o] - vsp[o - at.j]) / hy + (wsp[o] - wsp[o - 1]) / hz;
-    rhsp[o] = -div;
-    acc[0] += 1;
-    acc[1] += ndir;
-    acc[2] += -div;
-    acc[3] += surface;
+    acc[0] = n_liquid;
+    acc[1] = n_dirichlet;
+    acc[2] = div_sum;
+    acc[3] = surface_sum;
   };
   const BatchArray<Mem> counts = s.work_counts;
-  batch_cell_sum<Space>("slosh::pressure::assemble", g, 4, cell, counts);
+  batch_column_sum<Space>("slosh::pressure::assemble", g, 4, column, counts);
   Kokkos::parallel_for(
       "slosh::pressure::counts", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
         scalars(b, poisson::nliquid) = counts(b, 0);
@@ -159,7 +178,6 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
   // exactly compatible (zero mean) so that CG converges to the mean-free solution.
   // (Every other tank leaves at its column's first read.)
-  const int nz = g.nz;
   for_each_column<Space>(
       "slosh::pressure::neumann_compatibility", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
         if (scalars(b, poisson::ndirichlet) != 0) return;
@@ -515,17 +533,17 @@ template <class Space, int Axis, bool WritePressure>
 void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                        Real scale) {
   const auto f = s.fraction;
-  const unsigned char* const lq = s.liquid.data();
-  const Real* const phi = s.phi.data();
-  const Real* const in = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
-  Real* const out = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
-  unsigned char* const valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+  const unsigned char* const liquid_flags = s.liquid.data();
+  const Real* const phi_data = s.phi.data();
+  const Real* const in_data = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
+  Real* const out_data = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+  const unsigned char* const open_flags = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  unsigned char* const valid_flags = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
   const auto band = s.wet_band;
   const CellOffsets at = CellOffsets::of(s.phi);
-  const long across = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
+  const long across_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
+  const Real spacing = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const GridShape gs = g;
   const CellRange faces = faces_of(g, Axis);
   Real* const pressure = s.pressure.data();
@@ -535,6 +553,16 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
   const int nz = g.nz;
   for_each_column<Space>(
       "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+        // What the loop reads, in locals: a store of a flag (an unsigned char may alias any
+        // object) would make the compiler load every captured value again after each face.
+        const unsigned char* const lq = liquid_flags;
+        const unsigned char* const open = open_flags;
+        const Real* const phi = phi_data;
+        const Real* const in = in_data;
+        Real* const out = out_data;
+        unsigned char* const valid = valid_flags;
+        const long across = across_offset;
+        const Real h = spacing;
         const long base = at(b, i, j, 0);
         int lowest = faces.k1, highest = -1, wet_faces = 0;
         for (int k = faces.k0; k < faces.k1; ++k) {
@@ -569,9 +597,10 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         if constexpr (WritePressure) {
           if (i < 1 || j < 1) return;  // a column of x or y faces on the low wall: no cells
           const bool accepted_start = sc(b, poisson::iterations) == 0;
+          const Real to_pressure = scale;
           for (int k = 1; k <= nz; ++k) {
             const long o = base + k;
-            const Real p_new = lq[o] ? scale * phi[o] : Real(0);
+            const Real p_new = lq[o] ? to_pressure * phi[o] : Real(0);
             pressure[o] = p_new;
             if (accepted_start) pressure_prev[o] = pressure_prev2[o] = p_new;
           }
