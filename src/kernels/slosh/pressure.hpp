@@ -564,8 +564,16 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         const long across = across_offset;
         const Real h = spacing;
         const long base = at(b, i, j, 0);
+        // Above the highest face that touches liquid, a face is closed or gas: found by a scan
+        // of the flags from the top and set in a loop of its own (see predict_component).
+        int k_end = faces.k1;
+        while (k_end > faces.k0 && !(lq[base + k_end - 1] || lq[base + k_end - 1 + across])) --k_end;
+        for (int k = k_end; k < faces.k1; ++k) {
+          out[base + k] = 0;
+          valid[base + k] = open[base + k] ? 0 : 255;
+        }
         int lowest = faces.k1, highest = -1, wet_faces = 0;
-        for (int k = faces.k0; k < faces.k1; ++k) {
+        for (int k = faces.k0; k < k_end; ++k) {
           const long o = base + k;
           if (!open[o]) {
             out[o] = 0;
