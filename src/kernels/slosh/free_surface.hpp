@@ -215,12 +215,12 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
-          // A face reached in pass p lies within p steps of a wet face: within `passes` of the
-          // wet k range of a column at most `passes` away in i and in j. Outside that, nothing
-          // can change (the same result as looking at every face, without the gas far above).
+          // A face reached in pass p lies within p steps of a wet face: within p of the wet k
+          // range of a column at most p away in i and in j. Outside that, nothing can change
+          // (the same result as looking at every face, without the gas far above).
           int k0 = nz + 1, k1 = -1;
-          const int j_first = kmax(1 - dj, j - passes), j_last = kmin(ny, j + passes);
-          for (int ii = kmax(1 - di, i - passes); ii <= kmin(nx, i + passes); ++ii) {
+          const int j_first = kmax(1 - dj, j - pass), j_last = kmin(ny, j + pass);
+          for (int ii = kmax(1 - di, i - pass); ii <= kmin(nx, i + pass); ++ii) {
             const int* run = band_data + b * per_tank + ii * per_row + j_first * per_column;
             for (int jj = j_first; jj <= j_last; ++jj, run += per_column) {
               k0 = kmin(k0, run[lowest_at]);
@@ -228,8 +228,8 @@ void extend_component(const GridShape& g, const SloshFields<typename Space::memo
             }
           }
           if (k1 < k0) return;  // no wet face within reach
-          k0 = kmax(1 - dk, k0 - passes);
-          k1 = kmin(nz, k1 + passes);
+          k0 = kmax(1 - dk, k0 - pass);
+          k1 = kmin(nz, k1 + pass);
           // Neighbours along i and j inside the face array, fixed over the column (an offset
           // of 0 is the face itself, never valid when it is looked at).
           const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
