@@ -129,7 +129,8 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
           if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12)) return fd * cu;
           if (cu == Real(0)) return Real(0);
           const int sgn = cu > 0 ? 1 : -1;
-          const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj, kd = cu > 0 ? ka : ka + dk;
+          const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj;
+          const int kd = cu > 0 ? ka : ka + dk;
           return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu));
         };
         const long base = at(b, i, j, 0);

@@ -118,7 +118,8 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         // own, those faces cost less than the main loop's tests (the predictor 3 % faster at
         // 64^3 half full; the same result).
         int k_end = faces.k1;
-        while (k_end > faces.k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across])) --k_end;
+        while (k_end > faces.k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across]))
+          --k_end;
         for (int k = k_end; k < faces.k1; ++k) out[base + k] = self[base + k];
         for (int k = faces.k0; k < k_end; ++k) {
           const long o = base + k;

@@ -126,8 +126,10 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
         continue;
       }
       // The six faces (x+, x-, y+, y-, z+, z-): open, and liquid beyond.
-      const bool open_face[6] = {oxp[o] != 0, oxp[o - si] != 0, oyp[o] != 0, oyp[o - sj] != 0, ozp[o] != 0, ozp[o - 1] != 0};
-      const bool wet_beyond[6] = {lq[o + si] != 0, lq[o - si] != 0, lq[o + sj] != 0, lq[o - sj] != 0, lq[o + 1] != 0, lq[o - 1] != 0};
+      const bool open_face[6] = {oxp[o] != 0, oxp[o - si] != 0, oyp[o] != 0,
+                                 oyp[o - sj] != 0, ozp[o] != 0, ozp[o - 1] != 0};
+      const bool wet_beyond[6] = {lq[o + si] != 0, lq[o - si] != 0, lq[o + sj] != 0,
+                                  lq[o - sj] != 0, lq[o + 1] != 0, lq[o - 1] != 0};
       Real link[6];
       bool towards_gas = false;
       for (int m = 0; m < 6; ++m) {
@@ -138,9 +140,10 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       lyp[o] = link[2];
       lzp[o] = link[4];
       const Real p_last = pressure[o], p_before = pressure_prev[o], p_before2 = pressure_prev2[o];
-      phi[o] = scale * (p_before == 0    ? p_last
-                        : p_before2 == 0 ? w.linear_last * p_last + w.linear_before * p_before
-                                         : w.last * p_last + w.before * p_before + w.before2 * p_before2);
+      phi[o] = scale * (p_before == 0 ? p_last
+                        : p_before2 == 0
+                            ? w.linear_last * p_last + w.linear_before * p_before
+                            : w.last * p_last + w.before * p_before + w.before2 * p_before2);
       Real surface = 0;  // the Dirichlet part of the diagonal, (A 1)_o
       int ndir = 0;
       // Open faces towards gas (only at the surface): Dirichlet phi = 0 at distance theta * h.
@@ -154,7 +157,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       }
       diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + surface;
       surfacep[o] = surface;
-      const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy + (wsp[o] - wsp[o - 1]) / dz;
+      const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy +
+                       (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
       n_liquid += 1;
       n_dirichlet += ndir;
@@ -537,8 +541,10 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
   const Real* const phi_data = s.phi.data();
   const Real* const in_data = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
   Real* const out_data = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-  const unsigned char* const open_flags = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
-  unsigned char* const valid_flags = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+  const unsigned char* const open_flags =
+      (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  unsigned char* const valid_flags =
+      (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
   const auto band = s.wet_band;
   const CellOffsets at = CellOffsets::of(s.phi);
   const long across_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
@@ -567,7 +573,8 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         // Above the highest face that touches liquid, a face is closed or gas: found by a scan
         // of the flags from the top and set in a loop of its own (see predict_component).
         int k_end = faces.k1;
-        while (k_end > faces.k0 && !(lq[base + k_end - 1] || lq[base + k_end - 1 + across])) --k_end;
+        while (k_end > faces.k0 && !(lq[base + k_end - 1] || lq[base + k_end - 1 + across]))
+          --k_end;
         for (int k = k_end; k < faces.k1; ++k) {
           out[base + k] = 0;
           valid[base + k] = open[base + k] ? 0 : 255;
