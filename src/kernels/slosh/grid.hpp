@@ -169,6 +169,17 @@ inline CellRange faces_of(const GridShape& g, int axis) {
   return {g.nb, axis == 0 ? 0 : 1, g.nx + 1, axis == 1 ? 0 : 1, g.ny + 1, axis == 2 ? 0 : 1, g.nz + 1};
 }
 
+// One past the highest face k in [k0, k1) of a column of faces that touches liquid: the cells on
+// its two sides, at offsets base + k and base + k + across of the flags, are not both gas (k0
+// if none does). Found from the top: above it lie only gas and closed faces, which the
+// predictor and the projection set in a plain loop of their own.
+KOKKOS_INLINE_FUNCTION int end_of_wet_faces(const unsigned char* liquid, long base, long across, int k0,
+                                            int k1) {
+  int k_end = k1;
+  while (k_end > k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across])) --k_end;
+  return k_end;
+}
+
 // f(b, i, j) for every (b, i, j) column of a box, in parallel: the kernel runs the column's k loop
 // itself (k is the contiguous index of LayoutRight, so the loop streams), and can set up what is
 // fixed along a column once.

@@ -114,12 +114,9 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         Real carried_from_below = 0, carried_from_above = 0;
         bool have_from_below = false, have_from_above = false;
         // Above the highest face that touches liquid, every face keeps its velocity (the gas
-        // branch below): found by a scan of the flags from the top and copied in a loop of its
-        // own, those faces cost less than the main loop's tests (the predictor 3 % faster at
-        // 64^3 half full; the same result).
-        int k_end = faces.k1;
-        while (k_end > faces.k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across]))
-          --k_end;
+        // branch below): copied in a loop of their own, those faces cost less than the main
+        // loop's tests (the predictor 3 % faster at 64^3 half full; the same result).
+        const int k_end = end_of_wet_faces(liquid, base, across, faces.k0, faces.k1);
         for (int k = k_end; k < faces.k1; ++k) out[base + k] = self[base + k];
         for (int k = faces.k0; k < k_end; ++k) {
           const long o = base + k;

@@ -570,11 +570,9 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         const long across = across_offset;
         const Real h = spacing;
         const long base = at(b, i, j, 0);
-        // Above the highest face that touches liquid, a face is closed or gas: found by a scan
-        // of the flags from the top and set in a loop of its own (see predict_component).
-        int k_end = faces.k1;
-        while (k_end > faces.k0 && !(lq[base + k_end - 1] || lq[base + k_end - 1 + across]))
-          --k_end;
+        // Above the highest face that touches liquid, a face is closed or gas: set in a loop
+        // of its own (see predict_component).
+        const int k_end = end_of_wet_faces(lq, base, across, faces.k0, faces.k1);
         for (int k = k_end; k < faces.k1; ++k) {
           out[base + k] = 0;
           valid[base + k] = open[base + k] ? 0 : 255;
