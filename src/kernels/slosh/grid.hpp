@@ -61,6 +61,10 @@ KOKKOS_INLINE_FUNCTION constexpr int unbroken(int axis) { return 3 * axis + 2; }
 constexpr int count = 9;
 }  // namespace wet_run
 
+// A k range per cell column (b, i, j): index 0 the lowest k, 1 the highest.
+template <class MemorySpace>
+using ColumnSpans = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>;
+
 template <class MemorySpace>
 struct SloshFields {
   GridField<MemorySpace> u, v, w;          // face velocities [m/s]
@@ -78,6 +82,10 @@ struct SloshFields {
   // (the extension's passes look only within reach of them), and 1 if every face between is
   // wet. Written by the projection.
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
+  // Per cell column (b, i, j): the lowest and the highest k of a liquid cell (the lowest above
+  // the highest if there is none). The pressure solve's loops run between them: above a gently
+  // moving surface, half a column is gas. Written by the Poisson assembly.
+  ColumnSpans<MemorySpace> liquid_span;
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
   // A applied to the liquid indicator: the Dirichlet (free-surface) part of the diagonal, zero
@@ -109,6 +117,7 @@ struct SloshFields {
     open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
     valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
     wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, wet_run::count);
+    liquid_span = ColumnSpans<MemorySpace>("slosh::liquid_span", n0, n1, n2, 2);
     diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
     link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
     rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");

@@ -47,6 +47,9 @@ struct MultigridLevel {
   GridField<Mem> diag, link_x, link_y, link_z;
   GridField<Mem> x, b;
   GridFlags<Mem> liquid;
+  // The lowest and highest k of the liquid cells of each column (level 0: the assembly's; the
+  // coarse levels: their flags'), between which the team V-cycle's loops run.
+  ColumnSpans<Mem> liquid_span;
 };
 
 namespace mg {
@@ -65,6 +68,8 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
   Real *const cd = coarse.diag.data(), *const cx = coarse.link_x.data(), *const cy = coarse.link_y.data(),
        *const cz = coarse.link_z.data();
   unsigned char* const cl = coarse.liquid.data();
+  Real* const coarse_x = coarse.x.data();
+  const ColumnSpans<typename Space::memory_space> span = coarse.liquid_span;
   const CellOffsets fine_at = CellOffsets::of(fine.diag), coarse_at = CellOffsets::of(coarse.diag);
   const GridShape fs = fine.shape;
   const int coarse_nz = coarse.shape.nz;
@@ -73,6 +78,7 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
       "slosh::multigrid::coarsen", interior(coarse.shape), KOKKOS_LAMBDA(int b, int I, int J) {
         const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
         const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
+        int lowest = coarse_nz + 1, highest = 0;
         for (int K = 1; K <= coarse_nz; ++K) {
           const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
           Real d = 0, lx = 0, ly = 0, lz = 0;
@@ -100,7 +106,42 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
           cx[c] = lx;
           cy[c] = ly;
           cz[c] = lz;
+          // The team V-cycle's restriction zeroes x only within the span: outside it x stays
+          // zero from here, as it did when every cell was zeroed.
+          if (!any) coarse_x[c] = 0;
+          if (any) {
+            lowest = kmin(lowest, K);
+            highest = K;
+          }
         }
+        span(b, I, J, 0) = lowest;
+        span(b, I, J, 1) = highest;
+      });
+}
+
+// A level's spans from its flags, and x zero on its gas cells (galerkin_coarsen does both for
+// the hierarchy it builds; this is for a hierarchy restored from a checkpoint).
+template <class Space>
+void find_liquid_spans(const MultigridLevel<typename Space::memory_space>& L) {
+  const unsigned char* const liquid = L.liquid.data();
+  Real* const x = L.x.data();
+  const ColumnSpans<typename Space::memory_space> span = L.liquid_span;
+  const CellOffsets at = CellOffsets::of(L.x);
+  const int nz = L.shape.nz;
+  for_each_column<Space>(
+      "slosh::multigrid::liquid_spans", interior(L.shape), KOKKOS_LAMBDA(int b, int i, int j) {
+        const long base = at(b, i, j, 0);
+        int lowest = nz + 1, highest = 0;
+        for (int k = 1; k <= nz; ++k) {
+          if (!liquid[base + k]) {
+            x[base + k] = 0;
+            continue;
+          }
+          lowest = kmin(lowest, k);
+          highest = k;
+        }
+        span(b, i, j, 0) = lowest;
+        span(b, i, j, 1) = highest;
       });
 }
 
@@ -136,50 +177,87 @@ KOKKOS_INLINE_FUNCTION PoissonStencil stencil_of(const MultigridLevel<Mem>& L) {
   return PoissonStencil(L.shape, L.diag, L.link_x, L.link_y, L.link_z);
 }
 
-// Gauss-Seidel update of cell (i, j, k).
+// The level's operations on cells k0..k1 of column (b, i, j), with the stencil and the pointers
+// in locals set once per column (read through the level's struct, the compiler loaded them
+// again after each store). The team V-cycle runs them between the column's liquid span's ends
+// (every cell outside is gas, where they do nothing); the launches and the serial tail over the
+// whole column, or one cell.
+
+// Gauss-Seidel on the cells of one colour ((i + j + k) % 2 == colour).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void smooth_cell(const MultigridLevel<Mem>& L, int b, int i, int j, int k) {
+KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int i, int j, int colour, int k0,
+                                       int k1) {
   const PoissonStencil A = stencil_of(L);
-  const long o = A.offsets(b, i, j, k);
-  if (!L.liquid.data()[o]) return;
-  Real* x = L.x.data();
-  x[o] = (L.b.data()[o] + A.coupled(x, o)) / A.diag[o];
+  const long base = A.offsets(b, i, j, 0);
+  const Real* const rhs = L.b.data();
+  const unsigned char* const liquid = L.liquid.data();
+  Real* const x = L.x.data();
+  for (int k = ((i + j + k0) & 1) == colour ? k0 : k0 + 1; k <= k1; k += 2) {
+    const long o = base + k;
+    if (liquid[o]) x[o] = (rhs[o] + A.coupled(x, o)) / A.diag[o];
+  }
 }
 
-// Coarse cell (I, J, K): b = P^T (b - A x)_fine, the fine residual summed over its aggregate
-// (computed here, not stored: a pass over the fine level less), x = 0.
+// Coarse cells K0..K1 of coarse column (I, J): b = P^T (b - A x)_fine, the fine residual summed
+// over each aggregate (computed here, not stored: a pass over the fine level less), x = 0.
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void restrict_residual_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                                   int b, int I, int J, int K) {
+KOKKOS_INLINE_FUNCTION void restrict_run(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                         int b, int I, int J, int K0, int K1) {
   const GridShape& fs = fine.shape;
   const int i0 = fine.coarsen[0] ? 2 * I - 1 : I, i1 = fine.coarsen[0] ? kmin(2 * I, fs.nx) : I;
   const int j0 = fine.coarsen[1] ? 2 * J - 1 : J, j1 = fine.coarsen[1] ? kmin(2 * J, fs.ny) : J;
-  const int k0 = fine.coarsen[2] ? 2 * K - 1 : K, k1 = fine.coarsen[2] ? kmin(2 * K, fs.nz) : K;
+  const bool coarsen_k = fine.coarsen[2];
+  const int fine_nz = fs.nz;
   const PoissonStencil A = stencil_of(fine);
-  const CellOffsets co = CellOffsets::of(coarse.b);
-  const Real *x = fine.x.data(), *rhs = fine.b.data();
-  const unsigned char* liquid = fine.liquid.data();
-  Real sum = 0;
-  for (int i = i0; i <= i1; ++i)
-    for (int j = j0; j <= j1; ++j)
-      for (int k = k0; k <= k1; ++k) {
-        const long o = A.offsets(b, i, j, k);
-        if (liquid[o]) sum += rhs[o] - A.apply(x, o);
+  const Real *const x = fine.x.data(), *const rhs = fine.b.data();
+  const unsigned char* const liquid = fine.liquid.data();
+  const long coarse_base = CellOffsets::of(coarse.b)(b, I, J, 0);
+  Real *const coarse_b = coarse.b.data(), *const coarse_x = coarse.x.data();
+  for (int K = K0; K <= K1; ++K) {
+    const int k0 = coarsen_k ? 2 * K - 1 : K, k1 = coarsen_k ? kmin(2 * K, fine_nz) : K;
+    Real sum = 0;
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j) {
+        const long column = A.offsets(b, i, j, 0);
+        for (int k = k0; k <= k1; ++k) {
+          const long o = column + k;
+          if (liquid[o]) sum += rhs[o] - A.apply(x, o);
+        }
       }
-  const long c = co(b, I, J, K);
-  coarse.b.data()[c] = sum;
-  coarse.x.data()[c] = 0;
+    coarse_b[coarse_base + K] = sum;
+    coarse_x[coarse_base + K] = 0;
+  }
 }
 
-// Fine cell (i, j, k): x += scale * (P x_coarse).
+// Fine cells k0..k1 of column (i, j): x += scale * (P x_coarse).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void prolong_cell(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                         Real scale, int b, int i, int j, int k) {
-  const long o = CellOffsets::of(fine.x)(b, i, j, k);
-  if (!fine.liquid.data()[o]) return;
-  const int I = fine.coarsen[0] ? (i + 1) / 2 : i, J = fine.coarsen[1] ? (j + 1) / 2 : j,
-            K = fine.coarsen[2] ? (k + 1) / 2 : k;
-  fine.x.data()[o] += scale * coarse.x.data()[CellOffsets::of(coarse.x)(b, I, J, K)];
+KOKKOS_INLINE_FUNCTION void prolong_run(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                        Real scale, int b, int i, int j, int k0, int k1) {
+  const long base = CellOffsets::of(fine.x)(b, i, j, 0);
+  const int I = fine.coarsen[0] ? (i + 1) / 2 : i, J = fine.coarsen[1] ? (j + 1) / 2 : j;
+  const bool coarsen_k = fine.coarsen[2];
+  const Real* const coarse_x = coarse.x.data() + CellOffsets::of(coarse.x)(b, I, J, 0);
+  const unsigned char* const liquid = fine.liquid.data();
+  Real* const x = fine.x.data();
+  for (int k = k0; k <= k1; ++k)
+    if (liquid[base + k]) x[base + k] += scale * coarse_x[coarsen_k ? (k + 1) / 2 : k];
+}
+
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void smooth_span(const MultigridLevel<Mem>& L, int b, int i, int j, int colour) {
+  smooth_run(L, b, i, j, colour, L.liquid_span(b, i, j, 0), L.liquid_span(b, i, j, 1));
+}
+
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void restrict_span(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                          int b, int I, int J) {
+  restrict_run(fine, coarse, b, I, J, coarse.liquid_span(b, I, J, 0), coarse.liquid_span(b, I, J, 1));
+}
+
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void prolong_span(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
+                                         Real scale, int b, int i, int j) {
+  prolong_run(fine, coarse, scale, b, i, j, fine.liquid_span(b, i, j, 0), fine.liquid_span(b, i, j, 1));
 }
 
 // One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour).
@@ -196,7 +274,7 @@ void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int co
         const int b = int(c / per_tank);
         const long rest = c - b * per_tank;
         const int i = int(rest / g.ny) + 1, j = int(rest % g.ny) + 1;
-        for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= g.nz; k += 2) smooth_cell(level, b, i, j, k);
+        smooth_run(level, b, i, j, colour, 1, g.nz);
       });
 }
 
@@ -206,7 +284,7 @@ void restrict_residual(const MultigridLevel<typename Space::memory_space>& fine,
   const MultigridLevel<typename Space::memory_space> f = fine, c = coarse;
   for_each_cell<Space>(
       "slosh::multigrid::restrict", coarse.shape,
-      KOKKOS_LAMBDA(int b, int I, int J, int K) { restrict_residual_cell(f, c, b, I, J, K); });
+      KOKKOS_LAMBDA(int b, int I, int J, int K) { restrict_run(f, c, b, I, J, K, K); });
 }
 
 template <class Space>
@@ -215,15 +293,14 @@ void prolong_add(const MultigridLevel<typename Space::memory_space>& fine,
   const MultigridLevel<typename Space::memory_space> f = fine, c = coarse;
   for_each_cell<Space>(
       "slosh::multigrid::prolong", fine.shape,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) { prolong_cell(f, c, scale, b, i, j, k); });
+      KOKKOS_LAMBDA(int b, int i, int j, int k) { prolong_run(f, c, scale, b, i, j, k, k); });
 }
 
 // The same operations over a whole tank in one thread.
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void smooth_tank(const MultigridLevel<Mem>& L, int b, int colour) {
   for (int i = 1; i <= L.shape.nx; ++i)
-    for (int j = 1; j <= L.shape.ny; ++j)
-      for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= L.shape.nz; k += 2) smooth_cell(L, b, i, j, k);
+    for (int j = 1; j <= L.shape.ny; ++j) smooth_run(L, b, i, j, colour, 1, L.shape.nz);
 }
 
 // A V-cycle's levels as the kernels take them (a fixed array: no std containers on the device).
@@ -250,8 +327,7 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
     }
     const auto& C = levels[l + 1];
     for (int i = 1; i <= C.shape.nx; ++i)
-      for (int j = 1; j <= C.shape.ny; ++j)
-        for (int k = 1; k <= C.shape.nz; ++k) restrict_residual_cell(L, C, b, i, j, k);
+      for (int j = 1; j <= C.shape.ny; ++j) restrict_run(L, C, b, i, j, 1, C.shape.nz);
   }
   for (int s = 0; s < coarsest_sweeps; ++s) {
     smooth_tank(levels[last], b, 0);
@@ -265,8 +341,7 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
     const auto& L = levels[l];
     const auto& C = levels[l + 1];
     for (int i = 1; i <= L.shape.nx; ++i)
-      for (int j = 1; j <= L.shape.ny; ++j)
-        for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
+      for (int j = 1; j <= L.shape.ny; ++j) prolong_run(L, C, scale, b, i, j, 1, L.shape.nz);
     for (int s = 0; s < sweeps; ++s) {
       smooth_tank(L, b, 1);
       smooth_tank(L, b, 0);
@@ -298,9 +373,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
     team.team_barrier();
   };
   auto smooth = [&](const MultigridLevel<Mem>& L, int colour) {
-    each_column(L.shape, [&](int i, int j) {
-      for (int k = ((i + j + 1) & 1) == colour ? 1 : 2; k <= L.shape.nz; k += 2) smooth_cell(L, b, i, j, k);
-    });
+    each_column(L.shape, [&](int i, int j) { smooth_span(L, b, i, j, colour); });
   };
   for (int l = 0; l < serial_from; ++l) {
     const auto& L = H.level[l];
@@ -309,9 +382,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
       smooth(L, 1);
     }
     const auto& C = H.level[l + 1];
-    each_column(C.shape, [&](int i, int j) {
-      for (int k = 1; k <= C.shape.nz; ++k) restrict_residual_cell(L, C, b, i, j, k);
-    });
+    each_column(C.shape, [&](int i, int j) { restrict_span(L, C, b, i, j); });
   }
   Kokkos::single(Kokkos::PerTeam(team), [&]() {
     serial_cycle(H.level + serial_from, H.count - serial_from, b, sweeps, coarsest_sweeps, scale);
@@ -320,9 +391,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
   for (int l = serial_from - 1; l >= 0; --l) {
     const auto& L = H.level[l];
     const auto& C = H.level[l + 1];
-    each_column(L.shape, [&](int i, int j) {
-      for (int k = 1; k <= L.shape.nz; ++k) prolong_cell(L, C, scale, b, i, j, k);
-    });
+    each_column(L.shape, [&](int i, int j) { prolong_span(L, C, scale, b, i, j); });
     for (int s = 0; s < sweeps; ++s) {
       smooth(L, 1);
       smooth(L, 0);
@@ -378,6 +447,7 @@ class MultigridPreconditioner {
       L.x = field("x");
       L.b = field("b");
       L.liquid = GridFlags<Mem>(tag + "liquid", c.nb, c.nx + 2, c.ny + 2, c.nz + 2);
+      L.liquid_span = ColumnSpans<Mem>(tag + "liquid_span", c.nb, c.nx + 2, c.ny + 2, 2);
       levels_.push_back(L);
       g = c;
     }
@@ -400,7 +470,7 @@ class MultigridPreconditioner {
   // the (symmetric positive definite) V-cycle of the older coarse operator; a coarse cell whose
   // fine cells are all gas now receives no residual and passes none back.
   void setup(const GridField<Mem>& diag, const GridField<Mem>& lx, const GridField<Mem>& ly,
-             const GridField<Mem>& lz, const GridFlags<Mem>& liquid) {
+             const GridField<Mem>& lz, const GridFlags<Mem>& liquid, const ColumnSpans<Mem>& liquid_span) {
     // The stencils address every field of a level by one offset (CellOffsets).
     for (const auto* v : {&lx, &ly, &lz})
       for (int r = 0; r < 4; ++r)
@@ -412,6 +482,7 @@ class MultigridPreconditioner {
     f.link_y = ly;
     f.link_z = lz;
     f.liquid = liquid;
+    f.liquid_span = liquid_span;
     if (!rebuild_due()) return;
     for (std::size_t l = 1; l < levels_.size(); ++l)
       mg::galerkin_coarsen<Space>(levels_[l - 1], levels_[l]);
@@ -484,6 +555,7 @@ class MultigridPreconditioner {
       for (std::size_t n = 0; n < flags.size(); ++n) flags.data()[n] = saved[at + n] != 0 ? 1 : 0;
       Kokkos::deep_copy(L.liquid, flags);
       at += flags.size();
+      mg::find_liquid_spans<Space>(L);
     }
     cycle_.built = true;
     cycle_.stale = saved[1] != 0;

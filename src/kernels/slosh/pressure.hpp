@@ -98,6 +98,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   Real* const phi = s.phi.data();
   const CellOffsets at = CellOffsets::of(s.fraction);
   const int nz = g.nz;
+  const auto span = s.liquid_span;
 
   // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
   // the allocation: a ghost cell is never liquid) and reads those of its lower faces from the
@@ -115,6 +116,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     // cell into it: the same bits).
     Real n_liquid = acc[0], n_dirichlet = acc[1], div_sum = acc[2], surface_sum = acc[3];
     const long base = at(b, i, j, 0);
+    int lowest = nz + 1, highest = 0;  // of the column's liquid cells
     for (int k = 1; k <= nz; ++k) {
       const long o = base + k;
       if (!lq[o]) {
@@ -160,6 +162,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy +
                        (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
+      lowest = kmin(lowest, k);
+      highest = k;
       n_liquid += 1;
       n_dirichlet += ndir;
       div_sum += -div;
@@ -169,6 +173,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     acc[1] = n_dirichlet;
     acc[2] = div_sum;
     acc[3] = surface_sum;
+    span(b, i, j, 0) = lowest;
+    span(b, i, j, 1) = highest;
   };
   const BatchArray<Mem> counts = s.work_counts;
   batch_column_sum<Space>("slosh::pressure::assemble", g, 4, column, counts);
@@ -215,10 +221,11 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
   const auto liquid = s.liquid;
   const auto rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir, ap = s.apdir;
   const auto surface = s.surface_weight;
+  const auto span = s.liquid_span;
   const auto sc = scalars;
   const mg::PoissonStencil A(g, s.diag, s.link_x, s.link_y, s.link_z);
   const CellOffsets at = A.offsets;
-  multigrid.setup(s.diag, s.link_x, s.link_y, s.link_z, liquid);
+  multigrid.setup(s.diag, s.link_x, s.link_y, s.link_z, liquid, s.liquid_span);
   const mg::LevelArray<typename Space::memory_space> levels = multigrid.levels_for(r, z);
   const int serial_from = std::min(multigrid.first_serial_level(), levels.count - 1);
   const MultigridSettings mgs = multigrid.settings();
@@ -232,8 +239,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
       "slosh::pressure::pcg_one_kernel", Policy(g.nb, pcg_team_size<Space>(g.nb)),
       KOKKOS_LAMBDA(const Member& team) {
         const int b = team.league_rank();
-        // sum over tank b's liquid cells of cell(o), by the team's threads over the columns; a
-        // Real, or a SumPair for two sums in one pass.
+        // sum over tank b's liquid cells of cell(o), by the team's threads over the columns
+        // (each between its liquid span's ends); a Real, or a SumPair for two sums in one pass.
         auto team_sum = [&](const auto& cell) {
           using Sum = decltype(cell(long(0)));
           Sum sum{};
@@ -241,19 +248,31 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
               Kokkos::TeamThreadRange(team, nx * ny),
               [&](const int c, Sum& acc) {
                 const int i = c / ny + 1, j = c % ny + 1;
-                for (int k = 1; k <= nz; ++k) {
-                  const long o = at(b, i, j, k);
-                  if (liquid.data()[o]) acc += cell(o);
-                }
+                const long base = at(b, i, j, 0);
+                const int highest = span(b, i, j, 1);
+                for (int k = span(b, i, j, 0); k <= highest; ++k)
+                  if (liquid.data()[base + k]) acc += cell(base + k);
               },
               sum);
           team.team_barrier();
           return sum;
         };
+        // cell(o) on every cell of tank b.
         auto team_each = [&](const auto& cell) {
           Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
             const int i = c / ny + 1, j = c % ny + 1;
             for (int k = 1; k <= nz; ++k) cell(at(b, i, j, k));
+          });
+          team.team_barrier();
+        };
+        // cell(o) on tank b's liquid cells.
+        auto team_each_liquid = [&](const auto& cell) {
+          Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
+            const int i = c / ny + 1, j = c % ny + 1;
+            const long base = at(b, i, j, 0);
+            const int highest = span(b, i, j, 1);
+            for (int k = span(b, i, j, 0); k <= highest; ++k)
+              if (liquid.data()[base + k]) cell(base + k);
           });
           team.team_barrier();
         };
@@ -296,9 +315,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
             const Real beta = iterations > 0 && rz > 0 ? zsums.first / rz : Real(0);
             const Real gamma = wsum > 0 ? zsums.second / wsum : Real(0);
             rz = zsums.first;
-            team_each([&](long o) {
-              if (lp[o]) pp[o] = zp[o] + beta * pp[o] - gamma;
-            });
+            team_each_liquid([&](long o) { pp[o] = zp[o] + beta * pp[o] - gamma; });
             const Real pap = team_sum([&](long o) {
               app[o] = A.apply(pp, o);
               return pp[o] * app[o];
@@ -413,7 +430,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         });
   };
   if (multigrid) {
-    multigrid->setup(diag, lx, ly, lz, liquid);
+    multigrid->setup(diag, lx, ly, lz, liquid, s.liquid_span);
     precondition();
   }
   Kokkos::parallel_for(
