@@ -84,7 +84,7 @@ struct SloshFields {
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
   // Per cell column (b, i, j): the lowest and the highest k of a liquid cell (the lowest above
   // the highest if there is none). The pressure solve's loops run between them: above a gently
-  // moving surface, half a column is gas. Written by the Poisson assembly.
+  // moving surface, half a column is gas. Written by the one-kernel PCG at the start of a solve.
   ColumnSpans<MemorySpace> liquid_span;
   // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
   GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;

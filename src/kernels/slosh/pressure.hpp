@@ -98,7 +98,6 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   Real* const phi = s.phi.data();
   const CellOffsets at = CellOffsets::of(s.fraction);
   const int nz = g.nz;
-  const auto span = s.liquid_span;
 
   // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
   // the allocation: a ghost cell is never liquid) and reads those of its lower faces from the
@@ -116,7 +115,6 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     // cell into it: the same bits).
     Real n_liquid = acc[0], n_dirichlet = acc[1], div_sum = acc[2], surface_sum = acc[3];
     const long base = at(b, i, j, 0);
-    int lowest = nz + 1, highest = 0;  // of the column's liquid cells
     for (int k = 1; k <= nz; ++k) {
       const long o = base + k;
       if (!lq[o]) {
@@ -162,8 +160,6 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy +
                        (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
-      lowest = kmin(lowest, k);
-      highest = k;
       n_liquid += 1;
       n_dirichlet += ndir;
       div_sum += -div;
@@ -173,8 +169,6 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     acc[1] = n_dirichlet;
     acc[2] = div_sum;
     acc[3] = surface_sum;
-    span(b, i, j, 0) = lowest;
-    span(b, i, j, 1) = highest;
   };
   const BatchArray<Mem> counts = s.work_counts;
   batch_column_sum<Space>("slosh::pressure::assemble", g, 4, column, counts);
@@ -257,14 +251,6 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
           team.team_barrier();
           return sum;
         };
-        // cell(o) on every cell of tank b.
-        auto team_each = [&](const auto& cell) {
-          Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
-            const int i = c / ny + 1, j = c % ny + 1;
-            for (int k = 1; k <= nz; ++k) cell(at(b, i, j, k));
-          });
-          team.team_barrier();
-        };
         // cell(o) on tank b's liquid cells.
         auto team_each_liquid = [&](const auto& cell) {
           Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
@@ -289,9 +275,25 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
         // constant as its null space and is not deflated.
         const Real wsum = sc(b, poisson::surface_weight);
 
-        team_each([&](long o) {
-          if (!lp[o]) xp[o] = rp[o] = zp[o] = pp[o] = 0;
+        // The gas cells zeroed (a cell liquid in the last solve may hold values there), and
+        // each column's liquid span recorded for the passes below and the V-cycle's fine level.
+        Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
+          const int i = c / ny + 1, j = c % ny + 1;
+          const long base = at(b, i, j, 0);
+          int lowest = nz + 1, highest = 0;
+          for (int k = 1; k <= nz; ++k) {
+            const long o = base + k;
+            if (lp[o]) {
+              lowest = kmin(lowest, k);
+              highest = k;
+            } else {
+              xp[o] = rp[o] = zp[o] = pp[o] = 0;
+            }
+          }
+          span(b, i, j, 0) = lowest;
+          span(b, i, j, 1) = highest;
         });
+        team.team_barrier();
         const Real residual_sum = team_sum([&](long o) {
           rp[o] = bp[o] - A.apply(xp, o);
           return rp[o];
