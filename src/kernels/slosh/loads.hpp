@@ -69,7 +69,12 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       sum[load::my] += moment.y;
       sum[load::mz] += moment.z;
     };
-    for (int k = 1; k <= nz; ++k) {
+    // Above the column's highest cell with liquid in it every cell adds f = 0 to the volume
+    // sums, +0 or -0 to sums that start at +0, which changes none of them: found from the top
+    // and left out (at 64^3 half full, half the cells).
+    int k_top = nz;
+    while (k_top > 0 && fp[base + k_top] == 0) --k_top;
+    for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
       const Vec3 xc{x, y, (k - Real(0.5)) * hz};  // as GridShape::xc, yc, zc

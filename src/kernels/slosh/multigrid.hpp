@@ -360,12 +360,21 @@ void tail_cycle(const LevelArray<typename Space::memory_space>& tail, int sweeps
       });
 }
 
+// The first red half-sweep from x = 0 at a red cell o: the neighbours' sum is +0 (the links are
+// not negative), and b + 0 is what the sweep divides (not b: -0 + 0 is +0).
+KOKKOS_INLINE_FUNCTION Real first_red_from_zero(const PoissonStencil& A, const Real* rhs, long o) {
+  return (rhs[o] + Real(0)) / A.diag[o];
+}
+
 // The whole V-cycle by the threads of one team, for tank b: the levels above `serial_from` as
 // team-parallel sweeps over the (i, j) columns with a barrier after each, the rest by one thread
 // (serial_cycle). Same arithmetic as the launches: it only replaces launches by barriers.
+// `fine_red_done`: the caller has done the first half-sweep of level 0 (serial_from > 0), the
+// red cells from x = 0, where the neighbours' sum is +0: x = (b + 0) / diag, in a pass of its
+// own over the cells (first_red_from_zero).
 template <class Member, class Mem>
 KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H, int serial_from, int b,
-                                       int sweeps, int coarsest_sweeps, Real scale) {
+                                       int sweeps, int coarsest_sweeps, Real scale, bool fine_red_done = false) {
   auto each_column = [&](const GridShape& g, const auto& f) {
     Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny), [&](const int c) {
       f(c / g.ny + 1, c % g.ny + 1);
@@ -378,7 +387,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
   for (int l = 0; l < serial_from; ++l) {
     const auto& L = H.level[l];
     for (int s = 0; s < sweeps; ++s) {
-      smooth(L, 0);
+      if (!(fine_red_done && l == 0 && s == 0)) smooth(L, 0);
       smooth(L, 1);
     }
     const auto& C = H.level[l + 1];

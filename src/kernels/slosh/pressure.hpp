@@ -233,10 +233,11 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
       "slosh::pressure::pcg_one_kernel", Policy(g.nb, pcg_team_size<Space>(g.nb)),
       KOKKOS_LAMBDA(const Member& team) {
         const int b = team.league_rank();
-        // sum over tank b's liquid cells of cell(o), by the team's threads over the columns
-        // (each between its liquid span's ends); a Real, or a SumPair for two sums in one pass.
-        auto team_sum = [&](const auto& cell) {
-          using Sum = decltype(cell(long(0)));
+        // sum over tank b's liquid cells of cell(o, red), by the team's threads over the
+        // columns (each between its liquid span's ends), red: the cell is of colour 0 of the
+        // red-black smoothing; a Real, or a SumPair for two sums in one pass.
+        auto team_sum_coloured = [&](const auto& cell) {
+          using Sum = decltype(cell(long(0), false));
           Sum sum{};
           Kokkos::parallel_reduce(
               Kokkos::TeamThreadRange(team, nx * ny),
@@ -245,11 +246,14 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
                 const long base = at(b, i, j, 0);
                 const int highest = span(b, i, j, 1);
                 for (int k = span(b, i, j, 0); k <= highest; ++k)
-                  if (liquid.data()[base + k]) acc += cell(base + k);
+                  if (liquid.data()[base + k]) acc += cell(base + k, ((i + j + k) & 1) == 0);
               },
               sum);
           team.team_barrier();
           return sum;
+        };
+        auto team_sum = [&](const auto& cell) {
+          return team_sum_coloured([&](long o, bool) { return cell(o); });
         };
         // cell(o) on tank b's liquid cells.
         auto team_each_liquid = [&](const auto& cell) {
@@ -275,36 +279,45 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
         // constant as its null space and is not deflated.
         const Real wsum = sc(b, poisson::surface_weight);
 
-        // The gas cells zeroed (a cell liquid in the last solve may hold values there), and
-        // each column's liquid span recorded for the passes below and the V-cycle's fine level.
-        Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
-          const int i = c / ny + 1, j = c % ny + 1;
-          const long base = at(b, i, j, 0);
-          int lowest = nz + 1, highest = 0;
-          for (int k = 1; k <= nz; ++k) {
-            const long o = base + k;
-            if (lp[o]) {
-              lowest = kmin(lowest, k);
-              highest = k;
-            } else {
-              xp[o] = rp[o] = zp[o] = pp[o] = 0;
-            }
-          }
-          span(b, i, j, 0) = lowest;
-          span(b, i, j, 1) = highest;
-        });
+        // One pass: the residual r = b - A x and its sum; r, z and p zeroed on the gas cells (a
+        // cell liquid in the last solve may hold values there; x, the potential, is zero on
+        // them from the assembly); each column's liquid span recorded for the passes below and
+        // the V-cycle's fine level. The same sum, in the same order, as a team_sum.
+        Real residual_sum = 0;
+        Kokkos::parallel_reduce(
+            Kokkos::TeamThreadRange(team, nx * ny),
+            [&](const int c, Real& acc) {
+              const int i = c / ny + 1, j = c % ny + 1;
+              const long base = at(b, i, j, 0);
+              int lowest = nz + 1, highest = 0;
+              for (int k = 1; k <= nz; ++k) {
+                const long o = base + k;
+                if (!lp[o]) {
+                  rp[o] = zp[o] = pp[o] = 0;
+                  continue;
+                }
+                lowest = kmin(lowest, k);
+                highest = k;
+                rp[o] = bp[o] - A.apply(xp, o);
+                acc += rp[o];
+              }
+              span(b, i, j, 0) = lowest;
+              span(b, i, j, 1) = highest;
+            },
+            residual_sum);
         team.team_barrier();
-        const Real residual_sum = team_sum([&](long o) {
-          rp[o] = bp[o] - A.apply(xp, o);
-          return rp[o];
-        });
         const Real shift = wsum > 0 ? residual_sum / wsum : Real(0);
         // The V-cycle starts from z = 0 (a fixed preconditioner, as CG needs): the passes
-        // before each cycle clear z.
-        Real rr = team_sum([&](long o) {
+        // before each cycle clear z, and, where level 0 is smoothed by the team, also do the
+        // cycle's first half-sweep, on the red cells from z = 0 (mg::team_cycle).
+        const bool fine_red_here = serial_from > 0 && sweeps > 0;
+        auto z_start = [&](long o, bool red) {
+          return fine_red_here && red ? mg::first_red_from_zero(A, rp, o) : Real(0);
+        };
+        Real rr = team_sum_coloured([&](long o, bool red) {
           xp[o] += shift;
           rp[o] -= shift * wp[o];
-          zp[o] = 0;
+          zp[o] = z_start(o, red);
           pp[o] = 0;
           return rp[o] * rp[o];
         });
@@ -312,7 +325,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
         if (n > 0 && !(rr / n <= tol2) && rr == rr) {
           Real rz = 0;
           while (iterations < max_iterations) {
-            mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale);
+            mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale, fine_red_here);
             const SumPair zsums = team_sum([&](long o) { return SumPair{rp[o] * zp[o], wp[o] * zp[o]}; });
             const Real beta = iterations > 0 && rz > 0 ? zsums.first / rz : Real(0);
             const Real gamma = wsum > 0 ? zsums.second / wsum : Real(0);
@@ -323,10 +336,10 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
               return pp[o] * app[o];
             });
             const Real alpha = pap > 0 ? rz / pap : Real(0);
-            rr = team_sum([&](long o) {
+            rr = team_sum_coloured([&](long o, bool red) {
               xp[o] += alpha * pp[o];
               rp[o] -= alpha * app[o];
-              zp[o] = 0;
+              zp[o] = z_start(o, red);
               return rp[o] * rp[o];
             });
             ++iterations;
