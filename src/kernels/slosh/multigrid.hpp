@@ -183,6 +183,11 @@ KOKKOS_INLINE_FUNCTION PoissonStencil stencil_of(const MultigridLevel<Mem>& L) {
 // (every cell outside is gas, where they do nothing); the launches and the serial tail over the
 // whole column, or one cell.
 
+// The Gauss-Seidel update of x at liquid cell o.
+KOKKOS_FORCEINLINE_FUNCTION Real gauss_seidel_at(const PoissonStencil& A, const Real* rhs, const Real* x, long o) {
+  return (rhs[o] + A.coupled(x, o)) / A.diag[o];
+}
+
 // Gauss-Seidel on the cells of one colour ((i + j + k) % 2 == colour).
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int i, int j, int colour, int k0,
@@ -194,7 +199,7 @@ KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int 
   Real* const x = L.x.data();
   for (int k = ((i + j + k0) & 1) == colour ? k0 : k0 + 1; k <= k1; k += 2) {
     const long o = base + k;
-    if (liquid[o]) x[o] = (rhs[o] + A.coupled(x, o)) / A.diag[o];
+    if (liquid[o]) x[o] = gauss_seidel_at(A, rhs, x, o);
   }
 }
 
@@ -369,12 +374,13 @@ KOKKOS_INLINE_FUNCTION Real first_red_from_zero(const PoissonStencil& A, const R
 // The whole V-cycle by the threads of one team, for tank b: the levels above `serial_from` as
 // team-parallel sweeps over the (i, j) columns with a barrier after each, the rest by one thread
 // (serial_cycle). Same arithmetic as the launches: it only replaces launches by barriers.
-// `fine_red_done`: the caller has done the first half-sweep of level 0 (serial_from > 0), the
-// red cells from x = 0, where the neighbours' sum is +0: x = (b + 0) / diag, in a pass of its
-// own over the cells (first_red_from_zero).
+// `fine_reds_by_caller` (for serial_from > 0): the caller does level 0's first and last
+// half-sweeps, both of the red cells, in passes of its own over the cells: the first from x = 0,
+// where the neighbours' sum is +0, so x = (b + 0) / diag (first_red_from_zero); the last with a
+// pass that follows it (gauss_seidel_at).
 template <class Member, class Mem>
 KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H, int serial_from, int b,
-                                       int sweeps, int coarsest_sweeps, Real scale, bool fine_red_done = false) {
+                                       int sweeps, int coarsest_sweeps, Real scale, bool fine_reds_by_caller = false) {
   auto each_column = [&](const GridShape& g, const auto& f) {
     Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny), [&](const int c) {
       f(c / g.ny + 1, c % g.ny + 1);
@@ -387,7 +393,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
   for (int l = 0; l < serial_from; ++l) {
     const auto& L = H.level[l];
     for (int s = 0; s < sweeps; ++s) {
-      if (!(fine_red_done && l == 0 && s == 0)) smooth(L, 0);
+      if (!(fine_reds_by_caller && l == 0 && s == 0)) smooth(L, 0);
       smooth(L, 1);
     }
     const auto& C = H.level[l + 1];
@@ -403,7 +409,7 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
     each_column(L.shape, [&](int i, int j) { prolong_span(L, C, scale, b, i, j); });
     for (int s = 0; s < sweeps; ++s) {
       smooth(L, 1);
-      smooth(L, 0);
+      if (!(fine_reds_by_caller && l == 0 && s == sweeps - 1)) smooth(L, 0);
     }
   }
 }

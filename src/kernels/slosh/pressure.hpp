@@ -308,8 +308,9 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
         team.team_barrier();
         const Real shift = wsum > 0 ? residual_sum / wsum : Real(0);
         // The V-cycle starts from z = 0 (a fixed preconditioner, as CG needs): the passes
-        // before each cycle clear z, and, where level 0 is smoothed by the team, also do the
-        // cycle's first half-sweep, on the red cells from z = 0 (mg::team_cycle).
+        // before each cycle clear z. Where level 0 is smoothed by the team, they also do the
+        // cycle's first half-sweep, on the red cells from z = 0, and the pass of r.z and w.z
+        // after it does its last, on the red cells again (mg::team_cycle): two passes fewer.
         const bool fine_red_here = serial_from > 0 && sweeps > 0;
         auto z_start = [&](long o, bool red) {
           return fine_red_here && red ? mg::first_red_from_zero(A, rp, o) : Real(0);
@@ -326,7 +327,12 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
           Real rz = 0;
           while (iterations < max_iterations) {
             mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale, fine_red_here);
-            const SumPair zsums = team_sum([&](long o) { return SumPair{rp[o] * zp[o], wp[o] * zp[o]}; });
+            // A red cell's update reads only black cells, which are final: each cell is final
+            // when it is summed.
+            const SumPair zsums = team_sum_coloured([&](long o, bool red) {
+              if (fine_red_here && red) zp[o] = mg::gauss_seidel_at(A, rp, zp, o);
+              return SumPair{rp[o] * zp[o], wp[o] * zp[o]};
+            });
             const Real beta = iterations > 0 && rz > 0 ? zsums.first / rz : Real(0);
             const Real gamma = wsum > 0 ? zsums.second / wsum : Real(0);
             rz = zsums.first;
