@@ -184,14 +184,15 @@ KOKKOS_INLINE_FUNCTION PoissonStencil stencil_of(const MultigridLevel<Mem>& L) {
 // whole column, or one cell.
 
 // The Gauss-Seidel update of x at liquid cell o.
-KOKKOS_FORCEINLINE_FUNCTION Real gauss_seidel_at(const PoissonStencil& A, const Real* rhs, const Real* x, long o) {
+KOKKOS_FORCEINLINE_FUNCTION Real gauss_seidel_at(const PoissonStencil& A, const Real* rhs,
+                                                 const Real* x, long o) {
   return (rhs[o] + A.coupled(x, o)) / A.diag[o];
 }
 
 // Gauss-Seidel on the cells of one colour ((i + j + k) % 2 == colour).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int i, int j, int colour, int k0,
-                                       int k1) {
+KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int i, int j,
+                                       int colour, int k0, int k1) {
   const PoissonStencil A = stencil_of(L);
   const long base = A.offsets(b, i, j, 0);
   const Real* const rhs = L.b.data();
@@ -206,8 +207,9 @@ KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int 
 // Coarse cells K0..K1 of coarse column (I, J): b = P^T (b - A x)_fine, the fine residual summed
 // over each aggregate (computed here, not stored: a pass over the fine level less), x = 0.
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void restrict_run(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                         int b, int I, int J, int K0, int K1) {
+KOKKOS_INLINE_FUNCTION void restrict_run(const MultigridLevel<Mem>& fine,
+                                         const MultigridLevel<Mem>& coarse, int b, int I, int J,
+                                         int K0, int K1) {
   const GridShape& fs = fine.shape;
   const int i0 = fine.coarsen[0] ? 2 * I - 1 : I, i1 = fine.coarsen[0] ? kmin(2 * I, fs.nx) : I;
   const int j0 = fine.coarsen[1] ? 2 * J - 1 : J, j1 = fine.coarsen[1] ? kmin(2 * J, fs.ny) : J;
@@ -236,8 +238,9 @@ KOKKOS_INLINE_FUNCTION void restrict_run(const MultigridLevel<Mem>& fine, const 
 
 // Fine cells k0..k1 of column (i, j): x += scale * (P x_coarse).
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void prolong_run(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                        Real scale, int b, int i, int j, int k0, int k1) {
+KOKKOS_INLINE_FUNCTION void prolong_run(const MultigridLevel<Mem>& fine,
+                                        const MultigridLevel<Mem>& coarse, Real scale, int b, int i,
+                                        int j, int k0, int k1) {
   const long base = CellOffsets::of(fine.x)(b, i, j, 0);
   const int I = fine.coarsen[0] ? (i + 1) / 2 : i, J = fine.coarsen[1] ? (j + 1) / 2 : j;
   const bool coarsen_k = fine.coarsen[2];
@@ -249,20 +252,24 @@ KOKKOS_INLINE_FUNCTION void prolong_run(const MultigridLevel<Mem>& fine, const M
 }
 
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void smooth_span(const MultigridLevel<Mem>& L, int b, int i, int j, int colour) {
+KOKKOS_INLINE_FUNCTION void smooth_span(const MultigridLevel<Mem>& L, int b, int i, int j,
+                                        int colour) {
   smooth_run(L, b, i, j, colour, L.liquid_span(b, i, j, 0), L.liquid_span(b, i, j, 1));
 }
 
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void restrict_span(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                          int b, int I, int J) {
-  restrict_run(fine, coarse, b, I, J, coarse.liquid_span(b, I, J, 0), coarse.liquid_span(b, I, J, 1));
+KOKKOS_INLINE_FUNCTION void restrict_span(const MultigridLevel<Mem>& fine,
+                                          const MultigridLevel<Mem>& coarse, int b, int I, int J) {
+  restrict_run(fine, coarse, b, I, J, coarse.liquid_span(b, I, J, 0),
+               coarse.liquid_span(b, I, J, 1));
 }
 
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void prolong_span(const MultigridLevel<Mem>& fine, const MultigridLevel<Mem>& coarse,
-                                         Real scale, int b, int i, int j) {
-  prolong_run(fine, coarse, scale, b, i, j, fine.liquid_span(b, i, j, 0), fine.liquid_span(b, i, j, 1));
+KOKKOS_INLINE_FUNCTION void prolong_span(const MultigridLevel<Mem>& fine,
+                                         const MultigridLevel<Mem>& coarse, Real scale, int b,
+                                         int i, int j) {
+  prolong_run(fine, coarse, scale, b, i, j, fine.liquid_span(b, i, j, 0),
+              fine.liquid_span(b, i, j, 1));
 }
 
 // One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour).
@@ -380,7 +387,8 @@ KOKKOS_INLINE_FUNCTION Real first_red_from_zero(const PoissonStencil& A, const R
 // pass that follows it (gauss_seidel_at).
 template <class Member, class Mem>
 KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H, int serial_from, int b,
-                                       int sweeps, int coarsest_sweeps, Real scale, bool fine_reds_by_caller = false) {
+                                       int sweeps, int coarsest_sweeps, Real scale,
+                                       bool fine_reds_by_caller = false) {
   auto each_column = [&](const GridShape& g, const auto& f) {
     Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny), [&](const int c) {
       f(c / g.ny + 1, c % g.ny + 1);
@@ -485,7 +493,8 @@ class MultigridPreconditioner {
   // the (symmetric positive definite) V-cycle of the older coarse operator; a coarse cell whose
   // fine cells are all gas now receives no residual and passes none back.
   void setup(const GridField<Mem>& diag, const GridField<Mem>& lx, const GridField<Mem>& ly,
-             const GridField<Mem>& lz, const GridFlags<Mem>& liquid, const ColumnSpans<Mem>& liquid_span) {
+             const GridField<Mem>& lz, const GridFlags<Mem>& liquid,
+             const ColumnSpans<Mem>& liquid_span) {
     // The stencils address every field of a level by one offset (CellOffsets).
     for (const auto* v : {&lx, &ly, &lz})
       for (int r = 0; r < 4; ++r)

@@ -326,7 +326,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
         if (n > 0 && !(rr / n <= tol2) && rr == rr) {
           Real rz = 0;
           while (iterations < max_iterations) {
-            mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale, fine_red_here);
+            mg::team_cycle(team, levels, serial_from, b, sweeps, coarsest_sweeps, scale,
+                           fine_red_here);
             // A red cell's update reads only black cells, which are final: each cell is final
             // when it is summed.
             const SumPair zsums = team_sum_coloured([&](long o, bool red) {
