@@ -47,8 +47,9 @@ struct MultigridLevel {
   GridField<Mem> diag, link_x, link_y, link_z;
   GridField<Mem> x, b;
   GridFlags<Mem> liquid;
-  // The lowest and highest k of the liquid cells of each column (level 0: the assembly's; the
-  // coarse levels: their flags'), between which the team V-cycle's loops run.
+  // The lowest and highest k of the liquid cells of each column, between which the team
+  // V-cycle's loops run (level 0: recorded by the one-kernel PCG's first pass; the coarse
+  // levels: by galerkin_coarsen, from their flags). The launched V-cycle does not read them.
   ColumnSpans<Mem> liquid_span;
 };
 
@@ -108,10 +109,11 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
           cz[c] = lz;
           // The team V-cycle's restriction zeroes x only within the span: outside it x stays
           // zero from here, as it did when every cell was zeroed.
-          if (!any) coarse_x[c] = 0;
           if (any) {
             lowest = kmin(lowest, K);
             highest = K;
+          } else {
+            coarse_x[c] = 0;
           }
         }
         span(b, I, J, 0) = lowest;
