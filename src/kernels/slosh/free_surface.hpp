@@ -134,9 +134,18 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
           return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu));
         };
         const long base = at(b, i, j, 0);
+        // Above the highest cell that is not empty, or whose neighbour along the sweep is not,
+        // or whose indicator c is not zero, both donors of each face are empty: the fluxes are
+        // 0 * cu = +-0 and c = 0, so f_new = +0 - (+-0) + 0 (u_out - u_in) = +0, what the cell
+        // holds. Found from the top, those cells only store +0 and their face's speed (at 64^3
+        // half full, half the cells, which cost as much as the others).
+        int k_top = nz;
+        while (k_top > 0 && !indp[base + k_top] && fp[base + k_top] == 0 &&
+               fp[base + k_top - ahead] == 0 && fp[base + k_top + ahead] == 0)
+          --k_top;
         Real phi_in = dk ? face_flux(i, j, 0, base, velp[base] * cell_courant) : Real(0);
         Real largest = 0, sum = 0;  // sum: not finite if a velocity or new fraction is not
-        for (int k = 1; k <= nz; ++k) {
+        for (int k = 1; k <= k_top; ++k) {
           const long o = base + k;
           const Real u_in = velp[o - ahead] * cell_courant;
           const Real u_out = velp[o] * cell_courant;
@@ -150,6 +159,14 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
           const Real speed = kmath::abs(velp[o]) * cell_inv_h;
           largest = kmax(largest, speed);
           sum += speed + f_new;
+        }
+        for (int k = k_top + 1; k <= nz; ++k) {
+          const long o = base + k;
+          outp[o] = 0;
+          if constexpr (Classify) indp[o] = 0;
+          const Real speed = kmath::abs(velp[o]) * cell_inv_h;
+          largest = kmax(largest, speed);
+          sum += speed;  // + f_new = +0: the same sum
         }
         return kmath::isfinite(sum) ? largest : Real(infinity);
       },
