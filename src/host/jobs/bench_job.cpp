@@ -66,22 +66,38 @@ void install(bool on) {
 // with a residual (the operator) and its deflation (x, r, w, z, p: 7). The cells' classification
 // and the time-step limit with the health check are done by the transport's sweeps (no pass of
 // their own after the first step).
+//
+// With liquid_share = 1 every array is counted over the whole tank (the figure of sessions
+// before 22). Several kernels touch less above each column's highest wet cell or face (the gas,
+// where their work is known): the predictor only copies its component there, the assembly only
+// writes its 7 gas values, the projection writes u, valid and p, the loads read f to find the
+// top, and the PCG only zeroes r, z and p there in its first pass (its iterations and V-cycle
+// run between the columns' liquid spans). liquid_share < 1 (the measured share of liquid cells)
+// counts each kernel's liquid part over that share and its gas part over the rest: the bytes the
+// kernels ask for. What the hardware fetches lies between the two (its prefetchers run on into
+// the next column's lines, which follow in memory).
 std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape& g, bool multigrid,
-                                                         double iterations, double rebuilds) {
+                                                         double iterations, double rebuilds,
+                                                         double liquid_share = 1) {
   const double flag = 1.0 / 8;
   const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
   const double stencil = 4 + axes;
   const double r = std::pow(2.0, -axes);
   const double per_iteration = multigrid ? (9 * stencil + 1) / (1 - r) + stencil + 13 : stencil + 14;
+  auto split = [&](double liquid, double gas) {
+    return liquid_share * liquid + (1 - liquid_share) * gas;
+  };
   std::map<std::string, double> m = {
-      {"slosh::momentum::predict", axes * (4 + 2 * flag)},        // u, v, w, open, liquid -> u*
+      // u, v, w, open, liquid -> u*; above the wet faces u -> u*, the liquid flags
+      {"slosh::momentum::predict", axes * split(4 + 2 * flag, 2 + flag)},
       // liquid, 3 open, u*, v*, w*, 3 p -> 3 links, diag, w, rhs, phi (the neumann_compatibility
-      // pass after it reads nothing in a tank with a free surface)
-      {"slosh::pressure::assemble", 16 + 4 * flag},
+      // pass after it reads nothing in a tank with a free surface); in gas the flag and 7 writes
+      {"slosh::pressure::assemble", split(16 + 4 * flag, 7 + flag)},
       {multigrid ? "slosh::pressure::pcg_one_kernel" : "slosh::pressure::pcg",
-       per_iteration * iterations + stencil + 7 + flag},
-      {"slosh::pressure::project", axes * (3 + 3 * flag) + 1},    // open, liquid, phi, u* -> u, valid; p
-      {"slosh::loads", 1 + 4 * flag},                             // f, liquid, 3 open
+       split(per_iteration * iterations + stencil + 7 + flag, 3 + flag)},
+      // open, liquid, phi, u* -> u, valid; p; above the wet faces open, liquid -> u, valid; p
+      {"slosh::pressure::project", axes * split(3 + 3 * flag, 1 + 3 * flag) + 1},
+      {"slosh::loads", split(1 + 4 * flag, 1)},                   // f, liquid, 3 open; f
       {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
       {"slosh::vof::sweep", axes * (3 + flag) + flag},            // f, velocity, liquid -> f; the last -> liquid
   };
@@ -92,9 +108,10 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
 }
 
 double modelled_doubles_per_cell(const slosh::GridShape& g, bool multigrid, double iterations,
-                                 double rebuilds) {
+                                 double rebuilds, double liquid_share = 1) {
   double sum = 0;
-  for (const auto& [label, doubles] : modelled_doubles_by_kernel(g, multigrid, iterations, rebuilds))
+  for (const auto& [label, doubles] :
+       modelled_doubles_by_kernel(g, multigrid, iterations, rebuilds, liquid_share))
     sum += doubles;
   return sum;
 }
@@ -148,6 +165,13 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   r.cell_updates_per_second = double(g.nb) * g.cells_per_tank() * r.steps / r.seconds;
   r.pressure_iterations_per_step = double(solver.total_pressure_iterations() - iterations0) / r.steps;
   r.preconditioner_rebuilds_per_step = double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
+  // The share of liquid cells at the end (the ghost layers are never liquid).
+  const auto liquid = solver.fields().liquid;
+  long liquid_cells = 0;
+  Kokkos::parallel_reduce(
+      "bench::liquid_cells", Kokkos::RangePolicy<ExecSpace>(0, long(liquid.span())),
+      KOKKOS_LAMBDA(const long n, long& count) { count += liquid.data()[n] != 0; }, liquid_cells);
+  r.liquid_share = double(liquid_cells) / (double(g.nb) * g.cells_per_tank());
   return r;
 }
 
@@ -478,6 +502,11 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
           modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step, r.preconditioner_rebuilds_per_step);
       const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() * doubles_per_cell * r.steps;
       r.bandwidth_fraction = bytes / r.seconds / (r.triad_gb_per_s * 1e9);
+      r.touched_bandwidth_fraction =
+          r.bandwidth_fraction *
+          modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step,
+                                    r.preconditioner_rebuilds_per_step, r.liquid_share) /
+          doubles_per_cell;
       // The fields of the step (about 20 doubles per cell with the ghost layers), as 3 arrays.
       const long field_doubles = 20L * g.nb * (g.nx + 2) * (g.ny + 2) * (g.nz + 2);
       r.working_set_triad_gb_per_s =
@@ -490,6 +519,9 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
         const BenchResult profiled = run_case(r.name, g, 0.01, steps, pc, true);
         const auto model = modelled_doubles_by_kernel(g, mg, profiled.pressure_iterations_per_step,
                                                        profiled.preconditioner_rebuilds_per_step);
+        const auto touched = modelled_doubles_by_kernel(
+            g, mg, profiled.pressure_iterations_per_step, profiled.preconditioner_rebuilds_per_step,
+            profiled.liquid_share);
         const double cells = double(g.nb) * g.cells_per_tank();
         for (const auto& [label, total] : kernel_clock::totals) {
           KernelShare k;
@@ -500,6 +532,8 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
           if (doubles != model.end() && k.seconds_per_step > 0) {
             k.modelled_gb_per_s = sizeof(double) * cells * doubles->second / k.seconds_per_step / 1e9;
             k.bandwidth_fraction = k.modelled_gb_per_s / r.triad_gb_per_s;
+            k.touched_bandwidth_fraction =
+                k.bandwidth_fraction * touched.at(label) / doubles->second;
           }
           r.kernels.push_back(k);
         }
@@ -529,12 +563,14 @@ std::string to_table(const BenchReport& r) {
   s << "\n";
   if (!r.results.empty())
     s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  triad GB/s  bw-fraction"
-         "  (of the triad at the working set, GB/s)\n";
+         "  touched (liquid)  (of the triad at the working set, GB/s)\n";
   for (const auto& b : r.results) {
-    std::snprintf(line, sizeof line, "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-11.1f %-12.3f %.3f (%.1f)\n",
+    std::snprintf(line, sizeof line,
+                  "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-11.1f %-12.3f %.3f (%.3f)    %.3f (%.1f)\n",
                   b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
                   b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step, b.triad_gb_per_s,
-                  b.bandwidth_fraction, b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
+                  b.bandwidth_fraction, b.touched_bandwidth_fraction, b.liquid_share,
+                  b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
     s << line;
   }
   for (const auto& b : r.results) {
@@ -544,13 +580,17 @@ std::string to_table(const BenchReport& r) {
     std::snprintf(line, sizeof line, "%s kernel by kernel (a second run, timed per launch): %.1f us per step in kernels\n",
                   b.name.c_str(), 1e6 * total);
     s << line;
-    s << "  kernel                                   calls/step  us/step    share   model GB/s  of triad\n";
+    s << "  kernel                                   calls/step  us/step    share   model GB/s  of triad"
+         "  touched\n";
     for (const auto& k : b.kernels) {
-      char fraction[16] = "-";
-      if (k.modelled_gb_per_s > 0) std::snprintf(fraction, sizeof fraction, "%.3f", k.bandwidth_fraction);
-      std::snprintf(line, sizeof line, "  %-40s %-11.2f %-10.1f %-7.3f %-11.1f %s\n", k.label.c_str(),
-                    k.calls_per_step, 1e6 * k.seconds_per_step, k.seconds_per_step / total,
-                    k.modelled_gb_per_s, fraction);
+      char fraction[16] = "-", touched[16] = "-";
+      if (k.modelled_gb_per_s > 0) {
+        std::snprintf(fraction, sizeof fraction, "%.3f", k.bandwidth_fraction);
+        std::snprintf(touched, sizeof touched, "%.3f", k.touched_bandwidth_fraction);
+      }
+      std::snprintf(line, sizeof line, "  %-40s %-11.2f %-10.1f %-7.3f %-11.1f %-9s %s\n",
+                    k.label.c_str(), k.calls_per_step, 1e6 * k.seconds_per_step,
+                    k.seconds_per_step / total, k.modelled_gb_per_s, fraction, touched);
       s << line;
     }
   }
@@ -613,13 +653,16 @@ std::string to_json(const BenchReport& r) {
       << b.pressure_iterations_per_step << ", \"preconditioner_rebuilds_per_step\": "
       << b.preconditioner_rebuilds_per_step << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
       << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
+      << ", \"liquid_share\": " << b.liquid_share
+      << ", \"touched_bandwidth_fraction\": " << b.touched_bandwidth_fraction
       << ", \"working_set_triad_gb_per_s\": " << b.working_set_triad_gb_per_s
       << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << ", \"kernels\": [";
     for (std::size_t m = 0; m < b.kernels.size(); ++m) {
       const auto& k = b.kernels[m];
       s << (m ? ", " : "") << "{\"label\": \"" << k.label << "\", \"calls_per_step\": " << k.calls_per_step
         << ", \"seconds_per_step\": " << k.seconds_per_step << ", \"modelled_gb_per_s\": " << k.modelled_gb_per_s
-        << ", \"bandwidth_fraction\": " << k.bandwidth_fraction << "}";
+        << ", \"bandwidth_fraction\": " << k.bandwidth_fraction
+        << ", \"touched_bandwidth_fraction\": " << k.touched_bandwidth_fraction << "}";
     }
     s << "]}" << (n + 1 < r.results.size() ? "," : "") << "\n";
   }

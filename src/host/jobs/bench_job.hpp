@@ -16,6 +16,7 @@ struct KernelShare {
   double seconds_per_step = 0;
   double modelled_gb_per_s = 0;   // 0: no model (small or per-tank kernels)
   double bandwidth_fraction = 0;  // of the DRAM triad
+  double touched_bandwidth_fraction = 0;  // the same, the bytes it touches (liquid_share)
 };
 
 struct BenchResult {
@@ -33,6 +34,10 @@ struct BenchResult {
   double triad_gb_per_s = 0;  // DRAM triad around this case (the larger of before and after)
   double working_set_triad_gb_per_s = 0;
   double working_set_bandwidth_fraction = 0;
+  // Liquid cells over all cells at the end of the run, and bandwidth_fraction with the bytes the
+  // kernels touch: in the gas above each column's liquid several kernels do less (bench_job.cpp).
+  double liquid_share = 1;
+  double touched_bandwidth_fraction = 0;
   std::vector<KernelShare> kernels;  // multigrid cases, from a second run timed per kernel
 };
 
