@@ -155,22 +155,30 @@ TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-fi
     CHECK(from_sweeps > 0);
     CHECK(from_sweeps == from_pass);
 
-    // One liquid cell's fraction poisoned behind the solver's back after a step (whose sweeps'
-    // rates say healthy): the next step's sweeps carry it, and the step after it refuses.
-    solver.advance(0.2, 0.01, swayed);
-    const long poisoned_after = solver.total_steps();
-    auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
-    f(g.nb - 1, 1, g.ny / 2, 1) = std::nan("");
-    Kokkos::deep_copy(solver.fields().fraction, f);
-    try {
-      for (int n = 21; n < 24; ++n) solver.advance(n * 0.01, 0.01, swayed);
-      FAIL("no error");
-    } catch (const SolverDiverged& e) {
-      const std::string message = e.what();
-      INFO(message);
-      CHECK(message.find("non-finite velocity or fraction") != std::string::npos);
-      CHECK(message.find("after " + std::to_string(poisoned_after + 1) + " steps") != std::string::npos);
-      CHECK(message.find("tank " + std::to_string(g.nb - 1) + ", cell (") != std::string::npos);
+    // One cell's fraction poisoned behind the solver's back after a step (whose sweeps' rates
+    // say healthy): the next step's sweeps carry it, and the step after it refuses. A liquid
+    // cell at the bottom, and a gas cell under the roof, far above the surface, where the
+    // sweeps do only what an empty cell needs.
+    const SloshState healthy = solver.save_state();
+    for (const int poisoned_k : {1, g.nz}) {
+      INFO("poisoned layer " << poisoned_k);
+      solver.restore_state(healthy);
+      solver.advance(0.2, 0.01, swayed);  // after a restore, a step with the sweeps' rates
+      const long poisoned_after = solver.total_steps();
+      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+      f(g.nb - 1, 1, g.ny / 2, poisoned_k) = std::nan("");
+      Kokkos::deep_copy(solver.fields().fraction, f);
+      try {
+        for (int n = 21; n < 24; ++n) solver.advance(n * 0.01, 0.01, swayed);
+        FAIL("no error");
+      } catch (const SolverDiverged& e) {
+        const std::string message = e.what();
+        INFO(message);
+        CHECK(message.find("non-finite velocity or fraction") != std::string::npos);
+        CHECK(message.find("after " + std::to_string(poisoned_after + 1) + " steps") !=
+              std::string::npos);
+        CHECK(message.find("tank " + std::to_string(g.nb - 1) + ", cell (") != std::string::npos);
+      }
     }
   }
 }
