@@ -8,6 +8,13 @@ target_link_libraries(shipslosh_kernels PUBLIC Kokkos::kokkos PRIVATE shipslosh_
 if(SHIPSLOSH_SERIAL)
   target_compile_definitions(shipslosh_kernels PUBLIC SHIPSLOSH_USE_SERIAL)
 endif()
+# The triad's loop is short enough that where the linker happens to place it moved the measured
+# bandwidth by 30 % on the CI machine (45-47 against 63-66 GB/s, docs/benchmarks.md, session 22):
+# its function and loops start on 64-byte boundaries, wherever the rest of the binary puts them.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(kernels/common/stream.cpp PROPERTIES
+    COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
+endif()
 
 configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/version.hpp @ONLY)
 

@@ -166,11 +166,9 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   r.pressure_iterations_per_step = double(solver.total_pressure_iterations() - iterations0) / r.steps;
   r.preconditioner_rebuilds_per_step = double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
   // The share of liquid cells at the end (the ghost layers are never liquid).
-  const auto liquid = solver.fields().liquid;
-  long liquid_cells = 0;
-  Kokkos::parallel_reduce(
-      "bench::liquid_cells", Kokkos::RangePolicy<ExecSpace>(0, long(liquid.span())),
-      KOKKOS_LAMBDA(const long n, long& count) { count += liquid.data()[n] != 0; }, liquid_cells);
+  const auto liquid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.fields().liquid);
+  const long liquid_cells = std::count_if(liquid.data(), liquid.data() + liquid.span(),
+                                          [](unsigned char flag) { return flag != 0; });
   r.liquid_share = double(liquid_cells) / (double(g.nb) * g.cells_per_tank());
   return r;
 }
