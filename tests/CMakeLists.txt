@@ -36,6 +36,6 @@ shipslosh_test(test_slosh_unit unit kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_symmetry.cpp kernels/slosh/test_advection.cpp)
 shipslosh_test(test_slosh_validation validation kernels/slosh/test_forced_sway.cpp
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
-  kernels/slosh/test_violent_conservation.cpp)
+  kernels/slosh/test_violent_conservation.cpp kernels/slosh/test_momentum_balance.cpp)
 shipslosh_test(test_slow slow kernels/slosh/test_convergence_slow.cpp
   kernels/panel/test_green_wave_slow.cpp host/hydro/test_finite_depth_cylinder_slow.cpp)
