@@ -86,28 +86,40 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       // Only faces closed by a wall or member carry load; most liquid cells have none, except
       // the two walls of an axis of one cell, which every liquid cell has (summed in closed form
       // below).
-      if (!any_thin && oxp[o] && oxp[o - at.i] && oyp[o] && oyp[o - at.j] && ozp[o] && ozp[o - 1]) continue;
+      const bool no_walls_across = (thin_x || (oxp[o] && oxp[o - at.i])) &&
+                                   (thin_y || (oyp[o] && oyp[o - at.j])) &&
+                                   (thin_z || (ozp[o] && ozp[o - 1]));
+      if (!any_thin && no_walls_across) continue;
       const Real pc = pp[o];
       const Vec3 fb = f_bottom + (k - Real(0.5)) * f_step;
       const Real fcomp[3] = {fb.x, fb.y, fb.z};
       // Surface cell: gas (and an open face) above.
       const bool top = vertical_axis && ozp[o] && !lq[o + 1];
       const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
+      // The two walls of an axis of one cell, together: the cell-centre pressure cancels between
+      // them, and so does the surface cell's hydrostatic profile (equal and opposite at the same
+      // height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on each, a force
+      // rho f_a times the wet volume along the axis, through the centre of the wet part of the
+      // cell (a force along the axis has no moment from the offset along it).
+      auto add_thin_walls = [&](int a) {
+        const Real wet_share = top ? theta + Real(0.5) : Real(1);
+        Vec3 centre = xc;
+        if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
+        const Real push = rho * fcomp[a] * dv * wet_share;
+        add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
+      };
+      // A 2-D tank's liquid cells away from its walls and members: only the one-cell axis's
+      // walls, without the loop over the six faces (the loads 1.5x faster at 400x200; the
+      // same additions in the same order).
+      if (no_walls_across) {
+        for (int a = 0; a < 3; ++a)
+          if (thin[a]) add_thin_walls(a);
+        continue;
+      }
       for (int m = 0; m < 6; ++m) {
         const int a = m / 2, sd = (m % 2) ? -1 : 1;
         if (thin[a]) {
-          // The two walls of an axis of one cell, together: the cell-centre pressure cancels
-          // between them, and so does the surface cell's hydrostatic profile (equal and opposite
-          // at the same height); what is left is the wall-to-centre difference, rho f_a h_a / 2
-          // on each, a force rho f_a times the wet volume along the axis, through the centre of
-          // the wet part of the cell (a force along the axis has no moment from the offset along
-          // it).
-          if (sd < 0) continue;
-          const Real wet_share = top ? theta + Real(0.5) : Real(1);
-          Vec3 centre = xc;
-          if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
-          const Real push = rho * fcomp[a] * dv * wet_share;
-          add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
+          if (sd > 0) add_thin_walls(a);
           continue;
         }
         // The face on side sd of the cell along a: stored at the cell's index, or the one below.
