@@ -30,7 +30,7 @@ struct MotionTable {
 struct MotionSpec {
   std::array<double, 3> center{0, 0, 0};  // rotation centre, ship frame [m]
   std::vector<Harmonic> harmonics;
-  double ramp_time = 0;                   // [s], half-cosine ramp of every harmonic
+  double ramp_time = 0;                   // [s], ramp of every harmonic (motion.cpp)
   MotionTable table;                      // used when table.file is not empty
 };
 

@@ -45,14 +45,18 @@ MotionSample PrescribedMotion::at(double t) const {
     }
     return m;
   }
-  // Half-cosine ramp r(t) = (1 - cos(pi t / T)) / 2 on [0, T], with its derivatives.
+  // Ramp r = s - sin(2 pi s) / (2 pi), s = t / T, with its derivatives: the motion, its velocity
+  // and its acceleration all start from zero and join the harmonics without a jump. (The
+  // half-cosine (1 - cos pi s) / 2 left a step of a (pi / T)^2 / 2 sin(w T + phase) in the
+  // acceleration at t = T, so a step in the liquid's force: 2 % of its amplitude in
+  // cases/tank/swash_3d.yaml.)
   double r = 1, r1 = 0, r2 = 0;
   const double T = spec_.ramp_time;
   if (T > 0 && t < T) {
-    const double w = M_PI / T;
-    r = 0.5 * (1 - std::cos(w * t));
-    r1 = 0.5 * w * std::sin(w * t);
-    r2 = 0.5 * w * w * std::cos(w * t);
+    const double w = 2 * M_PI, s = t / T;
+    r = s - std::sin(w * s) / w;
+    r1 = (1 - std::cos(w * s)) / T;
+    r2 = w * std::sin(w * s) / (T * T);
   }
   for (const auto& h : spec_.harmonics) {
     const double s = h.amplitude * std::sin(h.frequency * t + h.phase);

@@ -53,6 +53,31 @@ TEST_CASE("harmonic motion with a ramp has consistent derivatives", "[motion]") 
   CHECK(motion.at(0).position[1] == 0);  // the ramp starts from rest
 }
 
+TEST_CASE("a ramped motion starts at rest and joins its harmonics without a jump", "[motion]") {
+  config::MotionSpec spec;
+  spec.ramp_time = 2.0;
+  spec.harmonics = {{1, 0.2, 1.9, 0.5}, {4, 0.03, 1.7, 0.3}};
+  const jobs::PrescribedMotion motion(spec);
+  // At t = 0 the tank is at rest and unaccelerated, whatever the phases: the liquid, filled at
+  // rest, starts in equilibrium with it.
+  const auto start = motion.at(0);
+  for (int d = 0; d < 6; ++d) {
+    CHECK(start.position[d] == 0);
+    CHECK(start.velocity[d] == 0);
+    CHECK(start.acceleration[d] == 0);
+  }
+  // At the ramp's end the acceleration is continuous, so the liquid's force has no step (a
+  // half-cosine ramp jumps there by a (pi / T)^2 / 2 sin(w T + phase): 0.23 m/s^2 in sway here).
+  // Over 2e-9 s each changes by less than 1e-8 unless it jumps.
+  const double T = spec.ramp_time, e = 1e-9;
+  const auto before = motion.at(T - e), after = motion.at(T + e);
+  for (int d = 0; d < 6; ++d) {
+    CHECK_THAT(after.position[d], WithinAbs(before.position[d], 1e-8));
+    CHECK_THAT(after.velocity[d], WithinAbs(before.velocity[d], 1e-8));
+    CHECK_THAT(after.acceleration[d], WithinAbs(before.acceleration[d], 1e-8));
+  }
+}
+
 TEST_CASE("a tabulated motion reproduces a quadratic exactly", "[motion]") {
   config::MotionSpec spec;
   spec.table.file = "inline";
