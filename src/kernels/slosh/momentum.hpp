@@ -56,7 +56,7 @@ KOKKOS_FORCEINLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Rea
 // compiled in only for a viscous liquid: together another 1.2-1.3x. A branch-free version
 // that GCC vectorises was 2-3x slower: it has to compute both upwind sides and the gas faces
 // too, and the default x86-64 target has two lanes.
-template <class Space, int Axis, bool Tvd, bool Viscous>
+template <class Space, int Axis, bool Tvd, bool Viscous, int ThinAxis>
 void predict_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                        const FluidParameters& fluid, Real dt) {
   const unsigned char* const liquid = s.liquid.data();
@@ -73,6 +73,11 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
   const Real x0 = -Real(0.5) * g.lx, y0 = -Real(0.5) * g.ly;
   const Real nu = fluid.viscosity;
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  // A 2-D tank's axis of one cell (ThinAxis 0 or 1; -1 in 3-D): that velocity component is zero
+  // and so is every difference along it, and their terms are compiled out (1.2x faster at
+  // 400x200; what they added was +0).
+  constexpr bool across_x = ThinAxis != 0, across_y = ThinAxis != 1;
+  static_assert(ThinAxis != Axis, "no velocity component along an axis of one cell");
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
   for_each_column<Space>(
       "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j) {
@@ -130,14 +135,18 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           // Velocity vector at the face: own component plus the 4-point means of the others
           // around it (cells c and c + e_axis, faces c - e_other and c along `other`); along an
           // axis of one cell that component is zero everywhere.
-          const Real vx = Axis == 0 ? uc : Real(0.25) * (u[o] + u[o - at.i] + u[o + across] + u[o + across - at.i]);
-          const Real vy = Axis == 1 ? uc : Real(0.25) * (v[o] + v[o - at.j] + v[o + across] + v[o + across - at.j]);
+          const Real vx = Axis == 0 ? uc
+                          : across_x ? Real(0.25) * (u[o] + u[o - at.i] + u[o + across] + u[o + across - at.i])
+                                     : Real(0);
+          const Real vy = Axis == 1 ? uc
+                          : across_y ? Real(0.25) * (v[o] + v[o - at.j] + v[o + across] + v[o + across - at.j])
+                                     : Real(0);
           const Real vz = Axis == 2 ? uc : Real(0.25) * (w[o] + w[o - 1] + w[o + across] + w[o + across - 1]);
           // Neighbours along k; beyond the face array the face's own value.
           const Real k_up = k + 1 <= nz ? self[o + 1] : uc, k_dn = k - 1 >= k_lowest ? self[o - 1] : uc;
           const Real k_upup = k + 2 <= nz ? self[o + 2] : uc, k_dndn = k - 2 >= k_lowest ? self[o - 2] : uc;
-          const Real i_up = self[o + up[0]], i_dn = self[o + dn[0]];
-          const Real j_up = self[o + up[1]], j_dn = self[o + dn[1]];
+          const Real i_up = across_x ? self[o + up[0]] : uc, i_dn = across_x ? self[o + dn[0]] : uc;
+          const Real j_up = across_y ? self[o + up[1]] : uc, j_dn = across_y ? self[o + dn[1]] : uc;
           Real k_difference;
           if constexpr (Tvd) {
             // upwind_difference along k, with the carried face where it is the same.
@@ -158,16 +167,21 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           } else {
             k_difference = upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn);
           }
-          const Real adv = vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx +
-                           vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy +
-                           vz * k_difference * ihz;
+          const Real adv_x =
+              across_x ? vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx
+                       : Real(0);
+          const Real adv_y =
+              across_y ? vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy
+                       : Real(0);
+          const Real adv = adv_x + adv_y + vz * k_difference * ihz;
           // Coriolis, -2 (Omega x u), this component only.
           const Real coriolis = Axis == 0 ? two_oz * vy - two_oy * vz
                                           : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
           Real rate = f0 + Real(k) * fk + coriolis - adv;
           if constexpr (Viscous) {
-            const Real lap = (i_up - Real(2) * uc + i_dn) * (ihx * ihx) + (j_up - Real(2) * uc + j_dn) * (ihy * ihy) +
-                             (k_up - Real(2) * uc + k_dn) * (ihz * ihz);
+            const Real lap_x = across_x ? (i_up - Real(2) * uc + i_dn) * (ihx * ihx) : Real(0);
+            const Real lap_y = across_y ? (j_up - Real(2) * uc + j_dn) * (ihy * ihy) : Real(0);
+            const Real lap = lap_x + lap_y + (k_up - Real(2) * uc + k_dn) * (ihz * ihz);
             rate += nu * lap;
           }
           out[o] = uc + dt * rate;
@@ -178,9 +192,17 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
 template <class Space, bool Tvd, bool Viscous>
 void predict_components(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                         const FluidParameters& fluid, Real dt) {
-  if (g.nx > 1) predict_component<Space, 0, Tvd, Viscous>(g, s, fluid, dt);
-  if (g.ny > 1) predict_component<Space, 1, Tvd, Viscous>(g, s, fluid, dt);
-  if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous>(g, s, fluid, dt);
+  if (g.nx == 1 && g.ny > 1) {
+    predict_component<Space, 1, Tvd, Viscous, 0>(g, s, fluid, dt);
+    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, 0>(g, s, fluid, dt);
+  } else if (g.ny == 1 && g.nx > 1) {
+    predict_component<Space, 0, Tvd, Viscous, 1>(g, s, fluid, dt);
+    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, 1>(g, s, fluid, dt);
+  } else {
+    if (g.nx > 1) predict_component<Space, 0, Tvd, Viscous, -1>(g, s, fluid, dt);
+    if (g.ny > 1) predict_component<Space, 1, Tvd, Viscous, -1>(g, s, fluid, dt);
+    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, -1>(g, s, fluid, dt);
+  }
 }
 
 template <class Space>
