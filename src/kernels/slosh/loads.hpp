@@ -35,6 +35,7 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
   const Real half_lx = Real(0.5) * g.lx, half_ly = Real(0.5) * g.ly;
   const Real* const fp = f.data();
   const Real* const pp = s.pressure.data();
+  const Real *const up = s.u.data(), *const vp = s.v.data(), *const wp = s.w.data();
   const unsigned char* const lq = s.liquid.data();
   const unsigned char *const oxp = s.open_x.data(), *const oyp = s.open_y.data(), *const ozp = s.open_z.data();
   const CellOffsets at = CellOffsets::of(f);
@@ -59,6 +60,13 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     const bool thin[3] = {thin_x, thin_y, thin_z};
     Real sum[load::count];
     for (int n = 0; n < load::count; ++n) sum[n] = 0;
+    // The cell-centre velocity, the mean of the cell's two faces along each axis (zero along an
+    // axis of one cell, whose faces are walls).
+    auto cell_velocity = [&](long o) {
+      return Vec3{thin_x ? Real(0) : Real(0.5) * (up[o] + up[o - at.i]),
+                  thin_y ? Real(0) : Real(0.5) * (vp[o] + vp[o - at.j]),
+                  thin_z ? Real(0) : Real(0.5) * (wp[o] + wp[o - 1])};
+    };
     // A force acting at a point: into the sums with its moment about the reference point.
     auto add_load = [&](const Vec3& force, const Vec3& point) {
       const Vec3 moment = cross(point - ref, force);
@@ -74,43 +82,71 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     // and left out (at 64^3 half full, half the cells).
     int k_top = nz;
     while (k_top > 0 && fp[base + k_top] == 0) --k_top;
+    // The cells counted for the closed form: their number, the sums of k - 1/2 and of its square
+    // (exact: small integers and quarters), and of their velocity and velocity times k - 1/2.
+    Real plain_cells = 0, plain_k = 0, plain_k2 = 0;
+    Vec3 plain_velocity{0, 0, 0}, plain_velocity_k{0, 0, 0};
+    // (Omega x u)_a along a thin axis a needs a rotation about another axis: an anti-roll tank
+    // in roll alone, or a translating tank, has none, and skips the velocities.
+    const Vec3 om = frame.omega;
+    const bool coriolis_along_thin = (thin_x && (om.y != 0 || om.z != 0)) ||
+                                     (thin_y && (om.x != 0 || om.z != 0)) ||
+                                     (thin_z && (om.x != 0 || om.y != 0));
+    // The column's liquid, sum_k f, and its first moment along k, sum_k f (k - 1/2): x and y are
+    // the column's, so the volume and its moments follow after the loop.
+    Real column_fraction = 0, column_fraction_k = 0;
     for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
       const Vec3 xc{x, y, (k - Real(0.5)) * hz};  // as GridShape::xc, yc, zc
-      sum[load::volume] += fc * dv;
-      sum[load::sx] += fc * dv * xc.x;
-      sum[load::sy] += fc * dv * xc.y;
-      sum[load::sz] += fc * dv * xc.z;
+      column_fraction += fc;
+      column_fraction_k += fc * (k - Real(0.5));
       if (!lq[o]) continue;
       // Only faces closed by a wall or member carry load; most liquid cells have none, except
-      // the two walls of an axis of one cell, which every liquid cell has (summed in closed form
-      // below).
+      // the two walls of an axis of one cell, which every liquid cell has.
       const bool no_walls_across = (thin_x || (oxp[o] && oxp[o - at.i])) &&
                                    (thin_y || (oyp[o] && oyp[o - at.j])) &&
                                    (thin_z || (ozp[o] && ozp[o - 1]));
       if (!any_thin && no_walls_across) continue;
+      // Surface cell: gas (and an open face) above.
+      const bool top = vertical_axis && ozp[o] && !lq[o + 1];
+      // A 2-D tank's full liquid cells away from its walls and members carry only the one-cell
+      // axis's walls, rho f_a dv each with f_a affine in k: counted here, summed in closed form
+      // after the column.
+      if (no_walls_across && !top) {
+        const Real kc = k - Real(0.5);
+        plain_cells += 1;
+        plain_k += kc;
+        plain_k2 += kc * kc;
+        if (coriolis_along_thin) {
+          const Vec3 uc = cell_velocity(o);
+          plain_velocity = plain_velocity + uc;
+          plain_velocity_k = plain_velocity_k + kc * uc;
+        }
+        continue;
+      }
       const Real pc = pp[o];
       const Vec3 fb = f_bottom + (k - Real(0.5)) * f_step;
       const Real fcomp[3] = {fb.x, fb.y, fb.z};
-      // Surface cell: gas (and an open face) above.
-      const bool top = vertical_axis && ozp[o] && !lq[o + 1];
       const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
       // The two walls of an axis of one cell, together: the cell-centre pressure cancels between
       // them, and so does the surface cell's hydrostatic profile (equal and opposite at the same
       // height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on each, a force
       // rho f_a times the wet volume along the axis, through the centre of the wet part of the
-      // cell (a force along the axis has no moment from the offset along it).
+      // cell (a force along the axis has no moment from the offset along it). The liquid cannot
+      // move along that axis, so the walls also hold the Coriolis force's component along it,
+      // -2 (Omega x u)_a, which the pressure carries in a tank of more cells.
       auto add_thin_walls = [&](int a) {
         const Real wet_share = top ? theta + Real(0.5) : Real(1);
         Vec3 centre = xc;
         if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
-        const Real push = rho * fcomp[a] * dv * wet_share;
+        const Vec3 coriolis = Real(-2) * cross(frame.omega, cell_velocity(o));
+        const Real along = a == 0 ? coriolis.x : (a == 1 ? coriolis.y : coriolis.z);
+        const Real push = rho * (fcomp[a] + along) * dv * wet_share;
         add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
       };
-      // A 2-D tank's liquid cells away from its walls and members: only the one-cell axis's
-      // walls, without the loop over the six faces (the loads 1.5x faster at 400x200; the
-      // same additions in the same order).
+      // The surface cell of such a column: only the one-cell axis's walls, without the loop
+      // over the six faces.
       if (no_walls_across) {
         for (int a = 0; a < 3; ++a)
           if (thin[a]) add_thin_walls(a);
@@ -144,6 +180,37 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
         } else {
           add_face(pc + rho * fcomp[a] * sd * Real(0.5) * h[a], xc);
         }
+      }
+    }
+    sum[load::volume] += column_fraction * dv;
+    sum[load::sx] += column_fraction * dv * x;
+    sum[load::sy] += column_fraction * dv * y;
+    sum[load::sz] += column_fraction_k * dv * hz;
+    // Their thin-axis walls: the force P = rho dv sum_k (f_a(k) + c_a(k)) along e_a, with f_a(k)
+    // = f_bottom_a + (k - 1/2) f_step_a and the Coriolis part c(k) = -2 Omega x u_c(k) linear in
+    // the velocity, acts along the column at the P-weighted mean of the centres, so its moment
+    // is (sum_k P_k (x_k - ref)) x e_a (per cell in the loop, this was 0.08 of a 400x200 step,
+    // 3x the rest of the loads).
+    if (plain_cells > 0) {
+      const Vec3 coriolis = Real(-2) * cross(frame.omega, plain_velocity);
+      const Vec3 coriolis_k = Real(-2) * cross(frame.omega, plain_velocity_k);
+      for (int a = 0; a < 3; ++a) {
+        if (!thin[a]) continue;
+        const Real fa0 = a == 0 ? f_bottom.x : (a == 1 ? f_bottom.y : f_bottom.z);
+        const Real fas = a == 0 ? f_step.x : (a == 1 ? f_step.y : f_step.z);
+        const Real ca = a == 0 ? coriolis.x : (a == 1 ? coriolis.y : coriolis.z);
+        const Real cak = a == 0 ? coriolis_k.x : (a == 1 ? coriolis_k.y : coriolis_k.z);
+        const Real push = rho * dv * (plain_cells * fa0 + plain_k * fas + ca);
+        const Real push_z = rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + cak);  // sum_k P_k z_k
+        const Vec3 lever{(x - ref.x) * push, (y - ref.y) * push, push_z - ref.z * push};
+        const Vec3 axis{a == 0 ? Real(1) : Real(0), a == 1 ? Real(1) : Real(0), a == 2 ? Real(1) : Real(0)};
+        const Vec3 moment = cross(lever, axis);
+        sum[load::fx] += push * axis.x;
+        sum[load::fy] += push * axis.y;
+        sum[load::fz] += push * axis.z;
+        sum[load::mx] += moment.x;
+        sum[load::my] += moment.y;
+        sum[load::mz] += moment.z;
       }
     }
     for (int n = 0; n < load::count; ++n) acc[n] += sum[n];

@@ -5,7 +5,8 @@
 //   m (x_G(t) - x_G(0)) = int_0^t (t - s) (m g - R F(s)) ds,
 // which needs no derivative of the centroid. x_G comes from the motion and the liquid's centroid
 // in the tank frame alone, so a wrong or missing term of f = T^T(g - a_O) - alpha x r - 2 Omega x u
-// - Omega x (Omega x r) in the solver shows as a growing mismatch.
+// - Omega x (Omega x r) in the solver shows as a growing mismatch. In a tank of one cell across,
+// the walls of that axis carry the frame's whole force along it, and the balance checks them.
 #include "host/jobs/motion.hpp"
 #include "kernels/slosh/solver.hpp"
 
@@ -25,14 +26,14 @@ namespace {
 enum class FrameTerms { all, no_angular_acceleration, no_angular_velocity };
 
 struct BalanceErrors {
-  double horizontal = 0, vertical = 0;
+  double horizontal = 0, vertical = 0, along_x = 0;
 };
 
 // Largest |m (x_G - x_G(0)) - double integral| over the run, relative to the largest
 // |m (x_G - x_G(0))|: of the horizontal components together, and of the vertical one.
-BalanceErrors momentum_balance_error(int scale, FrameTerms terms) {
+BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_across = false) {
   const double lx = 3.0, ly = 2.5, lz = 2.0, rho = 1000, g = 9.81;
-  const GridShape grid{1, 8 * scale, 6 * scale, 6 * scale, lx, ly, lz};
+  const GridShape grid{1, one_cell_across ? 1 : 8 * scale, 6 * scale, 6 * scale, lx, ly, lz};
   // The tank well away from the rotation centre, so that the rotations' terms (alpha x r,
   // Omega x (Omega x r)) are a large part of its acceleration.
   const std::array<double, 3> center{0.3, 0.2, 0.8}, tank_origin{1.5, -1.0, 0.5};
@@ -84,7 +85,7 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms) {
   Eigen::Vector3d position0, acceleration_last;
   earth(0, solver.loads()[0], position0, acceleration_last);
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), integral = Eigen::Vector3d::Zero();
-  double largest_error[2] = {0, 0}, largest_displacement[2] = {0, 0};
+  double largest_error[3] = {0, 0, 0}, largest_displacement[3] = {0, 0, 0};
   for (int n = 1; n * dt_out <= end + 1e-12; ++n) {
     solver.advance((n - 1) * dt_out, dt_out, kinematics_at);
     Eigen::Vector3d position, acceleration;
@@ -101,8 +102,11 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms) {
     largest_error[0] = std::max(largest_error[0], error.head<2>().norm());
     largest_displacement[1] = std::max(largest_displacement[1], std::abs(displacement.z()));
     largest_error[1] = std::max(largest_error[1], std::abs(error.z()));
+    largest_displacement[2] = std::max(largest_displacement[2], std::abs(displacement.x()));
+    largest_error[2] = std::max(largest_error[2], std::abs(error.x()));
   }
-  return {largest_error[0] / largest_displacement[0], largest_error[1] / largest_displacement[1]};
+  return {largest_error[0] / largest_displacement[0], largest_error[1] / largest_displacement[1],
+          largest_error[2] / largest_displacement[2]};
 }
 
 } // namespace
@@ -135,4 +139,27 @@ TEST_CASE("the wall loads balance the liquid's momentum in a six-degree-of-freed
   // the coarse grid's.
   CHECK(no_alpha.horizontal > 5 * coarse.horizontal);
   CHECK(no_omega.horizontal > 5 * coarse.horizontal);
+}
+
+TEST_CASE("a tank of one cell across balances the liquid's momentum with its thin walls' loads",
+          "[slosh][validation][frame]") {
+  // The same motion for a y-z tank of one cell along x. The liquid cannot move along x in the
+  // tank, so the two x walls hold all of the frame's force along x, Coriolis included: it is
+  // the only force along x there, and the balance along x is close to exact.
+  const BalanceErrors coarse = momentum_balance_error(2, FrameTerms::all, true);
+  const BalanceErrors fine = momentum_balance_error(4, FrameTerms::all, true);
+  std::printf("momentum balance, one cell across, horizontal / vertical / along x: %.4f / %.4f / "
+              "%.4f (1x12x12), %.4f / %.4f / %.4f (1x24x24)\n",
+              coarse.horizontal, coarse.vertical, coarse.along_x, fine.horizontal, fine.vertical,
+              fine.along_x);
+  // Measured along x 0.0036 and 0.0031 (the tank's x axis turns by up to 0.03 rad, which mixes
+  // in the y balance), and 0.56 when the walls carried the frame's force without its Coriolis
+  // part, -2 (Omega x u)_x = 2 (Omega_z v - Omega_y w). In the plane, as the 3-D tank: 0.027
+  // and 0.015 horizontally, 0.31 and 0.13 vertically.
+  CHECK(coarse.along_x < 0.01);
+  CHECK(fine.along_x < 0.01);
+  CHECK(fine.horizontal < 0.045);
+  CHECK(fine.horizontal < 0.8 * coarse.horizontal);
+  CHECK(fine.vertical < 0.2);
+  CHECK(fine.vertical < 0.8 * coarse.vertical);
 }
