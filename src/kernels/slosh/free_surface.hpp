@@ -210,90 +210,118 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
 // of the gas faces are zero, so that stale gas velocities never reach the CFL limit or the
 // transport. valid: 1 wet, p + 1 extended in pass p, 0 not (yet), 255 closed. The projection
 // (project_component) marks the faces, zeroes the gas ones and records each column's run of wet
-// faces: this runs right after it.
-template <class Space, int Axis>
-void extend_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                      int passes) {
-  const CellOffsets at = CellOffsets::of(s.liquid);
-  Real* const vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-  unsigned char* const valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
-  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  const int nx = g.nx, ny = g.ny, nz = g.nz;
-  // Faces of this component run over index 0..n along their axis, 1..n across.
-  const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
-  const auto& band = s.wet_band;
-  constexpr int lowest_at = wet_run::lowest(Axis), highest_at = wet_run::highest(Axis);
-  constexpr int unbroken_at = wet_run::unbroken(Axis);
-  // The window below is read through a raw pointer, a column's runs `per_column` apart and the
-  // rows of i `per_row` apart: through the four-index View it cost as much as the filling.
-  const int* const band_data = band.data();
-  constexpr long per_column = wet_run::count;
-  const long per_row = long(band.extent(2)) * per_column;
-  const long per_tank = long(band.extent(1)) * per_row;
-  for (int pass = 1; pass <= passes; ++pass) {
-    for_each_column<Space>(
-        "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j) {
-          // A face reached in pass p lies within p steps of a wet face: within p of the wet k
-          // range of a column at most p away in i and in j. Outside that, nothing can change
-          // (the same result as looking at every face, without the gas far above).
-          int k0 = nz + 1, k1 = -1;
-          const int j_first = kmax(1 - dj, j - pass), j_last = kmin(ny, j + pass);
-          for (int ii = kmax(1 - di, i - pass); ii <= kmin(nx, i + pass); ++ii) {
-            const int* run = band_data + b * per_tank + ii * per_row + j_first * per_column;
-            for (int jj = j_first; jj <= j_last; ++jj, run += per_column) {
-              k0 = kmin(k0, run[lowest_at]);
-              k1 = kmax(k1, run[highest_at]);
-            }
-          }
-          if (k1 < k0) return;  // no wet face within reach
-          k0 = kmax(1 - dk, k0 - pass);
-          k1 = kmin(nz, k1 + pass);
-          // Neighbours along i and j inside the face array, fixed over the column (an offset
-          // of 0 is the face itself, never valid when it is looked at).
-          const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
-          const long j_up = j + 1 <= ny ? at.j : 0, j_dn = j - 1 >= 1 - dj ? -at.j : 0;
-          const long base = at(b, i, j, 0);
-          // valid in [1, pass]: set before this pass.
-          auto usable = [&](long m) { return static_cast<unsigned char>(valid[m] - 1) < pass; };
-          auto fill = [&](int k) {
-            const long o = base + k;
-            if (valid[o] != 0) return;
-            const long k_up = k + 1 <= nz ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
-            const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up};  // the order of the sum
-            Real sum = 0;
-            int n = 0;
-            for (int m = 0; m < 6; ++m) {
-              if (neighbour[m] != 0 && usable(o + neighbour[m])) {
-                sum += vel[o + neighbour[m]];
-                ++n;
-              }
-            }
-            if (n > 0) {
-              vel[o] = sum / n;
-              valid[o] = static_cast<unsigned char>(pass + 1);
-            }
-          };
-          // Where the column's own wet faces are one unbroken run, every face of it is valid:
-          // only the faces below and above it can change.
-          const int* const own = band_data + b * per_tank + i * per_row + j * per_column;
-          if (own[unbroken_at]) {
-            const int own_lowest = own[lowest_at], own_highest = own[highest_at];
-            for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
-            for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
-          } else {
-            for (int k = k0; k <= k1; ++k) fill(k);
-          }
-        });
+// faces: this runs right after it. One column of faces of one pass; the components are
+// independent, so a pass of all of them is one launch (extend_velocity).
+template <int Axis>
+struct ExtendColumn {
+  Real* vel;
+  unsigned char* valid;
+  const int* band_data;  // the wet runs, through a raw pointer: through the View it cost as
+                         // much as the filling
+  CellOffsets at;
+  int nx, ny, nz;
+  long per_row, per_tank;  // the runs of a column are wet_run::count apart
+
+  template <class Mem>
+  static ExtendColumn of(const GridShape& g, const SloshFields<Mem>& s) {
+    const auto& band = s.wet_band;
+    ExtendColumn e;
+    e.vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+    e.valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+    e.band_data = band.data();
+    e.at = CellOffsets::of(s.liquid);
+    e.nx = g.nx;
+    e.ny = g.ny;
+    e.nz = g.nz;
+    e.per_row = long(band.extent(2)) * wet_run::count;
+    e.per_tank = long(band.extent(1)) * e.per_row;
+    return e;
   }
-}
+
+  // Faces of this component run over index 0..n along their axis, 1..n across.
+  KOKKOS_INLINE_FUNCTION bool has_column(int i, int j) const {
+    return i >= (Axis == 0 ? 0 : 1) && i <= nx && j >= (Axis == 1 ? 0 : 1) && j <= ny;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int b, int i, int j, int pass) const {
+    constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+    constexpr int lowest_at = wet_run::lowest(Axis), highest_at = wet_run::highest(Axis);
+    constexpr int unbroken_at = wet_run::unbroken(Axis);
+    constexpr long per_column = wet_run::count;
+    // A face reached in pass p lies within p steps of a wet face: within p of the wet k range
+    // of a column at most p away in i and in j. Outside that, nothing can change (the same
+    // result as looking at every face, without the gas far above).
+    int k0 = nz + 1, k1 = -1;
+    const int j_first = kmax(1 - dj, j - pass), j_last = kmin(ny, j + pass);
+    for (int ii = kmax(1 - di, i - pass); ii <= kmin(nx, i + pass); ++ii) {
+      const int* run = band_data + b * per_tank + ii * per_row + j_first * per_column;
+      for (int jj = j_first; jj <= j_last; ++jj, run += per_column) {
+        k0 = kmin(k0, run[lowest_at]);
+        k1 = kmax(k1, run[highest_at]);
+      }
+    }
+    if (k1 < k0) return;  // no wet face within reach
+    k0 = kmax(1 - dk, k0 - pass);
+    k1 = kmin(nz, k1 + pass);
+    // Neighbours along i and j inside the face array, fixed over the column (an offset of 0 is
+    // the face itself, never valid when it is looked at).
+    const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
+    const long j_up = j + 1 <= ny ? at.j : 0, j_dn = j - 1 >= 1 - dj ? -at.j : 0;
+    const long base = at(b, i, j, 0);
+    Real* const v = vel;
+    unsigned char* const ok = valid;
+    const int top = nz;
+    // valid in [1, pass]: set before this pass.
+    auto usable = [&](long m) { return static_cast<unsigned char>(ok[m] - 1) < pass; };
+    auto fill = [&](int k) {
+      const long o = base + k;
+      if (ok[o] != 0) return;
+      const long k_up = k + 1 <= top ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
+      const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up};  // the order of the sum
+      Real sum = 0;
+      int n = 0;
+      for (int m = 0; m < 6; ++m) {
+        if (neighbour[m] != 0 && usable(o + neighbour[m])) {
+          sum += v[o + neighbour[m]];
+          ++n;
+        }
+      }
+      if (n > 0) {
+        v[o] = sum / n;
+        ok[o] = static_cast<unsigned char>(pass + 1);
+      }
+    };
+    // Where the column's own wet faces are one unbroken run, every face of it is valid: only
+    // the faces below and above it can change.
+    const int* const own = band_data + b * per_tank + i * per_row + j * per_column;
+    if (own[unbroken_at]) {
+      const int own_lowest = own[lowest_at], own_highest = own[highest_at];
+      for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
+      for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
+    } else {
+      for (int k = k0; k <= k1; ++k) fill(k);
+    }
+  }
+};
 
 template <class Space>
 void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
                      int passes) {
   // Along an axis of one cell all its faces are walls: the component stays zero.
-  if (g.nx > 1) extend_component<Space, 0>(g, s, passes);
-  if (g.ny > 1) extend_component<Space, 1>(g, s, passes);
-  if (g.nz > 1) extend_component<Space, 2>(g, s, passes);
+  const bool with_x = g.nx > 1, with_y = g.ny > 1, with_z = g.nz > 1;
+  const auto ex = ExtendColumn<0>::of(g, s);
+  const auto ey = ExtendColumn<1>::of(g, s);
+  const auto ez = ExtendColumn<2>::of(g, s);
+  // Columns of every component's faces: from 0 along x (or y) where that component exists.
+  const CellRange columns{g.nb, with_x ? 0 : 1, g.nx + 1, with_y ? 0 : 1, g.ny + 1, 1, g.nz + 1};
+  for (int pass = 1; pass <= passes; ++pass) {
+    for_each_column<Space>(
+        "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
+          if (with_x && ex.has_column(i, j)) ex(b, i, j, pass);
+          if (with_y && ey.has_column(i, j)) ey(b, i, j, pass);
+          if (with_z && ez.has_column(i, j)) ez(b, i, j, pass);
+        });
+  }
 }
 
 }  // namespace shipslosh::slosh

@@ -172,20 +172,20 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   };
   const BatchArray<Mem> counts = s.work_counts;
   batch_column_sum<Space>("slosh::pressure::assemble", g, 4, column, counts);
-  Kokkos::parallel_for(
-      "slosh::pressure::counts", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
-        scalars(b, poisson::nliquid) = counts(b, 0);
-        scalars(b, poisson::ndirichlet) = counts(b, 1);
-        scalars(b, poisson::rhs_sum) = counts(b, 2);
-        scalars(b, poisson::surface_weight) = counts(b, 3);
-      });
   // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
   // exactly compatible (zero mean) so that CG converges to the mean-free solution.
-  // (Every other tank leaves at its column's first read.)
+  // (Every other tank leaves at its column's first read.) The first column of each tank also
+  // copies the counts into the solve's scalars: a launch of its own cost more than its work.
   for_each_column<Space>(
       "slosh::pressure::neumann_compatibility", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
-        if (scalars(b, poisson::ndirichlet) != 0) return;
-        const Real mean = scalars(b, poisson::rhs_sum) / scalars(b, poisson::nliquid);
+        if (i == 1 && j == 1) {
+          scalars(b, poisson::nliquid) = counts(b, 0);
+          scalars(b, poisson::ndirichlet) = counts(b, 1);
+          scalars(b, poisson::rhs_sum) = counts(b, 2);
+          scalars(b, poisson::surface_weight) = counts(b, 3);
+        }
+        if (counts(b, 1) != 0) return;
+        const Real mean = counts(b, 2) / counts(b, 0);
         for (int k = 1; k <= nz; ++k)
           if (liquid(b, i, j, k)) rhs(b, i, j, k) -= mean;
       });
