@@ -188,3 +188,76 @@ TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-sur
               hydrostatic_only);
   CHECK(std::abs(measured / expected - 1) < 0.02);
 }
+
+TEST_CASE("a tank of one cell across carries a static load along that axis on its two walls",
+          "[slosh][static]") {
+  // A y-z tank of one cell along x under an apparent gravity with an x part (a surge
+  // acceleration): the liquid cannot move along x, its surface stays level in the plane, and the
+  // two x walls hold rho g_x dV of every cell. The force is m g_app and the moment about any
+  // point p is m (x_G - p) x g_app, with x_G = (0, 0, h/2) for the level fill h: exact for the
+  // discrete state too, since the surface cell's wet share theta + 1/2 is its fraction and its
+  // load acts at the wet part's centre. (The centroid the solver reports, sum f x_c dV / V,
+  // puts the surface cell's liquid at the cell's centre: 2.6e-4 m too high here.) The fill cuts
+  // the surface cells, and the moment point is off every axis.
+  const double rho = 1000;
+  const GridShape g{1, 1, 40, 24, 0.2, 1.0, 0.6};
+  SloshSolver<ExecSpace> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
+  std::vector<TankKinematics> kin(1);
+  kin[0].apparent_gravity = {1.7, 0, -9.81};
+  kin[0].moment_point = {0.3, -0.2, 0.45};
+  const double fill = 0.43 * g.lz;
+  solver.fill({fill}, kin);
+  for (int n = 0; n < 20; ++n) solver.step(2e-3);
+  const auto l = solver.loads()[0];
+  const double m = rho * l.volume;
+  CHECK(std::abs(l.volume - fill * g.lx * g.ly) < 1e-12 * l.volume);
+  const double* ga = kin[0].apparent_gravity.data();
+  const double* p = kin[0].moment_point.data();
+  const double lever[3] = {-p[0], -p[1], 0.5 * fill - p[2]};
+  const double moment[3] = {lever[1] * ga[2] - lever[2] * ga[1], lever[2] * ga[0] - lever[0] * ga[2],
+                            lever[0] * ga[1] - lever[1] * ga[0]};
+  const double weight = m * 9.81, arm = weight * 0.5;
+  for (int c = 0; c < 3; ++c) {
+    INFO("component " << c << ": force " << l.force[c] << " vs " << m * ga[c] << ", moment "
+                      << l.moment[c] << " vs " << m * moment[c]);
+    CHECK(std::abs(l.force[c] - m * ga[c]) < 1e-10 * weight);
+    CHECK(std::abs(l.moment[c] - m * moment[c]) < 1e-10 * arm);
+  }
+  CHECK(solver.last_step().max_speed < 1e-9);
+}
+
+TEST_CASE("a tank of one cell across carries a force varying with height along that axis",
+          "[slosh][static]") {
+  // An angular acceleration about y alone gives the body force f_x = g_x - alpha_y r_z, which
+  // varies with height, and leaves the force in the plane vertical: the liquid stays at rest,
+  // and the two x walls carry rho f_x dV of every cell. For the fill h at a cell face, per unit
+  // of wetted area (r_z = o_z + z, moment point p):
+  //   F_x = rho (g_x - alpha_y (o_z + h/2)) h,
+  //   M_y = rho int_0^h (z - p_z) f_x dz - rho g_z (0 - p_x) h.
+  // Summed cell by cell at the centres (the midpoint rule) F_x is exact, as f_x is linear in z,
+  // and M_y falls short by rho alpha_y n h_z^3 / 12 per unit area: the tolerance below.
+  const double rho = 1000, gx = 1.1, gz = -9.81, alpha = 0.8, oz = -2.0;
+  const int nz = 24, cells = 10;
+  const GridShape g{1, 1, 40, nz, 0.2, 1.0, 0.6};
+  SloshSolver<ExecSpace> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
+  std::vector<TankKinematics> kin(1);
+  kin[0].apparent_gravity = {gx, 0, gz};
+  kin[0].angular_acceleration = {0, alpha, 0};
+  kin[0].origin_from_reference = {0, 0, oz};
+  kin[0].moment_point = {0.3, -0.2, 0.45};
+  const double hz = g.lz / nz, h = cells * hz, area = g.lx * g.ly;
+  solver.fill({h}, kin);
+  for (int n = 0; n < 20; ++n) solver.step(2e-3);
+  const auto l = solver.loads()[0];
+  const double px = kin[0].moment_point[0], pz = kin[0].moment_point[2];
+  const double fx = rho * area * (gx - alpha * (oz + 0.5 * h)) * h;
+  // int_0^h (z - pz) (gx - alpha (oz + z)) dz
+  const double lever_integral = (gx - alpha * oz) * (0.5 * h * h - pz * h) - alpha * (h * h * h / 3 - 0.5 * pz * h * h);
+  const double my = rho * area * lever_integral + rho * area * h * gz * px;
+  const double midpoint_shortfall = rho * area * alpha * cells * hz * hz * hz / 12;
+  INFO("F_x " << l.force[0] << " vs " << fx << "; M_y " << l.moment[1] << " vs " << my
+              << " (midpoint rule's shortfall " << midpoint_shortfall << ")");
+  CHECK(std::abs(l.force[0] - fx) < 1e-10 * std::abs(fx));
+  CHECK(std::abs(l.moment[1] - my) < 1.5 * midpoint_shortfall);
+  CHECK(solver.last_step().max_speed < 1e-9);
+}
