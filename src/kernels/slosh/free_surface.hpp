@@ -268,6 +268,7 @@ struct ExtendColumn {
     const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
     const long j_up = j + 1 <= ny ? at.j : 0, j_dn = j - 1 >= 1 - dj ? -at.j : 0;
     const long base = at(b, i, j, 0);
+    // The members in locals: for the compiler the stores below could change them.
     Real* const v = vel;
     unsigned char* const ok = valid;
     const int top = nz;
