@@ -39,5 +39,10 @@ KOKKOS_INLINE_FUNCTION Real dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y +
 KOKKOS_INLINE_FUNCTION Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+// Component `axis` (0, 1, 2) of v, and the vector s e_axis.
+KOKKOS_INLINE_FUNCTION Real component(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+KOKKOS_INLINE_FUNCTION Vec3 along_axis(int axis, Real s) {
+  return {axis == 0 ? s : Real(0), axis == 1 ? s : Real(0), axis == 2 ? s : Real(0)};
+}
 
 }  // namespace shipslosh

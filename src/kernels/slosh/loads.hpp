@@ -67,15 +67,17 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
                   thin_y ? Real(0) : Real(0.5) * (vp[o] + vp[o - at.j]),
                   thin_z ? Real(0) : Real(0.5) * (wp[o] + wp[o - 1])};
     };
-    // A force acting at a point: into the sums with its moment about the reference point.
-    auto add_load = [&](const Vec3& force, const Vec3& point) {
-      const Vec3 moment = cross(point - ref, force);
+    auto add_force_and_moment = [&](const Vec3& force, const Vec3& moment) {
       sum[load::fx] += force.x;
       sum[load::fy] += force.y;
       sum[load::fz] += force.z;
       sum[load::mx] += moment.x;
       sum[load::my] += moment.y;
       sum[load::mz] += moment.z;
+    };
+    // A force acting at a point: into the sums with its moment about the reference point.
+    auto add_load = [&](const Vec3& force, const Vec3& point) {
+      add_force_and_moment(force, cross(point - ref, force));
     };
     // Above the column's highest cell with liquid in it every cell adds f = 0 to the volume
     // sums, +0 or -0 to sums that start at +0, which changes none of them: found from the top
@@ -141,9 +143,8 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
         Vec3 centre = xc;
         if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
         const Vec3 coriolis = Real(-2) * cross(frame.omega, cell_velocity(o));
-        const Real along = a == 0 ? coriolis.x : (a == 1 ? coriolis.y : coriolis.z);
-        const Real push = rho * (fcomp[a] + along) * dv * wet_share;
-        add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, centre);
+        const Real push = rho * (fcomp[a] + component(coriolis, a)) * dv * wet_share;
+        add_load(along_axis(a, push), centre);
       };
       // The surface cell of such a column: only the one-cell axis's walls, without the loop
       // over the six faces.
@@ -165,7 +166,7 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
           if (a == 1) point.y += sd * Real(0.5) * h[1];
           if (a == 2) point.z += sd * Real(0.5) * h[2];
           const Real push = sd * pw * area[a];
-          add_load(Vec3{a == 0 ? push : Real(0), a == 1 ? push : Real(0), a == 2 ? push : Real(0)}, point);
+          add_load(along_axis(a, push), point);
         };
         if (top && a != 2) {
           // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
@@ -196,21 +197,12 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       const Vec3 coriolis_k = Real(-2) * cross(frame.omega, plain_velocity_k);
       for (int a = 0; a < 3; ++a) {
         if (!thin[a]) continue;
-        const Real fa0 = a == 0 ? f_bottom.x : (a == 1 ? f_bottom.y : f_bottom.z);
-        const Real fas = a == 0 ? f_step.x : (a == 1 ? f_step.y : f_step.z);
-        const Real ca = a == 0 ? coriolis.x : (a == 1 ? coriolis.y : coriolis.z);
-        const Real cak = a == 0 ? coriolis_k.x : (a == 1 ? coriolis_k.y : coriolis_k.z);
-        const Real push = rho * dv * (plain_cells * fa0 + plain_k * fas + ca);
-        const Real push_z = rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + cak);  // sum_k P_k z_k
+        const Real fa0 = component(f_bottom, a), fas = component(f_step, a);
+        const Real push = rho * dv * (plain_cells * fa0 + plain_k * fas + component(coriolis, a));
+        // sum_k P_k z_k
+        const Real push_z = rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + component(coriolis_k, a));
         const Vec3 lever{(x - ref.x) * push, (y - ref.y) * push, push_z - ref.z * push};
-        const Vec3 axis{a == 0 ? Real(1) : Real(0), a == 1 ? Real(1) : Real(0), a == 2 ? Real(1) : Real(0)};
-        const Vec3 moment = cross(lever, axis);
-        sum[load::fx] += push * axis.x;
-        sum[load::fy] += push * axis.y;
-        sum[load::fz] += push * axis.z;
-        sum[load::mx] += moment.x;
-        sum[load::my] += moment.y;
-        sum[load::mz] += moment.z;
+        add_force_and_moment(along_axis(a, push), cross(lever, along_axis(a, 1)));
       }
     }
     for (int n = 0; n < load::count; ++n) acc[n] += sum[n];
