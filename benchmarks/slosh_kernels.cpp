@@ -3,6 +3,11 @@
 // minute to the next on a shared machine; a kernel timed many times in a row, the fastest and
 // the median, does not).
 //   bench_slosh_kernels [nx ny nz [repeats]]     (default 64 64 64, 40)
+// With each kernel it prints the cores' clock, timed just after it on a chain of dependent
+// integer adds (one per cycle) on every thread at once: on a shared machine the cycles a core
+// gets change from one minute to the next. Run under `valgrind --tool=callgrind --instr-atstart=no` it times
+// nothing and instead counts the instructions of one call of each kernel, a callgrind dump per
+// kernel named after it: benchmarks/kernel_ipc.py turns the two runs into instructions per cycle.
 // Every kernel here is idempotent on the state it is given (it writes only what it does not
 // read), so repeating it measures it without changing what it works on. They run in an order
 // that keeps the state the solver's: the projection first (from the step's own predicted
@@ -24,7 +29,15 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define SHIPSLOSH_CALLGRIND 1
+#else
+#define SHIPSLOSH_CALLGRIND 0
+#endif
 
 namespace {
 
@@ -48,6 +61,47 @@ Timing time_repeated(int repeats, const std::function<void()>& kernel) {
   std::sort(seconds.begin(), seconds.end());
   return {seconds.front(), seconds[seconds.size() / 2]};
 }
+
+// The cores' clock in GHz: each thread runs chains of dependent adds, which retire one per
+// cycle on any out-of-order core (the empty asm keeps the compiler from folding a chain), all
+// threads at once as the kernels run. Each thread's fastest of its windows, like the fastest
+// repeat of a kernel (a shared machine's cores lose cycles now and then); the slowest thread's.
+double core_clock_ghz(int threads) {
+  constexpr long adds = 5'000'000;
+  constexpr int windows = 20;
+  std::vector<double> fastest(threads, 1e30);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&fastest, t] {
+      for (int w = 0; w < windows; ++w) {
+        unsigned long chain = 0;
+        const auto start = std::chrono::steady_clock::now();
+        for (long n = 0; n < adds; ++n) {
+          chain += 1;
+          asm volatile("" : "+r"(chain));
+        }
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        fastest[t] = std::min(fastest[t], seconds);
+      }
+    });
+  }
+  for (auto& thread : pool) thread.join();
+  return 1e-9 * adds / *std::max_element(fastest.begin(), fastest.end());
+}
+
+#if SHIPSLOSH_CALLGRIND
+// One call of the kernel, after a first one, counted by callgrind and dumped under its name.
+void count_instructions(const std::string& name, const std::function<void()>& kernel) {
+  kernel();
+  Kokkos::fence();
+  CALLGRIND_START_INSTRUMENTATION;
+  CALLGRIND_ZERO_STATS;
+  kernel();
+  Kokkos::fence();
+  CALLGRIND_DUMP_STATS_AT(name.c_str());
+  CALLGRIND_STOP_INSTRUMENTATION;
+}
+#endif
 
 }  // namespace
 
@@ -116,13 +170,28 @@ int main(int argc, char** argv) {
       {"assemble + multigrid-PCG solve", solve},
       {"multigrid V-cycle (launched)", [&] { multigrid.apply(s.res, s.zvec); }},
   };
+  const auto skipped = [&](const Row& row) {
+    return (row.name == "vof sweep x" && nx == 1) || (row.name == "vof sweep y" && ny == 1);
+  };
+#if SHIPSLOSH_CALLGRIND
+  if (RUNNING_ON_VALGRIND) {
+    std::printf("%d x %d x %d cells, %d threads; one call of each kernel counted by callgrind\n", nx,
+                ny, nz, ExecSpace().concurrency());
+    for (const Row& row : rows) {
+      if (!skipped(row)) count_instructions(row.name, row.kernel);
+    }
+    return 0;
+  }
+#endif
+  const int threads = ExecSpace().concurrency();
   std::printf("%d x %d x %d cells, %d threads, %d repeats; microseconds per call\n", nx, ny, nz,
-              ExecSpace().concurrency(), repeats);
-  std::printf("  %-34s %10s %10s\n", "kernel", "fastest", "median");
+              threads, repeats);
+  std::printf("  %-34s %10s %10s %10s\n", "kernel", "fastest", "median", "clock GHz");
   for (const Row& row : rows) {
-    if ((row.name == "vof sweep x" && nx == 1) || (row.name == "vof sweep y" && ny == 1)) continue;
+    if (skipped(row)) continue;
     const Timing t = time_repeated(repeats, row.kernel);
-    std::printf("  %-34s %10.1f %10.1f\n", row.name.c_str(), 1e6 * t.fastest, 1e6 * t.median);
+    std::printf("  %-34s %10.1f %10.1f %10.3f\n", row.name.c_str(), 1e6 * t.fastest, 1e6 * t.median,
+                core_clock_ghz(threads));
   }
   std::printf("  (the solve: %d PCG iterations from the last pressure)\n", solve_iterations);
   return 0;
