@@ -30,6 +30,9 @@ namespace {
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_run_failed = 3;
+// A fitted roll that moves by more than this from the window before the last is flagged: the
+// amplitudes an RAO table reports to a few per cent are then not yet (or never) steady.
+constexpr double unsettled_change = 0.05;
 
 struct CommonOptions {
   std::string case_file;
@@ -106,14 +109,24 @@ int run_coupled(const CommonOptions& o, bool resume) {
   for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
   const double length = hi - lo, g = c.ship.hydro.gravity;
   if (c.waves.type == "regular") {
-    std::printf("%10s %12s %10s %16s %16s %16s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)", "heave/A",
-                "roll FD frozen");
+    // "roll change": how far the fitted roll moved from the steady periods before the last ones.
+    std::printf("%10s %12s %10s %16s %16s %16s %12s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)", "heave/A",
+                "roll FD frozen", "roll change");
+    int unsettled = 0;
     for (const auto& r : s.runs) {
       const double slope = r.omega * r.omega / g;
-      std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f\n", r.omega, r.omega * std::sqrt(length / g),
+      const double change = r.response_change[3];
+      char change_text[32] = "-";
+      if (std::isfinite(change)) std::snprintf(change_text, sizeof change_text, "%.1f %%", 100 * change);
+      unsettled += change > unsettled_change;
+      std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f %12s\n", r.omega, r.omega * std::sqrt(length / g),
                   shipslosh::config::mode_name(r.mode), std::abs(r.response[3]) / slope, std::abs(r.response[2]),
-                  std::abs(r.reference[3]) / slope);
+                  std::abs(r.reference[3]) / slope, change_text);
     }
+    if (unsettled > 0)
+      std::printf("%d run(s) with the roll still moving by more than %.0f %% between the last two windows of "
+                  "steady_periods: not settled (a longer end_time, or the flow has no steady state)\n",
+                  unsettled, 100 * unsettled_change);
     // The roll reduction at the frozen ship's roll peak, when both modes ran.
     double peak = -1, at = 0;
     for (const auto& r : s.runs)

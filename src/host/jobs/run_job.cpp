@@ -142,6 +142,7 @@ struct HarmonicFit {
     normal += basis * basis.transpose();
     rhs += basis * x.transpose();
   }
+  long samples() const { return std::lround(normal(0, 0)); }
   Vector6c amplitude() const {
     const Eigen::Matrix<double, 4, 6> c = normal.ldlt().solve(rhs);
     Vector6c z;
@@ -163,6 +164,9 @@ struct ShipRun {
   Vector6 tank_dynamic = Vector6::Zero();    // the tanks' dynamic loads (about O, earth axes)
   Vector6 excitation_now = Vector6::Zero();
   HarmonicFit fit_motion, fit_tank, fit_excitation;
+  // The motion fitted over the steady_periods before the last ones: how far the response still
+  // moves between the two windows says whether the amplitudes have settled.
+  HarmonicFit fit_motion_before;
   // statistics of the motions of G
   Vector6 sum = Vector6::Zero(), sum2 = Vector6::Zero(), peak = Vector6::Zero();
   long count = 0;
@@ -678,6 +682,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       put(v, r.sum), put(v, r.sum2), put(v, r.peak);
       v.push_back(double(r.count));
       r.fit_motion.save(v), r.fit_tank.save(v), r.fit_excitation.save(v);
+      r.fit_motion_before.save(v);
       data["run" + std::to_string(k)] = v;
       std::vector<double> h;
       for (const auto& x : st.history) put(h, x);
@@ -716,6 +721,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       r.sum = take<6>(v, at), r.sum2 = take<6>(v, at), r.peak = take<6>(v, at);
       r.count = std::lround(v.at(at++));
       r.fit_motion.load(v, at), r.fit_tank.load(v, at), r.fit_excitation.load(v, at);
+      // Checkpoints written before the settling measure lack its fit: it then starts empty.
+      if (at < v.size()) r.fit_motion_before.load(v, at);
       const auto& h = checkpoint_record("history" + std::to_string(k));
       for (std::size_t n = 0; n < h.size();) st.history.push_back(take<6>(h, n));
       // Runs with the convolution memory have no state-space states (nor did checkpoints before it).
@@ -883,10 +890,13 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
           throw slosh::SolverDiverged(msg.str());
         }
       const Vector6 xg = at_point(x, cog);
-      if (t1 >= c.end_time - c.steady_periods * period - 1e-9 && period > 0) {
+      const double fit_window = c.steady_periods * period;
+      if (t1 >= c.end_time - fit_window - 1e-9 && period > 0) {
         r.fit_motion.add(t1, r.omega, x);
         r.fit_tank.add(t1, r.omega, r.tank_dynamic);
         r.fit_excitation.add(t1, r.omega, r.excitation_now);
+      } else if (t1 >= c.end_time - 2 * fit_window - 1e-9 && period > 0) {
+        r.fit_motion_before.add(t1, r.omega, x);
       }
       if (t1 >= c.waves.ramp_time) {
         r.sum += xg;
@@ -918,6 +928,12 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     if (period > 0) {
       const double a = c.waves.amplitude;
       res.response = at_point(Vector6c(r.fit_motion.amplitude() / a), cog);
+      // Too short a run for a whole window before the last: no measure (NaN).
+      if (r.fit_motion_before.samples() >= 8 && r.fit_motion_before.samples() * 2 >= r.fit_motion.samples()) {
+        const Vector6c before = at_point(Vector6c(r.fit_motion_before.amplitude() / a), cog);
+        for (int i = 0; i < 6; ++i)
+          res.response_change[i] = std::abs(res.response[i] - before[i]) / std::abs(res.response[i]);
+      }
       res.tank_load = moment_about(Vector6c(r.fit_tank.amplitude() / a), cog);
       res.excitation = moment_about(Vector6c(r.fit_excitation.amplitude() / a), cog);
       const Eigen::Matrix<cplx, 6, 6> H =
@@ -938,7 +954,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     const auto io_start = Clock::now();
     const hsize_t nr = hsize_t(runs.size());
     std::vector<double> omega, mode, amp(6 * nr), phase(6 * nr), ref_amp(6 * nr), ref_phase(6 * nr), tank_amp(6 * nr),
-        tank_phase(6 * nr), exc_amp(6 * nr), exc_phase(6 * nr), stdev(6 * nr), mean(6 * nr), peak(6 * nr);
+        tank_phase(6 * nr), exc_amp(6 * nr), exc_phase(6 * nr), stdev(6 * nr), mean(6 * nr), peak(6 * nr),
+        change(6 * nr);
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& res = summary.runs[k];
       omega.push_back(res.omega);
@@ -955,6 +972,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
         stdev[k * 6 + i] = res.std_dev[i];
         mean[k * 6 + i] = res.mean[i];
         peak[k * 6 + i] = res.max_abs[i];
+        change[k * 6 + i] = res.response_change[i];
       }
     }
     const hid_t id = file.id();
@@ -964,6 +982,9 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       const std::string per = "per unit wave amplitude, complex amplitude of e^{-i omega t} over the last steady periods";
       io::write_dataset(id, "/sweep/results/rao_amplitude", {nr, 6}, amp.data(), "m/m, rad/m", "Motion of G " + per);
       io::write_dataset(id, "/sweep/results/rao_phase", {nr, 6}, phase.data(), "rad", "Phase of the motion of G");
+      io::write_dataset(id, "/sweep/results/rao_change", {nr, 6}, change.data(), "1",
+                        "|z - z_before| / |z|: change of the complex motion amplitude from the steady periods "
+                        "before the last ones (NaN: the run is too short for them)");
       io::write_dataset(id, "/sweep/results/reference_amplitude", {nr, 6}, ref_amp.data(), "m/m, rad/m",
                         "Frequency-domain RAO of the frozen ship (same roll damping)");
       io::write_dataset(id, "/sweep/results/reference_phase", {nr, 6}, ref_phase.data(), "rad", "Its phase");

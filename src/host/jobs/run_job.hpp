@@ -9,6 +9,8 @@
 #include "host/jobs/tank_job.hpp"
 #include "host/ship/hydro_database.hpp"
 
+#include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,10 @@ struct RunResult {
   config::TankMode mode = config::TankMode::coupled;
   double omega = 0;                 // [rad/s], 0 unless regular waves
   ship::Vector6c response;          // motions of G [m/m, rad/m]
+  // |response - the same fit over the steady periods before| / |response|: small once settled
+  static constexpr double not_measured = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 6> response_change{not_measured, not_measured, not_measured,
+                                        not_measured, not_measured, not_measured};
   ship::Vector6c reference;         // frequency-domain RAO of the frozen (loaded, rigid-liquid) ship
   ship::Vector6c tank_load;         // sum of the tanks' dynamic force and moment about G [N/m, N m/m]
   ship::Vector6c excitation;        // wave excitation about G, as applied [N/m, N m/m]

@@ -25,7 +25,8 @@ bool is_number(const std::string& text, double& value) {
 // The per-run tables of a run's result file that the sweep table gathers, in this order.
 const char* const kRunTables[] = {
     "/sweep/parameters/omega",          "/sweep/parameters/coupled",        "/sweep/results/rao_amplitude",
-    "/sweep/results/rao_phase",         "/sweep/results/reference_amplitude", "/sweep/results/reference_phase",
+    "/sweep/results/rao_phase",         "/sweep/results/rao_change",        "/sweep/results/reference_amplitude",
+    "/sweep/results/reference_phase",
     "/sweep/results/tank_load_amplitude", "/sweep/results/tank_load_phase",   "/sweep/results/excitation_amplitude",
     "/sweep/results/excitation_phase",  "/sweep/results/motion_mean",       "/sweep/results/motion_std",
     "/sweep/results/motion_max"};

@@ -268,6 +268,48 @@ output: {interval: 0.02}
   CHECK(std::abs(measured / expected - 1) < 0.01);
 }
 
+TEST_CASE("the RAO's change between the last two fit windows decays as the ship's free transient",
+          "[run][validation]") {
+  // Roll alone under regular beam waves: what the fit over the last steady_periods still picks
+  // up of the start is the free roll transient, e^{-zeta w_n t} with the damping of the decay
+  // test above (2.5 % and the radiation's share). Runs 300 s longer shift both windows by 300 s,
+  // so the change between them must fall by e^{-300 zeta w_n} (about 110 times here), at every
+  // frequency, once the last window's own amplitude has settled (600 s: to 4e-4). Within 2 % in
+  // nepers: the decay test finds this ship's damping 0.8 % from the expected one, and here it is
+  // read through two fits (measured +0.1 to +1.4 %).
+  const double zeta = 0.025;
+  const auto run = [&](int end_time) {
+    return run_case("settle_" + std::to_string(end_time),
+                    R"(ship: {hydro_case: hull.yaml, roll_damping: 0.025, dofs: [roll]}
+waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.5, max: 0.7, count: 3}, heading: 90, ramp_time: 20}
+modes: frozen
+solver: {end_time: )" + std::to_string(end_time) + R"(, dt: 0.05}
+output: {interval: 1.0, steady_periods: 5}
+)");
+  };
+  const auto earlier = run(600), later = run(900);
+  REQUIRE(earlier.runs.size() == 3);
+  REQUIRE(later.runs.size() == 3);
+  const auto db = database();
+  const double wn = later.roll_natural_frequency;
+  const double zeta_total = zeta * (1 + db.damping_at(wn)(3, 3) / later.roll_damping_coefficient);
+  const double expected = 300 * zeta_total * wn;  // nepers
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double a = earlier.runs[k].response_change[3], b = later.runs[k].response_change[3];
+    REQUIRE(std::isfinite(a));
+    REQUIRE(std::isfinite(b));
+    const double measured = std::log(a / b);
+    std::printf("RAO change, omega %.2f: %.3e at 600 s, %.3e at 900 s: %.4f nepers, the transient %.4f (%+.2f %%)\n",
+                later.runs[k].omega, a, b, measured, expected, 100 * (measured / expected - 1));
+    CHECK(std::abs(measured / expected - 1) < 0.02);
+    CHECK(b < 1e-5);
+  }
+  // A run shorter than twice the window (5 periods at 0.5 rad/s, 62.8 s) has no earlier window
+  // of at least half its length: no measure.
+  const auto short_run = run(80);
+  for (const auto& r : short_run.runs) CHECK(std::isnan(r.response_change[3]));
+}
+
 TEST_CASE("station keeping: the spring's static offset, its period and its damping", "[run][validation]") {
   // A zero-speed ship has no restoring in surge, sway and yaw; ship.station_keeping_period adds a
   // spring and damper to each, sized with M + A(w) at the spring's frequency. Its static offset
@@ -522,7 +564,8 @@ output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady
   io::H5File b = io::open_file_read(dir + "/broken/results.h5");
   for (const char* path : {"/time", "/runs/coupled_1/ship/motion", "/runs/coupled_1/tanks/slack/force",
                            "/runs/frozen_0/ship/force/radiation", "/runs/coupled_0/tanks/slack/snapshots/2/fraction",
-                           "/sweep/results/rao_amplitude", "/sweep/results/tank_load_phase"}) {
+                           "/sweep/results/rao_amplitude", "/sweep/results/rao_change",
+                           "/sweep/results/tank_load_phase"}) {
     std::vector<hsize_t> sa, sb;
     const auto va = io::read_dataset(a.get(), path, sa), vb = io::read_dataset(b.get(), path, sb);
     INFO(path);
