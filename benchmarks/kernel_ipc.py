@@ -5,9 +5,10 @@ instructions or by memory?
 Runs bench_slosh_kernels twice on the same grid: once timed (fastest of the repeats, with the
 cores' clock measured in the same run), once under callgrind (valgrind), which counts the
 instructions of one call of each kernel on one thread. Instructions per cycle per core is then
-count / (threads x time x clock), with the clock measured just after each kernel's timing. The count is the kernel's own work, without what a waiting
-thread spins; a kernel near the core's sustained issue rate (4-6 on current x86 cores for scalar
-code with branches) is bound by its instructions, one well below it by memory or by waiting.
+count / (threads x time x clock), with the clock measured just after each kernel's timing. The
+count is the kernel's own work, without what a waiting thread spins. A kernel that retires 4 or
+more per cycle on a current x86 core is bound by its instructions; one that retires 1-2 waits
+on memory, or on its launches and barriers.
 
     benchmarks/kernel_ipc.py [NX NY NZ] [--repeats R] [--bench PATH]
 
@@ -63,7 +64,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("grid", nargs="*", default=["64", "64", "64"], help="NX NY NZ")
     parser.add_argument("--repeats", type=int, default=40)
-    parser.add_argument("--bench", default=str(ROOT / "build/openmp/benchmarks/bench_slosh_kernels"))
+    default_bench = ROOT / "build/openmp/benchmarks/bench_slosh_kernels"
+    parser.add_argument("--bench", default=str(default_bench))
     args = parser.parse_args()
     if len(args.grid) != 3:
         parser.error("the grid is three numbers, NX NY NZ")

@@ -3,11 +3,12 @@
 // minute to the next on a shared machine; a kernel timed many times in a row, the fastest and
 // the median, does not).
 //   bench_slosh_kernels [nx ny nz [repeats]]     (default 64 64 64, 40)
-// With each kernel it prints the cores' clock, timed just after it on a chain of dependent
+// With each kernel it prints the cores' clock, timed just after it on chains of dependent
 // integer adds (one per cycle) on every thread at once: on a shared machine the cycles a core
-// gets change from one minute to the next. Run under `valgrind --tool=callgrind --instr-atstart=no` it times
-// nothing and instead counts the instructions of one call of each kernel, a callgrind dump per
-// kernel named after it: benchmarks/kernel_ipc.py turns the two runs into instructions per cycle.
+// gets change from one minute to the next. Run under
+// `valgrind --tool=callgrind --instr-atstart=no` it times nothing and counts the instructions of
+// one call of each kernel instead, a callgrind dump per kernel named after it:
+// benchmarks/kernel_ipc.py turns the two runs into instructions per cycle.
 // Every kernel here is idempotent on the state it is given (it writes only what it does not
 // read), so repeating it measures it without changing what it works on. They run in an order
 // that keeps the state the solver's: the projection first (from the step's own predicted
@@ -80,8 +81,8 @@ double core_clock_ghz(int threads) {
           chain += 1;
           asm volatile("" : "+r"(chain));
         }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        fastest[t] = std::min(fastest[t], seconds);
+        const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+        fastest[t] = std::min(fastest[t], seconds.count());
       }
     });
   }
@@ -175,8 +176,8 @@ int main(int argc, char** argv) {
   };
 #if SHIPSLOSH_CALLGRIND
   if (RUNNING_ON_VALGRIND) {
-    std::printf("%d x %d x %d cells, %d threads; one call of each kernel counted by callgrind\n", nx,
-                ny, nz, ExecSpace().concurrency());
+    std::printf("%d x %d x %d cells, %d threads; one call of each kernel counted by callgrind\n",
+                nx, ny, nz, ExecSpace().concurrency());
     for (const Row& row : rows) {
       if (!skipped(row)) count_instructions(row.name, row.kernel);
     }

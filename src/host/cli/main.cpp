@@ -117,15 +117,17 @@ int run_coupled(const CommonOptions& o, bool resume) {
       const double slope = r.omega * r.omega / g;
       const double change = r.response_change[3];
       char change_text[32] = "-";
-      if (std::isfinite(change)) std::snprintf(change_text, sizeof change_text, "%.1f %%", 100 * change);
+      if (std::isfinite(change))
+        std::snprintf(change_text, sizeof change_text, "%.1f %%", 100 * change);
       unsettled += change > unsettled_change;
       std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f %12s\n", r.omega, r.omega * std::sqrt(length / g),
                   shipslosh::config::mode_name(r.mode), std::abs(r.response[3]) / slope, std::abs(r.response[2]),
                   std::abs(r.reference[3]) / slope, change_text);
     }
     if (unsettled > 0)
-      std::printf("%d run(s) with the roll still moving by more than %.0f %% between the last two windows of "
-                  "steady_periods: not settled (a longer end_time, or the flow has no steady state)\n",
+      std::printf("%d run(s) with the roll still moving by more than %.0f %% between the last two "
+                  "windows of steady_periods: not settled (a longer end_time, or the flow has no "
+                  "steady state)\n",
                   unsettled, 100 * unsettled_change);
     // The roll reduction at the frozen ship's roll peak, when both modes ran.
     double peak = -1, at = 0;

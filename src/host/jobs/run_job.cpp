@@ -928,11 +928,14 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     if (period > 0) {
       const double a = c.waves.amplitude;
       res.response = at_point(Vector6c(r.fit_motion.amplitude() / a), cog);
-      // Too short a run for a whole window before the last: no measure (NaN).
-      if (r.fit_motion_before.samples() >= 8 && r.fit_motion_before.samples() * 2 >= r.fit_motion.samples()) {
+      // An earlier window shorter than half the last (too short a run): no measure (NaN).
+      const long before_samples = r.fit_motion_before.samples();
+      if (before_samples >= 8 && 2 * before_samples >= r.fit_motion.samples()) {
         const Vector6c before = at_point(Vector6c(r.fit_motion_before.amplitude() / a), cog);
-        for (int i = 0; i < 6; ++i)
-          res.response_change[i] = std::abs(res.response[i] - before[i]) / std::abs(res.response[i]);
+        for (int i = 0; i < 6; ++i) {
+          const double z = std::abs(res.response[i]);
+          res.response_change[i] = std::abs(res.response[i] - before[i]) / z;
+        }
       }
       res.tank_load = moment_about(Vector6c(r.fit_tank.amplitude() / a), cog);
       res.excitation = moment_about(Vector6c(r.fit_excitation.amplitude() / a), cog);
@@ -983,8 +986,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       io::write_dataset(id, "/sweep/results/rao_amplitude", {nr, 6}, amp.data(), "m/m, rad/m", "Motion of G " + per);
       io::write_dataset(id, "/sweep/results/rao_phase", {nr, 6}, phase.data(), "rad", "Phase of the motion of G");
       io::write_dataset(id, "/sweep/results/rao_change", {nr, 6}, change.data(), "1",
-                        "|z - z_before| / |z|: change of the complex motion amplitude from the steady periods "
-                        "before the last ones (NaN: the run is too short for them)");
+                        "|z - z_before| / |z|: change of the complex motion amplitude from the "
+                        "steady periods before the last ones (NaN: the run is too short for them)");
       io::write_dataset(id, "/sweep/results/reference_amplitude", {nr, 6}, ref_amp.data(), "m/m, rad/m",
                         "Frequency-domain RAO of the frozen ship (same roll damping)");
       io::write_dataset(id, "/sweep/results/reference_phase", {nr, 6}, ref_phase.data(), "rad", "Its phase");

@@ -104,8 +104,8 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
       if (!present[t]) continue;
       if (!here)
         throw std::runtime_error(std::string("sweep: point ") + std::to_string(k) + " has no " + kRunTables[t] +
-                                 " (its waves differ in kind from point 0's, or an older shipslosh wrote it); sweep one kind "
-                                 "of sea at a time, with one version");
+                                 " (its waves differ in kind from point 0's, or an older shipslosh "
+                                 "wrote it); sweep one kind of sea at a time, with one version");
       std::vector<hsize_t> shape;
       const auto v = io::read_dataset(f.get(), kRunTables[t], shape);
       tables[t].columns = shape.size() > 1 ? shape[1] : 1;
