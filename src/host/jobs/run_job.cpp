@@ -609,6 +609,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   const long nsteps = nsteps_total(c);
   const long sample_every = std::max(1L, std::lround(c.interval / c.dt));
   const double period = c.waves.type == "regular" ? 2 * M_PI / omegas.front() : 0;
+  const double fit_window = c.steady_periods * period;  // the amplitudes' fit: the run's last part
   int snapshot_index = 0;
   double next_snapshot = 0;
   auto record = [&](double t) {
@@ -890,12 +891,11 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
           throw slosh::SolverDiverged(msg.str());
         }
       const Vector6 xg = at_point(x, cog);
-      const double fit_window = c.steady_periods * period;
-      if (t1 >= c.end_time - fit_window - 1e-9 && period > 0) {
+      if (period > 0 && t1 >= c.end_time - fit_window - 1e-9) {
         r.fit_motion.add(t1, r.omega, x);
         r.fit_tank.add(t1, r.omega, r.tank_dynamic);
         r.fit_excitation.add(t1, r.omega, r.excitation_now);
-      } else if (t1 >= c.end_time - 2 * fit_window - 1e-9 && period > 0) {
+      } else if (period > 0 && t1 >= c.end_time - 2 * fit_window - 1e-9) {
         r.fit_motion_before.add(t1, r.omega, x);
       }
       if (t1 >= c.waves.ramp_time) {
