@@ -1,30 +1,61 @@
-# Kernels: the only sources that launch Kokkos work (DESIGN.md: no I/O, YAML or Eigen here).
+# Two kinds of code (docs/architecture.md, "Two compilers"):
+# - kernel code, which includes Kokkos: the kernels, the Kokkos-free facades over them
+#   (TankBatch, KokkosSession), and the few host files that drive the panel kernels. With a CUDA
+#   Kokkos it is compiled by nvcc (Kokkos' launcher redirects every command that carries
+#   Kokkos::kokkos' KOKKOS_DEPENDENCE definition);
+# - host code (src/host), which never includes Kokkos and is compiled by the host compiler
+#   alone; it links Kokkos, through shipslosh_kernels, for the link only.
+# The kernels: the only sources that launch Kokkos work (no I/O, YAML or Eigen here).
 add_library(shipslosh_kernels
+  kernels/common/runtime.cpp
   kernels/common/stream.cpp
   kernels/panel/rankine.cpp
-  kernels/slosh/solver.cpp)
+  kernels/slosh/solver.cpp
+  kernels/slosh/tank_batch.cpp)
 target_include_directories(shipslosh_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(shipslosh_kernels PUBLIC Kokkos::kokkos PRIVATE shipslosh_warnings)
+target_link_libraries(shipslosh_kernels PRIVATE Kokkos::kokkos shipslosh_warnings)
 if(SHIPSLOSH_SERIAL)
-  target_compile_definitions(shipslosh_kernels PUBLIC SHIPSLOSH_USE_SERIAL)
+  target_compile_definitions(shipslosh_kernels PRIVATE SHIPSLOSH_USE_SERIAL)
+endif()
+# For code that includes kernel headers or Kokkos itself (kernel tests, benchmarks, the panel
+# drivers): the kernels with Kokkos' compile options.
+add_library(shipslosh_kernel_code INTERFACE)
+target_link_libraries(shipslosh_kernel_code INTERFACE shipslosh_kernels Kokkos::kokkos)
+if(SHIPSLOSH_SERIAL)
+  target_compile_definitions(shipslosh_kernel_code INTERFACE SHIPSLOSH_USE_SERIAL)
 endif()
 # The triad's loop is short enough that where the linker happens to place it moved the measured
-# bandwidth by 30 % on the CI machine (45-47 against 63-66 GB/s, docs/benchmarks.md, session 22):
-# its function and loops start on 64-byte boundaries, wherever the rest of the binary puts them.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# bandwidth by 30 % on the CI machine (45-47 against 63-66 GB/s, docs/benchmarks.md): its
+# function and loops start on 64-byte boundaries, wherever the rest of the binary puts them
+# (nvcc_wrapper hands the flags to the host compiler).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang|NVIDIA")
   set_source_files_properties(kernels/common/stream.cpp PROPERTIES
     COMPILE_OPTIONS "-falign-functions=64;-falign-loops=64")
 endif()
 
 configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/version.hpp @ONLY)
 
+# The host files that drive the panel kernels: they keep matrices in the kernels' memory
+# (host/hydro/panel_device.hpp) and time kernels (bench_job.cpp), so they are kernel code.
+add_library(shipslosh_panel_drivers OBJECT
+  host/hydro/radiation.cpp
+  host/hydro/rankine_solver.cpp
+  host/jobs/bench_job.cpp)
+target_include_directories(shipslosh_panel_drivers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                          ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(shipslosh_panel_drivers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(shipslosh_panel_drivers PRIVATE shipslosh_kernel_code Eigen3::Eigen yaml-cpp
+                                                      shipslosh_warnings)
+# Eigen runs on the host only here: without EIGEN_NO_CUDA, nvcc would compile every Eigen
+# function for the device as well (and warn that each calls host functions).
+target_compile_definitions(shipslosh_panel_drivers PRIVATE ${HDF5_C_DEFINITIONS} EIGEN_NO_CUDA)
+
 # Host: cases, I/O, CLI glue, jobs.
 add_library(shipslosh_host
+  $<TARGET_OBJECTS:shipslosh_panel_drivers>
   host/analysis/linear_sloshing.cpp
   host/case/yaml_reader.cpp
   host/hydro/hydrostatics.cpp
-  host/hydro/radiation.cpp
-  host/hydro/rankine_solver.cpp
   host/mesh/panel_mesh.cpp
   host/ship/waves.cpp
   host/ship/cummins.cpp
@@ -41,7 +72,6 @@ add_library(shipslosh_host
   host/jobs/motion.cpp
   host/jobs/tank_job.cpp
   host/jobs/run_info.cpp
-  host/jobs/bench_job.cpp
   host/jobs/hydro_job.cpp
   host/jobs/run_job.cpp
   host/jobs/sweep_job.cpp)

@@ -1,6 +1,8 @@
 // Runs the shipslosh executable (SHIPSLOSH_EXE) with arguments; stdout and stderr together.
 #pragma once
 
+#include "paths.hpp"
+
 #include <sys/wait.h>
 
 #include <cstdio>

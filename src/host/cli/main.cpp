@@ -12,10 +12,9 @@
 #include "host/jobs/run_job.hpp"
 #include "host/jobs/sweep_job.hpp"
 #include "host/jobs/tank_job.hpp"
-#include "kernels/slosh/solver.hpp"
+#include "kernels/common/runtime.hpp"
 
 #include <CLI/CLI.hpp>
-#include <Kokkos_Core.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -55,7 +54,7 @@ int run_tank(const CommonOptions& o, bool resume) {
   // Validate everything before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_tank_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
-  Kokkos::ScopeGuard guard;
+  shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh tank: %s, %d x %d x %d cells, %g s, on %s\n", c.tank.name.c_str(),
                c.tank.cells[0], c.tank.cells[1], c.tank.cells[2], c.solver.end_time,
                shipslosh::jobs::default_backend().c_str());
@@ -74,7 +73,7 @@ int run_tank(const CommonOptions& o, bool resume) {
 int run_hydro(const CommonOptions& o) {
   const auto c = shipslosh::config::load_hydro_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
-  Kokkos::ScopeGuard guard;
+  shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh hydro: %s, %zu panels, %zu frequencies, %zu headings, on %s\n",
                c.body_name.c_str(), c.mesh.size(), c.frequencies.size(), c.headings.size(),
                shipslosh::jobs::default_backend().c_str());
@@ -91,7 +90,7 @@ int run_coupled(const CommonOptions& o, bool resume) {
   using shipslosh::config::TankMode;
   const auto c = shipslosh::config::load_run_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
-  Kokkos::ScopeGuard guard;
+  shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n", c.title.c_str(),
                c.tanks.size(), c.waves.type.c_str(), c.modes.size(), c.end_time,
                shipslosh::jobs::default_backend().c_str());
@@ -152,7 +151,7 @@ int run_sweep(const CommonOptions& o, bool resume) {
   // Every point is validated as a run case before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_sweep_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
-  Kokkos::ScopeGuard guard;
+  shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n", c.title.c_str(),
                c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
                shipslosh::jobs::default_backend().c_str());
@@ -183,7 +182,7 @@ int run_sweep(const CommonOptions& o, bool resume) {
 }
 
 int run_bench(const std::string& out_dir, bool quick) {
-  Kokkos::ScopeGuard guard;
+  shipslosh::KokkosSession kokkos;
   const auto report = shipslosh::jobs::run_slosh_benchmarks(quick);
   std::printf("%s", shipslosh::jobs::to_table(report).c_str());
   if (!out_dir.empty()) {

@@ -2,6 +2,7 @@
 
 #include "host/hydro/hydrostatics.hpp"
 #include "host/hydro/rankine_solver.hpp"
+#include "host/hydro/panel_device.hpp"
 #include "kernels/panel/rankine_api.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -149,21 +150,26 @@ FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use
 
 FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth)
     : body_panels_(int(unfold(mesh).size())),
-      images_(lid || !use_symmetry || !mesh.symmetric_y ? 1 : mesh.symmetric_x ? 4 : 2),
-      // Quarter meshes unfold as [Q, its y-mirror, the x-mirrors of both]: image k of panel a is
-      // a + k q. A y-half is unfolded in x first, so that its y-mirror follows the whole half.
-      panels_(lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
-                  : make_panel_set(mesh.symmetric_y && images_ != 4 ? mirror_halves_last(mesh) : mesh)) {
-  const int n = panels_.count();
-  rankine_image_s_ = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
-  rankine_image_d_ = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
+      images_(lid || !use_symmetry || !mesh.symmetric_y ? 1 : mesh.symmetric_x ? 4 : 2) {
+  auto device = std::make_shared<Device>();
+  // Quarter meshes unfold as [Q, its y-mirror, the x-mirrors of both]: image k of panel a is
+  // a + k q. A y-half is unfolded in x first, so that its y-mirror follows the whole half.
+  device->panels = lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
+                       : make_panel_set(mesh.symmetric_y && images_ != 4 ? mirror_halves_last(mesh) : mesh);
+  const int n = device->panels.count();
+  all_panels_ = n;
+  device->rankine_image_s = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
+  device->rankine_image_d = panel::DenseMatrix<MemSpace>("panel::D_rankine_image", n, n);
+  device_ = device;
+  const auto& panel_set = device->panels;
   height_ = mesh::draft(mesh);
   depth_ = depth;
-  panel::assemble_rankine_image_matrices(panels_, rankine_image_s_, rankine_image_d_, checked_depth(depth, height_));
-  modes_ = rigid_body_normals(panels_).topRows(body_panels_);
-  auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panels_.area);
-  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panels_.centroid);
-  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panels_.normal);
+  panel::assemble_rankine_image_matrices(panel_set, device->rankine_image_s, device->rankine_image_d,
+                                         checked_depth(depth, height_));
+  modes_ = rigid_body_normals(panel_set).topRows(body_panels_);
+  auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panel_set.area);
+  auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panel_set.centroid);
+  auto nn = Kokkos::create_mirror_view_and_copy(HostSpace(), panel_set.normal);
   for (int i = 0; i < body_panels_; ++i) {
     area_.push_back(area(i));
     centroid_.push_back({c(i, 0), c(i, 1), c(i, 2)});
@@ -173,7 +179,8 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
 
 FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings, double rho,
                                        double g) const {
-  const int n = panels_.count(), nb = body_panels_, images = images_, q = nb / images;
+  const auto& panel_set = device_->panels;
+  const int n = panel_set.count(), nb = body_panels_, images = images_, q = nb / images;
   const int rows = images > 1 ? q : n;
   const double K = omega * omega / g;
   const panel::FiniteDepth fd = panel::finite_depth_parameters(checked_depth(depth_, height_), K, height_);
@@ -181,7 +188,7 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
                                      panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
-  panel::assemble_free_surface_matrices(panels_, K, fd, wave_green_table(), rankine_image_s_, rankine_image_d_, m, nb,
+  panel::assemble_free_surface_matrices(panel_set, K, fd, wave_green_table(), device_->rankine_image_s, device_->rankine_image_d, m, nb,
                                         rows);
   using Cmat = Eigen::MatrixXcd;
   using Cvec = Eigen::VectorXcd;
@@ -347,7 +354,7 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
                                        panel::DenseMatrix<MemSpace>("panel::field_S_im", np, nb),
                                        panel::DenseMatrix<MemSpace>("panel::field_D_re", np, nb),
                                        panel::DenseMatrix<MemSpace>("panel::field_D_im", np, nb)};
-    panel::assemble_field_matrices(panels_, points, K, fd, wave_green_table(), nb, f);
+    panel::assemble_field_matrices(panel_set, points, K, fd, wave_green_table(), nb, f);
     auto pull = [&](const panel::DenseMatrix<MemSpace>& re, const panel::DenseMatrix<MemSpace>& im) {
       auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), re);
       auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), im);

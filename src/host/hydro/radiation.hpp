@@ -6,17 +6,13 @@
 #pragma once
 
 #include "host/mesh/panel_mesh.hpp"
-#include "kernels/common/types.hpp"
-
-#include "kernels/panel/rankine.hpp"
-#include "kernels/panel/wave_table.hpp"
 
 #include <Eigen/Dense>
 
 #include <array>
-
 #include <complex>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace shipslosh::hydro {
@@ -81,7 +77,7 @@ class FrequencySolver {
                            double depth = deep_water);
   FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
   int panels() const { return body_panels_; }
-  int lid_panels() const { return panels_.count() - body_panels_; }
+  int lid_panels() const { return all_panels_ - body_panels_; }
   // Points in the fluid (z <= 0, off the body) where solve() also gives the potentials, by the
   // representation phi(x) = (int phi dG/dn dS - int G dphi/dn dS) / (4 pi) of the direct solution:
   // the field consistent with the forces (a source distribution solved on the same panels is
@@ -100,10 +96,11 @@ class FrequencySolver {
   int last_gmres_iterations() const { return last_gmres_iterations_; }
   int lu_fallbacks() const { return lu_fallbacks_; }
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
-  int system_size() const { return images_ > 1 ? body_panels_ / images_ : panels_.count(); }
+  int system_size() const { return images_ > 1 ? body_panels_ / images_ : all_panels_; }
 
  private:
   int body_panels_ = 0;
+  int all_panels_ = 0;  // the body's and the lid's
   double gmres_tolerance_ = 0;
   bool gmres_fallback_ = false;
   mutable int last_gmres_iterations_ = 0;
@@ -113,8 +110,10 @@ class FrequencySolver {
   double height_ = 0;  // the body's vertical extent (its draft)
   struct Prepared {};
   FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth);
-  panel::PanelSet<MemSpace> panels_;
-  panel::DenseMatrix<MemSpace> rankine_image_s_, rankine_image_d_;
+  // The panels and the frequency-independent matrices in the kernels' memory
+  // (host/hydro/panel_device.hpp), shared by copies of the solver.
+  struct Device;
+  std::shared_ptr<const Device> device_;
   Eigen::MatrixXd modes_;                      // generalised normals, one row per panel
   std::vector<double> area_;
   std::vector<std::array<double, 3>> centroid_, normal_;
@@ -137,14 +136,6 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
 Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho,
                                                           double depth = deep_water);
 
-// The Gauss-Legendre rule (48 points) of the wave part's theta integral, in device memory.
-void wave_part_rule(Vector<MemSpace>& nodes, Vector<MemSpace>& weights);
-
-// The wave part's table (kernels/panel/wave_table.hpp), built on first use and kept for the
-// process: Cartesian X in [0, 50], Y in [-16, 0] at h = 0.04; polar r in [1e-4, 2].
-const panel::WaveTable<MemSpace>& wave_green_table();
-// The same rule without grids: every evaluation direct (the reference the table is tested on).
-panel::WaveTable<MemSpace> direct_wave_rule();
 
 // Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);

@@ -1,7 +1,7 @@
 #include "host/jobs/bench_job.hpp"
 
 #include "host/analysis/linear_sloshing.hpp"
-#include "host/hydro/radiation.hpp"
+#include "host/hydro/panel_device.hpp"
 #include "host/hydro/rankine_solver.hpp"
 #include "host/mesh/panel_mesh.hpp"
 #include "kernels/panel/rankine_api.hpp"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "host/case/tank_case.hpp"
-#include "kernels/slosh/solver.hpp"
+#include "kernels/slosh/api.hpp"
 
 #include <array>
 

@@ -3,41 +3,16 @@
 #include "host/io/hdf5.hpp"
 #include "host/version.hpp"
 
-#include "kernels/common/types.hpp"
-
-#include <Kokkos_Core.hpp>
+#include "kernels/common/runtime.hpp"
 
 #include <ctime>
 #include <sstream>
 
 namespace shipslosh::jobs {
 
-std::string kokkos_version() {
-  const int v = KOKKOS_VERSION;
-  std::ostringstream s;
-  s << v / 10000 << "." << (v / 100) % 100 << "." << v % 100;
-  return s.str();
-}
-
-std::string enabled_backends() {
-  std::string out;
-#if defined(KOKKOS_ENABLE_CUDA)
-  out += "Cuda ";
-#endif
-#if defined(KOKKOS_ENABLE_OPENMP)
-  out += "OpenMP ";
-#endif
-#if defined(KOKKOS_ENABLE_THREADS)
-  out += "Threads ";
-#endif
-#if defined(KOKKOS_ENABLE_SERIAL)
-  out += "Serial ";
-#endif
-  if (!out.empty()) out.pop_back();
-  return out;
-}
-
-std::string default_backend() { return ExecSpace::name(); }
+std::string kokkos_version() { return shipslosh::kokkos_version(); }
+std::string enabled_backends() { return shipslosh::enabled_backends(); }
+std::string default_backend() { return backend_name(); }
 
 std::string version_text() {
   std::ostringstream s;

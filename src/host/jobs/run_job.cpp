@@ -9,7 +9,7 @@
 #include "host/jobs/run_info.hpp"
 #include "host/ship/radiation_state_space.hpp"
 #include "host/ship/waves.hpp"
-#include "kernels/slosh/solver.hpp"
+#include "kernels/slosh/api.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +27,7 @@ namespace shipslosh::jobs {
 
 namespace {
 
-using Solver = slosh::SloshSolver<ExecSpace>;
+using Solver = slosh::TankBatch;
 using ship::Matrix6;
 using ship::Vector6;
 using ship::Vector6c;

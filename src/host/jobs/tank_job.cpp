@@ -7,7 +7,8 @@
 #include "host/jobs/motion.hpp"
 #include "host/jobs/run_info.hpp"
 #include "host/version.hpp"
-#include "kernels/slosh/solver.hpp"
+#include "kernels/common/runtime.hpp"
+#include "kernels/slosh/api.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +24,7 @@ namespace shipslosh::jobs {
 
 namespace {
 
-using Solver = slosh::SloshSolver<ExecSpace>;
+using Solver = slosh::TankBatch;
 
 int cell_index(double x, double length, int n) {
   const int i = int(std::floor((x + 0.5 * length) / (length / n))) + 1;
@@ -143,21 +144,11 @@ void require_resumable(const std::string& checkpoint_path, const std::string& re
     throw config::InputError(result_file + ".partial", "", "the partial results to continue are missing");
 }
 
-void write_snapshot(io::ResultFile& file, const slosh::SloshSolver<ExecSpace>& solver, int b, const std::string& base,
+void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base,
                     int index, double time) {
   const auto& g = solver.shape();
-  const auto& s = solver.fields();
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), s.fraction);
-  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
   std::vector<double> fv, pv;
-  fv.reserve(g.cells_per_tank());
-  pv.reserve(g.cells_per_tank());
-  for (int i = 1; i <= g.nx; ++i)
-    for (int j = 1; j <= g.ny; ++j)
-      for (int k = 1; k <= g.nz; ++k) {
-        fv.push_back(f(b, i, j, k));
-        pv.push_back(p(b, i, j, k));
-      }
+  solver.interior_fields(b, fv, pv);
   const std::string at = base + "/snapshots/" + std::to_string(index);
   const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
   io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");
@@ -392,7 +383,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     if (crash_after >= 0 && n + 1 >= crash_after) std::_Exit(9);
     if (options.progress) progress.update(t1, solver.total_steps());
   }
-  Kokkos::fence();
+  shipslosh::fence();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.progress) progress.finish(c.solver.end_time, solver.total_steps());
   summary.steps = solver.total_steps();

@@ -3,7 +3,7 @@
 
 #include "host/case/tank_case.hpp"
 #include "host/io/recorder.hpp"
-#include "kernels/slosh/solver.hpp"
+#include "kernels/slosh/api.hpp"
 
 #include <string>
 
@@ -38,7 +38,7 @@ void require_resumable(const std::string& checkpoint_path, const std::string& re
 
 // Snapshot `index` of tank b of the solver's batch under `base` (e.g. "/tanks/<name>"): its volume
 // fraction and pressure over the interior cells as (nx, ny, nz) arrays, and the time.
-void write_snapshot(io::ResultFile& file, const slosh::SloshSolver<ExecSpace>& solver, int b, const std::string& base,
+void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base,
                     int index, double time);
 
 // The faces a tank's members close (and their openings re-open), for tank `tank_index` of a batch.

@@ -7,50 +7,34 @@
 
 #include "kernels/common/compat.hpp"
 #include "kernels/common/types.hpp"
+#include "kernels/slosh/api.hpp"
 
 #include <string>
 
 namespace shipslosh::slosh {
 
-struct GridShape {
-  int nb = 1;                       // tanks in the batch
-  int nx = 1, ny = 1, nz = 1;       // cells per axis; an axis with one cell is a 2-D tank
-  Real lx = 1, ly = 1, lz = 1;      // tank length, breadth, height [m]
-
-  KOKKOS_INLINE_FUNCTION Real dx() const { return lx / nx; }
-  KOKKOS_INLINE_FUNCTION Real dy() const { return ly / ny; }
-  KOKKOS_INLINE_FUNCTION Real dz() const { return lz / nz; }
-  KOKKOS_INLINE_FUNCTION Real cell_volume() const { return dx() * dy() * dz(); }
-  KOKKOS_INLINE_FUNCTION int cells(int axis) const { return axis == 0 ? nx : (axis == 1 ? ny : nz); }
-  KOKKOS_INLINE_FUNCTION Real xc(int i) const { return (i - Real(0.5)) * dx() - Real(0.5) * lx; }
-  KOKKOS_INLINE_FUNCTION Real yc(int j) const { return (j - Real(0.5)) * dy() - Real(0.5) * ly; }
-  KOKKOS_INLINE_FUNCTION Real zc(int k) const { return (k - Real(0.5)) * dz(); }
-  KOKKOS_INLINE_FUNCTION Real xf(int i) const { return i * dx() - Real(0.5) * lx; }
-  KOKKOS_INLINE_FUNCTION Real yf(int j) const { return j * dy() - Real(0.5) * ly; }
-  KOKKOS_INLINE_FUNCTION Real zf(int k) const { return k * dz(); }
-  long cells_per_tank() const { return long(nx) * ny * nz; }
-};
-
 // Per-tank kinematics of the tank frame, in tank (= ship) axes, as the kernels need them:
 // body force f = g_app - alpha x r - Omega x (Omega x r) - 2 Omega x u with r = r0 + x_tank,
 // where g_app = T^T g - a_ref is gravity minus the reference point's acceleration, and r0 the tank
 // origin relative to the reference (rotation) point.
+// The column indices here are enumerators, not constexpr variables: a View's operator() takes
+// its indices by reference, and a namespace-scope variable has no address in device code.
 namespace kin {
-constexpr int gx = 0, gy = 1, gz = 2;              // apparent gravity at the reference point
-constexpr int ox = 3, oy = 4, oz = 5;              // angular velocity Omega [rad/s]
-constexpr int ax = 6, ay = 7, az = 8;              // angular acceleration alpha [rad/s^2]
-constexpr int rx = 9, ry = 10, rz = 11;            // tank origin relative to the reference point
-constexpr int mx = 12, my = 13, mz = 14;           // moment reference point, tank frame [m]
-constexpr int count = 15;
+enum : int { gx = 0, gy = 1, gz = 2 };              // apparent gravity at the reference point
+enum : int { ox = 3, oy = 4, oz = 5 };              // angular velocity Omega [rad/s]
+enum : int { ax = 6, ay = 7, az = 8 };              // angular acceleration alpha [rad/s^2]
+enum : int { rx = 9, ry = 10, rz = 11 };            // tank origin relative to the reference point
+enum : int { mx = 12, my = 13, mz = 14 };           // moment reference point, tank frame [m]
+enum : int { count = 15 };
 }  // namespace kin
 
 namespace poisson {
 // Per-tank scalars kept on the device between CG iterations.
 // surface_weight is 1'A1, the sum of the operator's Dirichlet weights (zero: no free surface);
 // gamma the deflation's shift of the search direction.
-constexpr int rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
-              ndirichlet = 7, rhs_sum = 8, iterations = 9, surface_weight = 10, gamma = 11,
-              count = 12;
+enum : int { rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
+             ndirichlet = 7, rhs_sum = 8, iterations = 9, surface_weight = 10, gamma = 11,
+             count = 12 };
 }  // namespace poisson
 
 // Where component `axis` keeps its run of wet faces in SloshFields::wet_band's last index.
@@ -58,7 +42,7 @@ namespace wet_run {
 KOKKOS_INLINE_FUNCTION constexpr int lowest(int axis) { return 3 * axis; }
 KOKKOS_INLINE_FUNCTION constexpr int highest(int axis) { return 3 * axis + 1; }
 KOKKOS_INLINE_FUNCTION constexpr int unbroken(int axis) { return 3 * axis + 2; }
-constexpr int count = 9;
+enum : int { count = 9 };
 }  // namespace wet_run
 
 // A k range per cell column (b, i, j): index 0 the lowest k, 1 the highest.
@@ -221,14 +205,56 @@ void column_max(const char* label, const CellRange& r, const F& f,
       Kokkos::Max<Real, typename Space::memory_space>(result));
 }
 
-// f(b, i, j, k) over a box: parallel over the (b, i, j) columns, sequential in k inside a column
-// (it spares MDRange's tile bookkeeping, which dominated these small stencils).
+// How a space walks the cells of a box (docs/architecture.md, "Loop patterns"):
+// - on a CPU one thread takes a (b, i, j) column and runs its contiguous k loop, which streams
+//   through the cache and vectorises;
+// - on a GPU neighbouring threads must touch neighbouring addresses for their loads to
+//   coalesce, and a batch of small tanks needs every cell as a thread to fill the device: one
+//   thread per cell, k fastest.
+template <class Space>
+struct CellLoop {
+  static constexpr bool thread_per_cell = false;
+};
+#if defined(KOKKOS_ENABLE_CUDA)
+template <>
+struct CellLoop<Kokkos::Cuda> {
+  static constexpr bool thread_per_cell = true;
+};
+#endif
+
+namespace detail {
+
 template <class Space, class F>
-void for_each_cell(const char* label, const CellRange& r, const F& f) {
+void for_each_cell_by_column(const char* label, const CellRange& r, const F& f) {
   const int k0 = r.k0, k1 = r.k1;
   for_each_column<Space>(label, r, KOKKOS_LAMBDA(int b, int i, int j) {
     for (int k = k0; k < k1; ++k) f(b, i, j, k);
   });
+}
+
+template <class Space, class F>
+void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
+  const long nk = r.k1 - r.k0;
+  if (r.columns() <= 0 || nk <= 0) return;
+  const CellRange box = r;
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns() * nk),
+      KOKKOS_LAMBDA(const long n) {
+        const long c = n / nk;
+        int b, i, j;
+        box.column(c, b, i, j);
+        f(b, i, j, box.k0 + int(n - c * nk));
+      });
+}
+
+}  // namespace detail
+
+// f(b, i, j, k) over a box, in the space's cell loop (CellLoop). On a CPU the column loop spares
+// MDRange's tile bookkeeping, which dominated these small stencils.
+template <class Space, class F>
+void for_each_cell(const char* label, const CellRange& r, const F& f) {
+  if constexpr (CellLoop<Space>::thread_per_cell) detail::for_each_cell_by_cell<Space>(label, r, f);
+  else detail::for_each_cell_by_column<Space>(label, r, f);
 }
 
 template <class Space, class F>

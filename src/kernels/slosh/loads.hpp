@@ -10,8 +10,8 @@
 namespace shipslosh::slosh {
 
 namespace load {
-constexpr int fx = 0, fy = 1, fz = 2, mx = 3, my = 4, mz = 5, volume = 6, sx = 7, sy = 8,
-              sz = 9, count = 10;
+enum : int { fx = 0, fy = 1, fz = 2, mx = 3, my = 4, mz = 5, volume = 6, sx = 7, sy = 8,
+             sz = 9, count = 10 };
 }  // namespace load
 
 // Wall pressure from the cell-centre value: the normal momentum equation at a wall where

@@ -7,16 +7,6 @@
 
 namespace shipslosh::slosh {
 
-struct FluidParameters {
-  Real density = 1000;        // [kg/m^3]
-  Real viscosity = 0;         // kinematic [m^2/s]
-};
-
-enum class Advection {
-  tvd,     // MUSCL with Koren's limiter: third order where the velocity is smooth, TVD at extrema
-  upwind,  // first order: its numerical viscosity |u| h / 2 makes the error first order in h
-};
-
 // The value at the face between u0 and u1, reconstructed from the upwind side (um is upwind of
 // u0): u0 + phi(r) (u0 - um) / 2 with Koren's limiter phi(r) = max(0, min(2r, (1 + 2r)/3, 2)),
 // r = (u1 - u0) / (u0 - um); at an extremum (r <= 0) the upwind value. For r > 0 the three
@@ -178,7 +168,9 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           const Real coriolis = Axis == 0 ? two_oz * vy - two_oy * vz
                                           : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
           Real rate = f0 + Real(k) * fk + coriolis - adv;
-          if constexpr (Viscous) {
+          // A plain if on the template constant (folded all the same): nvcc refuses a device
+          // lambda whose first use of a captured variable lies inside `if constexpr`.
+          if (Viscous) {
             const Real lap_x = across_x ? (i_up - Real(2) * uc + i_dn) * (ihx * ihx) : Real(0);
             const Real lap_y = across_y ? (j_up - Real(2) * uc + j_dn) * (ihy * ihy) : Real(0);
             const Real lap = lap_x + lap_y + (k_up - Real(2) * uc + k_dn) * (ihz * ihz);

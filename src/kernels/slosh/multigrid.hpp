@@ -20,26 +20,6 @@
 
 namespace shipslosh::slosh {
 
-struct MultigridSettings {
-  int smoothing_sweeps = 2;      // red-black pairs before and after the coarse correction
-  int coarsest_sweeps = 16;      // red-black pairs on the coarsest level
-  // Over-correction of piecewise-constant aggregation: 2 makes the PCG iteration count flat
-  // under refinement (measured: 6 iterations at 50x30 and 200x120 in 2-D, 4 at 12x12x8 to
-  // 48x48x32 in 3-D, tolerance 1e-10); 1 grows from 10 to 22 over the same 2-D grids.
-  Real correction_scale = 2.0;
-  int max_levels = 16;
-  long coarsest_cells = 16;      // stop coarsening below this many cells per tank
-  // Levels of at most this many cells per tank (and all below them) run their part of the
-  // V-cycle in one launch, a thread per tank (mg::tail_cycle); 0 launches every operation.
-  long tail_cells = 1024;
-  // The coarse levels only precondition: built from the operator of an earlier solve they stay
-  // symmetric positive definite (see setup), and CG still stops at its tolerance. They are
-  // rebuilt every this many solves, and for the solve after one that needed more iterations
-  // than the first after the last rebuild; 1 rebuilds them for every solve. Measured: 8 leaves
-  // the iteration counts of the benchmark tanks unchanged (docs/benchmarks.md, session 19).
-  int rebuild_every = 8;
-};
-
 template <class Mem>
 struct MultigridLevel {
   GridShape shape;

@@ -15,22 +15,6 @@
 
 namespace shipslosh::slosh {
 
-enum class Preconditioner { jacobi, multigrid };
-
-struct PressureSolverSettings {
-  Real tolerance = 1e-10;  // on the RMS of dt * div(u) over liquid cells [-]
-  int max_iterations = 5000;
-  int check_every = 2;     // residual read back to the host every this many iterations
-  Preconditioner preconditioner = Preconditioner::multigrid;
-  MultigridSettings multigrid;
-  // Multigrid PCG as one team kernel per solve, a team per tank, barriers in place of launches
-  // (false: a launch per operation, with the host checking convergence every check_every).
-  bool one_kernel = true;
-  // Start each solve from the pressure extrapolated from the last three sub-steps (false: from
-  // the last pressure alone; kept to measure the one against the other).
-  bool extrapolated_start = true;
-};
-
 // The solve's start, phi0 = potential_scale (last p + before p_prev + before2 p_prev2): the
 // weights of the extrapolation in time to this solve, quadratic where the cell has all three
 // pressures, linear where it was gas two sub-steps ago (p_prev2 = 0: gas pressure is zero), the
@@ -646,7 +630,7 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         band(b, i, j, wet_run::lowest(Axis)) = lowest;
         band(b, i, j, wet_run::highest(Axis)) = highest;
         band(b, i, j, wet_run::unbroken(Axis)) = wet_faces == highest - lowest + 1 ? 1 : 0;
-        if constexpr (WritePressure) {
+        if (WritePressure) {  // not `if constexpr`: nvcc refuses a first capture inside one
           if (i < 1 || j < 1) return;  // a column of x or y faces on the low wall: no cells
           const bool accepted_start = sc(b, poisson::iterations) == 0;
           const Real to_pressure = scale;

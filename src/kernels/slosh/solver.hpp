@@ -1,4 +1,4 @@
-// Host-callable API of the sloshing core: a batch of same-sized rectangular tanks on a MAC grid,
+// The sloshing core on one execution space: a batch of same-sized rectangular tanks on a MAC grid,
 // advanced together under prescribed tank kinematics, all state resident in Space's memory.
 #pragma once
 
@@ -15,80 +15,11 @@
 
 namespace shipslosh::slosh {
 
-// Kinematics of one tank frame, in tank (= ship) axes.
-struct TankKinematics {
-  std::array<Real, 3> apparent_gravity{0, 0, -9.81};  // T^T g - a_ref [m/s^2]
-  std::array<Real, 3> angular_velocity{0, 0, 0};      // [rad/s]
-  std::array<Real, 3> angular_acceleration{0, 0, 0};  // [rad/s^2]
-  std::array<Real, 3> origin_from_reference{0, 0, 0}; // tank origin minus reference point [m]
-  std::array<Real, 3> moment_point{0, 0, 0};          // moment reference, tank frame [m]
-};
-
-struct TankLoads {
-  std::array<Real, 3> force{};    // on the tank from the liquid, tank axes [N]
-  std::array<Real, 3> moment{};   // about moment_point [N m]
-  Real volume = 0;                // liquid volume [m^3]
-  std::array<Real, 3> centroid{}; // liquid centre of volume, tank frame [m]
-};
-
-struct TimeStepSettings {
-  Real cfl = 0.3;            // advective Courant number per direction sweep
-  Real gravity_cfl = 0.5;    // dt <= gravity_cfl * sqrt(h / |g_app|)
-  Real max_dt = 1e-2;        // [s]
-  Real min_dt = 1e-8;        // [s]: a stable step below this stops the run (a runaway flow)
-  int extension_passes = 2;  // gas-face layers filled by velocity extension
-  Advection advection = Advection::tvd;  // momentum advection scheme
-};
-
-struct StepStatistics {
-  Real dt = 0;
-  int pressure_iterations = 0;
-  Real pressure_residual = 0;
-  Real max_speed = 0;
-};
-
-// A plate that closes cell faces: the faces normal to `axis` at face index `face` (0..n along
-// that axis; interior plates lie at 1..n-1) over the cell ranges [lo, hi] (1-based, inclusive) of
-// the other two axes (the entry for `axis` itself is ignored). Openings are plates with
-// `open = true`, applied after the closures of the same tank.
-struct FacePatch {
-  int tank = 0;
-  int axis = 1;
-  int face = 1;
-  std::array<int, 3> lo{1, 1, 1}, hi{1, 1, 1};
-  bool open = false;
-};
-
-struct ProbeCell {
-  int tank = 0, i = 1, j = 1, k = 1;
-};
-
-// Everything needed to continue a run exactly where it stopped (host copies; checkpoints).
-struct SloshState {
-  std::vector<Real> u, v, w, fraction, pressure;  // whole arrays, ghosts included, row-major
-  std::vector<Real> pressure_prev, pressure_prev2; // the two sub-steps before (empty: as the later)
-  std::vector<Real> kinematics;                   // (nb, kin::count) of the last sub-step
-  std::vector<Real> load_step, load_prev;         // (nb, load::count)
-  Real dt_step = 0, dt_prev = 0, dt_prev2 = 0, time = 0;
-  long total_steps = 0, total_iterations = 0;
-  int sweep_parity = 0;
-  // The multigrid preconditioner's coarse levels and rebuild cycle (MultigridPreconditioner::
-  // save; empty: rebuilt at the next solve).
-  std::vector<Real> preconditioner;
-};
-
-// Thrown when the state becomes non-finite: the message says which tank and when.
-class SolverDiverged : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 template <class Space>
 class SloshSolver {
  public:
   using memory_space = typename Space::memory_space;
-  // Kinematics of every tank at time t (evaluated at each sub-step's start, see advance()).
-  using KinematicsAt = std::function<void(Real t, std::vector<TankKinematics>& out)>;
+  using KinematicsAt = slosh::KinematicsAt;
 
   SloshSolver(const GridShape& shape, const FluidParameters& fluid,
               const PressureSolverSettings& pressure, const TimeStepSettings& stepping);

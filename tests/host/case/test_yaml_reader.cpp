@@ -1,6 +1,7 @@
 // The case model: defaults, overrides, the effective case, and that the shipped cases load.
 #include "host/case/hydro_case.hpp"
 #include "host/case/tank_case.hpp"
+#include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>

@@ -3,6 +3,7 @@
 #include "host/jobs/run_info.hpp"
 
 #include "cli_runner.hpp"
+#include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 

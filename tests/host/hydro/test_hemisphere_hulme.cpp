@@ -5,6 +5,7 @@
 #include "host/hydro/radiation.hpp"
 #include "host/ship/hydro_database.hpp"
 #include "host/mesh/panel_mesh.hpp"
+#include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 

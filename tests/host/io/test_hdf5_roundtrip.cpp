@@ -4,6 +4,7 @@
 #include "host/io/recorder.hpp"
 #include "host/io/xdmf.hpp"
 #include "host/jobs/run_info.hpp"
+#include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 

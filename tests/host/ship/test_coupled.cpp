@@ -9,6 +9,7 @@
 #include "host/jobs/sweep_job.hpp"
 #include "host/ship/hydro_database.hpp"
 #include "host/ship/waves.hpp"
+#include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 

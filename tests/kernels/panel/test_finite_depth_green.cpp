@@ -4,7 +4,7 @@
 // the free-surface condition dG/dzeta = K G on zeta = 0 and the bottom condition dG/dzeta = 0 on
 // zeta = -h, everywhere (where the series is useless); symmetry in z and zeta; and the
 // infinite-frequency limit, zero on the free surface.
-#include "host/hydro/radiation.hpp"
+#include "host/hydro/panel_device.hpp"
 #include "kernels/panel/finite_depth_green.hpp"
 
 #include <catch2/catch_test_macros.hpp>

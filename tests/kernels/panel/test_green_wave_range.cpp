@@ -9,7 +9,7 @@ TEST_CASE("the wave Green function is accurate over its working range", "[panel]
   std::printf("wave Green function: largest error against direct quadrature %.2e\n", worst);
 }
 
-#include "host/hydro/radiation.hpp"
+#include "host/hydro/panel_device.hpp"
 #include "kernels/panel/wave_table.hpp"
 
 #include <Kokkos_Core.hpp>
