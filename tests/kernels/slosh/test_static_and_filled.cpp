@@ -36,12 +36,13 @@ TEMPLATE_TEST_CASE("a filled tank is rigid in translation", "[slosh][filled]", S
 namespace {
 // Moment about the centre of a filled square 2-D tank (y-z section a x a) under a sudden angular
 // acceleration about x, relative to the solid-body inertia rho L a^4 / 6.
+template <class Space>
 double zhukovsky_ratio(int n) {
   const double a = 0.5, L = 0.1, rho = 1000, alpha = 2.0;
   const GridShape g{1, 1, n, n, L, a, a};
   PressureSolverSettings ps;
   ps.tolerance = 1e-12;
-  SloshSolver<ExecSpace> solver(g, {rho, 0}, ps, TimeStepSettings{});
+  SloshSolver<Space> solver(g, {rho, 0}, ps, TimeStepSettings{});
   std::vector<TankKinematics> kin(1);
   kin[0].apparent_gravity = {0, 0, 0};
   kin[0].angular_acceleration = {alpha, 0, 0};
@@ -54,9 +55,11 @@ double zhukovsky_ratio(int n) {
 }
 }  // namespace
 
-TEST_CASE("a filled square tank has the Zhukovsky inertia in roll", "[slosh][filled][validation]") {
+TEMPLATE_TEST_CASE("a filled square tank has the Zhukovsky inertia in roll",
+                   "[slosh][filled][validation]", SHIPSLOSH_TEST_SPACES) {
   // J_eff / J_solid = 1 - J_t / I_p = 0.1565 for a square (REFERENCES.md section 1).
-  const double coarse = zhukovsky_ratio(20), fine = zhukovsky_ratio(40), finer = zhukovsky_ratio(80);
+  const double coarse = zhukovsky_ratio<TestType>(20), fine = zhukovsky_ratio<TestType>(40),
+               finer = zhukovsky_ratio<TestType>(80);
   std::printf("Zhukovsky ratio: %.5f (20x20), %.5f (40x40), %.5f (80x80), exact 0.1565\n", coarse,
               fine, finer);
   CHECK(std::abs(fine / 0.1565 - 1) < 0.02);
@@ -70,13 +73,14 @@ struct HeelResult {
 
 // A 2-D tank heeled by phi with its surface initially level in the apparent-gravity direction,
 // held for 1 s: the mean loads against the static ones, relative to the liquid's weight.
+template <class Space>
 HeelResult heel(int ny, int nz) {
   const double breadth = 1.0, h = 0.3, H = 0.6, rho = 1000, grav = 9.81, phi = 0.05;
   const GridShape g{1, 1, ny, nz, 0.1, breadth, H};
   PressureSolverSettings ps;
   TimeStepSettings ts;
   ts.max_dt = 2e-3;
-  SloshSolver<ExecSpace> solver(g, {rho, 0}, ps, ts);
+  SloshSolver<Space> solver(g, {rho, 0}, ps, ts);
   std::vector<TankKinematics> kin(1);
   // Roll phi (port up): apparent gravity (0, -g sin phi, -g cos phi) in tank axes.
   kin[0].apparent_gravity = {0, -grav * std::sin(phi), -grav * std::cos(phi)};
@@ -114,9 +118,9 @@ HeelResult heel(int ny, int nz) {
 }
 }  // namespace
 
-TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direction",
-          "[slosh][static][validation]") {
-  const HeelResult coarse = heel(80, 48), fine = heel(160, 96);
+TEMPLATE_TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direction",
+                   "[slosh][static][validation]", SHIPSLOSH_TEST_SPACES) {
+  const HeelResult coarse = heel<TestType>(80, 48), fine = heel<TestType>(160, 96);
   for (const auto& [label, r] : {std::pair{"80x48", coarse}, std::pair{"160x96", fine}})
     std::printf("heel %s: errors relative to the weight: Fy %.2e, Fz %.2e, Mx %.2e (per l/2); "
                 "surface departure %.2e m\n", label, r.fy_error, r.fz_error, r.mx_error,
@@ -135,8 +139,8 @@ TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direc
   CHECK(std::abs(fine.mx_error) < 0.35 * std::abs(coarse.mx_error));
 }
 
-TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-surface term",
-          "[slosh][roll][validation]") {
+TEMPLATE_TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-surface term",
+                   "[slosh][roll][validation]", SHIPSLOSH_TEST_SPACES) {
   // Roll about O, the centre of the still free surface, ramped from 0 to theta0 over 4 first-mode
   // periods and held. The liquid follows quasi-statically; averaged over two periods of the
   // residual first-mode oscillation, the moment about O per unit length is (REFERENCES.md 1,
@@ -151,7 +155,7 @@ TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-sur
   PressureSolverSettings ps;
   TimeStepSettings ts;
   ts.max_dt = T1 / 200;
-  SloshSolver<ExecSpace> solver(grid, {rho, 0}, ps, ts);
+  SloshSolver<TestType> solver(grid, {rho, 0}, ps, ts);
   // theta = theta0 (1 - cos(pi t / ramp)) / 2 for t < ramp, then theta0.
   auto kinematics = [&](double t, std::vector<TankKinematics>& out) {
     const double w = M_PI / ramp;
@@ -189,8 +193,8 @@ TEST_CASE("a slowly applied roll gives the quasi-static moment with the free-sur
   CHECK(std::abs(measured / expected - 1) < 0.02);
 }
 
-TEST_CASE("a tank of one cell across carries a static load along that axis on its two walls",
-          "[slosh][static]") {
+TEMPLATE_TEST_CASE("a tank of one cell across carries a static load along that axis on its two walls",
+                   "[slosh][static]", SHIPSLOSH_TEST_SPACES) {
   // A y-z tank of one cell along x under an apparent gravity with an x part (a surge
   // acceleration): the liquid cannot move along x, its surface stays level in the plane, and the
   // two x walls hold rho g_x dV of every cell. The force is m g_app and the moment about any
@@ -201,7 +205,7 @@ TEST_CASE("a tank of one cell across carries a static load along that axis on it
   // the surface cells, and the moment point is off every axis.
   const double rho = 1000;
   const GridShape g{1, 1, 40, 24, 0.2, 1.0, 0.6};
-  SloshSolver<ExecSpace> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
+  SloshSolver<TestType> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
   std::vector<TankKinematics> kin(1);
   kin[0].apparent_gravity = {1.7, 0, -9.81};
   kin[0].moment_point = {0.3, -0.2, 0.45};
@@ -226,8 +230,8 @@ TEST_CASE("a tank of one cell across carries a static load along that axis on it
   CHECK(solver.last_step().max_speed < 1e-9);
 }
 
-TEST_CASE("a tank of one cell across carries a force varying with height along that axis",
-          "[slosh][static]") {
+TEMPLATE_TEST_CASE("a tank of one cell across carries a force varying with height along that axis",
+                   "[slosh][static]", SHIPSLOSH_TEST_SPACES) {
   // An angular acceleration about y alone gives the body force f_x = g_x - alpha_y r_z, which
   // varies with height, and leaves the force in the plane vertical: the liquid stays at rest,
   // and the two x walls carry rho f_x dV of every cell. For the fill h at a cell face, per unit
@@ -239,7 +243,7 @@ TEST_CASE("a tank of one cell across carries a force varying with height along t
   const double rho = 1000, gx = 1.1, gz = -9.81, alpha = 0.8, oz = -2.0;
   const int nz = 24, cells = 10;
   const GridShape g{1, 1, 40, nz, 0.2, 1.0, 0.6};
-  SloshSolver<ExecSpace> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
+  SloshSolver<TestType> solver(g, {rho, 0}, PressureSolverSettings{}, TimeStepSettings{});
   std::vector<TankKinematics> kin(1);
   kin[0].apparent_gravity = {gx, 0, gz};
   kin[0].angular_acceleration = {0, alpha, 0};

@@ -1,9 +1,10 @@
 // Invariances of the discrete sloshing core (issue 3, check 8): a 3-D tank forced in its y-z
 // plane equals the 2-D tank of one cell across; swapping the roles of x and y changes nothing;
-// a mirror-symmetric problem stays mirror-symmetric; Serial and OpenMP agree to round-off.
+// a mirror-symmetric problem stays mirror-symmetric; every backend agrees with Serial to round-off.
 #include "kernels/slosh/solver.hpp"
 #include "test_spaces.hpp"
 
+#include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
 #include <cmath>
@@ -53,17 +54,19 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 
 }  // namespace
 
-TEST_CASE("swapping the x and y axes of a 2-D tank changes nothing", "[slosh][symmetry]") {
-  const auto along_y = swayed<ExecSpace>({1, 1, 40, 24, 0.05, 1.0, 0.6}, 1, 300);
-  const auto along_x = swayed<ExecSpace>({1, 40, 1, 24, 1.0, 0.05, 0.6}, 0, 300);
+TEMPLATE_TEST_CASE("swapping the x and y axes of a 2-D tank changes nothing", "[slosh][symmetry]",
+                   SHIPSLOSH_TEST_SPACES) {
+  const auto along_y = swayed<TestType>({1, 1, 40, 24, 0.05, 1.0, 0.6}, 1, 300);
+  const auto along_x = swayed<TestType>({1, 40, 1, 24, 1.0, 0.05, 0.6}, 0, 300);
   const double d = max_difference(along_y, along_x);
   INFO("max fraction difference " << d);
   CHECK(d < 1e-10);
 }
 
-TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one cell across", "[slosh][symmetry]") {
-  const auto thin = swayed<ExecSpace>({1, 1, 40, 24, 0.05, 1.0, 0.6}, 1, 300);
-  const auto wide = swayed<ExecSpace>({1, 4, 40, 24, 0.2, 1.0, 0.6}, 1, 300);
+TEMPLATE_TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one cell across", "[slosh][symmetry]",
+                   SHIPSLOSH_TEST_SPACES) {
+  const auto thin = swayed<TestType>({1, 1, 40, 24, 0.05, 1.0, 0.6}, 1, 300);
+  const auto wide = swayed<TestType>({1, 4, 40, 24, 0.2, 1.0, 0.6}, 1, 300);
   // Every x-slice of the wide tank equals the thin tank.
   const std::size_t per_slice = thin.size();
   double d = 0;
@@ -76,13 +79,14 @@ TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one cell across
   CHECK(d < 1e-10);
 }
 
-TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution", "[slosh][symmetry]") {
+TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution", "[slosh][symmetry]",
+                   SHIPSLOSH_TEST_SPACES) {
   // Heave only (no sway: amplitude zero along y) with a symmetric initial disturbance from the
   // heave itself: the solution must equal its mirror image j -> ny + 1 - j.
   const GridShape g{1, 1, 40, 24, 0.05, 1.0, 0.6};
   PressureSolverSettings ps;
   ps.tolerance = 1e-13;
-  SloshSolver<ExecSpace> solver(g, {1000, 0}, ps, TimeStepSettings{});
+  SloshSolver<TestType> solver(g, {1000, 0}, ps, TimeStepSettings{});
   std::vector<double> columns(g.ny);
   for (int j = 1; j <= g.ny; ++j) columns[j - 1] = 0.3 + 0.01 * std::cos(2 * M_PI * (g.yc(j) + 0.5));
   std::vector<TankKinematics> kin(1);
@@ -104,14 +108,16 @@ TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution", "[slos
   CHECK(d < 1e-10);
 }
 
-#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
-TEST_CASE("Serial and OpenMP agree to round-off", "[slosh][backends]") {
+#if defined(KOKKOS_ENABLE_SERIAL)
+// The parallel backends differ from Serial only in the order of their reductions (and a GPU in
+// fused multiply-adds); the pressure tolerance is 1e-13.
+TEMPLATE_TEST_CASE("every backend agrees with Serial to round-off", "[slosh][backends]",
+                   SHIPSLOSH_TEST_SPACES) {
   const GridShape g{2, 6, 20, 12, 0.6, 1.0, 0.6};
   const auto serial = swayed<Kokkos::Serial>(g, 1, 200, 1.0);
-  const auto openmp = swayed<Kokkos::OpenMP>(g, 1, 200, 1.0);
-  const double d = max_difference(serial, openmp);
+  const auto other = swayed<TestType>(g, 1, 200, 1.0);
+  const double d = max_difference(serial, other);
   INFO("max fraction difference " << d);
-  // Only the order of the reductions differs; the pressure tolerance is 1e-13.
   CHECK(d < 1e-10);
 }
 #endif
