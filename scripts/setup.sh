@@ -150,15 +150,16 @@ fi
 
 # Kokkos with CUDA, compiled through scripts/cuda/nvcc.sh (nvcc 11.8, g++-11, sm_90 code beside
 # Kokkos_ARCH_AMPERE80's sm_80: Kokkos 3.4 has no Hopper option and refuses to start on a GPU
-# whose major compute capability its own kernels were not compiled for).
+# whose major compute capability its own kernels were not compiled for). Shared libraries, as
+# the cuda preset builds its own: each binary then carries only its own device code, not a
+# copy of every kernel (scripts/gpu_bundle.sh packs them all).
 cuda_prefix=$deps_dir/kokkos-cuda
-if [ ! -f "$cuda_prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] && \
-   [ ! -f "$cuda_prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; then
+if [ ! -f "$cuda_prefix/lib/libkokkoscore.so" ] && [ ! -f "$cuda_prefix/lib64/libkokkoscore.so" ]; then
   src_dir=$deps_dir/src
   build_dir=$src_dir/kokkos-cuda-build
   cuda_log=$deps_dir/kokkos-cuda.log
   log "building Kokkos (Cuda + Serial, sm_80 + sm_90) into $cuda_prefix (log: $cuda_log)"
-  rm -rf "$build_dir"
+  rm -rf "$build_dir" "$cuda_prefix"
   export SHIPSLOSH_NVCC_WRAPPER=$src_dir/kokkos/bin/nvcc_wrapper
   # CMake's FindCUDAToolkit takes the first nvcc on PATH: Debian's, not /usr/local/cuda's.
   PATH=/usr/bin:$(printf '%s' "$PATH" | tr ':' '\n' | { grep -v '^/usr/local/cuda' || true; } | paste -sd: -)
@@ -168,7 +169,7 @@ if [ ! -f "$cuda_prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] && \
            -DCMAKE_CXX_STANDARD=17 -DCMAKE_CXX_COMPILER="$project_root/scripts/cuda/nvcc.sh" \
            -DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ENABLE_SERIAL=ON \
            -DKokkos_ARCH_AMPERE80=ON -DCMAKE_INSTALL_PREFIX="$cuda_prefix" \
-           -DCMAKE_POSITION_INDEPENDENT_CODE=ON &&
+           -DCMAKE_POSITION_INDEPENDENT_CODE=ON -DBUILD_SHARED_LIBS=ON &&
          cmake --build "$build_dir" -j "$(nproc)" && cmake --install "$build_dir"; } \
        >"$cuda_log" 2>&1; then
     tail -n 30 "$cuda_log" >&2
