@@ -39,7 +39,7 @@ shipslosh_test(test_jobs_unit unit host/jobs/test_motion.cpp host/cli/test_cli.c
 add_dependencies(test_jobs_unit shipslosh)
 shipslosh_test(test_hydro_unit unit host/mesh/test_panel_mesh.cpp host/hydro/test_hydrostatics.cpp)
 shipslosh_test(test_panel_unit unit KERNELS kernels/panel/test_rankine.cpp
-  kernels/panel/test_green_wave.cpp)
+  kernels/panel/test_green_wave.cpp kernels/panel/test_backends.cpp)
 shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp)
 shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp

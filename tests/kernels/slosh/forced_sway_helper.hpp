@@ -29,7 +29,8 @@ struct SwaySeries {
   std::vector<double> elevation, linear;
 };
 
-inline SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nullptr) {
+template <class Space = ExecSpace>
+SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nullptr) {
   using namespace shipslosh::slosh;
 
   const int ny = run.ny, nz = run.nz;
@@ -42,7 +43,7 @@ inline SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nu
   TimeStepSettings ts;
   ts.max_dt = run.max_dt;
   ts.advection = run.advection;
-  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+  SloshSolver<Space> solver(grid, {1000, 0}, ps, ts);
   auto at = [&](double t, std::vector<TankKinematics>& out) {
     out.assign(1, TankKinematics{});
     out[0].apparent_gravity[1] = a * sigma * sigma * std::sin(sigma * t); // -eta1''
@@ -98,12 +99,13 @@ inline SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nu
   return e;
 }
 
-inline SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
+template <class Space = ExecSpace>
+SwayErrors forced_sway_errors(int ny, int nz, double max_dt = 0.005) {
   SwayRun run;
   run.ny = ny;
   run.nz = nz;
   run.max_dt = max_dt;
-  return forced_sway_errors(run);
+  return forced_sway_errors<Space>(run);
 }
 
 } // namespace shipslosh::testing

@@ -4,6 +4,9 @@
 #include "host/analysis/linear_sloshing.hpp"
 #include "kernels/slosh/solver.hpp"
 
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
 #include <cmath>
@@ -13,8 +16,9 @@ using namespace shipslosh;
 using namespace shipslosh::slosh;
 
 
-TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][validation]") {
-  const testing::SwayErrors e = testing::forced_sway_errors(100, 60);
+TEMPLATE_TEST_CASE("forced sway below resonance follows the linear solution",
+                   "[slosh][validation]", SHIPSLOSH_TEST_SPACES) {
+  const testing::SwayErrors e = testing::forced_sway_errors<TestType>(100, 60);
   std::printf("forced sway 100x60: wall elevation (antisymmetric) %.2f %%, horizontal force %.2f %% "
               "RMS over 3 periods; force identity %.2f %%\n",
               100 * e.elevation, 100 * e.force, 100 * e.identity);
@@ -26,7 +30,8 @@ TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][va
   CHECK(e.identity < 0.01);
 }
 
-TEST_CASE("forced roll below and above resonance follows the modal solution", "[slosh][validation][roll]") {
+TEMPLATE_TEST_CASE("forced roll below and above resonance follows the modal solution",
+                   "[slosh][validation][roll]", SHIPSLOSH_TEST_SPACES) {
   // Roll theta0 sin(sigma t) about O, the centre of the still free surface (REFERENCES.md 1).
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, rho = 1000, L = 0.1, theta0 = 0.002;
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
@@ -38,7 +43,7 @@ TEST_CASE("forced roll below and above resonance follows the modal solution", "[
     PressureSolverSettings ps;
     TimeStepSettings ts;
     ts.max_dt = 0.005;
-    SloshSolver<ExecSpace> solver(grid, {rho, 0}, ps, ts);
+    SloshSolver<TestType> solver(grid, {rho, 0}, ps, ts);
     auto at = [&](double t, std::vector<TankKinematics>& out) {
       const double th = theta0 * std::sin(sigma * t), th1 = theta0 * sigma * std::cos(sigma * t);
       TankKinematics k;

@@ -3,6 +3,9 @@
 // for a shallow (h/l = 0.1) and a deep (h/l = 0.5) filling, on two grids each.
 #include "kernels/slosh/solver.hpp"
 
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
 #include <cmath>
@@ -21,6 +24,7 @@ struct DecayResult {
 
 // Starts from the mode shape h + A cos(k_1 (y + l/2)) at rest and measures the mean period of
 // the mode-1 amplitude from its upward zero crossings (linearly interpolated) over `periods`.
+template <class Space>
 DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, double height,
                        int periods) {
   const double g = 9.81, k1 = M_PI / l;
@@ -30,7 +34,7 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
   ps.tolerance = 1e-10;
   TimeStepSettings ts;
   ts.max_dt = period1 / 400;
-  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+  SloshSolver<Space> solver(grid, {1000, 0}, ps, ts);
   std::vector<double> columns(ny);
   for (int j = 1; j <= ny; ++j) {
     // Cell-averaged mode shape, so the initial volume is exactly l h.
@@ -76,7 +80,8 @@ DecayResult free_decay(double l, double h, double amplitude, int ny, int nz, dou
 
 } // namespace
 
-TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][validation]") {
+TEMPLATE_TEST_CASE("free-decay period of the first mode matches linear theory",
+                   "[slosh][validation]", SHIPSLOSH_TEST_SPACES) {
   struct Setup {
     const char* label;
     double h, amplitude, height;
@@ -88,7 +93,7 @@ TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][
                          Setup{"h/l = 0.5, 80x80", 0.5, 0.005, 1.0, 80, 80},
                          Setup{"h/l = 0.1, 80x16", 0.1, 0.001, 0.2, 80, 16},
                          Setup{"h/l = 0.1, 160x32", 0.1, 0.001, 0.2, 160, 32}}) {
-    const DecayResult r = free_decay(1.0, s.h, s.amplitude, s.ny, s.nz, s.height, 3);
+    const DecayResult r = free_decay<TestType>(1.0, s.h, s.amplitude, s.ny, s.nz, s.height, 3);
     INFO(s.label << ": period error " << 100 * r.relative_error << " %, " << r.crossings
                  << " crossings");
     std::printf("free decay %s: period error %+.3f %%\n", s.label, 100 * r.relative_error);
@@ -100,7 +105,8 @@ TEST_CASE("free-decay period of the first mode matches linear theory", "[slosh][
   CHECK(std::abs(errors[1]) < 0.5 * std::abs(errors[0]));
 }
 
-TEST_CASE("a full-height baffle makes two independent tanks", "[slosh][validation][members]") {
+TEMPLATE_TEST_CASE("a full-height baffle makes two independent tanks",
+                   "[slosh][validation][members]", SHIPSLOSH_TEST_SPACES) {
   // Baffle normal to y at mid-length (issue 3, check 9) and at l/3: the left compartment sloshes
   // in its own first mode, omega^2 = g (pi / l_c) tanh(pi h / l_c); the right one stays at rest.
   for (const int parts : {2, 3}) {
@@ -112,7 +118,7 @@ TEST_CASE("a full-height baffle makes two independent tanks", "[slosh][validatio
     PressureSolverSettings ps;
     TimeStepSettings ts;
     ts.max_dt = period / 400;
-    SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+    SloshSolver<TestType> solver(grid, {1000, 0}, ps, ts);
     FacePatch baffle;
     baffle.axis = 1;
     baffle.face = wall;

@@ -11,6 +11,9 @@
 #include "kernels/slosh/solver.hpp"
 
 #include <Eigen/Geometry>
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
 #include <algorithm>
@@ -31,6 +34,7 @@ struct BalanceErrors {
 
 // Largest |m (x_G - x_G(0)) - double integral| over the run, relative to the largest
 // |m (x_G - x_G(0))|: of the horizontal components together, and of the vertical one.
+template <class Space>
 BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_across = false) {
   const double lx = 3.0, ly = 2.5, lz = 2.0, rho = 1000, g = 9.81;
   const GridShape grid{1, one_cell_across ? 1 : 8 * scale, 6 * scale, 6 * scale, lx, ly, lz};
@@ -62,7 +66,7 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_
   };
   PressureSolverSettings ps;
   ps.tolerance = 1e-10;
-  SloshSolver<ExecSpace> solver(grid, {rho, 0}, ps, TimeStepSettings{});
+  SloshSolver<Space> solver(grid, {rho, 0}, ps, TimeStepSettings{});
   std::vector<TankKinematics> kin0;
   kinematics_at(0, kin0);
   solver.fill({0.5 * lz}, kin0);
@@ -111,12 +115,12 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_
 
 } // namespace
 
-TEST_CASE("the wall loads balance the liquid's momentum in a six-degree-of-freedom motion",
-          "[slosh][validation][frame]") {
-  const BalanceErrors coarse = momentum_balance_error(2, FrameTerms::all);
-  const BalanceErrors fine = momentum_balance_error(4, FrameTerms::all);
-  const BalanceErrors no_alpha = momentum_balance_error(2, FrameTerms::no_angular_acceleration);
-  const BalanceErrors no_omega = momentum_balance_error(2, FrameTerms::no_angular_velocity);
+TEMPLATE_TEST_CASE("the wall loads balance the liquid's momentum in a six-degree-of-freedom motion",
+                   "[slosh][validation][frame]", SHIPSLOSH_TEST_SPACES) {
+  const BalanceErrors coarse = momentum_balance_error<TestType>(2, FrameTerms::all);
+  const BalanceErrors fine = momentum_balance_error<TestType>(4, FrameTerms::all);
+  const BalanceErrors no_alpha = momentum_balance_error<TestType>(2, FrameTerms::no_angular_acceleration);
+  const BalanceErrors no_omega = momentum_balance_error<TestType>(2, FrameTerms::no_angular_velocity);
   std::printf(
       "momentum balance, six dofs about an offset centre, horizontal / vertical: %.4f / %.4f "
       "(16x12x12), %.4f / %.4f (32x24x24); without alpha x r %.4f / %.4f, without Omega "
@@ -141,13 +145,13 @@ TEST_CASE("the wall loads balance the liquid's momentum in a six-degree-of-freed
   CHECK(no_omega.horizontal > 5 * coarse.horizontal);
 }
 
-TEST_CASE("a tank of one cell across balances the liquid's momentum with its thin walls' loads",
-          "[slosh][validation][frame]") {
+TEMPLATE_TEST_CASE("a tank of one cell across balances the liquid's momentum with its thin walls' loads",
+                   "[slosh][validation][frame]", SHIPSLOSH_TEST_SPACES) {
   // The same motion for a y-z tank of one cell along x. The liquid cannot move along x in the
   // tank, so the two x walls hold all of the frame's force along x, Coriolis included: it is
   // the only force along x there, and the balance along x is close to exact.
-  const BalanceErrors coarse = momentum_balance_error(2, FrameTerms::all, true);
-  const BalanceErrors fine = momentum_balance_error(4, FrameTerms::all, true);
+  const BalanceErrors coarse = momentum_balance_error<TestType>(2, FrameTerms::all, true);
+  const BalanceErrors fine = momentum_balance_error<TestType>(4, FrameTerms::all, true);
   std::printf("momentum balance, one cell across, horizontal / vertical / along x: %.4f / %.4f / "
               "%.4f (1x12x12), %.4f / %.4f / %.4f (1x24x24)\n",
               coarse.horizontal, coarse.vertical, coarse.along_x, fine.horizontal, fine.vertical,

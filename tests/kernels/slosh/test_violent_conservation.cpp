@@ -6,6 +6,9 @@
 #include "host/jobs/motion.hpp"
 #include "kernels/slosh/solver.hpp"
 
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
 #include <cmath>
@@ -20,6 +23,7 @@ struct ViolentRoll {
   double time = 0, drift = 0, worst_step = 0, fmin = 0, fmax = 1, top_fill = 0;
 };
 
+template <class Space>
 ViolentRoll run_violent_roll(double tolerance) {
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81;
   const GridShape grid{1, 1, 40, 24, 0.1, l, H};
@@ -27,7 +31,7 @@ ViolentRoll run_violent_roll(double tolerance) {
   ps.tolerance = tolerance;
   TimeStepSettings ts;
   ts.max_dt = 2e-3;
-  SloshSolver<ExecSpace> solver(grid, {1000, 0}, ps, ts);
+  SloshSolver<Space> solver(grid, {1000, 0}, ps, ts);
   config::MotionSpec spec;
   spec.center = {0, 0, 0.5 * H};  // roll about the tank centre
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
@@ -70,8 +74,9 @@ ViolentRoll run_violent_roll(double tolerance) {
 }
 }  // namespace
 
-TEST_CASE("volume is conserved through roof impacts over 10^4 steps", "[slosh][conservation][validation]") {
-  const ViolentRoll run = run_violent_roll(1e-13);
+TEMPLATE_TEST_CASE("volume is conserved through roof impacts over 10^4 steps",
+                   "[slosh][conservation][validation]", SHIPSLOSH_TEST_SPACES) {
+  const ViolentRoll run = run_violent_roll<TestType>(1e-13);
   CHECK(run.top_fill > 0.5);  // the liquid did reach the roof
   CHECK(run.worst_step < 1e-12);
   CHECK(run.drift < 1e-9);
@@ -79,12 +84,12 @@ TEST_CASE("volume is conserved through roof impacts over 10^4 steps", "[slosh][c
   CHECK(run.fmax < 1 + 1e-12);
 }
 
-TEST_CASE("volume is conserved to round-off with the pressure solved only to 1e-6",
-          "[slosh][conservation][validation]") {
+TEMPLATE_TEST_CASE("volume is conserved to round-off with the pressure solved only to 1e-6",
+                   "[slosh][conservation][validation]", SHIPSLOSH_TEST_SPACES) {
   // Without the deflation this run's volume drifted by 2.4e-7 at 1e-8 already (3.2e-10 at 1e-10);
   // with it, 8e-15 at 1e-6, 1e-8 and 1e-13 alike: round-off. The bound is 1e-12 over the 10^4
   // steps, a hundred times what was measured.
-  const ViolentRoll run = run_violent_roll(1e-6);
+  const ViolentRoll run = run_violent_roll<TestType>(1e-6);
   CHECK(run.top_fill > 0.5);
   CHECK(run.drift < 1e-12);
   CHECK(run.fmin > -1e-12);
