@@ -119,12 +119,12 @@ TEMPLATE_TEST_CASE("a full-height baffle makes two independent tanks",
     TimeStepSettings ts;
     ts.max_dt = period / 400;
     SloshSolver<TestType> solver(grid, {1000, 0}, ps, ts);
-    FacePatch baffle;
-    baffle.axis = 1;
-    baffle.face = wall;
-    baffle.lo = {1, 1, 1};
-    baffle.hi = {1, ny, nz};
-    solver.set_face_patches({baffle});
+    std::vector<FacePatch> baffle(1);
+    baffle[0].axis = 1;
+    baffle[0].face = wall;
+    baffle[0].lo = {1, 1, 1};
+    baffle[0].hi = {1, ny, nz};
+    solver.set_face_patches(baffle);
     std::vector<double> columns(ny, h);
     std::vector<ProbeCell> probes;
     std::vector<double> weight(ny, 0.0);
