@@ -65,10 +65,14 @@ add_library(shipslosh_host
   host/case/hydro_case.cpp
   host/case/run_case.cpp
   host/case/sweep_case.cpp
+  host/io/files.cpp
   host/io/hdf5.cpp
+  host/io/output_lock.cpp
   host/io/recorder.cpp
   host/io/xdmf.cpp
   host/io/progress.cpp
+  host/io/sealed_file.cpp
+  host/io/stop_signal.cpp
   host/jobs/motion.cpp
   host/jobs/tank_job.cpp
   host/jobs/run_info.cpp

@@ -5,6 +5,7 @@
 #include "host/ship/waves.hpp"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 namespace shipslosh::config {
@@ -166,6 +167,13 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   c.interval = output.real("interval", Range::positive(), std::max(c.dt, 0.1));
   if (c.interval < c.dt * (1 - 1e-9)) output.fail("interval", "is shorter than the coupling step solver.dt");
   c.snapshot_interval = output.real("snapshot_interval", Range::non_negative(), 0.0);
+  c.steps = solver.count("end_time", c.end_time / c.dt, "coupling steps (solver.end_time / solver.dt)");
+  if (c.snapshot_interval > 0) {
+    // One snapshot at most per step; the snapshots are numbered with an int.
+    const double snapshots = std::min(double(c.steps), std::floor(c.end_time / c.snapshot_interval)) + 1;
+    if (snapshots > std::numeric_limits<int>::max())
+      output.fail("snapshot_interval", "gives " + std::to_string(snapshots) + " snapshots, more than 2^31 - 1");
+  }
   c.steady_periods = output.real("steady_periods", Range::positive(), 5.0);
   c.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
   for (Section& p : output.list("wave_points")) {

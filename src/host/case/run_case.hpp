@@ -56,6 +56,7 @@ struct RunCase {
   std::vector<TankMode> modes{TankMode::coupled};
   double end_time = 1;                 // [s]
   double dt = 0.05;                    // coupling (ship) step [s]
+  long steps = 1;                      // end_time / dt, rounded (checked: Section::count)
   int coupling_iterations = 1;         // passes of the tanks per step (2: implicit exchange)
   double max_rotation = 0.5 * M_PI;    // [rad] a roll, pitch or yaw beyond it stops the run
   SolverSpec tank_solver;              // sub-stepping and pressure solver of every tank

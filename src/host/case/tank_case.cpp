@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -197,6 +198,15 @@ TankCase parse_tank_case(const CaseDocument& doc) {
   c.output.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
   if (c.output.interval > c.solver.end_time)
     output.fail("interval", "is longer than solver.end_time");
+  c.output.samples = solver.count("end_time", c.solver.end_time / c.output.interval,
+                                  "samples (solver.end_time / output.interval)");
+  if (c.output.snapshot_interval > 0) {
+    // One snapshot at most per sample; the snapshots are numbered with an int.
+    const double snapshots =
+        std::min(double(c.output.samples), std::floor(c.solver.end_time / c.output.snapshot_interval)) + 1;
+    if (snapshots > std::numeric_limits<int>::max())
+      output.fail("snapshot_interval", "gives " + std::to_string(snapshots) + " snapshots, more than 2^31 - 1");
+  }
   output.finish();
   root.finish();
   return c;

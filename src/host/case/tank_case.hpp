@@ -93,6 +93,7 @@ struct OutputSpec {
   double interval = 0.01;           // [s] between recorded samples
   double snapshot_interval = 0;     // [s], 0 = no snapshots
   double checkpoint_interval = 60;  // [s] of wall time between checkpoints, 0 = none
+  long samples = 1;                 // solver.end_time / interval, rounded (checked: Section::count)
 };
 
 struct TankCase {

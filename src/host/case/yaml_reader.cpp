@@ -177,6 +177,17 @@ YAML::Node Section::value(const std::string& key) {
   return node_[key];
 }
 
+long Section::count(const std::string& key, double quotient, const std::string& what) const {
+  constexpr double largest = 9007199254740992.0;  // 2^53
+  static_assert(sizeof(long) >= 8, "counts of samples and steps need 64 bits");
+  if (!(quotient <= largest)) {
+    std::ostringstream message;
+    message << "gives " << quotient << " " << what << ", more than 2^53 (9.0e15) a run can count exactly";
+    fail(key, message.str());
+  }
+  return std::lround(quotient);
+}
+
 void Section::fail(const std::string& key, const std::string& message) const {
   YAML::Node at = node_;
   if (node_ && node_.IsMap() && node_[key]) at = node_[key];

@@ -96,6 +96,11 @@ class Section {
   // with the file position it came from.
   std::vector<std::pair<std::string, std::string>> value_texts(const std::string& key);
 
+  // A count a run derives from user numbers (end_time / interval, ...), rounded to the nearest
+  // integer: refused at `key` when it is not finite or is above 2^53, past which neither the
+  // double times it multiplies nor the row indices of the result file stay exact.
+  long count(const std::string& key, double quotient, const std::string& what) const;
+
   void finish() const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   [[noreturn]] void fail_here(const std::string& message) const;

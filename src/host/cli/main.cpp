@@ -1,11 +1,16 @@
-// shipslosh: one executable, one subcommand per job (DESIGN.md, "Jobs").
-// Exit codes: 0 success, 2 bad input (case file or command line), 3 the run failed
-// (diverged, I/O error).
+// shipslosh: one executable, one subcommand per job (docs/architecture.md).
+// Exit codes (docs/output-format.md, "Exit codes"): 0 success; 2 bad input (case file, command
+// line, a checkpoint that cannot be resumed, an output folder in use); 3 the run failed (diverged,
+// a failed write, out of memory); 4 stopped by SIGTERM or SIGINT after writing a checkpoint, to be
+// continued with --resume.
 #include "host/case/hydro_case.hpp"
 #include "host/case/run_case.hpp"
 #include "host/case/sweep_case.hpp"
 #include "host/case/tank_case.hpp"
+#include "host/io/files.hpp"
 #include "host/io/hdf5.hpp"
+#include "host/io/output_lock.hpp"
+#include "host/io/stop_signal.hpp"
 #include "host/jobs/bench_job.hpp"
 #include "host/jobs/hydro_job.hpp"
 #include "host/jobs/run_info.hpp"
@@ -16,11 +21,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -29,6 +35,7 @@ namespace {
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_run_failed = 3;
+constexpr int exit_interrupted = 4;
 // A fitted roll that moves by more than this from the window before the last is flagged: the
 // amplitudes an RAO table reports to a few per cent are then not yet (or never) steady.
 constexpr double unsettled_change = 0.05;
@@ -54,6 +61,7 @@ int run_tank(const CommonOptions& o, bool resume) {
   // Validate everything before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_tank_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  const shipslosh::io::OutputLock lock(out, "shipslosh tank " + o.case_file);
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh tank: %s, %d x %d x %d cells, %g s, on %s\n", c.tank.name.c_str(),
                c.tank.cells[0], c.tank.cells[1], c.tank.cells[2], c.solver.end_time,
@@ -73,6 +81,7 @@ int run_tank(const CommonOptions& o, bool resume) {
 int run_hydro(const CommonOptions& o) {
   const auto c = shipslosh::config::load_hydro_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  const shipslosh::io::OutputLock lock(out, "shipslosh hydro " + o.case_file);
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh hydro: %s, %zu panels, %zu frequencies, %zu headings, on %s\n",
                c.body_name.c_str(), c.mesh.size(), c.frequencies.size(), c.headings.size(),
@@ -90,6 +99,7 @@ int run_coupled(const CommonOptions& o, bool resume) {
   using shipslosh::config::TankMode;
   const auto c = shipslosh::config::load_run_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  const shipslosh::io::OutputLock lock(out, "shipslosh run " + o.case_file);
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n", c.title.c_str(),
                c.tanks.size(), c.waves.type.c_str(), c.modes.size(), c.end_time,
@@ -151,6 +161,7 @@ int run_sweep(const CommonOptions& o, bool resume) {
   // Every point is validated as a run case before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_sweep_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
+  const shipslosh::io::OutputLock lock(out, "shipslosh sweep " + o.case_file);
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n", c.title.c_str(),
                c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
@@ -182,22 +193,42 @@ int run_sweep(const CommonOptions& o, bool resume) {
 }
 
 int run_bench(const std::string& out_dir, bool quick) {
+  std::unique_ptr<shipslosh::io::OutputLock> lock;
+  if (!out_dir.empty()) lock = std::make_unique<shipslosh::io::OutputLock>(out_dir, "shipslosh bench");
   shipslosh::KokkosSession kokkos;
   const auto report = shipslosh::jobs::run_slosh_benchmarks(quick);
   std::printf("%s", shipslosh::jobs::to_table(report).c_str());
   if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
     const std::string path = out_dir + "/bench.json";
-    std::ofstream(path + ".partial") << shipslosh::jobs::to_json(report);
-    std::filesystem::rename(path + ".partial", path);
+    shipslosh::io::write_text_file(path, shipslosh::jobs::to_json(report));
     std::printf("wrote %s\n", path.c_str());
   }
   return 0;
 }
 
+// The command again with --resume, for the message of a run stopped by a signal.
+std::string resume_command(int argc, char** argv) {
+  std::string command;
+  bool has_resume = false;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    has_resume = has_resume || arg == "--resume";
+    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                             "0123456789_./=:,+-@%") == std::string::npos;
+    std::string quoted = "'";
+    for (char ch : arg) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    command += (i ? " " : "") + (plain ? arg : quoted + "'");
+  }
+  return has_resume ? command : command + " --resume";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  shipslosh::io::prepare_library();
+  // Past `ulimit -f` a write fails with EFBIG and is reported, instead of SIGXFSZ killing us.
+  std::signal(SIGXFSZ, SIG_IGN);
+  shipslosh::io::install_stop_handlers();
   CLI::App app{"shipslosh: coupled ship motions and tank sloshing in the time domain"};
   app.set_version_flag("--version", shipslosh::jobs::version_text());
   int threads = 0;
@@ -254,6 +285,15 @@ int main(int argc, char** argv) {
   } catch (const shipslosh::config::InputError& e) {
     std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
     return exit_bad_input;
+  } catch (const shipslosh::io::OutputBusy& e) {
+    std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const shipslosh::io::RunInterrupted& e) {
+    std::fprintf(stderr, "shipslosh: %s\nshipslosh: to continue: %s\n", e.what(), resume_command(argc, argv).c_str());
+    return exit_interrupted;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "shipslosh: the run failed: out of memory (a smaller grid, mesh or batch)\n");
+    return exit_run_failed;
   } catch (const shipslosh::slosh::SolverDiverged& e) {
     std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
     return exit_run_failed;

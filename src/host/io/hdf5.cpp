@@ -2,8 +2,52 @@
 
 namespace shipslosh::io {
 
+namespace {
+
+// The most telling line of HDF5's error stack: the system's message when a read or write of the
+// file failed, else the innermost description.
+std::string quoted_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key + " = '");
+  if (at == std::string::npos) return "";
+  const auto start = at + key.size() + 4;
+  return text.substr(start, text.find('\'', start) - start);
+}
+
+struct Reason {
+  std::string file, message;
+};
+
+herr_t collect_reason(unsigned, const H5E_error2_t* error, void* data) {
+  auto& reason = *static_cast<Reason*>(data);
+  const std::string desc = error->desc ? error->desc : "";
+  const std::string system = quoted_after(desc, "error message");
+  if (!system.empty()) {
+    reason = {quoted_after(desc, "filename"), system};
+    return 1;  // the system's message: the cause
+  }
+  if (reason.message.empty()) reason.message = desc;
+  return 0;
+}
+
+}  // namespace
+
+void throw_error(const std::string& what) {
+  Reason reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_reason, &reason);
+  H5Eclear2(H5E_DEFAULT);
+  std::string text = "HDF5: cannot " + what;
+  if (!reason.file.empty() && what.find(reason.file) == std::string::npos) text += " in " + reason.file;
+  if (!reason.message.empty()) text += ": " + reason.message;
+  throw Hdf5Error(text);
+}
+
+void prepare_library() {
+  H5dont_atexit();
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw Hdf5Error("HDF5: cannot " + what);
+  if (status < 0) throw_error(what);
 }
 
 H5File create_file(const std::string& path) {

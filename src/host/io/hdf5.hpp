@@ -16,12 +16,20 @@ class Hdf5Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws Hdf5Error "HDF5: cannot <what>", with the reason HDF5's error stack gives (for a failed
+// write, the system's: "No space left on device", "File too large").
+[[noreturn]] void throw_error(const std::string& what);
+// Call first in main: HDF5 reports through exceptions, not by printing its error stack, and does
+// not close files at exit (HDF5 1.10 crashes there on a file whose close failed, as on a full disk:
+// every file is closed by its handle instead).
+void prepare_library();
+
 template <herr_t (*Close)(hid_t)>
 class H5Handle {
  public:
   H5Handle() = default;
   explicit H5Handle(hid_t id, const std::string& what) : id_(id) {
-    if (id_ < 0) throw Hdf5Error("HDF5: cannot " + what);
+    if (id_ < 0) throw_error(what);
   }
   ~H5Handle() { reset(); }
   H5Handle(H5Handle&& o) noexcept : id_(std::exchange(o.id_, -1)) {}
@@ -39,6 +47,12 @@ class H5Handle {
   void reset() {
     if (id_ >= 0) Close(id_);
     id_ = -1;
+  }
+  // Closes and says whether HDF5 could (a file's last metadata is written here).
+  void close(const std::string& what) {
+    const herr_t status = id_ >= 0 ? Close(id_) : 0;
+    id_ = -1;
+    if (status < 0) throw_error(what);
   }
 
  private:

@@ -1,7 +1,8 @@
 #include "host/io/recorder.hpp"
 
+#include "host/io/files.hpp"
+
 #include <cstdio>
-#include <filesystem>
 
 namespace shipslosh::io {
 
@@ -73,10 +74,9 @@ void ResultFile::flush() {
 void ResultFile::commit() {
   flush();
   series_.clear();
-  file_.reset();
-  std::error_code ec;
-  std::filesystem::rename(partial_path(), final_path_, ec);
-  if (ec) throw Hdf5Error("cannot rename " + partial_path() + " to " + final_path_ + ": " + ec.message());
+  // The file's last metadata is written by the close: only a clean close may become the result.
+  file_.close("close " + partial_path());
+  move_into_place(partial_path(), final_path_);
   committed_ = true;
 }
 

@@ -1,16 +1,14 @@
 #include "host/io/xdmf.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include "host/io/files.hpp"
+
+#include <sstream>
 
 namespace shipslosh::io {
 
 void write_xdmf(const std::string& xdmf_path, const std::string& h5_name, const SnapshotGrid& g) {
-  const std::string tmp = xdmf_path + ".partial";
   {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    std::ostringstream out;
     out.precision(17);
     // XDMF orders dimensions slowest first: our arrays are (x, y, z) with z fastest, so the
     // topology is given as nx+1 ny+1 nz+1 nodes and origin/spacing in the same (x, y, z) order.
@@ -36,9 +34,8 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_name, const 
       out << "   </Grid>\n";
     }
     out << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+    write_text_file(xdmf_path, out.str());
   }
-  std::filesystem::rename(tmp, xdmf_path);
 }
 
 }  // namespace shipslosh::io

@@ -4,6 +4,7 @@
 #include "host/hydro/radiation.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
+#include "host/io/sealed_file.hpp"
 #include "host/jobs/run_info.hpp"
 
 #include <chrono>
@@ -65,15 +66,17 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   summary.frequencies = int(c.frequencies.size());
   const std::string key = cache_key(c);
   if (std::filesystem::exists(summary.result_file)) {
-    try {
+    // Used only when whole and of the same problem; anything else is computed again.
+    const std::string problem = io::seal_problem(summary.result_file);
+    if (problem.empty()) {
       io::H5File old = io::open_file_read(summary.result_file);
       io::H5Group root = io::require_group(old.get(), "/");
-      if (io::read_string_attribute(root.get(), "cache_key") == key) {
+      if (H5Aexists(root.get(), "cache_key") > 0 && io::read_string_attribute(root.get(), "cache_key") == key) {
         summary.cached = true;
         return summary;
       }
-    } catch (const io::Hdf5Error&) {
-      // unreadable or older layout: compute again
+    } else if (progress) {
+      std::fprintf(stderr, "hydro: %s: %s: computed again\n", summary.result_file.c_str(), problem.c_str());
     }
   }
   std::filesystem::create_directories(out_dir);
@@ -164,12 +167,10 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       }
   }
 
-  const std::string tmp = summary.result_file + ".partial";
-  {
-    io::H5File file = io::create_file(tmp);
-    write_run_attributes(file.get(), "hydro", c.yaml, c.source);
+  io::write_sealed_file(summary.result_file, [&](hid_t file) {
+    write_run_attributes(file, "hydro", c.yaml, c.source);
     {
-      io::H5Group root = io::require_group(file.get(), "/");
+      io::H5Group root = io::require_group(file, "/");
       io::write_string_attribute(root.get(), "cache_key", key);
       io::write_real_attribute(root.get(), "irregular_frequency_lid_panels", solver.lid_panels());
       io::write_real_attribute(root.get(), "unknowns_per_system", solver.system_size());
@@ -178,7 +179,7 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       io::write_string_attribute(root.get(), "convention",
                                  "BEMIO: excitation for e^{+i omega t}; A/rho, B/(rho omega), X/(rho g), C/(rho g), K/rho");
     }
-    const hid_t id = file.get();
+    const hid_t id = file;
     std::vector<double> periods, headings_deg;
     for (double w : c.frequencies) periods.push_back(2 * M_PI / w);
     for (double h : c.headings) headings_deg.push_back(h * 180 / M_PI);
@@ -275,8 +276,7 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       write_field("wave", field_wave, nh, "m/m",
                   "Dynamic pressure / (rho g) of the incident and diffracted wave per unit amplitude (on z = 0 the elevation)");
     }
-  }
-  std::filesystem::rename(tmp, summary.result_file);
+  });
   return summary;
 }
 

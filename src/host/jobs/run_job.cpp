@@ -1,9 +1,12 @@
 #include "host/jobs/run_job.hpp"
 
 #include "host/hydro/hydrostatics.hpp"
+#include "host/io/files.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/recorder.hpp"
+#include "host/io/sealed_file.hpp"
+#include "host/io/stop_signal.hpp"
 #include "host/jobs/hydro_job.hpp"
 #include "host/jobs/motion.hpp"
 #include "host/jobs/run_info.hpp"
@@ -17,7 +20,6 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -211,27 +213,24 @@ struct TankGroup {
   std::vector<std::array<int, 2>> series; // force, moment series per entry
 };
 
-// A checkpoint: named lists of numbers and the case it belongs to, written under a temporary
-// name and renamed, so a kill during the write leaves the previous one.
+// A checkpoint: named lists of numbers and the case it belongs to, written whole and sealed
+// (io::write_sealed_file), so a kill or a failed write during it leaves the previous one.
 using Named = std::map<std::string, std::vector<double>>;
 
 void write_checkpoint(const std::string& path, const std::string& case_yaml, const Named& data) {
-  const std::string tmp = path + ".partial";
-  {
-    io::H5File f = io::create_file(tmp);
-    io::H5Group root = io::require_group(f.get(), "/");
+  io::write_sealed_file(path, [&](hid_t file) {
+    io::H5Group root = io::require_group(file, "/");
     io::write_string_attribute(root.get(), "case", case_yaml);
     std::string records;
     for (const auto& entry : data) records += entry.first + "\n";
     io::write_string_attribute(root.get(), "records", records);
     for (const auto& [name, v] : data) {
       const double none = 0;
-      io::write_dataset(f.get(), "/" + name, {hsize_t(v.size())}, v.empty() ? &none : v.data(), "-");
-      io::H5Dataset ds(H5Dopen2(f.get(), ("/" + name).c_str(), H5P_DEFAULT), "open " + name);
+      io::write_dataset(file, "/" + name, {hsize_t(v.size())}, v.empty() ? &none : v.data(), "-");
+      io::H5Dataset ds(H5Dopen2(file, ("/" + name).c_str(), H5P_DEFAULT), "open " + name);
       io::write_real_attribute(ds.get(), "count", double(v.size()));
     }
-  }
-  std::filesystem::rename(tmp, path);
+  });
 }
 
 Named read_checkpoint(const std::string& path, std::string& case_yaml) {
@@ -267,7 +266,7 @@ Eigen::Matrix<double, N, 1> take(const std::vector<double>& in, std::size_t& at)
   return v;
 }
 
-long nsteps_total(const config::RunCase& c) { return std::lround(c.end_time / c.dt); }
+long nsteps_total(const config::RunCase& c) { return c.steps; }
 
 }  // namespace
 
@@ -316,8 +315,9 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   auto checkpoint_record = [&](const std::string& name) -> const std::vector<double>& {
     const auto it = resume_from.find(name);
     if (it == resume_from.end())
-      throw std::runtime_error("cannot resume: " + checkpoint_path + " has no record '" + name +
-                               "' (written by another version of shipslosh?); run again without --resume");
+      throw config::InputError(checkpoint_path, "",
+                               "cannot resume: it has no record '" + name +
+                                   "' (written by another version of shipslosh); run again without --resume");
     return it->second;
   };
   if (options.resume) {
@@ -328,10 +328,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     require_resumable(checkpoint_path, summary.result_file, yaml, c.yaml);
   }
   std::filesystem::create_directories(options.out_dir);
-  {
-    std::ofstream effective(options.out_dir + "/case.effective.yaml");
-    effective << c.yaml << "\n";
-  }
+  io::write_text_file(options.out_dir + "/case.effective.yaml", c.yaml + "\n");
 
   // The hull's database: computed once, cached beside the results (keyed by mesh and frequencies).
   const auto hydro_start = Clock::now();
@@ -614,6 +611,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   double next_snapshot = 0;
   auto record = [&](double t) {
     const auto io_start = Clock::now();
+    io::count_sample_for_tests();
     file.append(s_time, t);
     for (auto& r : runs) {
       const Vector6 xg = at_point(r.integrator->position(), cog), vg = at_point(r.integrator->velocity(), cog),
@@ -722,13 +720,11 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       r.sum = take<6>(v, at), r.sum2 = take<6>(v, at), r.peak = take<6>(v, at);
       r.count = std::lround(v.at(at++));
       r.fit_motion.load(v, at), r.fit_tank.load(v, at), r.fit_excitation.load(v, at);
-      // Checkpoints written before the settling measure lack its fit: it then starts empty.
-      if (at < v.size()) r.fit_motion_before.load(v, at);
+      r.fit_motion_before.load(v, at);
       const auto& h = checkpoint_record("history" + std::to_string(k));
       for (std::size_t n = 0; n < h.size();) st.history.push_back(take<6>(h, n));
-      // Runs with the convolution memory have no state-space states (nor did checkpoints before it).
-      const auto radiation = resume_from.find("radiation" + std::to_string(k));
-      if (radiation != resume_from.end()) st.radiation_states = radiation->second;
+      // Empty for the memory by convolution.
+      st.radiation_states = checkpoint_record("radiation" + std::to_string(k));
       r.integrator->restore(st);
     }
     for (std::size_t k = 0; k < groups.size(); ++k) {
@@ -736,22 +732,16 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       slosh::SloshState st;
       st.u = checkpoint_record(g + "u"), st.v = checkpoint_record(g + "v"), st.w = checkpoint_record(g + "w");
       st.fraction = checkpoint_record(g + "fraction"), st.pressure = checkpoint_record(g + "pressure");
-      // Checkpoints from before the extrapolated pressure start have no pressure history (then
-      // the next solve starts from the later pressures, restore_state).
-      const auto pressure_prev = resume_from.find(g + "pressure_prev");
-      if (pressure_prev != resume_from.end()) st.pressure_prev = pressure_prev->second;
-      const auto pressure_prev2 = resume_from.find(g + "pressure_prev2");
-      if (pressure_prev2 != resume_from.end()) st.pressure_prev2 = pressure_prev2->second;
+      st.pressure_prev = checkpoint_record(g + "pressure_prev");
+      st.pressure_prev2 = checkpoint_record(g + "pressure_prev2");
       st.kinematics = checkpoint_record(g + "kinematics");
       st.load_step = checkpoint_record(g + "load_step"), st.load_prev = checkpoint_record(g + "load_prev");
       const auto& sc = checkpoint_record(g + "scalars");
       st.dt_step = sc.at(0), st.dt_prev = sc.at(1), st.time = sc.at(2);
       st.total_steps = std::lround(sc.at(3)), st.total_iterations = std::lround(sc.at(4));
       st.sweep_parity = int(std::lround(sc.at(5)));
-      if (sc.size() > 6 && !st.pressure_prev2.empty()) st.dt_prev2 = sc.at(6);
-      // Checkpoints from before session 19 keep no preconditioner: rebuilt at the next solve.
-      const auto preconditioner = resume_from.find(g + "preconditioner");
-      if (preconditioner != resume_from.end()) st.preconditioner = preconditioner->second;
+      st.dt_prev2 = sc.at(6);
+      st.preconditioner = checkpoint_record(g + "preconditioner");
       groups[k].solver->restore_state(st);
     }
     // Snapshots written after the checkpoint are computed again.
@@ -871,7 +861,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
         const double p = r.integrator->velocity()[3] + c.dt * r.integrator->acceleration()[3];
         force[3] -= c.ship.quadratic_roll_damping * std::abs(p) * p;
       }
-        r.integrator->step(free_only(force));
+      r.integrator->step(free_only(force));
       const Vector6 x = r.integrator->position();
       for (int i = 0; i < 6; ++i)
         if (!std::isfinite(x[i])) {
@@ -909,9 +899,17 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     if ((n + 1) % sample_every == 0) {
       record(t1);
       if (crash_after >= 0 && (n + 1) / sample_every >= crash_after) std::_Exit(9);
-      if (c.checkpoint_interval > 0 && n + 1 < nsteps && seconds_since(last_checkpoint) >= c.checkpoint_interval) {
+      const int stop_signal = io::stop_requested();
+      const bool checkpoint_due = c.checkpoint_interval > 0 && seconds_since(last_checkpoint) >= c.checkpoint_interval;
+      if (n + 1 < nsteps && (checkpoint_due || stop_signal != 0)) {
         save_checkpoint(n + 1);
         last_checkpoint = Clock::now();
+        if (stop_signal != 0) {
+          std::ostringstream what;
+          what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (step " << n + 1 << " of "
+               << nsteps << "): " << checkpoint_path << " and " << file.partial_path() << " hold the run";
+          throw io::RunInterrupted(stop_signal, what.str());
+        }
       }
     }
     if (options.progress) bar.update(t1, n + 1);

@@ -1,6 +1,7 @@
 #include "host/jobs/sweep_job.hpp"
 
 #include "host/io/hdf5.hpp"
+#include "host/io/sealed_file.hpp"
 #include "host/jobs/run_info.hpp"
 
 #include <chrono>
@@ -60,14 +61,29 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
   for (std::size_t k = 0; k < c.points.size() && options.resume; ++k) {
     const std::string dir = sweep_point_dir(options.out_dir, k, c.points.size());
     if (std::filesystem::exists(dir + "/results.h5")) {
-      io::H5File f = io::open_file_read(dir + "/results.h5");
-      io::H5Group root = io::require_group(f.get(), "/");
-      if (io::read_string_attribute(root.get(), "case") != c.points[k].run.yaml)
-        throw std::runtime_error("sweep point " + std::to_string(k) + " in " + dir +
-                                 " was computed from a different case; remove it, or run without --resume");
+      std::string point_case;
+      try {
+        io::H5File f = io::open_file_read(dir + "/results.h5");
+        io::H5Group root = io::require_group(f.get(), "/");
+        point_case = io::read_string_attribute(root.get(), "case");
+      } catch (const io::Hdf5Error& e) {
+        // A result that cannot be read is no result: the point is computed again.
+        std::fprintf(stderr, "sweep: point %zu: %s/results.h5 cannot be read (%s): computed again\n", k,
+                     dir.c_str(), e.what());
+        continue;
+      }
+      if (point_case != c.points[k].run.yaml)
+        throw config::InputError(dir + "/results.h5", "",
+                                 "sweep point " + std::to_string(k) +
+                                     " was computed from a different case; remove it, or run without --resume");
       action[k] = Action::keep;
     } else if (std::filesystem::exists(dir + "/checkpoint.h5")) {
-      action[k] = Action::resume;
+      const std::string problem = io::seal_problem(dir + "/checkpoint.h5");
+      if (problem.empty())
+        action[k] = Action::resume;
+      else
+        std::fprintf(stderr, "sweep: point %zu: %s/checkpoint.h5: %s: computed again from the start\n", k,
+                     dir.c_str(), problem.c_str());
     }
   }
 
@@ -120,11 +136,9 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
     point_of_row.insert(point_of_row.end(), rows, double(k));
   }
   const hsize_t nr = point_of_row.size();
-  const std::string partial = summary.table_file + ".partial";
-  {
-    io::H5File f = io::create_file(partial);
-    write_run_attributes(f.get(), "sweep", c.yaml, c.source);
-    io::write_dataset(f.get(), "/sweep/parameters/point", {nr}, point_of_row.data(), "1",
+  io::write_sealed_file(summary.table_file, [&](hid_t file) {
+    write_run_attributes(file, "sweep", c.yaml, c.source);
+    io::write_dataset(file, "/sweep/parameters/point", {nr}, point_of_row.data(), "1",
                       "The sweep point of each row (its series: points/<point>/results.h5)");
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {
       const auto& p = c.parameters[i];
@@ -138,15 +152,15 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
       }
       const std::string path = "/sweep/parameters/" + p.key;
       if (numeric) {
-        io::write_dataset(f.get(), path, {nr}, column.data(), "as in the run case", "The swept value of each row");
+        io::write_dataset(file, path, {nr}, column.data(), "as in the run case", "The swept value of each row");
       } else {
         // Not numbers (names, lists): the index into the listed values, which are an attribute.
         for (std::size_t r = 0; r < nr; ++r) {
           const std::string& text = c.points[std::size_t(point_of_row[r])].values[i];
           column[r] = double(std::find(p.values.begin(), p.values.end(), text) - p.values.begin());
         }
-        io::write_dataset(f.get(), path, {nr}, column.data(), "1", "Index into the attribute `values` (YAML, one per line)");
-        io::H5Dataset ds(H5Dopen2(f.get(), path.c_str(), H5P_DEFAULT), "open " + path);
+        io::write_dataset(file, path, {nr}, column.data(), "1", "Index into the attribute `values` (YAML, one per line)");
+        io::H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path);
         std::string listed;
         for (const auto& v : p.values) listed += v + "\n";
         io::write_string_attribute(ds.get(), "values", listed);
@@ -157,10 +171,9 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
       const auto& tb = tables[t];
       std::vector<hsize_t> shape{nr};
       if (tb.columns > 1) shape.push_back(tb.columns);
-      io::write_dataset(f.get(), kRunTables[t], shape, tb.data.data(), tb.units, tb.description);
+      io::write_dataset(file, kRunTables[t], shape, tb.data.data(), tb.units, tb.description);
     }
-  }
-  std::filesystem::rename(partial, summary.table_file);
+  });
 
   for (hsize_t r = 0; r < nr; ++r) {
     SweepRow row;

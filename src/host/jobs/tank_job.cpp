@@ -1,8 +1,11 @@
 #include "host/jobs/tank_job.hpp"
 
+#include "host/io/files.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/recorder.hpp"
+#include "host/io/sealed_file.hpp"
+#include "host/io/stop_signal.hpp"
 #include "host/io/xdmf.hpp"
 #include "host/jobs/motion.hpp"
 #include "host/jobs/run_info.hpp"
@@ -17,7 +20,6 @@
 #include <memory>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace shipslosh::jobs {
@@ -51,12 +53,11 @@ std::vector<double> read_vector(hid_t file, const std::string& path) {
   return io::read_dataset(file, path, shape);
 }
 
-// Written under a temporary name and renamed, so a kill during the write leaves the previous one.
+// Written whole and sealed (io::write_sealed_file): a kill or a failed write during it leaves the
+// previous checkpoint.
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  const std::string tmp = path + ".partial";
-  {
-    io::H5File f = io::create_file(tmp);
-    io::H5Group root = io::require_group(f.get(), "/");
+  io::write_sealed_file(path, [&](hid_t file) {
+    io::H5Group root = io::require_group(file, "/");
     io::write_string_attribute(root.get(), "case", c.case_yaml);
     io::write_string_attribute(root.get(), "shipslosh_version", project_version);
     const std::pair<const char*, double> scalars[] = {
@@ -67,21 +68,20 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
         {"total_iterations", double(c.state.total_iterations)},
         {"sweep_parity", double(c.state.sweep_parity)}, {"snapshots", double(c.snapshot_times.size())}};
     for (const auto& [name, value] : scalars) io::write_real_attribute(root.get(), name, value);
-    write_vector(f.get(), "/state/u", c.state.u);
-    write_vector(f.get(), "/state/v", c.state.v);
-    write_vector(f.get(), "/state/w", c.state.w);
-    write_vector(f.get(), "/state/fraction", c.state.fraction);
-    write_vector(f.get(), "/state/pressure", c.state.pressure);
-    write_vector(f.get(), "/state/pressure_prev", c.state.pressure_prev);
-    write_vector(f.get(), "/state/pressure_prev2", c.state.pressure_prev2);
-    write_vector(f.get(), "/state/dt_prev2", {c.state.dt_prev2});
-    write_vector(f.get(), "/state/kinematics", c.state.kinematics);
-    write_vector(f.get(), "/state/load_step", c.state.load_step);
-    write_vector(f.get(), "/state/load_prev", c.state.load_prev);
-    write_vector(f.get(), "/state/preconditioner", c.state.preconditioner);
-    write_vector(f.get(), "/job/snapshot_times", c.snapshot_times);
-  }
-  std::filesystem::rename(tmp, path);
+    write_vector(file, "/state/u", c.state.u);
+    write_vector(file, "/state/v", c.state.v);
+    write_vector(file, "/state/w", c.state.w);
+    write_vector(file, "/state/fraction", c.state.fraction);
+    write_vector(file, "/state/pressure", c.state.pressure);
+    write_vector(file, "/state/pressure_prev", c.state.pressure_prev);
+    write_vector(file, "/state/pressure_prev2", c.state.pressure_prev2);
+    write_vector(file, "/state/dt_prev2", {c.state.dt_prev2});
+    write_vector(file, "/state/kinematics", c.state.kinematics);
+    write_vector(file, "/state/load_step", c.state.load_step);
+    write_vector(file, "/state/load_prev", c.state.load_prev);
+    write_vector(file, "/state/preconditioner", c.state.preconditioner);
+    write_vector(file, "/job/snapshot_times", c.snapshot_times);
+  });
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -106,20 +106,13 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.state.w = read_vector(f.get(), "/state/w");
   c.state.fraction = read_vector(f.get(), "/state/fraction");
   c.state.pressure = read_vector(f.get(), "/state/pressure");
-  // Checkpoints from before the extrapolated pressure start have no pressure history (then the
-  // next solve starts from the later pressures, restore_state).
-  if (io::exists(f.get(), "/state/pressure_prev"))
-    c.state.pressure_prev = read_vector(f.get(), "/state/pressure_prev");
-  if (io::exists(f.get(), "/state/pressure_prev2")) {
-    c.state.pressure_prev2 = read_vector(f.get(), "/state/pressure_prev2");
-    c.state.dt_prev2 = read_vector(f.get(), "/state/dt_prev2").at(0);
-  }
+  c.state.pressure_prev = read_vector(f.get(), "/state/pressure_prev");
+  c.state.pressure_prev2 = read_vector(f.get(), "/state/pressure_prev2");
+  c.state.dt_prev2 = read_vector(f.get(), "/state/dt_prev2").at(0);
   c.state.kinematics = read_vector(f.get(), "/state/kinematics");
   c.state.load_step = read_vector(f.get(), "/state/load_step");
   c.state.load_prev = read_vector(f.get(), "/state/load_prev");
-  // Checkpoints from before session 19 keep no preconditioner: rebuilt at the next solve.
-  if (io::exists(f.get(), "/state/preconditioner"))
-    c.state.preconditioner = read_vector(f.get(), "/state/preconditioner");
+  c.state.preconditioner = read_vector(f.get(), "/state/preconditioner");
   c.snapshot_times = read_vector(f.get(), "/job/snapshot_times");
   c.snapshot_times.resize(std::size_t(std::lround(real("snapshots"))));
   return c;
@@ -132,6 +125,10 @@ void require_checkpoint(const std::string& checkpoint_path, const std::string& r
     throw config::InputError(checkpoint_path, "",
                              std::filesystem::exists(result_file) ? "no checkpoint: the run in this directory is complete"
                                                                   : "no checkpoint to resume from; run without --resume");
+  const std::string problem = io::seal_problem(checkpoint_path);
+  if (!problem.empty())
+    throw config::InputError(checkpoint_path, "",
+                             "cannot resume from this checkpoint: " + problem + "; run without --resume to start over");
 }
 
 void require_resumable(const std::string& checkpoint_path, const std::string& result_file,
@@ -142,6 +139,12 @@ void require_resumable(const std::string& checkpoint_path, const std::string& re
                              "(see case.effective.yaml); run without --resume to start over");
   if (!std::filesystem::exists(result_file + ".partial"))
     throw config::InputError(result_file + ".partial", "", "the partial results to continue are missing");
+  const std::string problem = io::structure_problem(result_file + ".partial");
+  if (!problem.empty())
+    throw config::InputError(result_file + ".partial", "",
+                             "the partial results are damaged (" + problem +
+                                 "), as a write that failed part-way (a full disk) leaves them; the checkpoint "
+                                 "cannot be continued without them: run without --resume to start over");
 }
 
 void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base,
@@ -200,10 +203,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     require_resumable(checkpoint_path, summary.result_file, resume_from.case_yaml, case_yaml);
   }
   std::filesystem::create_directories(options.out_dir);
-  {
-    std::ofstream effective(options.out_dir + "/case.effective.yaml");
-    effective << case_yaml << "\n";
-  }
+  io::write_text_file(options.out_dir + "/case.effective.yaml", case_yaml + "\n");
 
   slosh::GridShape shape;
   shape.nb = 1;
@@ -306,6 +306,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     for (std::size_t n = 0; n < s_pressure.size(); ++n) file.append(s_pressure[n], press[n]);
     file.end_row();
     ++summary.samples;
+    io::count_sample_for_tests();
   };
 
   io::SnapshotGrid snaps;
@@ -319,7 +320,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     snaps.times.push_back(time);
   };
 
-  const long nsamples = std::lround(c.solver.end_time / c.output.interval);
+  const long nsamples = c.output.samples;
   const double sample_dt = c.solver.end_time / nsamples;
   double next_snapshot = c.output.snapshot_interval;
   long first = 0;
@@ -364,9 +365,12 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
       snapshot(t1);
       next_snapshot += c.output.snapshot_interval;
     }
+    const int stop_signal = io::stop_requested();
     const auto now = std::chrono::steady_clock::now();
-    if (c.output.checkpoint_interval > 0 && n + 1 < nsamples &&
-        std::chrono::duration<double>(now - last_checkpoint).count() >= c.output.checkpoint_interval) {
+    const bool checkpoint_due =
+        c.output.checkpoint_interval > 0 &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= c.output.checkpoint_interval;
+    if (n + 1 < nsamples && (checkpoint_due || stop_signal != 0)) {
       file.flush();
       Checkpoint ck;
       ck.state = solver.save_state();
@@ -379,6 +383,14 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
       ck.case_yaml = case_yaml;
       write_checkpoint(checkpoint_path, ck);
       last_checkpoint = std::chrono::steady_clock::now();
+      if (stop_signal != 0) {
+        if (!snaps.times.empty())
+          io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5.partial", snaps);
+        std::ostringstream what;
+        what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (sample " << n + 1
+             << " of " << nsamples << "): " << checkpoint_path << " and " << file.partial_path() << " hold the run";
+        throw io::RunInterrupted(stop_signal, what.str());
+      }
     }
     if (crash_after >= 0 && n + 1 >= crash_after) std::_Exit(9);
     if (options.progress) progress.update(t1, solver.total_steps());
