@@ -748,6 +748,28 @@ parameters:
       CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(b.get(), path, sb));
     }
   }
+  // Stopped by SIGTERM in point 2 (the test hook raises it at the 152nd sample of the process;
+  // each point records 61): points 0 and 1 stay finished, point 2 keeps its checkpoint, and
+  // --resume ends with the uninterrupted table.
+  const int stopped = std::system(("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES=152 " + exe + "--out " + dir +
+                                   "/sweep_stopped > " + dir + "/sweep_stopped.txt 2>&1").c_str());
+  REQUIRE(WIFEXITED(stopped));
+  CHECK(WEXITSTATUS(stopped) == 4);
+  for (int k = 0; k < 2; ++k)
+    CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", std::size_t(k), 4) + "/results.h5").good());
+  CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", 2, 4) + "/checkpoint.h5").good());
+  CHECK_FALSE(std::ifstream(dir + "/sweep_stopped/sweep.h5").good());
+  const std::string log = dir + "/sweep_stopped_resume.txt";
+  REQUIRE(std::system((exe + "--out " + dir + "/sweep_stopped --resume > " + log + " 2>&1").c_str()) == 0);
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("1 computed, 1 resumed, 2 kept") != std::string::npos);
+  io::H5File c = io::open_file_read(dir + "/sweep_stopped/sweep.h5");
+  for (const char* path : {"/sweep/parameters/point", "/sweep/results/rao_amplitude", "/sweep/results/motion_std"}) {
+    std::vector<hsize_t> sa, sc;
+    INFO(path);
+    CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(c.get(), path, sc));
+  }
 }
 
 TEST_CASE("a run whose ship rotates beyond solver.max_rotation stops with a message", "[run][validation]") {
