@@ -55,6 +55,20 @@ inline int wait_cli(pid_t pid, double seconds) {
   return -1;
 }
 
+// Waits up to `seconds`; a process still running then gets SIGTERM and 10 s to stop (exit 4
+// from a job that checkpointed). Returns as wait_cli.
+inline int wait_cli_or_stop(pid_t pid, double seconds) {
+  int status = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid)
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(pid, SIGTERM);
+  return wait_cli(pid, 10);
+}
+
 // Polls until `condition()` holds or `seconds` pass; whether it held.
 template <class Condition>
 bool wait_for(Condition condition, double seconds) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -113,9 +114,18 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
     m.finish();
     t.members.push_back(spec);
   }
+  // Every probe is a series /tanks/<tank>/probes/<name>: one name, one probe, no '/'.
+  std::set<std::string> probe_names;
+  auto probe_name = [&](Section& p) {
+    const std::string name = p.text("name");
+    if (name.empty() || name.find_first_of("/ \t") != std::string::npos)
+      p.fail("name", "must be a non-empty name without '/' or spaces");
+    if (!probe_names.insert(name).second) p.fail("name", "two probes of this tank are named '" + name + "'");
+    return name;
+  };
   for (Section& p : tank.list("wave_probes")) {
     WaveProbeSpec w;
-    w.name = p.text("name");
+    w.name = probe_name(p);
     w.x = p.real("x", Range::closed(-0.5 * t.length, 0.5 * t.length), 0.0);
     w.y = p.real("y", Range::closed(-0.5 * t.breadth, 0.5 * t.breadth), 0.0);
     p.finish();
@@ -123,7 +133,7 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   }
   for (Section& p : tank.list("pressure_probes")) {
     PressureProbeSpec s;
-    s.name = p.text("name");
+    s.name = probe_name(p);
     s.position = p.vec3("position", Range());
     const std::array<double, 3> half{0.5 * t.length, 0.5 * t.breadth, 0};
     for (int a = 0; a < 2; ++a)
