@@ -1,10 +1,39 @@
 #include "host/io/files.hpp"
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 
 namespace shipslosh::io {
+
+void require_room(const std::string& path, unsigned long long bytes) {
+  // The metadata a flush of appended rows or a new snapshot adds is a few kB; the margin is
+  // generous so that the writes that follow the check cannot run out part-way.
+  const unsigned long long needed = bytes + bytes / 4 + 64 * 1024;
+  struct stat file {};
+  const unsigned long long size = ::stat(path.c_str(), &file) == 0 ? (unsigned long long)(file.st_size) : 0;
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size + needed > (unsigned long long)(limit.rlim_cur))
+    throw IoError("cannot write " + path + ": File too large (the next write would take it to about " +
+                  std::to_string(size + needed) + " bytes, past the file-size limit of " +
+                  std::to_string((unsigned long long)(limit.rlim_cur)) + " bytes, ulimit -f)");
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) != 0) {
+    const int error = errno;
+    throw IoError("cannot write " + path + ": " + std::strerror(error));
+  }
+  const unsigned long long free_bytes = (unsigned long long)(fs.f_bavail) * fs.f_frsize;
+  if (free_bytes < needed)
+    throw IoError("cannot write " + path + ": No space left on device (" + std::to_string(free_bytes) +
+                  " bytes free, the next write needs about " + std::to_string(needed) + ")");
+}
 
 void write_text_file(const std::string& path, const std::string& text) {
   const std::string partial = path + ".partial";

@@ -61,7 +61,12 @@ void ResultFile::end_row() {
   if (rows_since_flush_ >= flush_rows_ || since >= flush_seconds_) flush();
 }
 
+void ResultFile::require_room(unsigned long long bytes) const { io::require_room(partial_path(), bytes); }
+
 void ResultFile::flush() {
+  unsigned long long bytes = 0;
+  for (const Series& s : series_) bytes += s.buffer.size() * sizeof(double);
+  require_room(bytes);
   for (Series& s : series_) {
     s.dataset->append(s.buffer.data(), s.buffer.size() / s.columns);
     s.buffer.clear();

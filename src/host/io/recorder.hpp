@@ -32,6 +32,9 @@ class ResultFile {
   int add_series(const std::string& path, int columns, const std::string& units);
   void append(int series, const double* row);
   void append(int series, double value) { append(series, &value); }
+  // Before a write of about `bytes` outside the series (a snapshot): refused when the disk or the
+  // file-size limit has no room for it, so that the file stays consistent (io::require_room).
+  void require_room(unsigned long long bytes) const;
   // Call once per recorded sample: flushes when due.
   void end_row();
   void flush();

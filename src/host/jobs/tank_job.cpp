@@ -152,6 +152,7 @@ void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b,
   const auto& g = solver.shape();
   std::vector<double> fv, pv;
   solver.interior_fields(b, fv, pv);
+  file.require_room((fv.size() + pv.size()) * sizeof(double));
   const std::string at = base + "/snapshots/" + std::to_string(index);
   const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
   io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");

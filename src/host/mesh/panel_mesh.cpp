@@ -1,5 +1,7 @@
 #include "host/mesh/panel_mesh.hpp"
 
+#include "host/io/files.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -353,8 +355,7 @@ PanelMesh read_gdf(const std::string& path) {
 }
 
 void write_gdf(const PanelMesh& m, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw MeshError(path + ": cannot write");
+  std::ostringstream out;
   out.precision(17);
   out << "shipslosh panel mesh\n1.0 9.81\n" << (m.symmetric_x ? 1 : 0) << " " << (m.symmetric_y ? 1 : 0)
       << "\n" << m.panels.size() << "\n";
@@ -364,6 +365,7 @@ void write_gdf(const PanelMesh& m, const std::string& path) {
       out << v[0] << " " << v[1] << " " << v[2] << "\n";
     }
   }
+  io::write_text_file(path, out.str());
 }
 
 PanelMesh read_nemoh(const std::string& path) {

@@ -165,22 +165,48 @@ TEST_CASE("past the file-size limit a run ends with exit 3, names the file and t
   CHECK(message.find(out + "/") != std::string::npos);
   CHECK(message.find("File too large") != std::string::npos);
   CHECK_FALSE(fs::exists(out + "/results.h5"));
-  // The last good checkpoint is whole. The partial results beside it are not: HDF5 1.10 leaves
-  // a file whose write failed part-way inconsistent, so --resume refuses them, naming the file,
-  // and a run without --resume starts over (docs/output-format.md).
+  // The last good checkpoint is whole, and so are the partial results up to it: the room for
+  // each write is checked before it, so the run stops between two writes, not inside one. The
+  // resumed run ends with the uninterrupted run's results.
   REQUIRE(fs::exists(out + "/checkpoint.h5"));
   CHECK(io::seal_problem(out + "/checkpoint.h5").empty());
   CHECK_FALSE(fs::exists(out + "/checkpoint.h5.partial"));
+  CHECK(io::structure_problem(out + "/results.h5.partial").empty());
   const auto resumed = run_cli(tank_job + " --out " + out + settings + " --resume");
   INFO(resumed.out);
-  if (resumed.code == 0) {
-    check_same_results(root / "whole/results.h5", out + "/results.h5");
-  } else {
-    CHECK(resumed.code == 2);
-    CHECK(resumed.out.find(out + "/results.h5.partial: the partial results are damaged") != std::string::npos);
-    REQUIRE(run_cli(tank_job + " --out " + out + settings).code == 0);
-    check_same_results(root / "whole/results.h5", out + "/results.h5");
+  REQUIRE(resumed.code == 0);
+  check_same_results(root / "whole/results.h5", out + "/results.h5");
+  fs::remove_all(root);
+}
+
+TEST_CASE("partial results damaged by a write that failed part-way are refused by --resume", "[cli][disk]") {
+  // A write can still fail inside HDF5 (another process fills the disk between the check and the
+  // write); HDF5 1.10 then leaves the file inconsistent. Simulated by damaging the partial file
+  // of a killed run.
+  const fs::path root = fresh_dir("damaged_partial");
+  const std::string out = (root / "run").string();
+  setenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES", "25", 1);
+  REQUIRE(run_cli(tank_job + " --out " + out + short_run).code == 9);
+  unsetenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
+  haddr_t offset = 0;
+  {
+    io::H5File f = io::open_file_read(out + "/results.h5.partial");
+    io::H5Group g(H5Gopen2(f.get(), "/tanks/tank/snapshots", H5P_DEFAULT), "open the snapshots");
+    H5O_info_t info;
+    REQUIRE(H5Oget_info(g.get(), &info) >= 0);
+    offset = info.addr;
   }
+  {
+    // Overwrite the group's object header.
+    std::fstream f(out + "/results.h5.partial", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(std::streamoff(offset));
+    for (int i = 0; i < 64; ++i) f.put(char(0xff));
+  }
+  const auto resumed = run_cli(tank_job + " --out " + out + short_run + " --resume");
+  INFO(resumed.out);
+  CHECK(resumed.code == 2);
+  CHECK(resumed.out.find(out + "/results.h5.partial: the partial results are damaged") != std::string::npos);
+  CHECK_FALSE(fs::exists(out + "/results.h5"));
   fs::remove_all(root);
 }
 
