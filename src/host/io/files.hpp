@@ -9,7 +9,7 @@
 namespace shipslosh::io {
 
 class IoError : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -24,4 +24,4 @@ void write_text_file(const std::string& path, const std::string& text);
 // Renames a finished "<path>.partial" (or any `from`) onto `to`.
 void move_into_place(const std::string& from, const std::string& to);
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

@@ -10,12 +10,12 @@
 namespace shipslosh::io {
 
 class OutputBusy : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
 class OutputLock {
- public:
+public:
   // Creates `dir` if needed and takes its lock; throws OutputBusy naming the holder, or
   // std::runtime_error when the lock file cannot be made.
   OutputLock(const std::string& dir, const std::string& holder_description);
@@ -24,9 +24,9 @@ class OutputLock {
   OutputLock& operator=(const OutputLock&) = delete;
   const std::string& path() const { return path_; }
 
- private:
+private:
   std::string path_;
   int fd_ = -1;
 };
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

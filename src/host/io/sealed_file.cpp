@@ -19,7 +19,8 @@ struct Fnv1a {
   std::string failure;
   void add(const void* data, std::size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) value = (value ^ bytes[i]) * 0x100000001b3ull;
+    for (std::size_t i = 0; i < size; ++i)
+      value = (value ^ bytes[i]) * 0x100000001b3ull;
   }
   void add(const std::string& text) { add(text.data(), text.size() + 1); }
 };
@@ -29,13 +30,16 @@ template <class Read>
 void add_values(Fnv1a& hash, hid_t stored_type, hid_t space, const std::string& what, Read read) {
   H5Type type(H5Tget_native_type(stored_type, H5T_DIR_ASCEND), "get the native type of " + what);
   const hssize_t count = H5Sget_simple_extent_npoints(space);
-  if (count < 0) throw_error("count the values of " + what);
+  if (count < 0)
+    throw_error("count the values of " + what);
   const int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> dims(std::size_t(rank > 0 ? rank : 0));
-  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  if (rank > 0)
+    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
   hash.add(dims.data(), dims.size() * sizeof(hsize_t));
   std::vector<unsigned char> bytes(std::size_t(count) * H5Tget_size(type.get()));
-  if (!bytes.empty()) check(read(type.get(), bytes.data()), "read " + what);
+  if (!bytes.empty())
+    check(read(type.get(), bytes.data()), "read " + what);
   hash.add(bytes.data(), bytes.size());
 }
 
@@ -43,7 +47,8 @@ void add_attribute(Fnv1a& hash, hid_t object, const char* name) {
   if (H5Iget_type(object) == H5I_GROUP && std::string(name) == checksum_name) {
     // Only the root's checksum is left out; other objects have none.
     char path[2] = {};
-    if (H5Iget_name(object, path, sizeof path) == 1 && path[0] == '/') return;
+    if (H5Iget_name(object, path, sizeof path) == 1 && path[0] == '/')
+      return;
   }
   hash.add(std::string("@") + name);
   H5Attribute attr(H5Aopen(object, name, H5P_DEFAULT), std::string("open attribute ") + name);
@@ -53,8 +58,7 @@ void add_attribute(Fnv1a& hash, hid_t object, const char* name) {
              [&](hid_t mem, void* out) { return H5Aread(attr.get(), mem, out); });
 }
 
-template <class Body>
-herr_t guarded(Fnv1a& hash, Body body) {
+template <class Body> herr_t guarded(Fnv1a& hash, Body body) {
   try {
     body();
     return 0;
@@ -71,15 +75,18 @@ herr_t visit_attribute(hid_t object, const char* name, const H5A_info_t*, void* 
 
 void add_attributes(Fnv1a& hash, hid_t object) {
   hsize_t index = 0;
-  const herr_t status = H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, visit_attribute, &hash);
-  if (!hash.failure.empty()) throw Hdf5Error(hash.failure);
+  const herr_t status =
+      H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, visit_attribute, &hash);
+  if (!hash.failure.empty())
+    throw Hdf5Error(hash.failure);
   check(status, "list the attributes");
 }
 
 void add_object(Fnv1a& hash, hid_t group, const char* name) {
   hash.add(std::string("/") + name);
   const hid_t object = H5Oopen(group, name, H5P_DEFAULT);
-  if (object < 0) throw_error(std::string("open ") + name);
+  if (object < 0)
+    throw_error(std::string("open ") + name);
   try {
     add_attributes(hash, object);
     if (H5Iget_type(object) == H5I_DATASET) {
@@ -107,14 +114,15 @@ std::string hex(std::uint64_t value) {
   return text;
 }
 
-}  // namespace
+} // namespace
 
 std::uint64_t content_checksum(hid_t file) {
   Fnv1a hash;
   H5Group root(H5Gopen2(file, "/", H5P_DEFAULT), "open /");
   add_attributes(hash, root.get());
   const herr_t status = H5Lvisit(root.get(), H5_INDEX_NAME, H5_ITER_INC, visit_link, &hash);
-  if (!hash.failure.empty()) throw Hdf5Error(hash.failure);
+  if (!hash.failure.empty())
+    throw Hdf5Error(hash.failure);
   check(status, "list the objects");
   return hash.value;
 }
@@ -132,7 +140,8 @@ void seal(const std::string& path) {
 namespace {
 
 herr_t open_link(hid_t group, const char* name, const H5L_info_t* info, void* data) {
-  if (info->type != H5L_TYPE_HARD) return 0;
+  if (info->type != H5L_TYPE_HARD)
+    return 0;
   const hid_t object = H5Oopen(group, name, H5P_DEFAULT);
   if (object < 0) {
     *static_cast<std::string*>(data) = name;
@@ -142,7 +151,7 @@ herr_t open_link(hid_t group, const char* name, const H5L_info_t* info, void* da
   return 0;
 }
 
-}  // namespace
+} // namespace
 
 std::string structure_problem(const std::string& path) {
   try {
@@ -184,13 +193,15 @@ std::string seal_problem(const std::string& path) {
   try {
     H5File file = open_file_read(path);
     H5Group root(H5Gopen2(file.get(), "/", H5P_DEFAULT), "open /");
-    if (H5Aexists(root.get(), checksum_name) <= 0) return "it carries no checksum (not written by this shipslosh)";
+    if (H5Aexists(root.get(), checksum_name) <= 0)
+      return "it carries no checksum (not written by this shipslosh)";
     const std::string stored = read_string_attribute(root.get(), checksum_name);
-    if (stored != hex(content_checksum(file.get()))) return "its content does not match its checksum (damaged)";
+    if (stored != hex(content_checksum(file.get())))
+      return "its content does not match its checksum (damaged)";
   } catch (const Hdf5Error& e) {
     return std::string("it cannot be read (") + e.what() + ")";
   }
   return "";
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

@@ -29,4 +29,4 @@ std::string seal_problem(const std::string& path);
 // does not order its metadata writes so that an interrupted write leaves a consistent file.
 std::string structure_problem(const std::string& path);
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

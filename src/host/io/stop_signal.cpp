@@ -20,12 +20,13 @@ extern "C" void on_stop_signal(int signal) {
     ::_exit(128 + signal);
   }
   received = signal;
-  static const char note[] = "shipslosh: stopping after the current step (a second signal stops at once)\n";
+  static const char note[] =
+      "shipslosh: stopping after the current step (a second signal stops at once)\n";
   // write(2) is async-signal-safe; its result does not matter here.
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, note, sizeof note - 1);
 }
 
-}  // namespace
+} // namespace
 
 void install_stop_handlers() {
   struct sigaction action {};
@@ -43,15 +44,19 @@ void count_sample_for_tests() {
   static const char* setting = std::getenv("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES");
   static const long after = setting ? std::atol(setting) : -1;
   static long samples = 0;
-  if (after >= 0 && ++samples == after) ::raise(SIGTERM);
+  if (after >= 0 && ++samples == after)
+    ::raise(SIGTERM);
 }
 
 std::string signal_name(int signal) {
   switch (signal) {
-    case SIGTERM: return "SIGTERM";
-    case SIGINT: return "SIGINT";
-    default: return "signal " + std::to_string(signal);
+  case SIGTERM:
+    return "SIGTERM";
+  case SIGINT:
+    return "SIGINT";
+  default:
+    return "signal " + std::to_string(signal);
   }
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

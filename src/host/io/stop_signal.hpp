@@ -16,20 +16,21 @@ int stop_requested();
 // "SIGTERM", "SIGINT", or "signal N".
 std::string signal_name(int signal);
 
-// Test hook, called by the jobs at every recorded sample: with SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES=n
-// the process sends itself SIGTERM at the n-th sample it records (counted over every run and
-// sweep point of the process), so that a stop lands at a known place.
+// Test hook, called by the jobs at every recorded sample: with
+// SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES=n the process sends itself SIGTERM at the n-th sample it
+// records (counted over every run and sweep point of the process), so that a stop lands at a known
+// place.
 void count_sample_for_tests();
 
 // Thrown by a job that stopped on a signal after saving what it needs to resume.
 class RunInterrupted : public std::runtime_error {
- public:
+public:
   RunInterrupted(int signal, const std::string& message)
       : std::runtime_error(message), signal_(signal) {}
   int signal() const { return signal_; }
 
- private:
+private:
   int signal_;
 };
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

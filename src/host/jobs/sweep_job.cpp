@@ -78,7 +78,11 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
                                      " was computed from a different case; remove it, or run without --resume");
       action[k] = Action::keep;
     } else if (std::filesystem::exists(dir + "/checkpoint.h5")) {
-      const std::string problem = io::seal_problem(dir + "/checkpoint.h5");
+      std::string problem = io::seal_problem(dir + "/checkpoint.h5");
+      if (problem.empty() && std::filesystem::exists(dir + "/results.h5.partial")) {
+        const std::string damaged = io::structure_problem(dir + "/results.h5.partial");
+        if (!damaged.empty()) problem = "its partial results are damaged (" + damaged + ")";
+      }
       if (problem.empty())
         action[k] = Action::resume;
       else

@@ -95,15 +95,37 @@ parameters:
   - {key: waves.amplitude, values: [0.5]}
 )";
 
-const std::vector<std::string> hostile = {
-    "-1", "0", "1e300", "-1e300", ".nan", ".inf", "-.inf", "2147483648", "9223372036854775808",
-    "-2147483649", "1e-300", "abc", "[]", "{}", "''", "~", "[1, 2, 3, 4, 5]", "[0, 0, 0]", "\"\"",
-    "0x7fffffff", "1.0e+309", "[[1]]", "{a: 1}", "&x 1", "!!binary AAAA"};
+const std::vector<std::string> hostile = {"-1",
+                                          "0",
+                                          "1e300",
+                                          "-1e300",
+                                          ".nan",
+                                          ".inf",
+                                          "-.inf",
+                                          "2147483648",
+                                          "9223372036854775808",
+                                          "-2147483649",
+                                          "1e-300",
+                                          "abc",
+                                          "[]",
+                                          "{}",
+                                          "''",
+                                          "~",
+                                          "[1, 2, 3, 4, 5]",
+                                          "[0, 0, 0]",
+                                          "\"\"",
+                                          "0x7fffffff",
+                                          "1.0e+309",
+                                          "[[1]]",
+                                          "{a: 1}",
+                                          "&x 1",
+                                          "!!binary AAAA"};
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
   return lines;
 }
 
@@ -126,29 +148,34 @@ std::string mutate(const std::string& text, std::uint64_t random, std::string& w
   if (kind < 6 && std::regex_search(line, m, scalar)) {
     // Replace the n-th scalar value of the line.
     std::vector<std::smatch> all;
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), scalar); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), scalar);
+         it != std::sregex_iterator(); ++it)
       all.push_back(*it);
     const auto& pick = all[next() % all.size()];
     const std::string value = hostile[next() % hostile.size()];
     what = "line " + std::to_string(at + 1) + ": '" + pick[2].str() + "' -> '" + value + "'";
-    line = line.substr(0, std::size_t(pick.position(2))) + value + line.substr(std::size_t(pick.position(2) + pick.length(2)));
+    line = line.substr(0, std::size_t(pick.position(2))) + value +
+           line.substr(std::size_t(pick.position(2) + pick.length(2)));
   } else if (kind < 7) {
     what = "line " + std::to_string(at + 1) + " dropped";
     lines.erase(lines.begin() + long(at));
   } else if (kind < 8) {
     what = "line " + std::to_string(at + 1) + " doubled";
     lines.insert(lines.begin() + long(at), line);
-  } else if (kind < 9 && line.find('[') != std::string::npos && line.find(']') != std::string::npos) {
+  } else if (kind < 9 && line.find('[') != std::string::npos &&
+             line.find(']') != std::string::npos) {
     what = "line " + std::to_string(at + 1) + ": list emptied";
     line = line.substr(0, line.find('[') + 1) + line.substr(line.rfind(']'));
   } else {
     // The value of a key removed, leaving the key (null).
     const auto colon = line.find(": ");
     what = "line " + std::to_string(at + 1) + ": value removed";
-    if (colon != std::string::npos) line = line.substr(0, colon + 1);
+    if (colon != std::string::npos)
+      line = line.substr(0, colon + 1);
   }
   std::string out;
-  for (const auto& l : lines) out += l + "\n";
+  for (const auto& l : lines)
+    out += l + "\n";
   return out;
 }
 
@@ -166,11 +193,14 @@ int cases_per_job() {
 
 // Runs every mutation of `base` (the case file of `job`, beside the unchanged `support` files).
 void check_mutations(const std::string& job, const std::string& case_name, const std::string& base,
-                     const std::vector<std::pair<std::string, std::string>>& support, std::uint64_t seed) {
-  const fs::path root = fs::temp_directory_path() / ("shipslosh_mutations_" + job + "_" + std::to_string(getpid()));
+                     const std::vector<std::pair<std::string, std::string>>& support,
+                     std::uint64_t seed) {
+  const fs::path root =
+      fs::temp_directory_path() / ("shipslosh_mutations_" + job + "_" + std::to_string(getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
-  for (const auto& [name, text] : support) std::ofstream(root / name) << text;
+  for (const auto& [name, text] : support)
+    std::ofstream(root / name) << text;
   const std::regex located(R"(\.ya?ml:[0-9]+:)");
   const int count = cases_per_job();
   int outcomes[5] = {0, 0, 0, 0, 0};
@@ -180,25 +210,32 @@ void check_mutations(const std::string& job, const std::string& case_name, const
     std::ofstream(root / case_name) << text;
     const fs::path out = root / ("out" + std::to_string(n));
     const fs::path log = root / "log.txt";
-    const pid_t pid =
-        shipslosh::testing::spawn_cli(job + " " + (root / case_name).string() + " --out " + out.string(), log.string());
+    const pid_t pid = shipslosh::testing::spawn_cli(
+        job + " " + (root / case_name).string() + " --out " + out.string(), log.string());
     // Long enough for every valid mutation on an unloaded machine (sanitisers included).
     int code = shipslosh::testing::wait_cli_or_stop(pid, 60);
     const std::string message = slurp(log);
-    INFO(job << " mutation " << n << ": " << what << "\n--- case:\n" << text << "--- output:\n" << message);
+    INFO(job << " mutation " << n << ": " << what << "\n--- case:\n"
+             << text << "--- output:\n"
+             << message);
     CHECK((code == 0 || code == 2 || code == 3 || code == 4));
-    if (code == 2) CHECK(std::regex_search(message, located));
-    if (code == 3) CHECK(message.find("shipslosh: the run failed: ") != std::string::npos);
-    if (code >= 0 && code <= 4) ++outcomes[code];
-    if (std::getenv("SHIPSLOSH_MUTATIONS_VERBOSE")) std::printf("%s %d: exit %d, %s\n", job.c_str(), n, code, what.c_str());
+    if (code == 2)
+      CHECK(std::regex_search(message, located));
+    if (code == 3)
+      CHECK(message.find("shipslosh: the run failed: ") != std::string::npos);
+    if (code >= 0 && code <= 4)
+      ++outcomes[code];
+    if (std::getenv("SHIPSLOSH_MUTATIONS_VERBOSE"))
+      std::printf("%s %d: exit %d, %s\n", job.c_str(), n, code, what.c_str());
     fs::remove_all(out);
   }
-  std::printf("%s: %d mutated cases: %d ran, %d refused, %d failed, %d stopped by SIGTERM after 60 s\n", job.c_str(),
-              count, outcomes[0], outcomes[2], outcomes[3], outcomes[4]);
+  std::printf(
+      "%s: %d mutated cases: %d ran, %d refused, %d failed, %d stopped by SIGTERM after 60 s\n",
+      job.c_str(), count, outcomes[0], outcomes[2], outcomes[3], outcomes[4]);
   fs::remove_all(root);
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("mutated tank cases end in exit 0, 2 or 3, never a crash", "[cli][mutations]") {
   check_mutations("tank", "case.yaml", tank_case, {}, 1);
@@ -213,5 +250,6 @@ TEST_CASE("mutated run cases end in exit 0, 2 or 3, never a crash", "[cli][mutat
 }
 
 TEST_CASE("mutated sweep cases end in exit 0, 2 or 3, never a crash", "[cli][mutations]") {
-  check_mutations("sweep", "sweep.yaml", sweep_case, {{"hull.yaml", hull_case}, {"run.yaml", run_case}}, 4);
+  check_mutations("sweep", "sweep.yaml", sweep_case,
+                  {{"hull.yaml", hull_case}, {"run.yaml", run_case}}, 4);
 }

@@ -37,16 +37,19 @@ std::string slurp(const fs::path& path) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("shipslosh_" + name + "_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("shipslosh_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
-const std::string tank_job = "tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml";
+const std::string tank_job =
+    "tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml";
 // Short enough to run whole in a test; a checkpoint at every sample.
-const std::string short_run = " --set solver.end_time=0.4 --set tank.cells=[1,30,20]"
-                              " --set output.checkpoint_interval=1e-9 --set output.snapshot_interval=0.1";
+const std::string short_run =
+    " --set solver.end_time=0.4 --set tank.cells=[1,30,20]"
+    " --set output.checkpoint_interval=1e-9 --set output.snapshot_interval=0.1";
 // Long enough (minutes) that a signal sent while it runs finds it running.
 const std::string long_run = " --set solver.end_time=1000 --set tank.cells=[1,100,60]";
 
@@ -65,25 +68,29 @@ void check_same_results(const fs::path& a_path, const fs::path& b_path) {
   }
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seconds, and resumes", "[cli][signal]") {
+TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seconds, and resumes",
+          "[cli][signal]") {
   const fs::path root = fresh_dir("sigterm");
   const std::string out = (root / "run").string();
-  const pid_t pid = testing::spawn_cli(tank_job + " --out " + out + long_run, (root / "log1.txt").string());
+  const pid_t pid =
+      testing::spawn_cli(tank_job + " --out " + out + long_run, (root / "log1.txt").string());
   REQUIRE(testing::wait_for([&] { return fs::exists(out + "/results.h5.partial"); }, 60));
   // A second run into the busy folder is refused before it writes anything, naming the holder.
   const std::string effective = slurp(out + "/case.effective.yaml");
   const auto busy = run_cli(tank_job + " --out " + out + " --set solver.end_time=3");
   INFO(busy.out);
   CHECK(busy.code == 2);
-  CHECK(busy.out.find(out + " is in use by another run (process " + std::to_string(pid)) != std::string::npos);
+  CHECK(busy.out.find(out + " is in use by another run (process " + std::to_string(pid)) !=
+        std::string::npos);
   CHECK(slurp(out + "/case.effective.yaml") == effective);
 
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
   const int code = testing::wait_cli(pid, 30);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   const std::string log = slurp(root / "log1.txt");
   INFO(log);
   CHECK(code == 4);
@@ -97,8 +104,10 @@ TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seco
   CHECK_FALSE(fs::exists(out + "/shipslosh.lock"));
 
   // The resumed run continues, and stops again on the next signal.
-  const pid_t again = testing::spawn_cli(tank_job + " --out " + out + long_run + " --resume", (root / "log2.txt").string());
-  REQUIRE(testing::wait_for([&] { return slurp(root / "log2.txt").find("resuming at t = ") != std::string::npos; }, 60));
+  const pid_t again = testing::spawn_cli(tank_job + " --out " + out + long_run + " --resume",
+                                         (root / "log2.txt").string());
+  REQUIRE(testing::wait_for(
+      [&] { return slurp(root / "log2.txt").find("resuming at t = ") != std::string::npos; }, 60));
   kill(again, SIGINT);
   const int second = testing::wait_cli(again, 30);
   const std::string log2 = slurp(root / "log2.txt");
@@ -118,8 +127,10 @@ TEST_CASE("a run stopped by a signal resumes bit for bit", "[cli][signal][resume
   unsetenv("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES");
   INFO(stopped.out);
   REQUIRE(stopped.code == 4);
-  CHECK(stopped.out.find("stopped by SIGTERM at t = 0.22 s (sample 22 of 40)") != std::string::npos);
-  const auto resumed = run_cli(tank_job + " --out " + (root / "split").string() + short_run + " --resume");
+  CHECK(stopped.out.find("stopped by SIGTERM at t = 0.22 s (sample 22 of 40)") !=
+        std::string::npos);
+  const auto resumed =
+      run_cli(tank_job + " --out " + (root / "split").string() + short_run + " --resume");
   INFO(resumed.out);
   REQUIRE(resumed.code == 0);
   CHECK(resumed.out.find("resuming at t = 0.22 s") != std::string::npos);
@@ -134,7 +145,7 @@ TEST_CASE("a lock left by a killed run is taken over", "[cli][resume]") {
   const auto killed = run_cli(tank_job + " --out " + out + short_run);
   unsetenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
   CHECK(killed.code == 9);
-  CHECK(fs::exists(out + "/shipslosh.lock"));  // the file stays; its flock went with the process
+  CHECK(fs::exists(out + "/shipslosh.lock")); // the file stays; its flock went with the process
   const auto resumed = run_cli(tank_job + " --out " + out + short_run + " --resume");
   INFO(resumed.out);
   CHECK(resumed.code == 0);
@@ -142,7 +153,8 @@ TEST_CASE("a lock left by a killed run is taken over", "[cli][resume]") {
   fs::remove_all(root);
 }
 
-TEST_CASE("past the file-size limit a run ends with exit 3, names the file and the reason, and keeps its checkpoint",
+TEST_CASE("past the file-size limit a run ends with exit 3, names the file and the reason, and "
+          "keeps its checkpoint",
           "[cli][disk]") {
   // RLIMIT_FSIZE (`ulimit -f`, 512-byte blocks in sh) as a stand-in for a full disk: the same
   // failed write(2), with EFBIG instead of ENOSPC.
@@ -152,12 +164,13 @@ TEST_CASE("past the file-size limit a run ends with exit 3, names the file and t
   const std::string out = (root / "run").string();
   const std::string settings = short_run + " --set output.snapshot_interval=0.02";
   REQUIRE(run_cli(tank_job + " --out " + (root / "whole").string() + settings).code == 0);
-  const std::string limited = "sh -c 'ulimit -f 400; exec " + std::string(SHIPSLOSH_EXE) + " " + tank_job +
-                              " --out " + out + settings + "' 2>&1";
+  const std::string limited = "sh -c 'ulimit -f 400; exec " + std::string(SHIPSLOSH_EXE) + " " +
+                              tank_job + " --out " + out + settings + "' 2>&1";
   std::FILE* p = popen(limited.c_str(), "r");
   std::string message;
   char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, p)) message.append(buffer, n);
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, p))
+    message.append(buffer, n);
   const int status = pclose(p);
   INFO(message);
   REQUIRE(WIFEXITED(status));
@@ -179,7 +192,8 @@ TEST_CASE("past the file-size limit a run ends with exit 3, names the file and t
   fs::remove_all(root);
 }
 
-TEST_CASE("partial results damaged by a write that failed part-way are refused by --resume", "[cli][disk]") {
+TEST_CASE("partial results damaged by a write that failed part-way are refused by --resume",
+          "[cli][disk]") {
   // A write can still fail inside HDF5 (another process fills the disk between the check and the
   // write); HDF5 1.10 then leaves the file inconsistent. Simulated by damaging the partial file
   // of a killed run.
@@ -200,20 +214,24 @@ TEST_CASE("partial results damaged by a write that failed part-way are refused b
     // Overwrite the group's object header.
     std::fstream f(out + "/results.h5.partial", std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(std::streamoff(offset));
-    for (int i = 0; i < 64; ++i) f.put(char(0xff));
+    for (int i = 0; i < 64; ++i)
+      f.put(char(0xff));
   }
   const auto resumed = run_cli(tank_job + " --out " + out + short_run + " --resume");
   INFO(resumed.out);
   CHECK(resumed.code == 2);
-  CHECK(resumed.out.find(out + "/results.h5.partial: the partial results are damaged") != std::string::npos);
+  CHECK(resumed.out.find(out + "/results.h5.partial: the partial results are damaged") !=
+        std::string::npos);
   CHECK_FALSE(fs::exists(out + "/results.h5"));
   fs::remove_all(root);
 }
 
-TEST_CASE("an output folder removed during a run ends it with exit 3 and a message", "[cli][disk]") {
+TEST_CASE("an output folder removed during a run ends it with exit 3 and a message",
+          "[cli][disk]") {
   const fs::path root = fresh_dir("vanished");
   const std::string out = (root / "run").string();
-  const pid_t pid = testing::spawn_cli(tank_job + " --out " + out + long_run + " --set output.checkpoint_interval=1e-9",
+  const pid_t pid = testing::spawn_cli(tank_job + " --out " + out + long_run +
+                                           " --set output.checkpoint_interval=1e-9",
                                        (root / "log.txt").string());
   REQUIRE(testing::wait_for([&] { return fs::exists(out + "/checkpoint.h5"); }, 60));
   fs::remove_all(out);
@@ -226,12 +244,15 @@ TEST_CASE("an output folder removed during a run ends it with exit 3 and a messa
   fs::remove_all(root);
 }
 
-TEST_CASE("counts derived from user numbers hold or are refused with a located error", "[case][counts]") {
+TEST_CASE("counts derived from user numbers hold or are refused with a located error",
+          "[case][counts]") {
   const std::string tank_case = std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml";
   // interval 0.01 s: end_time = 2^31 intervals still counts exactly, in a 64-bit count.
-  const auto at_2_31 = config::load_tank_case(tank_case, {"solver.end_time=21474836.48", "output.snapshot_interval=0"});
+  const auto at_2_31 = config::load_tank_case(
+      tank_case, {"solver.end_time=21474836.48", "output.snapshot_interval=0"});
   CHECK(at_2_31.output.samples == 2147483648L);
-  const auto at_2_53 = config::load_tank_case(tank_case, {"solver.end_time=90071992547409.92", "output.snapshot_interval=0"});
+  const auto at_2_53 = config::load_tank_case(
+      tank_case, {"solver.end_time=90071992547409.92", "output.snapshot_interval=0"});
   CHECK(at_2_53.output.samples == 9007199254740992L);
   for (const char* end_time : {"1e300", "92233720368547758.08" /* 2^63 samples */}) {
     INFO(end_time);
@@ -245,8 +266,8 @@ TEST_CASE("counts derived from user numbers hold or are refused with a located e
   }
   // The coupled run's steps (end_time / dt) likewise.
   const std::string run_case = std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/art/art.yaml";
-  const auto steps_2_31 = config::load_run_case(run_case, {"solver.end_time=107374182.4", "solver.dt=0.05",
-                                                           "output.snapshot_interval=0"});
+  const auto steps_2_31 = config::load_run_case(
+      run_case, {"solver.end_time=107374182.4", "solver.dt=0.05", "output.snapshot_interval=0"});
   CHECK(steps_2_31.steps == 2147483648L);
   try {
     config::load_run_case(run_case, {"solver.end_time=1e300"});
@@ -257,14 +278,16 @@ TEST_CASE("counts derived from user numbers hold or are refused with a located e
   }
   // Snapshots are numbered with an int: one per sample of 2^31 + 1 samples is refused.
   try {
-    config::load_tank_case(tank_case, {"solver.end_time=21474836.48", "output.snapshot_interval=0.01"});
+    config::load_tank_case(tank_case,
+                           {"solver.end_time=21474836.48", "output.snapshot_interval=0.01"});
     FAIL("accepted");
   } catch (const config::InputError& e) {
     CHECK(e.key_path() == "output.snapshot_interval");
   }
   // The CLI: exit 2 before any output, the message naming the line of the key.
   const fs::path root = fresh_dir("counts");
-  const auto r = run_cli(tank_job + " --out " + (root / "run").string() + " --set solver.end_time=1e300");
+  const auto r =
+      run_cli(tank_job + " --out " + (root / "run").string() + " --set solver.end_time=1e300");
   INFO(r.out);
   CHECK(r.code == 2);
   CHECK(r.out.find("solver.end_time") != std::string::npos);
@@ -293,7 +316,8 @@ TEST_CASE("a truncated, damaged or foreign checkpoint is refused, never used", "
     const char* label;
     const char* expect;
   };
-  for (const Damage& d : {Damage{"truncated", "truncated file"}, Damage{"one byte changed", "does not match its checksum"},
+  for (const Damage& d : {Damage{"truncated", "truncated file"},
+                          Damage{"one byte changed", "does not match its checksum"},
                           Damage{"foreign", "carries no checksum"}}) {
     DYNAMIC_SECTION(d.label) {
       fs::copy_file(good, checkpoint, fs::copy_options::overwrite_existing);
@@ -307,12 +331,14 @@ TEST_CASE("a truncated, damaged or foreign checkpoint is refused, never used", "
         f.put(byte);
       } else {
         // Any HDF5 file not sealed by shipslosh: the run's own partial results.
-        fs::copy_file(out + "/results.h5.partial", checkpoint, fs::copy_options::overwrite_existing);
+        fs::copy_file(out + "/results.h5.partial", checkpoint,
+                      fs::copy_options::overwrite_existing);
       }
       const auto r = run_cli(tank_job + " --out " + out + short_run + " --resume");
       INFO(r.out);
       CHECK(r.code == 2);
-      CHECK(r.out.find(checkpoint.string() + ": cannot resume from this checkpoint: ") != std::string::npos);
+      CHECK(r.out.find(checkpoint.string() + ": cannot resume from this checkpoint: ") !=
+            std::string::npos);
       CHECK(r.out.find(d.expect) != std::string::npos);
       CHECK_FALSE(fs::exists(out + "/results.h5"));
     }
@@ -324,7 +350,8 @@ TEST_CASE("a damaged hull database is computed again, not used", "[cli][hydro]")
   const fs::path root = fresh_dir("bad_hydro");
   const std::string hydro = "hydro " + std::string(SHIPSLOSH_SOURCE_DIR) +
                             "/cases/hemisphere/hemisphere.yaml --set body.mesh.divisions=4"
-                            " --set frequencies.count=2 --out " + (root / "h").string();
+                            " --set frequencies.count=2 --out " +
+                            (root / "h").string();
   REQUIRE(run_cli(hydro).code == 0);
   const fs::path db = root / "h/hydro.h5";
   const std::string original = slurp(db);
