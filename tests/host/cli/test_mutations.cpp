@@ -201,6 +201,15 @@ void check_mutations(const std::string& job, const std::string& case_name, const
   fs::create_directories(root);
   for (const auto& [name, text] : support)
     std::ofstream(root / name) << text;
+  // The hull's database, computed once: a run or sweep whose hull case is unchanged finds it in
+  // its output folder (keyed by the hull case) instead of computing it for every mutation.
+  fs::path hull_database;
+  if (job == "run" || job == "sweep") {
+    const auto made = shipslosh::testing::run_cli("hydro " + (root / "hull.yaml").string() +
+                                                  " --out " + (root / "hydro").string());
+    REQUIRE(made.code == 0);
+    hull_database = root / "hydro/hydro.h5";
+  }
   const std::regex located(R"(\.ya?ml:[0-9]+:)");
   const int count = cases_per_job();
   int outcomes[5] = {0, 0, 0, 0, 0};
@@ -209,6 +218,10 @@ void check_mutations(const std::string& job, const std::string& case_name, const
     const std::string text = mutate(base, seed * 1000003u + std::uint64_t(n), what);
     std::ofstream(root / case_name) << text;
     const fs::path out = root / ("out" + std::to_string(n));
+    if (!hull_database.empty()) {
+      fs::create_directories(out / "hydro");
+      fs::copy_file(hull_database, out / "hydro/hydro.h5");
+    }
     const fs::path log = root / "log.txt";
     const pid_t pid = shipslosh::testing::spawn_cli(
         job + " " + (root / case_name).string() + " --out " + out.string(), log.string());
