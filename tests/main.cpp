@@ -1,4 +1,4 @@
-// The one test main (STYLE.md): Kokkos 3.4 prints an OpenMP warning on stdout at start-up, which
+// The one test main: Kokkos 3.4 prints an OpenMP warning on stdout at start-up, which
 // breaks catch_discover_tests' parsing of the test list, so warnings are off while listing.
 #include "kernels/common/runtime.hpp"
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The peer run of the forced-sway benchmark (REFERENCES.md section 1): OpenFOAM's interFoam on
+# The peer run of the forced-sway benchmark (docs/references.md §1): OpenFOAM's interFoam on
 # the 2-D tank l = 1 m x 0.6 m, h = 0.3 m, swayed as a = 5 mm sin(0.95 omega_1 t) for 10 s with a
 # co-moving start (the mesh moves as a solid body and the liquid starts with the tank's velocity).
 # Writes, in OUT_DIR, the case, its log, cpu_seconds and elevation.csv: t, the elevation averaged

@@ -1,4 +1,4 @@
-# The anti-roll-tank study (REFERENCES.md section 4): a modified S175 in regular beam seas,
+# The anti-roll-tank study (docs/references.md §4): a modified S175 in regular beam seas,
 # A/L = 0.005, with a passive free-surface tank across the beam at 50 % filling whose first mode
 # is tuned near the ship's roll natural frequency (w sqrt(L/g) ~ 1.5); linear roll damping 2.5 %
 # of critical. Each wave frequency runs twice: tank liquid frozen (the ship "without the tank",

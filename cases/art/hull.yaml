@@ -1,4 +1,4 @@
-# The anti-roll-tank study's hull (REFERENCES.md section 4): a modified S175 with B/L = 0.288 and
+# The anti-roll-tank study's hull (docs/references.md §4): a modified S175 with B/L = 0.288 and
 # T/L = 0.084, as a parametric hull (docs/case-format.md, generator: ship). The mass properties
 # are the loaded ship's, the tank's liquid included as a frozen (rigid) mass; the `run` job takes
 # the computed tanks' liquid back out (docs/coupling.md).

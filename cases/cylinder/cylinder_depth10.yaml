@@ -1,4 +1,4 @@
-# A truncated vertical cylinder (radius 1 m, draft 0.5 m) in 10 m of water (REFERENCES.md
+# A truncated vertical cylinder (radius 1 m, draft 0.5 m) in 10 m of water (docs/references.md
 # section 2): heave added mass and damping against the matched-eigenfunction solution at
 # K = omega^2 / g = 0.2, 0.5, 1 and 2 (omega = 1.40, 2.21, 3.13, 4.43 rad/s).
 job: hydro

@@ -1,4 +1,4 @@
-# A floating hemisphere of radius 1 m in deep water (Hulme 1982; REFERENCES.md section 2):
+# A floating hemisphere of radius 1 m in deep water (Hulme 1982; docs/references.md §2):
 # added mass, damping, excitation, impulse response and RAOs over ka = omega^2 a / g from 0.1 to 2.
 job: hydro
 title: floating hemisphere, deep water

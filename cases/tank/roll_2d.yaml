@@ -1,5 +1,5 @@
 # Forced roll of a 2-D tank about the centre of its still free surface, below resonance
-# (REFERENCES.md section 1, modal form). l = 1.0 m, h = 0.3 m, theta = 0.002 sin(sigma t),
+# (docs/references.md §1, modal form). l = 1.0 m, h = 0.3 m, theta = 0.002 sin(sigma t),
 # sigma = 0.6 omega_1 = 2.858 rad/s. The moment about O (/tanks/tank/moment, x component)
 # follows the modal solution within 1 % over the first periods (tests/kernels/slosh/test_forced_sway.cpp).
 title: forced roll below resonance, 2-D tank

@@ -1,6 +1,6 @@
-# Forced sway of a 2-D rectangular tank below resonance (Faltinsen 1978; REFERENCES.md section 1).
+# Forced sway of a 2-D rectangular tank below resonance (Faltinsen 1978; docs/references.md §1).
 # l = 1.0 m, h = 0.3 m (50 % of 0.6 m), a = 0.005 m, sigma = 0.95 omega_1, omega_1 = 4.7638 rad/s.
-# The same job as the interFoam run in REFERENCES.md, so the two can be compared on this machine.
+# The same job as the interFoam run in docs/references.md, so the two can be compared on this machine.
 title: forced sway below resonance, 2-D tank
 tank:
   name: tank

@@ -1,4 +1,4 @@
-# The 320 m VLCC of the study (REFERENCES.md section 4; KVLCC2 main dimensions: Lpp 320 m,
+# The 320 m VLCC of the study (docs/references.md §4; KVLCC2 main dimensions: Lpp 320 m,
 # B 58 m, T 20.8 m, Cb 0.8098, midship coefficient 0.998) as a parametric hull. Loaded
 # condition: the cargo (80 % filling) is inside these mass properties as a rigid mass; the `run`
 # job takes the computed tanks' liquid back out (docs/coupling.md).

@@ -1,4 +1,4 @@
-# The VLCC study (REFERENCES.md section 4): 320 m VLCC at zero speed in JONSWAP seas, Hs 7.5 m,
+# The VLCC study (docs/references.md §4): 320 m VLCC at zero speed in JONSWAP seas, Hs 7.5 m,
 # Tp 15 s, 17 cargo tanks at 80 % filling (5 centre tanks with transverse webs, 5 pairs of wing
 # tanks with swash bulkheads at mid-length, 2 slop tanks), crude oil of 850 kg/m^3 (cargo about
 # 2.6 times the dry ship's mass). Heave, roll and pitch with the cargo frozen and coupled.

@@ -1,4 +1,4 @@
-// Linear potential-flow references for a 2-D rectangular tank (Faltinsen 1978; REFERENCES.md
+// Linear potential-flow references for a 2-D rectangular tank (Faltinsen 1978; docs/references.md
 // section 1), used by the validation tests and the benchmarks.
 #pragma once
 
@@ -32,7 +32,7 @@ double torsion_constant(double a, double b);
 double stokes_joukowski_inertia(double l, double h, double rho);
 
 // Roll moment about O per unit length for theta = theta0 sin(sigma t) about O, from rest with the
-// co-moving start (REFERENCES.md section 1, modal form):
+// co-moving start (docs/references.md §1, modal form):
 //   zeta_n'' + w_n^2 zeta_n = -(w_n^2/g) c_n [g theta + S_n theta''],  S_n = (2/k_n) tanh(k_n h/2),
 //   M_O = -J_SJ theta'' - m g (h/2) theta - (rho l / 2) sum c_n [S_n zeta_n'' + g zeta_n].
 double forced_roll_moment(double t, double theta0, double sigma, double l, double h, double g,

@@ -1,4 +1,4 @@
-// Hydrostatics of a wetted-surface panel mesh by the divergence theorem (DESIGN.md): displaced
+// Hydrostatics of a wetted-surface panel mesh by the divergence theorem: displaced
 // volume, centre of buoyancy, waterplane area and moments, metacentric heights and the 6x6
 // restoring matrix. Surface integrals of polynomials up to degree two are exact on flat panels
 // (edge-midpoint rule on each triangle), so a box comes out exact to round-off.

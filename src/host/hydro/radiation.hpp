@@ -52,7 +52,7 @@ struct FrequencyResult {
 // factorisation, the six radiation modes and every heading).
 //
 // With `lid`, irregular frequencies are removed by an extended boundary integral equation (after
-// Kleinman 1982 and Lee, Newman & Zhu 1996; REFERENCES.md section 2): a dipole layer phi' on an
+// Kleinman 1982 and Lee, Newman & Zhu 1996; docs/references.md §2): a dipole layer phi' on an
 // interior lid S_I over the waterplane joins the body's, and the field of the layers inside the
 // body is required to vanish on S_I as it does on S_B,
 //   [2 pi I - D_BB, -D_BI] [phi ]   [-S_BB q]
@@ -81,7 +81,7 @@ class FrequencySolver {
   // Points in the fluid (z <= 0, off the body) where solve() also gives the potentials, by the
   // representation phi(x) = (int phi dG/dn dS - int G dphi/dn dS) / (4 pi) of the direct solution:
   // the field consistent with the forces (a source distribution solved on the same panels is
-  // about 1 % off on this mesh family, REFERENCES.md section 2).
+  // about 1 % off on this mesh family, docs/references.md §2).
   void set_field_points(const std::vector<std::array<double, 3>>& points) { field_points_ = points; }
   // Solve each system by GMRES with the matrix on the device (to |r| <= tolerance |b|) instead of
   // the host LU; 0 restores the LU. Reports the largest iteration count of the last solve().

@@ -1,5 +1,5 @@
-// A small RAII layer over the HDF5 C API (STYLE.md: the C++ API is unsupported with thread-safe
-// or parallel HDF5). Handles are move-only and close themselves; every failing call throws.
+// A small RAII layer over the HDF5 C API (HDF5 does not support its C++ API in
+// thread-safe or parallel builds). Handles are move-only and close themselves; every failing call throws.
 #pragma once
 
 #include <hdf5.h>

@@ -207,7 +207,7 @@ BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
 
 namespace {
 
-// The forced sway of REFERENCES.md section 1 (l = 1 m, h = 0.3 m, a = 5 mm, 0.95 omega_1) on a
+// The forced sway of docs/references.md §1 (l = 1 m, h = 0.3 m, a = 5 mm, 0.95 omega_1) on a
 // 1 x ny x nz grid, probed at grid column 2 and its mirror (1.5 cells from the walls).
 class SwayCase {
  public:
@@ -601,9 +601,9 @@ std::string to_table(const BenchReport& r) {
   if (!r.peer.runs.empty()) {
     const auto& p = r.peer;
     std::snprintf(line, sizeof line,
-                  "peer (sway of REFERENCES.md section 1, 10 s simulated): the converged solution departs from "
+                  "peer (sway of docs/references.md §1, 10 s simulated): the converged solution departs from "
                   "linear theory by %.2f %% (order %.2f from 100x60-400x240); errors over the first 3 periods; "
-                  "interFoam 100x60 in REFERENCES.md: %.1f s CPU, %.1f %% vs linear\n"
+                  "interFoam 100x60 in docs/references.md: %.1f s CPU, %.1f %% vs linear\n"
                   "solver            grid      max dt  air kg/m3  steps   CPU s    vs linear %%  vs converged %%  %.1f s / CPU\n",
                   100 * p.converged_departure, p.observed_order, p.reference_cpu_seconds,
                   100 * p.reference_linear_error, p.reference_cpu_seconds);

@@ -48,7 +48,7 @@ struct BatchComparison {
   double batched_seconds = 0, separate_seconds = 0;
 };
 
-// One run of the interFoam job of REFERENCES.md section 1 (the sway case, 10 s simulated): its
+// One run of the interFoam job of docs/references.md §1 (the sway case, 10 s simulated): its
 // cost and the accuracy of its antisymmetric wall elevation over the first 3 periods, RMS over the
 // RMS of the linear solution.
 struct SwayRun {
@@ -70,7 +70,7 @@ struct PeerComparison {
   std::vector<SwayRun> runs;  // shipslosh, finest first, then interFoam as given
   double observed_order = 0;
   double converged_departure = 0;  // of the converged solution from linear theory
-  // interFoam 100x60 as REFERENCES.md records it (same machine): CPU time, error vs linear theory.
+  // interFoam 100x60 as docs/references.md records it (same machine): CPU time, error vs linear theory.
   double reference_cpu_seconds = 36.6, reference_linear_error = 0.003;
 };
 
@@ -108,7 +108,7 @@ struct BenchReport {
 // only: run just the tank cases whose name ("3d_tank_64^3/mg", ...) contains it (implies tanks
 // only); empty runs every case.
 BenchReport run_slosh_benchmarks(bool quick, bool tanks_only = false, const std::string& only = "");
-// The interFoam comparison (REFERENCES.md section 1), with the converged solution. Each of
+// The interFoam comparison (docs/references.md §1), with the converged solution. Each of
 // `interfoam_runs` is a directory written by benchmarks/peer/interfoam_sway.sh; each of
 // `air_pairs`, two such runs differing only in the air density, is also extrapolated to no air.
 PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs = {},

@@ -1,6 +1,6 @@
 // The `run` job: the ship in waves in the time domain (Cummins' equation from the hull's hydro
 // database) with its tanks, each step: ship kinematics at every tank -> tanks advance -> tank
-// loads -> ship step (DESIGN.md, "Ship in the time domain and coupling"). A case with several
+// loads -> ship step (docs/coupling.md). A case with several
 // wave frequencies or modes is a batch of independent runs advanced together (the tanks of the
 // same size share one batched sloshing solver).
 #pragma once

@@ -1,5 +1,5 @@
 // Panel meshes of a hull's wetted surface: flat quadrilaterals and triangles, normals out of the
-// body into the fluid, the calm waterline at z = 0 (DESIGN.md, "Hull hydrodynamics").
+// body into the fluid, the calm waterline at z = 0.
 // Depends on nothing else in shipslosh.
 #pragma once
 

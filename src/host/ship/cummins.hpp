@@ -1,4 +1,4 @@
-// Cummins' equation in six degrees of freedom (DESIGN.md; REFERENCES.md section 3):
+// Cummins' equation in six degrees of freedom (docs/references.md §3):
 //   (M + A_inf) x'' + int_0^t K(t - tau) x'(tau) d tau + B_v x' + C x = F(t),
 // integrated with Newmark's average-acceleration rule (second order, no numerical damping,
 // unconditionally stable) at a fixed step; the memory integral by the trapezoidal rule over the

@@ -52,8 +52,8 @@ std::vector<Matrix6> impulse_response(const HydroDatabase& db, double dt, double
 // A_inf from the Kramers-Kronig (Ogilvie) relation at the database's frequency f:
 //   A_inf = A(w) - (2/pi) PV int_0^inf B(w') / (w'^2 - w^2) dw',
 // with B linear between the database's frequencies (and from zero at w = 0 to the first one),
-// integrated exactly, and zero beyond the last: accurate when B has decayed there (issue 4,
-// check 7; docs/validation.md).
+// integrated exactly, and zero beyond the last: accurate when B has decayed there
+// (docs/validation.md).
 Matrix6 kramers_kronig_infinite_added_mass(const HydroDatabase& db, std::size_t f);
 
 // Reads the `hydro` job's file; throws std::runtime_error naming the file and what is missing.

@@ -1,4 +1,4 @@
-// A state-space realisation of the radiation memory (REFERENCES.md section 3), the alternative to
+// A state-space realisation of the radiation memory (docs/references.md §3), the alternative to
 // the direct convolution over a truncated K(t): each impulse response K_ij is realised as a
 // discrete-time system at the ship's step by Kung's (Hankel-SVD, "ERA") method,
 //   s_{n+1} = A s_n + B u_n,   sum_{m >= 1} dt K_ij(m dt) u_{n+1-m} = C s_{n+1},

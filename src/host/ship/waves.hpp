@@ -1,4 +1,4 @@
-// Incident waves for the time-domain ship model (DESIGN.md, "Ship in the time domain"): regular
+// Incident waves for the time-domain ship model: regular
 // waves and irregular seas from a JONSWAP spectrum (DNV-RP-C205), as sums of components
 //   zeta(t, x, y) = sum_n a_n cos(omega_n t - k_n (x cos b + y sin b) - eps_n),
 // k_n tanh(k_n h) = omega_n^2 / g (k_n = omega_n^2 / g in deep water, the default).

@@ -1,5 +1,5 @@
-// The one place where Kokkos 3.4 and 4.x differ for shipslosh (STYLE.md, "write the common
-// subset"). Every version test lives here; code elsewhere uses only these names.
+// The one place where Kokkos 3.4 and 4.x differ for shipslosh: the code is written in
+// their common subset. Every version test lives here; code elsewhere uses only these names.
 #pragma once
 
 #include <Kokkos_Core.hpp>

@@ -1,5 +1,5 @@
 // STREAM-like triad a = b + s c on the default execution space: the memory bandwidth the
-// benchmarks compare the sloshing core against (STYLE.md, "figures of merit").
+// benchmarks compare the sloshing core against (docs/benchmarks.md: each figure against a limit measured in the same run).
 #pragma once
 
 namespace shipslosh {

@@ -6,7 +6,7 @@
 //   dipole    D(x) = int_S d/dn_xi (1/|x - xi|) dS = int_S (x - xi).n / |x - xi|^3 dS,
 // both exact for flat polygons near x (Newman 1986: edge logarithms and the solid angle, the
 // latter by van Oosterom & Strackee's triangle formula) and by the one-point (centroid) rule
-// beyond `far_ratio` panel sizes. Kernels see flat Views only (STYLE.md).
+// beyond `far_ratio` panel sizes. Kernels see flat Views only.
 #pragma once
 
 #include "kernels/common/compat.hpp"

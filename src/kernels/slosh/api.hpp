@@ -63,7 +63,7 @@ struct MultigridSettings {
   // symmetric positive definite (see setup), and CG still stops at its tolerance. They are
   // rebuilt every this many solves, and for the solve after one that needed more iterations
   // than the first after the last rebuild; 1 rebuilds them for every solve. Measured: 8 leaves
-  // the iteration counts of the benchmark tanks unchanged (docs/benchmarks.md, session 19).
+  // the iteration counts of the benchmark tanks unchanged (docs/benchmarks.md).
   int rebuild_every = 8;
 };
 

@@ -534,8 +534,8 @@ class MultigridPreconditioner {
     return out;
   }
 
-  // Restores what save() wrote for a hierarchy of the same shape; empty (a checkpoint from
-  // before session 19): rebuilt at the next solve.
+  // Restores what save() wrote for a hierarchy of the same shape; an empty vector leaves the
+  // hierarchy to be rebuilt at the next solve.
   void restore(const std::vector<Real>& saved) {
     invalidate();
     if (saved.empty()) return;

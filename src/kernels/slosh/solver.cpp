@@ -1,4 +1,4 @@
-// The sub-step of the sloshing core (DESIGN.md, "Sloshing core"):
+// The sub-step of the sloshing core (docs/architecture.md):
 // momentum predictor -> Poisson assembly -> PCG -> projection -> velocity extension
 // -> conservative split VOF transport, whose last sweep classifies the cells for the next step,
 // with the time step chosen from the advective CFL and the gravity-wave limit.

@@ -1,5 +1,5 @@
 // A truncated vertical cylinder in finite depth against the semi-analytic (matched eigenfunction)
-// heave coefficients of REFERENCES.md section 2 (issue 4, check 4): R = 1, draft 0.5, depth 10,
+// heave coefficients of docs/references.md §2: R = 1, draft 0.5, depth 10,
 // a33 = A33 / (rho pi R^2 d), b33 = B33 / (rho omega pi R^2 d) at K = omega^2 / g = 0.2 ... 2.
 // Plus what finite depth must keep: reciprocity, B >= 0, Haskind's excitation, the symmetric
 // and whole meshes agreeing, the deep-water limit, and the energy (Haskind-Newman) relation with

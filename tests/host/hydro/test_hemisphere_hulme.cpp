@@ -94,7 +94,7 @@ TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haski
 }
 
 TEST_CASE("the infinite-frequency limit of a hemisphere", "[hydro][radiation][validation]") {
-  // REFERENCES.md 2: heave a33 -> 0.5 as omega -> infinity (the double-body half sphere).
+  // docs/references.md §2: heave a33 -> 0.5 as omega -> infinity (the double-body half sphere).
   const double rho = 1025, volume = 2.0 / 3 * M_PI;
   const auto A = hydro::infinite_frequency_added_mass(mesh::cubed_hemisphere(1, 14), rho);
   const double a33 = A(2, 2) / (rho * volume);

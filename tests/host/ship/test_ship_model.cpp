@@ -87,7 +87,7 @@ TEST_CASE("free roll decay with 2.5 % of critical damping has the right decremen
 }
 
 TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship][waves]") {
-  // Issue 5, check 3, with the REFERENCES.md sea state: Hs = 7.5 m, Tp = 15 s, gamma = 3.3.
+  // Issue 5, check 3, with the docs/references.md sea state: Hs = 7.5 m, Tp = 15 s, gamma = 3.3.
   JonswapSpec spec;
   spec.hs = 7.5;
   spec.tp = 15;
@@ -126,7 +126,7 @@ TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship
     den += p4;
   }
   const double tp_record = seg / (num / den);
-  std::printf("JONSWAP: Hm0 %.3f m (spectrum %.3f m; REFERENCES.md 7.508), Tp %.2f s from the record\n",
+  std::printf("JONSWAP: Hm0 %.3f m (spectrum %.3f m; docs/references.md §3: 7.508), Tp %.2f s from the record\n",
               hm0_record, hm0_spectrum, tp_record);
   CHECK(std::abs(hm0_spectrum / 7.508 - 1) < 0.01);
   CHECK(std::abs(hm0_record / 7.5 - 1) < 0.02);

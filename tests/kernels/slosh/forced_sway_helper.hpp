@@ -1,4 +1,4 @@
-// Forced sway of the REFERENCES.md section 1 tank (l = 1 m, h = 0.3 m, a = 0.005 m, sigma = 0.95
+// Forced sway of the docs/references.md §1 tank (l = 1 m, h = 0.3 m, a = 0.005 m, sigma = 0.95
 // omega_1) on a ny x nz grid, against the linear solution from rest over the first 3 periods.
 #pragma once
 
@@ -59,7 +59,7 @@ SwayErrors forced_sway_errors(const SwayRun& run, SwaySeries* series = nullptr) 
   const double periods = 3, end = periods * 2 * M_PI / sigma, dt_out = 0.01;
   double sum_err2 = 0, sum_ref2 = 0, force_err2 = 0, force_ref2 = 0;
   std::vector<double> wave, pressure;
-  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (REFERENCES.md 1),
+  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (docs/references.md §1),
   // with y_G'' by central differences of the liquid centroid between samples.
   const double mass = 1000 * grid.lx * l * h;
   std::vector<double> force_y{solver.loads()[0].force[1]},

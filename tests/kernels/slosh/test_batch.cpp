@@ -2,7 +2,7 @@
 // as each tank alone (the batch index must not couple anything). The batch shares one sub-step,
 // the smallest its tanks need; here max_dt sets every tank's, so alone each takes the same
 // steps. Where the flow's Courant limit sets them, a batched tank takes its batch's steps and
-// differs from its run alone by the time discretisation (docs/validation.md, session 25).
+// differs from its run alone by the time discretisation (docs/validation.md).
 #include "kernels/slosh/solver.hpp"
 #include "test_spaces.hpp"
 

@@ -1,5 +1,5 @@
 // Forced sway of a 2-D tank below resonance against Faltinsen's (1978) linear solution from rest
-// with the co-moving start (REFERENCES.md section 1), at the grid of the default case.
+// with the co-moving start (docs/references.md §1), at the grid of the default case.
 #include "forced_sway_helper.hpp"
 #include "host/analysis/linear_sloshing.hpp"
 #include "kernels/slosh/solver.hpp"
@@ -25,17 +25,17 @@ TEMPLATE_TEST_CASE("forced sway below resonance follows the linear solution",
   // 3 %: the accuracy issue 3 asks of the linear part at this grid (measured 1.45 % and 2.0 %).
   CHECK(e.elevation < 0.03);
   CHECK(e.force < 0.03);
-  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (REFERENCES.md 1) at
+  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (docs/references.md §1) at
   // every sample, within 1 % of the force amplitude (issue 3, check 4; measured 0.33 %).
   CHECK(e.identity < 0.01);
 }
 
 TEMPLATE_TEST_CASE("forced roll below and above resonance follows the modal solution",
                    "[slosh][validation][roll]", SHIPSLOSH_TEST_SPACES) {
-  // Roll theta0 sin(sigma t) about O, the centre of the still free surface (REFERENCES.md 1).
+  // Roll theta0 sin(sigma t) about O, the centre of the still free surface (docs/references.md §1).
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, rho = 1000, L = 0.1, theta0 = 0.002;
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
-  // The Zhukovsky part of the reference: the square's 0.1565 (REFERENCES.md 1) from the series.
+  // The Zhukovsky part of the reference: the square's 0.1565 (docs/references.md §1) from the series.
   CHECK(std::abs((1.0 / 6 - analysis::torsion_constant(1, 1)) / (1.0 / 6) - 0.1565) < 5e-4);
   for (const double ratio : {0.6, 1.4}) {
     const double sigma = ratio * omega1;

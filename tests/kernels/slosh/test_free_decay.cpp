@@ -1,5 +1,5 @@
 // Free decay of the first sloshing mode of a 2-D rectangular tank: the period against linear
-// theory, omega_1^2 = g k_1 tanh(k_1 h), k_1 = pi / l (Faltinsen 1978; REFERENCES.md section 1),
+// theory, omega_1^2 = g k_1 tanh(k_1 h), k_1 = pi / l (Faltinsen 1978; docs/references.md §1),
 // for a shallow (h/l = 0.1) and a deep (h/l = 0.5) filling, on two grids each.
 #include "kernels/slosh/solver.hpp"
 

@@ -57,7 +57,7 @@ double zhukovsky_ratio(int n) {
 
 TEMPLATE_TEST_CASE("a filled square tank has the Zhukovsky inertia in roll",
                    "[slosh][filled][validation]", SHIPSLOSH_TEST_SPACES) {
-  // J_eff / J_solid = 1 - J_t / I_p = 0.1565 for a square (REFERENCES.md section 1).
+  // J_eff / J_solid = 1 - J_t / I_p = 0.1565 for a square (docs/references.md §1).
   const double coarse = zhukovsky_ratio<TestType>(20), fine = zhukovsky_ratio<TestType>(40),
                finer = zhukovsky_ratio<TestType>(80);
   std::printf("Zhukovsky ratio: %.5f (20x20), %.5f (40x40), %.5f (80x80), exact 0.1565\n", coarse,
@@ -143,7 +143,7 @@ TEMPLATE_TEST_CASE("a slowly applied roll gives the quasi-static moment with the
                    "[slosh][roll][validation]", SHIPSLOSH_TEST_SPACES) {
   // Roll about O, the centre of the still free surface, ramped from 0 to theta0 over 4 first-mode
   // periods and held. The liquid follows quasi-statically; averaged over two periods of the
-  // residual first-mode oscillation, the moment about O per unit length is (REFERENCES.md 1,
+  // residual first-mode oscillation, the moment about O per unit length is (docs/references.md §1,
   // the omega -> 0 limit of the modal moment)
   //   M_O / theta0 = rho g (l^3 / 12 - l h^2 / 2),
   // the free-surface term rho g l^3/12 (the GM loss i_t) against the pendulum term of the weight
