@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace shipslosh::testing {
 
@@ -68,6 +69,29 @@ inline int wait_cli_or_stop(pid_t pid, double seconds) {
   kill(pid, SIGTERM);
   return wait_cli(pid, 10);
 }
+
+// A shipslosh in the background (spawn_cli) that is killed and reaped if it is still running
+// when it goes out of scope: a test that stops early never leaves a run behind.
+class Child {
+public:
+  Child(const std::string& args, const std::string& log) : pid_(spawn_cli(args, log)) {}
+  ~Child() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  pid_t pid() const { return pid_; }
+  // As wait_cli and wait_cli_or_stop; the process is reaped either way.
+  int wait(double seconds) { return wait_cli(release(), seconds); }
+  int wait_or_stop(double seconds) { return wait_cli_or_stop(release(), seconds); }
+
+private:
+  pid_t release() { return std::exchange(pid_, -1); }
+  pid_t pid_;
+};
 
 // Polls until `condition()` holds or `seconds` pass; whether it held.
 template <class Condition>

@@ -1,5 +1,11 @@
 #include "host/io/hdf5.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
 namespace shipslosh::io {
 
 namespace {
@@ -55,8 +61,20 @@ H5File create_file(const std::string& path) {
   // Oldest format that has what we use: files stay readable by h5py and older tools.
   check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_EARLIEST, H5F_LIBVER_LATEST),
         "set the library version bounds");
-  return H5File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
-                "create '" + path + "'");
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+  if (id < 0) {
+    // HDF5's stack does not always keep the system's reason (a folder removed meanwhile reads
+    // "can't retrieve stat info"): the folder itself says it.
+    const auto slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+      const int error = errno;
+      H5Eclear2(H5E_DEFAULT);
+      throw Hdf5Error("HDF5: cannot create '" + path + "': " + std::strerror(error));
+    }
+    throw_error("create '" + path + "'");
+  }
+  return H5File(id, "create '" + path + "'");
 }
 
 H5File open_file_read(const std::string& path) {

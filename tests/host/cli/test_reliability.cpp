@@ -74,8 +74,8 @@ TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seco
           "[cli][signal]") {
   const fs::path root = fresh_dir("sigterm");
   const std::string out = (root / "run").string();
-  const pid_t pid =
-      testing::spawn_cli(tank_job + " --out " + out + long_run, (root / "log1.txt").string());
+  testing::Child run(tank_job + " --out " + out + long_run, (root / "log1.txt").string());
+  const pid_t pid = run.pid();
   REQUIRE(testing::wait_for([&] { return fs::exists(out + "/results.h5.partial"); }, 60));
   // A second run into the busy folder is refused before it writes anything, naming the holder.
   const std::string effective = slurp(out + "/case.effective.yaml");
@@ -88,7 +88,7 @@ TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seco
 
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
-  const int code = testing::wait_cli(pid, 30);
+  const int code = run.wait(30);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   const std::string log = slurp(root / "log1.txt");
@@ -104,12 +104,12 @@ TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seco
   CHECK_FALSE(fs::exists(out + "/shipslosh.lock"));
 
   // The resumed run continues, and stops again on the next signal.
-  const pid_t again = testing::spawn_cli(tank_job + " --out " + out + long_run + " --resume",
+  testing::Child again(tank_job + " --out " + out + long_run + " --resume",
                                          (root / "log2.txt").string());
   REQUIRE(testing::wait_for(
       [&] { return slurp(root / "log2.txt").find("resuming at t = ") != std::string::npos; }, 60));
-  kill(again, SIGINT);
-  const int second = testing::wait_cli(again, 30);
+  kill(again.pid(), SIGINT);
+  const int second = again.wait(30);
   const std::string log2 = slurp(root / "log2.txt");
   INFO(log2);
   CHECK(second == 4);
@@ -230,12 +230,13 @@ TEST_CASE("an output folder removed during a run ends it with exit 3 and a messa
           "[cli][disk]") {
   const fs::path root = fresh_dir("vanished");
   const std::string out = (root / "run").string();
-  const pid_t pid = testing::spawn_cli(tank_job + " --out " + out + long_run +
-                                           " --set output.checkpoint_interval=1e-9",
-                                       (root / "log.txt").string());
+  testing::Child run(tank_job + " --out " + out + long_run +
+                         " --set output.checkpoint_interval=1e-9",
+                     (root / "log.txt").string());
   REQUIRE(testing::wait_for([&] { return fs::exists(out + "/checkpoint.h5"); }, 60));
-  fs::remove_all(out);
-  const int code = testing::wait_cli(pid, 60);
+  // Moved away in one step (rename), as a removal would leave it while the run writes in it.
+  fs::rename(out, root / "moved");
+  const int code = run.wait(60);
   const std::string log = slurp(root / "log.txt");
   INFO(log);
   CHECK(code == 3);
