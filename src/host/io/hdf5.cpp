@@ -37,15 +37,17 @@ herr_t collect_reason(unsigned, const H5E_error2_t* error, void* data) {
 
 }  // namespace
 
-void throw_error(const std::string& what) {
+std::string error_message(const std::string& what) {
   Reason reason;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_reason, &reason);
   H5Eclear2(H5E_DEFAULT);
   std::string text = "HDF5: cannot " + what;
   if (!reason.file.empty() && what.find(reason.file) == std::string::npos) text += " in " + reason.file;
   if (!reason.message.empty()) text += ": " + reason.message;
-  throw Hdf5Error(text);
+  return text;
 }
+
+void throw_error(const std::string& what) { throw Hdf5Error(error_message(what)); }
 
 void prepare_library() {
   H5dont_atexit();

@@ -19,6 +19,8 @@ class Hdf5Error : public std::runtime_error {
 // Throws Hdf5Error "HDF5: cannot <what>", with the reason HDF5's error stack gives (for a failed
 // write, the system's: "No space left on device", "File too large").
 [[noreturn]] void throw_error(const std::string& what);
+// The same message without throwing (and the error stack cleared).
+std::string error_message(const std::string& what);
 // Call first in main: HDF5 reports through exceptions, not by printing its error stack, and does
 // not close files at exit (HDF5 1.10 crashes there on a file whose close failed, as on a full disk:
 // every file is closed by its handle instead).

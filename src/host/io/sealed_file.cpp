@@ -158,13 +158,8 @@ std::string structure_problem(const std::string& path) {
     H5File file = open_file_read(path);
     H5Group root(H5Gopen2(file.get(), "/", H5P_DEFAULT), "open /");
     std::string failed;
-    if (H5Lvisit(root.get(), H5_INDEX_NAME, H5_ITER_INC, open_link, &failed) < 0) {
-      try {
-        throw_error("open /" + failed);
-      } catch (const Hdf5Error& e) {
-        return e.what();
-      }
-    }
+    if (H5Lvisit(root.get(), H5_INDEX_NAME, H5_ITER_INC, open_link, &failed) < 0)
+      return error_message("open /" + failed);
   } catch (const Hdf5Error& e) {
     return e.what();
   }
