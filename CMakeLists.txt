@@ -48,6 +48,8 @@ if(SHIPSLOSH_SANITIZE)
 endif()
 
 add_subdirectory(src)
+# The benchmark harness, outside the product library; `shipslosh bench` runs it.
+add_subdirectory(benchmarks/harness)
 if(SHIPSLOSH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

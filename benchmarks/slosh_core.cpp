@@ -7,7 +7,7 @@
 // measuring each interFoam run DIR of benchmarks/peer/interfoam_sway.sh against the same
 // converged solution; --interfoam-air: two runs differing only in the air density, extrapolated
 // to none.
-#include "host/jobs/bench_job.hpp"
+#include "harness/bench_harness.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -37,19 +37,19 @@ int main(int argc, char** argv) {
     }
     else json = argv[i];
   }
-  shipslosh::jobs::BenchReport report;
+  shipslosh::bench::BenchReport report;
   try {
     if (peer_only) {
       report.threads = Kokkos::DefaultExecutionSpace().concurrency();
-      report.peer = shipslosh::jobs::compare_with_peer(interfoam_runs, air_pairs);
+      report.peer = shipslosh::bench::compare_with_peer(interfoam_runs, air_pairs);
     } else {
-      report = shipslosh::jobs::run_slosh_benchmarks(quick, tanks_only, only);
+      report = shipslosh::bench::run_slosh_benchmarks(quick, tanks_only, only);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_slosh_core: %s\n", e.what());
     return 1;
   }
-  std::printf("%s", shipslosh::jobs::to_table(report).c_str());
-  if (json) std::ofstream(json) << shipslosh::jobs::to_json(report);
+  std::printf("%s", shipslosh::bench::to_table(report).c_str());
+  if (json) std::ofstream(json) << shipslosh::bench::to_json(report);
   return 0;
 }

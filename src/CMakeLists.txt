@@ -36,11 +36,10 @@ endif()
 configure_file(host/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/host/version.hpp @ONLY)
 
 # The host files that drive the panel kernels: they keep matrices in the kernels' memory
-# (host/hydro/panel_device.hpp) and time kernels (bench_job.cpp), so they are kernel code.
+# (host/hydro/panel_device.hpp), so they are kernel code.
 add_library(shipslosh_panel_drivers OBJECT
   host/hydro/radiation.cpp
-  host/hydro/rankine_solver.cpp
-  host/jobs/bench_job.cpp)
+  host/hydro/rankine_solver.cpp)
 target_include_directories(shipslosh_panel_drivers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(shipslosh_panel_drivers SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
@@ -73,9 +72,15 @@ add_library(shipslosh_host
   host/io/progress.cpp
   host/io/sealed_file.cpp
   host/io/stop_signal.cpp
-  host/jobs/motion.cpp
+  host/tank/motion.cpp
+  host/tank/setup.cpp
+  host/tank/snapshots.cpp
+  host/ship/ship_model.cpp
+  host/checkpoint/checkpoint.cpp
+  host/coupling/coupled_simulation.cpp
+  host/coupling/run_output.cpp
   host/jobs/tank_job.cpp
-  host/jobs/run_info.cpp
+  host/io/run_info.cpp
   host/jobs/hydro_job.cpp
   host/jobs/run_job.cpp
   host/jobs/sweep_job.cpp)
@@ -88,7 +93,8 @@ target_include_directories(shipslosh_host SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(shipslosh_host PUBLIC ${HDF5_C_DEFINITIONS})
 
 add_executable(shipslosh host/cli/main.cpp)
-target_link_libraries(shipslosh PRIVATE shipslosh_host shipslosh_warnings)
+# `shipslosh bench` is a thin command over the benchmark harness (benchmarks/harness).
+target_link_libraries(shipslosh PRIVATE shipslosh_host shipslosh_bench_harness shipslosh_warnings)
 if(TARGET CLI11::CLI11)
   target_link_libraries(shipslosh PRIVATE CLI11::CLI11)
 endif()

@@ -12,6 +12,17 @@ namespace shipslosh::config {
 
 const char* mode_name(TankMode m) { return m == TankMode::coupled ? "coupled" : "frozen"; }
 
+const char* enum_name(WaveType w) {
+  switch (w) {
+    case WaveType::regular: return "regular";
+    case WaveType::jonswap: return "jonswap";
+    case WaveType::pierson_moskowitz: return "pierson_moskowitz";
+    case WaveType::ittc: return "ittc";
+    case WaveType::none: break;
+  }
+  return "none";
+}
+
 namespace {
 
 std::array<double, 6> vec6(Section& s, const std::string& key) {
@@ -68,7 +79,7 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
 
   Section waves = root.section("waves", true);
   WaveSpec& w = c.waves;
-  w.type = waves.text("type", std::nullopt, {"regular", "jonswap", "pierson_moskowitz", "ittc", "none"});
+  w.type = choice(waves, "type", all_wave_types);
   // Headings the database has, directly, shifted by 360 deg, or mirrored (symmetric hulls).
   ship::HydroDatabase heading_table;
   heading_table.headings = c.ship.hydro.headings;
@@ -89,7 +100,7 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   w.ramp_time = waves.real("ramp_time", Range::non_negative(), 0.0);
   const auto& db_w = c.ship.hydro.frequencies;
   const Range in_database = Range::closed(db_w.front(), db_w.back());
-  if (w.type == "regular") {
+  if (w.type == WaveType::regular) {
     w.amplitude = waves.real("amplitude", Range::positive());
     if (waves.has("frequency") == waves.has("frequencies"))
       waves.fail("frequency", "give either frequency or frequencies {min, max, count}");
@@ -97,16 +108,16 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
       w.frequencies = {waves.real("frequency", in_database)};
     else
       w.frequencies = read_range(waves, "frequencies", in_database);
-  } else if (w.type != "none") {
+  } else if (w.irregular()) {
     // JONSWAP (DNV-RP-C205); Pierson-Moskowitz is its gamma = 1; the ITTC two-parameter spectrum
     // (A / w^5) exp(-B / w^4), A = 173 Hs^2 / T1^4, B = 691 / T1^4, is Pierson-Moskowitz with
     // 1.25 wp^4 = B, i.e. Tp = 2 pi T1 / (691 / 1.25)^(1/4) = 1.2957 T1.
     w.hs = waves.real("hs", Range::positive());
-    if (w.type == "ittc")
+    if (w.type == WaveType::ittc)
       w.tp = 2 * M_PI / std::pow(691.0 / 1.25, 0.25) * waves.real("t1", Range::positive());
     else
       w.tp = waves.real("tp", Range::positive());
-    w.gamma = w.type == "jonswap" ? waves.real("gamma", Range::closed(1, 10), 3.3) : 1.0;
+    w.gamma = w.type == WaveType::jonswap ? waves.real("gamma", Range::closed(1, 10), 3.3) : 1.0;
     w.components = waves.integer("components", Range::closed(1, 100000), 200);
     w.seed = waves.integer("seed", Range::closed(0, 2147483647), 1);
     if (waves.has("spreading_exponent")) {

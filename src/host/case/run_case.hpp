@@ -33,8 +33,15 @@ struct ShipSpec {
   double station_keeping_damping = 0.5;     // fraction of critical [-]
 };
 
+// JONSWAP, Pierson-Moskowitz and ITTC are all spectra of one family (run_case.cpp).
+enum class WaveType { regular, jonswap, pierson_moskowitz, ittc, none };
+const char* enum_name(WaveType w);
+inline constexpr std::array<WaveType, 5> all_wave_types{WaveType::regular, WaveType::jonswap,
+                                                        WaveType::pierson_moskowitz, WaveType::ittc, WaveType::none};
+
 struct WaveSpec {
-  std::string type = "regular";        // regular, jonswap or none
+  WaveType type = WaveType::regular;
+  bool irregular() const { return type != WaveType::regular && type != WaveType::none; }
   double amplitude = 0;                // [m] (regular)
   std::vector<double> frequencies;     // [rad/s] (regular: one run per frequency)
   double heading = 0.5 * M_PI;         // direction of travel from +x [rad]

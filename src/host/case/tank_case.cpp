@@ -59,6 +59,12 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
 
 const char* dof_name(int dof) { return dof_names.at(dof).c_str(); }
 
+const char* enum_name(PressurePreconditioner p) {
+  return p == PressurePreconditioner::jacobi ? "jacobi" : "multigrid";
+}
+
+const char* enum_name(MomentumAdvection a) { return a == MomentumAdvection::upwind ? "upwind" : "tvd"; }
+
 TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   TankSpec t;
   t.name = tank.text("name", std::string("tank"));
@@ -155,8 +161,8 @@ void parse_step_settings(Section& solver, SolverSpec& s) {
   s.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
   s.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
   s.pressure_preconditioner =
-      solver.text("pressure_preconditioner", std::string("multigrid"), {"multigrid", "jacobi"});
-  s.momentum_advection = solver.text("momentum_advection", std::string("tvd"), {"tvd", "upwind"});
+      choice(solver, "pressure_preconditioner", all_preconditioners, {PressurePreconditioner::multigrid});
+  s.momentum_advection = choice(solver, "momentum_advection", all_advections, {MomentumAdvection::tvd});
 }
 
 TankCase parse_tank_case(const CaseDocument& doc) {
@@ -304,8 +310,8 @@ std::string to_yaml(const TankCase& c) {
       << c.solver.min_dt << YAML::Key << "pressure_tolerance"
       << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
       << YAML::Value << c.solver.pressure_max_iterations << YAML::Key << "pressure_preconditioner"
-      << YAML::Value << c.solver.pressure_preconditioner << YAML::Key << "momentum_advection"
-      << YAML::Value << c.solver.momentum_advection << YAML::EndMap;
+      << YAML::Value << enum_name(c.solver.pressure_preconditioner) << YAML::Key << "momentum_advection"
+      << YAML::Value << enum_name(c.solver.momentum_advection) << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
       << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
       << c.output.snapshot_interval << YAML::Key << "checkpoint_interval" << YAML::Value

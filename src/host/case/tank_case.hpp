@@ -77,6 +77,14 @@ struct FluidSpec {
   double gravity = 9.81;   // [m/s^2]
 };
 
+enum class PressurePreconditioner { multigrid, jacobi };  // jacobi: the baseline
+enum class MomentumAdvection { tvd, upwind };              // upwind: first order
+const char* enum_name(PressurePreconditioner p);
+const char* enum_name(MomentumAdvection a);
+inline constexpr std::array<PressurePreconditioner, 2> all_preconditioners{PressurePreconditioner::multigrid,
+                                                                           PressurePreconditioner::jacobi};
+inline constexpr std::array<MomentumAdvection, 2> all_advections{MomentumAdvection::tvd, MomentumAdvection::upwind};
+
 struct SolverSpec {
   double end_time = 1;          // [s]
   double cfl = 0.3;             // [-]
@@ -85,8 +93,8 @@ struct SolverSpec {
   double min_dt = 1e-8;         // [s]
   double pressure_tolerance = 1e-10;
   int pressure_max_iterations = 5000;
-  std::string pressure_preconditioner = "multigrid";  // or "jacobi" (the baseline)
-  std::string momentum_advection = "tvd";             // or "upwind" (first order)
+  PressurePreconditioner pressure_preconditioner = PressurePreconditioner::multigrid;
+  MomentumAdvection momentum_advection = MomentumAdvection::tvd;
 };
 
 struct OutputSpec {

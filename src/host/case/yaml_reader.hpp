@@ -126,4 +126,18 @@ class Section {
 // An evenly spaced set `key: {min, max, count}` of values in `range`, ascending.
 std::vector<double> read_range(Section& parent, const std::string& key, Range range);
 
+// A key naming one of an enum's `values`, each spelt as enum_name(value) (found by ADL): the
+// case's words become typed settings once, here, and the error lists the accepted words.
+template <class Enum, std::size_t N>
+Enum choice(Section& section, const std::string& key, const std::array<Enum, N>& values,
+            std::optional<Enum> fallback = std::nullopt) {
+  std::vector<std::string> names;
+  for (const Enum v : values) names.emplace_back(enum_name(v));
+  const std::string text =
+      section.text(key, fallback ? std::optional<std::string>(enum_name(*fallback)) : std::nullopt, names);
+  for (const Enum v : values)
+    if (text == enum_name(v)) return v;
+  return values[0];  // unreachable: text() accepts only the names above
+}
+
 }  // namespace shipslosh::config

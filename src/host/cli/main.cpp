@@ -11,9 +11,9 @@
 #include "host/io/hdf5.hpp"
 #include "host/io/output_lock.hpp"
 #include "host/io/stop_signal.hpp"
-#include "host/jobs/bench_job.hpp"
+#include "harness/bench_harness.hpp"
 #include "host/jobs/hydro_job.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 #include "host/jobs/run_job.hpp"
 #include "host/jobs/sweep_job.hpp"
 #include "host/jobs/tank_job.hpp"
@@ -65,7 +65,7 @@ int run_tank(const CommonOptions& o, bool resume) {
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh tank: %s, %d x %d x %d cells, %g s, on %s\n", c.tank.name.c_str(),
                c.tank.cells[0], c.tank.cells[1], c.tank.cells[2], c.solver.end_time,
-               shipslosh::jobs::default_backend().c_str());
+               shipslosh::io::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
@@ -85,7 +85,7 @@ int run_hydro(const CommonOptions& o) {
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh hydro: %s, %zu panels, %zu frequencies, %zu headings, on %s\n",
                c.body_name.c_str(), c.mesh.size(), c.frequencies.size(), c.headings.size(),
-               shipslosh::jobs::default_backend().c_str());
+               shipslosh::io::default_backend().c_str());
   const auto s = shipslosh::jobs::run_hydro_job(c, out, true);
   if (s.cached)
     std::printf("%s is up to date (same mesh, frequencies, headings and depth): kept\n", s.result_file.c_str());
@@ -102,8 +102,8 @@ int run_coupled(const CommonOptions& o, bool resume) {
   const shipslosh::io::OutputLock lock(out, "shipslosh run " + o.case_file);
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n", c.title.c_str(),
-               c.tanks.size(), c.waves.type.c_str(), c.modes.size(), c.end_time,
-               shipslosh::jobs::default_backend().c_str());
+               c.tanks.size(), shipslosh::config::enum_name(c.waves.type), c.modes.size(), c.end_time,
+               shipslosh::io::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
@@ -117,7 +117,7 @@ int run_coupled(const CommonOptions& o, bool resume) {
   double lo = 1e300, hi = -1e300;
   for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
   const double length = hi - lo, g = c.ship.hydro.gravity;
-  if (c.waves.type == "regular") {
+  if (c.waves.type == shipslosh::config::WaveType::regular) {
     // "roll change": how far the fitted roll moved from the steady periods before the last ones.
     std::printf("%10s %12s %10s %16s %16s %16s %12s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)", "heave/A",
                 "roll FD frozen", "roll change");
@@ -165,7 +165,7 @@ int run_sweep(const CommonOptions& o, bool resume) {
   shipslosh::KokkosSession kokkos;
   std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n", c.title.c_str(),
                c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
-               shipslosh::jobs::default_backend().c_str());
+               shipslosh::io::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
@@ -196,11 +196,11 @@ int run_bench(const std::string& out_dir, bool quick) {
   std::unique_ptr<shipslosh::io::OutputLock> lock;
   if (!out_dir.empty()) lock = std::make_unique<shipslosh::io::OutputLock>(out_dir, "shipslosh bench");
   shipslosh::KokkosSession kokkos;
-  const auto report = shipslosh::jobs::run_slosh_benchmarks(quick);
-  std::printf("%s", shipslosh::jobs::to_table(report).c_str());
+  const auto report = shipslosh::bench::run_slosh_benchmarks(quick);
+  std::printf("%s", shipslosh::bench::to_table(report).c_str());
   if (!out_dir.empty()) {
     const std::string path = out_dir + "/bench.json";
-    shipslosh::io::write_text_file(path, shipslosh::jobs::to_json(report));
+    shipslosh::io::write_text_file(path, shipslosh::bench::to_json(report));
     std::printf("wrote %s\n", path.c_str());
   }
   return 0;
@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   shipslosh::io::install_stop_handlers();
   CLI::App app{"shipslosh: coupled ship motions and tank sloshing in the time domain"};
-  app.set_version_flag("--version", shipslosh::jobs::version_text());
+  app.set_version_flag("--version", shipslosh::io::version_text());
   int threads = 0;
   app.add_option("--threads", threads, "worker threads (sets OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));

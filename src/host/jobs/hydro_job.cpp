@@ -5,7 +5,7 @@
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/sealed_file.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -168,7 +168,7 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   }
 
   io::write_sealed_file(summary.result_file, [&](hid_t file) {
-    write_run_attributes(file, "hydro", c.yaml, c.source);
+    io::write_run_attributes(file, "hydro", c.yaml, c.source);
     {
       io::H5Group root = io::require_group(file, "/");
       io::write_string_attribute(root.get(), "cache_key", key);

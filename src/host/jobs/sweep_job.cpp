@@ -2,7 +2,7 @@
 
 #include "host/io/hdf5.hpp"
 #include "host/io/sealed_file.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -141,7 +141,7 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
   }
   const hsize_t nr = point_of_row.size();
   io::write_sealed_file(summary.table_file, [&](hid_t file) {
-    write_run_attributes(file, "sweep", c.yaml, c.source);
+    io::write_run_attributes(file, "sweep", c.yaml, c.source);
     io::write_dataset(file, "/sweep/parameters/point", {nr}, point_of_row.data(), "1",
                       "The sweep point of each row (its series: points/<point>/results.h5)");
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {

@@ -1,15 +1,16 @@
 #include "host/jobs/tank_job.hpp"
 
+#include "host/checkpoint/checkpoint.hpp"
 #include "host/io/files.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/recorder.hpp"
-#include "host/io/sealed_file.hpp"
 #include "host/io/stop_signal.hpp"
 #include "host/io/xdmf.hpp"
-#include "host/jobs/motion.hpp"
-#include "host/jobs/run_info.hpp"
-#include "host/version.hpp"
+#include "host/tank/motion.hpp"
+#include "host/tank/setup.hpp"
+#include "host/tank/snapshots.hpp"
+#include "host/io/run_info.hpp"
 #include "kernels/common/runtime.hpp"
 #include "kernels/slosh/api.hpp"
 
@@ -26,169 +27,33 @@ namespace shipslosh::jobs {
 
 namespace {
 
-using Solver = slosh::TankBatch;
-
-int cell_index(double x, double length, int n) {
-  const int i = int(std::floor((x + 0.5 * length) / (length / n))) + 1;
-  return std::clamp(i, 1, n);
-}
-
-// What a checkpoint holds besides the solver state: where the job loop stands.
-struct Checkpoint {
-  slosh::SloshState state;
-  long next_sample = 0;     // the loop continues with this sample interval
-  long rows = 0;            // rows of every time series that belong to the checkpoint
+// Where the job loop stands besides the solver state.
+struct LoopState {
+  long next_sample = 0;  // the loop continues with this sample interval
+  long rows = 0;         // rows of every time series that belong to the checkpoint
   std::vector<double> snapshot_times;
   double next_snapshot = 0, volume0 = 0, volume_drift = 0;
-  std::string case_yaml;
 };
 
-void write_vector(hid_t file, const std::string& path, const std::vector<double>& v) {
-  const double none = 0;
-  io::write_dataset(file, path, {hsize_t(v.size())}, v.empty() ? &none : v.data(), "-");
+void save(const checkpoint::Writer& out, const LoopState& s) {
+  out.put("next_sample", double(s.next_sample));
+  out.put("rows", double(s.rows));
+  out.put("snapshot_times", s.snapshot_times);
+  out.put("next_snapshot", s.next_snapshot);
+  out.put("volume0", s.volume0);
+  out.put("volume_drift", s.volume_drift);
 }
 
-std::vector<double> read_vector(hid_t file, const std::string& path) {
-  std::vector<hsize_t> shape;
-  return io::read_dataset(file, path, shape);
-}
-
-// Written whole and sealed (io::write_sealed_file): a kill or a failed write during it leaves the
-// previous checkpoint.
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  io::write_sealed_file(path, [&](hid_t file) {
-    io::H5Group root = io::require_group(file, "/");
-    io::write_string_attribute(root.get(), "case", c.case_yaml);
-    io::write_string_attribute(root.get(), "shipslosh_version", project_version);
-    const std::pair<const char*, double> scalars[] = {
-        {"next_sample", double(c.next_sample)}, {"rows", double(c.rows)},
-        {"next_snapshot", c.next_snapshot}, {"volume0", c.volume0}, {"volume_drift", c.volume_drift},
-        {"dt_step", c.state.dt_step}, {"dt_prev", c.state.dt_prev}, {"time", c.state.time},
-        {"total_steps", double(c.state.total_steps)},
-        {"total_iterations", double(c.state.total_iterations)},
-        {"sweep_parity", double(c.state.sweep_parity)}, {"snapshots", double(c.snapshot_times.size())}};
-    for (const auto& [name, value] : scalars) io::write_real_attribute(root.get(), name, value);
-    write_vector(file, "/state/u", c.state.u);
-    write_vector(file, "/state/v", c.state.v);
-    write_vector(file, "/state/w", c.state.w);
-    write_vector(file, "/state/fraction", c.state.fraction);
-    write_vector(file, "/state/pressure", c.state.pressure);
-    write_vector(file, "/state/pressure_prev", c.state.pressure_prev);
-    write_vector(file, "/state/pressure_prev2", c.state.pressure_prev2);
-    write_vector(file, "/state/dt_prev2", {c.state.dt_prev2});
-    write_vector(file, "/state/kinematics", c.state.kinematics);
-    write_vector(file, "/state/load_step", c.state.load_step);
-    write_vector(file, "/state/load_prev", c.state.load_prev);
-    write_vector(file, "/state/preconditioner", c.state.preconditioner);
-    write_vector(file, "/job/snapshot_times", c.snapshot_times);
-  });
-}
-
-Checkpoint read_checkpoint(const std::string& path) {
-  Checkpoint c;
-  io::H5File f = io::open_file_read(path);
-  io::H5Group root = io::require_group(f.get(), "/");
-  c.case_yaml = io::read_string_attribute(root.get(), "case");
-  auto real = [&](const char* name) { return io::read_real_attribute(root.get(), name); };
-  c.next_sample = std::lround(real("next_sample"));
-  c.rows = std::lround(real("rows"));
-  c.next_snapshot = real("next_snapshot");
-  c.volume0 = real("volume0");
-  c.volume_drift = real("volume_drift");
-  c.state.dt_step = real("dt_step");
-  c.state.dt_prev = real("dt_prev");
-  c.state.time = real("time");
-  c.state.total_steps = std::lround(real("total_steps"));
-  c.state.total_iterations = std::lround(real("total_iterations"));
-  c.state.sweep_parity = int(std::lround(real("sweep_parity")));
-  c.state.u = read_vector(f.get(), "/state/u");
-  c.state.v = read_vector(f.get(), "/state/v");
-  c.state.w = read_vector(f.get(), "/state/w");
-  c.state.fraction = read_vector(f.get(), "/state/fraction");
-  c.state.pressure = read_vector(f.get(), "/state/pressure");
-  c.state.pressure_prev = read_vector(f.get(), "/state/pressure_prev");
-  c.state.pressure_prev2 = read_vector(f.get(), "/state/pressure_prev2");
-  c.state.dt_prev2 = read_vector(f.get(), "/state/dt_prev2").at(0);
-  c.state.kinematics = read_vector(f.get(), "/state/kinematics");
-  c.state.load_step = read_vector(f.get(), "/state/load_step");
-  c.state.load_prev = read_vector(f.get(), "/state/load_prev");
-  c.state.preconditioner = read_vector(f.get(), "/state/preconditioner");
-  c.snapshot_times = read_vector(f.get(), "/job/snapshot_times");
-  c.snapshot_times.resize(std::size_t(std::lround(real("snapshots"))));
-  return c;
+void load(const checkpoint::Reader& in, LoopState& s) {
+  s.next_sample = in.integer("next_sample");
+  s.rows = in.integer("rows");
+  s.snapshot_times = in.list("snapshot_times");
+  s.next_snapshot = in.scalar("next_snapshot");
+  s.volume0 = in.scalar("volume0");
+  s.volume_drift = in.scalar("volume_drift");
 }
 
 }  // namespace
-
-void require_checkpoint(const std::string& checkpoint_path, const std::string& result_file) {
-  if (!std::filesystem::exists(checkpoint_path))
-    throw config::InputError(checkpoint_path, "",
-                             std::filesystem::exists(result_file) ? "no checkpoint: the run in this directory is complete"
-                                                                  : "no checkpoint to resume from; run without --resume");
-  const std::string problem = io::seal_problem(checkpoint_path);
-  if (!problem.empty())
-    throw config::InputError(checkpoint_path, "",
-                             "cannot resume from this checkpoint: " + problem + "; run without --resume to start over");
-}
-
-void require_resumable(const std::string& checkpoint_path, const std::string& result_file,
-                       const std::string& checkpoint_case, const std::string& case_yaml) {
-  if (checkpoint_case != case_yaml)
-    throw config::InputError(checkpoint_path, "",
-                             "the case differs from the one this checkpoint was written for "
-                             "(see case.effective.yaml); run without --resume to start over");
-  if (!std::filesystem::exists(result_file + ".partial"))
-    throw config::InputError(result_file + ".partial", "", "the partial results to continue are missing");
-  const std::string problem = io::structure_problem(result_file + ".partial");
-  if (!problem.empty())
-    throw config::InputError(result_file + ".partial", "",
-                             "the partial results are damaged (" + problem +
-                                 "), as a write that failed part-way (a full disk) leaves them; the checkpoint "
-                                 "cannot be continued without them: run without --resume to start over");
-}
-
-void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base,
-                    int index, double time) {
-  const auto& g = solver.shape();
-  std::vector<double> fv, pv;
-  solver.interior_fields(b, fv, pv);
-  file.require_room((fv.size() + pv.size()) * sizeof(double));
-  const std::string at = base + "/snapshots/" + std::to_string(index);
-  const std::vector<hsize_t> shape{hsize_t(g.nx), hsize_t(g.ny), hsize_t(g.nz)};
-  io::write_dataset(file.id(), at + "/fraction", shape, fv.data(), "1");
-  io::write_dataset(file.id(), at + "/pressure", shape, pv.data(), "Pa");
-  io::H5Group group = io::require_group(file.id(), at);
-  io::write_real_attribute(group.get(), "time", time);
-}
-
-std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index) {
-  const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
-  const std::array<double, 3> size{t.length, t.breadth, t.height};
-  std::vector<slosh::FacePatch> out;
-  auto patch = [&](const config::MemberSpec& m, const config::PlateRegion& r, bool open) {
-    slosh::FacePatch p;
-    p.tank = tank_index;
-    p.axis = m.normal;
-    const double h = size[m.normal] / t.cells[m.normal];
-    p.face = int(std::lround((m.at - lower[m.normal]) / h));
-    for (int a = 0; a < 3; ++a) {
-      if (a == m.normal) continue;
-      // Cells whose centres lie inside the interval.
-      const double ha = size[a] / t.cells[a];
-      p.lo[a] = int(std::ceil((r.extent[a][0] - lower[a]) / ha - 0.5)) + 1;
-      p.hi[a] = int(std::floor((r.extent[a][1] - lower[a]) / ha - 0.5)) + 1;
-      p.lo[a] = std::max(p.lo[a], 1);
-      p.hi[a] = std::min(p.hi[a], t.cells[a]);
-    }
-    p.open = open;
-    out.push_back(p);
-  };
-  for (const auto& m : t.members) {
-    patch(m, m.region, false);
-    for (const auto& o : m.openings) patch(m, o, true);
-  }
-  return out;
-}
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options) {
   const auto& t = c.tank;
@@ -196,58 +61,30 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   const std::string checkpoint_path = options.out_dir + "/checkpoint.h5";
   TankRunSummary summary;
   summary.result_file = options.out_dir + "/results.h5";
-  Checkpoint resume_from;
+  LoopState resume_from;
+  slosh::SloshState resume_state;
   if (options.resume) {
     // Everything about resuming is checked before any file is touched.
-    require_checkpoint(checkpoint_path, summary.result_file);
-    resume_from = read_checkpoint(checkpoint_path);
-    require_resumable(checkpoint_path, summary.result_file, resume_from.case_yaml, case_yaml);
+    checkpoint::require_checkpoint(checkpoint_path, summary.result_file);
+    const checkpoint::File file(checkpoint_path);
+    checkpoint::require_resumable(checkpoint_path, summary.result_file, file.case_yaml(), case_yaml);
+    load(file.root().at("job"), resume_from);
+    checkpoint::load(file.root().at("state"), resume_state);
   }
   std::filesystem::create_directories(options.out_dir);
   io::write_text_file(options.out_dir + "/case.effective.yaml", case_yaml + "\n");
 
-  slosh::GridShape shape;
-  shape.nb = 1;
-  shape.nx = t.cells[0];
-  shape.ny = t.cells[1];
-  shape.nz = t.cells[2];
-  shape.lx = t.length;
-  shape.ly = t.breadth;
-  shape.lz = t.height;
-  slosh::FluidParameters fluid{c.fluid.density, c.fluid.viscosity};
-  slosh::PressureSolverSettings pressure;
-  pressure.tolerance = c.solver.pressure_tolerance;
-  pressure.max_iterations = c.solver.pressure_max_iterations;
-  pressure.preconditioner = c.solver.pressure_preconditioner == "jacobi"
-                                ? slosh::Preconditioner::jacobi
-                                : slosh::Preconditioner::multigrid;
-  slosh::TimeStepSettings stepping;
-  stepping.cfl = c.solver.cfl;
-  stepping.gravity_cfl = c.solver.gravity_cfl;
-  stepping.max_dt = c.solver.max_dt;
-  stepping.min_dt = c.solver.min_dt;
-  stepping.advection = c.solver.momentum_advection == "upwind" ? slosh::Advection::upwind : slosh::Advection::tvd;
-  Solver solver(shape, fluid, pressure, stepping);
-
-  const PrescribedMotion motion(c.motion);
+  const tank::PrescribedMotion motion(c.motion);
   auto kinematics_at = [&](double time, std::vector<slosh::TankKinematics>& out) {
-    out.assign(1, tank_kinematics(motion.at(time), c.motion.center, t.position, c.fluid.gravity));
+    out.assign(1, tank::tank_kinematics(motion.at(time), c.motion.center, t.position, c.fluid.gravity));
   };
   std::vector<slosh::TankKinematics> kin0;
   kinematics_at(0, kin0);
   const double still_level = t.filling * t.height;
-  solver.fill({still_level}, kin0);
-  solver.set_face_patches(member_patches(t, 0));
-  if (options.resume) solver.restore_state(resume_from.state);
-
-  std::vector<slosh::ProbeCell> wave_cells, pressure_cells;
-  for (const auto& p : t.wave_probes)
-    wave_cells.push_back({0, cell_index(p.x, t.length, shape.nx), cell_index(p.y, t.breadth, shape.ny), 1});
-  for (const auto& p : t.pressure_probes)
-    pressure_cells.push_back({0, cell_index(p.position[0], t.length, shape.nx),
-                              cell_index(p.position[1], t.breadth, shape.ny),
-                              std::clamp(int(std::floor(p.position[2] / shape.dz())) + 1, 1, shape.nz)});
-  solver.set_probes(wave_cells, pressure_cells);
+  const std::unique_ptr<slosh::TankBatch> batch = tank::make_tank_batch({&t}, c.fluid, c.solver, kin0);
+  slosh::TankBatch& solver = *batch;
+  const slosh::GridShape& shape = solver.shape();
+  if (options.resume) solver.restore_state(resume_state);
 
   std::unique_ptr<io::ResultFile> result =
       options.resume ? io::ResultFile::resume(summary.result_file, resume_from.rows)
@@ -255,18 +92,14 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   io::ResultFile& file = *result;
   const std::string base = "/tanks/" + t.name;
   if (!options.resume) {
-    write_run_attributes(file.id(), "tank", case_yaml, c.source);
+    io::write_run_attributes(file.id(), "tank", case_yaml, c.source);
     io::H5Group g = io::require_group(file.id(), base);
     io::write_string_attribute(g.get(), "frame", "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
     io::write_real_attribute(g.get(), "still_level", still_level);
     io::write_real_attribute(g.get(), "density", c.fluid.density);
   } else {
     // Snapshots written after the checkpoint are computed again.
-    for (std::size_t k = resume_from.snapshot_times.size();; ++k) {
-      const std::string path = base + "/snapshots/" + std::to_string(k);
-      if (!io::exists(file.id(), path)) break;
-      io::check(H5Ldelete(file.id(), path.c_str(), H5P_DEFAULT), "delete " + path);
-    }
+    tank::remove_snapshots_from(file, base, long(resume_from.snapshot_times.size()));
   }
   const int s_time = file.add_series("/time", 1, "s");
   const int s_motion = file.add_series(base + "/motion", 6, "m, m, m, rad, rad, rad");
@@ -290,7 +123,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   }
   auto record = [&](double time) {
     const auto loads = solver.loads()[0];
-    const MotionSample m = motion.at(time);
+    const tank::MotionSample m = motion.at(time);
     solver.read_probes(wave, press);
     if (volume0 < 0) volume0 = loads.volume;
     summary.volume_drift = std::max(summary.volume_drift, std::abs(loads.volume - volume0) / volume0);
@@ -317,7 +150,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   snaps.spacing = {shape.dx(), shape.dy(), shape.dz()};
   snaps.fields = {"fraction", "pressure"};
   auto snapshot = [&](double time) {
-    write_snapshot(file, solver, 0, "/tanks/" + t.name, int(snaps.times.size()), time);
+    tank::write_snapshot(file, solver, 0, base, int(snaps.times.size()), time);
     snaps.times.push_back(time);
   };
 
@@ -373,16 +206,17 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
         std::chrono::duration<double>(now - last_checkpoint).count() >= c.output.checkpoint_interval;
     if (n + 1 < nsamples && (checkpoint_due || stop_signal != 0)) {
       file.flush();
-      Checkpoint ck;
-      ck.state = solver.save_state();
-      ck.next_sample = n + 1;
-      ck.rows = file.rows_on_disk();
-      ck.snapshot_times = snaps.times;
-      ck.next_snapshot = next_snapshot;
-      ck.volume0 = volume0;
-      ck.volume_drift = summary.volume_drift;
-      ck.case_yaml = case_yaml;
-      write_checkpoint(checkpoint_path, ck);
+      LoopState loop;
+      loop.next_sample = n + 1;
+      loop.rows = file.rows_on_disk();
+      loop.snapshot_times = snaps.times;
+      loop.next_snapshot = next_snapshot;
+      loop.volume0 = volume0;
+      loop.volume_drift = summary.volume_drift;
+      checkpoint::write_file(checkpoint_path, case_yaml, [&](const checkpoint::Writer& out) {
+        save(out.at("job"), loop);
+        checkpoint::save(out.at("state"), solver.save_state());
+      });
       last_checkpoint = std::chrono::steady_clock::now();
       if (stop_signal != 0) {
         if (!snaps.times.empty())

@@ -2,8 +2,6 @@
 #pragma once
 
 #include "host/case/tank_case.hpp"
-#include "host/io/recorder.hpp"
-#include "kernels/slosh/api.hpp"
 
 #include <string>
 
@@ -28,20 +26,5 @@ struct TankRunSummary {
 };
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options);
-
-// Resuming (`--resume`), checked before any file is touched: the checkpoint must exist (first
-// call), then belong to the same case and have its partial results beside it (second call).
-// Both throw config::InputError naming the file.
-void require_checkpoint(const std::string& checkpoint_path, const std::string& result_file);
-void require_resumable(const std::string& checkpoint_path, const std::string& result_file,
-                       const std::string& checkpoint_case, const std::string& case_yaml);
-
-// Snapshot `index` of tank b of the solver's batch under `base` (e.g. "/tanks/<name>"): its volume
-// fraction and pressure over the interior cells as (nx, ny, nz) arrays, and the time.
-void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base,
-                    int index, double time);
-
-// The faces a tank's members close (and their openings re-open), for tank `tank_index` of a batch.
-std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index);
 
 }  // namespace shipslosh::jobs

@@ -1,6 +1,6 @@
 // The command line: version, help of every subcommand, exit codes.
 #include "host/io/hdf5.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 
 #include "cli_runner.hpp"
 #include "paths.hpp"
@@ -23,8 +23,8 @@ TEST_CASE("the version flag names the project, Kokkos and the backends", "[cli]"
   const Result r = run("--version");
   CHECK(r.code == 0);
   CHECK(r.out.find("shipslosh 0.") != std::string::npos);
-  CHECK(r.out.find("Kokkos " + shipslosh::jobs::kokkos_version()) != std::string::npos);
-  CHECK(r.out.find(shipslosh::jobs::enabled_backends()) != std::string::npos);
+  CHECK(r.out.find("Kokkos " + shipslosh::io::kokkos_version()) != std::string::npos);
+  CHECK(r.out.find(shipslosh::io::enabled_backends()) != std::string::npos);
 }
 
 TEST_CASE("every subcommand has help", "[cli]") {

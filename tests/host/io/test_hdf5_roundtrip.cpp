@@ -3,7 +3,7 @@
 #include "host/io/hdf5.hpp"
 #include "host/io/recorder.hpp"
 #include "host/io/xdmf.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 #include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -31,7 +31,7 @@ TEST_CASE("time series round-trip through the HDF5 result file", "[io][hdf5]") {
   const int rows = 1000;  // several flushes of 64 rows
   {
     ResultFile file(path.string(), 64, 1e9);
-    shipslosh::jobs::write_run_attributes(file.id(), "tank", "tank: {length: 1}\n", "case.yaml");
+    shipslosh::io::write_run_attributes(file.id(), "tank", "tank: {length: 1}\n", "case.yaml");
     const int t = file.add_series("/time", 1, "s");
     const int f = file.add_series("/tanks/a/force", 3, "N");
     for (int n = 0; n < rows; ++n) {
@@ -63,7 +63,7 @@ TEST_CASE("time series round-trip through the HDF5 result file", "[io][hdf5]") {
   CHECK(read_string_attribute(ds.get(), "units") == "N");
   H5Group root = require_group(file.get(), "/");
   CHECK(read_string_attribute(root.get(), "case") == "tank: {length: 1}\n");
-  CHECK(read_string_attribute(root.get(), "kokkos_version") == shipslosh::jobs::kokkos_version());
+  CHECK(read_string_attribute(root.get(), "kokkos_version") == shipslosh::io::kokkos_version());
   CHECK_FALSE(read_string_attribute(root.get(), "backend").empty());
   file.reset();
 

@@ -1,5 +1,5 @@
 // Prescribed motion and the tank-frame kinematics derived from it.
-#include "host/jobs/motion.hpp"
+#include "host/tank/motion.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_floating_point.hpp>
@@ -12,10 +12,10 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 TEST_CASE("a static heel tilts apparent gravity towards the low side", "[motion]") {
-  jobs::MotionSample m;
+  tank::MotionSample m;
   const double phi = 0.1, g = 9.81;
   m.position[3] = phi;  // roll: port (+y) up
-  const auto k = jobs::tank_kinematics(m, {0, 0, 0}, {0, 2, 1}, g);
+  const auto k = tank::tank_kinematics(m, {0, 0, 0}, {0, 2, 1}, g);
   CHECK_THAT(k.apparent_gravity[0], WithinAbs(0, 1e-15));
   CHECK_THAT(k.apparent_gravity[1], WithinRel(-g * std::sin(phi), 1e-14));
   CHECK_THAT(k.apparent_gravity[2], WithinRel(-g * std::cos(phi), 1e-14));
@@ -24,9 +24,9 @@ TEST_CASE("a static heel tilts apparent gravity towards the low side", "[motion]
 }
 
 TEST_CASE("a sway acceleration appears as an opposite apparent gravity", "[motion]") {
-  jobs::MotionSample m;
+  tank::MotionSample m;
   m.acceleration[1] = 0.7;
-  const auto k = jobs::tank_kinematics(m, {0, 0, 0}, {0, 0, 0}, 9.81);
+  const auto k = tank::tank_kinematics(m, {0, 0, 0}, {0, 0, 0}, 9.81);
   CHECK_THAT(k.apparent_gravity[1], WithinRel(-0.7, 1e-15));
 }
 
@@ -34,7 +34,7 @@ TEST_CASE("harmonic motion with a ramp has consistent derivatives", "[motion]") 
   config::MotionSpec spec;
   spec.ramp_time = 1.3;
   spec.harmonics = {{1, 0.05, 2.0, 0.3}, {3, 0.1, 1.1, -0.2}, {5, 0.02, 0.7, 1.0}, {4, 0.03, 1.7, 0.0}};
-  const jobs::PrescribedMotion motion(spec);
+  const tank::PrescribedMotion motion(spec);
   const double h = 1e-5;
   for (double t : {0.2, 0.9, 1.29, 2.5}) {
     const auto a = motion.at(t - h), b = motion.at(t), c = motion.at(t + h);
@@ -43,9 +43,9 @@ TEST_CASE("harmonic motion with a ramp has consistent derivatives", "[motion]") 
       CHECK_THAT(b.acceleration[d], WithinAbs((c.velocity[d] - a.velocity[d]) / (2 * h), 1e-7));
     }
     // Angular acceleration is the time derivative of the body angular velocity.
-    const auto ka = jobs::tank_kinematics(a, {0, 0, 0}, {0, 0, 0}, 9.81);
-    const auto kb = jobs::tank_kinematics(b, {0, 0, 0}, {0, 0, 0}, 9.81);
-    const auto kc = jobs::tank_kinematics(c, {0, 0, 0}, {0, 0, 0}, 9.81);
+    const auto ka = tank::tank_kinematics(a, {0, 0, 0}, {0, 0, 0}, 9.81);
+    const auto kb = tank::tank_kinematics(b, {0, 0, 0}, {0, 0, 0}, 9.81);
+    const auto kc = tank::tank_kinematics(c, {0, 0, 0}, {0, 0, 0}, 9.81);
     for (int d = 0; d < 3; ++d)
       CHECK_THAT(kb.angular_acceleration[d],
                  WithinAbs((kc.angular_velocity[d] - ka.angular_velocity[d]) / (2 * h), 1e-7));
@@ -57,7 +57,7 @@ TEST_CASE("a ramped motion starts at rest and joins its harmonics without a jump
   config::MotionSpec spec;
   spec.ramp_time = 2.0;
   spec.harmonics = {{1, 0.2, 1.9, 0.5}, {4, 0.03, 1.7, 0.3}};
-  const jobs::PrescribedMotion motion(spec);
+  const tank::PrescribedMotion motion(spec);
   // At t = 0 the tank is at rest and unaccelerated, whatever the phases: the liquid, filled at
   // rest, starts in equilibrium with it.
   const auto start = motion.at(0);
@@ -86,7 +86,7 @@ TEST_CASE("a tabulated motion reproduces a quadratic exactly", "[motion]") {
     spec.table.time.push_back(t);
     spec.table.motion.push_back({0, t * t, 0, 0, 0, 0});
   }
-  const jobs::PrescribedMotion motion(spec);
+  const tank::PrescribedMotion motion(spec);
   for (double t : {0.0, 0.55, 1.0, spec.table.time.back()}) {
     const auto m = motion.at(t);
     const double tol = 1e-12;

@@ -1,4 +1,4 @@
-// The coupled ship-and-tanks model (issue 5, validation 1, 2, 4, 5 and 7) on a small parametric
+// The coupled ship-and-tanks model on a small parametric
 // hull: the time-domain ship against its frequency-domain RAOs, roll decay against the damping it
 // was given, a pressed-full tank against the same liquid frozen, the free-surface loss of GM of a
 // slack tank, and a cargo three times the dry ship's mass under halved coupling steps.
@@ -325,7 +325,7 @@ TEST_CASE("station keeping: the spring's static offset, its period and its dampi
     const auto db = database();
     const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
     return ship::Matrix6(db.mass_matrix +
-                         jobs::time_domain_hydrodynamics(jobs::time_domain_infinite_added_mass(db, kernel, dt), kernel, dt, w).added_mass);
+                         ship::time_domain_hydrodynamics(ship::time_domain_infinite_added_mass(db, kernel, dt), kernel, dt, w).added_mass);
   };
   {
     run_case("keep_static", R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, yaw], station_keeping_period: 60,
@@ -369,7 +369,7 @@ output: {interval: 1.0}
     const auto db = database();
     const double dt = 0.05;
     const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
-    const double a_inf = jobs::time_domain_infinite_added_mass(db, kernel, dt)(dof, dof);
+    const double a_inf = ship::time_domain_infinite_added_mass(db, kernel, dt)(dof, dof);
     const double inertia = felt_inertia(wm, dt)(dof, dof);
     const double mass = db.mass_matrix(dof, dof) + a_inf, stiffness = inertia * wm * wm, damper = 2 * zeta * wm * inertia;
     auto characteristic = [&](std::complex<double> z) {
@@ -448,6 +448,59 @@ output: {interval: 0.5}
               heel_frozen, heel_coupled, c44_frozen - c44_coupled, expected_loss,
               100 * ((c44_frozen - c44_coupled) / expected_loss - 1));
   CHECK(std::abs((c44_frozen - c44_coupled) / expected_loss - 1) < 0.02);
+}
+
+TEST_CASE("a coupled run's tank probes read the heeled still liquid, each tank its own", "[run][validation]") {
+  // Two tanks of one shape (one batched solver), at different fillings and with their probes on
+  // opposite sides, under a steady heel theta (a roll moment ramped over 60 s). The liquid at rest
+  // in the heeled tank has a level surface, so in tank axes a wave probe at y reads -y tan(theta)
+  // (the column's height is exact for a plane), and a pressure probe the hydrostatic pressure
+  // rho g (h + eta - z) cos(theta) at its cell centre. Swapped or shifted probes would read the
+  // other tank's level or side.
+  const auto s = run_case("probes", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
+waves: {type: none, ramp_time: 60}
+tanks:
+  - {name: aft, length: 20, breadth: 12, height: 3, position: [-12, 0, -4], filling: 0.5, cells: [1, 24, 12],
+     wave_probes: [{name: side, x: 0, y: 3.1}], pressure_probes: [{name: floor, position: [0, 3.1, 0.1]}]}
+  - {name: fore, length: 20, breadth: 12, height: 3, position: [12, 0, -4], filling: 0.3, cells: [1, 24, 12],
+     wave_probes: [{name: side, x: 0, y: -4.1}], pressure_probes: [{name: floor, position: [0, -4.1, 0.1]}]}
+modes: coupled
+solver: {end_time: 200, dt: 0.05, max_dt: 0.05}
+output: {interval: 0.5}
+)");
+  REQUIRE(s.runs.size() == 1);
+  io::H5File f = io::open_file_read(test_dir() + "/probes/results.h5");
+  std::vector<hsize_t> shape;
+  const auto t = io::read_dataset(f.get(), "/time", shape);
+  const auto motion = io::read_dataset(f.get(), "/ship/motion", shape);
+  auto settled = [&](const std::vector<double>& v, std::size_t stride, std::size_t column) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= 150) sum += v[k * stride + column], ++n;
+    return sum / n;
+  };
+  const double heel = settled(motion, 6, 3);
+  REQUIRE(std::abs(heel) > 0.005);
+  struct Tank {
+    const char* name;
+    double level, y;
+  };
+  const double rho = 1000, g = 9.81, dz = 0.25, dy = 0.5;
+  for (const Tank& tank : {Tank{"aft", 1.5, 3.1}, Tank{"fore", 0.9, -4.1}}) {
+    const std::string base = std::string("/tanks/") + tank.name + "/probes/";
+    const double eta = settled(io::read_dataset(f.get(), base + "side", shape), 1, 0);
+    const double p = settled(io::read_dataset(f.get(), base + "floor", shape), 1, 0);
+    const double y_cell = (std::floor((tank.y + 6) / dy) + 0.5) * dy - 6;  // the probe's column centre
+    const double eta_exact = -y_cell * std::tan(heel);
+    const double p_exact = rho * g * (tank.level + eta - 0.5 * dz) * std::cos(heel);
+    std::printf("probes of %s: elevation %.6f m (level surface %.6f), floor pressure %.2f Pa (hydrostatic %.2f)\n",
+                tank.name, eta, eta_exact, p, p_exact);
+    // What is left of the sloshing the 60 s ramp started is below 0.1 % of the tilt (measured
+    // 3e-4); the pressure of a plane surface is hydrostatic to round-off but for that motion (1e-5).
+    CHECK(std::abs(eta - eta_exact) < 0.005 * std::abs(eta_exact));
+    CHECK(std::abs(p - p_exact) < 1e-4 * p_exact);
+  }
 }
 
 TEST_CASE("cargo three times the dry mass: bounded and converged as the coupling step halves",

@@ -1,4 +1,4 @@
-// The liquid's momentum in an arbitrary rigid motion of its tank (issue 3: the body force of the
+// The liquid's momentum in an arbitrary rigid motion of its tank (the body force of the
 // accelerating, rotating tank frame, and the wall loads). In earth axes the walls are the only
 // force on the liquid besides gravity, so m x_G'' = m g - R F, with F the liquid's force on the
 // tank in tank axes and R the earth-from-tank rotation. Integrated twice from rest,
@@ -7,7 +7,7 @@
 // in the tank frame alone, so a wrong or missing term of f = T^T(g - a_O) - alpha x r - 2 Omega x u
 // - Omega x (Omega x r) in the solver shows as a growing mismatch. In a tank of one cell across,
 // the walls of that axis carry the frame's whole force along it, and the balance checks them.
-#include "host/jobs/motion.hpp"
+#include "host/tank/motion.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <Eigen/Geometry>
@@ -47,7 +47,7 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_
   const std::array<double, 6> amplitude{0.04, 0.05, 0.03, 0.02, 0.012, 0.03};
   const std::array<double, 6> omega{1.3, 1.9, 2.3, 1.5, 1.7, 1.5};
   const auto motion_at = [&](double t) {
-    jobs::MotionSample m;
+    tank::MotionSample m;
     for (int d = 0; d < 6; ++d) {
       const double w = omega[d], a = amplitude[d], c = std::cos(w * t), s = std::sin(w * t);
       m.position[d] = a * (1 - c) * (1 - c);
@@ -57,7 +57,7 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_
     return m;
   };
   const auto kinematics_at = [&](double t, std::vector<TankKinematics>& out) {
-    TankKinematics k = jobs::tank_kinematics(motion_at(t), center, tank_origin, g);
+    TankKinematics k = tank::tank_kinematics(motion_at(t), center, tank_origin, g);
     if (terms == FrameTerms::no_angular_acceleration)
       k.angular_acceleration = {0, 0, 0};
     if (terms == FrameTerms::no_angular_velocity)
@@ -74,7 +74,7 @@ BalanceErrors momentum_balance_error(int scale, FrameTerms terms, bool one_cell_
   const Eigen::Vector3d gravity(0, 0, -g), c(center.data()), o(tank_origin.data());
   const auto earth = [&](double t, const TankLoads& l, Eigen::Vector3d& mass_times_position,
                          Eigen::Vector3d& mass_times_acceleration) {
-    const jobs::MotionSample m = motion_at(t);
+    const tank::MotionSample m = motion_at(t);
     const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(m.position[5], Eigen::Vector3d::UnitZ()) *
                                       Eigen::AngleAxisd(m.position[4], Eigen::Vector3d::UnitY()) *
                                       Eigen::AngleAxisd(m.position[3], Eigen::Vector3d::UnitX()))

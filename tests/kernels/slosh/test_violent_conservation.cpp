@@ -1,9 +1,9 @@
-// Conservation in a violent case (issue 3, check 7): large-amplitude roll at resonance with
+// Conservation in a violent case: large-amplitude roll at resonance with
 // roof impact, 10^4 steps; liquid volume constant to 1e-12 relative per step and 1e-9 over the
 // run, the volume fraction inside [0, 1] to 1e-12. And the same run with the pressure solved only
 // to 1e-6: the deflated solve creates no volume whatever its tolerance (pressure.hpp), so the
 // volume must still be constant to round-off.
-#include "host/jobs/motion.hpp"
+#include "host/tank/motion.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include "test_spaces.hpp"
@@ -37,9 +37,9 @@ ViolentRoll run_violent_roll(double tolerance) {
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
   spec.harmonics = {{3, 0.15, omega1, 0.0}};
   spec.ramp_time = 1.0;
-  const jobs::PrescribedMotion motion(spec);
+  const tank::PrescribedMotion motion(spec);
   auto at = [&](double t, std::vector<TankKinematics>& out) {
-    out.assign(1, jobs::tank_kinematics(motion.at(t), spec.center, {0, 0, 0}, g));
+    out.assign(1, tank::tank_kinematics(motion.at(t), spec.center, {0, 0, 0}, g));
   };
   std::vector<TankKinematics> kin0;
   at(0, kin0);

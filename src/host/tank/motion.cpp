@@ -1,11 +1,11 @@
-#include "host/jobs/motion.hpp"
+#include "host/tank/motion.hpp"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 
-namespace shipslosh::jobs {
+namespace shipslosh::tank {
 
 PrescribedMotion::PrescribedMotion(const config::MotionSpec& spec) : spec_(spec) {
   // Tabulated motion: velocities and accelerations by second-order finite differences on the
@@ -102,4 +102,4 @@ slosh::TankKinematics tank_kinematics(const MotionSample& m, const std::array<do
   return k;
 }
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::tank

@@ -6,10 +6,10 @@
 #include <utility>
 #include <vector>
 
-namespace shipslosh::jobs {
+namespace shipslosh::bench {
 
 // One kernel's share of a step: its time (Kokkos tools launch callbacks, host backends) and the
-// bytes its memory model moves (bench_job.cpp), over the triad bandwidth.
+// bytes its memory model moves (bench_harness.cpp), over the triad bandwidth.
 struct KernelShare {
   std::string label;
   double calls_per_step = 0;
@@ -27,7 +27,7 @@ struct BenchResult {
   double cell_updates_per_second = 0;
   double pressure_iterations_per_step = 0;
   double preconditioner_rebuilds_per_step = 0;  // multigrid coarse hierarchies built per step
-  // Bytes the step moves by its memory model (bench_job.cpp), divided by time, over the triad
+  // Bytes the step moves by its memory model (bench_harness.cpp), divided by time, over the triad
   // bandwidth: from memory (arrays far beyond the last-level cache) and at the case's own working
   // set (arrays as large as its fields, which stay in cache for the smaller tanks).
   double bandwidth_fraction = 0;
@@ -35,7 +35,7 @@ struct BenchResult {
   double working_set_triad_gb_per_s = 0;
   double working_set_bandwidth_fraction = 0;
   // Liquid cells over all cells at the end of the run, and bandwidth_fraction with the bytes the
-  // kernels touch: in the gas above each column's liquid several kernels do less (bench_job.cpp).
+  // kernels touch: in the gas above each column's liquid several kernels do less (bench_harness.cpp).
   double liquid_share = 1;
   double touched_bandwidth_fraction = 0;
   std::vector<KernelShare> kernels;  // multigrid cases, from a second run timed per kernel
@@ -116,4 +116,4 @@ PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs 
 std::string to_json(const BenchReport& r);
 std::string to_table(const BenchReport& r);
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::bench

@@ -1,11 +1,11 @@
-#include "host/jobs/bench_job.hpp"
+#include "harness/bench_harness.hpp"
 
 #include "host/analysis/linear_sloshing.hpp"
 #include "host/hydro/panel_device.hpp"
 #include "host/hydro/rankine_solver.hpp"
 #include "host/mesh/panel_mesh.hpp"
 #include "kernels/panel/rankine_api.hpp"
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 #include "kernels/common/stream.hpp"
 #include "kernels/slosh/solver.hpp"
 
@@ -22,7 +22,7 @@
 #include <Eigen/Dense>
 #include <sstream>
 
-namespace shipslosh::jobs {
+namespace shipslosh::bench {
 
 namespace {
 
@@ -552,7 +552,7 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
 std::string to_table(const BenchReport& r) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "backend %s, %d threads", default_backend().c_str(), r.threads);
+  std::snprintf(line, sizeof line, "backend %s, %d threads", io::default_backend().c_str(), r.threads);
   s << line;
   if (r.triad_gb_per_s > 0) {
     std::snprintf(line, sizeof line, ", triad bandwidth %.2f GB/s", r.triad_gb_per_s);
@@ -640,7 +640,7 @@ std::string to_table(const BenchReport& r) {
 std::string to_json(const BenchReport& r) {
   std::ostringstream s;
   s.precision(6);
-  s << "{\n  \"backend\": \"" << default_backend() << "\",\n  \"threads\": " << r.threads
+  s << "{\n  \"backend\": \"" << io::default_backend() << "\",\n  \"threads\": " << r.threads
     << ",\n  \"triad_gb_per_s\": " << r.triad_gb_per_s << ",\n  \"results\": [\n";
   for (std::size_t n = 0; n < r.results.size(); ++n) {
     const auto& b = r.results[n];
@@ -694,4 +694,4 @@ std::string to_json(const BenchReport& r) {
   return s.str();
 }
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::bench

@@ -7,7 +7,7 @@
 
 #include <array>
 
-namespace shipslosh::jobs {
+namespace shipslosh::tank {
 
 // Motions of the rotation centre: xi1..3 translations (earth axes) [m], xi4..6 roll, pitch, yaw
 // (Euler angles, z-y-x order) [rad], with their first and second time derivatives.
@@ -31,4 +31,4 @@ class PrescribedMotion {
 slosh::TankKinematics tank_kinematics(const MotionSample& m, const std::array<double, 3>& center,
                                       const std::array<double, 3>& tank_position, double g);
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::tank

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace shipslosh::jobs {
+namespace shipslosh::io {
 
 std::string kokkos_version();
 std::string enabled_backends();        // e.g. "OpenMP Serial"
@@ -13,4 +13,4 @@ std::string version_text();            // the full --version text
 void write_run_attributes(long file_id, const std::string& job, const std::string& case_yaml,
                           const std::string& case_file);
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::io

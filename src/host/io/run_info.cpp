@@ -1,4 +1,4 @@
-#include "host/jobs/run_info.hpp"
+#include "host/io/run_info.hpp"
 
 #include "host/io/hdf5.hpp"
 #include "host/version.hpp"
@@ -8,7 +8,7 @@
 #include <ctime>
 #include <sstream>
 
-namespace shipslosh::jobs {
+namespace shipslosh::io {
 
 std::string kokkos_version() { return shipslosh::kokkos_version(); }
 std::string enabled_backends() { return shipslosh::enabled_backends(); }
@@ -39,4 +39,4 @@ void write_run_attributes(long file_id, const std::string& job, const std::strin
   io::write_string_attribute(root.get(), "created", stamp);
 }
 
-}  // namespace shipslosh::jobs
+}  // namespace shipslosh::io

@@ -1,0 +1,54 @@
+// What a coupled run writes to its result file (docs/output-format.md): the ships' motions and
+// forces, the waves, every tank's dynamic loads and probes as time series, snapshots of the
+// tanks' fields, and at the end the table of amplitudes and statistics of every run.
+#pragma once
+
+#include "host/checkpoint/checkpoint.hpp"
+#include "host/coupling/coupled_simulation.hpp"
+#include "host/io/recorder.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace shipslosh::coupling {
+
+class RunOutput {
+ public:
+  // Declares the series; a new file also gets the run's attributes (a resumed one has them).
+  RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io::ResultFile& file, bool resumed,
+            const std::string& hydro_file);
+
+  // One row of every series at time t, and the snapshots when one is due.
+  void record(double t);
+  // The amplitudes and statistics of every run under /sweep.
+  void write_tables(const std::vector<RunResult>& results);
+
+  void save(const checkpoint::Writer& out) const;
+  // Where the snapshots stood; those written after the checkpoint are removed.
+  void restore(const checkpoint::Reader& in);
+
+  double io_seconds() const { return io_seconds_; }
+
+ private:
+  struct ShipSeries {
+    int motion, velocity, acceleration, excitation, radiation, slosh, wave, wave_points = -1;
+  };
+  struct TankSeries {
+    int force, moment;
+    std::vector<int> wave_probes, pressure_probes;
+  };
+  std::string tank_base(std::size_t group, std::size_t entry) const;
+
+  const config::RunCase& case_;
+  const CoupledSimulation& sim_;
+  io::ResultFile& file_;
+  int time_series_ = -1;
+  std::vector<ShipSeries> ships_;
+  std::vector<std::vector<TankSeries>> tanks_;  // [group][entry]
+  int snapshot_index_ = 0;
+  double next_snapshot_ = 0;
+  double io_seconds_ = 0;
+};
+
+}  // namespace shipslosh::coupling

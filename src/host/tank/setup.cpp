@@ -1,0 +1,134 @@
+#include "host/tank/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace shipslosh::tank {
+
+namespace {
+
+// The cell (1-based) whose extent holds coordinate x of an axis from -length/2 to length/2.
+int cell_index(double x, double length, int n) {
+  const int i = int(std::floor((x + 0.5 * length) / (length / n))) + 1;
+  return std::clamp(i, 1, n);
+}
+
+}  // namespace
+
+slosh::GridShape grid_shape(const config::TankSpec& t, int batch) {
+  slosh::GridShape shape;
+  shape.nb = batch;
+  shape.nx = t.cells[0];
+  shape.ny = t.cells[1];
+  shape.nz = t.cells[2];
+  shape.lx = t.length;
+  shape.ly = t.breadth;
+  shape.lz = t.height;
+  return shape;
+}
+
+slosh::FluidParameters fluid_parameters(const config::FluidSpec& fluid) {
+  return slosh::FluidParameters{fluid.density, fluid.viscosity};
+}
+
+slosh::PressureSolverSettings pressure_settings(const config::SolverSpec& solver) {
+  slosh::PressureSolverSettings p;
+  p.tolerance = solver.pressure_tolerance;
+  p.max_iterations = solver.pressure_max_iterations;
+  p.preconditioner = solver.pressure_preconditioner == config::PressurePreconditioner::jacobi
+                         ? slosh::Preconditioner::jacobi
+                         : slosh::Preconditioner::multigrid;
+  return p;
+}
+
+slosh::TimeStepSettings step_settings(const config::SolverSpec& solver) {
+  slosh::TimeStepSettings s;
+  s.cfl = solver.cfl;
+  s.gravity_cfl = solver.gravity_cfl;
+  s.max_dt = solver.max_dt;
+  s.min_dt = solver.min_dt;
+  s.advection = solver.momentum_advection == config::MomentumAdvection::upwind ? slosh::Advection::upwind
+                                                                               : slosh::Advection::tvd;
+  return s;
+}
+
+std::string batch_key(const config::TankSpec& t) {
+  std::ostringstream key;
+  key.precision(17);
+  key << t.cells[0] << "x" << t.cells[1] << "x" << t.cells[2] << ":" << t.length << "," << t.breadth << ","
+      << t.height;
+  return key.str();
+}
+
+std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank_index) {
+  const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
+  const std::array<double, 3> size{t.length, t.breadth, t.height};
+  std::vector<slosh::FacePatch> out;
+  auto patch = [&](const config::MemberSpec& m, const config::PlateRegion& r, bool open) {
+    slosh::FacePatch p;
+    p.tank = tank_index;
+    p.axis = m.normal;
+    const double h = size[m.normal] / t.cells[m.normal];
+    p.face = int(std::lround((m.at - lower[m.normal]) / h));
+    for (int a = 0; a < 3; ++a) {
+      if (a == m.normal) continue;
+      // Cells whose centres lie inside the interval.
+      const double ha = size[a] / t.cells[a];
+      p.lo[a] = int(std::ceil((r.extent[a][0] - lower[a]) / ha - 0.5)) + 1;
+      p.hi[a] = int(std::floor((r.extent[a][1] - lower[a]) / ha - 0.5)) + 1;
+      p.lo[a] = std::max(p.lo[a], 1);
+      p.hi[a] = std::min(p.hi[a], t.cells[a]);
+    }
+    p.open = open;
+    out.push_back(p);
+  };
+  for (const auto& m : t.members) {
+    patch(m, m.region, false);
+    for (const auto& o : m.openings) patch(m, o, true);
+  }
+  return out;
+}
+
+ProbeCells probe_cells(const config::TankSpec& t, int tank_index) {
+  ProbeCells cells;
+  for (const auto& p : t.wave_probes)
+    cells.wave.push_back(
+        {tank_index, cell_index(p.x, t.length, t.cells[0]), cell_index(p.y, t.breadth, t.cells[1]), 1});
+  const double dz = t.height / t.cells[2];
+  for (const auto& p : t.pressure_probes)
+    cells.pressure.push_back({tank_index, cell_index(p.position[0], t.length, t.cells[0]),
+                              cell_index(p.position[1], t.breadth, t.cells[1]),
+                              std::clamp(int(std::floor(p.position[2] / dz)) + 1, 1, t.cells[2])});
+  return cells;
+}
+
+std::unique_ptr<slosh::TankBatch> make_tank_batch(const std::vector<const config::TankSpec*>& tanks,
+                                                  const config::FluidSpec& fluid, const config::SolverSpec& solver,
+                                                  const std::vector<slosh::TankKinematics>& initial) {
+  if (tanks.empty() || initial.size() != tanks.size())
+    throw std::invalid_argument("make_tank_batch: one initial kinematics per tank, at least one tank");
+  const std::string key = batch_key(*tanks.front());
+  std::vector<double> level;
+  std::vector<slosh::FacePatch> patches;
+  ProbeCells probes;
+  for (std::size_t b = 0; b < tanks.size(); ++b) {
+    const config::TankSpec& t = *tanks[b];
+    if (batch_key(t) != key) throw std::invalid_argument("make_tank_batch: tanks of different shapes");
+    level.push_back(t.filling * t.height);
+    for (const auto& p : member_patches(t, int(b))) patches.push_back(p);
+    const ProbeCells cells = probe_cells(t, int(b));
+    probes.wave.insert(probes.wave.end(), cells.wave.begin(), cells.wave.end());
+    probes.pressure.insert(probes.pressure.end(), cells.pressure.begin(), cells.pressure.end());
+  }
+  auto batch = std::make_unique<slosh::TankBatch>(grid_shape(*tanks.front(), int(tanks.size())),
+                                                  fluid_parameters(fluid), pressure_settings(solver),
+                                                  step_settings(solver));
+  batch->fill(level, initial);
+  batch->set_face_patches(patches);
+  batch->set_probes(probes.wave, probes.pressure);
+  return batch;
+}
+
+}  // namespace shipslosh::tank
