@@ -1,5 +1,5 @@
 // A bad case stops the `tank` job before any work: exit code 2, one message naming the file,
-// line and key path, and no output directory or file (issue 2's table of bad inputs).
+// line and key path, and no output directory or file (a table of bad inputs).
 #include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>

@@ -1,4 +1,4 @@
-// The truncated cylinder in depth 10 (issue 4, check 4) on three graded meshes, each with four
+// The truncated cylinder in depth 10 on three graded meshes, each with four
 // times the panels of the last: the error against the matched-eigenfunction values falls
 // monotonically, and the geometric (Aitken) extrapolation of the three lands on them.
 #include "host/hydro/radiation.hpp"

@@ -1,6 +1,6 @@
-// Floating hemisphere in heave against Hulme (1982) (issue 4, check 3), deep water, by the
+// Floating hemisphere in heave against Hulme (1982), deep water, by the
 // potential formulation with the free-surface Green function; plus symmetry and sign checks of
-// the coefficient matrices (issue 4, check 5). Frequencies below the first irregular frequency
+// the coefficient matrices. Frequencies below the first irregular frequency
 // (ka ~ 2.5; the interior lid that removes it is not implemented yet).
 #include "host/hydro/radiation.hpp"
 #include "host/ship/hydro_database.hpp"

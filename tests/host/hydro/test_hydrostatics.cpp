@@ -1,4 +1,4 @@
-// Hydrostatics by the divergence theorem (issue 4, check 1): exact for a box, second-order
+// Hydrostatics by the divergence theorem: exact for a box, second-order
 // convergent for a cylinder and a hemisphere, identical for symmetric and full meshes.
 #include "host/hydro/hydrostatics.hpp"
 

@@ -1,4 +1,4 @@
-// The time-domain ship model's building blocks (issue 5): Cummins' integrator with a memory
+// The time-domain ship model's building blocks: Cummins' integrator with a memory
 // kernel against its frequency-domain solution, free roll decay with 2.5 % critical damping,
 // and JONSWAP seas.
 #include "host/ship/cummins.hpp"

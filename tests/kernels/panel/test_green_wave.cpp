@@ -1,5 +1,5 @@
 // The wave part of the free-surface Green function against direct numerical quadrature of its
-// principal-value integral definition (issue 4: accurate to ~1e-6 across its range).
+// principal-value integral definition (accurate to ~1e-6 across its range).
 #include "green_reference.hpp"
 #include "kernels/panel/green_wave.hpp"
 

@@ -1,6 +1,6 @@
-// Rankine influence coefficients (issue 4): the exact flat-panel source and dipole integrals
+// Rankine influence coefficients: the exact flat-panel source and dipole integrals
 // against brute-force quadrature of their definitions, and the added mass of a sphere in
-// unbounded fluid, A = rho V / 2 (issue 4, check 2).
+// unbounded fluid, A = rho V / 2.
 #include "host/hydro/hydrostatics.hpp"
 #include "host/hydro/rankine_solver.hpp"
 #include "kernels/panel/rankine.hpp"

@@ -1,4 +1,4 @@
-// Added mass of a sphere in unbounded fluid, A = rho V / 2 (issue 4, check 2): the Rankine
+// Added mass of a sphere in unbounded fluid, A = rho V / 2: the Rankine
 // kernels on the device and the dense LU on the host, on cubed-sphere meshes up to 2400 panels.
 #include "host/hydro/rankine_solver.hpp"
 #include "host/mesh/panel_mesh.hpp"
@@ -23,7 +23,7 @@ TEST_CASE("a sphere in unbounded fluid has the added mass rho V / 2", "[panel][r
         if (k != l) off = std::max(off, std::abs(A(k, l)) / exact);
     std::printf("sphere, %zu panels: translational added mass error %.3f %% (off-diagonal %.1e)\n",
                 sphere.size(), 100 * worst, off);
-    if (n == 13) CHECK(worst < 0.005);  // issue 4: within 0.5 % at ~1000 panels (1014 here)
+    if (n == 13) CHECK(worst < 0.005);  // within 0.5 % at ~1000 panels (1014 here)
     if (previous > 0) CHECK(worst < previous);
     CHECK(off < 1e-3);
     previous = worst;

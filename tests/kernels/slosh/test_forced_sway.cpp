@@ -22,11 +22,11 @@ TEMPLATE_TEST_CASE("forced sway below resonance follows the linear solution",
   std::printf("forced sway 100x60: wall elevation (antisymmetric) %.2f %%, horizontal force %.2f %% "
               "RMS over 3 periods; force identity %.2f %%\n",
               100 * e.elevation, 100 * e.force, 100 * e.identity);
-  // 3 %: the accuracy issue 3 asks of the linear part at this grid (measured 1.45 % and 2.0 %).
+  // 3 %: the accuracy asked of the linear part at this grid (measured 1.45 % and 2.0 %).
   CHECK(e.elevation < 0.03);
   CHECK(e.force < 0.03);
   // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (docs/references.md §1) at
-  // every sample, within 1 % of the force amplitude (issue 3, check 4; measured 0.33 %).
+  // every sample, within 1 % of the force amplitude (measured 0.33 %).
   CHECK(e.identity < 0.01);
 }
 

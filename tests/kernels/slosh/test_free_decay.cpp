@@ -107,7 +107,7 @@ TEMPLATE_TEST_CASE("free-decay period of the first mode matches linear theory",
 
 TEMPLATE_TEST_CASE("a full-height baffle makes two independent tanks",
                    "[slosh][validation][members]", SHIPSLOSH_TEST_SPACES) {
-  // Baffle normal to y at mid-length (issue 3, check 9) and at l/3: the left compartment sloshes
+  // Baffle normal to y at mid-length and at l/3: the left compartment sloshes
   // in its own first mode, omega^2 = g (pi / l_c) tanh(pi h / l_c); the right one stays at rest.
   for (const int parts : {2, 3}) {
     const double l = 1.0, h = 0.3, g = 9.81, A = 0.003;

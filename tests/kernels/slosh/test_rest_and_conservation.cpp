@@ -1,6 +1,6 @@
 // Sloshing core: liquid at rest stays at rest with a hydrostatic pressure, and a forced run
-// conserves liquid volume and keeps the volume fraction inside [0, 1] (issue 3 checks 1 and 7,
-// at unit-test size), on every enabled backend.
+// conserves liquid volume and keeps the volume fraction inside [0, 1] (at unit-test size),
+// on every enabled backend.
 #include "kernels/slosh/solver.hpp"
 #include "test_spaces.hpp"
 

@@ -1,4 +1,4 @@
-// Static and rigid-body limits of the sloshing core (issue 3 checks 2 and 6): a completely filled
+// Static and rigid-body limits of the sloshing core: a completely filled
 // tank is rigid in translation and has the Zhukovsky effective inertia in rotation; a constant
 // heel gives a surface level in the apparent-gravity direction and the static loads.
 #include "kernels/slosh/solver.hpp"

@@ -1,4 +1,4 @@
-// Invariances of the discrete sloshing core (issue 3, check 8): a 3-D tank forced in its y-z
+// Invariances of the discrete sloshing core: a 3-D tank forced in its y-z
 // plane equals the 2-D tank of one cell across; swapping the roles of x and y changes nothing;
 // a mirror-symmetric problem stays mirror-symmetric; every backend agrees with Serial to round-off.
 #include "kernels/slosh/solver.hpp"
