@@ -40,6 +40,11 @@ void install_stop_handlers() {
 
 int stop_requested() { return received; }
 
+long crash_after_samples_for_tests() {
+  const char* setting = std::getenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
+  return setting ? std::atol(setting) : -1;
+}
+
 void count_sample_for_tests() {
   static const char* setting = std::getenv("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES");
   static const long after = setting ? std::atol(setting) : -1;

@@ -21,6 +21,10 @@ std::string signal_name(int signal);
 // records (counted over every run and sweep point of the process), so that a stop lands at a known
 // place.
 void count_sample_for_tests();
+// Test hook: with SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=n a job ends the process abruptly after its
+// sample n, as a kill would (no flush, no cleanup), so the resume path can be tested
+// deterministically. -1 when unset.
+long crash_after_samples_for_tests();
 
 // Thrown by a job that stopped on a signal after saving what it needs to resume.
 class RunInterrupted : public std::runtime_error {

@@ -6,7 +6,10 @@
 #include "host/io/progress.hpp"
 #include "host/io/sealed_file.hpp"
 #include "host/io/run_info.hpp"
+#include "host/ship/ship_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -58,6 +61,154 @@ std::vector<double> stack(const std::vector<Eigen::Matrix<double, 6, 6>>& m, con
   return out;
 }
 
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+// Rigid-body mass matrix about the origin; radii of gyration about G default to the usual ship
+// estimates 0.35 B (roll) and 0.25 L (pitch, yaw) from the mesh's extents.
+Matrix6 hull_mass_matrix(const config::HydroCase& c, double m) {
+  const mesh::PanelMesh full = hydro::unfold(c.mesh);
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& v : full.vertices)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], v[d]);
+      hi[d] = std::max(hi[d], v[d]);
+    }
+  std::array<double, 3> k = c.radii_of_gyration;
+  if (k[0] <= 0) k[0] = 0.35 * (hi[1] - lo[1]);
+  if (k[1] <= 0) k[1] = 0.25 * (hi[0] - lo[0]);
+  if (k[2] <= 0) k[2] = 0.25 * (hi[0] - lo[0]);
+  const Eigen::Vector3d rg(c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2]);
+  const Eigen::Matrix3d inertia_g = m * Eigen::Vector3d(k[0] * k[0], k[1] * k[1], k[2] * k[2]).asDiagonal();
+  return ship::rigid_mass_matrix(m, rg, inertia_g);
+}
+
+// What the panel method gives at every frequency, and the RAOs of the body it makes.
+struct FrequencyTables {
+  std::vector<Matrix6> added_mass, damping;
+  std::vector<std::vector<Vector6c>> excitation, froude_krylov, diffraction, rao;  // [frequency][heading]
+  std::vector<Eigen::MatrixXcd> field_radiation, field_wave;
+  double seconds_per_frequency = 0;
+};
+
+FrequencyTables solve_frequencies(const config::HydroCase& c, hydro::FrequencySolver& solver, const Matrix6& M,
+                                  const Matrix6& C, bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t nf = c.frequencies.size(), nh = c.headings.size();
+  FrequencyTables t;
+  t.added_mass.resize(nf);
+  t.damping.resize(nf);
+  t.excitation.resize(nf);
+  t.froude_krylov.resize(nf);
+  t.diffraction.resize(nf);
+  t.rao.resize(nf);
+  t.field_radiation.resize(nf);
+  t.field_wave.resize(nf);
+  io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
+  for (std::size_t f = 0; f < nf; ++f) {
+    const double w = c.frequencies[f];
+    const hydro::FrequencyResult r = solver.solve(w, c.headings, c.density, c.gravity);
+    t.added_mass[f] = r.radiation.added_mass;
+    t.damping[f] = r.radiation.damping;
+    t.excitation[f] = r.excitation.total;
+    t.froude_krylov[f] = r.excitation.froude_krylov;
+    t.diffraction[f] = r.excitation.diffraction;
+    t.field_radiation[f] = r.field_radiation;
+    t.field_wave[f] = r.field_wave;
+    // RAO = [-w^2 (M + A) - i w (B + B_roll) + C]^-1 X  (e^{-i omega t}); the roll damping is a
+    // fraction of the critical value with this frequency's added inertia.
+    const Matrix6& A = t.added_mass[f];
+    Matrix6 Bv = Matrix6::Zero();
+    if (C(3, 3) > 0) Bv(3, 3) = 2 * c.roll_damping * std::sqrt(C(3, 3) * (M(3, 3) + A(3, 3)));
+    const Eigen::Matrix<std::complex<double>, 6, 6> H =
+        (-w * w * (M + A)).cast<std::complex<double>>() - std::complex<double>(0, w) * (t.damping[f] + Bv) +
+        C.cast<std::complex<double>>();
+    const auto lu = H.partialPivLu();
+    for (std::size_t h = 0; h < nh; ++h) t.rao[f].push_back(lu.solve(t.excitation[f][h]));
+    if (progress) bar.update(double(f + 1), long(f + 1));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.seconds_per_frequency = nf ? seconds / nf : 0;
+  if (progress) bar.finish(double(nf), long(nf));
+  return t;
+}
+
+// Radiation impulse response K(t) = (2/pi) int B(w) cos(w t) dw over the computed range, over rho,
+// as (6, 6, nt) in C order, at twenty samples per period of the highest frequency (fine enough to
+// interpolate linearly).
+void impulse_response_table(const config::HydroCase& c, const std::vector<Matrix6>& B, std::vector<double>& times,
+                            std::vector<double>& irf) {
+  const std::size_t nf = c.frequencies.size();
+  const double duration = c.irf_duration > 0 ? c.irf_duration : 20 * 2 * M_PI / c.frequencies.front();
+  const double dt = M_PI / (10 * c.frequencies.back());
+  const std::size_t nt = std::size_t(duration / dt) + 1;
+  times.assign(nt, 0.0);
+  irf.assign(36 * nt, 0.0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    times[t] = t * dt;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double sum = 0;
+        for (std::size_t f = 0; f + 1 < nf; ++f) {
+          const double w0 = c.frequencies[f], w1 = c.frequencies[f + 1];
+          sum += 0.5 * (w1 - w0) * (B[f](i, j) * std::cos(w0 * times[t]) + B[f + 1](i, j) * std::cos(w1 * times[t]));
+        }
+        irf[(i * 6 + j) * nt + t] = 2 / M_PI * sum / c.density;
+      }
+  }
+}
+
+// The body's complex per-mode, per-heading, per-frequency values in BEMIO's (6, nh, nf) layout.
+void write_complex(hid_t id, const std::string& base, const std::vector<std::vector<Vector6c>>& v, double scale,
+                   const std::string& units, const std::string& what) {
+  const std::size_t nf = v.size(), nh = nf ? v.front().size() : 0;
+  std::vector<double> re(6 * nh * nf), im(re.size()), mag(re.size()), ph(re.size());
+  for (int i = 0; i < 6; ++i)
+    for (std::size_t h = 0; h < nh; ++h)
+      for (std::size_t f = 0; f < nf; ++f) {
+        // BEMIO's e^{+i omega t} convention: the conjugate of ours.
+        const std::complex<double> z = std::conj(v[f][h](i) * scale);
+        const std::size_t at = (i * nh + h) * nf + f;
+        re[at] = z.real();
+        im[at] = z.imag();
+        mag[at] = std::abs(z);
+        ph[at] = std::arg(z);
+      }
+  io::write_dataset(id, base + "/re", {6, nh, nf}, re.data(), units, what + ", real part");
+  io::write_dataset(id, base + "/im", {6, nh, nf}, im.data(), units, what + ", imaginary part");
+  io::write_dataset(id, base + "/mag", {6, nh, nf}, mag.data(), units, what + ", magnitude");
+  io::write_dataset(id, base + "/phase", {6, nh, nf}, ph.data(), "rad", what + ", phase");
+}
+
+// The dynamic pressure p = i omega rho phi over rho g (on z = 0 the elevation) at the field
+// points, e^{+i omega t} like the excitation: per unit velocity of each mode, and per unit
+// incident amplitude.
+void write_field_points(hid_t id, const std::string& body, const config::HydroCase& c, const FrequencyTables& t) {
+  const std::size_t np = c.field_points.size(), nf = c.frequencies.size(), nh = c.headings.size();
+  std::vector<double> xyz;
+  for (const auto& x : c.field_points) xyz.insert(xyz.end(), x.begin(), x.end());
+  const std::string fb = body + "/shipslosh_field";
+  io::write_dataset(id, fb + "/points", {np, 3}, xyz.data(), "m", "Field points (output.field_points)");
+  auto write_field = [&](const std::string& name, const std::vector<Eigen::MatrixXcd>& v, std::size_t columns,
+                         const std::string& units, const std::string& what) {
+    std::vector<double> re(columns * np * nf), im(re.size());
+    for (std::size_t m = 0; m < columns; ++m)
+      for (std::size_t p = 0; p < np; ++p)
+        for (std::size_t f = 0; f < nf; ++f) {
+          const std::complex<double> z = std::conj(std::complex<double>(0, c.frequencies[f] / c.gravity) *
+                                                   v[f](Eigen::Index(p), Eigen::Index(m)));
+          re[(m * np + p) * nf + f] = z.real();
+          im[(m * np + p) * nf + f] = z.imag();
+        }
+    io::write_dataset(id, fb + "/" + name + "/re", {columns, np, nf}, re.data(), units, what + ", real part");
+    io::write_dataset(id, fb + "/" + name + "/im", {columns, np, nf}, im.data(), units, what + ", imaginary part");
+  };
+  write_field("radiation", t.field_radiation, 6, "m/(m/s), m/(rad/s)",
+              "Dynamic pressure / (rho g) per unit velocity of each mode (on z = 0 the elevation)");
+  write_field("wave", t.field_wave, nh, "m/m",
+              "Dynamic pressure / (rho g) of the incident and diffracted wave per unit amplitude (on z = 0 the elevation)");
+}
+
 }  // namespace
 
 HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir, bool progress) {
@@ -85,92 +236,26 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
   hydro::MassProperties mass;
   mass.mass = c.mass > 0 ? c.mass : rho * hs.volume;
   mass.centre_of_gravity = c.centre_of_gravity;
-  const Eigen::Matrix<double, 6, 6> C = hydro::restoring_matrix(hs, mass, rho, g);
-
-  // Rigid-body mass matrix about the origin; radii of gyration about G default to the usual
-  // ship estimates 0.35 B (roll) and 0.25 L (pitch, yaw) from the mesh's extents.
-  const mesh::PanelMesh full = hydro::unfold(c.mesh);
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (const auto& v : full.vertices)
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], v[d]);
-      hi[d] = std::max(hi[d], v[d]);
-    }
-  std::array<double, 3> k = c.radii_of_gyration;
-  if (k[0] <= 0) k[0] = 0.35 * (hi[1] - lo[1]);
-  if (k[1] <= 0) k[1] = 0.25 * (hi[0] - lo[0]);
-  if (k[2] <= 0) k[2] = 0.25 * (hi[0] - lo[0]);
-  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
+  const Matrix6 C = hydro::restoring_matrix(hs, mass, rho, g);
   const double m = mass.mass;
-  const Eigen::Vector3d rg(c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2]);
-  Eigen::Matrix3d skew;
-  skew << 0, -rg.z(), rg.y(), rg.z(), 0, -rg.x(), -rg.y(), rg.x(), 0;
-  M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-  M.topRightCorner<3, 3>() = -m * skew;
-  M.bottomLeftCorner<3, 3>() = m * skew;
-  const Eigen::Matrix3d inertia_g = m * Eigen::Vector3d(k[0] * k[0], k[1] * k[1], k[2] * k[2]).asDiagonal();
-  M.bottomRightCorner<3, 3>() = inertia_g + m * (rg.squaredNorm() * Eigen::Matrix3d::Identity() - rg * rg.transpose());
+  const Matrix6 M = hull_mass_matrix(c, m);
 
-  const auto start = std::chrono::steady_clock::now();
-  const Eigen::Matrix<double, 6, 6> a_inf = hydro::infinite_frequency_added_mass(c.mesh, rho, c.depth);
-  const std::size_t nf = c.frequencies.size(), nh = c.headings.size();
-  std::vector<Eigen::Matrix<double, 6, 6>> A(nf), B(nf);
-  std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>> X(nf), FK(nf), SC(nf), RAO(nf);
-  io::Progress bar("hydro " + c.body_name, double(nf), stderr, 10.0, "frequencies", "solved");
+  const Matrix6 a_inf = hydro::infinite_frequency_added_mass(c.mesh, rho, c.depth);
   // The Rankine-image part, once for all frequencies.
   hydro::FrequencySolver solver(c.mesh, c.irregular_frequency_lid, true, c.depth);
   solver.set_field_points(c.field_points);
-  std::vector<Eigen::MatrixXcd> field_radiation(nf), field_wave(nf);
   if (c.linear_solver == "gmres") solver.use_gmres(c.gmres_tolerance);
   if (c.linear_solver == "auto") solver.use_gmres_when_large(c.gmres_tolerance);
-  for (std::size_t f = 0; f < nf; ++f) {
-    const double w = c.frequencies[f];
-    const hydro::FrequencyResult r = solver.solve(w, c.headings, rho, g);
-    A[f] = r.radiation.added_mass;
-    B[f] = r.radiation.damping;
-    X[f] = r.excitation.total;
-    FK[f] = r.excitation.froude_krylov;
-    SC[f] = r.excitation.diffraction;
-    field_radiation[f] = r.field_radiation;
-    field_wave[f] = r.field_wave;
-    // RAO = [-w^2 (M + A) - i w (B + B_roll) + C]^-1 X  (e^{-i omega t}); the roll damping is a
-    // fraction of the critical value with this frequency's added inertia.
-    Eigen::Matrix<double, 6, 6> Bv = Eigen::Matrix<double, 6, 6>::Zero();
-    if (C(3, 3) > 0) Bv(3, 3) = 2 * c.roll_damping * std::sqrt(C(3, 3) * (M(3, 3) + A[f](3, 3)));
-    const Eigen::Matrix<std::complex<double>, 6, 6> H =
-        (-w * w * (M + A[f])).cast<std::complex<double>>() - std::complex<double>(0, w) * (B[f] + Bv) +
-        C.cast<std::complex<double>>();
-    const auto lu = H.partialPivLu();
-    for (std::size_t h = 0; h < nh; ++h) RAO[f].push_back(lu.solve(X[f][h]));
-    if (progress) bar.update(double(f + 1), long(f + 1));
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.seconds_per_frequency = nf ? seconds / nf : 0;
-  if (progress) bar.finish(double(nf), long(nf));
+  const FrequencyTables t = solve_frequencies(c, solver, M, C, progress);
+  summary.seconds_per_frequency = t.seconds_per_frequency;
+  std::vector<double> times, irf;
+  impulse_response_table(c, t.damping, times, irf);
 
-  // Radiation impulse response K(t) = (2/pi) int B(w) cos(w t) dw over the computed range.
-  const double duration = c.irf_duration > 0 ? c.irf_duration : 20 * 2 * M_PI / c.frequencies.front();
-  // Twenty samples per period of the highest frequency: fine enough to interpolate linearly.
-  const double dt = M_PI / (10 * c.frequencies.back());
-  const std::size_t nt = std::size_t(duration / dt) + 1;
-  std::vector<double> times(nt), irf(36 * nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    times[t] = t * dt;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        double sum = 0;
-        for (std::size_t f = 0; f + 1 < nf; ++f) {
-          const double w0 = c.frequencies[f], w1 = c.frequencies[f + 1];
-          sum += 0.5 * (w1 - w0) * (B[f](i, j) * std::cos(w0 * times[t]) + B[f + 1](i, j) * std::cos(w1 * times[t]));
-        }
-        irf[(i * 6 + j) * nt + t] = 2 / M_PI * sum / rho;
-      }
-  }
-
-  io::write_sealed_file(summary.result_file, [&](hid_t file) {
-    io::write_run_attributes(file, "hydro", c.yaml, c.source);
+  const std::size_t nf = c.frequencies.size(), nh = c.headings.size(), nt = times.size();
+  io::write_sealed_file(summary.result_file, [&](hid_t id) {
+    io::write_run_attributes(id, "hydro", c.yaml, c.source);
     {
-      io::H5Group root = io::require_group(file, "/");
+      io::H5Group root = io::require_group(id, "/");
       io::write_string_attribute(root.get(), "cache_key", key);
       io::write_real_attribute(root.get(), "irregular_frequency_lid_panels", solver.lid_panels());
       io::write_real_attribute(root.get(), "unknowns_per_system", solver.system_size());
@@ -179,7 +264,6 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
       io::write_string_attribute(root.get(), "convention",
                                  "BEMIO: excitation for e^{+i omega t}; A/rho, B/(rho omega), X/(rho g), C/(rho g), K/rho");
     }
-    const hid_t id = file;
     std::vector<double> periods, headings_deg;
     for (double w : c.frequencies) periods.push_back(2 * M_PI / w);
     for (double h : c.headings) headings_deg.push_back(h * 180 / M_PI);
@@ -203,8 +287,8 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
     io::write_dataset(id, b + "/properties/disp_vol", {1}, &hs.volume, "m^3", "Displaced volume");
     io::write_dataset(id, b + "/properties/mass", {1}, &m, "kg", "Mass (shipslosh)");
     std::vector<double> rows(36);
-    auto write6x6 = [&](const std::string& path, const Eigen::Matrix<double, 6, 6>& mat, double scale,
-                        const std::string& units, const std::string& what) {
+    auto write6x6 = [&](const std::string& path, const Matrix6& mat, double scale, const std::string& units,
+                        const std::string& what) {
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) rows[i * 6 + j] = mat(i, j) * scale;
       io::write_dataset(id, path, {6, 6}, rows.data(), units, what);
@@ -215,67 +299,22 @@ HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out
              "Infinite-frequency added mass / rho");
     write6x6(b + "/properties/mass_matrix", M, 1, "kg, kg m, kg m^2", "Rigid-body mass matrix about the origin (shipslosh)");
     io::write_dataset(id, b + "/hydro_coeffs/added_mass/all", {6, 6, nf},
-                      stack(A, std::vector<double>(nf, 1 / rho)).data(), "m^3, m^4, m^5", "Added mass / rho");
+                      stack(t.added_mass, std::vector<double>(nf, 1 / rho)).data(), "m^3, m^4, m^5", "Added mass / rho");
     std::vector<double> b_scale;
     for (double w : c.frequencies) b_scale.push_back(1 / (rho * w));
-    io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/all", {6, 6, nf}, stack(B, b_scale).data(),
+    io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/all", {6, 6, nf}, stack(t.damping, b_scale).data(),
                       "m^3, m^4, m^5", "Radiation damping / (rho omega)");
     io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/impulse_response_fun/K", {6, 6, nt}, irf.data(),
                       "m^2/s^2 (translation) ...", "Radiation impulse response function / rho");
     io::write_dataset(id, b + "/hydro_coeffs/radiation_damping/impulse_response_fun/t", {nt}, times.data(), "s",
                       "Time of the impulse response function");
-    auto write_complex = [&](const std::string& base, const std::vector<std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>>& v,
-                             double scale, bool to_plus_convention, const std::string& units, const std::string& what) {
-      std::vector<double> re(6 * nh * nf), im(re.size()), mag(re.size()), ph(re.size());
-      for (int i = 0; i < 6; ++i)
-        for (std::size_t h = 0; h < nh; ++h)
-          for (std::size_t f = 0; f < nf; ++f) {
-            std::complex<double> z = v[f][h](i) * scale;
-            if (to_plus_convention) z = std::conj(z);
-            const std::size_t at = (i * nh + h) * nf + f;
-            re[at] = z.real();
-            im[at] = z.imag();
-            mag[at] = std::abs(z);
-            ph[at] = std::arg(z);
-          }
-      io::write_dataset(id, base + "/re", {6, nh, nf}, re.data(), units, what + ", real part");
-      io::write_dataset(id, base + "/im", {6, nh, nf}, im.data(), units, what + ", imaginary part");
-      io::write_dataset(id, base + "/mag", {6, nh, nf}, mag.data(), units, what + ", magnitude");
-      io::write_dataset(id, base + "/phase", {6, nh, nf}, ph.data(), "rad", what + ", phase");
-    };
-    write_complex(b + "/hydro_coeffs/excitation", X, 1 / (rho * g), true, "m^2, m^3", "Excitation force / (rho g)");
-    write_complex(b + "/hydro_coeffs/excitation/froude-krylov", FK, 1 / (rho * g), true, "m^2, m^3",
+    write_complex(id, b + "/hydro_coeffs/excitation", t.excitation, 1 / (rho * g), "m^2, m^3", "Excitation force / (rho g)");
+    write_complex(id, b + "/hydro_coeffs/excitation/froude-krylov", t.froude_krylov, 1 / (rho * g), "m^2, m^3",
                   "Froude-Krylov force / (rho g)");
-    write_complex(b + "/hydro_coeffs/excitation/scattering", SC, 1 / (rho * g), true, "m^2, m^3",
+    write_complex(id, b + "/hydro_coeffs/excitation/scattering", t.diffraction, 1 / (rho * g), "m^2, m^3",
                   "Scattering (diffraction) force / (rho g)");
-    write_complex(b + "/rao", RAO, 1, true, "m/m, rad/m", "Response amplitude operator (shipslosh)");
-    if (!c.field_points.empty()) {
-      // The dynamic pressure p = i omega rho phi over rho g (on z = 0 the elevation), e^{+i omega t}
-      // like the excitation: per unit velocity of each mode, and per unit incident amplitude.
-      const std::size_t np = c.field_points.size();
-      std::vector<double> xyz;
-      for (const auto& x : c.field_points) xyz.insert(xyz.end(), x.begin(), x.end());
-      const std::string fb = b + "/shipslosh_field";
-      io::write_dataset(id, fb + "/points", {np, 3}, xyz.data(), "m", "Field points (output.field_points)");
-      auto write_field = [&](const std::string& name, const std::vector<Eigen::MatrixXcd>& v, std::size_t columns,
-                             const std::string& units, const std::string& what) {
-        std::vector<double> re(columns * np * nf), im(re.size());
-        for (std::size_t m = 0; m < columns; ++m)
-          for (std::size_t p = 0; p < np; ++p)
-            for (std::size_t f = 0; f < nf; ++f) {
-              const std::complex<double> z =
-                  std::conj(std::complex<double>(0, c.frequencies[f] / g) * v[f](Eigen::Index(p), Eigen::Index(m)));
-              re[(m * np + p) * nf + f] = z.real();
-              im[(m * np + p) * nf + f] = z.imag();
-            }
-        io::write_dataset(id, fb + "/" + name + "/re", {columns, np, nf}, re.data(), units, what + ", real part");
-        io::write_dataset(id, fb + "/" + name + "/im", {columns, np, nf}, im.data(), units, what + ", imaginary part");
-      };
-      write_field("radiation", field_radiation, 6, "m/(m/s), m/(rad/s)",
-                  "Dynamic pressure / (rho g) per unit velocity of each mode (on z = 0 the elevation)");
-      write_field("wave", field_wave, nh, "m/m",
-                  "Dynamic pressure / (rho g) of the incident and diffracted wave per unit amplitude (on z = 0 the elevation)");
-    }
+    write_complex(id, b + "/rao", t.rao, 1, "m/m, rad/m", "Response amplitude operator (shipslosh)");
+    if (!c.field_points.empty()) write_field_points(id, b, c, t);
   });
   return summary;
 }

@@ -91,10 +91,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
       output.save(out.at("output"));
     });
   };
-  // Test hook: SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=n ends the process abruptly after sample n, as a
-  // kill would (no flush, no cleanup), so the resume path can be tested deterministically.
-  const char* crash_env = std::getenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
-  const long crash_after = crash_env ? std::atol(crash_env) : -1;
+  const long crash_after = io::crash_after_samples_for_tests();
   auto last_checkpoint = Clock::now();
   const int nruns = int(sim.runs().size());
   io::Progress bar(nruns > 1 ? "run (" + std::to_string(nruns) + " ships)" : "run", c.end_time);

@@ -53,6 +53,86 @@ void load(const checkpoint::Reader& in, LoopState& s) {
   s.volume_drift = in.scalar("volume_drift");
 }
 
+// The tank job's time series (docs/output-format.md), declared once; a new file also gets the
+// run's and the tank's attributes.
+class TankSeries {
+ public:
+  TankSeries(io::ResultFile& file, const config::TankCase& c, const std::string& case_yaml, bool resumed)
+      : still_level_(c.tank.filling * c.tank.height) {
+    const std::string base = "/tanks/" + c.tank.name;
+    if (!resumed) {
+      io::write_run_attributes(file.id(), "tank", case_yaml, c.source);
+      io::H5Group g = io::require_group(file.id(), base);
+      io::write_string_attribute(g.get(), "frame",
+                                 "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
+      io::write_real_attribute(g.get(), "still_level", still_level_);
+      io::write_real_attribute(g.get(), "density", c.fluid.density);
+    }
+    time_ = file.add_series("/time", 1, "s");
+    motion_ = file.add_series(base + "/motion", 6, "m, m, m, rad, rad, rad");
+    force_ = file.add_series(base + "/force", 3, "N");
+    moment_ = file.add_series(base + "/moment", 3, "N m");
+    volume_ = file.add_series(base + "/volume", 1, "m^3");
+    centroid_ = file.add_series(base + "/centroid", 3, "m");
+    dt_ = file.add_series(base + "/solver/dt", 1, "s");
+    substeps_ = file.add_series(base + "/solver/substeps", 1, "1");
+    iterations_ = file.add_series(base + "/solver/pressure_iterations", 1, "1");
+    for (const auto& p : c.tank.wave_probes) wave_.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
+    for (const auto& p : c.tank.pressure_probes)
+      pressure_.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
+  }
+
+  // One row at `time`; returns the tank's loads.
+  slosh::TankLoads record(io::ResultFile& file, slosh::TankBatch& solver, const tank::MotionSample& m, double time) {
+    const slosh::TankLoads loads = solver.loads()[0];
+    solver.read_probes(wave_values_, pressure_values_);
+    file.append(time_, time);
+    file.append(motion_, m.position.data());
+    file.append(force_, loads.force.data());
+    file.append(moment_, loads.moment.data());
+    file.append(volume_, loads.volume);
+    file.append(centroid_, loads.centroid.data());
+    file.append(dt_, solver.last_step().dt);
+    file.append(substeps_, double(solver.last_substeps()));
+    file.append(iterations_, double(solver.last_step().pressure_iterations));
+    for (std::size_t n = 0; n < wave_.size(); ++n) file.append(wave_[n], wave_values_[n] - still_level_);
+    for (std::size_t n = 0; n < pressure_.size(); ++n) file.append(pressure_[n], pressure_values_[n]);
+    file.end_row();
+    return loads;
+  }
+
+ private:
+  double still_level_;
+  int time_, motion_, force_, moment_, volume_, centroid_, dt_, substeps_, iterations_;
+  std::vector<int> wave_, pressure_;
+  std::vector<double> wave_values_, pressure_values_;
+};
+
+// The snapshots' grid as the XDMF description sees it: cell-centred fields over the interior.
+io::SnapshotGrid snapshot_grid(const config::TankSpec& t) {
+  io::SnapshotGrid snaps;
+  snaps.tank = t.name;
+  snaps.cells = t.cells;
+  snaps.origin = {-0.5 * t.length, -0.5 * t.breadth, 0};
+  snaps.spacing = {t.length / t.cells[0], t.breadth / t.cells[1], t.height / t.cells[2]};
+  snaps.fields = {"fraction", "pressure"};
+  return snaps;
+}
+
+// A diverged run keeps everything recorded so far readable under the partial name, and says so.
+[[noreturn]] void keep_partial_results(io::ResultFile& file, const io::SnapshotGrid& snaps, const std::string& out_dir,
+                                       const slosh::SolverDiverged& e, double t0) {
+  std::ostringstream what;
+  what << e.what() << "; the samples up to t = " << t0 << " s and " << snaps.times.size() << " snapshots are in "
+       << file.partial_path();
+  const std::string message = what.str();
+  io::H5Group root = io::require_group(file.id(), "/");
+  io::write_string_attribute(root.get(), "failed", message);
+  file.flush();
+  if (!snaps.times.empty()) io::write_xdmf(out_dir + "/results.xdmf", "results.h5.partial", snaps);
+  throw slosh::SolverDiverged(message);
+}
+
 }  // namespace
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options) {
@@ -80,7 +160,6 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   };
   std::vector<slosh::TankKinematics> kin0;
   kinematics_at(0, kin0);
-  const double still_level = t.filling * t.height;
   const std::unique_ptr<slosh::TankBatch> batch = tank::make_tank_batch({&t}, c.fluid, c.solver, kin0);
   slosh::TankBatch& solver = *batch;
   const slosh::GridShape& shape = solver.shape();
@@ -91,64 +170,24 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
                      : std::make_unique<io::ResultFile>(summary.result_file);
   io::ResultFile& file = *result;
   const std::string base = "/tanks/" + t.name;
-  if (!options.resume) {
-    io::write_run_attributes(file.id(), "tank", case_yaml, c.source);
-    io::H5Group g = io::require_group(file.id(), base);
-    io::write_string_attribute(g.get(), "frame", "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
-    io::write_real_attribute(g.get(), "still_level", still_level);
-    io::write_real_attribute(g.get(), "density", c.fluid.density);
-  } else {
-    // Snapshots written after the checkpoint are computed again.
+  if (options.resume)  // snapshots written after the checkpoint are computed again
     tank::remove_snapshots_from(file, base, long(resume_from.snapshot_times.size()));
-  }
-  const int s_time = file.add_series("/time", 1, "s");
-  const int s_motion = file.add_series(base + "/motion", 6, "m, m, m, rad, rad, rad");
-  const int s_force = file.add_series(base + "/force", 3, "N");
-  const int s_moment = file.add_series(base + "/moment", 3, "N m");
-  const int s_volume = file.add_series(base + "/volume", 1, "m^3");
-  const int s_centroid = file.add_series(base + "/centroid", 3, "m");
-  const int s_dt = file.add_series(base + "/solver/dt", 1, "s");
-  const int s_sub = file.add_series(base + "/solver/substeps", 1, "1");
-  const int s_iter = file.add_series(base + "/solver/pressure_iterations", 1, "1");
-  std::vector<int> s_wave, s_pressure;
-  for (const auto& p : t.wave_probes) s_wave.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
-  for (const auto& p : t.pressure_probes)
-    s_pressure.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
+  TankSeries series(file, c, case_yaml, options.resume);
 
-  std::vector<double> wave, press;
   double volume0 = options.resume ? resume_from.volume0 : -1;
   if (options.resume) {
     summary.volume_drift = resume_from.volume_drift;
     summary.samples = resume_from.rows;
   }
   auto record = [&](double time) {
-    const auto loads = solver.loads()[0];
-    const tank::MotionSample m = motion.at(time);
-    solver.read_probes(wave, press);
+    const slosh::TankLoads loads = series.record(file, solver, motion.at(time), time);
     if (volume0 < 0) volume0 = loads.volume;
     summary.volume_drift = std::max(summary.volume_drift, std::abs(loads.volume - volume0) / volume0);
-    file.append(s_time, time);
-    file.append(s_motion, m.position.data());
-    file.append(s_force, loads.force.data());
-    file.append(s_moment, loads.moment.data());
-    file.append(s_volume, loads.volume);
-    file.append(s_centroid, loads.centroid.data());
-    file.append(s_dt, solver.last_step().dt);
-    file.append(s_sub, double(solver.last_substeps()));
-    file.append(s_iter, double(solver.last_step().pressure_iterations));
-    for (std::size_t n = 0; n < s_wave.size(); ++n) file.append(s_wave[n], wave[n] - still_level);
-    for (std::size_t n = 0; n < s_pressure.size(); ++n) file.append(s_pressure[n], press[n]);
-    file.end_row();
     ++summary.samples;
     io::count_sample_for_tests();
   };
 
-  io::SnapshotGrid snaps;
-  snaps.tank = t.name;
-  snaps.cells = t.cells;
-  snaps.origin = {-0.5 * t.length, -0.5 * t.breadth, 0};
-  snaps.spacing = {shape.dx(), shape.dy(), shape.dz()};
-  snaps.fields = {"fraction", "pressure"};
+  io::SnapshotGrid snaps = snapshot_grid(t);
   auto snapshot = [&](double time) {
     tank::write_snapshot(file, solver, 0, base, int(snaps.times.size()), time);
     snaps.times.push_back(time);
@@ -168,10 +207,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     record(0);
     if (c.output.snapshot_interval > 0) snapshot(0);
   }
-  // Test hook: SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=n ends the process abruptly after sample n, as
-  // a kill would (no flush, no cleanup), so the resume path can be tested deterministically.
-  const char* crash_env = std::getenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES");
-  const long crash_after = crash_env ? std::atol(crash_env) : -1;
+  const long crash_after = io::crash_after_samples_for_tests();
   io::Progress progress("tank " + t.name, c.solver.end_time);
   auto last_checkpoint = std::chrono::steady_clock::now();
   const auto start = last_checkpoint;
@@ -181,17 +217,7 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     try {
       solver.advance(t0, sample_dt, kinematics_at);
     } catch (const slosh::SolverDiverged& e) {
-      // Keep everything recorded so far readable under the partial name, and say so.
-      std::ostringstream what;
-      what << e.what() << "; the samples up to t = " << t0 << " s and " << snaps.times.size()
-           << " snapshots are in " << file.partial_path();
-      const std::string message = what.str();
-      io::H5Group root = io::require_group(file.id(), "/");
-      io::write_string_attribute(root.get(), "failed", message);
-      file.flush();
-      if (!snaps.times.empty())
-        io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5.partial", snaps);
-      throw slosh::SolverDiverged(message);
+      keep_partial_results(file, snaps, options.out_dir, e, t0);
     }
     const double t1 = (n + 1) * sample_dt;
     record(t1);
