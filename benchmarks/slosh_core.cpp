@@ -1,6 +1,7 @@
 // Sloshing-core benchmark: cell updates per second on standard tanks and the triad memory
 // bandwidth measured in the same run.
-//   bench_slosh_core [--quick] [--tanks | --only NAME | --peer [--interfoam DIR]... [--interfoam-air DIR_A DIR_B]...] [out.json]
+//   bench_slosh_core [--quick] [--tanks | --only NAME | --peer [--interfoam DIR]...
+//   [--interfoam-air DIR_A DIR_B]...] [out.json]
 // --tanks runs only the three standard tanks (with the triad bandwidth); --only NAME only the
 // tank cases whose name contains NAME ("64^3/mg", "400x200");
 // --peer runs only the interFoam comparison (e.g. with OMP_NUM_THREADS=1, as interFoam runs),
@@ -26,16 +27,21 @@ int main(int argc, char** argv) {
   std::vector<std::string> interfoam_runs;
   std::vector<std::pair<std::string, std::string>> air_pairs;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-    else if (std::strcmp(argv[i], "--tanks") == 0) tanks_only = true;
-    else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
-    else if (std::strcmp(argv[i], "--peer") == 0) peer_only = true;
-    else if (std::strcmp(argv[i], "--interfoam") == 0 && i + 1 < argc) interfoam_runs.push_back(argv[++i]);
+    if (std::strcmp(argv[i], "--quick") == 0)
+      quick = true;
+    else if (std::strcmp(argv[i], "--tanks") == 0)
+      tanks_only = true;
+    else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc)
+      only = argv[++i];
+    else if (std::strcmp(argv[i], "--peer") == 0)
+      peer_only = true;
+    else if (std::strcmp(argv[i], "--interfoam") == 0 && i + 1 < argc)
+      interfoam_runs.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--interfoam-air") == 0 && i + 2 < argc) {
       air_pairs.emplace_back(argv[i + 1], argv[i + 2]);
       i += 2;
-    }
-    else json = argv[i];
+    } else
+      json = argv[i];
   }
   shipslosh::bench::BenchReport report;
   try {
@@ -50,6 +56,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("%s", shipslosh::bench::to_table(report).c_str());
-  if (json) std::ofstream(json) << shipslosh::bench::to_json(report);
+  if (json)
+    std::ofstream(json) << shipslosh::bench::to_json(report);
   return 0;
 }

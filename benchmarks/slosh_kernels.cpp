@@ -46,18 +46,19 @@ using namespace shipslosh;
 using namespace shipslosh::slosh;
 
 struct Timing {
-  double fastest = 0, median = 0;  // seconds per call
+  double fastest = 0, median = 0; // seconds per call
 };
 
 Timing time_repeated(int repeats, const std::function<void()>& kernel) {
-  kernel();  // first touch of whatever it writes
+  kernel(); // first touch of whatever it writes
   Kokkos::fence();
   std::vector<double> seconds;
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
     kernel();
     Kokkos::fence();
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(seconds.begin(), seconds.end());
   return {seconds.front(), seconds[seconds.size() / 2]};
@@ -86,7 +87,8 @@ double core_clock_ghz(int threads) {
       }
     });
   }
-  for (auto& thread : pool) thread.join();
+  for (auto& thread : pool)
+    thread.join();
   return 1e-9 * adds / *std::max_element(fastest.begin(), fastest.end());
 }
 
@@ -104,7 +106,7 @@ void count_instructions(const std::string& name, const std::function<void()>& ke
 }
 #endif
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
@@ -128,11 +130,13 @@ int main(int argc, char** argv) {
   const double k1 = M_PI / g.ly, omega = std::sqrt(9.81 * k1 * std::tanh(k1 * 0.5 * g.lz));
   auto at = [&](double t, std::vector<TankKinematics>& out) {
     out.assign(g.nb, TankKinematics{});
-    for (auto& k : out) k.apparent_gravity[1] = -0.01 * 9.81 * std::sin(omega * t);
+    for (auto& k : out)
+      k.apparent_gravity[1] = -0.01 * 9.81 * std::sin(omega * t);
   };
   // Half a second of forcing: a moving surface, past the start from rest.
   const double dt = 2e-3;
-  for (int n = 0; n < 250; ++n) solver.advance(n * dt, dt, at);
+  for (int n = 0; n < 250; ++n)
+    solver.advance(n * dt, dt, at);
   Kokkos::fence();
 
   const SloshFields<ExecSpace::memory_space>& s = solver.fields();
@@ -151,23 +155,31 @@ int main(int argc, char** argv) {
   auto solve = [&] {
     multigrid.invalidate();
     assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
-    solve_iterations = solve_poisson_pcg<ExecSpace>(g, s, s.poisson_scalars, pressure, dt, &multigrid).iterations;
+    solve_iterations =
+        solve_poisson_pcg<ExecSpace>(g, s, s.poisson_scalars, pressure, dt, &multigrid).iterations;
   };
   const std::vector<Row> rows = {
       {"stable_dt (the sweeps' rates)", [&] { solver.stable_dt(); }},
       {"classify", [&] { classify_cells<ExecSpace>(g, s); }},
-      {"project + extend", [&] {
+      {"project + extend",
+       [&] {
          project_velocity<ExecSpace>(g, s, fluid, dt);
          extend_velocity<ExecSpace>(g, s, stepping.extension_passes);
        }},
-      {"vof sweep x", [&] { advect_fraction_sweep<ExecSpace>(g, s, 0, dt, s.fraction, s.fraction_start); }},
-      {"vof sweep y", [&] { advect_fraction_sweep<ExecSpace>(g, s, 1, dt, s.fraction, s.fraction_start); }},
-      {"vof sweep z", [&] { advect_fraction_sweep<ExecSpace>(g, s, 2, dt, s.fraction, s.fraction_start); }},
+      {"vof sweep x",
+       [&] { advect_fraction_sweep<ExecSpace>(g, s, 0, dt, s.fraction, s.fraction_start); }},
+      {"vof sweep y",
+       [&] { advect_fraction_sweep<ExecSpace>(g, s, 1, dt, s.fraction, s.fraction_start); }},
+      {"vof sweep z",
+       [&] { advect_fraction_sweep<ExecSpace>(g, s, 2, dt, s.fraction, s.fraction_start); }},
       {"loads", [&] { compute_loads<ExecSpace>(g, s, fluid, loads); }},
       {"predict (all components)", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt); }},
-      {"predict, first-order upwind", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt, Advection::upwind); }},
+      {"predict, first-order upwind",
+       [&] { predict_velocity<ExecSpace>(g, s, fluid, dt, Advection::upwind); }},
       {"assemble (links, cells, counts)",
-       [&] { assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{}); }},
+       [&] {
+         assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
+       }},
       {"assemble + multigrid-PCG solve", solve},
       {"multigrid V-cycle (launched)", [&] { multigrid.apply(s.res, s.zvec); }},
   };
@@ -179,7 +191,8 @@ int main(int argc, char** argv) {
     std::printf("%d x %d x %d cells, %d threads; one call of each kernel counted by callgrind\n",
                 nx, ny, nz, ExecSpace().concurrency());
     for (const Row& row : rows) {
-      if (!skipped(row)) count_instructions(row.name, row.kernel);
+      if (!skipped(row))
+        count_instructions(row.name, row.kernel);
     }
     return 0;
   }
@@ -189,7 +202,8 @@ int main(int argc, char** argv) {
               threads, repeats);
   std::printf("  %-34s %10s %10s %10s\n", "kernel", "fastest", "median", "clock GHz");
   for (const Row& row : rows) {
-    if (skipped(row)) continue;
+    if (skipped(row))
+      continue;
     const Timing t = time_repeated(repeats, row.kernel);
     std::printf("  %-34s %10.1f %10.1f %10.3f\n", row.name.c_str(), 1e6 * t.fastest, 1e6 * t.median,
                 core_clock_ghz(threads));

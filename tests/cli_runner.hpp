@@ -16,8 +16,8 @@
 namespace shipslosh::testing {
 
 struct CliResult {
-  int code;         // the exit code, -1 if the process did not exit normally
-  std::string out;  // what it printed
+  int code;        // the exit code, -1 if the process did not exit normally
+  std::string out; // what it printed
 };
 
 inline CliResult run_cli(const std::string& args) {
@@ -25,7 +25,8 @@ inline CliResult run_cli(const std::string& args) {
   std::FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p))
+    out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
@@ -94,14 +95,14 @@ private:
 };
 
 // Polls until `condition()` holds or `seconds` pass; whether it held.
-template <class Condition>
-bool wait_for(Condition condition, double seconds) {
+template <class Condition> bool wait_for(Condition condition, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
-    if (condition()) return true;
+    if (condition())
+      return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return condition();
 }
 
-}  // namespace shipslosh::testing
+} // namespace shipslosh::testing

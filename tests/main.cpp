@@ -9,8 +9,10 @@
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    if (std::strncmp(argv[i], "--list", 6) == 0) setenv("KOKKOS_DISABLE_WARNINGS", "1", 1);
-  if (std::getenv("OMP_PROC_BIND") == nullptr) setenv("OMP_PROC_BIND", "false", 1);
+    if (std::strncmp(argv[i], "--list", 6) == 0)
+      setenv("KOKKOS_DISABLE_WARNINGS", "1", 1);
+  if (std::getenv("OMP_PROC_BIND") == nullptr)
+    setenv("OMP_PROC_BIND", "false", 1);
   shipslosh::KokkosSession kokkos(argc, argv);
   return Catch::Session().run(argc, argv);
 }

@@ -15,10 +15,14 @@ inline std::string from_environment_or(const char* name, const char* built_in) {
   return value != nullptr && *value != '\0' ? std::string(value) : std::string(built_in);
 }
 
-inline std::string source_dir() { return from_environment_or("SHIPSLOSH_SOURCE_DIR", SHIPSLOSH_BUILD_SOURCE_DIR); }
-inline std::string shipslosh_exe() { return from_environment_or("SHIPSLOSH_EXE", SHIPSLOSH_BUILD_EXE); }
+inline std::string source_dir() {
+  return from_environment_or("SHIPSLOSH_SOURCE_DIR", SHIPSLOSH_BUILD_SOURCE_DIR);
+}
+inline std::string shipslosh_exe() {
+  return from_environment_or("SHIPSLOSH_EXE", SHIPSLOSH_BUILD_EXE);
+}
 
-}  // namespace shipslosh::testing
+} // namespace shipslosh::testing
 
 #define SHIPSLOSH_SOURCE_DIR ::shipslosh::testing::source_dir()
 #define SHIPSLOSH_EXE ::shipslosh::testing::shipslosh_exe()

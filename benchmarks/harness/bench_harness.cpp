@@ -3,18 +3,18 @@
 #include "host/analysis/linear_sloshing.hpp"
 #include "host/hydro/panel_device.hpp"
 #include "host/hydro/rankine_solver.hpp"
-#include "host/mesh/panel_mesh.hpp"
-#include "kernels/panel/rankine_api.hpp"
 #include "host/io/run_info.hpp"
+#include "host/mesh/panel_mesh.hpp"
 #include "kernels/common/stream.hpp"
+#include "kernels/panel/rankine_api.hpp"
 #include "kernels/slosh/solver.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
-#include <cstdint>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -30,7 +30,7 @@ namespace {
 // returns when its work is done, so begin to end is the kernel's own time; launches do not nest.
 namespace kernel_clock {
 std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_launches;
-std::map<std::string, std::pair<double, long>> totals;  // seconds, calls
+std::map<std::string, std::pair<double, long>> totals; // seconds, calls
 void begin(const char* label, std::uint32_t, std::uint64_t* id) {
   *id = open_launches.size();
   open_launches.emplace_back(label, std::chrono::steady_clock::now());
@@ -51,7 +51,7 @@ void install(bool on) {
   T::set_begin_parallel_scan_callback(on ? begin : nullptr);
   T::set_end_parallel_scan_callback(on ? end : nullptr);
 }
-}  // namespace kernel_clock
+} // namespace kernel_clock
 
 // Memory model of a step, kernel by kernel: the doubles (flags count 1/8) each moves per cell of
 // the tank, every array a kernel touches counted once (neighbours come from cache; red-black
@@ -83,7 +83,8 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
   const int axes = (g.nx > 1) + (g.ny > 1) + (g.nz > 1);
   const double stencil = 4 + axes;
   const double r = std::pow(2.0, -axes);
-  const double per_iteration = multigrid ? (9 * stencil + 1) / (1 - r) + stencil + 13 : stencil + 14;
+  const double per_iteration =
+      multigrid ? (9 * stencil + 1) / (1 - r) + stencil + 13 : stencil + 14;
   auto split = [&](double liquid, double gas) {
     return liquid_share * liquid + (1 - liquid_share) * gas;
   };
@@ -97,13 +98,15 @@ std::map<std::string, double> modelled_doubles_by_kernel(const slosh::GridShape&
        split(per_iteration * iterations + stencil + 7 + flag, 3 + flag)},
       // open, liquid, phi, u* -> u, valid; p; above the wet faces open, liquid -> u, valid; p
       {"slosh::pressure::project", axes * split(3 + 3 * flag, 1 + 3 * flag) + 1},
-      {"slosh::loads", split(1 + 4 * flag, 1)},                   // f, liquid, 3 open; f
-      {"slosh::free_surface::extend", axes * 2 * flag},           // valid, two passes
-      {"slosh::vof::sweep", axes * (3 + flag) + flag},            // f, velocity, liquid -> f; the last -> liquid
+      {"slosh::loads", split(1 + 4 * flag, 1)},         // f, liquid, 3 open; f
+      {"slosh::free_surface::extend", axes * 2 * flag}, // valid, two passes
+      {"slosh::vof::sweep",
+       axes * (3 + flag) + flag}, // f, velocity, liquid -> f; the last -> liquid
   };
   // Galerkin coarsening, `rebuilds` times per step (MultigridSettings::rebuild_every): each
   // level reads its operator and flags, writes the next (2^-axes as large).
-  if (multigrid) m["slosh::multigrid::coarsen"] = rebuilds * (4 + flag) * (1 + r) / (1 - r);
+  if (multigrid)
+    m["slosh::multigrid::coarsen"] = rebuilds * (4 + flag) * (1 + r) / (1 - r);
   return m;
 }
 
@@ -131,7 +134,8 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   const double k1 = M_PI / g.ly, omega = std::sqrt(9.81 * k1 * std::tanh(k1 * 0.5 * g.lz));
   auto at = [&](double t, std::vector<slosh::TankKinematics>& out) {
     out.assign(g.nb, slosh::TankKinematics{});
-    for (auto& k : out) k.apparent_gravity[1] = -amplitude_g * 9.81 * std::sin(omega * t);
+    for (auto& k : out)
+      k.apparent_gravity[1] = -amplitude_g * 9.81 * std::sin(omega * t);
   };
   // Warm up (first touch, first pressure solves), then time a fixed number of steps.
   double t = 0;
@@ -153,7 +157,8 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
     t += 2e-3;
   }
   Kokkos::fence();
-  if (per_kernel) kernel_clock::install(false);
+  if (per_kernel)
+    kernel_clock::install(false);
   BenchResult r;
   r.name = name;
   r.nb = g.nb;
@@ -163,17 +168,20 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
   r.steps = solver.total_steps() - steps0;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.cell_updates_per_second = double(g.nb) * g.cells_per_tank() * r.steps / r.seconds;
-  r.pressure_iterations_per_step = double(solver.total_pressure_iterations() - iterations0) / r.steps;
-  r.preconditioner_rebuilds_per_step = double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
+  r.pressure_iterations_per_step =
+      double(solver.total_pressure_iterations() - iterations0) / r.steps;
+  r.preconditioner_rebuilds_per_step =
+      double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
   // The share of liquid cells at the end (the ghost layers are never liquid).
-  const auto liquid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.fields().liquid);
+  const auto liquid =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.fields().liquid);
   const long liquid_cells = std::count_if(liquid.data(), liquid.data() + liquid.span(),
                                           [](unsigned char flag) { return flag != 0; });
   r.liquid_share = double(liquid_cells) / (double(g.nb) * g.cells_per_tank());
   return r;
 }
 
-}  // namespace
+} // namespace
 
 BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
   BatchComparison c;
@@ -188,12 +196,14 @@ BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
     slosh::SloshSolver<ExecSpace> solver(g, {1000, 0}, pressure, stepping);
     std::vector<slosh::TankKinematics> kin(nb);
     std::vector<double> level(nb);
-    for (int b = 0; b < nb; ++b) level[b] = 0.15 + 0.2 * b / std::max(1, tanks - 1);  // a filling sweep
+    for (int b = 0; b < nb; ++b)
+      level[b] = 0.15 + 0.2 * b / std::max(1, tanks - 1); // a filling sweep
     solver.fill(level, kin);
     Kokkos::fence();
     const auto start = std::chrono::steady_clock::now();
     for (long n = 0; n < steps; ++n) {
-      for (int b = 0; b < nb; ++b) kin[b].apparent_gravity[1] = 0.1 * std::sin(4.0 * n * 2e-3);
+      for (int b = 0; b < nb; ++b)
+        kin[b].apparent_gravity[1] = 0.1 * std::sin(4.0 * n * 2e-3);
       solver.upload_kinematics(kin);
       solver.step(2e-3);
     }
@@ -201,7 +211,8 @@ BatchComparison compare_batch(int tanks, int ny, int nz, long steps) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   c.batched_seconds = run(tanks);
-  for (int b = 0; b < tanks; ++b) c.separate_seconds += run(1);
+  for (int b = 0; b < tanks; ++b)
+    c.separate_seconds += run(1);
   return c;
 }
 
@@ -210,7 +221,7 @@ namespace {
 // The forced sway of docs/references.md §1 (l = 1 m, h = 0.3 m, a = 5 mm, 0.95 omega_1) on a
 // 1 x ny x nz grid, probed at grid column 2 and its mirror (1.5 cells from the walls).
 class SwayCase {
- public:
+public:
   static constexpr double l = 1.0, h = 0.3, g = 9.81, a = 0.005, dt_out = 0.01;
   static double sway_frequency() { return 0.95 * analysis::natural_frequency(1, l, h, g); }
   const double sigma = sway_frequency();
@@ -227,18 +238,19 @@ class SwayCase {
   double three_periods() const { return 3 * 2 * M_PI / sigma; }
   // Advances interval n (to t = n stride dt_out).
   void advance(int n) {
-    solver_.advance((n - 1) * interval_, interval_, [this](double t, std::vector<slosh::TankKinematics>& out) {
-      kinematics(t, out);
-    });
+    solver_.advance(
+        (n - 1) * interval_, interval_,
+        [this](double t, std::vector<slosh::TankKinematics>& out) { kinematics(t, out); });
   }
   // The antisymmetric wall elevation now, and the linear solution there at time t.
   std::pair<double, double> elevation(double t) {
     solver_.read_probes(wave_, pressure_);
-    return {0.5 * (wave_[0] - wave_[1]), analysis::forced_sway_elevation(grid_.yc(2), t, a, sigma, l, h, g)};
+    return {0.5 * (wave_[0] - wave_[1]),
+            analysis::forced_sway_elevation(grid_.yc(2), t, a, sigma, l, h, g)};
   }
   long steps_taken() const { return solver_.total_steps(); }
 
- private:
+private:
   static slosh::TimeStepSettings steps(double max_dt) {
     slosh::TimeStepSettings s;
     s.max_dt = max_dt;
@@ -257,7 +269,8 @@ class SwayCase {
 // The departure of the antisymmetric wall elevation from linear theory, zeta - zeta_linear, at
 // the output times of the first 3 periods (1.5 cells from the wall: the departure is flat there
 // to O(k^2 dy^2)). With `run`, the whole 10 s is simulated and timed.
-std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run = nullptr, int stride = 1) {
+std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run = nullptr,
+                                   int stride = 1) {
   SwayCase sway(ny, nz, max_dt, stride);
   std::vector<double> departure;
   const double interval = stride * SwayCase::dt_out;
@@ -278,7 +291,8 @@ std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run =
     run->solver = "shipslosh";
     run->ny = ny;
     run->nz = nz;
-    run->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run->wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run->cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     run->steps = sway.steps_taken();
     run->max_dt = max_dt;
@@ -289,13 +303,15 @@ std::vector<double> sway_departure(int ny, int nz, double max_dt, SwayRun* run =
 
 double rms(const std::vector<double>& v) {
   double s = 0;
-  for (double x : v) s += x * x;
+  for (double x : v)
+    s += x * x;
   return std::sqrt(s / double(v.size()));
 }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read (run benchmarks/peer/interfoam_sway.sh)");
+  if (!in)
+    throw std::runtime_error(path + ": cannot be read (run benchmarks/peer/interfoam_sway.sh)");
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
@@ -315,7 +331,7 @@ std::vector<double> interfoam_departure(const std::string& dir, std::size_t outp
   run.steps = std::stol(read_text(dir + "/steps"));
   std::istringstream csv(read_text(dir + "/elevation.csv"));
   std::string line;
-  std::getline(csv, line);  // header: t,left,right
+  std::getline(csv, line); // header: t,left,right
   std::vector<double> t, anti;
   while (std::getline(csv, line)) {
     double time, left, right;
@@ -328,21 +344,26 @@ std::vector<double> interfoam_departure(const std::string& dir, std::size_t outp
   std::size_t k = 0;
   for (std::size_t n = 1; n <= outputs; ++n) {
     const double tn = double(n) * SwayCase::dt_out;
-    while (k + 1 < t.size() && t[k + 1] < tn) ++k;
+    while (k + 1 < t.size() && t[k + 1] < tn)
+      ++k;
     if (k + 1 >= t.size() || t[k] > tn)
-      throw std::runtime_error(dir + "/elevation.csv: does not cover t = " + std::to_string(tn) + " s");
+      throw std::runtime_error(dir + "/elevation.csv: does not cover t = " + std::to_string(tn) +
+                               " s");
     const double w = (tn - t[k]) / (t[k + 1] - t[k]);
     const double elevation = (1 - w) * anti[k] + w * anti[k + 1];
-    departure.push_back(elevation - analysis::forced_sway_elevation(-0.5 * SwayCase::l + 0.01, tn, SwayCase::a,
-                                                                    SwayCase::sway_frequency(), SwayCase::l, SwayCase::h, SwayCase::g));
+    departure.push_back(elevation -
+                        analysis::forced_sway_elevation(-0.5 * SwayCase::l + 0.01, tn, SwayCase::a,
+                                                        SwayCase::sway_frequency(), SwayCase::l,
+                                                        SwayCase::h, SwayCase::g));
   }
   return departure;
 }
 
-}  // namespace
+} // namespace
 
-PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
-                                 const std::vector<std::pair<std::string, std::string>>& air_pairs) {
+PeerComparison
+compare_with_peer(const std::vector<std::string>& interfoam_runs,
+                  const std::vector<std::pair<std::string, std::string>>& air_pairs) {
   PeerComparison c;
   // Timed: the interFoam grid, then coarser ones (cost against accuracy): with max_dt 10 ms as
   // cases/tank/sway_2d.yaml (and interFoam's maxDeltaT), and with 20 ms, sampled every 20 ms
@@ -352,8 +373,9 @@ PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
     double max_dt;
     int stride;
   };
-  const std::vector<Timed> timed = {{100, 60, 0.01, 1}, {80, 48, 0.01, 1}, {64, 38, 0.01, 1}, {50, 30, 0.01, 1},
-                                    {40, 24, 0.01, 1},  {64, 38, 0.02, 2}, {50, 30, 0.02, 2}, {40, 24, 0.02, 2}};
+  const std::vector<Timed> timed = {{100, 60, 0.01, 1}, {80, 48, 0.01, 1}, {64, 38, 0.01, 1},
+                                    {50, 30, 0.01, 1},  {40, 24, 0.01, 1}, {64, 38, 0.02, 2},
+                                    {50, 30, 0.02, 2},  {40, 24, 0.02, 2}};
   std::vector<std::vector<double>> departures;
   for (const auto& t : timed) {
     SwayRun run;
@@ -376,8 +398,9 @@ PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
   for (std::size_t n = 0; n < outputs; ++n) {
     converged[n] = d3[n] - factor * d23[n];
     // The linear solution's RMS, the scale of every error, at the wall probe of 100x60.
-    linear[n] = analysis::forced_sway_elevation(-0.5 * SwayCase::l + 0.015, double(n + 1) * SwayCase::dt_out, SwayCase::a,
-                                                SwayCase::sway_frequency(), SwayCase::l, SwayCase::h, SwayCase::g);
+    linear[n] = analysis::forced_sway_elevation(
+        -0.5 * SwayCase::l + 0.015, double(n + 1) * SwayCase::dt_out, SwayCase::a,
+        SwayCase::sway_frequency(), SwayCase::l, SwayCase::h, SwayCase::g);
   }
   c.converged_departure = rms(converged) / rms(linear);
   for (const auto& dir : interfoam_runs) {
@@ -389,7 +412,8 @@ PeerComparison compare_with_peer(const std::vector<std::string>& interfoam_runs,
   // it): two runs differing only in the air density, extrapolated linearly to none.
   for (const auto& [dir_a, dir_b] : air_pairs) {
     SwayRun a, b;
-    const auto da = interfoam_departure(dir_a, outputs, a), db = interfoam_departure(dir_b, outputs, b);
+    const auto da = interfoam_departure(dir_a, outputs, a),
+               db = interfoam_departure(dir_b, outputs, b);
     if (a.ny != b.ny || a.nz != b.nz || a.air_density == b.air_density)
       throw std::runtime_error("--interfoam-air " + dir_a + " " + dir_b +
                                ": the two runs must share the grid and differ in the air density");
@@ -434,20 +458,28 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   };
   panel::DenseMatrix<MemSpace> S("bench::S", n, n), D("bench::D", n, n);
   b.rankine_seconds = timed([&] { panel::assemble_infinite_frequency_matrices(panels, S, D); });
-  static bool table_built = false;  // the first hemisphere pays for the table
+  static bool table_built = false; // the first hemisphere pays for the table
   b.table_seconds = table_built ? 0.0 : timed([&] { hydro::wave_green_table(); });
   table_built = true;
   const panel::WaveTable<MemSpace> direct = hydro::direct_wave_rule();
-  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("bench::sr", n, n), panel::DenseMatrix<MemSpace>("bench::si", n, n),
-                                     panel::DenseMatrix<MemSpace>("bench::dr", n, n), panel::DenseMatrix<MemSpace>("bench::di", n, n)};
-  panel::DenseMatrix<MemSpace> Sri("bench::S_rankine_image", n, n), Dri("bench::D_rankine_image", n, n);
+  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("bench::sr", n, n),
+                                     panel::DenseMatrix<MemSpace>("bench::si", n, n),
+                                     panel::DenseMatrix<MemSpace>("bench::dr", n, n),
+                                     panel::DenseMatrix<MemSpace>("bench::di", n, n)};
+  panel::DenseMatrix<MemSpace> Sri("bench::S_rankine_image", n, n),
+      Dri("bench::D_rankine_image", n, n);
   panel::assemble_rankine_image_matrices(panels, Sri, Dri);
-  b.free_surface_seconds =
-      timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{}, hydro::wave_green_table(), Sri, Dri, m, n, n); });
+  b.free_surface_seconds = timed([&] {
+    panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{},
+                                          hydro::wave_green_table(), Sri, Dri, m, n, n);
+  });
   if (components) {
-    b.direct_wave_seconds =
-        timed([&] { panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{}, direct, Sri, Dri, m, n, n); });
-    const Eigen::MatrixXcd A = Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
+    b.direct_wave_seconds = timed([&] {
+      panel::assemble_free_surface_matrices(panels, 1.0, panel::FiniteDepth{}, direct, Sri, Dri, m,
+                                            n, n);
+    });
+    const Eigen::MatrixXcd A =
+        Eigen::MatrixXcd::Random(n, n) + double(n) * Eigen::MatrixXcd::Identity(n, n);
     b.lu_seconds = timed([&] {
       const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
       volatile double sink = std::abs(lu.matrixLU()(0, 0));
@@ -464,9 +496,11 @@ PanelBenchmark benchmark_panels(int divisions, bool components) {
   b.gmres_iterations = iterative.last_gmres_iterations();
   hydro::FrequencySolver symmetric_iterative(hull);
   symmetric_iterative.use_gmres(1e-10);
-  b.frequency_symmetric_gmres_seconds = timed([&] { symmetric_iterative.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  b.frequency_symmetric_gmres_seconds =
+      timed([&] { symmetric_iterative.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   const hydro::FrequencySolver finite_depth(hull, false, true, 3.0);
-  b.frequency_depth_seconds = timed([&] { finite_depth.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
+  b.frequency_depth_seconds =
+      timed([&] { finite_depth.solve(std::sqrt(9.81), {0.0}, 1025, 9.81); });
   return b;
 }
 
@@ -490,15 +524,18 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
   for (auto& [name, g, steps] : cases) {
     for (auto pc : {slosh::Preconditioner::multigrid, slosh::Preconditioner::jacobi}) {
       const bool mg = pc == slosh::Preconditioner::multigrid;
-      if (!only.empty() && (name + (mg ? "/mg" : "/jacobi")).find(only) == std::string::npos) continue;
+      if (!only.empty() && (name + (mg ? "/mg" : "/jacobi")).find(only) == std::string::npos)
+        continue;
       // This machine's memory bandwidth drifts by a quarter from one minute to the next: each
       // case is measured against the triad taken just before and just after it, the larger.
       const double triad_before = measure_triad_bandwidth(triad_doubles, triad_repeats);
       BenchResult r = run_case(name + (mg ? "/mg" : "/jacobi"), g, 0.01, steps, pc);
-      r.triad_gb_per_s = std::max(triad_before, measure_triad_bandwidth(triad_doubles, triad_repeats));
-      const double doubles_per_cell =
-          modelled_doubles_per_cell(g, mg, r.pressure_iterations_per_step, r.preconditioner_rebuilds_per_step);
-      const double bytes = sizeof(double) * double(g.nb) * g.cells_per_tank() * doubles_per_cell * r.steps;
+      r.triad_gb_per_s =
+          std::max(triad_before, measure_triad_bandwidth(triad_doubles, triad_repeats));
+      const double doubles_per_cell = modelled_doubles_per_cell(
+          g, mg, r.pressure_iterations_per_step, r.preconditioner_rebuilds_per_step);
+      const double bytes =
+          sizeof(double) * double(g.nb) * g.cells_per_tank() * doubles_per_cell * r.steps;
       r.bandwidth_fraction = bytes / r.seconds / (r.triad_gb_per_s * 1e9);
       r.touched_bandwidth_fraction =
           r.bandwidth_fraction *
@@ -507,16 +544,17 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
           doubles_per_cell;
       // The fields of the step (about 20 doubles per cell with the ghost layers), as 3 arrays.
       const long field_doubles = 20L * g.nb * (g.nx + 2) * (g.ny + 2) * (g.nz + 2);
-      r.working_set_triad_gb_per_s =
-          measure_triad_bandwidth(field_doubles / 3, int(std::min(2000L, 400'000'000L / field_doubles)));
+      r.working_set_triad_gb_per_s = measure_triad_bandwidth(
+          field_doubles / 3, int(std::min(2000L, 400'000'000L / field_doubles)));
       r.working_set_bandwidth_fraction = bytes / r.seconds / (r.working_set_triad_gb_per_s * 1e9);
       // Where the multigrid step's time goes, from a second run timed launch by launch (the
       // callbacks cost a little; the figures above are from the run without them). Host only:
       // device launches return before their work is done.
-      if (mg && Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible) {
+      if (mg &&
+          Kokkos::SpaceAccessibility<Kokkos::HostSpace, ExecSpace::memory_space>::accessible) {
         const BenchResult profiled = run_case(r.name, g, 0.01, steps, pc, true);
         const auto model = modelled_doubles_by_kernel(g, mg, profiled.pressure_iterations_per_step,
-                                                       profiled.preconditioner_rebuilds_per_step);
+                                                      profiled.preconditioner_rebuilds_per_step);
         const auto touched = modelled_doubles_by_kernel(
             g, mg, profiled.pressure_iterations_per_step, profiled.preconditioner_rebuilds_per_step,
             profiled.liquid_share);
@@ -528,7 +566,8 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
           k.seconds_per_step = total.first / profiled.steps;
           const auto doubles = model.find(label);
           if (doubles != model.end() && k.seconds_per_step > 0) {
-            k.modelled_gb_per_s = sizeof(double) * cells * doubles->second / k.seconds_per_step / 1e9;
+            k.modelled_gb_per_s =
+                sizeof(double) * cells * doubles->second / k.seconds_per_step / 1e9;
             k.bandwidth_fraction = k.modelled_gb_per_s / r.triad_gb_per_s;
             k.touched_bandwidth_fraction =
                 k.bandwidth_fraction * touched.at(label) / doubles->second;
@@ -536,15 +575,19 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
           r.kernels.push_back(k);
         }
         std::sort(r.kernels.begin(), r.kernels.end(),
-                  [](const KernelShare& a, const KernelShare& b) { return a.seconds_per_step > b.seconds_per_step; });
+                  [](const KernelShare& a, const KernelShare& b) {
+                    return a.seconds_per_step > b.seconds_per_step;
+                  });
       }
       report.results.push_back(r);
     }
   }
-  if (tanks_only || !only.empty()) return report;
+  if (tanks_only || !only.empty())
+    return report;
   report.batch = compare_batch(64, 80, 40, quick ? 5 : 100);
-  if (!quick) report.peer = compare_with_peer();
-  for (int divisions : quick ? std::vector<int>{10} : std::vector<int>{14, 26})  // 588, 2028 panels
+  if (!quick)
+    report.peer = compare_with_peer();
+  for (int divisions : quick ? std::vector<int>{10} : std::vector<int>{14, 26}) // 588, 2028 panels
     report.panel.push_back(benchmark_panels(divisions));
   return report;
 }
@@ -552,7 +595,8 @@ BenchReport run_slosh_benchmarks(bool quick, bool tanks_only, const std::string&
 std::string to_table(const BenchReport& r) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "backend %s, %d threads", io::default_backend().c_str(), r.threads);
+  std::snprintf(line, sizeof line, "backend %s, %d threads", io::default_backend().c_str(),
+                r.threads);
   s << line;
   if (r.triad_gb_per_s > 0) {
     std::snprintf(line, sizeof line, ", triad bandwidth %.2f GB/s", r.triad_gb_per_s);
@@ -560,25 +604,32 @@ std::string to_table(const BenchReport& r) {
   }
   s << "\n";
   if (!r.results.empty())
-    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  triad GB/s  bw-fraction"
+    s << "case                        cells    steps  seconds  Mcell-updates/s  PCG it/step  triad "
+         "GB/s  bw-fraction"
          "  touched (liquid)  (of the triad at the working set, GB/s)\n";
   for (const auto& b : r.results) {
-    std::snprintf(line, sizeof line,
-                  "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-11.1f %-12.3f %.3f (%.3f)    %.3f (%.1f)\n",
-                  b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
-                  b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step, b.triad_gb_per_s,
-                  b.bandwidth_fraction, b.touched_bandwidth_fraction, b.liquid_share,
-                  b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
+    std::snprintf(
+        line, sizeof line,
+        "%-27s %-8ld %-6ld %-8.3f %-16.3f %-12.1f %-11.1f %-12.3f %.3f (%.3f)    %.3f (%.1f)\n",
+        b.name.c_str(), long(b.nb) * b.nx * b.ny * b.nz, b.steps, b.seconds,
+        b.cell_updates_per_second / 1e6, b.pressure_iterations_per_step, b.triad_gb_per_s,
+        b.bandwidth_fraction, b.touched_bandwidth_fraction, b.liquid_share,
+        b.working_set_bandwidth_fraction, b.working_set_triad_gb_per_s);
     s << line;
   }
   for (const auto& b : r.results) {
-    if (b.kernels.empty()) continue;
+    if (b.kernels.empty())
+      continue;
     double total = 0;
-    for (const auto& k : b.kernels) total += k.seconds_per_step;
-    std::snprintf(line, sizeof line, "%s kernel by kernel (a second run, timed per launch): %.1f us per step in kernels\n",
-                  b.name.c_str(), 1e6 * total);
+    for (const auto& k : b.kernels)
+      total += k.seconds_per_step;
+    std::snprintf(
+        line, sizeof line,
+        "%s kernel by kernel (a second run, timed per launch): %.1f us per step in kernels\n",
+        b.name.c_str(), 1e6 * total);
     s << line;
-    s << "  kernel                                   calls/step  us/step    share   model GB/s  of triad"
+    s << "  kernel                                   calls/step  us/step    share   model GB/s  of "
+         "triad"
          "  touched\n";
     for (const auto& k : b.kernels) {
       char fraction[16] = "-", touched[16] = "-";
@@ -597,26 +648,33 @@ std::string to_table(const BenchReport& r) {
                 "batch: %d tanks of %dx%d, %ld steps: batched %.3f s, one by one %.3f s (%.1fx)\n",
                 b.tanks, b.ny, b.nz, b.steps, b.batched_seconds, b.separate_seconds,
                 b.batched_seconds > 0 ? b.separate_seconds / b.batched_seconds : 0.0);
-  if (b.steps > 0) s << line;
+  if (b.steps > 0)
+    s << line;
   if (!r.peer.runs.empty()) {
     const auto& p = r.peer;
-    std::snprintf(line, sizeof line,
-                  "peer (sway of docs/references.md §1, 10 s simulated): the converged solution departs from "
-                  "linear theory by %.2f %% (order %.2f from 100x60-400x240); errors over the first 3 periods; "
-                  "interFoam 100x60 in docs/references.md: %.1f s CPU, %.1f %% vs linear\n"
-                  "solver            grid      max dt  air kg/m3  steps   CPU s    vs linear %%  vs converged %%  %.1f s / CPU\n",
-                  100 * p.converged_departure, p.observed_order, p.reference_cpu_seconds,
-                  100 * p.reference_linear_error, p.reference_cpu_seconds);
+    std::snprintf(
+        line, sizeof line,
+        "peer (sway of docs/references.md §1, 10 s simulated): the converged solution departs from "
+        "linear theory by %.2f %% (order %.2f from 100x60-400x240); errors over the first 3 "
+        "periods; "
+        "interFoam 100x60 in docs/references.md: %.1f s CPU, %.1f %% vs linear\n"
+        "solver            grid      max dt  air kg/m3  steps   CPU s    vs linear %%  vs "
+        "converged %%  %.1f s / CPU\n",
+        100 * p.converged_departure, p.observed_order, p.reference_cpu_seconds,
+        100 * p.reference_linear_error, p.reference_cpu_seconds);
     s << line;
     for (const auto& run : p.runs) {
-      std::snprintf(line, sizeof line, "%-17s %4dx%-4d %-7.3g %-10.3g %-7ld %-8.2f %-12.2f %-15.2f %.1fx\n",
-                    run.solver.c_str(), run.ny, run.nz, run.max_dt, run.air_density, run.steps, run.cpu_seconds,
-                    100 * run.linear_error, 100 * run.converged_error, p.reference_cpu_seconds / run.cpu_seconds);
+      std::snprintf(line, sizeof line,
+                    "%-17s %4dx%-4d %-7.3g %-10.3g %-7ld %-8.2f %-12.2f %-15.2f %.1fx\n",
+                    run.solver.c_str(), run.ny, run.nz, run.max_dt, run.air_density, run.steps,
+                    run.cpu_seconds, 100 * run.linear_error, 100 * run.converged_error,
+                    p.reference_cpu_seconds / run.cpu_seconds);
       s << line;
     }
     for (const auto& run : p.runs)
       if (run.solver.rfind("interFoam*", 0) == 0) {
-        s << "interFoam*: two interFoam runs differing only in the air density, extrapolated to none "
+        s << "interFoam*: two interFoam runs differing only in the air density, extrapolated to "
+             "none "
              "(the cost is the cheaper run's)\n";
         break;
       }
@@ -624,14 +682,20 @@ std::string to_table(const BenchReport& r) {
   for (const auto& p : r.panel) {
     const double pairs = double(p.panels) * p.panels;
     std::snprintf(line, sizeof line,
-                  "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s (%.3g pairs/s; "
-                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by symmetry, %.3f s whole, %.3f s whole by GMRES (%d iterations), "
+                  "panels %d: Rankine assembly %.3f s (%.3g pairs/s), free-surface assembly %.3f s "
+                  "(%.3g pairs/s; "
+                  "direct wave part %.3f s, %.3g pairs/s), LU %.3f s, one frequency %.3f s by "
+                  "symmetry, %.3f s whole, %.3f s whole by GMRES (%d iterations), "
                   "%.3f s by symmetry and GMRES, %.3f s by symmetry in depth 3 R%s\n",
                   p.panels, p.rankine_seconds, pairs / p.rankine_seconds, p.free_surface_seconds,
                   pairs / p.free_surface_seconds, p.direct_wave_seconds,
-                  p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds, p.frequency_seconds,
-                  p.frequency_whole_seconds, p.frequency_gmres_seconds, p.gmres_iterations,
-                  p.frequency_symmetric_gmres_seconds, p.frequency_depth_seconds, p.table_seconds > 0 ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str() : "");
+                  p.direct_wave_seconds > 0 ? pairs / p.direct_wave_seconds : 0.0, p.lu_seconds,
+                  p.frequency_seconds, p.frequency_whole_seconds, p.frequency_gmres_seconds,
+                  p.gmres_iterations, p.frequency_symmetric_gmres_seconds,
+                  p.frequency_depth_seconds,
+                  p.table_seconds > 0
+                      ? (" (wave table built in " + std::to_string(p.table_seconds) + " s)").c_str()
+                      : "");
     s << line;
   }
   return s.str();
@@ -646,19 +710,23 @@ std::string to_json(const BenchReport& r) {
     const auto& b = r.results[n];
     s << "    {\"name\": \"" << b.name << "\", \"nb\": " << b.nb << ", \"nx\": " << b.nx
       << ", \"ny\": " << b.ny << ", \"nz\": " << b.nz << ", \"steps\": " << b.steps
-      << ", \"seconds\": " << b.seconds << ", \"cell_updates_per_second\": "
-      << b.cell_updates_per_second << ", \"pressure_iterations_per_step\": "
-      << b.pressure_iterations_per_step << ", \"preconditioner_rebuilds_per_step\": "
-      << b.preconditioner_rebuilds_per_step << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
+      << ", \"seconds\": " << b.seconds
+      << ", \"cell_updates_per_second\": " << b.cell_updates_per_second
+      << ", \"pressure_iterations_per_step\": " << b.pressure_iterations_per_step
+      << ", \"preconditioner_rebuilds_per_step\": " << b.preconditioner_rebuilds_per_step
+      << ", \"triad_gb_per_s\": " << b.triad_gb_per_s
       << ", \"bandwidth_fraction\": " << b.bandwidth_fraction
       << ", \"liquid_share\": " << b.liquid_share
       << ", \"touched_bandwidth_fraction\": " << b.touched_bandwidth_fraction
       << ", \"working_set_triad_gb_per_s\": " << b.working_set_triad_gb_per_s
-      << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction << ", \"kernels\": [";
+      << ", \"working_set_bandwidth_fraction\": " << b.working_set_bandwidth_fraction
+      << ", \"kernels\": [";
     for (std::size_t m = 0; m < b.kernels.size(); ++m) {
       const auto& k = b.kernels[m];
-      s << (m ? ", " : "") << "{\"label\": \"" << k.label << "\", \"calls_per_step\": " << k.calls_per_step
-        << ", \"seconds_per_step\": " << k.seconds_per_step << ", \"modelled_gb_per_s\": " << k.modelled_gb_per_s
+      s << (m ? ", " : "") << "{\"label\": \"" << k.label
+        << "\", \"calls_per_step\": " << k.calls_per_step
+        << ", \"seconds_per_step\": " << k.seconds_per_step
+        << ", \"modelled_gb_per_s\": " << k.modelled_gb_per_s
         << ", \"bandwidth_fraction\": " << k.bandwidth_fraction
         << ", \"touched_bandwidth_fraction\": " << k.touched_bandwidth_fraction << "}";
     }
@@ -672,21 +740,25 @@ std::string to_json(const BenchReport& r) {
     << ", \"observed_order\": " << r.peer.observed_order << ", \"runs\": [";
   for (std::size_t k = 0; k < r.peer.runs.size(); ++k) {
     const auto& run = r.peer.runs[k];
-    s << (k ? ", " : "") << "{\"solver\": \"" << run.solver << "\", \"ny\": " << run.ny << ", \"nz\": " << run.nz
-      << ", \"max_dt\": " << run.max_dt << ", \"output_stride\": " << run.output_stride
-      << ", \"air_density\": " << run.air_density << ", \"steps\": " << run.steps << ", \"cpu_seconds\": " << run.cpu_seconds
+    s << (k ? ", " : "") << "{\"solver\": \"" << run.solver << "\", \"ny\": " << run.ny
+      << ", \"nz\": " << run.nz << ", \"max_dt\": " << run.max_dt
+      << ", \"output_stride\": " << run.output_stride << ", \"air_density\": " << run.air_density
+      << ", \"steps\": " << run.steps << ", \"cpu_seconds\": " << run.cpu_seconds
       << ", \"wall_seconds\": " << run.wall_seconds << ", \"linear_error\": " << run.linear_error
       << ", \"converged_error\": " << run.converged_error << "}";
   }
   s << "]},\n  \"panel\": [";
   for (std::size_t k = 0; k < r.panel.size(); ++k) {
     const auto& p = r.panel[k];
-    s << (k ? ", " : "") << "{\"panels\": " << p.panels << ", \"rankine_seconds\": " << p.rankine_seconds
-      << ", \"free_surface_seconds\": " << p.free_surface_seconds << ", \"direct_wave_seconds\": " << p.direct_wave_seconds
+    s << (k ? ", " : "") << "{\"panels\": " << p.panels
+      << ", \"rankine_seconds\": " << p.rankine_seconds
+      << ", \"free_surface_seconds\": " << p.free_surface_seconds
+      << ", \"direct_wave_seconds\": " << p.direct_wave_seconds
       << ", \"table_seconds\": " << p.table_seconds << ", \"lu_seconds\": " << p.lu_seconds
       << ", \"frequency_seconds\": " << p.frequency_seconds
       << ", \"frequency_whole_seconds\": " << p.frequency_whole_seconds
-      << ", \"frequency_gmres_seconds\": " << p.frequency_gmres_seconds << ", \"gmres_iterations\": " << p.gmres_iterations
+      << ", \"frequency_gmres_seconds\": " << p.frequency_gmres_seconds
+      << ", \"gmres_iterations\": " << p.gmres_iterations
       << ", \"frequency_symmetric_gmres_seconds\": " << p.frequency_symmetric_gmres_seconds
       << ", \"frequency_depth_seconds\": " << p.frequency_depth_seconds << "}";
   }
@@ -694,4 +766,4 @@ std::string to_json(const BenchReport& r) {
   return s.str();
 }
 
-}  // namespace shipslosh::bench
+} // namespace shipslosh::bench

@@ -23,7 +23,8 @@ double forced_sway_force(double t, double a, double sigma, double l, double h, d
                          int modes = 60);
 
 // Saint-Venant torsion constant of an a x b rectangle (per unit length): the series of
-// Timoshenko & Goodier, J = a b^3 [1/3 - (64/pi^5)(b/a) sum_{n odd} tanh(n pi a / 2b) / n^5], a >= b.
+// Timoshenko & Goodier, J = a b^3 [1/3 - (64/pi^5)(b/a) sum_{n odd} tanh(n pi a / 2b) / n^5], a >=
+// b.
 double torsion_constant(double a, double b);
 
 // Inertia, per unit length, of the liquid of a l x h rectangular section under a rigid lid for
@@ -46,11 +47,11 @@ double forced_roll_moment(double t, double theta0, double sigma, double l, doubl
 // axes about the ship's reference point O, which lies `surface_height` below O'; (y, z, phi) are
 // the motions of O. The liquid's weight enters through M_x (its rest value removed).
 struct TankSection {
-  double breadth = 1, depth = 0.5, length = 1;  // l, h, L_x [m]
-  double surface_height = 0;                    // height of O' above O [m]
-  double density = 1000;                        // [kg/m^3]
+  double breadth = 1, depth = 0.5, length = 1; // l, h, L_x [m]
+  double surface_height = 0;                   // height of O' above O [m]
+  double density = 1000;                       // [kg/m^3]
 };
 std::array<std::array<double, 3>, 3> tank_transfer(const TankSection& tank, double sigma, double g,
                                                    int modes = 80);
 
-}  // namespace shipslosh::analysis
+} // namespace shipslosh::analysis

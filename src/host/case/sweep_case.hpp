@@ -11,25 +11,25 @@
 namespace shipslosh::config {
 
 struct SweepParameter {
-  std::string key;                  // a key path of the run case, e.g. tanks.0.filling
-  std::vector<std::string> values;  // each as YAML text
-  std::vector<std::string> where;   // file:line:column of each value
+  std::string key;                 // a key path of the run case, e.g. tanks.0.filling
+  std::vector<std::string> values; // each as YAML text
+  std::vector<std::string> where;  // file:line:column of each value
 };
 
 struct SweepPoint {
-  std::vector<std::string> values;  // one per parameter
+  std::vector<std::string> values; // one per parameter
   RunCase run;
 };
 
 struct SweepCase {
   std::string source, title;
-  std::string base_file;            // resolved path of the run case
-  bool zip = false;                 // false: grid
+  std::string base_file; // resolved path of the run case
+  bool zip = false;      // false: grid
   std::vector<SweepParameter> parameters;
-  std::vector<SweepPoint> points;   // grid: the first parameter varies slowest
-  std::string yaml;                 // the effective sweep case
+  std::vector<SweepPoint> points; // grid: the first parameter varies slowest
+  std::string yaml;               // the effective sweep case
 };
 
 SweepCase load_sweep_case(const std::string& path, const std::vector<std::string>& overrides = {});
 
-}  // namespace shipslosh::config
+} // namespace shipslosh::config

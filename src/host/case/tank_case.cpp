@@ -3,9 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <set>
-#include <fstream>
 #include <sstream>
 
 namespace shipslosh::config {
@@ -20,7 +20,8 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
   const std::string& dir = motion.document().directory();
   table.file = (!name.empty() && name[0] == '/') ? name : dir + "/" + name;
   std::ifstream in(table.file);
-  if (!in) motion.fail(key, "cannot open the motion table '" + table.file + "'");
+  if (!in)
+    motion.fail(key, "cannot open the motion table '" + table.file + "'");
   std::string line;
   int line_no = 0;
   auto bad = [&](const std::string& what) {
@@ -28,10 +29,11 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
   };
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    if (line_no == 1 || (table.time.empty() && line.find_first_of("abcdefghijklmnopqrstuvwxyz") !=
-                                                   std::string::npos)) {
-      continue;  // header
+    if (line.empty() || line[0] == '#')
+      continue;
+    if (line_no == 1 || (table.time.empty() &&
+                         line.find_first_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos)) {
+      continue; // header
     }
     std::istringstream row(line);
     std::string cell;
@@ -40,22 +42,27 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
       try {
         std::size_t used = 0;
         const double v = std::stod(cell, &used);
-        if (cell.find_first_not_of(" \t\r", used) != std::string::npos) bad("not a number: '" + cell + "'");
-        if (!std::isfinite(v)) bad("non-finite value");
+        if (cell.find_first_not_of(" \t\r", used) != std::string::npos)
+          bad("not a number: '" + cell + "'");
+        if (!std::isfinite(v))
+          bad("non-finite value");
         values.push_back(v);
       } catch (const std::logic_error&) {
         bad("not a number: '" + cell + "'");
       }
     }
-    if (values.size() != 7) bad("expected 7 columns (t, surge, sway, heave, roll, pitch, yaw)");
-    if (!table.time.empty() && values[0] <= table.time.back()) bad("time must increase");
+    if (values.size() != 7)
+      bad("expected 7 columns (t, surge, sway, heave, roll, pitch, yaw)");
+    if (!table.time.empty() && values[0] <= table.time.back())
+      bad("time must increase");
     table.time.push_back(values[0]);
     table.motion.push_back({values[1], values[2], values[3], values[4], values[5], values[6]});
   }
-  if (table.time.size() < 3) motion.fail(key, "the motion table '" + table.file + "' needs at least 3 rows");
+  if (table.time.size() < 3)
+    motion.fail(key, "the motion table '" + table.file + "' needs at least 3 rows");
   return table;
 }
-}  // namespace
+} // namespace
 
 const char* dof_name(int dof) { return dof_names.at(dof).c_str(); }
 
@@ -63,7 +70,9 @@ const char* enum_name(PressurePreconditioner p) {
   return p == PressurePreconditioner::jacobi ? "jacobi" : "multigrid";
 }
 
-const char* enum_name(MomentumAdvection a) { return a == MomentumAdvection::upwind ? "upwind" : "tvd"; }
+const char* enum_name(MomentumAdvection a) {
+  return a == MomentumAdvection::upwind ? "upwind" : "tvd";
+}
 
 TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   TankSpec t;
@@ -77,19 +86,25 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   t.filling = tank.real("filling", allow_full ? Range{0, 1, true, false} : Range::open(0, 1));
   t.cells = tank.int3("cells", Range::closed(1, 4096));
   const double cell_count = double(t.cells[0]) * t.cells[1] * t.cells[2];
-  if (cell_count > 2e8) tank.fail("cells", "more than 2e8 cells");
-  if (t.cells[2] < 2) tank.fail("cells", "the vertical axis needs at least 2 cells");
+  if (cell_count > 2e8)
+    tank.fail("cells", "more than 2e8 cells");
+  if (t.cells[2] < 2)
+    tank.fail("cells", "the vertical axis needs at least 2 cells");
   if (t.filling * t.cells[2] < 1)
-    tank.fail("filling", "the liquid is less than one cell deep; refine the grid or raise the filling");
+    tank.fail("filling",
+              "the liquid is less than one cell deep; refine the grid or raise the filling");
   if (t.filling < 1 && (1 - t.filling) * t.cells[2] < 1)
-    tank.fail("filling", "leaves less than one cell of gas above the liquid; refine the grid or lower the filling");
+    tank.fail(
+        "filling",
+        "leaves less than one cell of gas above the liquid; refine the grid or lower the filling");
   const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
   const std::array<double, 3> upper{0.5 * t.length, 0.5 * t.breadth, t.height};
   const char* axis_names[3] = {"x", "y", "z"};
   auto read_region = [&](Section& m, int normal) {
     PlateRegion r;
     for (int a = 0; a < 3; ++a) {
-      if (a == normal) continue;
+      if (a == normal)
+        continue;
       r.extent[a] = m.interval(axis_names[a], Range::closed(lower[a], upper[a]),
                                std::array<double, 2>{lower[a], upper[a]});
       // It must cover at least one cell centre, or it closes (opens) nothing.
@@ -111,7 +126,8 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
     const double h = (upper[a] - lower[a]) / t.cells[a];
     const long face = std::lround((spec.at - lower[a]) / h);
     if (face < 1 || face >= t.cells[a])
-      m.fail("at", "the plate falls on a tank wall at this grid (it snaps to the nearest cell face)");
+      m.fail("at",
+             "the plate falls on a tank wall at this grid (it snaps to the nearest cell face)");
     spec.region = read_region(m, a);
     for (Section& o : m.list("openings")) {
       spec.openings.push_back(read_region(o, a));
@@ -123,10 +139,11 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   // Every probe is a series /tanks/<tank>/probes/<name>: one name, one probe, no '/'.
   std::set<std::string> probe_names;
   auto probe_name = [&](Section& p) {
-    const std::string name = p.text("name");
+    std::string name = p.text("name");
     if (name.empty() || name.find_first_of("/ \t") != std::string::npos)
       p.fail("name", "must be a non-empty name without '/' or spaces");
-    if (!probe_names.insert(name).second) p.fail("name", "two probes of this tank are named '" + name + "'");
+    if (!probe_names.insert(name).second)
+      p.fail("name", "two probes of this tank are named '" + name + "'");
     return name;
   };
   for (Section& p : tank.list("wave_probes")) {
@@ -143,8 +160,10 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
     s.position = p.vec3("position", Range());
     const std::array<double, 3> half{0.5 * t.length, 0.5 * t.breadth, 0};
     for (int a = 0; a < 2; ++a)
-      if (std::abs(s.position[a]) > half[a]) p.fail("position", "the point lies outside the tank");
-    if (s.position[2] < 0 || s.position[2] > t.height) p.fail("position", "the point lies outside the tank");
+      if (std::abs(s.position[a]) > half[a])
+        p.fail("position", "the point lies outside the tank");
+    if (s.position[2] < 0 || s.position[2] > t.height)
+      p.fail("position", "the point lies outside the tank");
     p.finish();
     t.pressure_probes.push_back(s);
   }
@@ -157,12 +176,15 @@ void parse_step_settings(Section& solver, SolverSpec& s) {
   s.gravity_cfl = solver.real("gravity_cfl", Range{0, 1, true, false}, 0.5);
   s.max_dt = solver.real("max_dt", Range::positive(), 0.01);
   s.min_dt = solver.real("min_dt", Range::positive(), 1e-8);
-  if (s.min_dt >= s.max_dt) solver.fail("min_dt", "must be smaller than solver.max_dt");
+  if (s.min_dt >= s.max_dt)
+    solver.fail("min_dt", "must be smaller than solver.max_dt");
   s.pressure_tolerance = solver.real("pressure_tolerance", Range::open(0, 1), 1e-10);
-  s.pressure_max_iterations = solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
-  s.pressure_preconditioner =
-      choice(solver, "pressure_preconditioner", all_preconditioners, {PressurePreconditioner::multigrid});
-  s.momentum_advection = choice(solver, "momentum_advection", all_advections, {MomentumAdvection::tvd});
+  s.pressure_max_iterations =
+      solver.integer("pressure_max_iterations", Range::closed(1, 1e7), 5000);
+  s.pressure_preconditioner = choice(solver, "pressure_preconditioner", all_preconditioners,
+                                     {PressurePreconditioner::multigrid});
+  s.momentum_advection =
+      choice(solver, "momentum_advection", all_advections, {MomentumAdvection::tvd});
 }
 
 TankCase parse_tank_case(const CaseDocument& doc) {
@@ -189,7 +211,8 @@ TankCase parse_tank_case(const CaseDocument& doc) {
     Harmonic x;
     const std::string dof = h.text("dof", std::nullopt, dof_names);
     for (int d = 0; d < 6; ++d)
-      if (dof_names[d] == dof) x.dof = d;
+      if (dof_names[d] == dof)
+        x.dof = d;
     x.amplitude = h.real("amplitude", Range());
     x.frequency = h.real("frequency", Range::non_negative());
     x.phase = h.real("phase", Range(), 0.0);
@@ -218,10 +241,12 @@ TankCase parse_tank_case(const CaseDocument& doc) {
                                   "samples (solver.end_time / output.interval)");
   if (c.output.snapshot_interval > 0) {
     // One snapshot at most per sample; the snapshots are numbered with an int.
-    const double snapshots =
-        std::min(double(c.output.samples), std::floor(c.solver.end_time / c.output.snapshot_interval)) + 1;
+    const double snapshots = std::min(double(c.output.samples),
+                                      std::floor(c.solver.end_time / c.output.snapshot_interval)) +
+                             1;
     if (snapshots > std::numeric_limits<int>::max())
-      output.fail("snapshot_interval", "gives " + std::to_string(snapshots) + " snapshots, more than 2^31 - 1");
+      output.fail("snapshot_interval",
+                  "gives " + std::to_string(snapshots) + " snapshots, more than 2^31 - 1");
   }
   output.finish();
   root.finish();
@@ -230,7 +255,8 @@ TankCase parse_tank_case(const CaseDocument& doc) {
 
 TankCase load_tank_case(const std::string& path, const std::vector<std::string>& overrides) {
   CaseDocument doc = CaseDocument::load(path);
-  for (const auto& o : overrides) doc.apply_override(o);
+  for (const auto& o : overrides)
+    doc.apply_override(o);
   return parse_tank_case(doc);
 }
 
@@ -239,7 +265,8 @@ std::string to_yaml(const TankCase& c) {
   out.SetDoublePrecision(17);
   auto vec = [&](const auto& v) {
     out << YAML::Flow << YAML::BeginSeq;
-    for (auto x : v) out << x;
+    for (auto x : v)
+      out << x;
     out << YAML::EndSeq;
   };
   out << YAML::BeginMap;
@@ -250,14 +277,17 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::Key << "length" << YAML::Value << c.tank.length;
   out << YAML::Key << "breadth" << YAML::Value << c.tank.breadth;
   out << YAML::Key << "height" << YAML::Value << c.tank.height;
-  out << YAML::Key << "position" << YAML::Value; vec(c.tank.position);
+  out << YAML::Key << "position" << YAML::Value;
+  vec(c.tank.position);
   out << YAML::Key << "filling" << YAML::Value << c.tank.filling;
-  out << YAML::Key << "cells" << YAML::Value; vec(c.tank.cells);
+  out << YAML::Key << "cells" << YAML::Value;
+  vec(c.tank.cells);
   out << YAML::Key << "members" << YAML::Value << YAML::BeginSeq;
   const char* axis_names[3] = {"x", "y", "z"};
   auto region = [&](const PlateRegion& r, int normal) {
     for (int a = 0; a < 3; ++a) {
-      if (a == normal) continue;
+      if (a == normal)
+        continue;
       out << YAML::Key << axis_names[a] << YAML::Value;
       vec(r.extent[a]);
     }
@@ -282,8 +312,8 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::EndSeq;
   out << YAML::Key << "pressure_probes" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : c.tank.pressure_probes) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name
-        << YAML::Key << "position" << YAML::Value;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key
+        << "position" << YAML::Value;
     vec(p.position);
     out << YAML::EndMap;
   }
@@ -293,9 +323,11 @@ std::string to_yaml(const TankCase& c) {
       << c.fluid.viscosity << YAML::Key << "gravity" << YAML::Value << c.fluid.gravity
       << YAML::EndMap;
   out << YAML::Key << "motion" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "center" << YAML::Value; vec(c.motion.center);
+  out << YAML::Key << "center" << YAML::Value;
+  vec(c.motion.center);
   out << YAML::Key << "ramp_time" << YAML::Value << c.motion.ramp_time;
-  if (!c.motion.table.file.empty()) out << YAML::Key << "table" << YAML::Value << c.motion.table.file;
+  if (!c.motion.table.file.empty())
+    out << YAML::Key << "table" << YAML::Value << c.motion.table.file;
   out << YAML::Key << "harmonics" << YAML::Value << YAML::BeginSeq;
   for (const auto& h : c.motion.harmonics)
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "dof" << YAML::Value << dof_name(h.dof)
@@ -305,12 +337,12 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::EndSeq << YAML::EndMap;
   out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "end_time"
       << YAML::Value << c.solver.end_time << YAML::Key << "cfl" << YAML::Value << c.solver.cfl
-      << YAML::Key << "gravity_cfl" << YAML::Value << c.solver.gravity_cfl << YAML::Key
-      << "max_dt" << YAML::Value << c.solver.max_dt << YAML::Key << "min_dt" << YAML::Value
-      << c.solver.min_dt << YAML::Key << "pressure_tolerance"
-      << YAML::Value << c.solver.pressure_tolerance << YAML::Key << "pressure_max_iterations"
-      << YAML::Value << c.solver.pressure_max_iterations << YAML::Key << "pressure_preconditioner"
-      << YAML::Value << enum_name(c.solver.pressure_preconditioner) << YAML::Key << "momentum_advection"
+      << YAML::Key << "gravity_cfl" << YAML::Value << c.solver.gravity_cfl << YAML::Key << "max_dt"
+      << YAML::Value << c.solver.max_dt << YAML::Key << "min_dt" << YAML::Value << c.solver.min_dt
+      << YAML::Key << "pressure_tolerance" << YAML::Value << c.solver.pressure_tolerance
+      << YAML::Key << "pressure_max_iterations" << YAML::Value << c.solver.pressure_max_iterations
+      << YAML::Key << "pressure_preconditioner" << YAML::Value
+      << enum_name(c.solver.pressure_preconditioner) << YAML::Key << "momentum_advection"
       << YAML::Value << enum_name(c.solver.momentum_advection) << YAML::EndMap;
   out << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "interval"
       << YAML::Value << c.output.interval << YAML::Key << "snapshot_interval" << YAML::Value
@@ -320,4 +352,4 @@ std::string to_yaml(const TankCase& c) {
   return out.c_str();
 }
 
-}  // namespace shipslosh::config
+} // namespace shipslosh::config

@@ -14,10 +14,10 @@ enum class Dof { surge = 0, sway, heave, roll, pitch, yaw };
 const char* dof_name(int dof);
 
 struct Harmonic {
-  int dof = 1;             // 0..5 = surge, sway, heave, roll, pitch, yaw
-  double amplitude = 0;    // [m] or [rad]
-  double frequency = 0;    // [rad/s]
-  double phase = 0;        // [rad]: xi = a sin(omega t + phase)
+  int dof = 1;          // 0..5 = surge, sway, heave, roll, pitch, yaw
+  double amplitude = 0; // [m] or [rad]
+  double frequency = 0; // [rad/s]
+  double phase = 0;     // [rad]: xi = a sin(omega t + phase)
 };
 
 // A tabulated motion: time and the six motions per row.
@@ -28,25 +28,25 @@ struct MotionTable {
 };
 
 struct MotionSpec {
-  std::array<double, 3> center{0, 0, 0};  // rotation centre, ship frame [m]
+  std::array<double, 3> center{0, 0, 0}; // rotation centre, ship frame [m]
   std::vector<Harmonic> harmonics;
-  double ramp_time = 0;                   // [s], ramp of every harmonic (motion.cpp)
-  MotionTable table;                      // used when table.file is not empty
+  double ramp_time = 0; // [s], ramp of every harmonic (motion.cpp)
+  MotionTable table;    // used when table.file is not empty
 };
 
 struct WaveProbeSpec {
   std::string name;
-  double x = 0, y = 0;  // tank frame [m]
+  double x = 0, y = 0; // tank frame [m]
 };
 
 struct PressureProbeSpec {
   std::string name;
-  std::array<double, 3> position{0, 0, 0};  // tank frame [m]
+  std::array<double, 3> position{0, 0, 0}; // tank frame [m]
 };
 
 // A rectangular region of a plane normal to one axis, in tank coordinates [m].
 struct PlateRegion {
-  std::array<std::array<double, 2>, 3> extent{};  // [from, to] per axis (the normal's is unused)
+  std::array<std::array<double, 2>, 3> extent{}; // [from, to] per axis (the normal's is unused)
 };
 
 // An internal member: a flat plate normal to `normal` at coordinate `at`, over `region`, with
@@ -54,17 +54,17 @@ struct PlateRegion {
 // are all lists of these.
 struct MemberSpec {
   std::string name;
-  int normal = 1;   // 0, 1, 2 = x, y, z
-  double at = 0;    // [m] along the normal, snapped to the nearest cell face
+  int normal = 1; // 0, 1, 2 = x, y, z
+  double at = 0;  // [m] along the normal, snapped to the nearest cell face
   PlateRegion region;
   std::vector<PlateRegion> openings;
 };
 
 struct TankSpec {
   std::string name = "tank";
-  double length = 1, breadth = 1, height = 1;   // x, y, z extent [m]
-  std::array<double, 3> position{0, 0, 0};      // centre of the tank bottom, ship frame [m]
-  double filling = 0.5;                         // liquid depth / height [-]
+  double length = 1, breadth = 1, height = 1; // x, y, z extent [m]
+  std::array<double, 3> position{0, 0, 0};    // centre of the tank bottom, ship frame [m]
+  double filling = 0.5;                       // liquid depth / height [-]
   std::array<int, 3> cells{1, 1, 1};
   std::vector<MemberSpec> members;
   std::vector<WaveProbeSpec> wave_probes;
@@ -72,25 +72,26 @@ struct TankSpec {
 };
 
 struct FluidSpec {
-  double density = 1000;   // [kg/m^3]
-  double viscosity = 0;    // kinematic [m^2/s]
-  double gravity = 9.81;   // [m/s^2]
+  double density = 1000; // [kg/m^3]
+  double viscosity = 0;  // kinematic [m^2/s]
+  double gravity = 9.81; // [m/s^2]
 };
 
-enum class PressurePreconditioner { multigrid, jacobi };  // jacobi: the baseline
-enum class MomentumAdvection { tvd, upwind };              // upwind: first order
+enum class PressurePreconditioner { multigrid, jacobi }; // jacobi: the baseline
+enum class MomentumAdvection { tvd, upwind };            // upwind: first order
 const char* enum_name(PressurePreconditioner p);
 const char* enum_name(MomentumAdvection a);
-inline constexpr std::array<PressurePreconditioner, 2> all_preconditioners{PressurePreconditioner::multigrid,
-                                                                           PressurePreconditioner::jacobi};
-inline constexpr std::array<MomentumAdvection, 2> all_advections{MomentumAdvection::tvd, MomentumAdvection::upwind};
+inline constexpr std::array<PressurePreconditioner, 2> all_preconditioners{
+    PressurePreconditioner::multigrid, PressurePreconditioner::jacobi};
+inline constexpr std::array<MomentumAdvection, 2> all_advections{MomentumAdvection::tvd,
+                                                                 MomentumAdvection::upwind};
 
 struct SolverSpec {
-  double end_time = 1;          // [s]
-  double cfl = 0.3;             // [-]
-  double gravity_cfl = 0.5;     // [-]
-  double max_dt = 0.01;         // [s]
-  double min_dt = 1e-8;         // [s]
+  double end_time = 1;      // [s]
+  double cfl = 0.3;         // [-]
+  double gravity_cfl = 0.5; // [-]
+  double max_dt = 0.01;     // [s]
+  double min_dt = 1e-8;     // [s]
   double pressure_tolerance = 1e-10;
   int pressure_max_iterations = 5000;
   PressurePreconditioner pressure_preconditioner = PressurePreconditioner::multigrid;
@@ -98,14 +99,14 @@ struct SolverSpec {
 };
 
 struct OutputSpec {
-  double interval = 0.01;           // [s] between recorded samples
-  double snapshot_interval = 0;     // [s], 0 = no snapshots
-  double checkpoint_interval = 60;  // [s] of wall time between checkpoints, 0 = none
-  long samples = 1;                 // solver.end_time / interval, rounded (checked: Section::count)
+  double interval = 0.01;          // [s] between recorded samples
+  double snapshot_interval = 0;    // [s], 0 = no snapshots
+  double checkpoint_interval = 60; // [s] of wall time between checkpoints, 0 = none
+  long samples = 1;                // solver.end_time / interval, rounded (checked: Section::count)
 };
 
 struct TankCase {
-  std::string source;      // file name the case was read from
+  std::string source; // file name the case was read from
   std::string title;
   TankSpec tank;
   FluidSpec fluid;
@@ -125,4 +126,4 @@ void parse_step_settings(Section& solver, SolverSpec& s);
 // The effective case (every default filled in), as YAML.
 std::string to_yaml(const TankCase& c);
 
-}  // namespace shipslosh::config
+} // namespace shipslosh::config

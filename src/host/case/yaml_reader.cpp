@@ -20,9 +20,15 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   std::ostringstream s;
   s << (lo_open ? "(" : "[");
-  if (std::isinf(lo)) s << "-inf"; else s << lo;
+  if (std::isinf(lo))
+    s << "-inf";
+  else
+    s << lo;
   s << ", ";
-  if (std::isinf(hi)) s << "inf"; else s << hi;
+  if (std::isinf(hi))
+    s << "inf";
+  else
+    s << hi;
   s << (hi_open ? ")" : "]");
   return s.str();
 }
@@ -48,12 +54,12 @@ void reject_binary(const std::string& text, const std::string& name) {
     if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
       std::ostringstream where;
       where << name << ":" << line << ":" << column;
-      throw InputError(where.str(), "", "this is not a YAML text file (binary byte 0x" +
-                                            [&] {
-                                              std::ostringstream h;
-                                              h << std::hex << int(c);
-                                              return h.str();
-                                            }() + ")");
+      throw InputError(
+          where.str(), "", "this is not a YAML text file (binary byte 0x" + [&] {
+            std::ostringstream h;
+            h << std::hex << int(c);
+            return h.str();
+          }() + ")");
     }
     ++column;
   }
@@ -63,7 +69,8 @@ std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::string part;
   std::istringstream in(path);
-  while (std::getline(in, part, '.')) parts.push_back(part);
+  while (std::getline(in, part, '.'))
+    parts.push_back(part);
   return parts;
 }
 
@@ -71,14 +78,16 @@ bool is_index(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
-}  // namespace
+} // namespace
 
 CaseDocument CaseDocument::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the case file");
+  if (!in)
+    throw InputError(path, "", "cannot open the case file");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read the case file");
+  if (in.bad())
+    throw InputError(path, "", "cannot read the case file");
   return parse(text.str(), path);
 }
 
@@ -116,7 +125,8 @@ void CaseDocument::apply_override(const std::string& assignment) {
   }
   const auto parts = split_path(path);
   for (const auto& p : parts)
-    if (p.empty()) throw InputError(where, path, "empty component in the key path");
+    if (p.empty())
+      throw InputError(where, path, "empty component in the key path");
   YAML::Node cur = root_;
   for (std::size_t n = 0; n + 1 < parts.size(); ++n) {
     const std::string& key = parts[n];
@@ -127,7 +137,8 @@ void CaseDocument::apply_override(const std::string& assignment) {
         throw InputError(where, path, "list index " + key + " is out of range");
       next.reset(cur[index]);
     } else {
-      if (!cur[key] || !(cur[key].IsMap() || cur[key].IsSequence())) cur[key] = YAML::Node(YAML::NodeType::Map);
+      if (!cur[key] || !(cur[key].IsMap() || cur[key].IsSequence()))
+        cur[key] = YAML::Node(YAML::NodeType::Map);
       next.reset(cur[key]);
     }
     cur.reset(next);
@@ -135,7 +146,8 @@ void CaseDocument::apply_override(const std::string& assignment) {
   const std::string& last = parts.back();
   if (cur.IsSequence() && is_index(last)) {
     const std::size_t index = std::stoul(last);
-    if (index >= cur.size()) throw InputError(where, path, "list index " + last + " is out of range");
+    if (index >= cur.size())
+      throw InputError(where, path, "list index " + last + " is out of range");
     cur[index] = value;
   } else {
     cur[last] = value;
@@ -148,16 +160,18 @@ std::string CaseDocument::where(const YAML::Node& node, const std::string& path)
   for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
     const std::string& p = it->first;
     const bool same_or_inside = path == p || path.rfind(p + ".", 0) == 0;
-    if (same_or_inside) return "command line (--set " + it->second + ")";
+    if (same_or_inside)
+      return "command line (--set " + it->second + ")";
   }
   if (node && node.Mark().line < 0) {
     for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
-      if (it->first.rfind(path + ".", 0) == 0) return "command line (--set " + it->second + ")";
+      if (it->first.rfind(path + ".", 0) == 0)
+        return "command line (--set " + it->second + ")";
   }
   return location(file_, node ? node.Mark() : YAML::Mark());
 }
 
-Section::Section(const CaseDocument& doc, YAML::Node node, std::string path)
+Section::Section(const CaseDocument& doc, const YAML::Node& node, std::string path)
     : doc_(&doc), node_(node), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
     throw InputError(doc_->where(node_, path_), path_, "expected a mapping of keys to values");
@@ -173,16 +187,18 @@ bool Section::has(const std::string& key) const {
 
 YAML::Node Section::value(const std::string& key) {
   consumed_.insert(key);
-  if (!node_ || !node_.IsMap()) return YAML::Node();
+  if (!node_ || !node_.IsMap())
+    return YAML::Node();
   return node_[key];
 }
 
 long Section::count(const std::string& key, double quotient, const std::string& what) const {
-  constexpr double largest = 9007199254740992.0;  // 2^53
+  constexpr double largest = 9007199254740992.0; // 2^53
   static_assert(sizeof(long) >= 8, "counts of samples and steps need 64 bits");
   if (!(quotient <= largest)) {
     std::ostringstream message;
-    message << "gives " << quotient << " " << what << ", more than 2^53 (9.0e15) a run can count exactly";
+    message << "gives " << quotient << " " << what
+            << ", more than 2^53 (9.0e15) a run can count exactly";
     fail(key, message.str());
   }
   return std::lround(quotient);
@@ -190,7 +206,8 @@ long Section::count(const std::string& key, double quotient, const std::string& 
 
 void Section::fail(const std::string& key, const std::string& message) const {
   YAML::Node at = node_;
-  if (node_ && node_.IsMap() && node_[key]) at = node_[key];
+  if (node_ && node_.IsMap() && node_[key])
+    at = node_[key];
   throw InputError(doc_->where(at, child_path(key)), child_path(key), message);
 }
 
@@ -198,7 +215,8 @@ namespace {
 // Levenshtein distance, to point at a misspelt key instead of reporting the key as missing.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     std::size_t diagonal = row[0];
     row[0] = i;
@@ -210,13 +228,14 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-}  // namespace
+} // namespace
 
 void Section::missing(const std::string& key) const {
   if (node_ && node_.IsMap()) {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string other = it->first.Scalar();
-      if (consumed_.count(other) || edit_distance(other, key) > 2) continue;
+      if (consumed_.count(other) || edit_distance(other, key) > 2)
+        continue;
       throw InputError(doc_->where(it->first, child_path(other)), child_path(other),
                        "unknown key '" + other + "' (did you mean '" + key + "'?)");
     }
@@ -235,14 +254,16 @@ double Section::to_real(const YAML::Node& node, const std::string& path) const {
   double v = 0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, v))
     throw InputError(doc_->where(node, path), path, "expected a number");
-  if (!std::isfinite(v)) throw InputError(doc_->where(node, path), path, "must be a finite number");
+  if (!std::isfinite(v))
+    throw InputError(doc_->where(node, path), path, "must be a finite number");
   return v;
 }
 
 double Section::real(const std::string& key, Range range, std::optional<double> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
   const double v = to_real(n, child_path(key));
@@ -253,7 +274,8 @@ double Section::real(const std::string& key, Range range, std::optional<double> 
 int Section::integer(const std::string& key, Range range, std::optional<int> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
   long v = 0;
@@ -266,7 +288,8 @@ int Section::integer(const std::string& key, Range range, std::optional<int> fal
 bool Section::boolean(const std::string& key, std::optional<bool> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
   bool v = false;
@@ -279,12 +302,13 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
                           const std::vector<std::string>& choices) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
   if (!n.IsScalar())
     throw InputError(doc_->where(n, child_path(key)), child_path(key), "expected a string");
-  const std::string v = n.Scalar();
+  std::string v = n.Scalar();
   if (!choices.empty()) {
     bool ok = false;
     std::string all;
@@ -299,21 +323,25 @@ std::string Section::text(const std::string& key, std::optional<std::string> fal
   return v;
 }
 
-std::vector<std::string> Section::texts(const std::string& key, const std::vector<std::string>& choices) {
+std::vector<std::string> Section::texts(const std::string& key,
+                                        const std::vector<std::string>& choices) {
   const YAML::Node n = value(key);
   const std::string p = child_path(key);
-  if (!n || n.IsNull()) missing(key);
+  if (!n || n.IsNull())
+    missing(key);
   std::vector<YAML::Node> items;
   if (n.IsScalar())
     items.push_back(n);
   else if (n.IsSequence())
-    for (std::size_t k = 0; k < n.size(); ++k) items.push_back(n[k]);
+    for (std::size_t k = 0; k < n.size(); ++k)
+      items.push_back(n[k]);
   else
     throw InputError(doc_->where(n, p), p, "expected a list of strings");
   std::vector<std::string> out;
   for (std::size_t k = 0; k < items.size(); ++k) {
     const std::string pk = p + "." + std::to_string(k);
-    if (!items[k].IsScalar()) throw InputError(doc_->where(items[k], pk), pk, "expected a string");
+    if (!items[k].IsScalar())
+      throw InputError(doc_->where(items[k], pk), pk, "expected a string");
     const std::string v = items[k].Scalar();
     std::string all;
     bool ok = false;
@@ -321,7 +349,8 @@ std::vector<std::string> Section::texts(const std::string& key, const std::vecto
       ok = ok || c == v;
       all += (all.empty() ? "" : ", ") + c;
     }
-    if (!ok) throw InputError(doc_->where(items[k], pk), pk, "'" + v + "' is not one of: " + all);
+    if (!ok)
+      throw InputError(doc_->where(items[k], pk), pk, "'" + v + "' is not one of: " + all);
     out.push_back(v);
   }
   return out;
@@ -329,13 +358,16 @@ std::vector<std::string> Section::texts(const std::string& key, const std::vecto
 
 std::vector<double> Section::reals(const std::string& key, std::size_t count, Range range) {
   const YAML::Node n = value(key);
-  if (!n || n.IsNull()) missing(key);
+  if (!n || n.IsNull())
+    missing(key);
   const std::string expected = "expected a list of " + std::to_string(count) + " numbers";
   return real_list(n, child_path(key), count, range, expected.c_str());
 }
 
-void Section::check_range(const YAML::Node& node, const std::string& path, double v, Range range) const {
-  if (range.contains(v)) return;
+void Section::check_range(const YAML::Node& node, const std::string& path, double v,
+                          Range range) const {
+  if (range.contains(v))
+    return;
   std::ostringstream m;
   m << v << " is outside the allowed range " << range.describe();
   throw InputError(doc_->where(node, path), path, m.str());
@@ -343,7 +375,8 @@ void Section::check_range(const YAML::Node& node, const std::string& path, doubl
 
 std::vector<double> Section::real_list(const YAML::Node& n, const std::string& p, std::size_t count,
                                        Range range, const char* expected) const {
-  if (!n.IsSequence() || n.size() != count) throw InputError(doc_->where(n, p), p, expected);
+  if (!n.IsSequence() || n.size() != count)
+    throw InputError(doc_->where(n, p), p, expected);
   std::vector<double> v(count);
   for (std::size_t c = 0; c < count; ++c) {
     const std::string pc = p + "." + std::to_string(c);
@@ -357,18 +390,23 @@ std::array<double, 3> Section::vec3(const std::string& key, Range range,
                                     std::optional<std::array<double, 3>> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
-  const auto v = real_list(n, child_path(key), 3, range, "expected a list of three numbers [x, y, z]");
+  const auto v =
+      real_list(n, child_path(key), 3, range, "expected a list of three numbers [x, y, z]");
   return {v[0], v[1], v[2]};
 }
 
-std::vector<int> Section::int_list(const std::string& key, std::size_t count, Range range, const char* expected) {
+std::vector<int> Section::int_list(const std::string& key, std::size_t count, Range range,
+                                   const char* expected) {
   const YAML::Node n = value(key);
   const std::string p = child_path(key);
-  if (!n || n.IsNull()) missing(key);
-  if (!n.IsSequence() || n.size() != count) throw InputError(doc_->where(n, p), p, expected);
+  if (!n || n.IsNull())
+    missing(key);
+  if (!n.IsSequence() || n.size() != count)
+    throw InputError(doc_->where(n, p), p, expected);
   std::vector<int> v(count);
   for (std::size_t c = 0; c < count; ++c) {
     const std::string pc = p + "." + std::to_string(c);
@@ -395,30 +433,36 @@ std::array<double, 2> Section::interval(const std::string& key, Range range,
                                         std::optional<std::array<double, 2>> fallback) {
   const YAML::Node n = value(key);
   if (!n || n.IsNull()) {
-    if (fallback) return *fallback;
+    if (fallback)
+      return *fallback;
     missing(key);
   }
   const std::string p = child_path(key);
   const auto v = real_list(n, p, 2, range, "expected an interval [from, to]");
-  if (!(v[0] < v[1])) throw InputError(doc_->where(n, p), p, "the interval must have from < to");
+  if (!(v[0] < v[1]))
+    throw InputError(doc_->where(n, p), p, "the interval must have from < to");
   return {v[0], v[1]};
 }
 
 Section Section::section(const std::string& key, bool required) {
   const YAML::Node n = value(key);
-  if ((!n || n.IsNull()) && required) missing(key);
+  if ((!n || n.IsNull()) && required)
+    missing(key);
   return Section(*doc_, n, child_path(key));
 }
 
 std::vector<Section> Section::list(const std::string& key) {
   const YAML::Node n = value(key);
   std::vector<Section> out;
-  if (!n || n.IsNull()) return out;
+  if (!n || n.IsNull())
+    return out;
   const std::string p = child_path(key);
-  if (!n.IsSequence()) throw InputError(doc_->where(n, p), p, "expected a list");
+  if (!n.IsSequence())
+    throw InputError(doc_->where(n, p), p, "expected a list");
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string pi = p + "." + std::to_string(i);
-    if (!n[i].IsMap()) throw InputError(doc_->where(n[i], pi), pi, "expected a mapping");
+    if (!n[i].IsMap())
+      throw InputError(doc_->where(n[i], pi), pi, "expected a mapping");
     out.emplace_back(*doc_, n[i], pi);
   }
   return out;
@@ -427,8 +471,10 @@ std::vector<Section> Section::list(const std::string& key) {
 std::vector<std::pair<std::string, std::string>> Section::value_texts(const std::string& key) {
   const YAML::Node n = value(key);
   const std::string p = child_path(key);
-  if (!n) missing(key);
-  if (!n.IsSequence() || n.size() == 0) throw InputError(doc_->where(n, p), p, "expected a non-empty list of values");
+  if (!n)
+    missing(key);
+  if (!n.IsSequence() || n.size() == 0)
+    throw InputError(doc_->where(n, p), p, "expected a non-empty list of values");
   std::vector<std::pair<std::string, std::string>> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     YAML::Emitter e;
@@ -439,7 +485,8 @@ std::vector<std::pair<std::string, std::string>> Section::value_texts(const std:
 }
 
 void Section::finish() const {
-  if (!node_ || !node_.IsMap()) return;
+  if (!node_ || !node_.IsMap())
+    return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (!consumed_.count(key)) {
@@ -448,11 +495,13 @@ void Section::finish() const {
       std::size_t best = 3;
       for (const auto& known : consumed_) {
         const std::size_t d = edit_distance(key, known);
-        if (d < best && !node_[known]) best = d, nearest = known;
+        if (d < best && !node_[known])
+          best = d, nearest = known;
       }
       throw InputError(doc_->where(it->first, child_path(key)), child_path(key),
                        "unknown key '" + key + "'" +
-                           (nearest.empty() ? " (see docs/case-format.md)" : " (did you mean '" + nearest + "'?)"));
+                           (nearest.empty() ? " (see docs/case-format.md)"
+                                            : " (did you mean '" + nearest + "'?)"));
     }
   }
 }
@@ -462,13 +511,16 @@ std::vector<double> read_range(Section& parent, const std::string& key, Range ra
   Section grid = parent.section(key, true);
   const double lo = grid.real("min", range), hi = grid.real("max", range);
   const int count = grid.integer("count", Range::closed(1, 100000));
-  if (hi < lo) grid.fail("max", "must not be below min");
-  if (count > 1 && hi == lo) grid.fail("count", "several values need max > min");
+  if (hi < lo)
+    grid.fail("max", "must not be below min");
+  if (count > 1 && hi == lo)
+    grid.fail("count", "several values need max > min");
   grid.finish();
   std::vector<double> v;
-  for (int k = 0; k < count; ++k) v.push_back(count == 1 ? lo : lo + (hi - lo) * k / (count - 1));
+  v.reserve(std::size_t(count));
+  for (int k = 0; k < count; ++k)
+    v.push_back(count == 1 ? lo : lo + (hi - lo) * k / (count - 1));
   return v;
 }
 
-
-}  // namespace shipslosh::config
+} // namespace shipslosh::config

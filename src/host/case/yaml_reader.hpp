@@ -18,12 +18,12 @@ namespace shipslosh::config {
 
 // An input error: `where` is "file:line:column" or "command line (--set ...)".
 class InputError : public std::runtime_error {
- public:
+public:
   InputError(std::string where, std::string key_path, const std::string& message);
   const std::string& where() const { return where_; }
   const std::string& key_path() const { return key_path_; }
 
- private:
+private:
   std::string where_;
   std::string key_path_;
 };
@@ -44,7 +44,7 @@ struct Range {
 
 // The parsed document plus the command-line overrides applied to it.
 class CaseDocument {
- public:
+public:
   // Throws InputError for a missing or unreadable file, malformed YAML, an empty document or a
   // top level that is not a mapping.
   static CaseDocument load(const std::string& path);
@@ -58,18 +58,18 @@ class CaseDocument {
   // Where the value at `path` came from.
   std::string where(const YAML::Node& node, const std::string& path) const;
 
- private:
+private:
   std::string file_;
   std::string directory_;
   YAML::Node root_;
-  std::vector<std::pair<std::string, std::string>> overrides_;  // path, assignment
+  std::vector<std::pair<std::string, std::string>> overrides_; // path, assignment
 };
 
 // A mapping in the document being read, with its key path. Reading a key consumes it; finish()
 // reports the first key nobody consumed.
 class Section {
- public:
-  Section(const CaseDocument& doc, YAML::Node node, std::string path);
+public:
+  Section(const CaseDocument& doc, const YAML::Node& node, std::string path);
 
   bool has(const std::string& key) const;
   double real(const std::string& key, Range range, std::optional<double> fallback = std::nullopt);
@@ -108,12 +108,13 @@ class Section {
   const std::string& path() const { return path_; }
   const CaseDocument& document() const { return *doc_; }
 
- private:
+private:
   YAML::Node value(const std::string& key);
   std::string child_path(const std::string& key) const;
   double to_real(const YAML::Node& node, const std::string& path) const;
   void check_range(const YAML::Node& node, const std::string& path, double v, Range range) const;
-  std::vector<int> int_list(const std::string& key, std::size_t count, Range range, const char* expected);
+  std::vector<int> int_list(const std::string& key, std::size_t count, Range range,
+                            const char* expected);
   std::vector<double> real_list(const YAML::Node& n, const std::string& path, std::size_t count,
                                 Range range, const char* expected) const;
 
@@ -132,12 +133,15 @@ template <class Enum, std::size_t N>
 Enum choice(Section& section, const std::string& key, const std::array<Enum, N>& values,
             std::optional<Enum> fallback = std::nullopt) {
   std::vector<std::string> names;
-  for (const Enum v : values) names.emplace_back(enum_name(v));
-  const std::string text =
-      section.text(key, fallback ? std::optional<std::string>(enum_name(*fallback)) : std::nullopt, names);
+  names.reserve(N);
   for (const Enum v : values)
-    if (text == enum_name(v)) return v;
-  return values[0];  // unreachable: text() accepts only the names above
+    names.emplace_back(enum_name(v));
+  const std::string text = section.text(
+      key, fallback ? std::optional<std::string>(enum_name(*fallback)) : std::nullopt, names);
+  for (const Enum v : values)
+    if (text == enum_name(v))
+      return v;
+  return values[0]; // unreachable: text() accepts only the names above
 }
 
-}  // namespace shipslosh::config
+} // namespace shipslosh::config

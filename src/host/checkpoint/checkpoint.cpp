@@ -16,11 +16,13 @@ std::string join(const std::string& group, const std::string& name) {
   return (group.empty() || group == "/" ? std::string() : group) + "/" + name;
 }
 
-}  // namespace
+} // namespace
 
 Writer::Writer(hid_t file, std::string group) : file_(file), group_(std::move(group)) {}
 
-Writer Writer::at(const std::string& subgroup) const { return Writer(file_, join(group_, subgroup)); }
+Writer Writer::at(const std::string& subgroup) const {
+  return Writer(file_, join(group_, subgroup));
+}
 
 void Writer::put(const std::string& name, const std::vector<double>& values) const {
   put(name, values.data(), values.size());
@@ -31,7 +33,8 @@ void Writer::put(const std::string& name, const std::vector<double>& values) con
 void Writer::put(const std::string& name, const double* values, std::size_t count) const {
   const std::string path = join(group_, name);
   const double none = 0;
-  io::write_dataset(file_, path, {hsize_t(count == 0 ? 1 : count)}, count == 0 ? &none : values, "-");
+  io::write_dataset(file_, path, {hsize_t(count == 0 ? 1 : count)}, count == 0 ? &none : values,
+                    "-");
   io::H5Dataset ds(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
   io::write_real_attribute(ds.get(), "count", double(count));
 }
@@ -39,20 +42,24 @@ void Writer::put(const std::string& name, const double* values, std::size_t coun
 Reader::Reader(hid_t file, std::string file_name, std::string group)
     : file_(file), file_name_(std::move(file_name)), group_(std::move(group)) {}
 
-Reader Reader::at(const std::string& subgroup) const { return Reader(file_, file_name_, join(group_, subgroup)); }
+Reader Reader::at(const std::string& subgroup) const {
+  return Reader(file_, file_name_, join(group_, subgroup));
+}
 
 std::vector<double> Reader::list(const std::string& name) const {
   const std::string path = join(group_, name);
   if (!io::exists(file_, path))
-    throw config::InputError(file_name_, "",
-                             "cannot resume: it has no record '" + path +
-                                 "' (written by another version of shipslosh); run again without --resume");
+    throw config::InputError(
+        file_name_, "",
+        "cannot resume: it has no record '" + path +
+            "' (written by another version of shipslosh); run again without --resume");
   std::vector<hsize_t> shape;
   std::vector<double> values = io::read_dataset(file_, path, shape);
   io::H5Dataset ds(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open " + path);
   const double count = io::read_real_attribute(ds.get(), "count");
   if (!(count >= 0 && count <= double(values.size())))
-    throw config::InputError(file_name_, "", "cannot resume: record '" + path + "' is inconsistent");
+    throw config::InputError(file_name_, "",
+                             "cannot resume: record '" + path + "' is inconsistent");
   values.resize(std::size_t(count));
   return values;
 }
@@ -62,7 +69,8 @@ void Reader::into(const std::string& name, double* out, std::size_t count) const
   if (values.size() != count)
     throw config::InputError(file_name_, "",
                              "cannot resume: record '" + join(group_, name) + "' holds " +
-                                 std::to_string(values.size()) + " values, not " + std::to_string(count) +
+                                 std::to_string(values.size()) + " values, not " +
+                                 std::to_string(count) +
                                  " (written by another version of shipslosh or for another case)");
   std::copy(values.begin(), values.end(), out);
 }
@@ -103,12 +111,14 @@ Reader File::root() const { return Reader(handle_->file.get(), path_, "/"); }
 void require_checkpoint(const std::string& checkpoint_path, const std::string& result_file) {
   if (!std::filesystem::exists(checkpoint_path))
     throw config::InputError(checkpoint_path, "",
-                             std::filesystem::exists(result_file) ? "no checkpoint: the run in this directory is complete"
-                                                                  : "no checkpoint to resume from; run without --resume");
+                             std::filesystem::exists(result_file)
+                                 ? "no checkpoint: the run in this directory is complete"
+                                 : "no checkpoint to resume from; run without --resume");
   const std::string problem = io::seal_problem(checkpoint_path);
   if (!problem.empty())
     throw config::InputError(checkpoint_path, "",
-                             "cannot resume from this checkpoint: " + problem + "; run without --resume to start over");
+                             "cannot resume from this checkpoint: " + problem +
+                                 "; run without --resume to start over");
 }
 
 void require_resumable(const std::string& checkpoint_path, const std::string& result_file,
@@ -118,13 +128,15 @@ void require_resumable(const std::string& checkpoint_path, const std::string& re
                              "the case differs from the one this checkpoint was written for "
                              "(see case.effective.yaml); run without --resume to start over");
   if (!std::filesystem::exists(result_file + ".partial"))
-    throw config::InputError(result_file + ".partial", "", "the partial results to continue are missing");
+    throw config::InputError(result_file + ".partial", "",
+                             "the partial results to continue are missing");
   const std::string problem = io::structure_problem(result_file + ".partial");
   if (!problem.empty())
-    throw config::InputError(result_file + ".partial", "",
-                             "the partial results are damaged (" + problem +
-                                 "), as a write that failed part-way (a full disk) leaves them; the checkpoint "
-                                 "cannot be continued without them: run without --resume to start over");
+    throw config::InputError(
+        result_file + ".partial", "",
+        "the partial results are damaged (" + problem +
+            "), as a write that failed part-way (a full disk) leaves them; the checkpoint "
+            "cannot be continued without them: run without --resume to start over");
 }
 
 void save(const Writer& out, const slosh::SloshState& s) {
@@ -139,8 +151,8 @@ void save(const Writer& out, const slosh::SloshState& s) {
   out.put("load_step", s.load_step);
   out.put("load_prev", s.load_prev);
   out.put("preconditioner", s.preconditioner);
-  out.put("steps", {s.dt_step, s.dt_prev, s.dt_prev2, s.time, double(s.total_steps), double(s.total_iterations),
-                    double(s.sweep_parity)});
+  out.put("steps", {s.dt_step, s.dt_prev, s.dt_prev2, s.time, double(s.total_steps),
+                    double(s.total_iterations), double(s.sweep_parity)});
 }
 
 void load(const Reader& in, slosh::SloshState& s) {
@@ -173,7 +185,8 @@ void save(const Writer& out, const ship::CumminsIntegrator::State& s) {
   out.put("memory", s.memory.data(), 6);
   std::vector<double> history;
   history.reserve(6 * s.history.size());
-  for (const auto& x : s.history) history.insert(history.end(), x.data(), x.data() + 6);
+  for (const auto& x : s.history)
+    history.insert(history.end(), x.data(), x.data() + 6);
   out.put("history", history);
   out.put("radiation_states", s.radiation_states);
   out.put("clock", {double(s.steps), s.t});
@@ -186,7 +199,8 @@ void load(const Reader& in, ship::CumminsIntegrator::State& s) {
   in.into("memory", s.memory.data(), 6);
   const std::vector<double> history = in.list("history");
   s.history.clear();
-  for (std::size_t k = 0; k + 6 <= history.size(); k += 6) s.history.push_back(ship::Vector6(history.data() + k));
+  for (std::size_t k = 0; k + 6 <= history.size(); k += 6)
+    s.history.push_back(ship::Vector6(history.data() + k));
   s.radiation_states = in.list("radiation_states");
   double clock[2];
   in.into("clock", clock, 2);
@@ -194,4 +208,4 @@ void load(const Reader& in, ship::CumminsIntegrator::State& s) {
   s.t = clock[1];
 }
 
-}  // namespace shipslosh::checkpoint
+} // namespace shipslosh::checkpoint

@@ -18,14 +18,14 @@ namespace shipslosh::checkpoint {
 
 // Writes records under one group of a checkpoint being written.
 class Writer {
- public:
+public:
   Writer(hid_t file, std::string group);
   Writer at(const std::string& subgroup) const;
   void put(const std::string& name, const std::vector<double>& values) const;
   void put(const std::string& name, const double* values, std::size_t count) const;
   void put(const std::string& name, double value) const { put(name, &value, 1); }
 
- private:
+private:
   hid_t file_;
   std::string group_;
 };
@@ -33,25 +33,26 @@ class Writer {
 // Reads the records of one group. A record that is missing or of the wrong length is refused as
 // config::InputError naming the checkpoint and the record (another version wrote the file).
 class Reader {
- public:
+public:
   Reader(hid_t file, std::string file_name, std::string group);
   Reader at(const std::string& subgroup) const;
   std::vector<double> list(const std::string& name) const;
-  void into(const std::string& name, double* out, std::size_t count) const;  // exactly `count`
+  void into(const std::string& name, double* out, std::size_t count) const; // exactly `count`
   double scalar(const std::string& name) const;
   long integer(const std::string& name) const;
 
- private:
+private:
   hid_t file_;
   std::string file_name_, group_;
 };
 
 // A whole checkpoint for the case `case_yaml`: `fill` writes its records from the root.
-void write_file(const std::string& path, const std::string& case_yaml, const std::function<void(const Writer&)>& fill);
+void write_file(const std::string& path, const std::string& case_yaml,
+                const std::function<void(const Writer&)>& fill);
 
 // A checkpoint opened for reading, with the case it was written for.
 class File {
- public:
+public:
   explicit File(const std::string& path);
   ~File();
   File(File&&) noexcept;
@@ -59,7 +60,7 @@ class File {
   const std::string& case_yaml() const { return case_yaml_; }
   Reader root() const;
 
- private:
+private:
   struct Handle;
   std::unique_ptr<Handle> handle_;
   std::string path_, case_yaml_;
@@ -78,4 +79,4 @@ void load(const Reader& in, slosh::SloshState& state);
 void save(const Writer& out, const ship::CumminsIntegrator::State& state);
 void load(const Reader& in, ship::CumminsIntegrator::State& state);
 
-}  // namespace shipslosh::checkpoint
+} // namespace shipslosh::checkpoint

@@ -3,6 +3,7 @@
 // line, a checkpoint that cannot be resumed, an output folder in use); 3 the run failed (diverged,
 // a failed write, out of memory); 4 stopped by SIGTERM or SIGINT after writing a checkpoint, to be
 // continued with --resume.
+#include "harness/bench_harness.hpp"
 #include "host/case/hydro_case.hpp"
 #include "host/case/run_case.hpp"
 #include "host/case/sweep_case.hpp"
@@ -10,10 +11,9 @@
 #include "host/io/files.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/output_lock.hpp"
-#include "host/io/stop_signal.hpp"
-#include "harness/bench_harness.hpp"
-#include "host/jobs/hydro_job.hpp"
 #include "host/io/run_info.hpp"
+#include "host/io/stop_signal.hpp"
+#include "host/jobs/hydro_job.hpp"
 #include "host/jobs/run_job.hpp"
 #include "host/jobs/sweep_job.hpp"
 #include "host/jobs/tank_job.hpp"
@@ -21,13 +21,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,7 +70,8 @@ int run_tank(const CommonOptions& o, bool resume) {
   options.out_dir = out;
   options.resume = resume;
   const auto s = shipslosh::jobs::run_tank_job(c, options);
-  std::printf("wrote %s (%ld samples, %d snapshots)\n", s.result_file.c_str(), s.samples, s.snapshots);
+  std::printf("wrote %s (%ld samples, %d snapshots)\n", s.result_file.c_str(), s.samples,
+              s.snapshots);
   std::printf("%ld steps, %.1f pressure iterations per step, %.2f s wall, %.3g cell updates/s\n",
               s.steps, s.steps ? double(s.pressure_iterations) / s.steps : 0.0, s.wall_seconds,
               s.cell_updates_per_second);
@@ -88,10 +89,11 @@ int run_hydro(const CommonOptions& o) {
                shipslosh::io::default_backend().c_str());
   const auto s = shipslosh::jobs::run_hydro_job(c, out, true);
   if (s.cached)
-    std::printf("%s is up to date (same mesh, frequencies, headings and depth): kept\n", s.result_file.c_str());
+    std::printf("%s is up to date (same mesh, frequencies, headings and depth): kept\n",
+                s.result_file.c_str());
   else
-    std::printf("wrote %s (%d frequencies, %.2f s per frequency)\n", s.result_file.c_str(), s.frequencies,
-                s.seconds_per_frequency);
+    std::printf("wrote %s (%d frequencies, %.2f s per frequency)\n", s.result_file.c_str(),
+                s.frequencies, s.seconds_per_frequency);
   return 0;
 }
 
@@ -101,26 +103,28 @@ int run_coupled(const CommonOptions& o, bool resume) {
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
   const shipslosh::io::OutputLock lock(out, "shipslosh run " + o.case_file);
   shipslosh::KokkosSession kokkos;
-  std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n", c.title.c_str(),
-               c.tanks.size(), shipslosh::config::enum_name(c.waves.type), c.modes.size(), c.end_time,
-               shipslosh::io::default_backend().c_str());
+  std::fprintf(stderr, "shipslosh run: %s, %zu tanks, %s waves, %zu mode(s), %g s, on %s\n",
+               c.title.c_str(), c.tanks.size(), shipslosh::config::enum_name(c.waves.type),
+               c.modes.size(), c.end_time, shipslosh::io::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
   const auto s = shipslosh::jobs::run_coupled_job(c, options);
   std::printf("wrote %s (%zu runs)\n", s.result_file.c_str(), s.runs.size());
-  std::printf("roll natural frequency of the frozen ship %.4f rad/s, B44 = %.4g N m s\n", s.roll_natural_frequency,
-              s.roll_damping_coefficient);
+  std::printf("roll natural frequency of the frozen ship %.4f rad/s, B44 = %.4g N m s\n",
+              s.roll_natural_frequency, s.roll_damping_coefficient);
   if (s.radiation_order > 0)
-    std::printf("radiation memory: state space of total order %d, worst relative error of the fitted K(t) %.2e\n",
+    std::printf("radiation memory: state space of total order %d, worst relative error of the "
+                "fitted K(t) %.2e\n",
                 s.radiation_order, s.radiation_fit_error);
   double lo = 1e300, hi = -1e300;
-  for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
+  for (const auto& v : c.ship.hydro.mesh.vertices)
+    lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
   const double length = hi - lo, g = c.ship.hydro.gravity;
   if (c.waves.type == shipslosh::config::WaveType::regular) {
     // "roll change": how far the fitted roll moved from the steady periods before the last ones.
-    std::printf("%10s %12s %10s %16s %16s %16s %12s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)", "heave/A",
-                "roll FD frozen", "roll change");
+    std::printf("%10s %12s %10s %16s %16s %16s %12s\n", "omega", "w sqrt(L/g)", "mode", "roll/(kA)",
+                "heave/A", "roll FD frozen", "roll change");
     int unsettled = 0;
     for (const auto& r : s.runs) {
       const double slope = r.omega * r.omega / g;
@@ -129,8 +133,9 @@ int run_coupled(const CommonOptions& o, bool resume) {
       if (std::isfinite(change))
         std::snprintf(change_text, sizeof change_text, "%.1f %%", 100 * change);
       unsettled += change > unsettled_change;
-      std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f %12s\n", r.omega, r.omega * std::sqrt(length / g),
-                  shipslosh::config::mode_name(r.mode), std::abs(r.response[3]) / slope, std::abs(r.response[2]),
+      std::printf("%10.4f %12.4f %10s %16.4f %16.4f %16.4f %12s\n", r.omega,
+                  r.omega * std::sqrt(length / g), shipslosh::config::mode_name(r.mode),
+                  std::abs(r.response[3]) / slope, std::abs(r.response[2]),
                   std::abs(r.reference[3]) / slope, change_text);
     }
     if (unsettled > 0)
@@ -145,15 +150,18 @@ int run_coupled(const CommonOptions& o, bool resume) {
         peak = std::abs(r.response[3]) / r.omega / r.omega, at = r.omega;
     for (const auto& r : s.runs)
       if (peak > 0 && r.mode == TankMode::coupled && r.omega == at)
-        std::printf("roll reduction by the tanks at the roll peak (omega = %.4f rad/s): %.1f %%\n", at,
-                    100 * (1 - std::abs(r.response[3]) / r.omega / r.omega / peak));
+        std::printf("roll reduction by the tanks at the roll peak (omega = %.4f rad/s): %.1f %%\n",
+                    at, 100 * (1 - std::abs(r.response[3]) / r.omega / r.omega / peak));
   } else {
     for (const auto& r : s.runs)
-      std::printf("%s: std of heave %.4g m, roll %.4g deg, pitch %.4g deg\n", shipslosh::config::mode_name(r.mode),
-                  r.std_dev[2], r.std_dev[3] * 180 / M_PI, r.std_dev[4] * 180 / M_PI);
+      std::printf("%s: std of heave %.4g m, roll %.4g deg, pitch %.4g deg\n",
+                  shipslosh::config::mode_name(r.mode), r.std_dev[2], r.std_dev[3] * 180 / M_PI,
+                  r.std_dev[4] * 180 / M_PI);
   }
-  std::printf("%.1f s wall: hydro %.1f s, tanks %.1f s (%ld sub-steps), ship %.1f s, output %.1f s\n",
-              s.wall_seconds, s.hydro_seconds, s.tank_seconds, s.tank_substeps, s.ship_seconds, s.io_seconds);
+  std::printf(
+      "%.1f s wall: hydro %.1f s, tanks %.1f s (%ld sub-steps), ship %.1f s, output %.1f s\n",
+      s.wall_seconds, s.hydro_seconds, s.tank_seconds, s.tank_substeps, s.ship_seconds,
+      s.io_seconds);
   return 0;
 }
 
@@ -163,30 +171,36 @@ int run_sweep(const CommonOptions& o, bool resume) {
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
   const shipslosh::io::OutputLock lock(out, "shipslosh sweep " + o.case_file);
   shipslosh::KokkosSession kokkos;
-  std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n", c.title.c_str(),
-               c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
+  std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n",
+               c.title.c_str(), c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
                shipslosh::io::default_backend().c_str());
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
   const auto s = shipslosh::jobs::run_sweep_job(c, options);
-  std::printf("wrote %s (%d points: %d computed, %d resumed, %d kept; %zu runs)\n", s.table_file.c_str(), s.points,
-              s.computed, s.resumed, s.reused, s.rows.size());
+  std::printf("wrote %s (%d points: %d computed, %d resumed, %d kept; %zu runs)\n",
+              s.table_file.c_str(), s.points, s.computed, s.resumed, s.reused, s.rows.size());
   // The parameters that take more than one value label the rows.
   std::vector<std::size_t> varied;
   for (std::size_t i = 0; i < c.parameters.size(); ++i)
-    if (c.parameters[i].values.size() > 1) varied.push_back(i);
+    if (c.parameters[i].values.size() > 1)
+      varied.push_back(i);
   std::printf("%6s", "point");
-  for (std::size_t i : varied) std::printf(" %18s", c.parameters[i].key.c_str());
-  std::printf(" %9s %10s %14s %14s\n", "mode", "omega", s.rows.empty() || s.rows[0].regular ? "heave/A" : "std heave",
+  for (std::size_t i : varied)
+    std::printf(" %18s", c.parameters[i].key.c_str());
+  std::printf(" %9s %10s %14s %14s\n", "mode", "omega",
+              s.rows.empty() || s.rows[0].regular ? "heave/A" : "std heave",
               s.rows.empty() || s.rows[0].regular ? "roll/A" : "std roll deg");
   for (const auto& r : s.rows) {
     std::printf("%6d", r.point);
-    for (std::size_t i : varied) std::printf(" %18s", c.points[std::size_t(r.point)].values[i].c_str());
+    for (std::size_t i : varied)
+      std::printf(" %18s", c.points[std::size_t(r.point)].values[i].c_str());
     if (r.regular)
-      std::printf(" %9s %10.4f %14.4f %14.5f\n", r.coupled ? "coupled" : "frozen", r.omega, r.amplitude[2], r.amplitude[3]);
+      std::printf(" %9s %10.4f %14.4f %14.5f\n", r.coupled ? "coupled" : "frozen", r.omega,
+                  r.amplitude[2], r.amplitude[3]);
     else
-      std::printf(" %9s %10s %14.4f %14.4f\n", r.coupled ? "coupled" : "frozen", "-", r.std_dev[2], r.std_dev[3] * 180 / M_PI);
+      std::printf(" %9s %10s %14.4f %14.4f\n", r.coupled ? "coupled" : "frozen", "-", r.std_dev[2],
+                  r.std_dev[3] * 180 / M_PI);
   }
   std::printf("%.1f s wall\n", s.wall_seconds);
   return 0;
@@ -194,7 +208,8 @@ int run_sweep(const CommonOptions& o, bool resume) {
 
 int run_bench(const std::string& out_dir, bool quick) {
   std::unique_ptr<shipslosh::io::OutputLock> lock;
-  if (!out_dir.empty()) lock = std::make_unique<shipslosh::io::OutputLock>(out_dir, "shipslosh bench");
+  if (!out_dir.empty())
+    lock = std::make_unique<shipslosh::io::OutputLock>(out_dir, "shipslosh bench");
   shipslosh::KokkosSession kokkos;
   const auto report = shipslosh::bench::run_slosh_benchmarks(quick);
   std::printf("%s", shipslosh::bench::to_table(report).c_str());
@@ -213,18 +228,20 @@ std::string resume_command(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
     has_resume = has_resume || arg == "--resume";
-    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789_./=:,+-@%") == std::string::npos;
+    const bool plain =
+        !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_./=:,+-@%") == std::string::npos;
     std::string quoted = "'";
-    for (char ch : arg) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    for (char ch : arg)
+      quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
     command += (i ? " " : "") + (plain ? arg : quoted + "'");
   }
   return has_resume ? command : command + " --resume";
 }
 
-}  // namespace
+} // namespace
 
-int main(int argc, char** argv) {
+static int run_command_line(int argc, char** argv) {
   shipslosh::io::prepare_library();
   // Past `ulimit -f` a write fails with EFBIG and is reported, instead of SIGXFSZ killing us.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -237,7 +254,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   CommonOptions tank_opts, hydro_opts, run_opts, sweep_opts;
-  auto* tank = app.add_subcommand("tank", "one tank under prescribed motion (time series, snapshots)");
+  auto* tank =
+      app.add_subcommand("tank", "one tank under prescribed motion (time series, snapshots)");
   add_case_options(tank, tank_opts);
   bool resume = false;
   tank->add_flag("--resume", resume,
@@ -249,7 +267,8 @@ int main(int argc, char** argv) {
   bool run_resume = false;
   run->add_flag("--resume", run_resume,
                 "continue an interrupted run from DIR/checkpoint.h5 (same case, same --set)");
-  auto* sweep = app.add_subcommand("sweep", "a grid of coupled runs over any case parameters, one table");
+  auto* sweep =
+      app.add_subcommand("sweep", "a grid of coupled runs over any case parameters, one table");
   add_case_options(sweep, sweep_opts);
   bool sweep_resume = false;
   sweep->add_flag("--resume", sweep_resume,
@@ -274,14 +293,20 @@ int main(int argc, char** argv) {
     setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
     setenv("KOKKOS_NUM_THREADS", std::to_string(threads).c_str(), 1);
   }
-  if (std::getenv("OMP_PROC_BIND") == nullptr) setenv("OMP_PROC_BIND", "false", 0);
+  if (std::getenv("OMP_PROC_BIND") == nullptr)
+    setenv("OMP_PROC_BIND", "false", 0);
 
   try {
-    if (*tank) return run_tank(tank_opts, resume);
-    if (*bench) return run_bench(bench_out, bench_quick);
-    if (*hydro) return run_hydro(hydro_opts);
-    if (*run) return run_coupled(run_opts, run_resume);
-    if (*sweep) return run_sweep(sweep_opts, sweep_resume);
+    if (*tank)
+      return run_tank(tank_opts, resume);
+    if (*bench)
+      return run_bench(bench_out, bench_quick);
+    if (*hydro)
+      return run_hydro(hydro_opts);
+    if (*run)
+      return run_coupled(run_opts, run_resume);
+    if (*sweep)
+      return run_sweep(sweep_opts, sweep_resume);
   } catch (const shipslosh::config::InputError& e) {
     std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
     return exit_bad_input;
@@ -289,10 +314,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
     return exit_bad_input;
   } catch (const shipslosh::io::RunInterrupted& e) {
-    std::fprintf(stderr, "shipslosh: %s\nshipslosh: to continue: %s\n", e.what(), resume_command(argc, argv).c_str());
+    std::fprintf(stderr, "shipslosh: %s\nshipslosh: to continue: %s\n", e.what(),
+                 resume_command(argc, argv).c_str());
     return exit_interrupted;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "shipslosh: the run failed: out of memory (a smaller grid, mesh or batch)\n");
+    std::fprintf(stderr,
+                 "shipslosh: the run failed: out of memory (a smaller grid, mesh or batch)\n");
     return exit_run_failed;
   } catch (const shipslosh::slosh::SolverDiverged& e) {
     std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
@@ -302,4 +329,17 @@ int main(int argc, char** argv) {
     return exit_run_failed;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  // Whatever escapes the command's own handlers (setting up the command line itself) still ends
+  // in a message and the run-failed code, never in std::terminate.
+  try {
+    return run_command_line(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "shipslosh: the run failed: an unknown error\n");
+  }
+  return exit_run_failed;
 }

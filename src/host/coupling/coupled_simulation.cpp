@@ -15,15 +15,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using cplx = std::complex<double>;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 Vector6 to_vector(const std::array<double, 6>& a) {
   Vector6 v;
-  for (int i = 0; i < 6; ++i) v[i] = a[i];
+  for (int i = 0; i < 6; ++i)
+    v[i] = a[i];
   return v;
 }
 
-Eigen::Vector3d to_vector(const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); }
+Eigen::Vector3d to_vector(const std::array<double, 3>& a) {
+  return Eigen::Vector3d(a[0], a[1], a[2]);
+}
 
 ship::ShipModelSettings model_settings(const config::RunCase& c) {
   ship::ShipModelSettings s;
@@ -54,8 +59,10 @@ std::vector<ship::LiquidBlock> liquid_blocks(const config::RunCase& c) {
 }
 
 ship::WaveField wave_field(const config::WaveSpec& w, double omega, double g) {
-  if (w.type == config::WaveType::regular) return ship::WaveField::regular(w.amplitude, omega, w.heading, g);
-  if (!w.irregular()) return {};
+  if (w.type == config::WaveType::regular)
+    return ship::WaveField::regular(w.amplitude, omega, w.heading, g);
+  if (!w.irregular())
+    return {};
   ship::JonswapSpec js;
   js.hs = w.hs;
   js.tp = w.tp;
@@ -71,10 +78,11 @@ ship::WaveField wave_field(const config::WaveSpec& w, double omega, double g) {
   return ship::WaveField::jonswap(js, g);
 }
 
-}  // namespace
+} // namespace
 
 void HarmonicFit::add(double t, double w, const Vector6& x) {
-  if (t_ref_ < 0) t_ref_ = t;
+  if (t_ref_ < 0)
+    t_ref_ = t;
   const Eigen::Vector4d basis(1, t - t_ref_, std::cos(w * t), std::sin(w * t));
   normal_ += basis * basis.transpose();
   rhs_ += basis * x.transpose();
@@ -85,7 +93,8 @@ long HarmonicFit::samples() const { return std::lround(normal_(0, 0)); }
 Vector6c HarmonicFit::amplitude() const {
   const Eigen::Matrix<double, 4, 6> c = normal_.ldlt().solve(rhs_);
   Vector6c z;
-  for (int i = 0; i < 6; ++i) z[i] = cplx(c(2, i), c(3, i));
+  for (int i = 0; i < 6; ++i)
+    z[i] = cplx(c(2, i), c(3, i));
   return z;
 }
 
@@ -143,10 +152,12 @@ CoupledSimulation::CoupledSimulation(const config::RunCase& c, const ship::Hydro
   // rest in the ship frame.
   std::map<std::string, int> by_shape;
   for (std::size_t r = 0; r < runs_.size(); ++r) {
-    if (runs_[r].mode != config::TankMode::coupled) continue;
+    if (runs_[r].mode != config::TankMode::coupled)
+      continue;
     for (std::size_t t = 0; t < c.tanks.size(); ++t) {
       auto [it, added] = by_shape.emplace(tank::batch_key(c.tanks[t]), int(groups_.size()));
-      if (added) groups_.emplace_back();
+      if (added)
+        groups_.emplace_back();
       groups_[it->second].run.push_back(int(r));
       groups_[it->second].tank.push_back(int(t));
     }
@@ -157,7 +168,8 @@ CoupledSimulation::CoupledSimulation(const config::RunCase& c, const ship::Hydro
     std::vector<slosh::TankKinematics> at_rest;
     for (const int t : grp.tank) {
       specs.push_back(&c.tanks[t]);
-      at_rest.push_back(tank::tank_kinematics(tank::MotionSample{}, origin, c.tanks[t].position, g));
+      at_rest.push_back(
+          tank::tank_kinematics(tank::MotionSample{}, origin, c.tanks[t].position, g));
     }
     grp.solver = tank::make_tank_batch(specs, c.liquid, c.tank_solver, at_rest);
     grp.rest = grp.solver->loads();
@@ -168,9 +180,10 @@ CoupledSimulation::CoupledSimulation(const config::RunCase& c, const ship::Hydro
     const bool computed = r.mode == config::TankMode::coupled;
     const Vector6 x0 = to_vector(c.ship.initial_motion);
     Vector6 f0 = excitation(r, 0);
-    if (computed) f0 -= model_.liquid_weight_restoring() * x0;  // the tanks' static share
-    r.integrator = std::make_unique<ship::CumminsIntegrator>(model_.cummins(computed), x0, Vector6::Zero(),
-                                                             model_.free_only(f0));
+    if (computed)
+      f0 -= model_.liquid_weight_restoring() * x0; // the tanks' static share
+    r.integrator = std::make_unique<ship::CumminsIntegrator>(model_.cummins(computed), x0,
+                                                             Vector6::Zero(), model_.free_only(f0));
     r.excitation_now = excitation(r, 0);
   }
 }
@@ -205,13 +218,16 @@ void CoupledSimulation::step(long n) {
     const auto tank_start = Clock::now();
     if (pass > 0) {
       // Again from the step's start, along the motion of the trial accelerations.
-      for (auto& grp : groups_) grp.solver->rewind();
+      for (auto& grp : groups_)
+        grp.solver->rewind();
       for (std::size_t r = 0; r < runs_.size(); ++r) {
-        const Vector6 trial = runs_[r].integrator->trial_acceleration(ship_force(runs_[r], excitation(runs_[r], t1)));
+        const Vector6 trial =
+            runs_[r].integrator->trial_acceleration(ship_force(runs_[r], excitation(runs_[r], t1)));
         prediction_[r].jerk = (trial - prediction_[r].a) / case_.dt;
       }
     } else if (case_.coupling_iterations > 1) {
-      for (auto& grp : groups_) grp.solver->remember();
+      for (auto& grp : groups_)
+        grp.solver->remember();
     }
     advance_tanks(t0);
     exchange_loads(t1);
@@ -241,7 +257,8 @@ void CoupledSimulation::advance_tanks(double t0) {
     auto kinematics_at = [&](double t, std::vector<slosh::TankKinematics>& out) {
       out.resize(grp.run.size());
       for (std::size_t b = 0; b < grp.run.size(); ++b)
-        out[b] = tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin, case_.tanks[grp.tank[b]].position, g);
+        out[b] = tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin,
+                                       case_.tanks[grp.tank[b]].position, g);
     };
     grp.solver->advance(t0, case_.dt, kinematics_at);
     times_.tank_substeps += grp.solver->last_substeps();
@@ -275,7 +292,8 @@ void CoupledSimulation::exchange_loads(double t1) {
       const auto& L = loads[b];
       const auto& L0 = grp.rest[b];
       Vector6 dynamic;
-      dynamic << R * to_vector(L.force) - to_vector(L0.force), R * to_vector(L.moment) - to_vector(L0.moment);
+      dynamic << R * to_vector(L.force) - to_vector(L0.force),
+          R * to_vector(L.moment) - to_vector(L0.moment);
       const ship::FrozenLiquid& liquid = model_.liquid(std::size_t(grp.tank[b]));
       dynamic -= liquid.single_cell_inertia * ap;
       r.tank_dynamic += dynamic;
@@ -302,8 +320,9 @@ void CoupledSimulation::advance_ships(double t1) {
         // Far outside the small angles of the linear ship model: a diverging run, stopped
         // before it spends hours on nonsense (the last checkpoint stays for inspection).
         std::ostringstream msg;
-        msg << config::dof_name(i) << " reached " << x[i] << " rad at t = " << t1 << " s (run " << which
-            << "), beyond solver.max_rotation = " << case_.max_rotation << " rad of the linear ship model";
+        msg << config::dof_name(i) << " reached " << x[i] << " rad at t = " << t1 << " s (run "
+            << which << "), beyond solver.max_rotation = " << case_.max_rotation
+            << " rad of the linear ship model";
         throw slosh::SolverDiverged(msg.str());
       }
     accumulate(r, t1);
@@ -343,7 +362,9 @@ std::vector<RunResult> CoupledSimulation::results() const {
       const long before_samples = r.fit_motion_before.samples();
       if (before_samples >= 8 && 2 * before_samples >= r.fit_motion.samples()) {
         const Vector6c before = ship::at_point(Vector6c(r.fit_motion_before.amplitude() / a), cog);
-        for (int i = 0; i < 6; ++i) res.response_change[i] = std::abs(res.response[i] - before[i]) / std::abs(res.response[i]);
+        for (int i = 0; i < 6; ++i)
+          res.response_change[i] =
+              std::abs(res.response[i] - before[i]) / std::abs(res.response[i]);
       }
       res.tank_load = ship::moment_about(Vector6c(r.fit_tank.amplitude() / a), cog);
       res.excitation = ship::moment_about(Vector6c(r.fit_excitation.amplitude() / a), cog);
@@ -410,4 +431,4 @@ void CoupledSimulation::restore(const checkpoint::Reader& in) {
   }
 }
 
-}  // namespace shipslosh::coupling
+} // namespace shipslosh::coupling

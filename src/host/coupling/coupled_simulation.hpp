@@ -31,32 +31,32 @@ using ship::Vector6c;
 // One run of the batch and, for regular waves, its steady-state amplitudes: complex amplitudes of
 // e^{-i omega t} per unit wave amplitude, fitted over the case's last `steady_periods` periods.
 struct RunResult {
-  std::string name;  // "coupled_3", or "" for a single run
+  std::string name; // "coupled_3", or "" for a single run
   config::TankMode mode = config::TankMode::coupled;
-  double omega = 0;     // [rad/s], 0 unless regular waves
-  Vector6c response;    // motions of G [m/m, rad/m]
+  double omega = 0;  // [rad/s], 0 unless regular waves
+  Vector6c response; // motions of G [m/m, rad/m]
   // |response - the same fit over the steady periods before| / |response|: small once settled
   static constexpr double not_measured = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 6> response_change{not_measured, not_measured, not_measured,
                                         not_measured, not_measured, not_measured};
-  Vector6c reference;   // frequency-domain RAO of the frozen (loaded, rigid-liquid) ship
-  Vector6c tank_load;   // sum of the tanks' dynamic force and moment about G [N/m, N m/m]
-  Vector6c excitation;  // wave excitation about G, as applied [N/m, N m/m]
-  std::array<double, 6> mean{}, std_dev{}, max_abs{};  // statistics of the motions of G
+  Vector6c reference;  // frequency-domain RAO of the frozen (loaded, rigid-liquid) ship
+  Vector6c tank_load;  // sum of the tanks' dynamic force and moment about G [N/m, N m/m]
+  Vector6c excitation; // wave excitation about G, as applied [N/m, N m/m]
+  std::array<double, 6> mean{}, std_dev{}, max_abs{}; // statistics of the motions of G
 };
 
 // Least-squares amplitude of x(t) ~ c0 + c1 (t - t_ref) + Re[z e^{-i w t}] (z = c2 + i c3),
 // accumulated sample by sample. The mean and trend take up the drift of the unrestrained motions
 // (surge, sway, yaw keep the velocity the ramp gave them), which would otherwise leak into z.
 class HarmonicFit {
- public:
+public:
   void add(double t, double w, const Vector6& x);
   long samples() const;
   Vector6c amplitude() const;
   void save(const checkpoint::Writer& out) const;
   void load(const checkpoint::Reader& in);
 
- private:
+private:
   Eigen::Matrix4d normal_ = Eigen::Matrix4d::Zero();
   Eigen::Matrix<double, 4, 6> rhs_ = Eigen::Matrix<double, 4, 6>::Zero();
   double t_ref_ = -1;
@@ -64,15 +64,15 @@ class HarmonicFit {
 
 // One ship of the batch: its integrator, its waves, its tank loads and what is fitted of it.
 struct ShipRun {
-  std::string name, prefix;  // prefix: "" or "/runs/<name>" in the results
+  std::string name, prefix; // prefix: "" or "/runs/<name>" in the results
   config::TankMode mode = config::TankMode::coupled;
   double omega = 0;
   std::unique_ptr<ship::CumminsIntegrator> integrator;
-  std::vector<double> excitation_omega;          // per wave component
-  std::vector<Vector6c> excitation_coefficient;  // a e^{i eps} X(omega, beta)
+  std::vector<double> excitation_omega;         // per wave component
+  std::vector<Vector6c> excitation_coefficient; // a e^{i eps} X(omega, beta)
   ship::WaveField waves;
-  Vector6 tank_remainder = Vector6::Zero();  // the explicit tank loads of the last step (about O)
-  Vector6 tank_dynamic = Vector6::Zero();    // the tanks' dynamic loads (about O, earth axes)
+  Vector6 tank_remainder = Vector6::Zero(); // the explicit tank loads of the last step (about O)
+  Vector6 tank_dynamic = Vector6::Zero();   // the tanks' dynamic loads (about O, earth axes)
   Vector6 excitation_now = Vector6::Zero();
   HarmonicFit fit_motion, fit_tank, fit_excitation;
   // The motion fitted over the steady periods before the last ones: how far the response still
@@ -85,9 +85,9 @@ struct ShipRun {
 
 // Same-shaped tanks (of any runs) in one batched solver.
 struct TankGroup {
-  std::vector<int> run, tank;  // per batch entry
+  std::vector<int> run, tank; // per batch entry
   std::unique_ptr<slosh::TankBatch> solver;
-  std::vector<slosh::TankLoads> rest;  // loads of the liquid at rest (ship frame = earth)
+  std::vector<slosh::TankLoads> rest; // loads of the liquid at rest (ship frame = earth)
 };
 
 // The motion of a run over the coming step, as its tanks see it. First pass: constant
@@ -111,7 +111,7 @@ struct StageTimes {
 };
 
 class CoupledSimulation {
- public:
+public:
   CoupledSimulation(const config::RunCase& c, const ship::HydroDatabase& db);
 
   // One coupling step, from t = n dt to (n + 1) dt.
@@ -132,7 +132,7 @@ class CoupledSimulation {
   void save(const checkpoint::Writer& out) const;
   void restore(const checkpoint::Reader& in);
 
- private:
+private:
   void predict(double t0);
   void advance_tanks(double t0);
   void exchange_loads(double t1);
@@ -151,4 +151,4 @@ class CoupledSimulation {
   double period_ = 0, fit_window_ = 0;
 };
 
-}  // namespace shipslosh::coupling
+} // namespace shipslosh::coupling

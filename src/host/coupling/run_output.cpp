@@ -15,12 +15,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
-}  // namespace
+} // namespace
 
-RunOutput::RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io::ResultFile& file, bool resumed,
-                     const std::string& hydro_file)
+RunOutput::RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io::ResultFile& file,
+                     bool resumed, const std::string& hydro_file)
     : case_(c), sim_(sim), file_(file) {
   const ship::ShipModel& model = sim.ship_model();
   if (!resumed) {
@@ -30,18 +32,23 @@ RunOutput::RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io:
     io::write_real_attribute(root.get(), "roll_natural_frequency", model.roll_natural_frequency());
     io::write_real_attribute(root.get(), "radiation_state_space_order", model.radiation_order());
     double lo = 1e300, hi = -1e300;
-    for (const auto& v : c.ship.hydro.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
+    for (const auto& v : c.ship.hydro.mesh.vertices)
+      lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
     io::write_real_attribute(root.get(), "ship_length", hi - lo);
     io::write_real_attribute(root.get(), "gravity", model.database().gravity);
     io::write_real_attribute(root.get(), "wave_amplitude", c.waves.amplitude);
-    io::write_real_attribute(root.get(), "roll_damping_coefficient", model.roll_damping_coefficient());
-    io::write_dataset(file.id(), "/ship/added_mass_infinite", {6, 6}, model.added_mass_infinite().data(),
-                      "kg, kg m, kg m^2",
-                      "A_inf of the time-domain model (from Ogilvie's relation; symmetric, so either order)");
-    io::write_dataset(file.id(), "/ship/added_mass_infinite_panel", {6, 6}, model.database().added_mass_infinite.data(),
-                      "kg, kg m, kg m^2", "A_inf of the panel method");
-    io::write_string_attribute(root.get(), "motion_reference",
-                               "motions of the centre of gravity G (translations, earth axes) and rotations");
+    io::write_real_attribute(root.get(), "roll_damping_coefficient",
+                             model.roll_damping_coefficient());
+    io::write_dataset(
+        file.id(), "/ship/added_mass_infinite", {6, 6}, model.added_mass_infinite().data(),
+        "kg, kg m, kg m^2",
+        "A_inf of the time-domain model (from Ogilvie's relation; symmetric, so either order)");
+    io::write_dataset(file.id(), "/ship/added_mass_infinite_panel", {6, 6},
+                      model.database().added_mass_infinite.data(), "kg, kg m, kg m^2",
+                      "A_inf of the panel method");
+    io::write_string_attribute(
+        root.get(), "motion_reference",
+        "motions of the centre of gravity G (translations, earth axes) and rotations");
   }
   time_series_ = file.add_series("/time", 1, "s");
   for (const auto& r : sim.runs()) {
@@ -54,9 +61,11 @@ RunOutput::RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io:
     s.slosh = file.add_series(r.prefix + "/ship/force/slosh", 6, "N, N m (about G)");
     s.wave = file.add_series(r.prefix + "/waves/elevation", 1, "m");
     if (!c.wave_points.empty())
-      s.wave_points = file.add_series(r.prefix + "/waves/elevation_at_points", int(c.wave_points.size()), "m");
+      s.wave_points =
+          file.add_series(r.prefix + "/waves/elevation_at_points", int(c.wave_points.size()), "m");
     ships_.push_back(s);
-    if (resumed) continue;
+    if (resumed)
+      continue;
     io::H5Group group = io::require_group(file.id(), r.prefix.empty() ? "/" : r.prefix);
     io::write_string_attribute(group.get(), "mode", config::mode_name(r.mode));
     io::write_real_attribute(group.get(), "wave_frequency", r.omega);
@@ -70,17 +79,23 @@ RunOutput::RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io:
       TankSeries s;
       s.force = file.add_series(base + "/force", 3, "N (ship axes, dynamic part)");
       s.moment = file.add_series(base + "/moment", 3, "N m (ship axes, about G, dynamic part)");
-      for (const auto& p : t.wave_probes) s.wave_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
+      for (const auto& p : t.wave_probes)
+        s.wave_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
       for (const auto& p : t.pressure_probes)
         s.pressure_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
       tanks_[k].push_back(s);
-      if (resumed) continue;
+      if (resumed)
+        continue;
       io::H5Group group = io::require_group(file.id(), base);
-      const std::pair<const char*, double> attributes[] = {
-          {"x", t.position[0]},   {"y", t.position[1]},           {"z", t.position[2]},
-          {"length", t.length},   {"breadth", t.breadth},         {"height", t.height},
-          {"still_level", t.filling * t.height}};
-      for (const auto& [name, value] : attributes) io::write_real_attribute(group.get(), name, value);
+      const std::pair<const char*, double> attributes[] = {{"x", t.position[0]},
+                                                           {"y", t.position[1]},
+                                                           {"z", t.position[2]},
+                                                           {"length", t.length},
+                                                           {"breadth", t.breadth},
+                                                           {"height", t.height},
+                                                           {"still_level", t.filling * t.height}};
+      for (const auto& [name, value] : attributes)
+        io::write_real_attribute(group.get(), name, value);
     }
 }
 
@@ -97,7 +112,8 @@ void RunOutput::record(double t) {
   for (std::size_t k = 0; k < sim_.runs().size(); ++k) {
     const ShipRun& r = sim_.runs()[k];
     const ShipSeries& s = ships_[k];
-    const Vector6 xg = ship::at_point(r.integrator->position(), cog), vg = ship::at_point(r.integrator->velocity(), cog),
+    const Vector6 xg = ship::at_point(r.integrator->position(), cog),
+                  vg = ship::at_point(r.integrator->velocity(), cog),
                   ag = ship::at_point(r.integrator->acceleration(), cog);
     file_.append(s.motion, xg.data());
     file_.append(s.velocity, vg.data());
@@ -112,7 +128,8 @@ void RunOutput::record(double t) {
     file_.append(s.wave, calm ? 0.0 : sim_.ramp(t) * r.waves.elevation(t));
     if (s.wave_points >= 0) {
       std::vector<double> eta;
-      for (const auto& p : case_.wave_points) eta.push_back(calm ? 0.0 : sim_.ramp(t) * r.waves.elevation(t, p[0], p[1]));
+      for (const auto& p : case_.wave_points)
+        eta.push_back(calm ? 0.0 : sim_.ramp(t) * r.waves.elevation(t, p[0], p[1]));
       file_.append(s.wave_points, eta.data());
     }
   }
@@ -121,8 +138,10 @@ void RunOutput::record(double t) {
     const TankGroup& g = sim_.groups()[k];
     const auto loads = t > 0 ? g.solver->loads() : g.rest;
     bool probed = false;
-    for (const auto& s : tanks_[k]) probed = probed || !s.wave_probes.empty() || !s.pressure_probes.empty();
-    if (probed) g.solver->read_probes(wave, pressure);
+    for (const auto& s : tanks_[k])
+      probed = probed || !s.wave_probes.empty() || !s.pressure_probes.empty();
+    if (probed)
+      g.solver->read_probes(wave, pressure);
     std::size_t next_wave = 0, next_pressure = 0;
     for (std::size_t b = 0; b < g.run.size(); ++b) {
       // Dynamic part, in ship axes, moment about G: M_O - r_G x F.
@@ -136,15 +155,18 @@ void RunOutput::record(double t) {
       file_.append(tanks_[k][b].moment, M.data());
       const auto& t_spec = case_.tanks[g.tank[b]];
       const double still_level = t_spec.filling * t_spec.height;
-      for (const int series : tanks_[k][b].wave_probes) file_.append(series, wave[next_wave++] - still_level);
-      for (const int series : tanks_[k][b].pressure_probes) file_.append(series, pressure[next_pressure++]);
+      for (const int series : tanks_[k][b].wave_probes)
+        file_.append(series, wave[next_wave++] - still_level);
+      for (const int series : tanks_[k][b].pressure_probes)
+        file_.append(series, pressure[next_pressure++]);
     }
   }
   file_.end_row();
   if (case_.snapshot_interval > 0 && t >= next_snapshot_ - 1e-9 * case_.dt) {
     for (std::size_t k = 0; k < sim_.groups().size(); ++k)
       for (std::size_t b = 0; b < sim_.groups()[k].run.size(); ++b)
-        tank::write_snapshot(file_, *sim_.groups()[k].solver, int(b), tank_base(k, b), snapshot_index_, t);
+        tank::write_snapshot(file_, *sim_.groups()[k].solver, int(b), tank_base(k, b),
+                             snapshot_index_, t);
     ++snapshot_index_;
     next_snapshot_ += case_.snapshot_interval;
   }
@@ -167,9 +189,9 @@ void RunOutput::restore(const checkpoint::Reader& in) {
 void RunOutput::write_tables(const std::vector<RunResult>& results) {
   const auto io_start = Clock::now();
   const hsize_t nr = hsize_t(results.size());
-  std::vector<double> omega, mode, amp(6 * nr), phase(6 * nr), ref_amp(6 * nr), ref_phase(6 * nr), tank_amp(6 * nr),
-      tank_phase(6 * nr), exc_amp(6 * nr), exc_phase(6 * nr), stdev(6 * nr), mean(6 * nr), peak(6 * nr),
-      change(6 * nr);
+  std::vector<double> omega, mode, amp(6 * nr), phase(6 * nr), ref_amp(6 * nr), ref_phase(6 * nr),
+      tank_amp(6 * nr), tank_phase(6 * nr), exc_amp(6 * nr), exc_phase(6 * nr), stdev(6 * nr),
+      mean(6 * nr), peak(6 * nr), change(6 * nr);
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& res = results[k];
     omega.push_back(res.omega);
@@ -191,29 +213,40 @@ void RunOutput::write_tables(const std::vector<RunResult>& results) {
     }
   }
   const hid_t id = file_.id();
-  io::write_dataset(id, "/sweep/parameters/omega", {nr}, omega.data(), "rad/s", "Wave frequency of each run (0: not regular)");
-  io::write_dataset(id, "/sweep/parameters/coupled", {nr}, mode.data(), "1", "1: tanks computed and coupled, 0: tanks frozen");
+  io::write_dataset(id, "/sweep/parameters/omega", {nr}, omega.data(), "rad/s",
+                    "Wave frequency of each run (0: not regular)");
+  io::write_dataset(id, "/sweep/parameters/coupled", {nr}, mode.data(), "1",
+                    "1: tanks computed and coupled, 0: tanks frozen");
   if (sim_.period() > 0) {
-    const std::string per = "per unit wave amplitude, complex amplitude of e^{-i omega t} over the last steady periods";
-    io::write_dataset(id, "/sweep/results/rao_amplitude", {nr, 6}, amp.data(), "m/m, rad/m", "Motion of G " + per);
-    io::write_dataset(id, "/sweep/results/rao_phase", {nr, 6}, phase.data(), "rad", "Phase of the motion of G");
+    const std::string per =
+        "per unit wave amplitude, complex amplitude of e^{-i omega t} over the last steady periods";
+    io::write_dataset(id, "/sweep/results/rao_amplitude", {nr, 6}, amp.data(), "m/m, rad/m",
+                      "Motion of G " + per);
+    io::write_dataset(id, "/sweep/results/rao_phase", {nr, 6}, phase.data(), "rad",
+                      "Phase of the motion of G");
     io::write_dataset(id, "/sweep/results/rao_change", {nr, 6}, change.data(), "1",
                       "|z - z_before| / |z|: change of the complex motion amplitude from the "
                       "steady periods before the last ones (NaN: the run is too short for them)");
-    io::write_dataset(id, "/sweep/results/reference_amplitude", {nr, 6}, ref_amp.data(), "m/m, rad/m",
-                      "Frequency-domain RAO of the frozen ship (same roll damping)");
-    io::write_dataset(id, "/sweep/results/reference_phase", {nr, 6}, ref_phase.data(), "rad", "Its phase");
-    io::write_dataset(id, "/sweep/results/tank_load_amplitude", {nr, 6}, tank_amp.data(), "N/m, N m/m",
-                      "Dynamic tank force and moment about G " + per);
-    io::write_dataset(id, "/sweep/results/tank_load_phase", {nr, 6}, tank_phase.data(), "rad", "Its phase");
-    io::write_dataset(id, "/sweep/results/excitation_amplitude", {nr, 6}, exc_amp.data(), "N/m, N m/m",
-                      "Wave excitation about G " + per);
-    io::write_dataset(id, "/sweep/results/excitation_phase", {nr, 6}, exc_phase.data(), "rad", "Its phase");
+    io::write_dataset(id, "/sweep/results/reference_amplitude", {nr, 6}, ref_amp.data(),
+                      "m/m, rad/m", "Frequency-domain RAO of the frozen ship (same roll damping)");
+    io::write_dataset(id, "/sweep/results/reference_phase", {nr, 6}, ref_phase.data(), "rad",
+                      "Its phase");
+    io::write_dataset(id, "/sweep/results/tank_load_amplitude", {nr, 6}, tank_amp.data(),
+                      "N/m, N m/m", "Dynamic tank force and moment about G " + per);
+    io::write_dataset(id, "/sweep/results/tank_load_phase", {nr, 6}, tank_phase.data(), "rad",
+                      "Its phase");
+    io::write_dataset(id, "/sweep/results/excitation_amplitude", {nr, 6}, exc_amp.data(),
+                      "N/m, N m/m", "Wave excitation about G " + per);
+    io::write_dataset(id, "/sweep/results/excitation_phase", {nr, 6}, exc_phase.data(), "rad",
+                      "Its phase");
   }
-  io::write_dataset(id, "/sweep/results/motion_mean", {nr, 6}, mean.data(), "m, rad", "Mean motion of G after the ramp");
-  io::write_dataset(id, "/sweep/results/motion_std", {nr, 6}, stdev.data(), "m, rad", "Standard deviation after the ramp");
-  io::write_dataset(id, "/sweep/results/motion_max", {nr, 6}, peak.data(), "m, rad", "Largest |motion| after the ramp");
+  io::write_dataset(id, "/sweep/results/motion_mean", {nr, 6}, mean.data(), "m, rad",
+                    "Mean motion of G after the ramp");
+  io::write_dataset(id, "/sweep/results/motion_std", {nr, 6}, stdev.data(), "m, rad",
+                    "Standard deviation after the ramp");
+  io::write_dataset(id, "/sweep/results/motion_max", {nr, 6}, peak.data(), "m, rad",
+                    "Largest |motion| after the ramp");
   io_seconds_ += seconds_since(io_start);
 }
 
-}  // namespace shipslosh::coupling
+} // namespace shipslosh::coupling

@@ -14,10 +14,10 @@
 namespace shipslosh::coupling {
 
 class RunOutput {
- public:
+public:
   // Declares the series; a new file also gets the run's attributes (a resumed one has them).
-  RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io::ResultFile& file, bool resumed,
-            const std::string& hydro_file);
+  RunOutput(const config::RunCase& c, const CoupledSimulation& sim, io::ResultFile& file,
+            bool resumed, const std::string& hydro_file);
 
   // One row of every series at time t, and the snapshots when one is due.
   void record(double t);
@@ -30,7 +30,7 @@ class RunOutput {
 
   double io_seconds() const { return io_seconds_; }
 
- private:
+private:
   struct ShipSeries {
     int motion, velocity, acceleration, excitation, radiation, slosh, wave, wave_points = -1;
   };
@@ -45,10 +45,10 @@ class RunOutput {
   io::ResultFile& file_;
   int time_series_ = -1;
   std::vector<ShipSeries> ships_;
-  std::vector<std::vector<TankSeries>> tanks_;  // [group][entry]
+  std::vector<std::vector<TankSeries>> tanks_; // [group][entry]
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double io_seconds_ = 0;
 };
 
-}  // namespace shipslosh::coupling
+} // namespace shipslosh::coupling

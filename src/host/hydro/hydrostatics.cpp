@@ -23,25 +23,29 @@ mesh::PanelMesh unfold(const mesh::PanelMesh& m) {
         full.vertices.push_back(v);
         q[k] = int(full.vertices.size()) - 1;
       }
-      if (triangle) q[3] = q[2];
+      if (triangle)
+        q[3] = q[2];
       full.panels.push_back(q);
     }
   };
-  if (m.symmetric_y) mirror(1);
-  if (m.symmetric_x) mirror(0);
+  if (m.symmetric_y)
+    mirror(1);
+  if (m.symmetric_x)
+    mirror(0);
   return full;
 }
 
 Hydrostatics compute_hydrostatics(const mesh::PanelMesh& input) {
   const mesh::PanelMesh m = unfold(input);
   Hydrostatics h;
-  double vx2 = 0, vy2 = 0, vz2 = 0;  // integrals of x^2 n_x / 2 etc.
-  double sx = 0, sy = 0;             // waterplane first moments
+  double vx2 = 0, vy2 = 0, vz2 = 0; // integrals of x^2 n_x / 2 etc.
+  double sx = 0, sy = 0;            // waterplane first moments
   for (std::size_t p = 0; p < m.panels.size(); ++p) {
     const mesh::Panel& q = m.panels[p];
     const mesh::PanelGeometry g = mesh::panel_geometry(m, p);
     h.wetted_area += g.area;
-    for (int c = 0; c < 3; ++c) h.normal_integral[c] += g.normal[c] * g.area;
+    for (int c = 0; c < 3; ++c)
+      h.normal_integral[c] += g.normal[c] * g.area;
     // Triangles (a, b, c) and (a, c, d); on each, the mean over the edge midpoints integrates
     // quadratics exactly.
     const mesh::Point& a = m.vertices[q[0]];
@@ -52,13 +56,14 @@ Hydrostatics compute_hydrostatics(const mesh::PanelMesh& input) {
       const mesh::Point e1{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
       const mesh::Point e2{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
       // Area vector of the triangle (its normal times its area), oriented like the panel.
-      const mesh::Point s{0.5 * (e1[1] * e2[2] - e1[2] * e2[1]), 0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
+      const mesh::Point s{0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+                          0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
                           0.5 * (e1[0] * e2[1] - e1[1] * e2[0])};
       const mesh::Point* mids_src[3][2] = {{&p0, &p1}, {&p1, &p2}, {&p2, &p0}};
       for (auto& e : mids_src) {
         const mesh::Point mid{0.5 * ((*e[0])[0] + (*e[1])[0]), 0.5 * ((*e[0])[1] + (*e[1])[1]),
                               0.5 * ((*e[0])[2] + (*e[1])[2])};
-        const double w = 1.0 / 3;  // each midpoint carries a third of the triangle
+        const double w = 1.0 / 3; // each midpoint carries a third of the triangle
         const double x = mid[0], y = mid[1], z = mid[2];
         h.volume += w * z * s[2];
         vx2 += w * 0.5 * x * x * s[0];
@@ -113,4 +118,4 @@ std::array<double, 2> metacentric_heights(const Hydrostatics& h, double z_g) {
   return {h.bm_transverse + kb - z_g, h.bm_longitudinal + kb - z_g};
 }
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

@@ -13,18 +13,18 @@
 namespace shipslosh::hydro {
 
 struct MassProperties {
-  double mass = 0;                              // [kg]
-  std::array<double, 3> centre_of_gravity{};    // [m], ship frame
+  double mass = 0;                           // [kg]
+  std::array<double, 3> centre_of_gravity{}; // [m], ship frame
 };
 
 struct Hydrostatics {
-  double volume = 0;                            // displaced volume [m^3]
-  std::array<double, 3> centre_of_buoyancy{};   // [m]
-  double waterplane_area = 0;                   // [m^2]
-  std::array<double, 2> centre_of_flotation{};  // x_F, y_F [m]
-  double waterplane_ixx = 0, waterplane_iyy = 0, waterplane_ixy = 0;  // about the origin [m^4]
-  double bm_transverse = 0, bm_longitudinal = 0;  // about the centre of flotation [m]
-  double wetted_area = 0;                       // [m^2]
+  double volume = 0;                                                 // displaced volume [m^3]
+  std::array<double, 3> centre_of_buoyancy{};                        // [m]
+  double waterplane_area = 0;                                        // [m^2]
+  std::array<double, 2> centre_of_flotation{};                       // x_F, y_F [m]
+  double waterplane_ixx = 0, waterplane_iyy = 0, waterplane_ixy = 0; // about the origin [m^4]
+  double bm_transverse = 0, bm_longitudinal = 0; // about the centre of flotation [m]
+  double wetted_area = 0;                        // [m^2]
   // Closure check: the integral of n over the wetted surface must equal (0, 0, -A_wp).
   std::array<double, 3> normal_integral{};
 };
@@ -45,4 +45,4 @@ std::array<double, 2> metacentric_heights(const Hydrostatics& h, double z_g);
 // The full body of a mesh marked symmetric about y = 0 (and x = 0).
 mesh::PanelMesh unfold(const mesh::PanelMesh& mesh);
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

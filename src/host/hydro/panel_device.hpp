@@ -25,4 +25,4 @@ const panel::WaveTable<MemSpace>& wave_green_table();
 // The same rule without grids: every evaluation direct (the reference the table is tested on).
 panel::WaveTable<MemSpace> direct_wave_rule();
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

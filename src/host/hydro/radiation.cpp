@@ -1,8 +1,8 @@
 #include "host/hydro/radiation.hpp"
 
 #include "host/hydro/hydrostatics.hpp"
-#include "host/hydro/rankine_solver.hpp"
 #include "host/hydro/panel_device.hpp"
+#include "host/hydro/rankine_solver.hpp"
 #include "kernels/panel/rankine_api.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -32,7 +32,8 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
       dp = n * (z * p1 - p0) / (z * z - 1);
       const double dz = p1 / dp;
       z -= dz;
-      if (std::abs(dz) < 1e-16) break;
+      if (std::abs(dz) < 1e-16)
+        break;
     }
     x[i] = z;
     w[i] = 2 / ((1 - z * z) * dp * dp);
@@ -63,7 +64,7 @@ panel::WaveTable<MemSpace> direct_wave_rule() {
 const panel::WaveTable<MemSpace>& wave_green_table() {
   // Kept until Kokkos finalizes (its Views must go before that, not at exit).
   static std::unique_ptr<panel::WaveTable<MemSpace>> kept;
-  static const panel::WaveTable<MemSpace>& table = [] () -> const panel::WaveTable<MemSpace>& {
+  static const panel::WaveTable<MemSpace>& table = []() -> const panel::WaveTable<MemSpace>& {
     kept = std::make_unique<panel::WaveTable<MemSpace>>(direct_wave_rule());
     panel::WaveTable<MemSpace>& t = *kept;
     // The 4-point interpolation errs by ~0.023 h^4 f'''': with f'''' ~ 10 at r ~ 1.4 (the 1/r
@@ -93,7 +94,8 @@ const panel::WaveTable<MemSpace>& wave_green_table() {
 mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh) {
   const mesh::PanelMesh body = unfold(mesh);
   double area = 0;
-  for (std::size_t p = 0; p < body.size(); ++p) area += mesh::panel_geometry(body, p).area;
+  for (std::size_t p = 0; p < body.size(); ++p)
+    area += mesh::panel_geometry(body, p).area;
   return mesh::waterplane_lid(body, std::sqrt(area / double(body.size())));
 }
 
@@ -106,10 +108,12 @@ namespace {
 
 // The correction's depth parameter: 0 in deep water. A body reaching the bottom is an error.
 double checked_depth(double depth, double height) {
-  if (!std::isfinite(depth)) return 0;
+  if (!std::isfinite(depth))
+    return 0;
   if (!(depth > height))
-    throw std::invalid_argument("water depth " + std::to_string(depth) + " m does not exceed the body's draft " +
-                                std::to_string(height) + " m");
+    throw std::invalid_argument("water depth " + std::to_string(depth) +
+                                " m does not exceed the body's draft " + std::to_string(height) +
+                                " m");
   return depth;
 }
 
@@ -127,35 +131,44 @@ mesh::PanelMesh mirror_halves_last(const mesh::PanelMesh& mesh) {
 // in x), with no panel across the plane, becomes its half (quarter) marked symmetric: the answer
 // is the same, the systems smaller. With a lid (never symmetric) the mesh stays as it is.
 mesh::PanelMesh with_symmetry_marked(const mesh::PanelMesh& mesh, bool lid) {
-  if (lid || mesh.symmetric_y || mesh.symmetric_x || !mesh::mirror_symmetric(mesh, 1)) return mesh;
+  if (lid || mesh.symmetric_y || mesh.symmetric_x || !mesh::mirror_symmetric(mesh, 1))
+    return mesh;
   auto part = [&](bool also_x) -> std::optional<mesh::PanelMesh> {
     try {
       mesh::PanelMesh p = mesh::symmetrize(mesh, also_x);
-      if ((also_x ? 4 : 2) * p.size() == mesh.size()) return p;
+      if ((also_x ? 4 : 2) * p.size() == mesh.size())
+        return p;
     } catch (const mesh::MeshError&) {
       // a panel across a plane of symmetry
     }
     return std::nullopt;
   };
   if (mesh::mirror_symmetric(mesh, 0))
-    if (auto quarter = part(true)) return *quarter;
-  if (auto half = part(false)) return *half;
+    if (auto quarter = part(true))
+      return *quarter;
+  if (auto half = part(false))
+    return *half;
   return mesh;
 }
 
-}  // namespace
+} // namespace
 
-FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth)
-    : FrequencySolver(Prepared{}, use_symmetry ? with_symmetry_marked(mesh, lid) : mesh, lid, use_symmetry, depth) {}
+FrequencySolver::FrequencySolver(const mesh::PanelMesh& mesh, bool lid, bool use_symmetry,
+                                 double depth)
+    : FrequencySolver(Prepared{}, use_symmetry ? with_symmetry_marked(mesh, lid) : mesh, lid,
+                      use_symmetry, depth) {}
 
-FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth)
-    : body_panels_(int(unfold(mesh).size())),
-      images_(lid || !use_symmetry || !mesh.symmetric_y ? 1 : mesh.symmetric_x ? 4 : 2) {
+FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry,
+                                 double depth)
+    : body_panels_(int(unfold(mesh).size())), images_(lid || !use_symmetry || !mesh.symmetric_y ? 1
+                                                      : mesh.symmetric_x                        ? 4
+                                                                         : 2) {
   auto device = std::make_shared<Device>();
   // Quarter meshes unfold as [Q, its y-mirror, the x-mirrors of both]: image k of panel a is
   // a + k q. A y-half is unfolded in x first, so that its y-mirror follows the whole half.
-  device->panels = lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
-                       : make_panel_set(mesh.symmetric_y && images_ != 4 ? mirror_halves_last(mesh) : mesh);
+  device->panels =
+      lid ? make_panel_set(mesh, irregular_frequency_lid(mesh))
+          : make_panel_set(mesh.symmetric_y && images_ != 4 ? mirror_halves_last(mesh) : mesh);
   const int n = device->panels.count();
   all_panels_ = n;
   device->rankine_image_s = panel::DenseMatrix<MemSpace>("panel::S_rankine_image", n, n);
@@ -164,8 +177,8 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
   const auto& panel_set = device->panels;
   height_ = mesh::draft(mesh);
   depth_ = depth;
-  panel::assemble_rankine_image_matrices(panel_set, device->rankine_image_s, device->rankine_image_d,
-                                         checked_depth(depth, height_));
+  panel::assemble_rankine_image_matrices(panel_set, device->rankine_image_s,
+                                         device->rankine_image_d, checked_depth(depth, height_));
   modes_ = rigid_body_normals(panel_set).topRows(body_panels_);
   auto area = Kokkos::create_mirror_view_and_copy(HostSpace(), panel_set.area);
   auto c = Kokkos::create_mirror_view_and_copy(HostSpace(), panel_set.centroid);
@@ -177,18 +190,20 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
   }
 }
 
-FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings, double rho,
-                                       double g) const {
+FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings,
+                                       double rho, double g) const {
   const auto& panel_set = device_->panels;
   const int n = panel_set.count(), nb = body_panels_, images = images_, q = nb / images;
   const int rows = images > 1 ? q : n;
   const double K = omega * omega / g;
-  const panel::FiniteDepth fd = panel::finite_depth_parameters(checked_depth(depth_, height_), K, height_);
+  const panel::FiniteDepth fd =
+      panel::finite_depth_parameters(checked_depth(depth_, height_), K, height_);
   panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_re", rows, n),
                                      panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
-  panel::assemble_free_surface_matrices(panel_set, K, fd, wave_green_table(), device_->rankine_image_s, device_->rankine_image_d, m, nb,
+  panel::assemble_free_surface_matrices(panel_set, K, fd, wave_green_table(),
+                                        device_->rankine_image_s, device_->rankine_image_d, m, nb,
                                         rows);
   using Cmat = Eigen::MatrixXcd;
   using Cvec = Eigen::VectorXcd;
@@ -214,7 +229,8 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
     Cmat out(h.extent(0), h.extent(1));
     for (std::size_t i = 0; i < h.extent(0); ++i)
-      for (std::size_t j = 0; j < h.extent(1); ++j) out(i, j) = {h(i, j).real(), h(i, j).imag()};
+      for (std::size_t j = 0; j < h.extent(1); ++j)
+        out(i, j) = {h(i, j).real(), h(i, j).imag()};
     return out;
   };
   auto solve_by_lu = [&](int c, const Cmat& v) -> Cmat {
@@ -228,30 +244,35 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   // With the fallback, a class whose GMRES stalls (300 iterations) is solved by the LU instead.
   const int gmres_limit = gmres_fallback_ ? 300 : 2000;
   auto solve_class = [&](int c, const Cmat& v) -> Cmat {
-    if (gmres_tolerance_ <= 0) return solve_by_lu(c, v);
+    if (gmres_tolerance_ <= 0)
+      return solve_by_lu(c, v);
     Cmat out(size, v.cols());
-    panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size), x("panel::gmres_x", size);
+    panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size),
+        x("panel::gmres_x", size);
     auto in_host = Kokkos::create_mirror_view(in);
     auto x_host = Kokkos::create_mirror_view(x);
     for (int col = 0; col < v.cols(); ++col) {
-      for (int i = 0; i < width; ++i) in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
+      for (int i = 0; i < width; ++i)
+        in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
       Kokkos::deep_copy(in, in_host);
       panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
       Kokkos::deep_copy(x, panel::Cplx(0, 0));
-      const panel::GmresReport report =
-          panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x, gmres_tolerance_, 100, gmres_limit);
+      const panel::GmresReport report = panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x,
+                                                           gmres_tolerance_, 100, gmres_limit);
       if (!report.converged) {
         if (gmres_fallback_) {
           ++lu_fallbacks_;
           return solve_by_lu(c, v);
         }
-        throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) + " rad/s: residual " +
-                                 std::to_string(report.relative_residual) + " after " +
-                                 std::to_string(report.iterations) + " iterations (solver.gmres_tolerance)");
+        throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) +
+                                 " rad/s: residual " + std::to_string(report.relative_residual) +
+                                 " after " + std::to_string(report.iterations) +
+                                 " iterations (solver.gmres_tolerance)");
       }
       last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
       Kokkos::deep_copy(x_host, x);
-      for (int i = 0; i < size; ++i) out(i, col) = {x_host(i).real(), x_host(i).imag()};
+      for (int i = 0; i < size; ++i)
+        out(i, col) = {x_host(i).real(), x_host(i).imag()};
     }
     return out;
   };
@@ -262,10 +283,13 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     Cmat phi = Cmat::Zero(nb, v.cols());
     for (int c = 0; c < images; ++c) {
       Cmat part = Cmat::Zero(width, v.cols());
-      for (int k = 0; k < images; ++k) part += (panel::image_sign(c, k) / images) * v.middleRows(k * q, width);
-      if (part.isZero(0.0)) continue;  // a mode of another parity
+      for (int k = 0; k < images; ++k)
+        part += (panel::image_sign(c, k) / images) * v.middleRows(k * q, width);
+      if (part.isZero(0.0))
+        continue; // a mode of another parity
       const Cmat p = solve_class(c, part);
-      for (int k = 0; k < images; ++k) phi.middleRows(k * q, width) += panel::image_sign(c, k) * p.topRows(width);
+      for (int k = 0; k < images; ++k)
+        phi.middleRows(k * q, width) += panel::image_sign(c, k) * p.topRows(width);
     }
     return phi;
   };
@@ -276,8 +300,9 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   for (int k = 0; k < 6; ++k)
     for (int l = 0; l < 6; ++l) {
       std::complex<double> sum = 0;
-      for (int i = 0; i < nb; ++i) sum += phi(i, l) * modes_(i, k) * area_[std::size_t(i)];
-      const std::complex<double> f = -rho * sum;  // = A + i B / omega
+      for (int i = 0; i < nb; ++i)
+        sum += phi(i, l) * modes_(i, k) * area_[std::size_t(i)];
+      const std::complex<double> f = -rho * sum; // = A + i B / omega
       r.added_mass(k, l) = f.real();
       r.damping(k, l) = omega * f.imag();
     }
@@ -294,13 +319,14 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       dZ = K * Z;
       return;
     }
-    const double h = fd.depth, e = std::exp(k * z), b = std::exp(-2 * k * (z + h)), c = 1 + std::exp(-2 * k * h);
+    const double h = fd.depth, e = std::exp(k * z), b = std::exp(-2 * k * (z + h)),
+                 c = 1 + std::exp(-2 * k * h);
     Z = e * (1 + b) / c;
     dZ = k * e * (1 - b) / c;
   };
   ExcitationResult& e = result.excitation;
   e.headings = headings;
-  const std::complex<double> pressure_factor = I * omega * rho;  // p = i omega rho phi
+  const std::complex<double> pressure_factor = I * omega * rho; // p = i omega rho phi
   const int nh = int(headings.size());
   Cmat phid_all(nb, nh), dphi0_all(nb, nh);
   for (int h = 0; h < nh; ++h) {
@@ -315,11 +341,11 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
           -(I * g / omega) * std::exp(I * k * (c[0] * std::cos(beta) + c[1] * std::sin(beta)));
       const std::complex<double> wave = Z * horizontal;
       phi0(i) = wave;
-      const std::complex<double> gx = I * k * std::cos(beta) * wave, gy = I * k * std::sin(beta) * wave,
-                                 gz = dZ * horizontal;
+      const std::complex<double> gx = I * k * std::cos(beta) * wave,
+                                 gy = I * k * std::sin(beta) * wave, gz = dZ * horizontal;
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
-    const Cvec phid = potential(-dphi0);  // dphi_D/dn = -dphi0/dn
+    const Cvec phid = potential(-dphi0); // dphi_D/dn = -dphi0/dn
     phid_all.col(h) = phid;
     dphi0_all.col(h) = dphi0;
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
@@ -348,19 +374,22 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
     Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace> points("panel::field_points", np);
     auto host_points = Kokkos::create_mirror_view(points);
     for (int p = 0; p < np; ++p)
-      for (int c = 0; c < 3; ++c) host_points(p, c) = field_points_[std::size_t(p)][std::size_t(c)];
+      for (int c = 0; c < 3; ++c)
+        host_points(p, c) = field_points_[std::size_t(p)][std::size_t(c)];
     Kokkos::deep_copy(points, host_points);
     panel::ComplexMatrices<MemSpace> f{panel::DenseMatrix<MemSpace>("panel::field_S_re", np, nb),
                                        panel::DenseMatrix<MemSpace>("panel::field_S_im", np, nb),
                                        panel::DenseMatrix<MemSpace>("panel::field_D_re", np, nb),
                                        panel::DenseMatrix<MemSpace>("panel::field_D_im", np, nb)};
     panel::assemble_field_matrices(panel_set, points, K, fd, wave_green_table(), nb, f);
-    auto pull = [&](const panel::DenseMatrix<MemSpace>& re, const panel::DenseMatrix<MemSpace>& im) {
+    auto pull = [&](const panel::DenseMatrix<MemSpace>& re,
+                    const panel::DenseMatrix<MemSpace>& im) {
       auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), re);
       auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), im);
       Cmat out(np, nb);
       for (int p = 0; p < np; ++p)
-        for (int j = 0; j < nb; ++j) out(p, j) = {hr(p, j), hi(p, j)};
+        for (int j = 0; j < nb; ++j)
+          out(p, j) = {hr(p, j), hi(p, j)};
       return out;
     };
     const Cmat Sx = pull(f.s_re, f.s_im), Dx = pull(f.d_re, f.d_im);
@@ -374,7 +403,8 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       for (int h = 0; h < nh; ++h) {
         const double beta = headings[std::size_t(h)];
         result.field_wave(p, h) +=
-            Z * (-(I * g / omega) * std::exp(I * k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
+            Z *
+            (-(I * g / omega) * std::exp(I * k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
       }
     }
   }
@@ -382,22 +412,25 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
 }
 
 FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
-                                const std::vector<double>& headings, double rho, double g, bool lid, double depth) {
+                                const std::vector<double>& headings, double rho, double g, bool lid,
+                                double depth) {
   return FrequencySolver(mesh, lid, true, depth).solve(omega, headings, rho, g);
 }
 
-Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho, double depth) {
+Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho,
+                                                          double depth) {
   const auto panels = make_panel_set(mesh);
   const int n = panels.count();
   const double height = mesh::draft(mesh);
   panel::DenseMatrix<MemSpace> S("panel::S_inf", n, n), D("panel::D_inf", n, n);
-  panel::assemble_infinite_frequency_matrices(panels, S, D,
-                                              panel::finite_depth_parameters(checked_depth(depth, height), 0, height));
+  panel::assemble_infinite_frequency_matrices(
+      panels, S, D, panel::finite_depth_parameters(checked_depth(depth, height), 0, height));
   return added_mass_from_real_kernel(panels, S, D, rho);
 }
 
-RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g, double depth) {
+RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho, double g,
+                          double depth) {
   return solve_frequency(mesh, omega, {}, rho, g, false, depth).radiation;
 }
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

@@ -32,9 +32,10 @@ struct RadiationResult {
 // incident wave zeta = Re[A e^{i(k(x cos b + y sin b) - omega t)}] (b: direction of travel; k the
 // wavenumber at the depth).
 struct ExcitationResult {
-  std::vector<double> headings;                         // [rad]
+  std::vector<double> headings; // [rad]
   std::vector<Eigen::Matrix<std::complex<double>, 6, 1>> froude_krylov, diffraction, total;
-  std::vector<Eigen::Matrix<std::complex<double>, 6, 1>> haskind;  // the same from the radiation potentials
+  std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>
+      haskind; // the same from the radiation potentials
 };
 
 struct FrequencyResult {
@@ -71,18 +72,21 @@ struct FrequencyResult {
 // pairs are assembled and the two LUs cost a quarter of one. Symmetric in x as well: four
 // systems of a quarter of the size (a sixteenth of the LU, a quarter of the pairs).
 class FrequencySolver {
- public:
+public:
   // `use_symmetry` false solves a symmetric mesh whole (the reference the halves are tested on).
   explicit FrequencySolver(const mesh::PanelMesh& mesh, bool lid = false, bool use_symmetry = true,
                            double depth = deep_water);
-  FrequencyResult solve(double omega, const std::vector<double>& headings, double rho, double g) const;
+  FrequencyResult solve(double omega, const std::vector<double>& headings, double rho,
+                        double g) const;
   int panels() const { return body_panels_; }
   int lid_panels() const { return all_panels_ - body_panels_; }
   // Points in the fluid (z <= 0, off the body) where solve() also gives the potentials, by the
   // representation phi(x) = (int phi dG/dn dS - int G dphi/dn dS) / (4 pi) of the direct solution:
   // the field consistent with the forces (a source distribution solved on the same panels is
   // about 1 % off on this mesh family, docs/references.md §2).
-  void set_field_points(const std::vector<std::array<double, 3>>& points) { field_points_ = points; }
+  void set_field_points(const std::vector<std::array<double, 3>>& points) {
+    field_points_ = points;
+  }
   // Solve each system by GMRES with the matrix on the device (to |r| <= tolerance |b|) instead of
   // the host LU; 0 restores the LU. Reports the largest iteration count of the last solve().
   void use_gmres(double tolerance) { gmres_tolerance_ = tolerance, gmres_fallback_ = false; }
@@ -98,23 +102,23 @@ class FrequencySolver {
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
   int system_size() const { return images_ > 1 ? body_panels_ / images_ : all_panels_; }
 
- private:
+private:
   int body_panels_ = 0;
-  int all_panels_ = 0;  // the body's and the lid's
+  int all_panels_ = 0; // the body's and the lid's
   double gmres_tolerance_ = 0;
   bool gmres_fallback_ = false;
   mutable int last_gmres_iterations_ = 0;
   mutable int lu_fallbacks_ = 0;
-  int images_ = 1;  // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
+  int images_ = 1; // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
   double depth_ = deep_water;
-  double height_ = 0;  // the body's vertical extent (its draft)
+  double height_ = 0; // the body's vertical extent (its draft)
   struct Prepared {};
   FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid, bool use_symmetry, double depth);
   // The panels and the frequency-independent matrices in the kernels' memory
   // (host/hydro/panel_device.hpp), shared by copies of the solver.
   struct Device;
   std::shared_ptr<const Device> device_;
-  Eigen::MatrixXd modes_;                      // generalised normals, one row per panel
+  Eigen::MatrixXd modes_; // generalised normals, one row per panel
   std::vector<double> area_;
   std::vector<std::array<double, 3>> centroid_, normal_;
   std::vector<std::array<double, 3>> field_points_;
@@ -122,8 +126,8 @@ class FrequencySolver {
 
 // One frequency of a mesh (a FrequencySolver used once).
 FrequencyResult solve_frequency(const mesh::PanelMesh& mesh, double omega,
-                                const std::vector<double>& headings, double rho, double g, bool lid = false,
-                                double depth = deep_water);
+                                const std::vector<double>& headings, double rho, double g,
+                                bool lid = false, double depth = deep_water);
 
 // The lid a FrequencySolver puts on a mesh: panels of the body's mean panel size.
 mesh::PanelMesh irregular_frequency_lid(const mesh::PanelMesh& mesh);
@@ -136,8 +140,7 @@ RadiationResult radiation(const mesh::PanelMesh& mesh, double omega, double rho,
 Eigen::Matrix<double, 6, 6> infinite_frequency_added_mass(const mesh::PanelMesh& mesh, double rho,
                                                           double depth = deep_water);
 
-
 // Gauss-Legendre nodes and weights on [-1, 1].
 void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

@@ -14,7 +14,8 @@ panel::PanelSet<MemSpace> make_panel_set(const mesh::PanelMesh& body, const mesh
   const int offset = int(both.vertices.size());
   both.vertices.insert(both.vertices.end(), lid.vertices.begin(), lid.vertices.end());
   for (auto p : lid.panels) {
-    for (auto& v : p) v += offset;
+    for (auto& v : p)
+      v += offset;
     both.panels.push_back(p);
   }
   return make_panel_set(both);
@@ -76,7 +77,8 @@ Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels) {
 
 Eigen::Matrix<double, 6, 6> added_mass_from_real_kernel(const panel::PanelSet<MemSpace>& panels,
                                                         const panel::DenseMatrix<MemSpace>& S,
-                                                        const panel::DenseMatrix<MemSpace>& D, double rho) {
+                                                        const panel::DenseMatrix<MemSpace>& D,
+                                                        double rho) {
   const int n = panels.count();
   auto Sh = Kokkos::create_mirror_view_and_copy(HostSpace(), S);
   auto Dh = Kokkos::create_mirror_view_and_copy(HostSpace(), D);
@@ -100,4 +102,4 @@ Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mes
   return added_mass_from_real_kernel(panels, S, D, rho);
 }
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

@@ -24,9 +24,10 @@ Eigen::MatrixXd rigid_body_normals(const panel::PanelSet<MemSpace>& panels);
 // (Rankine for unbounded fluid, Rankine minus image for infinite frequency).
 Eigen::Matrix<double, 6, 6> added_mass_from_real_kernel(const panel::PanelSet<MemSpace>& panels,
                                                         const panel::DenseMatrix<MemSpace>& S,
-                                                        const panel::DenseMatrix<MemSpace>& D, double rho);
+                                                        const panel::DenseMatrix<MemSpace>& D,
+                                                        double rho);
 
 // Added-mass matrix (6x6, about the origin) of the body in unbounded fluid of density rho.
 Eigen::Matrix<double, 6, 6> infinite_fluid_added_mass(const mesh::PanelMesh& mesh, double rho);
 
-}  // namespace shipslosh::hydro
+} // namespace shipslosh::hydro

@@ -13,7 +13,7 @@ namespace shipslosh::io {
 void require_room(const std::string& path, unsigned long long bytes) {
   // The metadata a flush of appended rows or a new snapshot adds is a few kB; the margin is
   // generous so that the writes that follow the check cannot run out part-way.
-  const unsigned long long needed = bytes + bytes / 4 + 64 * 1024;
+  const unsigned long long needed = bytes + bytes / 4 + 64ULL * 1024;
   struct stat file {};
   const unsigned long long size =
       ::stat(path.c_str(), &file) == 0 ? (unsigned long long)(file.st_size) : 0;

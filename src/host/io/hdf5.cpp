@@ -14,7 +14,8 @@ namespace {
 // file failed, else the innermost description.
 std::string quoted_after(const std::string& text, const std::string& key) {
   const auto at = text.find(key + " = '");
-  if (at == std::string::npos) return "";
+  if (at == std::string::npos)
+    return "";
   const auto start = at + key.size() + 4;
   return text.substr(start, text.find('\'', start) - start);
 }
@@ -29,21 +30,24 @@ herr_t collect_reason(unsigned, const H5E_error2_t* error, void* data) {
   const std::string system = quoted_after(desc, "error message");
   if (!system.empty()) {
     reason = {quoted_after(desc, "filename"), system};
-    return 1;  // the system's message: the cause
+    return 1; // the system's message: the cause
   }
-  if (reason.message.empty()) reason.message = desc;
+  if (reason.message.empty())
+    reason.message = desc;
   return 0;
 }
 
-}  // namespace
+} // namespace
 
 std::string error_message(const std::string& what) {
   Reason reason;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect_reason, &reason);
   H5Eclear2(H5E_DEFAULT);
   std::string text = "HDF5: cannot " + what;
-  if (!reason.file.empty() && what.find(reason.file) == std::string::npos) text += " in " + reason.file;
-  if (!reason.message.empty()) text += ": " + reason.message;
+  if (!reason.file.empty() && what.find(reason.file) == std::string::npos)
+    text += " in " + reason.file;
+  if (!reason.message.empty())
+    text += ": " + reason.message;
   return text;
 }
 
@@ -55,7 +59,8 @@ void prepare_library() {
 }
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw_error(what);
+  if (status < 0)
+    throw_error(what);
 }
 
 H5File create_file(const std::string& path) {
@@ -68,7 +73,8 @@ H5File create_file(const std::string& path) {
     // HDF5's stack does not always keep the system's reason (a folder removed meanwhile reads
     // "can't retrieve stat info"): the folder itself says it.
     const auto slash = path.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
+    const std::string dir =
+        slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
     if (::access(dir.c_str(), W_OK | X_OK) != 0) {
       const int error = errno;
       H5Eclear2(H5E_DEFAULT);
@@ -84,7 +90,8 @@ H5File open_file_read(const std::string& path) {
 }
 
 H5File open_file_write(const std::string& path) {
-  return H5File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open '" + path + "' for writing");
+  return H5File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+                "open '" + path + "' for writing");
 }
 
 bool exists(hid_t file, const std::string& path) {
@@ -94,15 +101,18 @@ bool exists(hid_t file, const std::string& path) {
   while (start <= path.size()) {
     const std::size_t end = path.find('/', start);
     partial = path.substr(0, end);
-    if (H5Lexists(file, partial.c_str(), H5P_DEFAULT) <= 0) return false;
-    if (end == std::string::npos) break;
+    if (H5Lexists(file, partial.c_str(), H5P_DEFAULT) <= 0)
+      return false;
+    if (end == std::string::npos)
+      break;
     start = end + 1;
   }
   return true;
 }
 
 H5Group require_group(hid_t file, const std::string& path) {
-  if (path == "/") return H5Group(H5Gopen2(file, "/", H5P_DEFAULT), "open /");
+  if (path == "/")
+    return H5Group(H5Gopen2(file, "/", H5P_DEFAULT), "open /");
   std::size_t start = 1;
   while (true) {
     const std::size_t end = path.find('/', start);
@@ -111,7 +121,8 @@ H5Group require_group(hid_t file, const std::string& path) {
       H5Group g(H5Gcreate2(file, partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                 "create group " + partial);
     }
-    if (end == std::string::npos) break;
+    if (end == std::string::npos)
+      break;
     start = end + 1;
   }
   return H5Group(H5Gopen2(file, path.c_str(), H5P_DEFAULT), "open group " + path);
@@ -122,16 +133,18 @@ std::string parent_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == 0 ? "/" : path.substr(0, slash);
 }
-}  // namespace
+} // namespace
 
 void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
   H5Type type(H5Tcopy(H5T_C_S1), "copy the string type");
   check(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), "size a string type");
   check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "pad a string type");
   H5Space space(H5Screate(H5S_SCALAR), "create a scalar dataspace");
-  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace " + name);
-  H5Attribute attr(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                   "create attribute " + name);
+  if (H5Aexists(object, name.c_str()) > 0)
+    check(H5Adelete(object, name.c_str()), "replace " + name);
+  H5Attribute attr(
+      H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      "create attribute " + name);
   const char empty = '\0';
   check(H5Awrite(attr.get(), type.get(), value.empty() ? &empty : value.data()),
         "write attribute " + name);
@@ -139,21 +152,24 @@ void write_string_attribute(hid_t object, const std::string& name, const std::st
 
 void write_real_attribute(hid_t object, const std::string& name, double value) {
   H5Space space(H5Screate(H5S_SCALAR), "create a scalar dataspace");
-  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace " + name);
-  H5Attribute attr(H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                              H5P_DEFAULT),
-                   "create attribute " + name);
+  if (H5Aexists(object, name.c_str()) > 0)
+    check(H5Adelete(object, name.c_str()), "replace " + name);
+  H5Attribute attr(
+      H5Acreate2(object, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      "create attribute " + name);
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
 }
 
 std::string read_string_attribute(hid_t object, const std::string& name) {
   H5Attribute attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), "open attribute " + name);
   H5Type type(H5Aget_type(attr.get()), "get the type of " + name);
-  if (H5Tis_variable_str(type.get()) > 0) throw Hdf5Error("HDF5: variable-length string " + name);
+  if (H5Tis_variable_str(type.get()) > 0)
+    throw Hdf5Error("HDF5: variable-length string " + name);
   const std::size_t size = H5Tget_size(type.get());
   std::string value(size, '\0');
   check(H5Aread(attr.get(), type.get(), value.data()), "read attribute " + name);
-  while (!value.empty() && value.back() == '\0') value.pop_back();
+  while (!value.empty() && value.back() == '\0')
+    value.pop_back();
   return value;
 }
 
@@ -171,9 +187,11 @@ void write_dataset(hid_t file, const std::string& path, const std::vector<hsize_
   H5Dataset ds(H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                           H5P_DEFAULT),
                "create dataset " + path);
-  check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + path);
+  check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+        "write " + path);
   write_string_attribute(ds.get(), "units", units);
-  if (!description.empty()) write_string_attribute(ds.get(), "description", description);
+  if (!description.empty())
+    write_string_attribute(ds.get(), "description", description);
 }
 
 void write_string_dataset(hid_t file, const std::string& path, const std::string& value,
@@ -182,19 +200,23 @@ void write_string_dataset(hid_t file, const std::string& path, const std::string
   H5Type type(H5Tcopy(H5T_C_S1), "copy the string type");
   check(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), "size a string type");
   H5Space space(H5Screate(H5S_SCALAR), "create a scalar dataspace");
-  H5Dataset ds(H5Dcreate2(file, path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  H5Dataset ds(H5Dcreate2(file, path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT),
                "create dataset " + path);
   const char empty = '\0';
-  check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.empty() ? &empty : value.data()),
+  check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                 value.empty() ? &empty : value.data()),
         "write " + path);
   write_string_attribute(ds.get(), "units", "");
-  if (!description.empty()) write_string_attribute(ds.get(), "description", description);
+  if (!description.empty())
+    write_string_attribute(ds.get(), "description", description);
 }
 
 bool is_string_dataset(hid_t file, const std::string& path) {
   H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path);
   const hid_t type = H5Dget_type(ds.get());
-  if (type < 0) throw Hdf5Error("HDF5: cannot get the type of " + path);
+  if (type < 0)
+    throw Hdf5Error("HDF5: cannot get the type of " + path);
   const bool text = H5Tget_class(type) == H5T_STRING;
   H5Tclose(type);
   return text;
@@ -204,11 +226,13 @@ std::vector<double> read_dataset(hid_t file, const std::string& path, std::vecto
   H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open dataset " + path);
   H5Space space(H5Dget_space(ds.get()), "get the dataspace of " + path);
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 0) throw Hdf5Error("HDF5: cannot get the rank of " + path);
+  if (rank < 0)
+    throw Hdf5Error("HDF5: cannot get the rank of " + path);
   shape.assign(rank, 0);
   H5Sget_simple_extent_dims(space.get(), shape.data(), nullptr);
   hsize_t n = 1;
-  for (auto s : shape) n *= s;
+  for (auto s : shape)
+    n *= s;
   std::vector<double> data(n);
   if (n > 0)
     check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
@@ -251,7 +275,8 @@ ExtendibleDataset ExtendibleDataset::open_existing(hid_t file, const std::string
 }
 
 void ExtendibleDataset::append(const double* data, hsize_t rows) {
-  if (rows == 0) return;
+  if (rows == 0)
+    return;
   const int rank = one_dimensional_ ? 1 : 2;
   const hsize_t new_size[2] = {rows_ + rows, columns_};
   check(H5Dset_extent(dataset_.get(), new_size), "extend a time series");
@@ -267,4 +292,4 @@ void ExtendibleDataset::append(const double* data, hsize_t rows) {
   rows_ += rows;
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

@@ -1,5 +1,6 @@
 // A small RAII layer over the HDF5 C API (HDF5 does not support its C++ API in
-// thread-safe or parallel builds). Handles are move-only and close themselves; every failing call throws.
+// thread-safe or parallel builds). Handles are move-only and close themselves; every failing call
+// throws.
 #pragma once
 
 #include <hdf5.h>
@@ -12,7 +13,7 @@
 namespace shipslosh::io {
 
 class Hdf5Error : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -26,12 +27,12 @@ std::string error_message(const std::string& what);
 // every file is closed by its handle instead).
 void prepare_library();
 
-template <herr_t (*Close)(hid_t)>
-class H5Handle {
- public:
+template <herr_t (*Close)(hid_t)> class H5Handle {
+public:
   H5Handle() = default;
   explicit H5Handle(hid_t id, const std::string& what) : id_(id) {
-    if (id_ < 0) throw_error(what);
+    if (id_ < 0)
+      throw_error(what);
   }
   ~H5Handle() { reset(); }
   H5Handle(H5Handle&& o) noexcept : id_(std::exchange(o.id_, -1)) {}
@@ -47,17 +48,19 @@ class H5Handle {
   hid_t get() const { return id_; }
   explicit operator bool() const { return id_ >= 0; }
   void reset() {
-    if (id_ >= 0) Close(id_);
+    if (id_ >= 0)
+      Close(id_);
     id_ = -1;
   }
   // Closes and says whether HDF5 could (a file's last metadata is written here).
   void close(const std::string& what) {
     const herr_t status = id_ >= 0 ? Close(id_) : 0;
     id_ = -1;
-    if (status < 0) throw_error(what);
+    if (status < 0)
+      throw_error(what);
   }
 
- private:
+private:
   hid_t id_ = -1;
 };
 
@@ -71,7 +74,7 @@ using H5PropertyList = H5Handle<H5Pclose>;
 
 void check(herr_t status, const std::string& what);
 
-H5File create_file(const std::string& path);          // truncates
+H5File create_file(const std::string& path); // truncates
 H5File open_file_read(const std::string& path);
 H5File open_file_write(const std::string& path);
 // Opens the group at an absolute path, creating missing parents.
@@ -85,7 +88,8 @@ double read_real_attribute(hid_t object, const std::string& name);
 
 // A contiguous double dataset of the given shape (row-major), with its `units` attribute.
 void write_dataset(hid_t file, const std::string& path, const std::vector<hsize_t>& shape,
-                   const double* data, const std::string& units, const std::string& description = "");
+                   const double* data, const std::string& units,
+                   const std::string& description = "");
 // A scalar string dataset (BEMIO stores names and "infinite" depth this way).
 void write_string_dataset(hid_t file, const std::string& path, const std::string& value,
                           const std::string& description = "");
@@ -96,7 +100,7 @@ bool is_string_dataset(hid_t file, const std::string& path);
 
 // A 1-D or 2-D (rows x columns) double dataset that grows along its first axis.
 class ExtendibleDataset {
- public:
+public:
   ExtendibleDataset(hid_t file, const std::string& path, hsize_t columns, const std::string& units,
                     hsize_t chunk_rows = 512);
   // Opens an existing series and cuts it to `keep_rows` rows (to continue a run from a checkpoint).
@@ -106,7 +110,7 @@ class ExtendibleDataset {
   void append(const double* data, hsize_t rows);
   hsize_t rows() const { return rows_; }
 
- private:
+private:
   ExtendibleDataset() = default;
   H5Dataset dataset_;
   hsize_t columns_ = 1;
@@ -114,4 +118,4 @@ class ExtendibleDataset {
   bool one_dimensional_ = true;
 };
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

@@ -9,14 +9,14 @@
 namespace shipslosh::io {
 
 class Progress {
- public:
+public:
   Progress(std::string label, double end_time, std::FILE* stream = stderr,
            double plain_interval = 10.0, std::string unit = "s", std::string what = "steps");
   void update(double sim_time, long steps);
   void finish(double sim_time, long steps);
   static std::string format_duration(double seconds);
 
- private:
+private:
   void print(double sim_time, long steps, bool final_line);
   std::string label_, unit_, what_;
   double end_time_;
@@ -26,4 +26,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

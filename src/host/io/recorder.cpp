@@ -14,7 +14,8 @@ ResultFile::ResultFile(std::string final_path, int flush_rows, double flush_seco
 
 std::unique_ptr<ResultFile> ResultFile::resume(std::string final_path, long keep_rows,
                                                int flush_rows, double flush_seconds) {
-  std::unique_ptr<ResultFile> f(new ResultFile(std::move(final_path), flush_rows, flush_seconds, keep_rows));
+  std::unique_ptr<ResultFile> f(
+      new ResultFile(std::move(final_path), flush_rows, flush_seconds, keep_rows));
   return f;
 }
 
@@ -29,9 +30,10 @@ long ResultFile::rows_on_disk() const {
 }
 
 ResultFile::~ResultFile() {
-  if (committed_ || !file_) return;
+  if (committed_ || !file_)
+    return;
   try {
-    flush();  // keep what was computed readable under the partial name
+    flush(); // keep what was computed readable under the partial name
   } catch (...) {
   }
 }
@@ -39,8 +41,8 @@ ResultFile::~ResultFile() {
 int ResultFile::add_series(const std::string& path, int columns, const std::string& units) {
   Series s;
   if (resume_rows_ >= 0)
-    s.dataset = std::make_unique<ExtendibleDataset>(
-        ExtendibleDataset::open_existing(file_.get(), path, hsize_t(columns), hsize_t(resume_rows_)));
+    s.dataset = std::make_unique<ExtendibleDataset>(ExtendibleDataset::open_existing(
+        file_.get(), path, hsize_t(columns), hsize_t(resume_rows_)));
   else
     s.dataset = std::make_unique<ExtendibleDataset>(file_.get(), path, hsize_t(columns), units,
                                                     hsize_t(flush_rows_));
@@ -57,15 +59,20 @@ void ResultFile::append(int series, const double* row) {
 
 void ResultFile::end_row() {
   ++rows_since_flush_;
-  const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
-  if (rows_since_flush_ >= flush_rows_ || since >= flush_seconds_) flush();
+  const double since =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count();
+  if (rows_since_flush_ >= flush_rows_ || since >= flush_seconds_)
+    flush();
 }
 
-void ResultFile::require_room(unsigned long long bytes) const { io::require_room(partial_path(), bytes); }
+void ResultFile::require_room(unsigned long long bytes) const {
+  io::require_room(partial_path(), bytes);
+}
 
 void ResultFile::flush() {
   unsigned long long bytes = 0;
-  for (const Series& s : series_) bytes += s.buffer.size() * sizeof(double);
+  for (const Series& s : series_)
+    bytes += s.buffer.size() * sizeof(double);
   require_room(bytes);
   for (Series& s : series_) {
     s.dataset->append(s.buffer.data(), s.buffer.size() / s.columns);
@@ -85,4 +92,4 @@ void ResultFile::commit() {
   committed_ = true;
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

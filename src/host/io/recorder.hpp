@@ -15,7 +15,7 @@
 namespace shipslosh::io {
 
 class ResultFile {
- public:
+public:
   explicit ResultFile(std::string final_path, int flush_rows = 256, double flush_seconds = 10);
   // Continues the partial file of an interrupted run: every series added is cut to `keep_rows`.
   static std::unique_ptr<ResultFile> resume(std::string final_path, long keep_rows,
@@ -43,7 +43,7 @@ class ResultFile {
   // Flushes, closes and renames into place.
   void commit();
 
- private:
+private:
   ResultFile(std::string final_path, int flush_rows, double flush_seconds, long keep_rows);
   struct Series {
     std::unique_ptr<ExtendibleDataset> dataset;
@@ -61,4 +61,4 @@ class ResultFile {
   long resume_rows_ = -1;
 };
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

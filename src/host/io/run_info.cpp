@@ -39,4 +39,4 @@ void write_run_attributes(long file_id, const std::string& job, const std::strin
   io::write_string_attribute(root.get(), "created", stamp);
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

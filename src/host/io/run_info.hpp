@@ -6,11 +6,11 @@
 namespace shipslosh::io {
 
 std::string kokkos_version();
-std::string enabled_backends();        // e.g. "OpenMP Serial"
-std::string default_backend();         // the execution space the kernels run on
-std::string version_text();            // the full --version text
+std::string enabled_backends(); // e.g. "OpenMP Serial"
+std::string default_backend();  // the execution space the kernels run on
+std::string version_text();     // the full --version text
 // Root attributes of a result file: case, version, Kokkos version, backend, job.
 void write_run_attributes(long file_id, const std::string& job, const std::string& case_yaml,
                           const std::string& case_file);
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

@@ -14,7 +14,8 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_name, const 
     // topology is given as nx+1 ny+1 nz+1 nodes and origin/spacing in the same (x, y, z) order.
     const auto& n = g.cells;
     out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-        << "  <Grid Name=\"" << g.tank << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        << "  <Grid Name=\"" << g.tank
+        << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t s = 0; s < g.times.size(); ++s) {
       out << "   <Grid Name=\"snapshot " << s << "\" GridType=\"Uniform\">\n"
           << "    <Time Value=\"" << g.times[s] << "\"/>\n"
@@ -38,4 +39,4 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_name, const 
   }
 }
 
-}  // namespace shipslosh::io
+} // namespace shipslosh::io

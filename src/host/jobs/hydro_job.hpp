@@ -10,11 +10,12 @@ namespace shipslosh::jobs {
 
 struct HydroRunSummary {
   std::string result_file;
-  bool cached = false;          // an up-to-date database was found and kept
+  bool cached = false; // an up-to-date database was found and kept
   int frequencies = 0;
   double seconds_per_frequency = 0;
 };
 
-HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir, bool progress);
+HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir,
+                              bool progress);
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

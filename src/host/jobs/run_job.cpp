@@ -22,9 +22,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
-}  // namespace
+} // namespace
 
 CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options) {
   const auto job_start = Clock::now();
@@ -36,7 +38,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     // Everything about resuming is checked before any file is touched.
     checkpoint::require_checkpoint(checkpoint_path, summary.result_file);
     resume_from.emplace(checkpoint_path);
-    checkpoint::require_resumable(checkpoint_path, summary.result_file, resume_from->case_yaml(), c.yaml);
+    checkpoint::require_resumable(checkpoint_path, summary.result_file, resume_from->case_yaml(),
+                                  c.yaml);
   }
   std::filesystem::create_directories(options.out_dir);
   io::write_text_file(options.out_dir + "/case.effective.yaml", c.yaml + "\n");
@@ -44,7 +47,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   // The hull's database: computed once, cached beside the results (keyed by mesh and frequencies).
   const auto hydro_start = Clock::now();
   const HydroRunSummary hydro_run = run_hydro_job(
-      c.ship.hydro, options.hydro_dir.empty() ? options.out_dir + "/hydro" : options.hydro_dir, options.progress);
+      c.ship.hydro, options.hydro_dir.empty() ? options.out_dir + "/hydro" : options.hydro_dir,
+      options.progress);
   ship::HydroDatabase db = ship::read_hydro_database(hydro_run.result_file);
   db.mirror_y = config::hull_mirror_symmetric(c.ship.hydro);
   summary.hydro_seconds = seconds_since(hydro_start);
@@ -60,8 +64,9 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   summary.radiation_fit_error = model.radiation_fit_error();
 
   const long resume_rows = resume_from ? resume_from->root().at("job").integer("rows") : 0;
-  std::unique_ptr<io::ResultFile> result_file = options.resume ? io::ResultFile::resume(summary.result_file, resume_rows)
-                                                               : std::make_unique<io::ResultFile>(summary.result_file);
+  std::unique_ptr<io::ResultFile> result_file =
+      options.resume ? io::ResultFile::resume(summary.result_file, resume_rows)
+                     : std::make_unique<io::ResultFile>(summary.result_file);
   io::ResultFile& file = *result_file;
   coupling::RunOutput output(c, sim, file, options.resume, hydro_run.result_file);
 
@@ -74,7 +79,8 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     sim.restore(root.at("simulation"));
     output.restore(root.at("output"));
     if (options.progress)
-      std::fprintf(stderr, "resuming at t = %g s (step %ld of %ld)\n", first_step * c.dt, first_step, nsteps);
+      std::fprintf(stderr, "resuming at t = %g s (step %ld of %ld)\n", first_step * c.dt,
+                   first_step, nsteps);
   } else {
     output.record(0);
   }
@@ -100,23 +106,28 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
     const double t1 = (n + 1) * c.dt;
     if ((n + 1) % sample_every == 0) {
       output.record(t1);
-      if (crash_after >= 0 && (n + 1) / sample_every >= crash_after) std::_Exit(9);
+      if (crash_after >= 0 && (n + 1) / sample_every >= crash_after)
+        std::_Exit(9);
       const int stop_signal = io::stop_requested();
-      const bool checkpoint_due = c.checkpoint_interval > 0 && seconds_since(last_checkpoint) >= c.checkpoint_interval;
+      const bool checkpoint_due =
+          c.checkpoint_interval > 0 && seconds_since(last_checkpoint) >= c.checkpoint_interval;
       if (n + 1 < nsteps && (checkpoint_due || stop_signal != 0)) {
         save_checkpoint(n + 1);
         last_checkpoint = Clock::now();
         if (stop_signal != 0) {
           std::ostringstream what;
-          what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (step " << n + 1 << " of "
-               << nsteps << "): " << checkpoint_path << " and " << file.partial_path() << " hold the run";
+          what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (step "
+               << n + 1 << " of " << nsteps << "): " << checkpoint_path << " and "
+               << file.partial_path() << " hold the run";
           throw io::RunInterrupted(stop_signal, what.str());
         }
       }
     }
-    if (options.progress) bar.update(t1, n + 1);
+    if (options.progress)
+      bar.update(t1, n + 1);
   }
-  if (options.progress) bar.finish(c.end_time, nsteps);
+  if (options.progress)
+    bar.finish(c.end_time, nsteps);
 
   summary.runs = sim.results();
   output.write_tables(summary.runs);
@@ -130,4 +141,4 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   return summary;
 }
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

@@ -19,14 +19,14 @@ using RunResult = coupling::RunResult;
 struct CoupledRunSummary {
   std::string result_file;
   std::vector<RunResult> runs;
-  double roll_natural_frequency = 0;  // frozen ship [rad/s]
-  double roll_damping_coefficient = 0;  // B44 [N m s]
-  int radiation_order = 0;            // total order of the state-space memory (0: convolution)
-  double radiation_fit_error = 0;     // its worst relative error over the pairs
+  double roll_natural_frequency = 0;   // frozen ship [rad/s]
+  double roll_damping_coefficient = 0; // B44 [N m s]
+  int radiation_order = 0;             // total order of the state-space memory (0: convolution)
+  double radiation_fit_error = 0;      // its worst relative error over the pairs
   double wall_seconds = 0, tank_seconds = 0, ship_seconds = 0, io_seconds = 0, hydro_seconds = 0;
   long tank_substeps = 0;
 };
 
 CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options);
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

@@ -1,8 +1,8 @@
 #include "host/jobs/sweep_job.hpp"
 
 #include "host/io/hdf5.hpp"
-#include "host/io/sealed_file.hpp"
 #include "host/io/run_info.hpp"
+#include "host/io/sealed_file.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -25,12 +25,13 @@ bool is_number(const std::string& text, double& value) {
 
 // The per-run tables of a run's result file that the sweep table gathers, in this order.
 const char* const kRunTables[] = {
-    "/sweep/parameters/omega",          "/sweep/parameters/coupled",        "/sweep/results/rao_amplitude",
-    "/sweep/results/rao_phase",         "/sweep/results/rao_change",        "/sweep/results/reference_amplitude",
-    "/sweep/results/reference_phase",
-    "/sweep/results/tank_load_amplitude", "/sweep/results/tank_load_phase",   "/sweep/results/excitation_amplitude",
-    "/sweep/results/excitation_phase",  "/sweep/results/motion_mean",       "/sweep/results/motion_std",
-    "/sweep/results/motion_max"};
+    "/sweep/parameters/omega",         "/sweep/parameters/coupled",
+    "/sweep/results/rao_amplitude",    "/sweep/results/rao_phase",
+    "/sweep/results/rao_change",       "/sweep/results/reference_amplitude",
+    "/sweep/results/reference_phase",  "/sweep/results/tank_load_amplitude",
+    "/sweep/results/tank_load_phase",  "/sweep/results/excitation_amplitude",
+    "/sweep/results/excitation_phase", "/sweep/results/motion_mean",
+    "/sweep/results/motion_std",       "/sweep/results/motion_max"};
 
 struct Table {
   std::vector<double> data;
@@ -38,7 +39,91 @@ struct Table {
   std::string units, description;
 };
 
-}  // namespace
+// What each point needs: kept (finished, same case), resumed (a checkpoint), or computed.
+// Decided for all points before any is run, so a refusal leaves everything as it was.
+enum class Action { compute, resume, keep };
+
+std::vector<Action> plan_points(const config::SweepCase& c, const JobOptions& options) {
+  std::vector<Action> action(c.points.size(), Action::compute);
+  for (std::size_t k = 0; k < c.points.size() && options.resume; ++k) {
+    const std::string dir = sweep_point_dir(options.out_dir, k, c.points.size());
+    if (std::filesystem::exists(dir + "/results.h5")) {
+      std::string point_case;
+      try {
+        io::H5File f = io::open_file_read(dir + "/results.h5");
+        io::H5Group root = io::require_group(f.get(), "/");
+        point_case = io::read_string_attribute(root.get(), "case");
+      } catch (const io::Hdf5Error& e) {
+        // A result that cannot be read is no result: the point is computed again.
+        std::fprintf(stderr,
+                     "sweep: point %zu: %s/results.h5 cannot be read (%s): computed again\n", k,
+                     dir.c_str(), e.what());
+        continue;
+      }
+      if (point_case != c.points[k].run.yaml)
+        throw config::InputError(
+            dir + "/results.h5", "",
+            "sweep point " + std::to_string(k) +
+                " was computed from a different case; remove it, or run without --resume");
+      action[k] = Action::keep;
+    } else if (std::filesystem::exists(dir + "/checkpoint.h5")) {
+      std::string problem = io::seal_problem(dir + "/checkpoint.h5");
+      if (problem.empty() && std::filesystem::exists(dir + "/results.h5.partial")) {
+        const std::string damaged = io::structure_problem(dir + "/results.h5.partial");
+        if (!damaged.empty())
+          problem = "its partial results are damaged (" + damaged + ")";
+      }
+      if (problem.empty())
+        action[k] = Action::resume;
+      else
+        std::fprintf(stderr,
+                     "sweep: point %zu: %s/checkpoint.h5: %s: computed again from the start\n", k,
+                     dir.c_str(), problem.c_str());
+    }
+  }
+
+  return action;
+}
+
+// Every run of every point, one row each: the tables of kRunTables that point 0 has (`present`),
+// and the point of each row.
+void gather_tables(const config::SweepCase& c, const std::string& out_dir,
+                   std::vector<Table>& tables, std::vector<bool>& present,
+                   std::vector<double>& point_of_row) {
+  tables.assign(std::size(kRunTables), Table{});
+  present.assign(std::size(kRunTables), true);
+  point_of_row.clear();
+  for (std::size_t k = 0; k < c.points.size(); ++k) {
+    io::H5File f = io::open_file_read(sweep_point_dir(out_dir, k, c.points.size()) + "/results.h5");
+    std::size_t rows = 0;
+    for (std::size_t t = 0; t < std::size(kRunTables); ++t) {
+      const bool here = io::exists(f.get(), kRunTables[t]);
+      if (k == 0)
+        present[t] = here;
+      if (!present[t])
+        continue;
+      if (!here)
+        throw std::runtime_error(std::string("sweep: point ") + std::to_string(k) + " has no " +
+                                 kRunTables[t] +
+                                 " (its waves differ in kind from point 0's, or an older shipslosh "
+                                 "wrote it); sweep one kind of sea at a time, with one version");
+      std::vector<hsize_t> shape;
+      const auto v = io::read_dataset(f.get(), kRunTables[t], shape);
+      tables[t].columns = shape.size() > 1 ? shape[1] : 1;
+      tables[t].data.insert(tables[t].data.end(), v.begin(), v.end());
+      if (k == 0) {
+        io::H5Dataset ds(H5Dopen2(f.get(), kRunTables[t], H5P_DEFAULT),
+                         std::string("open ") + kRunTables[t]);
+        tables[t].units = io::read_string_attribute(ds.get(), "units");
+        tables[t].description = io::read_string_attribute(ds.get(), "description");
+      }
+      rows = shape.empty() ? 0 : shape[0];
+    }
+    point_of_row.insert(point_of_row.end(), rows, double(k));
+  }
+}
+
+} // namespace
 
 std::string sweep_point_dir(const std::string& out_dir, std::size_t k, std::size_t n) {
   const int width = std::max<int>(3, int(std::to_string(n > 0 ? n - 1 : 0).size()));
@@ -54,42 +139,7 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
   summary.table_file = options.out_dir + "/sweep.h5";
   std::filesystem::create_directories(options.out_dir);
 
-  // What each point needs: kept (finished, same case), resumed (a checkpoint), or computed.
-  // Decided for all points before any is run, so a refusal leaves everything as it was.
-  enum class Action { compute, resume, keep };
-  std::vector<Action> action(c.points.size(), Action::compute);
-  for (std::size_t k = 0; k < c.points.size() && options.resume; ++k) {
-    const std::string dir = sweep_point_dir(options.out_dir, k, c.points.size());
-    if (std::filesystem::exists(dir + "/results.h5")) {
-      std::string point_case;
-      try {
-        io::H5File f = io::open_file_read(dir + "/results.h5");
-        io::H5Group root = io::require_group(f.get(), "/");
-        point_case = io::read_string_attribute(root.get(), "case");
-      } catch (const io::Hdf5Error& e) {
-        // A result that cannot be read is no result: the point is computed again.
-        std::fprintf(stderr, "sweep: point %zu: %s/results.h5 cannot be read (%s): computed again\n", k,
-                     dir.c_str(), e.what());
-        continue;
-      }
-      if (point_case != c.points[k].run.yaml)
-        throw config::InputError(dir + "/results.h5", "",
-                                 "sweep point " + std::to_string(k) +
-                                     " was computed from a different case; remove it, or run without --resume");
-      action[k] = Action::keep;
-    } else if (std::filesystem::exists(dir + "/checkpoint.h5")) {
-      std::string problem = io::seal_problem(dir + "/checkpoint.h5");
-      if (problem.empty() && std::filesystem::exists(dir + "/results.h5.partial")) {
-        const std::string damaged = io::structure_problem(dir + "/results.h5.partial");
-        if (!damaged.empty()) problem = "its partial results are damaged (" + damaged + ")";
-      }
-      if (problem.empty())
-        action[k] = Action::resume;
-      else
-        std::fprintf(stderr, "sweep: point %zu: %s/checkpoint.h5: %s: computed again from the start\n", k,
-                     dir.c_str(), problem.c_str());
-    }
-  }
+  const std::vector<Action> action = plan_points(c, options);
 
   for (std::size_t k = 0; k < c.points.size(); ++k) {
     const std::string dir = sweep_point_dir(options.out_dir, k, c.points.size());
@@ -98,7 +148,9 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
       label += (i ? ", " : "") + c.parameters[i].key + " = " + c.points[k].values[i];
     if (options.progress)
       std::fprintf(stderr, "sweep: point %zu / %zu (%s)%s\n", k + 1, c.points.size(), label.c_str(),
-                   action[k] == Action::keep ? ": finished before, kept" : action[k] == Action::resume ? ": resumed" : "");
+                   action[k] == Action::keep     ? ": finished before, kept"
+                   : action[k] == Action::resume ? ": resumed"
+                                                 : "");
     if (action[k] == Action::keep) {
       ++summary.reused;
       continue;
@@ -112,33 +164,10 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
   }
 
   // The table: every run of every point, one row each.
-  std::vector<Table> tables(std::size(kRunTables));
-  std::vector<bool> present(std::size(kRunTables), true);
+  std::vector<Table> tables;
+  std::vector<bool> present;
   std::vector<double> point_of_row;
-  for (std::size_t k = 0; k < c.points.size(); ++k) {
-    io::H5File f = io::open_file_read(sweep_point_dir(options.out_dir, k, c.points.size()) + "/results.h5");
-    std::size_t rows = 0;
-    for (std::size_t t = 0; t < std::size(kRunTables); ++t) {
-      const bool here = io::exists(f.get(), kRunTables[t]);
-      if (k == 0) present[t] = here;
-      if (!present[t]) continue;
-      if (!here)
-        throw std::runtime_error(std::string("sweep: point ") + std::to_string(k) + " has no " + kRunTables[t] +
-                                 " (its waves differ in kind from point 0's, or an older shipslosh "
-                                 "wrote it); sweep one kind of sea at a time, with one version");
-      std::vector<hsize_t> shape;
-      const auto v = io::read_dataset(f.get(), kRunTables[t], shape);
-      tables[t].columns = shape.size() > 1 ? shape[1] : 1;
-      tables[t].data.insert(tables[t].data.end(), v.begin(), v.end());
-      if (k == 0) {
-        io::H5Dataset ds(H5Dopen2(f.get(), kRunTables[t], H5P_DEFAULT), std::string("open ") + kRunTables[t]);
-        tables[t].units = io::read_string_attribute(ds.get(), "units");
-        tables[t].description = io::read_string_attribute(ds.get(), "description");
-      }
-      rows = shape.empty() ? 0 : shape[0];
-    }
-    point_of_row.insert(point_of_row.end(), rows, double(k));
-  }
+  gather_tables(c, options.out_dir, tables, present, point_of_row);
   const hsize_t nr = point_of_row.size();
   io::write_sealed_file(summary.table_file, [&](hid_t file) {
     io::write_run_attributes(file, "sweep", c.yaml, c.source);
@@ -156,25 +185,30 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
       }
       const std::string path = "/sweep/parameters/" + p.key;
       if (numeric) {
-        io::write_dataset(file, path, {nr}, column.data(), "as in the run case", "The swept value of each row");
+        io::write_dataset(file, path, {nr}, column.data(), "as in the run case",
+                          "The swept value of each row");
       } else {
         // Not numbers (names, lists): the index into the listed values, which are an attribute.
         for (std::size_t r = 0; r < nr; ++r) {
           const std::string& text = c.points[std::size_t(point_of_row[r])].values[i];
           column[r] = double(std::find(p.values.begin(), p.values.end(), text) - p.values.begin());
         }
-        io::write_dataset(file, path, {nr}, column.data(), "1", "Index into the attribute `values` (YAML, one per line)");
+        io::write_dataset(file, path, {nr}, column.data(), "1",
+                          "Index into the attribute `values` (YAML, one per line)");
         io::H5Dataset ds(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path);
         std::string listed;
-        for (const auto& v : p.values) listed += v + "\n";
+        for (const auto& v : p.values)
+          listed += v + "\n";
         io::write_string_attribute(ds.get(), "values", listed);
       }
     }
     for (std::size_t t = 0; t < std::size(kRunTables); ++t) {
-      if (!present[t]) continue;
+      if (!present[t])
+        continue;
       const auto& tb = tables[t];
       std::vector<hsize_t> shape{nr};
-      if (tb.columns > 1) shape.push_back(tb.columns);
+      if (tb.columns > 1)
+        shape.push_back(tb.columns);
       io::write_dataset(file, kRunTables[t], shape, tb.data.data(), tb.units, tb.description);
     }
   });
@@ -186,13 +220,15 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
     row.coupled = tables[1].data[r] != 0;
     row.regular = present[2];
     for (int i = 0; i < 6; ++i) {
-      if (row.regular) row.amplitude[i] = tables[2].data[r * 6 + i];
+      if (row.regular)
+        row.amplitude[i] = tables[2].data[r * 6 + i];
       row.std_dev[i] = tables[11].data[r * 6 + i];
     }
     summary.rows.push_back(row);
   }
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

@@ -17,11 +17,11 @@ namespace shipslosh::jobs {
 // One run of one point, as the table holds it.
 struct SweepRow {
   int point = 0;
-  double omega = 0;   // [rad/s], 0 unless regular waves
+  double omega = 0; // [rad/s], 0 unless regular waves
   bool coupled = false;
   bool regular = false;
-  std::array<double, 6> amplitude{};  // RAO of G (regular waves) [m/m, rad/m]
-  std::array<double, 6> std_dev{};    // of the motions of G [m, rad]
+  std::array<double, 6> amplitude{}; // RAO of G (regular waves) [m/m, rad/m]
+  std::array<double, 6> std_dev{};   // of the motions of G [m, rad]
 };
 
 struct SweepSummary {
@@ -36,4 +36,4 @@ std::string sweep_point_dir(const std::string& out_dir, std::size_t k, std::size
 
 SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options);
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

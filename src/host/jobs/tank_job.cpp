@@ -5,22 +5,22 @@
 #include "host/io/hdf5.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/recorder.hpp"
+#include "host/io/run_info.hpp"
 #include "host/io/stop_signal.hpp"
 #include "host/io/xdmf.hpp"
 #include "host/tank/motion.hpp"
 #include "host/tank/setup.hpp"
 #include "host/tank/snapshots.hpp"
-#include "host/io/run_info.hpp"
 #include "kernels/common/runtime.hpp"
 #include "kernels/slosh/api.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
-#include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 namespace shipslosh::jobs {
@@ -29,8 +29,8 @@ namespace {
 
 // Where the job loop stands besides the solver state.
 struct LoopState {
-  long next_sample = 0;  // the loop continues with this sample interval
-  long rows = 0;         // rows of every time series that belong to the checkpoint
+  long next_sample = 0; // the loop continues with this sample interval
+  long rows = 0;        // rows of every time series that belong to the checkpoint
   std::vector<double> snapshot_times;
   double next_snapshot = 0, volume0 = 0, volume_drift = 0;
 };
@@ -56,15 +56,17 @@ void load(const checkpoint::Reader& in, LoopState& s) {
 // The tank job's time series (docs/output-format.md), declared once; a new file also gets the
 // run's and the tank's attributes.
 class TankSeries {
- public:
-  TankSeries(io::ResultFile& file, const config::TankCase& c, const std::string& case_yaml, bool resumed)
+public:
+  TankSeries(io::ResultFile& file, const config::TankCase& c, const std::string& case_yaml,
+             bool resumed)
       : still_level_(c.tank.filling * c.tank.height) {
     const std::string base = "/tanks/" + c.tank.name;
     if (!resumed) {
       io::write_run_attributes(file.id(), "tank", case_yaml, c.source);
       io::H5Group g = io::require_group(file.id(), base);
-      io::write_string_attribute(g.get(), "frame",
-                                 "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
+      io::write_string_attribute(
+          g.get(), "frame",
+          "tank axes (parallel to ship axes), origin at the centre of the tank bottom");
       io::write_real_attribute(g.get(), "still_level", still_level_);
       io::write_real_attribute(g.get(), "density", c.fluid.density);
     }
@@ -77,13 +79,15 @@ class TankSeries {
     dt_ = file.add_series(base + "/solver/dt", 1, "s");
     substeps_ = file.add_series(base + "/solver/substeps", 1, "1");
     iterations_ = file.add_series(base + "/solver/pressure_iterations", 1, "1");
-    for (const auto& p : c.tank.wave_probes) wave_.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
+    for (const auto& p : c.tank.wave_probes)
+      wave_.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
     for (const auto& p : c.tank.pressure_probes)
       pressure_.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
   }
 
   // One row at `time`; returns the tank's loads.
-  slosh::TankLoads record(io::ResultFile& file, slosh::TankBatch& solver, const tank::MotionSample& m, double time) {
+  slosh::TankLoads record(io::ResultFile& file, slosh::TankBatch& solver,
+                          const tank::MotionSample& m, double time) {
     const slosh::TankLoads loads = solver.loads()[0];
     solver.read_probes(wave_values_, pressure_values_);
     file.append(time_, time);
@@ -95,13 +99,15 @@ class TankSeries {
     file.append(dt_, solver.last_step().dt);
     file.append(substeps_, double(solver.last_substeps()));
     file.append(iterations_, double(solver.last_step().pressure_iterations));
-    for (std::size_t n = 0; n < wave_.size(); ++n) file.append(wave_[n], wave_values_[n] - still_level_);
-    for (std::size_t n = 0; n < pressure_.size(); ++n) file.append(pressure_[n], pressure_values_[n]);
+    for (std::size_t n = 0; n < wave_.size(); ++n)
+      file.append(wave_[n], wave_values_[n] - still_level_);
+    for (std::size_t n = 0; n < pressure_.size(); ++n)
+      file.append(pressure_[n], pressure_values_[n]);
     file.end_row();
     return loads;
   }
 
- private:
+private:
   double still_level_;
   int time_, motion_, force_, moment_, volume_, centroid_, dt_, substeps_, iterations_;
   std::vector<int> wave_, pressure_;
@@ -120,20 +126,22 @@ io::SnapshotGrid snapshot_grid(const config::TankSpec& t) {
 }
 
 // A diverged run keeps everything recorded so far readable under the partial name, and says so.
-[[noreturn]] void keep_partial_results(io::ResultFile& file, const io::SnapshotGrid& snaps, const std::string& out_dir,
-                                       const slosh::SolverDiverged& e, double t0) {
+[[noreturn]] void keep_partial_results(io::ResultFile& file, const io::SnapshotGrid& snaps,
+                                       const std::string& out_dir, const slosh::SolverDiverged& e,
+                                       double t0) {
   std::ostringstream what;
-  what << e.what() << "; the samples up to t = " << t0 << " s and " << snaps.times.size() << " snapshots are in "
-       << file.partial_path();
+  what << e.what() << "; the samples up to t = " << t0 << " s and " << snaps.times.size()
+       << " snapshots are in " << file.partial_path();
   const std::string message = what.str();
   io::H5Group root = io::require_group(file.id(), "/");
   io::write_string_attribute(root.get(), "failed", message);
   file.flush();
-  if (!snaps.times.empty()) io::write_xdmf(out_dir + "/results.xdmf", "results.h5.partial", snaps);
+  if (!snaps.times.empty())
+    io::write_xdmf(out_dir + "/results.xdmf", "results.h5.partial", snaps);
   throw slosh::SolverDiverged(message);
 }
 
-}  // namespace
+} // namespace
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options) {
   const auto& t = c.tank;
@@ -147,7 +155,8 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     // Everything about resuming is checked before any file is touched.
     checkpoint::require_checkpoint(checkpoint_path, summary.result_file);
     const checkpoint::File file(checkpoint_path);
-    checkpoint::require_resumable(checkpoint_path, summary.result_file, file.case_yaml(), case_yaml);
+    checkpoint::require_resumable(checkpoint_path, summary.result_file, file.case_yaml(),
+                                  case_yaml);
     load(file.root().at("job"), resume_from);
     checkpoint::load(file.root().at("state"), resume_state);
   }
@@ -156,21 +165,24 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
 
   const tank::PrescribedMotion motion(c.motion);
   auto kinematics_at = [&](double time, std::vector<slosh::TankKinematics>& out) {
-    out.assign(1, tank::tank_kinematics(motion.at(time), c.motion.center, t.position, c.fluid.gravity));
+    out.assign(
+        1, tank::tank_kinematics(motion.at(time), c.motion.center, t.position, c.fluid.gravity));
   };
   std::vector<slosh::TankKinematics> kin0;
   kinematics_at(0, kin0);
-  const std::unique_ptr<slosh::TankBatch> batch = tank::make_tank_batch({&t}, c.fluid, c.solver, kin0);
+  const std::unique_ptr<slosh::TankBatch> batch =
+      tank::make_tank_batch({&t}, c.fluid, c.solver, kin0);
   slosh::TankBatch& solver = *batch;
   const slosh::GridShape& shape = solver.shape();
-  if (options.resume) solver.restore_state(resume_state);
+  if (options.resume)
+    solver.restore_state(resume_state);
 
   std::unique_ptr<io::ResultFile> result =
       options.resume ? io::ResultFile::resume(summary.result_file, resume_from.rows)
                      : std::make_unique<io::ResultFile>(summary.result_file);
   io::ResultFile& file = *result;
   const std::string base = "/tanks/" + t.name;
-  if (options.resume)  // snapshots written after the checkpoint are computed again
+  if (options.resume) // snapshots written after the checkpoint are computed again
     tank::remove_snapshots_from(file, base, long(resume_from.snapshot_times.size()));
   TankSeries series(file, c, case_yaml, options.resume);
 
@@ -181,8 +193,10 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
   }
   auto record = [&](double time) {
     const slosh::TankLoads loads = series.record(file, solver, motion.at(time), time);
-    if (volume0 < 0) volume0 = loads.volume;
-    summary.volume_drift = std::max(summary.volume_drift, std::abs(loads.volume - volume0) / volume0);
+    if (volume0 < 0)
+      volume0 = loads.volume;
+    summary.volume_drift =
+        std::max(summary.volume_drift, std::abs(loads.volume - volume0) / volume0);
     ++summary.samples;
     io::count_sample_for_tests();
   };
@@ -205,7 +219,8 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
                  first * sample_dt, first, nsamples, solver.total_steps());
   } else {
     record(0);
-    if (c.output.snapshot_interval > 0) snapshot(0);
+    if (c.output.snapshot_interval > 0)
+      snapshot(0);
   }
   const long crash_after = io::crash_after_samples_for_tests();
   io::Progress progress("tank " + t.name, c.solver.end_time);
@@ -227,18 +242,13 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     }
     const int stop_signal = io::stop_requested();
     const auto now = std::chrono::steady_clock::now();
-    const bool checkpoint_due =
-        c.output.checkpoint_interval > 0 &&
-        std::chrono::duration<double>(now - last_checkpoint).count() >= c.output.checkpoint_interval;
+    const bool checkpoint_due = c.output.checkpoint_interval > 0 &&
+                                std::chrono::duration<double>(now - last_checkpoint).count() >=
+                                    c.output.checkpoint_interval;
     if (n + 1 < nsamples && (checkpoint_due || stop_signal != 0)) {
       file.flush();
-      LoopState loop;
-      loop.next_sample = n + 1;
-      loop.rows = file.rows_on_disk();
-      loop.snapshot_times = snaps.times;
-      loop.next_snapshot = next_snapshot;
-      loop.volume0 = volume0;
-      loop.volume_drift = summary.volume_drift;
+      const LoopState loop{n + 1,   file.rows_on_disk(), snaps.times, next_snapshot,
+                           volume0, summary.volume_drift};
       checkpoint::write_file(checkpoint_path, case_yaml, [&](const checkpoint::Writer& out) {
         save(out.at("job"), loop);
         checkpoint::save(out.at("state"), solver.save_state());
@@ -248,17 +258,22 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
         if (!snaps.times.empty())
           io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5.partial", snaps);
         std::ostringstream what;
-        what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (sample " << n + 1
-             << " of " << nsamples << "): " << checkpoint_path << " and " << file.partial_path() << " hold the run";
+        what << "stopped by " << io::signal_name(stop_signal) << " at t = " << t1 << " s (sample "
+             << n + 1 << " of " << nsamples << "): " << checkpoint_path << " and "
+             << file.partial_path() << " hold the run";
         throw io::RunInterrupted(stop_signal, what.str());
       }
     }
-    if (crash_after >= 0 && n + 1 >= crash_after) std::_Exit(9);
-    if (options.progress) progress.update(t1, solver.total_steps());
+    if (crash_after >= 0 && n + 1 >= crash_after)
+      std::_Exit(9);
+    if (options.progress)
+      progress.update(t1, solver.total_steps());
   }
   shipslosh::fence();
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (options.progress) progress.finish(c.solver.end_time, solver.total_steps());
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.progress)
+    progress.finish(c.solver.end_time, solver.total_steps());
   summary.steps = solver.total_steps();
   summary.pressure_iterations = solver.total_pressure_iterations();
   summary.snapshots = int(snaps.times.size());
@@ -272,9 +287,10 @@ TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options
     io::write_real_attribute(g.get(), "steps", double(summary.steps));
   }
   file.commit();
-  if (!snaps.times.empty()) io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5", snaps);
+  if (!snaps.times.empty())
+    io::write_xdmf(options.out_dir + "/results.xdmf", "results.h5", snaps);
   std::filesystem::remove(checkpoint_path);
   return summary;
 }
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

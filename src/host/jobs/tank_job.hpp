@@ -21,10 +21,10 @@ struct TankRunSummary {
   long samples = 0;
   int snapshots = 0;
   double wall_seconds = 0;
-  double cell_updates_per_second = 0;   // liquid+gas cells x steps / wall time of the steps
-  double volume_drift = 0;              // max |V - V0| / V0 over the run
+  double cell_updates_per_second = 0; // liquid+gas cells x steps / wall time of the steps
+  double volume_drift = 0;            // max |V - V0| / V0 over the run
 };
 
 TankRunSummary run_tank_job(const config::TankCase& c, const JobOptions& options);
 
-}  // namespace shipslosh::jobs
+} // namespace shipslosh::jobs

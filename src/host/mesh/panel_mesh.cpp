@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -40,13 +41,16 @@ void add_oriented(PanelMesh& m, std::vector<Point> pts, const Point& outward) {
       std::reverse(pts.begin(), pts.end());
   }
   Panel p;
-  for (std::size_t k = 0; k < pts.size(); ++k) p[k] = add_vertex(m, pts[k]);
-  if (triangle) p[3] = p[2];
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    p[k] = add_vertex(m, pts[k]);
+  if (triangle)
+    p[3] = p[2];
   m.panels.push_back(p);
 }
 
 // A grid of nu x nv quadrilaterals on origin + s u + t v, normal along u x v.
-void add_rectangle(PanelMesh& m, const Point& origin, const Point& u, const Point& v, int nu, int nv) {
+void add_rectangle(PanelMesh& m, const Point& origin, const Point& u, const Point& v, int nu,
+                   int nv) {
   const Point outward = cross(u, v);
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
@@ -57,7 +61,7 @@ void add_rectangle(PanelMesh& m, const Point& origin, const Point& u, const Poin
     }
 }
 
-}  // namespace
+} // namespace
 
 PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t index) {
   const Panel& p = mesh.panels.at(index);
@@ -74,11 +78,13 @@ PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t index) {
   // Area-weighted centroid of the two triangles either diagonal splits the quad into, the two
   // splits averaged: exact for a flat panel, and for a warped one the same whichever vertex comes
   // first (a mirrored or relabelled panel keeps its centroid, so symmetric meshes stay symmetric).
-  auto split_centroid = [](const Point& p, const Point& q, const Point& r, const Point& s, Point& out) {
+  auto split_centroid = [](const Point& p, const Point& q, const Point& r, const Point& s,
+                           Point& out) {
     const double a1 = 0.5 * norm(cross(sub(q, p), sub(r, p)));
     const double a2 = 0.5 * norm(cross(sub(r, p), sub(s, p)));
     const Point c1 = scale(1.0 / 3, add(add(p, q), r)), c2 = scale(1.0 / 3, add(add(p, r), s));
-    if (!(a1 + a2 > 0)) return false;
+    if (!(a1 + a2 > 0))
+      return false;
     out = scale(1 / (a1 + a2), add(scale(a1, c1), scale(a2, c2)));
     return true;
   };
@@ -95,21 +101,25 @@ PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t index) {
 
 PanelMesh box(double L, double B, double T, int nx, int ny, int nz) {
   PanelMesh m;
-  add_rectangle(m, {-L / 2, -B / 2, -T}, {0, B, 0}, {L, 0, 0}, ny, nx);   // bottom, -z
-  add_rectangle(m, {L / 2, -B / 2, -T}, {0, B, 0}, {0, 0, T}, ny, nz);    // +x
-  add_rectangle(m, {-L / 2, -B / 2, -T}, {0, 0, T}, {0, B, 0}, nz, ny);   // -x
-  add_rectangle(m, {-L / 2, B / 2, -T}, {0, 0, T}, {L, 0, 0}, nz, nx);    // +y
-  add_rectangle(m, {-L / 2, -B / 2, -T}, {L, 0, 0}, {0, 0, T}, nx, nz);   // -y
+  add_rectangle(m, {-L / 2, -B / 2, -T}, {0, B, 0}, {L, 0, 0}, ny, nx); // bottom, -z
+  add_rectangle(m, {L / 2, -B / 2, -T}, {0, B, 0}, {0, 0, T}, ny, nz);  // +x
+  add_rectangle(m, {-L / 2, -B / 2, -T}, {0, 0, T}, {0, B, 0}, nz, ny); // -x
+  add_rectangle(m, {-L / 2, B / 2, -T}, {0, 0, T}, {L, 0, 0}, nz, nx);  // +y
+  add_rectangle(m, {-L / 2, -B / 2, -T}, {L, 0, 0}, {0, 0, T}, nx, nz); // -y
   return m;
 }
 
 double superellipse_exponent(double fraction) {
   if (!(fraction > 0.5 && fraction < 1))
-    throw MeshError("a superellipse's area fraction must lie in (0.5, 1), got " + std::to_string(fraction));
+    throw MeshError("a superellipse's area fraction must lie in (0.5, 1), got " +
+                    std::to_string(fraction));
   // Area fraction Gamma(1 + 1/n)^2 / Gamma(1 + 2/n), increasing in n from 1/2 (n = 1) to 1.
-  auto area = [](double n) { return std::exp(2 * std::lgamma(1 + 1 / n) - std::lgamma(1 + 2 / n)); };
+  auto area = [](double n) {
+    return std::exp(2 * std::lgamma(1 + 1 / n) - std::lgamma(1 + 2 / n));
+  };
   double lo = 1, hi = 2;
-  while (area(hi) < fraction) hi *= 2;
+  while (area(hi) < fraction)
+    hi *= 2;
   for (int k = 0; k < 200 && hi - lo > 1e-13 * hi; ++k) {
     const double mid = 0.5 * (lo + hi);
     (area(mid) < fraction ? lo : hi) = mid;
@@ -118,11 +128,14 @@ double superellipse_exponent(double fraction) {
 }
 
 PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, int ns) {
-  if (nx < 2 || ns < 2) throw MeshError("ship hull: need at least 2 panels along the length and round the section");
-  if (!(Cm > 0.5 && Cm < 1)) throw MeshError("ship hull: the midship coefficient must lie in (0.5, 1)");
+  if (nx < 2 || ns < 2)
+    throw MeshError("ship hull: need at least 2 panels along the length and round the section");
+  if (!(Cm > 0.5 && Cm < 1))
+    throw MeshError("ship hull: the midship coefficient must lie in (0.5, 1)");
   const double Cp = Cb / Cm;
   if (!(Cp > 0.5 && Cp < 1))
-    throw MeshError("ship hull: the prismatic coefficient Cb / Cm = " + std::to_string(Cp) + " must lie in (0.5, 1)");
+    throw MeshError("ship hull: the prismatic coefficient Cb / Cm = " + std::to_string(Cp) +
+                    " must lie in (0.5, 1)");
   const double n = superellipse_exponent(Cm), p = superellipse_exponent(Cp);
   auto half_breadth = [&](double x) {
     const double r = std::min(1.0, std::abs(2 * x / L));
@@ -137,7 +150,8 @@ PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, 
     const double t = 0.5 * M_PI * k / dense;
     curve[k] = {std::pow(std::cos(t), 2 / n), -std::pow(std::sin(t), 2 / n)};
     if (k > 0)
-      arc[k] = arc[k - 1] + std::hypot(0.5 * B * (curve[k][0] - curve[k - 1][0]), T * (curve[k][1] - curve[k - 1][1]));
+      arc[k] = arc[k - 1] + std::hypot(0.5 * B * (curve[k][0] - curve[k - 1][0]),
+                                       T * (curve[k][1] - curve[k - 1][1]));
   }
   std::vector<std::array<double, 2>> section(ns + 1);
   for (int j = 0; j <= ns; ++j) {
@@ -145,24 +159,29 @@ PanelMesh ship_hull(double L, double B, double T, double Cb, double Cm, int nx, 
     const auto it = std::lower_bound(arc.begin(), arc.end(), s);
     const std::size_t k = std::clamp<std::size_t>(std::size_t(it - arc.begin()), 1, dense);
     const double w = (s - arc[k - 1]) / std::max(1e-300, arc[k] - arc[k - 1]);
-    section[j] = {(1 - w) * curve[k - 1][0] + w * curve[k][0], (1 - w) * curve[k - 1][1] + w * curve[k][1]};
+    section[j] = {(1 - w) * curve[k - 1][0] + w * curve[k][0],
+                  (1 - w) * curve[k - 1][1] + w * curve[k][1]};
   }
   section.front() = {1, 0};
   section.back() = {0, -1};
   PanelMesh m;
   auto at = [&](int i, int j, double side) {
-    const double x = -0.5 * L * std::cos(M_PI * i / nx);  // cosine spacing: finer at the ends
+    const double x = -0.5 * L * std::cos(M_PI * i / nx); // cosine spacing: finer at the ends
     return Point{x, side * half_breadth(x) * section[j][0], T * section[j][1]};
   };
   for (int side : {1, -1})
     for (int i = 0; i < nx; ++i)
       for (int j = 0; j < ns; ++j) {
-        const Point a = at(i, j, side), b = at(i + 1, j, side), c = at(i + 1, j + 1, side), d = at(i, j + 1, side);
+        const Point a = at(i, j, side), b = at(i + 1, j, side), c = at(i + 1, j + 1, side),
+                    d = at(i, j + 1, side);
         const Point mid = scale(0.25, add(add(a, b), add(c, d)));
         // Outward for a convex body: the gradient of the ellipsoid through the hull's extremes.
-        const Point out{mid[0] / (0.25 * L * L), mid[1] / (0.25 * B * B), (mid[2] + 0.5 * T) / (0.25 * T * T)};
-        const bool collapsed_ab = norm(sub(a, b)) < 1e-12 * L, collapsed_cd = norm(sub(c, d)) < 1e-12 * L;
-        if (collapsed_ab && collapsed_cd) continue;
+        const Point out{mid[0] / (0.25 * L * L), mid[1] / (0.25 * B * B),
+                        (mid[2] + 0.5 * T) / (0.25 * T * T)};
+        const bool collapsed_ab = norm(sub(a, b)) < 1e-12 * L,
+                   collapsed_cd = norm(sub(c, d)) < 1e-12 * L;
+        if (collapsed_ab && collapsed_cd)
+          continue;
         if (collapsed_ab)
           add_oriented(m, {a, c, d}, out);
         else if (collapsed_cd)
@@ -177,7 +196,9 @@ PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r, b
   PanelMesh m;
   // Graded: cosine spacing down the side (fine at the waterline and at the corner) and sine
   // spacing across the bottom (fine at the rim), where the potential's gradient is singular.
-  auto depth_at = [&](int j) { return graded ? -T * 0.5 * (1 - std::cos(M_PI * j / n_z)) : -T * j / n_z; };
+  auto depth_at = [&](int j) {
+    return graded ? -T * 0.5 * (1 - std::cos(M_PI * j / n_z)) : -T * j / n_z;
+  };
   auto radius_at = [&](int k) { return graded ? R * std::sin(0.5 * M_PI * k / n_r) : R * k / n_r; };
   auto ring = [&](double r, int i, double z) {
     const double th = 2 * M_PI * i / n_theta;
@@ -188,14 +209,16 @@ PanelMesh vertical_cylinder(double R, double T, int n_theta, int n_z, int n_r, b
     const Point out{std::cos(th), std::sin(th), 0};
     for (int j = 0; j < n_z; ++j) {
       const double z0 = depth_at(j), z1 = depth_at(j + 1);
-      add_oriented(m, {ring(R, i, z0), ring(R, i + 1, z0), ring(R, i + 1, z1), ring(R, i, z1)}, out);
+      add_oriented(m, {ring(R, i, z0), ring(R, i + 1, z0), ring(R, i + 1, z1), ring(R, i, z1)},
+                   out);
     }
     for (int k = 0; k < n_r; ++k) {
       const double r0 = radius_at(k), r1 = radius_at(k + 1);
       if (k == 0)
         add_oriented(m, {Point{0, 0, -T}, ring(r1, i, -T), ring(r1, i + 1, -T)}, {0, 0, -1});
       else
-        add_oriented(m, {ring(r0, i, -T), ring(r1, i, -T), ring(r1, i + 1, -T), ring(r0, i + 1, -T)},
+        add_oriented(m,
+                     {ring(r0, i, -T), ring(r1, i, -T), ring(r1, i + 1, -T), ring(r0, i + 1, -T)},
                      {0, 0, -1});
     }
   }
@@ -207,7 +230,8 @@ PanelMesh hemisphere(double R, int n_theta, int n_phi) {
   // phi from the bottom pole (0) to the waterline (pi/2).
   auto at = [&](int i, int j) {
     const double th = 2 * M_PI * i / n_theta, ph = 0.5 * M_PI * j / n_phi;
-    return Point{R * std::sin(ph) * std::cos(th), R * std::sin(ph) * std::sin(th), -R * std::cos(ph)};
+    return Point{R * std::sin(ph) * std::cos(th), R * std::sin(ph) * std::sin(th),
+                 -R * std::cos(ph)};
   };
   for (int i = 0; i < n_theta; ++i)
     for (int j = 0; j < n_phi; ++j) {
@@ -248,15 +272,18 @@ PanelMesh sphere(double R, int m) {
 }
 
 PanelMesh cubed_hemisphere(double R, int m) {
-  if (m % 2) throw MeshError("cubed_hemisphere: m must be even");
+  if (m % 2)
+    throw MeshError("cubed_hemisphere: m must be even");
   const PanelMesh full = sphere(R, m);
   PanelMesh half;
   for (std::size_t n = 0; n < full.panels.size(); ++n) {
-    if (panel_geometry(full, n).centroid[2] >= 0) continue;
+    if (panel_geometry(full, n).centroid[2] >= 0)
+      continue;
     Panel q;
     for (int k = 0; k < 4; ++k) {
       Point v = full.vertices[full.panels[n][k]];
-      if (std::abs(v[2]) < 1e-12 * R) v[2] = 0;  // exactly on the waterline
+      if (std::abs(v[2]) < 1e-12 * R)
+        v[2] = 0; // exactly on the waterline
       q[k] = add_vertex(half, v);
     }
     half.panels.push_back(q);
@@ -280,10 +307,13 @@ PanelMesh symmetrize(const PanelMesh& full, bool also_x) {
     }
     if ((ymin < -tol && ymax > tol) || (also_x && xmin < -tol && xmax > tol))
       throw MeshError("symmetrize: panel " + std::to_string(n) + " straddles a symmetry plane");
-    if (ymin < -tol || (also_x && xmin < -tol)) continue;
+    if (ymin < -tol || (also_x && xmin < -tol))
+      continue;
     Panel q;
-    for (int k = 0; k < 4; ++k) q[k] = add_vertex(half, full.vertices[p[k]]);
-    if (p[3] == p[2]) q[3] = q[2];
+    for (int k = 0; k < 4; ++k)
+      q[k] = add_vertex(half, full.vertices[p[k]]);
+    if (p[3] == p[2])
+      q[3] = q[2];
     half.panels.push_back(q);
   }
   return half;
@@ -301,31 +331,38 @@ struct TokenReader {
 
   TokenReader(const std::string& file, int skip_lines) : path(file) {
     std::ifstream in(file);
-    if (!in) throw MeshError(file + ": cannot open the mesh file");
+    if (!in)
+      throw MeshError(file + ": cannot open the mesh file");
     std::string line;
     int line_no = 0;
     while (std::getline(in, line)) {
       ++line_no;
-      if (line_no <= skip_lines) continue;
+      if (line_no <= skip_lines)
+        continue;
       std::istringstream s(line);
       std::string tok;
-      while (s >> tok) tokens.emplace_back(tok, line_no);
+      while (s >> tok)
+        tokens.emplace_back(tok, line_no);
     }
   }
   bool done() const { return next >= tokens.size(); }
-  int line() const { return next < tokens.size() ? tokens[next].second : (tokens.empty() ? 1 : tokens.back().second); }
+  int line() const {
+    return next < tokens.size() ? tokens[next].second : (tokens.empty() ? 1 : tokens.back().second);
+  }
   double number(const char* what) {
-    if (done()) throw MeshError(path + ":" + std::to_string(line()) + ": the file ends before " + what);
+    if (done())
+      throw MeshError(path + ":" + std::to_string(line()) + ": the file ends before " + what);
     const auto& [tok, ln] = tokens[next++];
     char* end = nullptr;
     const double v = std::strtod(tok.c_str(), &end);
     if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
-      throw MeshError(path + ":" + std::to_string(ln) + ": '" + tok + "' is not a number (" + what + ")");
+      throw MeshError(path + ":" + std::to_string(ln) + ": '" + tok + "' is not a number (" + what +
+                      ")");
     return v;
   }
 };
 
-}  // namespace
+} // namespace
 
 PanelMesh read_gdf(const std::string& path) {
   // Line 1 is a title; then ULEN GRAV, ISX ISY, NPAN, and 12 coordinates per panel.
@@ -342,23 +379,27 @@ PanelMesh read_gdf(const std::string& path) {
   for (long n = 0; n < long(npan); ++n) {
     std::vector<Point> pts(4);
     for (auto& p : pts)
-      for (int c = 0; c < 3; ++c) p[c] = r.number(("panel " + std::to_string(n + 1)).c_str());
+      for (int c = 0; c < 3; ++c)
+        p[c] = r.number(("panel " + std::to_string(n + 1)).c_str());
     Panel q;
-    for (int k = 0; k < 4; ++k) q[k] = add_vertex(m, pts[k]);
-    if (pts[3] == pts[2]) q[3] = q[2];
+    for (int k = 0; k < 4; ++k)
+      q[k] = add_vertex(m, pts[k]);
+    if (pts[3] == pts[2])
+      q[3] = q[2];
     m.panels.push_back(q);
   }
   if (!r.done())
-    throw MeshError(path + ":" + std::to_string(r.line()) + ": more numbers than NPAN = " +
-                    std::to_string(long(npan)) + " panels");
+    throw MeshError(path + ":" + std::to_string(r.line()) +
+                    ": more numbers than NPAN = " + std::to_string(long(npan)) + " panels");
   return m;
 }
 
 void write_gdf(const PanelMesh& m, const std::string& path) {
   std::ostringstream out;
   out.precision(17);
-  out << "shipslosh panel mesh\n1.0 9.81\n" << (m.symmetric_x ? 1 : 0) << " " << (m.symmetric_y ? 1 : 0)
-      << "\n" << m.panels.size() << "\n";
+  out << "shipslosh panel mesh\n1.0 9.81\n"
+      << (m.symmetric_x ? 1 : 0) << " " << (m.symmetric_y ? 1 : 0) << "\n"
+      << m.panels.size() << "\n";
   for (const Panel& p : m.panels) {
     for (int k = 0; k < 4; ++k) {
       const Point& v = m.vertices[p[k]];
@@ -379,16 +420,20 @@ PanelMesh read_nemoh(const std::string& path) {
     const int ln = r.line();
     const double id = r.number("a node");
     const Point p{r.number("a node"), r.number("a node"), r.number("a node")};
-    if (id == 0) break;
+    if (id == 0)
+      break;
     if (index_of.count(long(id)))
-      throw MeshError(path + ":" + std::to_string(ln) + ": node " + std::to_string(long(id)) + " defined twice");
+      throw MeshError(path + ":" + std::to_string(ln) + ": node " + std::to_string(long(id)) +
+                      " defined twice");
     index_of[long(id)] = add_vertex(m, p);
   }
   while (true) {
     const int ln = r.line();
     long ids[4];
-    for (auto& id : ids) id = long(r.number("a panel"));
-    if (ids[0] == 0) break;
+    for (auto& id : ids)
+      id = long(r.number("a panel"));
+    if (ids[0] == 0)
+      break;
     Panel q;
     for (int k = 0; k < 4; ++k) {
       const auto it = index_of.find(ids[k]);
@@ -404,7 +449,8 @@ PanelMesh read_nemoh(const std::string& path) {
 
 PanelMesh read_stl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshError(path + ": cannot open the mesh file");
+  if (!in)
+    throw MeshError(path + ": cannot open the mesh file");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   PanelMesh m;
   auto add_triangle = [&](const Point& a, const Point& b, const Point& c) {
@@ -423,45 +469,55 @@ PanelMesh read_stl(const std::string& path) {
       if (tok == "vertex") {
         Point p;
         for (auto& c : p)
-          if (!(s >> c)) throw MeshError(path + ": malformed vertex in facet " + std::to_string(m.panels.size() + 1));
+          if (!(s >> c))
+            throw MeshError(path + ": malformed vertex in facet " +
+                            std::to_string(m.panels.size() + 1));
         pts.push_back(p);
       } else if (tok == "endfacet") {
         if (pts.size() != 3)
-          throw MeshError(path + ": facet " + std::to_string(m.panels.size() + 1) + " does not have 3 vertices");
+          throw MeshError(path + ": facet " + std::to_string(m.panels.size() + 1) +
+                          " does not have 3 vertices");
         add_triangle(pts[0], pts[1], pts[2]);
         pts.clear();
       }
     }
     (void)line;
   } else {
-    if (data.size() < 84) throw MeshError(path + ": too short for a binary STL file");
+    if (data.size() < 84)
+      throw MeshError(path + ": too short for a binary STL file");
     std::uint32_t count = 0;
     std::memcpy(&count, data.data() + 80, 4);
     if (data.size() < 84 + std::size_t(count) * 50)
-      throw MeshError(path + ": binary STL announces " + std::to_string(count) + " triangles but is truncated");
+      throw MeshError(path + ": binary STL announces " + std::to_string(count) +
+                      " triangles but is truncated");
     for (std::uint32_t t = 0; t < count; ++t) {
       const char* rec = data.data() + 84 + std::size_t(t) * 50 + 12;
       Point v[3];
       for (int k = 0; k < 3; ++k)
         for (int c = 0; c < 3; ++c) {
           float f;
-          std::memcpy(&f, rec + 4 * (3 * k + c), 4);
+          std::memcpy(&f, rec + 4 * (3 * std::ptrdiff_t(k) + c), 4);
           v[k][c] = f;
         }
       add_triangle(v[0], v[1], v[2]);
     }
   }
-  if (m.panels.empty()) throw MeshError(path + ": no triangles");
+  if (m.panels.empty())
+    throw MeshError(path + ": no triangles");
   return m;
 }
 
 PanelMesh read_mesh(const std::string& path) {
   const auto dot_at = path.find_last_of('.');
   std::string ext = dot_at == std::string::npos ? "" : path.substr(dot_at + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == "gdf") return read_gdf(path);
-  if (ext == "dat") return read_nemoh(path);
-  if (ext == "stl") return read_stl(path);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == "gdf")
+    return read_gdf(path);
+  if (ext == "dat")
+    return read_nemoh(path);
+  if (ext == "stl")
+    return read_stl(path);
   throw MeshError(path + ": unknown mesh format '." + ext + "' (expected .gdf, .dat or .stl)");
 }
 
@@ -470,9 +526,12 @@ PanelMesh read_mesh(const std::string& path) {
 std::string MeshReport::summary() const {
   std::ostringstream s;
   s << panels << " panels (" << triangles << " triangles), wetted area " << wetted_area << " m^2";
-  if (above_waterline) s << ", " << above_waterline << " above the waterline";
-  if (degenerate) s << ", " << degenerate << " degenerate";
-  if (normals_inward) s << ", normals were inward";
+  if (above_waterline)
+    s << ", " << above_waterline << " above the waterline";
+  if (degenerate)
+    s << ", " << degenerate << " degenerate";
+  if (normals_inward)
+    s << ", normals were inward";
   return s.str();
 }
 
@@ -485,7 +544,8 @@ void clip_below_waterline(const std::vector<Point>& poly, PanelMesh& out) {
     const Point& a = poly[k];
     const Point& b = poly[(k + 1) % poly.size()];
     const bool ia = a[2] <= 0, ib = b[2] <= 0;
-    if (ia) kept.push_back(a);
+    if (ia)
+      kept.push_back(a);
     if (ia != ib) {
       const double s = a[2] / (a[2] - b[2]);
       Point p = add(a, scale(s, sub(b, a)));
@@ -493,22 +553,27 @@ void clip_below_waterline(const std::vector<Point>& poly, PanelMesh& out) {
       kept.push_back(p);
     }
   }
-  if (kept.size() < 3) return;
+  if (kept.size() < 3)
+    return;
   for (std::size_t k = 1; k + 1 < kept.size(); k += 2) {
     std::vector<Point> piece{kept[0], kept[k], kept[k + 1]};
-    if (k + 2 < kept.size()) piece.push_back(kept[k + 2]);
+    if (k + 2 < kept.size())
+      piece.push_back(kept[k + 2]);
     Panel q;
-    for (std::size_t n = 0; n < 4; ++n) q[n] = add_vertex(out, piece[std::min(n, piece.size() - 1)]);
-    if (piece.size() == 3) q[3] = q[2];
+    for (std::size_t n = 0; n < 4; ++n)
+      q[n] = add_vertex(out, piece[std::min(n, piece.size() - 1)]);
+    if (piece.size() == 3)
+      q[3] = q[2];
     out.panels.push_back(q);
   }
 }
-}  // namespace
+} // namespace
 
 MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double tolerance) {
   MeshReport report;
   double size = 0;
-  for (const Point& v : mesh.vertices) size = std::max({size, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  for (const Point& v : mesh.vertices)
+    size = std::max({size, std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   const double ztol = tolerance * std::max(1.0, size);
   PanelMesh kept;
   kept.symmetric_x = mesh.symmetric_x;
@@ -518,12 +583,14 @@ MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double
     const PanelGeometry g = panel_geometry(mesh, n);
     if (g.area <= tolerance * tolerance * std::max(1.0, size * size)) {
       ++report.degenerate;
-      throw MeshError("panel " + std::to_string(n + 1) + " is degenerate (area " + std::to_string(g.area) + " m^2)");
+      throw MeshError("panel " + std::to_string(n + 1) + " is degenerate (area " +
+                      std::to_string(g.area) + " m^2)");
     }
     std::vector<Point> poly;
     double zmax = -1e300;
     for (int k = 0; k < 4; ++k) {
-      if (k == 3 && p[3] == p[2]) break;
+      if (k == 3 && p[3] == p[2])
+        break;
       poly.push_back(mesh.vertices[p[k]]);
       zmax = std::max(zmax, mesh.vertices[p[k]][2]);
     }
@@ -536,8 +603,10 @@ MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double
       continue;
     }
     Panel q;
-    for (int k = 0; k < 4; ++k) q[k] = add_vertex(kept, mesh.vertices[p[k]]);
-    if (p[3] == p[2]) q[3] = q[2];
+    for (int k = 0; k < 4; ++k)
+      q[k] = add_vertex(kept, mesh.vertices[p[k]]);
+    if (p[3] == p[2])
+      q[3] = q[2];
     kept.panels.push_back(q);
   }
   // Orientation: the enclosed volume, integral of z n_z over the wetted surface, must be positive.
@@ -546,12 +615,14 @@ MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double
     const PanelGeometry g = panel_geometry(kept, n);
     volume += g.centroid[2] * g.normal[2] * g.area;
     report.wetted_area += g.area;
-    if (kept.panels[n][3] == kept.panels[n][2]) ++report.triangles;
+    if (kept.panels[n][3] == kept.panels[n][2])
+      ++report.triangles;
   }
   if (volume < 0) {
     report.normals_inward = true;
     if (!fix_normals)
-      throw MeshError("the panel normals point into the body (enclosed volume " + std::to_string(volume) +
+      throw MeshError("the panel normals point into the body (enclosed volume " +
+                      std::to_string(volume) +
                       " m^3); reverse the vertex order, or fix them on request");
     for (Panel& p : kept.panels) {
       if (p[3] == p[2]) {
@@ -567,7 +638,7 @@ MeshReport check_mesh(PanelMesh& mesh, bool clip_above, bool fix_normals, double
   return report;
 }
 
-}  // namespace shipslosh::mesh
+} // namespace shipslosh::mesh
 
 namespace shipslosh::mesh {
 
@@ -575,16 +646,20 @@ bool mirror_symmetric_y(const PanelMesh& mesh) { return mirror_symmetric(mesh, 1
 
 double draft(const PanelMesh& mesh) {
   double deepest = 0;
-  for (const auto& v : mesh.vertices) deepest = std::max(deepest, -v[2]);
+  for (const auto& v : mesh.vertices)
+    deepest = std::max(deepest, -v[2]);
   return deepest;
 }
 
 bool mirror_symmetric(const PanelMesh& mesh, int axis) {
-  if (axis == 1 ? mesh.symmetric_y : mesh.symmetric_x) return true;
-  if (mesh.panels.empty()) return false;
+  if (axis == 1 ? mesh.symmetric_y : mesh.symmetric_x)
+    return true;
+  if (mesh.panels.empty())
+    return false;
   double size = 0;
   for (const auto& v : mesh.vertices)
-    for (double c : v) size = std::max(size, std::abs(c));
+    for (double c : v)
+      size = std::max(size, std::abs(c));
   const double tol = 1e-6 * std::max(size, 1e-300);
   // Panels by the mean of their corners (independent of how a warped quad would be split),
   // quantised; each must find a panel whose corners are its own mirrored.
@@ -602,21 +677,27 @@ bool mirror_symmetric(const PanelMesh& mesh, int axis) {
   auto key = [&](const std::vector<Point>& c) {
     Point m{};
     for (const auto& v : c)
-      for (int d = 0; d < 3; ++d) m[d] += v[d] / double(c.size());
-    return std::array<long long, 3>{std::llround(m[0] / tol), std::llround(m[1] / tol), std::llround(m[2] / tol)};
+      for (int d = 0; d < 3; ++d)
+        m[d] += v[d] / double(c.size());
+    return std::array<long long, 3>{std::llround(m[0] / tol), std::llround(m[1] / tol),
+                                    std::llround(m[2] / tol)};
   };
   auto same_corners = [&](const std::vector<Point>& a, const std::vector<Point>& b) {
-    if (a.size() != b.size()) return false;
+    if (a.size() != b.size())
+      return false;
     for (const auto& v : a) {
       bool hit = false;
       for (const auto& w : b)
-        hit = hit || (std::abs(v[0] - w[0]) <= tol && std::abs(v[1] - w[1]) <= tol && std::abs(v[2] - w[2]) <= tol);
-      if (!hit) return false;
+        hit = hit || (std::abs(v[0] - w[0]) <= tol && std::abs(v[1] - w[1]) <= tol &&
+                      std::abs(v[2] - w[2]) <= tol);
+      if (!hit)
+        return false;
     }
     return true;
   };
   std::multimap<std::array<long long, 3>, std::size_t> by_centre;
-  for (std::size_t p = 0; p < mesh.size(); ++p) by_centre.emplace(key(corners(p, 1.0)), p);
+  for (std::size_t p = 0; p < mesh.size(); ++p)
+    by_centre.emplace(key(corners(p, 1.0)), p);
   for (std::size_t p = 0; p < mesh.size(); ++p) {
     const std::vector<Point> mirrored = corners(p, -1.0);
     const auto k = key(mirrored);
@@ -628,21 +709,25 @@ bool mirror_symmetric(const PanelMesh& mesh, int axis) {
           for (auto it = range.first; it != range.second && !found; ++it)
             found = same_corners(mirrored, corners(it->second, 1.0));
         }
-    if (!found) return false;
+    if (!found)
+      return false;
   }
   return true;
 }
 
-}  // namespace shipslosh::mesh
+} // namespace shipslosh::mesh
 
 namespace shipslosh::mesh {
 
 PanelMesh waterplane_lid(const PanelMesh& body, double panel_size) {
-  if (!(panel_size > 0)) throw MeshError("waterplane lid: the panel size must be positive");
-  if (body.symmetric_y || body.symmetric_x) throw MeshError("waterplane lid: needs the full body, not a symmetric part");
+  if (!(panel_size > 0))
+    throw MeshError("waterplane lid: the panel size must be positive");
+  if (body.symmetric_y || body.symmetric_x)
+    throw MeshError("waterplane lid: needs the full body, not a symmetric part");
   double extent = 0;
   for (const auto& v : body.vertices)
-    for (double c : v) extent = std::max(extent, std::abs(c));
+    for (double c : v)
+      extent = std::max(extent, std::abs(c));
   const double tol = 1e-7 * std::max(extent, 1.0);
   // The waterline: edges at z = 0 that bound one panel only.
   std::map<std::pair<int, int>, int> edge_use;
@@ -650,27 +735,32 @@ PanelMesh waterplane_lid(const PanelMesh& body, double panel_size) {
     const int nv = p[3] == p[2] ? 3 : 4;
     for (int k = 0; k < nv; ++k) {
       const int a = p[k], b = p[(k + 1) % nv];
-      if (a == b) continue;
+      if (a == b)
+        continue;
       ++edge_use[{std::min(a, b), std::max(a, b)}];
     }
   }
   std::vector<std::array<Point, 2>> waterline;
   for (const auto& [e, uses] : edge_use) {
     const Point &a = body.vertices[std::size_t(e.first)], &b = body.vertices[std::size_t(e.second)];
-    if (uses == 1 && std::abs(a[2]) <= tol && std::abs(b[2]) <= tol) waterline.push_back({a, b});
+    if (uses == 1 && std::abs(a[2]) <= tol && std::abs(b[2]) <= tol)
+      waterline.push_back({a, b});
   }
-  if (waterline.empty()) throw MeshError("waterplane lid: the body has no waterline (no open edges at z = 0)");
+  if (waterline.empty())
+    throw MeshError("waterplane lid: the body has no waterline (no open edges at z = 0)");
   double x0 = 1e300, x1 = -1e300;
   for (const auto& e : waterline)
-    for (const auto& v : e) x0 = std::min(x0, v[0]), x1 = std::max(x1, v[0]);
+    for (const auto& v : e)
+      x0 = std::min(x0, v[0]), x1 = std::max(x1, v[0]);
   // The interval the waterline cuts at station x.
   auto section = [&](double x, double& y0, double& y1) {
     y0 = 1e300, y1 = -1e300;
     for (const auto& e : waterline) {
       const Point &a = e[0], &b = e[1];
       const double lo = std::min(a[0], b[0]), hi = std::max(a[0], b[0]);
-      if (x < lo - tol || x > hi + tol) continue;
-      if (hi - lo <= tol) {  // an edge across, at this station
+      if (x < lo - tol || x > hi + tol)
+        continue;
+      if (hi - lo <= tol) { // an edge across, at this station
         y0 = std::min({y0, a[1], b[1]}), y1 = std::max({y1, a[1], b[1]});
         continue;
       }
@@ -678,7 +768,8 @@ PanelMesh waterplane_lid(const PanelMesh& body, double panel_size) {
       const double y = a[1] + t * (b[1] - a[1]);
       y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
-    if (y0 > y1) y0 = y1 = 0;
+    if (y0 > y1)
+      y0 = y1 = 0;
   };
   const int nx = std::max(2, int(std::lround((x1 - x0) / panel_size)));
   double widest = 0;
@@ -701,11 +792,13 @@ PanelMesh waterplane_lid(const PanelMesh& body, double panel_size) {
     int crossings = 0;
     for (const auto& e : waterline) {
       const Point &p = e[0], &q = e[1];
-      if ((p[0] > x) != (q[0] > x)) ++crossings;
+      if ((p[0] > x) != (q[0] > x))
+        ++crossings;
     }
     if (crossings > 2)
       throw MeshError("waterplane lid: the waterline crosses x = " + std::to_string(x) + " " +
-                      std::to_string(crossings) + " times; only waterplanes of one interval across are supported");
+                      std::to_string(crossings) +
+                      " times; only waterplanes of one interval across are supported");
   }
   const int ny = std::max(1, int(std::lround(widest / panel_size)));
   PanelMesh lid;
@@ -713,26 +806,35 @@ PanelMesh waterplane_lid(const PanelMesh& body, double panel_size) {
     lid.vertices.push_back(p);
     return int(lid.vertices.size()) - 1;
   };
-  auto same = [&](const Point& a, const Point& b) { return std::abs(a[0] - b[0]) <= tol && std::abs(a[1] - b[1]) <= tol; };
+  auto same = [&](const Point& a, const Point& b) {
+    return std::abs(a[0] - b[0]) <= tol && std::abs(a[1] - b[1]) <= tol;
+  };
   for (int k = 0; k < nx; ++k)
     for (int j = 0; j < ny; ++j) {
       auto at = [&](int s, int m) {
-        return Point{xs[std::size_t(s)], lo[std::size_t(s)] + (hi[std::size_t(s)] - lo[std::size_t(s)]) * m / ny, 0.0};
+        return Point{xs[std::size_t(s)],
+                     lo[std::size_t(s)] + (hi[std::size_t(s)] - lo[std::size_t(s)]) * m / ny, 0.0};
       };
       // Counter-clockwise seen from above: +x, then +y.
       const Point corner[4] = {at(k, j), at(k + 1, j), at(k + 1, j + 1), at(k, j + 1)};
       std::vector<Point> kept;
       for (int c = 0; c < 4; ++c)
-        if (kept.empty() || !same(kept.back(), corner[c])) kept.push_back(corner[c]);
-      if (kept.size() > 1 && same(kept.front(), kept.back())) kept.pop_back();
-      if (kept.size() < 3) continue;
+        if (kept.empty() || !same(kept.back(), corner[c]))
+          kept.push_back(corner[c]);
+      if (kept.size() > 1 && same(kept.front(), kept.back()))
+        kept.pop_back();
+      if (kept.size() < 3)
+        continue;
       Panel p;
-      for (std::size_t c = 0; c < 4; ++c) p[c] = add(kept[std::min(c, kept.size() - 1)]);
-      if (kept.size() == 3) p[3] = p[2];
+      for (std::size_t c = 0; c < 4; ++c)
+        p[c] = add(kept[std::min(c, kept.size() - 1)]);
+      if (kept.size() == 3)
+        p[3] = p[2];
       lid.panels.push_back(p);
     }
-  if (lid.panels.empty()) throw MeshError("waterplane lid: the waterplane has no area");
+  if (lid.panels.empty())
+    throw MeshError("waterplane lid: the waterplane has no area");
   return lid;
 }
 
-}  // namespace shipslosh::mesh
+} // namespace shipslosh::mesh

@@ -19,8 +19,8 @@ using Panel = std::array<int, 4>;
 struct PanelMesh {
   std::vector<Point> vertices;
   std::vector<Panel> panels;
-  bool symmetric_y = false;  // only y >= 0 is meshed; the y < 0 half is its mirror image
-  bool symmetric_x = false;  // only x >= 0 is meshed; likewise
+  bool symmetric_y = false; // only y >= 0 is meshed; the y < 0 half is its mirror image
+  bool symmetric_x = false; // only x >= 0 is meshed; likewise
 
   std::size_t size() const { return panels.size(); }
 };
@@ -28,7 +28,7 @@ struct PanelMesh {
 // Geometry of one flat panel.
 struct PanelGeometry {
   Point centroid{};
-  Point normal{};  // unit, out of the body
+  Point normal{}; // unit, out of the body
   double area = 0;
 };
 
@@ -36,7 +36,7 @@ PanelGeometry panel_geometry(const PanelMesh& mesh, std::size_t panel);
 
 // An unusable mesh: says which panel (or line of the file) and why.
 class MeshError : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -97,9 +97,9 @@ PanelMesh read_mesh(const std::string& path);
 // What a check found, for the summary printed after reading.
 struct MeshReport {
   std::size_t panels = 0, triangles = 0;
-  std::size_t above_waterline = 0;   // panels with a vertex above z = tolerance
-  std::size_t degenerate = 0;        // area below tolerance^2
-  bool normals_inward = false;       // the enclosed volume came out negative
+  std::size_t above_waterline = 0; // panels with a vertex above z = tolerance
+  std::size_t degenerate = 0;      // area below tolerance^2
+  bool normals_inward = false;     // the enclosed volume came out negative
   double wetted_area = 0;
   std::string summary() const;
 };
@@ -110,4 +110,4 @@ struct MeshReport {
 MeshReport check_mesh(PanelMesh& mesh, bool clip_above = false, bool fix_normals = false,
                       double tolerance = 1e-9);
 
-}  // namespace shipslosh::mesh
+} // namespace shipslosh::mesh

@@ -10,7 +10,8 @@ namespace shipslosh::ship {
 
 std::vector<Matrix6> resample_kernel(const std::vector<double>& t, const std::vector<Matrix6>& k,
                                      double dt) {
-  if (t.size() != k.size() || t.size() < 2) throw std::invalid_argument("resample_kernel: need >= 2 samples");
+  if (t.size() != k.size() || t.size() < 2)
+    throw std::invalid_argument("resample_kernel: need >= 2 samples");
   std::vector<Matrix6> out;
   for (double s = t.front(); s <= t.back() + 1e-12 * dt; s += dt) {
     const auto it = std::upper_bound(t.begin(), t.end(), s);
@@ -21,13 +22,14 @@ std::vector<Matrix6> resample_kernel(const std::vector<double>& t, const std::ve
   return out;
 }
 
-CumminsIntegrator::CumminsIntegrator(const CumminsModel& model, const Vector6& x0, const Vector6& v0,
-                                     const Vector6& force0)
+CumminsIntegrator::CumminsIntegrator(const CumminsModel& model, const Vector6& x0,
+                                     const Vector6& v0, const Vector6& force0)
     : model_(model), x_(x0), v_(v0) {
   const double dt = model_.dt;
   const Matrix6 k0 = model_.kernel.empty() ? Matrix6::Zero() : model_.kernel.front();
   effective_damping_ = model_.damping + 0.5 * dt * k0;
-  lhs_ = (model_.inertia + 0.5 * dt * effective_damping_ + 0.25 * dt * dt * model_.stiffness).partialPivLu();
+  lhs_ = (model_.inertia + 0.5 * dt * effective_damping_ + 0.25 * dt * dt * model_.stiffness)
+             .partialPivLu();
   history_.push_back(v_);
   if (model_.state_space)
     for (const auto& p : model_.state_space->pairs) {
@@ -35,7 +37,7 @@ CumminsIntegrator::CumminsIntegrator(const CumminsModel& model, const Vector6& x
       pair_start_.push_back(p.b * v_[p.col]);
       pair_ca_.push_back(p.a.transpose() * p.c);
     }
-  memory_.setZero();  // the memory integral starts empty
+  memory_.setZero(); // the memory integral starts empty
   a_ = model_.inertia.partialPivLu().solve(force0 - model_.damping * v_ - model_.stiffness * x_);
 }
 
@@ -47,18 +49,22 @@ Vector6 CumminsIntegrator::memory_explicit(std::size_t n_next) const {
     const auto& pairs = model_.state_space->pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto& p = pairs[k];
-      r[p.row] += pair_ca_[k].dot(pair_state_[k]) + p.c.dot(p.b) * v_[p.col] - 0.5 * p.c.dot(pair_start_[k]);
+      r[p.row] += pair_ca_[k].dot(pair_state_[k]) + p.c.dot(p.b) * v_[p.col] -
+                  0.5 * p.c.dot(pair_start_[k]);
     }
     return r;
   }
   const std::size_t L = model_.kernel.size();
-  if (L == 0) return r;
+  if (L == 0)
+    return r;
   const double dt = model_.dt;
-  const std::size_t newest = history_.size() - 1;  // index of v_n in history_ (v_{n_next - 1})
-  for (std::size_t m = 1; m < std::min(n_next, L); ++m) r += dt * model_.kernel[m] * history_[newest + 1 - m];
+  const std::size_t newest = history_.size() - 1; // index of v_n in history_ (v_{n_next - 1})
+  for (std::size_t m = 1; m < std::min(n_next, L); ++m)
+    r += dt * model_.kernel[m] * history_[newest + 1 - m];
   // The trapezoid's far end, v_0, while the kernel still reaches back to t = 0 (then the
   // history has not been trimmed yet and starts with v_0).
-  if (n_next < L) r += 0.5 * dt * model_.kernel[n_next] * history_.front();
+  if (n_next < L)
+    r += 0.5 * dt * model_.kernel[n_next] * history_.front();
   return r;
 }
 
@@ -66,7 +72,8 @@ Vector6 CumminsIntegrator::trial_acceleration(const Vector6& force_next) const {
   const double dt = model_.dt;
   const Vector6 v_pred = v_ + 0.5 * dt * a_;
   const Vector6 x_pred = x_ + dt * v_ + 0.25 * dt * dt * a_;
-  return lhs_.solve(force_next - effective_damping_ * v_pred - model_.stiffness * x_pred - memory_explicit(steps_ + 1));
+  return lhs_.solve(force_next - effective_damping_ * v_pred - model_.stiffness * x_pred -
+                    memory_explicit(steps_ + 1));
 }
 
 void CumminsIntegrator::step(const Vector6& force_next) {
@@ -75,7 +82,8 @@ void CumminsIntegrator::step(const Vector6& force_next) {
   const Vector6 v_pred = v_ + 0.5 * dt * a_;
   const Vector6 x_pred = x_ + dt * v_ + 0.25 * dt * dt * a_;
   const Vector6 r_explicit = memory_explicit(n_next);
-  const Vector6 a_next = lhs_.solve(force_next - effective_damping_ * v_pred - model_.stiffness * x_pred - r_explicit);
+  const Vector6 a_next =
+      lhs_.solve(force_next - effective_damping_ * v_pred - model_.stiffness * x_pred - r_explicit);
   if (model_.state_space) {
     const auto& pairs = model_.state_space->pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -91,10 +99,12 @@ void CumminsIntegrator::step(const Vector6& force_next) {
   a_ = a_next;
   const Matrix6 k0 = model_.kernel.empty() ? Matrix6::Zero() : model_.kernel.front();
   memory_ = r_explicit + 0.5 * dt * k0 * v_;
-  if (!model_.state_space) history_.push_back(v_);
+  if (!model_.state_space)
+    history_.push_back(v_);
   // Velocities older than the kernel are never needed again (the kernel is truncated there),
   // except v_0 while the kernel still reaches it.
-  if (!model_.kernel.empty() && history_.size() > model_.kernel.size() + 1) history_.erase(history_.begin());
+  if (!model_.kernel.empty() && history_.size() > model_.kernel.size() + 1)
+    history_.erase(history_.begin());
   ++steps_;
   t_ += dt;
 }
@@ -102,23 +112,29 @@ void CumminsIntegrator::step(const Vector6& force_next) {
 CumminsIntegrator::State CumminsIntegrator::state() const {
   State s{x_, v_, a_, memory_, history_, {}, steps_, t_};
   for (std::size_t k = 0; k < pair_state_.size(); ++k) {
-    s.radiation_states.insert(s.radiation_states.end(), pair_state_[k].data(), pair_state_[k].data() + pair_state_[k].size());
-    s.radiation_states.insert(s.radiation_states.end(), pair_start_[k].data(), pair_start_[k].data() + pair_start_[k].size());
+    s.radiation_states.insert(s.radiation_states.end(), pair_state_[k].data(),
+                              pair_state_[k].data() + pair_state_[k].size());
+    s.radiation_states.insert(s.radiation_states.end(), pair_start_[k].data(),
+                              pair_start_[k].data() + pair_start_[k].size());
   }
   return s;
 }
 
 void CumminsIntegrator::restore(const State& s) {
-  x_ = s.x, v_ = s.v, a_ = s.a, memory_ = s.memory, history_ = s.history, steps_ = s.steps, t_ = s.t;
+  x_ = s.x, v_ = s.v, a_ = s.a, memory_ = s.memory, history_ = s.history, steps_ = s.steps,
+  t_ = s.t;
   std::size_t at = 0, need = 0;
-  for (const auto& v : pair_state_) need += 2 * std::size_t(v.size());
+  for (const auto& v : pair_state_)
+    need += 2 * std::size_t(v.size());
   if (s.radiation_states.size() != need)
     throw std::runtime_error("CumminsIntegrator::restore: the state-space memory has " +
-                             std::to_string(s.radiation_states.size()) + " values, the model needs " + std::to_string(need));
+                             std::to_string(s.radiation_states.size()) +
+                             " values, the model needs " + std::to_string(need));
   for (std::size_t k = 0; k < pair_state_.size(); ++k) {
     for (auto* v : {&pair_state_[k], &pair_start_[k]})
-      for (Eigen::Index i = 0; i < v->size(); ++i) (*v)[i] = s.radiation_states[at++];
+      for (Eigen::Index i = 0; i < v->size(); ++i)
+        (*v)[i] = s.radiation_states[at++];
   }
 }
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

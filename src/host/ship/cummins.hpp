@@ -18,11 +18,11 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 struct CumminsModel {
-  Matrix6 inertia = Matrix6::Identity();   // M + A_inf
-  Matrix6 damping = Matrix6::Zero();       // linear (viscous) damping B_v
-  Matrix6 stiffness = Matrix6::Zero();     // restoring C
-  std::vector<Matrix6> kernel;             // K(m dt), m = 0 .. L-1 (empty: no memory)
-  double dt = 0.01;                        // [s]
+  Matrix6 inertia = Matrix6::Identity(); // M + A_inf
+  Matrix6 damping = Matrix6::Zero();     // linear (viscous) damping B_v
+  Matrix6 stiffness = Matrix6::Zero();   // restoring C
+  std::vector<Matrix6> kernel;           // K(m dt), m = 0 .. L-1 (empty: no memory)
+  double dt = 0.01;                      // [s]
   // When set (fitted to `kernel` at this dt), the memory for m >= 1 comes from it instead of the
   // convolution; K(0) still enters the implicit damping.
   std::shared_ptr<const RadiationStateSpace> state_space;
@@ -33,7 +33,7 @@ std::vector<Matrix6> resample_kernel(const std::vector<double>& t, const std::ve
                                      double dt);
 
 class CumminsIntegrator {
- public:
+public:
   CumminsIntegrator(const CumminsModel& model, const Vector6& x0, const Vector6& v0,
                     const Vector6& force0);
   // Advances one step to t + dt, with the external force at the new time.
@@ -45,7 +45,7 @@ class CumminsIntegrator {
   struct State {
     Vector6 x, v, a, memory;
     std::vector<Vector6> history;
-    std::vector<double> radiation_states;  // state-space memory: every pair's s, then q
+    std::vector<double> radiation_states; // state-space memory: every pair's s, then q
     std::size_t steps = 0;
     double t = 0;
   };
@@ -59,14 +59,14 @@ class CumminsIntegrator {
   // The memory force at the current time (for output).
   Vector6 radiation_force() const { return memory_; }
 
- private:
+private:
   Vector6 memory_explicit(std::size_t n_next) const;
 
   CumminsModel model_;
   Eigen::PartialPivLU<Matrix6> lhs_;
   Matrix6 effective_damping_;
   Vector6 x_, v_, a_, memory_;
-  std::vector<Vector6> history_;   // velocities v_0 .. v_n (bounded by the kernel length)
+  std::vector<Vector6> history_; // velocities v_0 .. v_n (bounded by the kernel length)
   // State-space memory, per fitted pair: s_n = sum_{j<n} A^(n-1-j) B v_j(col) and the start
   // term q_n = A^n B v_0(col) (the trapezoid's half weight on v_0); A^T C, for the memory without
   // forming A s.
@@ -76,4 +76,4 @@ class CumminsIntegrator {
   double t_ = 0;
 };
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

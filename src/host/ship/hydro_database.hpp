@@ -6,8 +6,8 @@
 #include "host/ship/cummins.hpp"
 
 #include <array>
-#include <limits>
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,19 +17,19 @@ using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 struct HydroDatabase {
   double density = 1025, gravity = 9.81;
-  double depth = std::numeric_limits<double>::infinity();  // water depth [m]
-  std::vector<double> omega;                    // [rad/s], ascending
-  std::vector<double> headings;                 // [rad], ascending
-  std::vector<Matrix6> added_mass, damping;     // per frequency
+  double depth = std::numeric_limits<double>::infinity(); // water depth [m]
+  std::vector<double> omega;                              // [rad/s], ascending
+  std::vector<double> headings;                           // [rad], ascending
+  std::vector<Matrix6> added_mass, damping;               // per frequency
   Matrix6 added_mass_infinite = Matrix6::Zero();
-  Matrix6 restoring = Matrix6::Zero();          // of the body with the hydro case's mass
-  Matrix6 mass_matrix = Matrix6::Zero();        // the hydro case's rigid-body mass, about the origin
-  std::vector<std::vector<Vector6c>> excitation;  // [frequency][heading]
-  std::vector<double> irf_time;                 // [s]
-  std::vector<Matrix6> irf;                     // K(t) [kg/s^2 ...], per time
+  Matrix6 restoring = Matrix6::Zero();   // of the body with the hydro case's mass
+  Matrix6 mass_matrix = Matrix6::Zero(); // the hydro case's rigid-body mass, about the origin
+  std::vector<std::vector<Vector6c>> excitation; // [frequency][heading]
+  std::vector<double> irf_time;                  // [s]
+  std::vector<Matrix6> irf;                      // K(t) [kg/s^2 ...], per time
   double volume = 0;
   std::array<double, 3> centre_of_gravity{}, centre_of_buoyancy{};
-  bool mirror_y = false;  // the hull is symmetric about y = 0: headings -beta mirror beta
+  bool mirror_y = false; // the hull is symmetric about y = 0: headings -beta mirror beta
 
   // The heading inside the database's range that gives `heading` (itself, or shifted by 360 deg,
   // or with mirror_y its mirror image -heading, so shifted); `mirrored` says which. False: none.
@@ -59,4 +59,4 @@ Matrix6 kramers_kronig_infinite_added_mass(const HydroDatabase& db, std::size_t 
 // Reads the `hydro` job's file; throws std::runtime_error naming the file and what is missing.
 HydroDatabase read_hydro_database(const std::string& path);
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

@@ -16,20 +16,20 @@
 namespace shipslosh::ship {
 
 struct StateSpaceFitOptions {
-  double tolerance = 1e-3;  // relative L2 error of each fitted pair's impulse response
-  int max_order = 40;       // per pair
+  double tolerance = 1e-3; // relative L2 error of each fitted pair's impulse response
+  int max_order = 40;      // per pair
 };
 
 struct RadiationPairRealisation {
-  int row = 0, col = 0;     // K_row,col: the memory force on `row` from the velocity of `col`
-  Eigen::MatrixXd a;        // order x order, spectral radius < 1
-  Eigen::VectorXd b, c;     // order
-  double relative_error = 0;  // of C A^(m-1) B against dt K(m dt), m = 1 .. L-1
+  int row = 0, col = 0;      // K_row,col: the memory force on `row` from the velocity of `col`
+  Eigen::MatrixXd a;         // order x order, spectral radius < 1
+  Eigen::VectorXd b, c;      // order
+  double relative_error = 0; // of C A^(m-1) B against dt K(m dt), m = 1 .. L-1
 };
 
 struct RadiationStateSpace {
   double dt = 0;
-  std::vector<RadiationPairRealisation> pairs;  // the pairs with a non-negligible kernel
+  std::vector<RadiationPairRealisation> pairs; // the pairs with a non-negligible kernel
   int total_order() const;
   double worst_error() const;
   // Samples until every pair's response has decayed by 1e-9 (at least `minimum`, at most 20 x it).
@@ -45,6 +45,7 @@ RadiationStateSpace fit_radiation_state_space(const std::vector<Matrix6>& kernel
 
 // The fitted impulse response K_ij(m dt), m = 0 .. count-1 (K(0) is not part of the fit: the
 // integrator keeps it in its implicit damping), for checking the fit.
-std::vector<Matrix6> realised_kernel(const RadiationStateSpace& ss, const Matrix6& k0, std::size_t count);
+std::vector<Matrix6> realised_kernel(const RadiationStateSpace& ss, const Matrix6& k0,
+                                     std::size_t count);
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

@@ -9,7 +9,8 @@ namespace shipslosh::ship {
 using cplx = std::complex<double>;
 
 Eigen::Matrix3d rotation_of(const Vector6& x) {
-  return (Eigen::AngleAxisd(x[5], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(x[4], Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(x[5], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(x[4], Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(x[3], Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -19,7 +20,8 @@ Matrix6 rigid_mass_matrix(double m, const Eigen::Vector3d& r, const Eigen::Matri
   M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
   M.topRightCorner<3, 3>() = -m * skew(r);
   M.bottomLeftCorner<3, 3>() = m * skew(r);
-  M.bottomRightCorner<3, 3>() = inertia_c + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  M.bottomRightCorner<3, 3>() =
+      inertia_c + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   return M;
 }
 
@@ -36,7 +38,8 @@ FrozenLiquid frozen_liquid(const LiquidBlock& block) {
   const double a = block.length, b = block.breadth, h = block.depth;
   f.mass = block.density * a * b * h;
   f.centre = block.bottom_centre + Eigen::Vector3d(0, 0, 0.5 * h);
-  const Eigen::Matrix3d ic = f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
+  const Eigen::Matrix3d ic =
+      f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
   f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
   if (block.one_cell_along_x) {
     f.single_cell_inertia(4, 4) += f.mass * a * a / 12;
@@ -56,25 +59,30 @@ FrozenLiquid frozen_liquid(const LiquidBlock& block) {
 // lower three quarters of the range: then its added mass matches A(w) where the response is
 // computed (measured on the anti-roll-tank hull: roll A_inf 2.94e9 from the panels, 3.10e9 from
 // the relation; the panel value left the roll RAO 2-4 % low, docs/validation.md).
-Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vector<Matrix6>& kernel, double dt) {
+Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vector<Matrix6>& kernel,
+                                        double dt) {
   Matrix6 sum = Matrix6::Zero();
   int count = 0;
   const double upper = db.omega.front() + 0.75 * (db.omega.back() - db.omega.front());
   for (std::size_t f = 0; f < db.omega.size(); ++f) {
     const double w = db.omega[f];
-    if (w > upper && count > 0) break;
+    if (w > upper && count > 0)
+      break;
     Matrix6 integral = Matrix6::Zero();
     for (std::size_t k = 0; k + 1 < kernel.size(); ++k)
-      integral += 0.5 * dt * (kernel[k] * std::sin(w * k * dt) + kernel[k + 1] * std::sin(w * (k + 1) * dt));
+      integral += 0.5 * dt *
+                  (kernel[k] * std::sin(w * k * dt) + kernel[k + 1] * std::sin(w * (k + 1) * dt));
     sum += db.added_mass[f] + integral / w;
     ++count;
   }
-  if (kernel.size() < 2 || count == 0) return db.added_mass_infinite;
+  if (kernel.size() < 2 || count == 0)
+    return db.added_mass_infinite;
   return sum / count;
 }
 
-FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite, const std::vector<Matrix6>& kernel,
-                                            double dt, double omega) {
+FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite,
+                                            const std::vector<Matrix6>& kernel, double dt,
+                                            double omega) {
   Matrix6 sine = Matrix6::Zero(), cosine = Matrix6::Zero();
   for (std::size_t k = 0; k + 1 < kernel.size(); ++k) {
     const double t0 = k * dt, t1 = (k + 1) * dt;
@@ -89,7 +97,8 @@ ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
     : db_(db), settings_(settings) {
   for (const auto& block : computed_tanks) {
     liquid_.push_back(frozen_liquid(block));
-    liquid_weight_restoring_ += weight_restoring(liquid_.back().mass, liquid_.back().centre, db_.gravity);
+    liquid_weight_restoring_ +=
+        weight_restoring(liquid_.back().mass, liquid_.back().centre, db_.gravity);
   }
   const Matrix6& loaded_mass = db_.mass_matrix;
   const Matrix6& loaded_restoring = db_.restoring;
@@ -100,10 +109,12 @@ ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
   // on), and an A_inf from the truncated kernel would not match it (measured: 0.4 % on heave at
   // 2/3 of the database's highest frequency).
   kernel_ = impulse_response(db_, settings_.dt, db_.irf_time.back());
-  for (auto& k : kernel_) restrict_dofs(k, 0.0);
+  for (auto& k : kernel_)
+    restrict_dofs(k, 0.0);
   std::vector<Matrix6> felt_kernel;
   if (settings_.state_space_radiation) {
-    auto fit = std::make_shared<RadiationStateSpace>(fit_radiation_state_space(kernel_, settings_.dt, settings_.state_space));
+    auto fit = std::make_shared<RadiationStateSpace>(
+        fit_radiation_state_space(kernel_, settings_.dt, settings_.state_space));
     felt_kernel = realised_kernel(*fit, kernel_.front(), fit->decay_length(kernel_.size()));
     state_space_ = std::move(fit);
   }
@@ -111,7 +122,8 @@ ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
   added_mass_infinite_ = time_domain_infinite_added_mass(db_, felt, settings_.dt);
 
   // Linear roll damping, a fraction of critical at the frozen ship's roll natural frequency.
-  if (loaded_restoring(3, 3) <= 0) throw std::runtime_error("the loaded ship has no positive roll restoring (GM <= 0)");
+  if (loaded_restoring(3, 3) <= 0)
+    throw std::runtime_error("the loaded ship has no positive roll restoring (GM <= 0)");
   double wn = db_.omega[db_.omega.size() / 2];
   for (int it = 0; it < 50; ++it) {
     const double wc = std::clamp(wn, db_.omega.front(), db_.omega.back());
@@ -119,8 +131,9 @@ ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
   }
   roll_natural_frequency_ = wn;
   const double wn_clamped = std::clamp(wn, db_.omega.front(), db_.omega.back());
-  roll_damping_coefficient_ = 2 * settings_.roll_damping *
-                              std::sqrt(loaded_restoring(3, 3) * (loaded_mass(3, 3) + db_.added_mass_at(wn_clamped)(3, 3)));
+  roll_damping_coefficient_ =
+      2 * settings_.roll_damping *
+      std::sqrt(loaded_restoring(3, 3) * (loaded_mass(3, 3) + db_.added_mass_at(wn_clamped)(3, 3)));
   viscous_(3, 3) = roll_damping_coefficient_;
 
   // Station keeping (docs/coupling.md): a spring and damper on each horizontal mode, sized by the
@@ -130,7 +143,8 @@ ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
   if (settings_.station_keeping_period > 0) {
     const double wm = 2 * M_PI / settings_.station_keeping_period;
     const Matrix6 low_frequency_inertia =
-        loaded_mass + time_domain_hydrodynamics(added_mass_infinite_, felt, settings_.dt, wm).added_mass;
+        loaded_mass +
+        time_domain_hydrodynamics(added_mass_infinite_, felt, settings_.dt, wm).added_mass;
     for (int i : {0, 1, 5}) {
       station_keeping_(i, i) = low_frequency_inertia(i, i) * wm * wm;
       viscous_(i, i) += 2 * settings_.station_keeping_damping * wm * low_frequency_inertia(i, i);
@@ -150,7 +164,8 @@ void ShipModel::restrict_dofs(Matrix6& m, double diagonal) const {
 
 Vector6 ShipModel::free_only(Vector6 f) const {
   for (int i = 0; i < 6; ++i)
-    if (!settings_.free_dofs[i]) f[i] = 0;
+    if (!settings_.free_dofs[i])
+      f[i] = 0;
   return f;
 }
 
@@ -162,7 +177,8 @@ CumminsModel ShipModel::cummins(bool tanks_computed) const {
   model.kernel = kernel_;
   model.state_space = state_space_;
   model.stiffness =
-      station_keeping_ + (tanks_computed ? Matrix6(db_.restoring - liquid_weight_restoring_) : db_.restoring);
+      station_keeping_ +
+      (tanks_computed ? Matrix6(db_.restoring - liquid_weight_restoring_) : db_.restoring);
   restrict_dofs(model.inertia, 1.0);
   restrict_dofs(model.damping, 0.0);
   restrict_dofs(model.stiffness, 0.0);
@@ -170,18 +186,22 @@ CumminsModel ShipModel::cummins(bool tanks_computed) const {
 }
 
 Eigen::Vector3d ShipModel::centre_of_gravity() const {
-  return Eigen::Vector3d(db_.centre_of_gravity[0], db_.centre_of_gravity[1], db_.centre_of_gravity[2]);
+  return Eigen::Vector3d(db_.centre_of_gravity[0], db_.centre_of_gravity[1],
+                         db_.centre_of_gravity[2]);
 }
 
 int ShipModel::radiation_order() const { return state_space_ ? state_space_->total_order() : 0; }
 
-double ShipModel::radiation_fit_error() const { return state_space_ ? state_space_->worst_error() : 0; }
+double ShipModel::radiation_fit_error() const {
+  return state_space_ ? state_space_->worst_error() : 0;
+}
 
 Vector6c ShipModel::frequency_response(double omega, double heading) const {
-  const Eigen::Matrix<cplx, 6, 6> H = (-omega * omega * (db_.mass_matrix + db_.added_mass_at(omega))).cast<cplx>() -
-                                      cplx(0, omega) * (db_.damping_at(omega) + viscous_).cast<cplx>() +
-                                      (db_.restoring + station_keeping_).cast<cplx>();
+  const Eigen::Matrix<cplx, 6, 6> H =
+      (-omega * omega * (db_.mass_matrix + db_.added_mass_at(omega))).cast<cplx>() -
+      cplx(0, omega) * (db_.damping_at(omega) + viscous_).cast<cplx>() +
+      (db_.restoring + station_keeping_).cast<cplx>();
   return H.partialPivLu().solve(db_.excitation_at(omega, heading));
 }
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

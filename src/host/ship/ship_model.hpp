@@ -23,8 +23,7 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
 
 // Motions of the origin -> motions of the point r of the body (small rotations): u + theta x r.
 // (As skew-matrix products: Eigen's cross() of complex vectors returns the conjugate.)
-template <class V>
-V at_point(const V& x, const Eigen::Vector3d& r) {
+template <class V> V at_point(const V& x, const Eigen::Vector3d& r) {
   using S = typename V::Scalar;
   V out = x;
   out.template head<3>() -= skew(r).cast<S>() * x.template tail<3>();
@@ -32,8 +31,7 @@ V at_point(const V& x, const Eigen::Vector3d& r) {
 }
 
 // Force and moment about the origin -> the same about r: M - r x F.
-template <class V>
-V moment_about(const V& f, const Eigen::Vector3d& r) {
+template <class V> V moment_about(const V& f, const Eigen::Vector3d& r) {
   using S = typename V::Scalar;
   V out = f;
   out.template tail<3>() -= skew(r).cast<S>() * f.template head<3>();
@@ -52,8 +50,8 @@ Matrix6 weight_restoring(double m, const Eigen::Vector3d& r, double g);
 // The still liquid of one computed tank: a block of length x breadth x depth on the tank bottom.
 struct LiquidBlock {
   double length = 0, breadth = 0, depth = 0, density = 0;
-  Eigen::Vector3d bottom_centre = Eigen::Vector3d::Zero();  // ship frame [m]
-  bool one_cell_along_x = false, one_cell_along_y = false;  // the tank's grid
+  Eigen::Vector3d bottom_centre = Eigen::Vector3d::Zero(); // ship frame [m]
+  bool one_cell_along_x = false, one_cell_along_y = false; // the tank's grid
 };
 
 // That liquid, frozen: mass, centre (ship frame), mass matrix about the origin.
@@ -69,7 +67,8 @@ struct FrozenLiquid {
 FrozenLiquid frozen_liquid(const LiquidBlock& block);
 
 // The infinite-frequency added mass consistent with the database's truncated impulse response.
-Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vector<Matrix6>& kernel, double dt);
+Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vector<Matrix6>& kernel,
+                                        double dt);
 
 // What the time-domain ship feels at frequency w: A_inf - (1/w) int K sin(wt) dt and
 // int K cos(wt) dt over the truncated impulse response (the database's A(w), B(w) but for the
@@ -77,23 +76,25 @@ Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vect
 struct FeltHydrodynamics {
   Matrix6 added_mass, damping;
 };
-FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite, const std::vector<Matrix6>& kernel,
-                                            double dt, double omega);
+FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite,
+                                            const std::vector<Matrix6>& kernel, double dt,
+                                            double omega);
 
 struct ShipModelSettings {
-  double dt = 0.05;                                    // coupling step [s]
+  double dt = 0.05; // coupling step [s]
   std::array<bool, 6> free_dofs{true, true, true, true, true, true};
-  double roll_damping = 0.025;                         // linear, fraction of critical
-  double station_keeping_period = 0;                   // [s], 0: none
-  double station_keeping_damping = 0.5;                // fraction of critical
+  double roll_damping = 0.025;          // linear, fraction of critical
+  double station_keeping_period = 0;    // [s], 0: none
+  double station_keeping_damping = 0.5; // fraction of critical
   bool state_space_radiation = false;
   StateSpaceFitOptions state_space;
 };
 
 class ShipModel {
- public:
+public:
   // `computed_tanks`: the liquid of the tanks the coupled runs compute (frozen runs keep it rigid).
-  ShipModel(const HydroDatabase& db, const ShipModelSettings& settings, const std::vector<LiquidBlock>& computed_tanks);
+  ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
+            const std::vector<LiquidBlock>& computed_tanks);
 
   // Cummins' model of the ship; `tanks_computed`: its liquid's weight leaves the restoring.
   CumminsModel cummins(bool tanks_computed) const;
@@ -107,7 +108,7 @@ class ShipModel {
   const Matrix6& added_mass_infinite() const { return added_mass_infinite_; }
   Eigen::Vector3d centre_of_gravity() const;
   double roll_natural_frequency() const { return roll_natural_frequency_; }
-  double roll_damping_coefficient() const { return roll_damping_coefficient_; }  // B44 [N m s]
+  double roll_damping_coefficient() const { return roll_damping_coefficient_; } // B44 [N m s]
   int radiation_order() const;
   double radiation_fit_error() const;
 
@@ -115,7 +116,7 @@ class ShipModel {
   // the same viscous damping and station keeping, per unit wave amplitude.
   Vector6c frequency_response(double omega, double heading) const;
 
- private:
+private:
   void restrict_dofs(Matrix6& m, double diagonal) const;
 
   HydroDatabase db_;
@@ -129,4 +130,4 @@ class ShipModel {
   double roll_natural_frequency_ = 0, roll_damping_coefficient_ = 0;
 };
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

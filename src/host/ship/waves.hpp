@@ -10,19 +10,19 @@
 namespace shipslosh::ship {
 
 struct WaveComponent {
-  double amplitude = 0;  // [m]
-  double omega = 0;      // [rad/s]
-  double phase = 0;      // eps [rad]
-  double heading = 0;    // direction of travel from +x [rad]
+  double amplitude = 0; // [m]
+  double omega = 0;     // [rad/s]
+  double phase = 0;     // eps [rad]
+  double heading = 0;   // direction of travel from +x [rad]
 };
 
 struct JonswapSpec {
-  double hs = 1;            // significant wave height [m]
-  double tp = 10;           // peak period [s]
-  double gamma = 3.3;       // peak enhancement
-  double heading = 0;       // [rad]
+  double hs = 1;      // significant wave height [m]
+  double tp = 10;     // peak period [s]
+  double gamma = 3.3; // peak enhancement
+  double heading = 0; // [rad]
   int components = 200;
-  double omega_min_factor = 0.3, omega_max_factor = 4.0;  // range in units of omega_p
+  double omega_min_factor = 0.3, omega_max_factor = 4.0; // range in units of omega_p
   std::uint64_t seed = 1;
   // Short-crested seas: D(theta) = c(n) cos^n(theta - heading) over |theta - heading| <= pi/2
   // (DNV-RP-C205 3.5.8), n = spreading_exponent (0: long-crested), in `directions` equal bins.
@@ -43,7 +43,7 @@ DirectionBins cosine_power_spreading(double exponent, int count);
 double jonswap_density(double omega, double hs, double tp, double gamma);
 
 class WaveField {
- public:
+public:
   WaveField() = default;
   explicit WaveField(std::vector<WaveComponent> components, double g = 9.81)
       : components_(std::move(components)), g_(g) {}
@@ -58,10 +58,10 @@ class WaveField {
   double elevation(double t, double x = 0, double y = 0) const;
   const std::vector<WaveComponent>& components() const { return components_; }
 
- private:
+private:
   std::vector<WaveComponent> components_;
   double g_ = 9.81;
-  std::vector<double> wavenumbers_;  // per component; empty: deep water
+  std::vector<double> wavenumbers_; // per component; empty: deep water
 };
 
-}  // namespace shipslosh::ship
+} // namespace shipslosh::ship

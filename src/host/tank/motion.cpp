@@ -84,12 +84,11 @@ slosh::TankKinematics tank_kinematics(const MotionSample& m, const std::array<do
   const double sf = std::sin(phi), cf = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
   const Eigen::Vector3d omega(dphi - dpsi * st, dtheta * cf + dpsi * ct * sf,
                               -dtheta * sf + dpsi * ct * cf);
-  const Eigen::Vector3d alpha(
-      ddphi - ddpsi * st - dpsi * ct * dtheta,
-      ddtheta * cf - dtheta * sf * dphi + ddpsi * ct * sf - dpsi * st * dtheta * sf +
-          dpsi * ct * cf * dphi,
-      -ddtheta * sf - dtheta * cf * dphi + ddpsi * ct * cf - dpsi * st * dtheta * cf -
-          dpsi * ct * sf * dphi);
+  const Eigen::Vector3d alpha(ddphi - ddpsi * st - dpsi * ct * dtheta,
+                              ddtheta * cf - dtheta * sf * dphi + ddpsi * ct * sf -
+                                  dpsi * st * dtheta * sf + dpsi * ct * cf * dphi,
+                              -ddtheta * sf - dtheta * cf * dphi + ddpsi * ct * cf -
+                                  dpsi * st * dtheta * cf - dpsi * ct * sf * dphi);
   const Eigen::Vector3d apparent = rotation.transpose() * (gravity - accel);
   slosh::TankKinematics k;
   for (int c = 0; c < 3; ++c) {
@@ -102,4 +101,4 @@ slosh::TankKinematics tank_kinematics(const MotionSample& m, const std::array<do
   return k;
 }
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

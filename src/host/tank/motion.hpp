@@ -16,11 +16,11 @@ struct MotionSample {
 };
 
 class PrescribedMotion {
- public:
+public:
   explicit PrescribedMotion(const config::MotionSpec& spec);
   MotionSample at(double t) const;
 
- private:
+private:
   config::MotionSpec spec_;
   std::vector<std::array<double, 6>> table_velocity_, table_acceleration_;
 };
@@ -31,4 +31,4 @@ class PrescribedMotion {
 slosh::TankKinematics tank_kinematics(const MotionSample& m, const std::array<double, 3>& center,
                                       const std::array<double, 3>& tank_position, double g);
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

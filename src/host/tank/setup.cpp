@@ -15,7 +15,7 @@ int cell_index(double x, double length, int n) {
   return std::clamp(i, 1, n);
 }
 
-}  // namespace
+} // namespace
 
 slosh::GridShape grid_shape(const config::TankSpec& t, int batch) {
   slosh::GridShape shape;
@@ -49,16 +49,17 @@ slosh::TimeStepSettings step_settings(const config::SolverSpec& solver) {
   s.gravity_cfl = solver.gravity_cfl;
   s.max_dt = solver.max_dt;
   s.min_dt = solver.min_dt;
-  s.advection = solver.momentum_advection == config::MomentumAdvection::upwind ? slosh::Advection::upwind
-                                                                               : slosh::Advection::tvd;
+  s.advection = solver.momentum_advection == config::MomentumAdvection::upwind
+                    ? slosh::Advection::upwind
+                    : slosh::Advection::tvd;
   return s;
 }
 
 std::string batch_key(const config::TankSpec& t) {
   std::ostringstream key;
   key.precision(17);
-  key << t.cells[0] << "x" << t.cells[1] << "x" << t.cells[2] << ":" << t.length << "," << t.breadth << ","
-      << t.height;
+  key << t.cells[0] << "x" << t.cells[1] << "x" << t.cells[2] << ":" << t.length << "," << t.breadth
+      << "," << t.height;
   return key.str();
 }
 
@@ -73,7 +74,8 @@ std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank
     const double h = size[m.normal] / t.cells[m.normal];
     p.face = int(std::lround((m.at - lower[m.normal]) / h));
     for (int a = 0; a < 3; ++a) {
-      if (a == m.normal) continue;
+      if (a == m.normal)
+        continue;
       // Cells whose centres lie inside the interval.
       const double ha = size[a] / t.cells[a];
       p.lo[a] = int(std::ceil((r.extent[a][0] - lower[a]) / ha - 0.5)) + 1;
@@ -86,7 +88,8 @@ std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank
   };
   for (const auto& m : t.members) {
     patch(m, m.region, false);
-    for (const auto& o : m.openings) patch(m, o, true);
+    for (const auto& o : m.openings)
+      patch(m, o, true);
   }
   return out;
 }
@@ -94,8 +97,8 @@ std::vector<slosh::FacePatch> member_patches(const config::TankSpec& t, int tank
 ProbeCells probe_cells(const config::TankSpec& t, int tank_index) {
   ProbeCells cells;
   for (const auto& p : t.wave_probes)
-    cells.wave.push_back(
-        {tank_index, cell_index(p.x, t.length, t.cells[0]), cell_index(p.y, t.breadth, t.cells[1]), 1});
+    cells.wave.push_back({tank_index, cell_index(p.x, t.length, t.cells[0]),
+                          cell_index(p.y, t.breadth, t.cells[1]), 1});
   const double dz = t.height / t.cells[2];
   for (const auto& p : t.pressure_probes)
     cells.pressure.push_back({tank_index, cell_index(p.position[0], t.length, t.cells[0]),
@@ -104,31 +107,35 @@ ProbeCells probe_cells(const config::TankSpec& t, int tank_index) {
   return cells;
 }
 
-std::unique_ptr<slosh::TankBatch> make_tank_batch(const std::vector<const config::TankSpec*>& tanks,
-                                                  const config::FluidSpec& fluid, const config::SolverSpec& solver,
-                                                  const std::vector<slosh::TankKinematics>& initial) {
+std::unique_ptr<slosh::TankBatch>
+make_tank_batch(const std::vector<const config::TankSpec*>& tanks, const config::FluidSpec& fluid,
+                const config::SolverSpec& solver,
+                const std::vector<slosh::TankKinematics>& initial) {
   if (tanks.empty() || initial.size() != tanks.size())
-    throw std::invalid_argument("make_tank_batch: one initial kinematics per tank, at least one tank");
+    throw std::invalid_argument(
+        "make_tank_batch: one initial kinematics per tank, at least one tank");
   const std::string key = batch_key(*tanks.front());
   std::vector<double> level;
   std::vector<slosh::FacePatch> patches;
   ProbeCells probes;
   for (std::size_t b = 0; b < tanks.size(); ++b) {
     const config::TankSpec& t = *tanks[b];
-    if (batch_key(t) != key) throw std::invalid_argument("make_tank_batch: tanks of different shapes");
+    if (batch_key(t) != key)
+      throw std::invalid_argument("make_tank_batch: tanks of different shapes");
     level.push_back(t.filling * t.height);
-    for (const auto& p : member_patches(t, int(b))) patches.push_back(p);
+    for (const auto& p : member_patches(t, int(b)))
+      patches.push_back(p);
     const ProbeCells cells = probe_cells(t, int(b));
     probes.wave.insert(probes.wave.end(), cells.wave.begin(), cells.wave.end());
     probes.pressure.insert(probes.pressure.end(), cells.pressure.begin(), cells.pressure.end());
   }
   auto batch = std::make_unique<slosh::TankBatch>(grid_shape(*tanks.front(), int(tanks.size())),
-                                                  fluid_parameters(fluid), pressure_settings(solver),
-                                                  step_settings(solver));
+                                                  fluid_parameters(fluid),
+                                                  pressure_settings(solver), step_settings(solver));
   batch->fill(level, initial);
   batch->set_face_patches(patches);
   batch->set_probes(probes.wave, probes.pressure);
   return batch;
 }
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

@@ -31,8 +31,9 @@ ProbeCells probe_cells(const config::TankSpec& t, int tank_index);
 
 // A batched solver for same-shaped tanks (equal batch_key), each filled to its still level under
 // its initial kinematics, with its members and probes in place.
-std::unique_ptr<slosh::TankBatch> make_tank_batch(const std::vector<const config::TankSpec*>& tanks,
-                                                  const config::FluidSpec& fluid, const config::SolverSpec& solver,
-                                                  const std::vector<slosh::TankKinematics>& initial);
+std::unique_ptr<slosh::TankBatch>
+make_tank_batch(const std::vector<const config::TankSpec*>& tanks, const config::FluidSpec& fluid,
+                const config::SolverSpec& solver,
+                const std::vector<slosh::TankKinematics>& initial);
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

@@ -6,8 +6,8 @@
 
 namespace shipslosh::tank {
 
-void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base, int index,
-                    double time) {
+void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b,
+                    const std::string& base, int index, double time) {
   const auto& g = solver.shape();
   std::vector<double> fv, pv;
   solver.interior_fields(b, fv, pv);
@@ -23,9 +23,10 @@ void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b,
 void remove_snapshots_from(io::ResultFile& file, const std::string& base, long first) {
   for (long k = first;; ++k) {
     const std::string path = base + "/snapshots/" + std::to_string(k);
-    if (!io::exists(file.id(), path)) break;
+    if (!io::exists(file.id(), path))
+      break;
     io::check(H5Ldelete(file.id(), path.c_str(), H5P_DEFAULT), "delete " + path);
   }
 }
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

@@ -10,11 +10,11 @@
 namespace shipslosh::tank {
 
 // Snapshot `index` of entry b of the solver's batch under `base` (e.g. "/tanks/<name>").
-void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b, const std::string& base, int index,
-                    double time);
+void write_snapshot(io::ResultFile& file, const slosh::TankBatch& solver, int b,
+                    const std::string& base, int index, double time);
 
 // Removes the snapshots from `first` on under `base`: on resuming, those written after the
 // checkpoint are computed again.
 void remove_snapshots_from(io::ResultFile& file, const std::string& base, long first);
 
-}  // namespace shipslosh::tank
+} // namespace shipslosh::tank

@@ -14,8 +14,8 @@ namespace kmath {
 using Kokkos::atan2;
 using Kokkos::cos;
 using Kokkos::exp;
-using Kokkos::log;
 using Kokkos::isfinite;
+using Kokkos::log;
 using Kokkos::sin;
 using Kokkos::sqrt;
 using Kokkos::tanh;
@@ -23,23 +23,21 @@ using Kokkos::tanh;
 using Kokkos::Experimental::atan2;
 using Kokkos::Experimental::cos;
 using Kokkos::Experimental::exp;
-using Kokkos::Experimental::log;
 using Kokkos::Experimental::isfinite;
+using Kokkos::Experimental::log;
 using Kokkos::Experimental::sin;
 using Kokkos::Experimental::sqrt;
 using Kokkos::Experimental::tanh;
 #endif
 // |x| for reals, identical on every version and device.
-template <class T>
-KOKKOS_INLINE_FUNCTION T abs(T x) { return x < T(0) ? -x : x; }
-}  // namespace kmath
+template <class T> KOKKOS_INLINE_FUNCTION T abs(T x) { return x < T(0) ? -x : x; }
+} // namespace kmath
 
-template <class T>
-KOKKOS_INLINE_FUNCTION T kmin(T a, T b) { return a < b ? a : b; }
-template <class T>
-KOKKOS_INLINE_FUNCTION T kmax(T a, T b) { return a < b ? b : a; }
-template <class T>
-KOKKOS_INLINE_FUNCTION T kclamp(T v, T lo, T hi) { return v < lo ? lo : (v > hi ? hi : v); }
+template <class T> KOKKOS_INLINE_FUNCTION T kmin(T a, T b) { return a < b ? a : b; }
+template <class T> KOKKOS_INLINE_FUNCTION T kmax(T a, T b) { return a < b ? b : a; }
+template <class T> KOKKOS_INLINE_FUNCTION T kclamp(T v, T lo, T hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
 
 constexpr double pi = 3.14159265358979323846;
 // A constant, so kernels on every backend can use it.
@@ -47,14 +45,14 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // Nested profiling regions, visible in Kokkos tools.
 class ProfilingRegion {
- public:
+public:
   explicit ProfilingRegion(const char* name) { Kokkos::Profiling::pushRegion(name); }
   ~ProfilingRegion() { Kokkos::Profiling::popRegion(); }
   ProfilingRegion(const ProfilingRegion&) = delete;
   ProfilingRegion& operator=(const ProfilingRegion&) = delete;
 };
 
-}  // namespace shipslosh
+} // namespace shipslosh
 
 #if KOKKOS_VERSION >= 40200
 #define SHIPSLOSH_DEVICE_PRINTF(...) Kokkos::printf(__VA_ARGS__)
@@ -63,10 +61,10 @@ class ProfilingRegion {
 #endif
 
 // Device-side fatal error: print where, then abort through Kokkos (works on host and device).
-#define SHIPSLOSH_DEVICE_REQUIRE(cond, msg)                                          \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      SHIPSLOSH_DEVICE_PRINTF("shipslosh: %s (%s:%d)\n", msg, __FILE__, __LINE__);  \
-      Kokkos::abort(msg);                                                           \
-    }                                                                               \
+#define SHIPSLOSH_DEVICE_REQUIRE(cond, msg)                                                        \
+  do {                                                                                             \
+    if (!(cond)) {                                                                                 \
+      SHIPSLOSH_DEVICE_PRINTF("shipslosh: %s (%s:%d)\n", msg, __FILE__, __LINE__);                 \
+      Kokkos::abort(msg);                                                                          \
+    }                                                                                              \
   } while (0)

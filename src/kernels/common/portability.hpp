@@ -6,7 +6,7 @@
 
 namespace shipslosh {
 using Real = double;
-}  // namespace shipslosh
+} // namespace shipslosh
 
 #if defined(__CUDACC__)
 #define SHIPSLOSH_INLINE __host__ __device__ inline

@@ -35,8 +35,9 @@ std::string enabled_backends() {
 #if defined(KOKKOS_ENABLE_SERIAL)
   out += "Serial ";
 #endif
-  if (!out.empty()) out.pop_back();
+  if (!out.empty())
+    out.pop_back();
   return out;
 }
 
-}  // namespace shipslosh
+} // namespace shipslosh

@@ -7,9 +7,9 @@ namespace shipslosh {
 
 // Kokkos initialised for the lifetime of the object (one per process), finalised after it.
 class KokkosSession {
- public:
+public:
   KokkosSession();
-  KokkosSession(int& argc, char** argv);  // takes Kokkos' own --kokkos-* options
+  KokkosSession(int& argc, char** argv); // takes Kokkos' own --kokkos-* options
   ~KokkosSession();
   KokkosSession(const KokkosSession&) = delete;
   KokkosSession& operator=(const KokkosSession&) = delete;
@@ -25,4 +25,4 @@ std::string enabled_backends();
 // Waits for the work launched on that space.
 void fence();
 
-}  // namespace shipslosh
+} // namespace shipslosh

@@ -20,9 +20,10 @@ double measure_triad_bandwidth(long n, int repeats) {
         "stream::triad", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long>>(0, n),
         KOKKOS_LAMBDA(const long i) { a(i) = b(i) + s * c(i); });
     Kokkos::fence();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return 3.0 * sizeof(Real) * double(n) / best / 1e9;
 }
 
-}  // namespace shipslosh
+} // namespace shipslosh

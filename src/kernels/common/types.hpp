@@ -25,8 +25,7 @@ using GridFlags = Kokkos::View<unsigned char****, Kokkos::LayoutRight, Space>;
 // Small per-batch arrays (batch, component).
 template <class Space = MemSpace>
 using BatchArray = Kokkos::View<Real**, Kokkos::LayoutRight, Space>;
-template <class Space = MemSpace>
-using Vector = Kokkos::View<Real*, Space>;
+template <class Space = MemSpace> using Vector = Kokkos::View<Real*, Space>;
 
 struct Vec3 {
   Real x = 0, y = 0, z = 0;
@@ -40,9 +39,11 @@ KOKKOS_INLINE_FUNCTION Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 // Component `axis` (0, 1, 2) of v, and the vector s e_axis.
-KOKKOS_INLINE_FUNCTION Real component(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+KOKKOS_INLINE_FUNCTION Real component(Vec3 v, int axis) {
+  return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
+}
 KOKKOS_INLINE_FUNCTION Vec3 along_axis(int axis, Real s) {
   return {axis == 0 ? s : Real(0), axis == 1 ? s : Real(0), axis == 2 ? s : Real(0)};
 }
 
-}  // namespace shipslosh
+} // namespace shipslosh

@@ -19,8 +19,7 @@ namespace shipslosh::panel {
 using Cplx = Kokkos::complex<Real>;
 template <class MemorySpace>
 using ComplexMatrix = Kokkos::View<Cplx**, Kokkos::LayoutRight, MemorySpace>;
-template <class MemorySpace>
-using ComplexVector = Kokkos::View<Cplx*, MemorySpace>;
+template <class MemorySpace> using ComplexVector = Kokkos::View<Cplx*, MemorySpace>;
 
 // y = A x.
 template <class Space>
@@ -31,7 +30,8 @@ void complex_matvec(const ComplexMatrix<typename Space::memory_space>& A,
   Kokkos::parallel_for(
       "panel::gmres::matvec", Kokkos::RangePolicy<Space>(0, rows), KOKKOS_LAMBDA(int i) {
         Cplx sum(0, 0);
-        for (int j = 0; j < cols; ++j) sum += A(i, j) * x(j);
+        for (int j = 0; j < cols; ++j)
+          sum += A(i, j) * x(j);
         y(i) = sum;
       });
 }
@@ -43,10 +43,12 @@ std::complex<Real> complex_dot(const ComplexVector<typename Space::memory_space>
   Real re = 0, im = 0;
   Kokkos::parallel_reduce(
       "panel::gmres::dot_re", Kokkos::RangePolicy<Space>(0, int(u.extent(0))),
-      KOKKOS_LAMBDA(int i, Real& s) { s += u(i).real() * v(i).real() + u(i).imag() * v(i).imag(); }, re);
+      KOKKOS_LAMBDA(int i, Real& s) { s += u(i).real() * v(i).real() + u(i).imag() * v(i).imag(); },
+      re);
   Kokkos::parallel_reduce(
       "panel::gmres::dot_im", Kokkos::RangePolicy<Space>(0, int(u.extent(0))),
-      KOKKOS_LAMBDA(int i, Real& s) { s += u(i).real() * v(i).imag() - u(i).imag() * v(i).real(); }, im);
+      KOKKOS_LAMBDA(int i, Real& s) { s += u(i).real() * v(i).imag() - u(i).imag() * v(i).real(); },
+      im);
   return {re, im};
 }
 
@@ -63,7 +65,8 @@ void complex_axpy(std::complex<Real> a, const ComplexVector<typename Space::memo
 template <class Space>
 void complex_scale(Real a, const ComplexVector<typename Space::memory_space>& x) {
   Kokkos::parallel_for(
-      "panel::gmres::scale", Kokkos::RangePolicy<Space>(0, int(x.extent(0))), KOKKOS_LAMBDA(int i) { x(i) *= a; });
+      "panel::gmres::scale", Kokkos::RangePolicy<Space>(0, int(x.extent(0))),
+      KOKKOS_LAMBDA(int i) { x(i) *= a; });
 }
 
 struct GmresReport {
@@ -90,7 +93,8 @@ GmresReport gmres(const ComplexMatrix<typename Space::memory_space>& A,
     return report;
   }
   std::vector<Vec> basis;
-  for (int k = 0; k <= restart; ++k) basis.emplace_back("panel::gmres::basis", n);
+  for (int k = 0; k <= restart; ++k)
+    basis.emplace_back("panel::gmres::basis", n);
   Vec w("panel::gmres::w", n);
   while (report.iterations < max_iterations) {
     // r = b - A x, the first basis vector r / |r|.
@@ -116,13 +120,16 @@ GmresReport gmres(const ComplexMatrix<typename Space::memory_space>& A,
         h[std::size_t(i)][std::size_t(j)] = hij;
         complex_axpy<Space>(-hij, basis[std::size_t(i)], basis[std::size_t(j + 1)]);
       }
-      const Real next = std::sqrt(complex_dot<Space>(basis[std::size_t(j + 1)], basis[std::size_t(j + 1)]).real());
+      const Real next = std::sqrt(
+          complex_dot<Space>(basis[std::size_t(j + 1)], basis[std::size_t(j + 1)]).real());
       h[std::size_t(j + 1)][std::size_t(j)] = next;
-      if (next > 0) complex_scale<Space>(1 / next, basis[std::size_t(j + 1)]);
+      if (next > 0)
+        complex_scale<Space>(1 / next, basis[std::size_t(j + 1)]);
       // The previous rotations on the new column, then one to zero its subdiagonal.
       for (int i = 0; i < j; ++i) {
         const C a = h[std::size_t(i)][std::size_t(j)], c = h[std::size_t(i + 1)][std::size_t(j)];
-        h[std::size_t(i)][std::size_t(j)] = std::conj(cs[std::size_t(i)]) * a + std::conj(sn[std::size_t(i)]) * c;
+        h[std::size_t(i)][std::size_t(j)] =
+            std::conj(cs[std::size_t(i)]) * a + std::conj(sn[std::size_t(i)]) * c;
         h[std::size_t(i + 1)][std::size_t(j)] = -sn[std::size_t(i)] * a + cs[std::size_t(i)] * c;
       }
       const C a = h[std::size_t(j)][std::size_t(j)], c = h[std::size_t(j + 1)][std::size_t(j)];
@@ -144,10 +151,12 @@ GmresReport gmres(const ComplexMatrix<typename Space::memory_space>& A,
     std::vector<C> y(std::size_t(j), C(0));
     for (int i = j - 1; i >= 0; --i) {
       C s = g[std::size_t(i)];
-      for (int k = i + 1; k < j; ++k) s -= h[std::size_t(i)][std::size_t(k)] * y[std::size_t(k)];
+      for (int k = i + 1; k < j; ++k)
+        s -= h[std::size_t(i)][std::size_t(k)] * y[std::size_t(k)];
       y[std::size_t(i)] = s / h[std::size_t(i)][std::size_t(i)];
     }
-    for (int i = 0; i < j; ++i) complex_axpy<Space>(y[std::size_t(i)], basis[std::size_t(i)], x);
+    for (int i = 0; i < j; ++i)
+      complex_axpy<Space>(y[std::size_t(i)], basis[std::size_t(i)], x);
     if (report.relative_residual <= tolerance) {
       report.converged = true;
       return report;
@@ -156,4 +165,4 @@ GmresReport gmres(const ComplexMatrix<typename Space::memory_space>& A,
   return report;
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

@@ -6,7 +6,8 @@
 // / (k sinh kh - K cosh kh) J0(kR) dk + i pi Res(k0), less the deep-water function
 // 1/r + PV int (k + K)/(k - K) e^{ks} J0(kR) dk + i pi Res(K), leaves
 //   C = PV int_0^inf Delta(k) J0(kR) dk + i pi (r_K + r_0),
-//   Delta(k) = (k + K)/P(k) [(k + K)/(k - K) e^{k(s - 2h)} + e^{-k(s + 4h)} + e^{-k(2h - d)} + e^{-k(2h + d)}],
+//   Delta(k) = (k + K)/P(k) [(k + K)/(k - K) e^{k(s - 2h)} + e^{-k(s + 4h)} + e^{-k(2h - d)} +
+//   e^{-k(2h + d)}],
 // with s = z + zeta, d = z - zeta, P(k) = (k - K) - (k + K) e^{-2kh} (zero at k0), and r_K, r_0
 // the residues of Delta J0 at its two simple poles K and k0. Every exponent is at most -k(2h - |d|)
 // <= -kh, so the integral ends at k ~ 35 / (2h - |d|): by Gauss-Legendre on segments that have the
@@ -26,11 +27,11 @@ namespace shipslosh::panel {
 
 // A frequency's parameters of the correction (host-computed, passed by value to kernels).
 struct FiniteDepth {
-  Real depth = 0;            // h [m]; 0: deep water, no correction
-  Real K = 0;                // omega^2 / g [1/m]
-  Real k0 = 0;               // propagating wavenumber [1/m]
-  Real upper = 0;            // end of the k integral [1/m]
-  Real segment = 0;          // longest Gauss segment [1/m] before the Bessel factor's own limit
+  Real depth = 0;   // h [m]; 0: deep water, no correction
+  Real K = 0;       // omega^2 / g [1/m]
+  Real k0 = 0;      // propagating wavenumber [1/m]
+  Real upper = 0;   // end of the k integral [1/m]
+  Real segment = 0; // longest Gauss segment [1/m] before the Bessel factor's own limit
   bool infinite_frequency = false;
   KOKKOS_INLINE_FUNCTION bool active() const { return depth > 0; }
 };
@@ -43,7 +44,8 @@ struct DepthCorrection {
 // Delta(k) (or its infinite-frequency limit) and its zeta derivative, without the Bessel factor.
 // Three exponentials give all five: e^{k(s - 2h)} = e^{ks} q, e^{-k(s + 4h)} = q^2 / e^{ks},
 // e^{-k(2h -+ d)} = q e^{+-kd}, q = e^{-2kh} (none underflows: k s, k d >= -70 up to the end).
-KOKKOS_INLINE_FUNCTION void depth_integrand(const FiniteDepth& p, Real k, Real s, Real d, Real& value, Real& d_zeta) {
+KOKKOS_INLINE_FUNCTION void depth_integrand(const FiniteDepth& p, Real k, Real s, Real d,
+                                            Real& value, Real& d_zeta) {
   const Real q = kmath::exp(-2 * k * p.depth), es = kmath::exp(k * s), ed = kmath::exp(k * d);
   const Real e_low = es * q, e_a = q * q / es, e_b = q * ed, e_c = q / ed;
   if (p.infinite_frequency) {
@@ -60,11 +62,14 @@ KOKKOS_INLINE_FUNCTION void depth_integrand(const FiniteDepth& p, Real k, Real s
 }
 
 // C at horizontal distance R between heights z (field) and zeta (source), both in [-h, 0].
-KOKKOS_INLINE_FUNCTION DepthCorrection finite_depth_correction(const FiniteDepth& p, Real R, Real z, Real zeta) {
-  const Real gx[8] = {0.095012509837637454, 0.28160355077925892, 0.45801677765722737, 0.61787624440264377,
-                      0.755404408355003,    0.86563120238783176, 0.9445750230732326,  0.98940093499164994};
-  const Real gw[8] = {0.18945061045506859, 0.18260341504492361, 0.16915651939500262, 0.14959598881657676,
-                      0.12462897125553403, 0.095158511682492591, 0.062253523938647706, 0.027152459411754037};
+KOKKOS_INLINE_FUNCTION DepthCorrection finite_depth_correction(const FiniteDepth& p, Real R, Real z,
+                                                               Real zeta) {
+  const Real gx[8] = {0.095012509837637454, 0.28160355077925892, 0.45801677765722737,
+                      0.61787624440264377,  0.755404408355003,   0.86563120238783176,
+                      0.9445750230732326,   0.98940093499164994};
+  const Real gw[8] = {0.18945061045506859,  0.18260341504492361, 0.16915651939500262,
+                      0.14959598881657676,  0.12462897125553403, 0.095158511682492591,
+                      0.062253523938647706, 0.027152459411754037};
   const Real s = z + zeta, d = z - zeta, h = p.depth, K = p.K, k0 = p.k0, L = p.upper;
   // Residues of Delta J0 at K and k0 (with their R and zeta derivatives). At k0, P = 0 makes
   // (k0 + K) e^{-2 k0 h} / (k0 - K) = 1, which keeps the first term finite as k0 -> K.
@@ -77,10 +82,10 @@ KOKKOS_INLINE_FUNCTION DepthCorrection finite_depth_correction(const FiniteDepth
     rK_R = -eK * K * j1;
     rK_z = K * rK;
     bessel_j01(k0 * R, j0, j1);
-    const Real e0 = kmath::exp(k0 * s), ea = kmath::exp(-k0 * (s + 4 * h)), eb = kmath::exp(-k0 * (2 * h - d)),
-               ec = kmath::exp(-k0 * (2 * h + d));
+    const Real e0 = kmath::exp(k0 * s), ea = kmath::exp(-k0 * (s + 4 * h)),
+               eb = kmath::exp(-k0 * (2 * h - d)), ec = kmath::exp(-k0 * (2 * h + d));
     const Real q = kmath::exp(-2 * k0 * h);
-    const Real slope = 1 - q + 2 * h * (k0 + K) * q;  // P'(k0)
+    const Real slope = 1 - q + 2 * h * (k0 + K) * q; // P'(k0)
     const Real c0 = (k0 + K) / slope;
     r0 = c0 * (e0 + ea + eb + ec) * j0;
     r0_R = -c0 * (e0 + ea + eb + ec) * k0 * j1;
@@ -92,8 +97,10 @@ KOKKOS_INLINE_FUNCTION DepthCorrection finite_depth_correction(const FiniteDepth
   ends[n_ends++] = 0;
   if (!p.infinite_frequency) {
     const Real lo = K < k0 ? K : k0, hi = K < k0 ? k0 : K;
-    if (lo < L) ends[n_ends++] = lo;
-    if (hi < L && hi - lo > Real(1e-9) * hi) ends[n_ends++] = hi;
+    if (lo < L)
+      ends[n_ends++] = lo;
+    if (hi < L && hi - lo > Real(1e-9) * hi)
+      ends[n_ends++] = hi;
   }
   ends[n_ends++] = L;
   // The Bessel factor: k R <= 10 over a segment (the 16-point rule's degree 31 takes cos over
@@ -148,7 +155,8 @@ KOKKOS_INLINE_FUNCTION DepthCorrection finite_depth_correction(const FiniteDepth
 inline FiniteDepth finite_depth_parameters(Real depth, Real K, Real height) {
   FiniteDepth p;
   p.depth = depth;
-  if (!(depth > 0)) return p;
+  if (!(depth > 0))
+    return p;
   p.infinite_frequency = !(K > 0);
   p.K = p.infinite_frequency ? 0 : K;
   if (!p.infinite_frequency) {
@@ -158,16 +166,18 @@ inline FiniteDepth finite_depth_parameters(Real depth, Real K, Real height) {
       const Real f = k * t - K, df = t + k * depth * (1 - t * t);
       const Real step = f / df;
       k -= step;
-      if (kmath::abs(step) <= Real(1e-15) * k) break;
+      if (kmath::abs(step) <= Real(1e-15) * k)
+        break;
     }
     p.k0 = k;
   }
   const Real decay = 2 * depth - height > depth ? 2 * depth - height : depth;
   p.upper = Real(35) / decay;
   const Real pole = p.K > p.k0 ? p.K : p.k0;
-  if (p.upper < Real(1.25) * pole) p.upper = Real(1.25) * pole;
+  if (p.upper < Real(1.25) * pole)
+    p.upper = Real(1.25) * pole;
   p.segment = Real(8) / depth;
   return p;
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

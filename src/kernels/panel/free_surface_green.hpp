@@ -7,11 +7,11 @@
 // smooth wave part and C by the panel's centroid rule, per frequency.
 #pragma once
 
+#include "kernels/panel/dense_gmres.hpp"
 #include "kernels/panel/finite_depth_green.hpp"
 #include "kernels/panel/green_wave.hpp"
-#include "kernels/panel/wave_table.hpp"
-#include "kernels/panel/dense_gmres.hpp"
 #include "kernels/panel/rankine.hpp"
+#include "kernels/panel/wave_table.hpp"
 
 namespace shipslosh::panel {
 
@@ -19,38 +19,40 @@ namespace shipslosh::panel {
 // z = 0 in reversed order, so that the image stays counter-clockwise about the mirrored normal.
 template <class VertexView>
 KOKKOS_INLINE_FUNCTION int load_panel(const VertexView& vert, int j, Vec3* v, Vec3* mirrored) {
-  for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+  for (int k = 0; k < 4; ++k)
+    v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
   const int nv = (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) ? 3 : 4;
-  for (int k = 0; k < nv; ++k) mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
+  for (int k = 0; k < nv; ++k)
+    mirrored[k] = Vec3{v[nv - 1 - k].x, v[nv - 1 - k].y, -v[nv - 1 - k].z};
   return nv;
 }
 
 // Source and dipole integrals of panel j's image in the bottom z = -h at x.
 template <class VertexView>
-KOKKOS_INLINE_FUNCTION void bottom_image(const Vec3& x, const VertexView& vert, int j, const Vec3& nj, Real depth,
-                                         Real& s2, Real& d2) {
+KOKKOS_INLINE_FUNCTION void bottom_image(const Vec3& x, const VertexView& vert, int j,
+                                         const Vec3& nj, Real depth, Real& s2, Real& d2) {
   Vec3 v[4], mirrored[4];
   const int nv = load_panel(vert, j, v, mirrored);
-  for (int k = 0; k < nv; ++k) mirrored[k].z -= 2 * depth;  // z -> -z - 2h, still reversed
+  for (int k = 0; k < nv; ++k)
+    mirrored[k].z -= 2 * depth; // z -> -z - 2h, still reversed
   panel_rankine_exact(x, mirrored, nv, Vec3{nj.x, nj.y, -nj.z}, s2, d2);
 }
 
 // Source and dipole integrals of panel j at x (its Rankine part, the dipole's principal value 0
 // on the panel itself) and of its image in z = 0.
 template <class VertexView>
-KOKKOS_INLINE_FUNCTION void rankine_and_image(const Vec3& x, const VertexView& vert, int j, const Vec3& nj, bool self,
-                                              Real& s0, Real& d0, Real& s1, Real& d1) {
+KOKKOS_INLINE_FUNCTION void rankine_and_image(const Vec3& x, const VertexView& vert, int j,
+                                              const Vec3& nj, bool self, Real& s0, Real& d0,
+                                              Real& s1, Real& d1) {
   Vec3 v[4], mirrored[4];
   const int nv = load_panel(vert, j, v, mirrored);
   panel_rankine_exact(x, v, nv, nj, s0, d0);
-  if (self) d0 = 0;
+  if (self)
+    d0 = 0;
   panel_rankine_exact(x, mirrored, nv, Vec3{nj.x, nj.y, -nj.z}, s1, d1);
 }
 
-template <class Mem>
-struct ComplexMatrices {
-  DenseMatrix<Mem> s_re, s_im, d_re, d_im;
-};
+template <class Mem> struct ComplexMatrices { DenseMatrix<Mem> s_re, s_im, d_re, d_im; };
 
 // The frequency-independent part, Rankine plus image (1/r + 1/r1), and in depth h > 0 the
 // bottom's image 1/r2, all exact: assembled once per mesh and reused at every frequency.
@@ -63,13 +65,14 @@ void assemble_rankine_image(const PanelSet<typename Space::memory_space>& panels
   const int n = panels.count();
   const auto s_out = S, d_out = D;
   Kokkos::parallel_for(
-      "panel::rankine_image::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
-      KOKKOS_LAMBDA(int i, int j) {
+      "panel::rankine_image::assemble",
+      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}), KOKKOS_LAMBDA(int i, int j) {
         Real s0, d0, s1, d1;
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)}, nj{nor(j, 0), nor(j, 1), nor(j, 2)};
         rankine_and_image(x, vert, j, nj, i == j, s0, d0, s1, d1);
         Real s2 = 0, d2 = 0;
-        if (depth > 0) bottom_image(x, vert, j, nj, depth, s2, d2);
+        if (depth > 0)
+          bottom_image(x, vert, j, nj, depth, s2, d2);
         s_out(i, j) = s0 + s1 + s2;
         d_out(i, j) = d0 + d1 + d2;
       });
@@ -86,8 +89,8 @@ struct WaveSourceDipole {
 };
 
 template <class Table>
-KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi, const Vec3& nj, Real K,
-                                                   const Table& table) {
+KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi, const Vec3& nj,
+                                                   Real K, const Table& table) {
   const Real dx = x.x - xi.x, dy = x.y - xi.y;
   const Real R = kmath::sqrt(dx * dx + dy * dy);
   const Real X = K * R, Y = K * (x.z + xi.z);
@@ -107,7 +110,8 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi
 }
 
 // The finite-depth correction C at x from a unit source at xi, and its derivative along n_j.
-KOKKOS_INLINE_FUNCTION WaveSourceDipole depth_point(const Vec3& x, const Vec3& xi, const Vec3& nj, const FiniteDepth& fd) {
+KOKKOS_INLINE_FUNCTION WaveSourceDipole depth_point(const Vec3& x, const Vec3& xi, const Vec3& nj,
+                                                    const FiniteDepth& fd) {
   const Real dx = x.x - xi.x, dy = x.y - xi.y;
   const Real R = kmath::sqrt(dx * dx + dy * dy);
   const DepthCorrection c = finite_depth_correction(fd, R, x.z, xi.z);
@@ -116,29 +120,36 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole depth_point(const Vec3& x, const Vec3& x
   const Real horizontal = -(ux * nj.x + uy * nj.y);
   WaveSourceDipole r;
   r.source = c.value;
-  r.dipole = Complex{c.d_R.re * horizontal + c.d_zeta.re * nj.z, c.d_R.im * horizontal + c.d_zeta.im * nj.z};
+  r.dipole = Complex{c.d_R.re * horizontal + c.d_zeta.re * nj.z,
+                     c.d_R.im * horizontal + c.d_zeta.im * nj.z};
   return r;
 }
 
 template <class VertexView, class Table>
-KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const VertexView& vert, int j, const Vec3& cj,
-                                                        const Vec3& nj, Real area_j, Real size_j, Real K,
+KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const VertexView& vert,
+                                                        int j, const Vec3& cj, const Vec3& nj,
+                                                        Real area_j, Real size_j, Real K,
                                                         const Table& table) {
   const Vec3 d = x - cj;
   if (dot(d, d) > 9 * size_j * size_j) {
     const WaveSourceDipole g = wave_point(x, cj, nj, K, table);
-    return {Complex{area_j * g.source.re, area_j * g.source.im}, Complex{area_j * g.dipole.re, area_j * g.dipole.im}};
+    return {Complex{area_j * g.source.re, area_j * g.source.im},
+            Complex{area_j * g.dipole.re, area_j * g.dipole.im}};
   }
-  const Real gp[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
-  const Real gq[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  const Real gp[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                      0.8611363115940526};
+  const Real gq[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                      0.3478548451374538};
   Vec3 v[4];
-  for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+  for (int k = 0; k < 4; ++k)
+    v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
   WaveSourceDipole sum;
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b) {
       const Real s = gp[a], t = gp[b];
       // Bilinear map of the (possibly degenerate: triangle) quadrilateral, and its Jacobian.
-      const Real w0 = (1 - s) * (1 - t) / 4, w1 = (1 + s) * (1 - t) / 4, w2 = (1 + s) * (1 + t) / 4, w3 = (1 - s) * (1 + t) / 4;
+      const Real w0 = (1 - s) * (1 - t) / 4, w1 = (1 + s) * (1 - t) / 4, w2 = (1 + s) * (1 + t) / 4,
+                 w3 = (1 - s) * (1 + t) / 4;
       const Vec3 p = w0 * v[0] + w1 * v[1] + w2 * v[2] + w3 * v[3];
       const Vec3 ds = Real(0.25) * ((1 - t) * (v[1] - v[0]) + (1 + t) * (v[2] - v[3]));
       const Vec3 dt = Real(0.25) * ((1 - s) * (v[3] - v[0]) + (1 + s) * (v[2] - v[1]));
@@ -158,11 +169,13 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_over_panel(const Vec3& x, const Ver
 // of them S is integrated as above and D = K S, the free-surface condition dG/dzeta = K G that
 // the whole G satisfies there (in finite depth too).
 template <class Space>
-void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K, const FiniteDepth fd,
+void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels, Real K,
+                           const FiniteDepth fd,
                            const WaveTable<typename Space::memory_space>& wave_table,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_s,
                            const DenseMatrix<typename Space::memory_space>& rankine_image_d,
-                           const ComplexMatrices<typename Space::memory_space>& out, int first_lid, int rows) {
+                           const ComplexMatrices<typename Space::memory_space>& out, int first_lid,
+                           int rows) {
   const auto cen = panels.centroid, nor = panels.normal;
   const auto area = panels.area, size = panels.size;
   const auto vert = panels.vertices;
@@ -171,7 +184,8 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
   const auto s_ri = rankine_image_s, d_ri = rankine_image_d;
   const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
   Kokkos::parallel_for(
-      "panel::free_surface::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, n}),
+      "panel::free_surface::assemble",
+      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, n}),
       KOKKOS_LAMBDA(int i, int j) {
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
@@ -210,10 +224,11 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
 // integrated by the near-field rule within 3 panel sizes of the point (the free-surface points
 // next to the waterline), by the centroid rule beyond.
 template <class Space>
-void assemble_field(const PanelSet<typename Space::memory_space>& panels,
-                    const Kokkos::View<Real* [3], Kokkos::LayoutRight, typename Space::memory_space>& points, Real K,
-                    const FiniteDepth fd, const WaveTable<typename Space::memory_space>& wave_table, int body_panels,
-                    const ComplexMatrices<typename Space::memory_space>& out) {
+void assemble_field(
+    const PanelSet<typename Space::memory_space>& panels,
+    const Kokkos::View<Real* [3], Kokkos::LayoutRight, typename Space::memory_space>& points,
+    Real K, const FiniteDepth fd, const WaveTable<typename Space::memory_space>& wave_table,
+    int body_panels, const ComplexMatrices<typename Space::memory_space>& out) {
   const auto cen = panels.centroid, nor = panels.normal;
   const auto area = panels.area, size = panels.size;
   const auto vert = panels.vertices;
@@ -222,14 +237,16 @@ void assemble_field(const PanelSet<typename Space::memory_space>& panels,
   const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
   const int np = int(points.extent(0));
   Kokkos::parallel_for(
-      "panel::field::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {np, body_panels}),
+      "panel::field::assemble",
+      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {np, body_panels}),
       KOKKOS_LAMBDA(int p, int j) {
         const Vec3 x{at(p, 0), at(p, 1), at(p, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)}, cj{cen(j, 0), cen(j, 1), cen(j, 2)};
         Real s0, d0, s1, d1;
         rankine_and_image(x, vert, j, nj, false, s0, d0, s1, d1);
         Real s2 = 0, d2 = 0;
-        if (fd.active()) bottom_image(x, vert, j, nj, fd.depth, s2, d2);
+        if (fd.active())
+          bottom_image(x, vert, j, nj, fd.depth, s2, d2);
         WaveSourceDipole g = wave_over_panel(x, vert, j, cj, nj, area(j), size(j), K, table);
         if (fd.active()) {
           const WaveSourceDipole c = depth_point(x, cj, nj, fd);
@@ -248,15 +265,16 @@ void assemble_field(const PanelSet<typename Space::memory_space>& panels,
 template <class Space>
 void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& panels,
                                  const DenseMatrix<typename Space::memory_space>& S,
-                                 const DenseMatrix<typename Space::memory_space>& D, const FiniteDepth fd) {
+                                 const DenseMatrix<typename Space::memory_space>& D,
+                                 const FiniteDepth fd) {
   const auto vert = panels.vertices;
   const auto cen = panels.centroid, nor = panels.normal;
   const auto area = panels.area;
   const int n = panels.count();
   const auto s_out = S, d_out = D;
   Kokkos::parallel_for(
-      "panel::infinite_frequency::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
-      KOKKOS_LAMBDA(int i, int j) {
+      "panel::infinite_frequency::assemble",
+      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}), KOKKOS_LAMBDA(int i, int j) {
         Real s0, d0, s1, d1;
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)}, nj{nor(j, 0), nor(j, 1), nor(j, 2)};
         rankine_and_image(x, vert, j, nj, i == j, s0, d0, s1, d1);
@@ -272,7 +290,7 @@ void assemble_infinite_frequency(const PanelSet<typename Space::memory_space>& p
       });
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel
 
 namespace shipslosh::panel {
 
@@ -291,8 +309,9 @@ KOKKOS_INLINE_FUNCTION Real image_sign(int parity_class, int image) {
 // mirrors. With one image A is every row and column (a lid's included: diag -4 pi there) and S
 // the body's columns.
 template <class Space>
-void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m, int body_panels, int images,
-                         int parity_class, const ComplexMatrix<typename Space::memory_space>& A,
+void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m, int body_panels,
+                         int images, int parity_class,
+                         const ComplexMatrix<typename Space::memory_space>& A,
                          const ComplexMatrix<typename Space::memory_space>& S) {
   const int rows = int(A.extent(0)), cols = int(A.extent(1)), s_cols = int(S.extent(1));
   const int q = images > 1 ? body_panels / images : 0, nb = body_panels;
@@ -303,7 +322,8 @@ void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m,
         const Real pi2 = 2 * Real(3.14159265358979323846);
         if (images == 1) {
           A(a, b) = Cplx((a == b ? (a < nb ? pi2 : -2 * pi2) : Real(0)) - dr(a, b), -di(a, b));
-          if (b < s_cols) S(a, b) = Cplx(sr(a, b), si(a, b));
+          if (b < s_cols)
+            S(a, b) = Cplx(sr(a, b), si(a, b));
           return;
         }
         Cplx lhs(0, 0), src(0, 0);
@@ -318,4 +338,4 @@ void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m,
       });
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

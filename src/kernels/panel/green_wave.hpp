@@ -5,9 +5,10 @@
 // Writing J0(tX) = (1/pi) int_0^pi e^{i t X cos(theta)} d theta turns the principal-value
 // integral into the exponential integral (Delhommeau's route; Capytaine's too):
 //   F = (1/pi) int_0^pi Re[e^z (E1(z) + i pi sign(Im z))] d theta,  z = Y + i X cos(theta),
-//   dF/dY = (1/pi) int Re[e^z E1(z) - 1/z] d theta,  dF/dX = (1/pi) int Re[i cos(theta) (e^z E1(z) - 1/z)],
-// integrated by Gauss-Legendre after removing the singular parts in closed form (below). E1 by its series near the origin and
-// along the negative real axis, by the continued fraction elsewhere.
+//   dF/dY = (1/pi) int Re[e^z E1(z) - 1/z] d theta,  dF/dX = (1/pi) int Re[i cos(theta) (e^z E1(z)
+//   - 1/z)],
+// integrated by Gauss-Legendre after removing the singular parts in closed form (below). E1 by its
+// series near the origin and along the negative real axis, by the continued fraction elsewhere.
 #pragma once
 
 #include "kernels/common/compat.hpp"
@@ -18,8 +19,12 @@ namespace shipslosh::panel {
 struct Complex {
   Real re = 0, im = 0;
 };
-KOKKOS_INLINE_FUNCTION Complex operator+(Complex a, Complex b) { return {a.re + b.re, a.im + b.im}; }
-KOKKOS_INLINE_FUNCTION Complex operator-(Complex a, Complex b) { return {a.re - b.re, a.im - b.im}; }
+KOKKOS_INLINE_FUNCTION Complex operator+(Complex a, Complex b) {
+  return {a.re + b.re, a.im + b.im};
+}
+KOKKOS_INLINE_FUNCTION Complex operator-(Complex a, Complex b) {
+  return {a.re - b.re, a.im - b.im};
+}
 KOKKOS_INLINE_FUNCTION Complex operator*(Complex a, Complex b) {
   return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
 }
@@ -47,7 +52,8 @@ KOKKOS_INLINE_FUNCTION Complex expint_e1(Complex z) {
       term = term * Complex{-z.re / k, -z.im / k};
       const Complex add = Complex{term.re / k, term.im / k};
       sum = sum + add;
-      if (kmath::abs(add.re) + kmath::abs(add.im) <= Real(1e-17) * (kmath::abs(sum.re) + kmath::abs(sum.im)))
+      if (kmath::abs(add.re) + kmath::abs(add.im) <=
+          Real(1e-17) * (kmath::abs(sum.re) + kmath::abs(sum.im)))
         break;
     }
     const Complex lz = clog(z);
@@ -66,7 +72,8 @@ KOKKOS_INLINE_FUNCTION Complex expint_e1(Complex z) {
     c = b + Complex{an, 0} / c;
     const Complex del = c * d;
     h = h * del;
-    if (kmath::abs(del.re - 1) + kmath::abs(del.im) < Real(1e-16)) break;
+    if (kmath::abs(del.re - 1) + kmath::abs(del.im) < Real(1e-16))
+      break;
   }
   return h * cexp(Complex{-z.re, -z.im});
 }
@@ -77,25 +84,36 @@ KOKKOS_INLINE_FUNCTION void bessel_j01(Real x, Real& j0, Real& j1) {
   const Real ax = kmath::abs(x);
   if (ax < 8) {
     const Real y = x * x;
-    j0 = (57568490574.0 + y * (-13362590354.0 + y * (651619640.7 + y * (-11214424.18 +
-          y * (77392.33017 + y * (-184.9052456)))))) /
-         (57568490411.0 + y * (1029532985.0 + y * (9494680.718 + y * (59272.64853 +
-          y * (267.8532712 + y * 1.0)))));
-    j1 = x * (72362614232.0 + y * (-7895059235.0 + y * (242396853.1 + y * (-2972611.439 +
-          y * (15704.48260 + y * (-30.16036606)))))) /
-         (144725228442.0 + y * (2300535178.0 + y * (18583304.74 + y * (99447.43394 +
-          y * (376.9991397 + y * 1.0)))));
+    j0 = (57568490574.0 +
+          y * (-13362590354.0 +
+               y * (651619640.7 + y * (-11214424.18 + y * (77392.33017 + y * (-184.9052456)))))) /
+         (57568490411.0 +
+          y * (1029532985.0 + y * (9494680.718 + y * (59272.64853 + y * (267.8532712 + y * 1.0)))));
+    j1 = x *
+         (72362614232.0 +
+          y * (-7895059235.0 +
+               y * (242396853.1 + y * (-2972611.439 + y * (15704.48260 + y * (-30.16036606)))))) /
+         (144725228442.0 +
+          y * (2300535178.0 + y * (18583304.74 + y * (99447.43394 + y * (376.9991397 + y * 1.0)))));
   } else {
     const Real z = 8 / ax, y = z * z;
     const Real x0 = ax - 0.785398164, x1 = ax - 2.356194491;
-    const Real p0 = 1 + y * (-0.1098628627e-2 + y * (0.2734510407e-4 + y * (-0.2073370639e-5 + y * 0.2093887211e-6)));
-    const Real q0 = -0.1562499995e-1 + y * (0.1430488765e-3 + y * (-0.6911147651e-5 + y * (0.7621095161e-6 - y * 0.934935152e-7)));
-    const Real p1 = 1 + y * (0.183105e-2 + y * (-0.3516396496e-4 + y * (0.2457520174e-5 + y * (-0.240337019e-6))));
-    const Real q1 = 0.04687499995 + y * (-0.2002690873e-3 + y * (0.8449199096e-5 + y * (-0.88228987e-6 + y * 0.105787412e-6)));
+    const Real p0 = 1 + y * (-0.1098628627e-2 +
+                             y * (0.2734510407e-4 + y * (-0.2073370639e-5 + y * 0.2093887211e-6)));
+    const Real q0 =
+        -0.1562499995e-1 +
+        y * (0.1430488765e-3 + y * (-0.6911147651e-5 + y * (0.7621095161e-6 - y * 0.934935152e-7)));
+    const Real p1 =
+        1 +
+        y * (0.183105e-2 + y * (-0.3516396496e-4 + y * (0.2457520174e-5 + y * (-0.240337019e-6))));
+    const Real q1 =
+        0.04687499995 +
+        y * (-0.2002690873e-3 + y * (0.8449199096e-5 + y * (-0.88228987e-6 + y * 0.105787412e-6)));
     const Real s = kmath::sqrt(Real(0.636619772) / ax);
     j0 = s * (kmath::cos(x0) * p0 - z * kmath::sin(x0) * q0);
     j1 = s * (kmath::cos(x1) * p1 - z * kmath::sin(x1) * q1);
-    if (x < 0) j1 = -j1;
+    if (x < 0)
+      j1 = -j1;
   }
 }
 
@@ -123,10 +141,13 @@ KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral(Real X, Real Y, const Real* no
     // The principal value at t = 1 adds i pi sign(Im z) to E1 (half the residue, on the side
     // the straight path passes the pole); this also continues E1 smoothly across its cut.
     Complex e1 = expint_e1(z);
-    if (z.im > 0) e1.im += pi;
-    if (z.im < 0) e1.im -= pi;
+    if (z.im > 0)
+      e1.im += pi;
+    if (z.im < 0)
+      e1.im -= pi;
     const Complex ez_e1 = cexp(z) * e1;
-    const Real wq = weights[q] * (pi * u * Real(0.5)) * 2 / pi;  // d theta = pi u du; both halves; 1/pi
+    const Real wq =
+        weights[q] * (pi * u * Real(0.5)) * 2 / pi; // d theta = pi u du; both halves; 1/pi
     regular += wq * (ez_e1.re + Real(0.5) * kmath::log(z.re * z.re + z.im * z.im));
     regular_x += wq * (-c * ez_e1.im);
   }
@@ -138,4 +159,4 @@ KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral(Real X, Real Y, const Real* no
   return w;
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

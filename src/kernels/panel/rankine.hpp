@@ -14,17 +14,15 @@
 
 namespace shipslosh::panel {
 
-template <class Mem>
-struct PanelSet {
-  Kokkos::View<Real* [4][3], Kokkos::LayoutRight, Mem> vertices;  // triangles repeat vertex 2
-  Kokkos::View<Real* [3], Kokkos::LayoutRight, Mem> centroid, normal;
-  Kokkos::View<Real*, Mem> area, size;  // size: the largest distance from centroid to a vertex
+template <class Mem> struct PanelSet {
+  Kokkos::View<Real* [4][3], Kokkos::LayoutRight, Mem> vertices; // triangles repeat vertex 2
+  Kokkos::View<Real*[3], Kokkos::LayoutRight, Mem> centroid, normal;
+  Kokkos::View<Real*, Mem> area, size; // size: the largest distance from centroid to a vertex
   int count() const { return int(area.extent(0)); }
 };
 
 // Dense matrices for the host solver: LayoutLeft, so a host mirror maps onto Eigen.
-template <class Mem>
-using DenseMatrix = Kokkos::View<Real**, Kokkos::LayoutLeft, Mem>;
+template <class Mem> using DenseMatrix = Kokkos::View<Real**, Kokkos::LayoutLeft, Mem>;
 
 KOKKOS_INLINE_FUNCTION Real triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   // Signed solid angle of triangle (a, b, c) seen from the origin: positive when the vertices
@@ -44,11 +42,12 @@ KOKKOS_INLINE_FUNCTION void panel_rankine_exact(const Vec3& x, const Vec3* v, in
   const Real z = dot(x - v[0], n);
   const Vec3 diag = v[2] - v[0];
   if (kmath::abs(z) <= Real(1e-12) * kmath::sqrt(dot(diag, diag))) {
-    dipole = 0;  // in the panel's plane: principal value (the +-2 pi jump is the solver's)
+    dipole = 0; // in the panel's plane: principal value (the +-2 pi jump is the solver's)
   } else {
     Real omega = 0;
     const Vec3 r0 = v[0] - x;
-    for (int k = 1; k + 1 < nv; ++k) omega += triangle_solid_angle(r0, v[k] - x, v[k + 1] - x);
+    for (int k = 1; k + 1 < nv; ++k)
+      omega += triangle_solid_angle(r0, v[k] - x, v[k + 1] - x);
     dipole = -omega;
   }
   // Source: sum over edges of q_k log((R_k + R_k+1 + s_k) / (R_k + R_k+1 - s_k)) - z * D,
@@ -59,12 +58,14 @@ KOKKOS_INLINE_FUNCTION void panel_rankine_exact(const Vec3& x, const Vec3* v, in
     const Vec3 a = v[k], b = v[(k + 1) % nv];
     const Vec3 e = b - a;
     const Real s = kmath::sqrt(dot(e, e));
-    if (s <= Real(0)) continue;
+    if (s <= Real(0))
+      continue;
     const Vec3 t = (Real(1) / s) * e;
     const Real q = dot(cross(a - x, t), n);
     const Real ra = kmath::sqrt(dot(a - x, a - x)), rb = kmath::sqrt(dot(b - x, b - x));
     const Real den = ra + rb - s;
-    if (q == Real(0) || den <= Real(0)) continue;  // x on the edge's line: the term vanishes
+    if (q == Real(0) || den <= Real(0))
+      continue; // x on the edge's line: the term vanishes
     sum += q * kmath::log((ra + rb + s) / den);
   }
   source = sum - z * dipole;
@@ -81,8 +82,7 @@ void assemble_rankine(const PanelSet<typename Space::memory_space>& panels,
   const int n = panels.count();
   const auto s_out = S, d_out = D;
   Kokkos::parallel_for(
-      "panel::rankine::assemble",
-      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
+      "panel::rankine::assemble", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {n, n}),
       KOKKOS_LAMBDA(int i, int j) {
         const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 c{cen(j, 0), cen(j, 1), cen(j, 2)};
@@ -96,14 +96,17 @@ void assemble_rankine(const PanelSet<typename Space::memory_space>& panels,
         } else {
           Vec3 v[4];
           int nv = 4;
-          for (int k = 0; k < 4; ++k) v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
-          if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z) nv = 3;
+          for (int k = 0; k < 4; ++k)
+            v[k] = Vec3{vert(j, k, 0), vert(j, k, 1), vert(j, k, 2)};
+          if (v[3].x == v[2].x && v[3].y == v[2].y && v[3].z == v[2].z)
+            nv = 3;
           panel_rankine_exact(x, v, nv, nj, source, dipole);
-          if (i == j) dipole = 0;  // principal value on a flat panel; the jump is added by the solver
+          if (i == j)
+            dipole = 0; // principal value on a flat panel; the jump is added by the solver
         }
         s_out(i, j) = source;
         d_out(i, j) = dipole;
       });
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

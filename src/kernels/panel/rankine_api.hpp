@@ -12,8 +12,9 @@ void assemble_rankine_matrices(const PanelSet<MemSpace>& panels, const DenseMatr
 
 // The frequency-independent part of the free-surface Green function, 1/r + 1/r1, and in depth
 // h > 0 (0: deep water) also the bottom's image 1/r2 (once per mesh).
-void assemble_rankine_image_matrices(const PanelSet<MemSpace>& panels, const DenseMatrix<MemSpace>& S,
-                                     const DenseMatrix<MemSpace>& D, Real depth = 0);
+void assemble_rankine_image_matrices(const PanelSet<MemSpace>& panels,
+                                     const DenseMatrix<MemSpace>& S, const DenseMatrix<MemSpace>& D,
+                                     Real depth = 0);
 
 // The free-surface Green function at wavenumber K = omega^2/g: that part plus the deep-water
 // wave part, from the table (or, where it has no grid, its direct rule), plus in finite depth
@@ -29,18 +30,20 @@ void assemble_free_surface_matrices(const PanelSet<MemSpace>& panels, Real K, co
 // The Green function's source and dipole integrals over the first `body_panels` panels at field
 // points (kernels/panel/free_surface_green.hpp, assemble_field); out is points x body_panels.
 void assemble_field_matrices(const PanelSet<MemSpace>& panels,
-                             const Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace>& points, Real K,
-                             const FiniteDepth& fd, const WaveTable<MemSpace>& wave_table, int body_panels,
-                             const ComplexMatrices<MemSpace>& out);
+                             const Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace>& points,
+                             Real K, const FiniteDepth& fd, const WaveTable<MemSpace>& wave_table,
+                             int body_panels, const ComplexMatrices<MemSpace>& out);
 
 // The system matrices of one parity class (kernels/panel/free_surface_green.hpp).
-void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images, int parity_class,
-                                  const ComplexMatrix<MemSpace>& A, const ComplexMatrix<MemSpace>& S);
+void build_parity_system_matrices(const ComplexMatrices<MemSpace>& m, int body_panels, int images,
+                                  int parity_class, const ComplexMatrix<MemSpace>& A,
+                                  const ComplexMatrix<MemSpace>& S);
 // y = A x, and GMRES on A x = b (kernels/panel/dense_gmres.hpp).
 void complex_matrix_vector(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& x,
                            const ComplexVector<MemSpace>& y);
 GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& b,
-                        const ComplexVector<MemSpace>& x, Real tolerance, int restart, int max_iterations);
+                        const ComplexVector<MemSpace>& x, Real tolerance, int restart,
+                        int max_iterations);
 
 // Fills the table's grids (its rule and sizes set) on the default execution space.
 void build_wave_table_grids(WaveTable<MemSpace>& table);
@@ -49,6 +52,7 @@ void build_wave_table_grids(WaveTable<MemSpace>& table);
 // frequency parameters) with 1/r2 and the correction.
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,
-                                          const DenseMatrix<MemSpace>& D, const FiniteDepth& fd = FiniteDepth{});
+                                          const DenseMatrix<MemSpace>& D,
+                                          const FiniteDepth& fd = FiniteDepth{});
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

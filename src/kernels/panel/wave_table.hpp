@@ -16,18 +16,18 @@
 
 namespace shipslosh::panel {
 
-template <class MemorySpace>
-struct WaveTable {
-  Kokkos::View<Real*, MemorySpace> nodes, weights;  // the direct rule (build and fallback)
+template <class MemorySpace> struct WaveTable {
+  Kokkos::View<Real*, MemorySpace> nodes, weights; // the direct rule (build and fallback)
   // (row, column, {regular, regular_x}); Cartesian rows in Y, columns in X; polar rows in s,
   // columns in a.
   Kokkos::View<Real***, Kokkos::LayoutRight, MemorySpace> cartesian, polar;
-  // Cartesian: X = x_first + c h_x, Y = y_min + r h_y; polar: s = s_min + r h_s, a = a_first + c h_a.
+  // Cartesian: X = x_first + c h_x, Y = y_min + r h_y; polar: s = s_min + r h_s, a = a_first + c
+  // h_a.
   Real x_first = 0, x_step = 0, y_min = 0, y_step = 0;
   int x_count = 0, y_count = 0;
   Real s_min = 0, s_step = 0, a_first = 0, a_step = 0;
   int s_count = 0, a_count = 0;
-  Real polar_radius = 0;  // r below this (and above e^s_min): the polar grid
+  Real polar_radius = 0; // r below this (and above e^s_min): the polar grid
   KOKKOS_INLINE_FUNCTION bool tabulated() const { return x_count > 0; }
 };
 
@@ -36,11 +36,14 @@ namespace detail {
 // Weights of the 4-point Lagrange rule through nodes first .. first + 3 at position p (in node
 // units), first chosen to centre p and kept inside [0, count - 4].
 KOKKOS_INLINE_FUNCTION int lagrange4(Real p, int count, Real* w) {
-  int below = int(p);  // floor(p), for either sign
-  if (Real(below) > p) --below;
+  int below = int(p); // floor(p), for either sign
+  if (Real(below) > p)
+    --below;
   int first = below - 1;
-  if (first < 0) first = 0;
-  if (first > count - 4) first = count - 4;
+  if (first < 0)
+    first = 0;
+  if (first > count - 4)
+    first = count - 4;
   const Real t = p - Real(first + 1);
   w[0] = -t * (t - 1) * (t - 2) / 6;
   w[1] = (t + 1) * (t - 1) * (t - 2) / 2;
@@ -66,7 +69,7 @@ KOKKOS_INLINE_FUNCTION void interpolate(const Grid& g, int rows, int cols, Real 
   }
 }
 
-}  // namespace detail
+} // namespace detail
 
 // The two remainders at (X, Y) by the direct rule, X of either sign (parity), X = 0 exact.
 KOKKOS_INLINE_FUNCTION void wave_remainders(Real X, Real Y, const Real* nodes, const Real* weights,
@@ -105,8 +108,7 @@ KOKKOS_INLINE_FUNCTION WaveIntegral wave_integral_tabulated(const WaveTable<Memo
 }
 
 // Fills both grids of `t` (its rule and sizes set) by the direct rule, on the device.
-template <class Space>
-void build_wave_table(WaveTable<typename Space::memory_space>& t) {
+template <class Space> void build_wave_table(WaveTable<typename Space::memory_space>& t) {
   using Grid = Kokkos::View<Real***, Kokkos::LayoutRight, typename Space::memory_space>;
   t.cartesian = Grid("panel::wave_table_cartesian", t.y_count, t.x_count, 2);
   t.polar = Grid("panel::wave_table_polar", t.s_count, t.a_count, 2);
@@ -148,4 +150,4 @@ void build_wave_table(WaveTable<typename Space::memory_space>& t) {
   Kokkos::fence();
 }
 
-}  // namespace shipslosh::panel
+} // namespace shipslosh::panel

@@ -19,9 +19,9 @@ namespace shipslosh::slosh {
 // The grid of a batch of same-sized rectangular tanks (kernels/slosh/grid.hpp has the fields on
 // it): cells i = 1..nx (likewise j, k); the tank frame's origin is the centre of the tank bottom.
 struct GridShape {
-  int nb = 1;                       // tanks in the batch
-  int nx = 1, ny = 1, nz = 1;       // cells per axis; an axis with one cell is a 2-D tank
-  Real lx = 1, ly = 1, lz = 1;      // tank length, breadth, height [m]
+  int nb = 1;                  // tanks in the batch
+  int nx = 1, ny = 1, nz = 1;  // cells per axis; an axis with one cell is a 2-D tank
+  Real lx = 1, ly = 1, lz = 1; // tank length, breadth, height [m]
 
   SHIPSLOSH_INLINE Real dx() const { return lx / nx; }
   SHIPSLOSH_INLINE Real dy() const { return ly / ny; }
@@ -38,24 +38,24 @@ struct GridShape {
 };
 
 struct FluidParameters {
-  Real density = 1000;        // [kg/m^3]
-  Real viscosity = 0;         // kinematic [m^2/s]
+  Real density = 1000; // [kg/m^3]
+  Real viscosity = 0;  // kinematic [m^2/s]
 };
 
 enum class Advection {
-  tvd,     // MUSCL with Koren's limiter: third order where the velocity is smooth, TVD at extrema
-  upwind,  // first order: its numerical viscosity |u| h / 2 makes the error first order in h
+  tvd,    // MUSCL with Koren's limiter: third order where the velocity is smooth, TVD at extrema
+  upwind, // first order: its numerical viscosity |u| h / 2 makes the error first order in h
 };
 
 struct MultigridSettings {
-  int smoothing_sweeps = 2;      // red-black pairs before and after the coarse correction
-  int coarsest_sweeps = 16;      // red-black pairs on the coarsest level
+  int smoothing_sweeps = 2; // red-black pairs before and after the coarse correction
+  int coarsest_sweeps = 16; // red-black pairs on the coarsest level
   // Over-correction of piecewise-constant aggregation: 2 makes the PCG iteration count flat
   // under refinement (measured: 6 iterations at 50x30 and 200x120 in 2-D, 4 at 12x12x8 to
   // 48x48x32 in 3-D, tolerance 1e-10); 1 grows from 10 to 22 over the same 2-D grids.
   Real correction_scale = 2.0;
   int max_levels = 16;
-  long coarsest_cells = 16;      // stop coarsening below this many cells per tank
+  long coarsest_cells = 16; // stop coarsening below this many cells per tank
   // Levels of at most this many cells per tank (and all below them) run their part of the
   // V-cycle in one launch, a thread per tank (mg::tail_cycle); 0 launches every operation.
   long tail_cells = 1024;
@@ -70,9 +70,9 @@ struct MultigridSettings {
 enum class Preconditioner { jacobi, multigrid };
 
 struct PressureSolverSettings {
-  Real tolerance = 1e-10;  // on the RMS of dt * div(u) over liquid cells [-]
+  Real tolerance = 1e-10; // on the RMS of dt * div(u) over liquid cells [-]
   int max_iterations = 5000;
-  int check_every = 2;     // residual read back to the host every this many iterations
+  int check_every = 2; // residual read back to the host every this many iterations
   Preconditioner preconditioner = Preconditioner::multigrid;
   MultigridSettings multigrid;
   // Multigrid PCG as one team kernel per solve, a team per tank, barriers in place of launches
@@ -100,12 +100,12 @@ struct TankLoads {
 };
 
 struct TimeStepSettings {
-  Real cfl = 0.3;            // advective Courant number per direction sweep
-  Real gravity_cfl = 0.5;    // dt <= gravity_cfl * sqrt(h / |g_app|)
-  Real max_dt = 1e-2;        // [s]
-  Real min_dt = 1e-8;        // [s]: a stable step below this stops the run (a runaway flow)
-  int extension_passes = 2;  // gas-face layers filled by velocity extension
-  Advection advection = Advection::tvd;  // momentum advection scheme
+  Real cfl = 0.3;           // advective Courant number per direction sweep
+  Real gravity_cfl = 0.5;   // dt <= gravity_cfl * sqrt(h / |g_app|)
+  Real max_dt = 1e-2;       // [s]
+  Real min_dt = 1e-8;       // [s]: a stable step below this stops the run (a runaway flow)
+  int extension_passes = 2; // gas-face layers filled by velocity extension
+  Advection advection = Advection::tvd; // momentum advection scheme
 };
 
 struct StepStatistics {
@@ -133,10 +133,10 @@ struct ProbeCell {
 
 // Everything needed to continue a run exactly where it stopped (host copies; checkpoints).
 struct SloshState {
-  std::vector<Real> u, v, w, fraction, pressure;  // whole arrays, ghosts included, row-major
+  std::vector<Real> u, v, w, fraction, pressure;   // whole arrays, ghosts included, row-major
   std::vector<Real> pressure_prev, pressure_prev2; // the two sub-steps before (empty: as the later)
-  std::vector<Real> kinematics;                   // (nb, kin::count) of the last sub-step
-  std::vector<Real> load_step, load_prev;         // (nb, load::count)
+  std::vector<Real> kinematics;                    // (nb, kin::count) of the last sub-step
+  std::vector<Real> load_step, load_prev;          // (nb, load::count)
   Real dt_step = 0, dt_prev = 0, dt_prev2 = 0, time = 0;
   long total_steps = 0, total_iterations = 0;
   int sweep_parity = 0;
@@ -147,7 +147,7 @@ struct SloshState {
 
 // Thrown when the state becomes non-finite: the message says which tank and when.
 class SolverDiverged : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -157,7 +157,7 @@ using KinematicsAt = std::function<void(Real t, std::vector<TankKinematics>& out
 // A batch of same-sized tanks on the job's execution space: SloshSolver<ExecSpace> behind a
 // Kokkos-free interface (each call is the solver's own, documented in kernels/slosh/solver.hpp).
 class TankBatch {
- public:
+public:
   TankBatch(const GridShape& shape, const FluidParameters& fluid,
             const PressureSolverSettings& pressure, const TimeStepSettings& stepping);
   ~TankBatch();
@@ -188,9 +188,9 @@ class TankBatch {
   long total_pressure_iterations() const;
   long preconditioner_rebuilds() const;
 
- private:
+private:
   struct Solver;
   std::unique_ptr<Solver> solver_;
 };
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

@@ -13,12 +13,11 @@
 
 namespace shipslosh::slosh {
 
-template <class ColumnFunctor>
-struct BatchColumnSum {
+template <class ColumnFunctor> struct BatchColumnSum {
   using value_type = Real[];
   using size_type = int;
 
-  int value_count;  // nb * ncomp, read by Kokkos
+  int value_count; // nb * ncomp, read by Kokkos
   int ncomp;
   int nx, ny;
   ColumnFunctor column;
@@ -31,13 +30,16 @@ struct BatchColumnSum {
     column(b, int(rest / ny) + 1, int(rest % ny) + 1, sum + b * ncomp);
   }
   KOKKOS_INLINE_FUNCTION void init(value_type sum) const {
-    for (int n = 0; n < value_count; ++n) sum[n] = 0;
+    for (int n = 0; n < value_count; ++n)
+      sum[n] = 0;
   }
   KOKKOS_INLINE_FUNCTION void join(value_type dst, const value_type src) const {
-    for (int n = 0; n < value_count; ++n) dst[n] += src[n];
+    for (int n = 0; n < value_count; ++n)
+      dst[n] += src[n];
   }
   KOKKOS_INLINE_FUNCTION void join(volatile value_type dst, const volatile value_type src) const {
-    for (int n = 0; n < value_count; ++n) dst[n] += src[n];
+    for (int n = 0; n < value_count; ++n)
+      dst[n] += src[n];
   }
 };
 
@@ -51,10 +53,10 @@ void batch_column_sum(const char* label, const GridShape& g, int ncomp, const Co
     throw std::invalid_argument(std::string(label) + ": result must be (nb, ncomp)");
   BatchColumnSum<ColumnFunctor> functor{g.nb * ncomp, ncomp, g.nx, g.ny, column};
   const long n = long(g.nb) * g.nx * g.ny;
-  Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>>
-      flat(result.data(), result.size());
-  Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, n),
-                          functor, flat);
+  Kokkos::View<Real*, typename Space::memory_space, Kokkos::MemoryTraits<Kokkos::Unmanaged>> flat(
+      result.data(), result.size());
+  Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, n), functor,
+                          flat);
 }
 
 // result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
@@ -66,7 +68,8 @@ void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const Cell
   batch_column_sum<Space>(
       label, g, ncomp,
       KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
-        for (int k = 1; k <= nz; ++k) cell(b, i, j, k, acc);
+        for (int k = 1; k <= nz; ++k)
+          cell(b, i, j, k, acc);
       },
       result);
 }
@@ -87,11 +90,10 @@ struct SumPair {
   }
 };
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh
 
 namespace Kokkos {
-template <>
-struct reduction_identity<shipslosh::slosh::SumPair> {
+template <> struct reduction_identity<shipslosh::slosh::SumPair> {
   KOKKOS_FORCEINLINE_FUNCTION static shipslosh::slosh::SumPair sum() { return {}; }
 };
-}  // namespace Kokkos
+} // namespace Kokkos

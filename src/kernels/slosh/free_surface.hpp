@@ -59,20 +59,21 @@ KOKKOS_INLINE_FUNCTION Real interface_theta(const View& f, const GridShape& g, i
 // Most donors are (within round-off) full or empty and never come here.
 template <class View>
 KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, int b, int id, int jd,
-                                                      int kd, int di, int dj, int sgn, Real fd, Real amount) {
+                                          int kd, int di, int dj, int sgn, Real fd, Real amount) {
   const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
   const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
   const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
   const Real ga = di ? gx : (dj ? gy : gz);
-  const Real others = di ? kmax(kmath::abs(gy), kmath::abs(gz))
-                         : (dj ? kmax(kmath::abs(gx), kmath::abs(gz)) : kmax(kmath::abs(gx), kmath::abs(gy)));
+  const Real others =
+      di ? kmax(kmath::abs(gy), kmath::abs(gz))
+         : (dj ? kmax(kmath::abs(gx), kmath::abs(gz)) : kmax(kmath::abs(gx), kmath::abs(gy)));
   Real flux;
   if (kmath::abs(ga) > others && kmath::abs(ga) > Real(1e-12)) {
     // Interface normal to the sweep: liquid sits on the side of increasing f.
     const bool liquid_downstream = (ga > 0) == (sgn > 0);
     flux = liquid_downstream ? kmin(amount, fd) : kmax(Real(0), amount - (Real(1) - fd));
   } else {
-    flux = fd * amount;  // interface parallel to the sweep (or a uniform cell)
+    flux = fd * amount; // interface parallel to the sweep (or a uniform cell)
   }
   return sgn * flux;
 }
@@ -86,8 +87,8 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // Into `rate` goes the largest |velocity| / h of the faces it reads (each cell's upper face: the
 // faces 1..n of speed_and_health), +infinity if one of them or a new fraction is not finite.
 template <class Space, int Axis, bool Classify>
-void advect_fraction_along(const GridShape& g, const SloshFields<typename Space::memory_space>& s, Real dt,
-                           const GridField<typename Space::memory_space>& src,
+void advect_fraction_along(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                           Real dt, const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst,
                            const Kokkos::View<Real, typename Space::memory_space>& rate) {
   const auto f = src;
@@ -120,14 +121,16 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
         // Geometric flux (fraction of a cell volume) through the face between cells a (behind)
         // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
         auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
-          const Real fd = fp[cu > 0 ? o : o + ahead];  // the donor is the upwind cell
+          const Real fd = fp[cu > 0 ? o : o + ahead]; // the donor is the upwind cell
           // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and
           // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most
           // cells are there (the split transport leaves full cells a few ulps below 1), so the
           // interface normal is computed only at the surface. Both cells of a face take the same
           // flux: conservative. (fd * cu is sign(cu) fd |cu| to the bit, and 0 for cu = 0.)
-          if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12)) return fd * cu;
-          if (cu == Real(0)) return Real(0);
+          if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12))
+            return fd * cu;
+          if (cu == Real(0))
+            return Real(0);
           const int sgn = cu > 0 ? 1 : -1;
           const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj;
           const int kd = cu > 0 ? ka : ka + dk;
@@ -144,18 +147,21 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
                fp[base + k_top - ahead] == 0 && fp[base + k_top + ahead] == 0)
           --k_top;
         Real phi_in = dk ? face_flux(i, j, 0, base, velp[base] * cell_courant) : Real(0);
-        Real largest = 0, sum = 0;  // sum: not finite if a velocity or new fraction is not
+        Real largest = 0, sum = 0; // sum: not finite if a velocity or new fraction is not
         for (int k = 1; k <= k_top; ++k) {
           const long o = base + k;
           const Real u_in = velp[o - ahead] * cell_courant;
           const Real u_out = velp[o] * cell_courant;
-          if constexpr (!dk) phi_in = face_flux(i - di, j - dj, k, o - ahead, u_in);
+          if constexpr (!dk)
+            phi_in = face_flux(i - di, j - dj, k, o - ahead, u_in);
           const Real phi_out = face_flux(i, j, k, o, u_out);
           const Real c = indp[o] ? Real(1) : Real(0);
           const Real f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
           outp[o] = f_new;
-          if constexpr (Classify) indp[o] = f_new >= liquid_threshold ? 1 : 0;
-          if constexpr (dk) phi_in = phi_out;
+          if constexpr (Classify)
+            indp[o] = f_new >= liquid_threshold ? 1 : 0;
+          if constexpr (dk)
+            phi_in = phi_out;
           const Real speed = kmath::abs(velp[o]) * cell_inv_h;
           largest = kmax(largest, speed);
           sum += speed + f_new;
@@ -163,10 +169,11 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
         for (int k = k_top + 1; k <= nz; ++k) {
           const long o = base + k;
           outp[o] = 0;
-          if constexpr (Classify) indp[o] = 0;
+          if constexpr (Classify)
+            indp[o] = 0;
           const Real speed = kmath::abs(velp[o]) * cell_inv_h;
           largest = kmax(largest, speed);
-          sum += speed;  // + f_new = +0: the same sum
+          sum += speed; // + f_new = +0: the same sum
         }
         return kmath::isfinite(sum) ? largest : Real(infinity);
       },
@@ -177,19 +184,24 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
 // advect_fraction_along).
 template <class Space>
 void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                           int axis, Real dt,
-                           const GridField<typename Space::memory_space>& src,
+                           int axis, Real dt, const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int n = 0,
                            bool classify = false) {
   const auto& rate = s.sweep_rate[n];
   if (classify) {
-    if (axis == 0) advect_fraction_along<Space, 0, true>(g, s, dt, src, dst, rate);
-    else if (axis == 1) advect_fraction_along<Space, 1, true>(g, s, dt, src, dst, rate);
-    else advect_fraction_along<Space, 2, true>(g, s, dt, src, dst, rate);
+    if (axis == 0)
+      advect_fraction_along<Space, 0, true>(g, s, dt, src, dst, rate);
+    else if (axis == 1)
+      advect_fraction_along<Space, 1, true>(g, s, dt, src, dst, rate);
+    else
+      advect_fraction_along<Space, 2, true>(g, s, dt, src, dst, rate);
   } else {
-    if (axis == 0) advect_fraction_along<Space, 0, false>(g, s, dt, src, dst, rate);
-    else if (axis == 1) advect_fraction_along<Space, 1, false>(g, s, dt, src, dst, rate);
-    else advect_fraction_along<Space, 2, false>(g, s, dt, src, dst, rate);
+    if (axis == 0)
+      advect_fraction_along<Space, 0, false>(g, s, dt, src, dst, rate);
+    else if (axis == 1)
+      advect_fraction_along<Space, 1, false>(g, s, dt, src, dst, rate);
+    else
+      advect_fraction_along<Space, 2, false>(g, s, dt, src, dst, rate);
   }
 }
 
@@ -199,8 +211,7 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
   const auto f = s.fraction;
   const auto liquid = s.liquid;
   for_each_cell<Space>(
-      "slosh::free_surface::classify", g,
-      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+      "slosh::free_surface::classify", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
         liquid(b, i, j, k) = f(b, i, j, k) >= liquid_threshold ? 1 : 0;
       });
 }
@@ -212,18 +223,16 @@ void classify_cells(const GridShape& g, const SloshFields<typename Space::memory
 // (project_component) marks the faces, zeroes the gas ones and records each column's run of wet
 // faces: this runs right after it. One column of faces of one pass; the components are
 // independent, so a pass of all of them is one launch (extend_velocity).
-template <int Axis>
-struct ExtendColumn {
+template <int Axis> struct ExtendColumn {
   Real* vel;
   unsigned char* valid;
-  const int* band_data;  // the wet runs, through a raw pointer: through the View it cost as
-                         // much as the filling
+  const int* band_data; // the wet runs, through a raw pointer: through the View it cost as
+                        // much as the filling
   CellOffsets at;
   int nx, ny, nz;
-  long per_row, per_tank;  // the runs of a column are wet_run::count apart
+  long per_row, per_tank; // the runs of a column are wet_run::count apart
 
-  template <class Mem>
-  static ExtendColumn of(const GridShape& g, const SloshFields<Mem>& s) {
+  template <class Mem> static ExtendColumn of(const GridShape& g, const SloshFields<Mem>& s) {
     const auto& band = s.wet_band;
     ExtendColumn e;
     e.vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
@@ -260,7 +269,8 @@ struct ExtendColumn {
         k1 = kmax(k1, run[highest_at]);
       }
     }
-    if (k1 < k0) return;  // no wet face within reach
+    if (k1 < k0)
+      return; // no wet face within reach
     k0 = kmax(1 - dk, k0 - pass);
     k1 = kmin(nz, k1 + pass);
     // Neighbours along i and j inside the face array, fixed over the column (an offset of 0 is
@@ -276,9 +286,10 @@ struct ExtendColumn {
     auto usable = [&](long m) { return static_cast<unsigned char>(ok[m] - 1) < pass; };
     auto fill = [&](int k) {
       const long o = base + k;
-      if (ok[o] != 0) return;
+      if (ok[o] != 0)
+        return;
       const long k_up = k + 1 <= top ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
-      const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up};  // the order of the sum
+      const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up}; // the order of the sum
       Real sum = 0;
       int n = 0;
       for (int m = 0; m < 6; ++m) {
@@ -297,10 +308,13 @@ struct ExtendColumn {
     const int* const own = band_data + b * per_tank + i * per_row + j * per_column;
     if (own[unbroken_at]) {
       const int own_lowest = own[lowest_at], own_highest = own[highest_at];
-      for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k) fill(k);
-      for (int k = kmax(k0, own_highest + 1); k <= k1; ++k) fill(k);
+      for (int k = k0; k <= kmin(k1, own_lowest - 1); ++k)
+        fill(k);
+      for (int k = kmax(k0, own_highest + 1); k <= k1; ++k)
+        fill(k);
     } else {
-      for (int k = k0; k <= k1; ++k) fill(k);
+      for (int k = k0; k <= k1; ++k)
+        fill(k);
     }
   }
 };
@@ -318,11 +332,14 @@ void extend_velocity(const GridShape& g, const SloshFields<typename Space::memor
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
-          if (with_x && ex.has_column(i, j)) ex(b, i, j, pass);
-          if (with_y && ey.has_column(i, j)) ey(b, i, j, pass);
-          if (with_z && ez.has_column(i, j)) ez(b, i, j, pass);
+          if (with_x && ex.has_column(i, j))
+            ex(b, i, j, pass);
+          if (with_y && ey.has_column(i, j))
+            ey(b, i, j, pass);
+          if (with_z && ez.has_column(i, j))
+            ez(b, i, j, pass);
         });
   }
 }
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

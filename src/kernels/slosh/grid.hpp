@@ -20,22 +20,34 @@ namespace shipslosh::slosh {
 // The column indices here are enumerators, not constexpr variables: a View's operator() takes
 // its indices by reference, and a namespace-scope variable has no address in device code.
 namespace kin {
-enum : int { gx = 0, gy = 1, gz = 2 };              // apparent gravity at the reference point
-enum : int { ox = 3, oy = 4, oz = 5 };              // angular velocity Omega [rad/s]
-enum : int { ax = 6, ay = 7, az = 8 };              // angular acceleration alpha [rad/s^2]
-enum : int { rx = 9, ry = 10, rz = 11 };            // tank origin relative to the reference point
-enum : int { mx = 12, my = 13, mz = 14 };           // moment reference point, tank frame [m]
+enum : int { gx = 0, gy = 1, gz = 2 };    // apparent gravity at the reference point
+enum : int { ox = 3, oy = 4, oz = 5 };    // angular velocity Omega [rad/s]
+enum : int { ax = 6, ay = 7, az = 8 };    // angular acceleration alpha [rad/s^2]
+enum : int { rx = 9, ry = 10, rz = 11 };  // tank origin relative to the reference point
+enum : int { mx = 12, my = 13, mz = 14 }; // moment reference point, tank frame [m]
 enum : int { count = 15 };
-}  // namespace kin
+} // namespace kin
 
 namespace poisson {
 // Per-tank scalars kept on the device between CG iterations.
 // surface_weight is 1'A1, the sum of the operator's Dirichlet weights (zero: no free surface);
 // gamma the deflation's shift of the search direction.
-enum : int { rz = 0, pap = 1, alpha = 2, beta = 3, rr = 4, active = 5, nliquid = 6,
-             ndirichlet = 7, rhs_sum = 8, iterations = 9, surface_weight = 10, gamma = 11,
-             count = 12 };
-}  // namespace poisson
+enum : int {
+  rz = 0,
+  pap = 1,
+  alpha = 2,
+  beta = 3,
+  rr = 4,
+  active = 5,
+  nliquid = 6,
+  ndirichlet = 7,
+  rhs_sum = 8,
+  iterations = 9,
+  surface_weight = 10,
+  gamma = 11,
+  count = 12
+};
+} // namespace poisson
 
 // Where component `axis` keeps its run of wet faces in SloshFields::wet_band's last index.
 namespace wet_run {
@@ -43,23 +55,22 @@ KOKKOS_INLINE_FUNCTION constexpr int lowest(int axis) { return 3 * axis; }
 KOKKOS_INLINE_FUNCTION constexpr int highest(int axis) { return 3 * axis + 1; }
 KOKKOS_INLINE_FUNCTION constexpr int unbroken(int axis) { return 3 * axis + 2; }
 enum : int { count = 9 };
-}  // namespace wet_run
+} // namespace wet_run
 
 // A k range per cell column (b, i, j): index 0 the lowest k, 1 the highest.
 template <class MemorySpace>
 using ColumnSpans = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>;
 
-template <class MemorySpace>
-struct SloshFields {
-  GridField<MemorySpace> u, v, w;          // face velocities [m/s]
-  GridField<MemorySpace> us, vs, ws;       // predicted velocities
-  GridField<MemorySpace> fraction;         // liquid volume fraction
-  GridField<MemorySpace> fraction_start;   // the other buffer of the split transport
-  GridField<MemorySpace> pressure;         // gauge pressure [Pa], zero in gas
-  GridField<MemorySpace> pressure_prev;    // the pressures of the two sub-steps before (the next
-  GridField<MemorySpace> pressure_prev2;   // solve starts from their extrapolation)
-  GridField<MemorySpace> phi;              // pressure potential p dt / rho [m^2/s]
-  GridFlags<MemorySpace> liquid;           // cell belongs to the pressure solve (f >= 1/2)
+template <class MemorySpace> struct SloshFields {
+  GridField<MemorySpace> u, v, w;        // face velocities [m/s]
+  GridField<MemorySpace> us, vs, ws;     // predicted velocities
+  GridField<MemorySpace> fraction;       // liquid volume fraction
+  GridField<MemorySpace> fraction_start; // the other buffer of the split transport
+  GridField<MemorySpace> pressure;       // gauge pressure [Pa], zero in gas
+  GridField<MemorySpace> pressure_prev;  // the pressures of the two sub-steps before (the next
+  GridField<MemorySpace> pressure_prev2; // solve starts from their extrapolation)
+  GridField<MemorySpace> phi;            // pressure potential p dt / rho [m^2/s]
+  GridFlags<MemorySpace> liquid;         // cell belongs to the pressure solve (f >= 1/2)
   GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
   GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
   // Per face column (b, i, j) and component (wet_run): the lowest and highest k of a wet face
@@ -75,37 +86,56 @@ struct SloshFields {
   // A applied to the liquid indicator: the Dirichlet (free-surface) part of the diagonal, zero
   // away from the surface. The PCG deflates with it (pressure.hpp).
   GridField<MemorySpace> surface_weight;
-  BatchArray<MemorySpace> kinematics;      // (nb, kin::count)
+  BatchArray<MemorySpace> kinematics; // (nb, kin::count)
   // Per-tank reduction results, allocated once (a step allocates nothing).
   BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
-  BatchArray<MemorySpace> poisson_scalars;                           // (nb, poisson::count)
+  BatchArray<MemorySpace> poisson_scalars; // (nb, poisson::count)
   // The transport's n-th sweep of a step: the largest |velocity| / spacing of its component over
   // the batch, +infinity if that component or the new fraction is not finite anywhere (the
   // next step's time-step limit and health check, without a pass of their own).
   Vector<MemorySpace> sweep_rates;               // (3): one allocation, one copy to the host
-  Kokkos::View<Real, MemorySpace> sweep_rate[3];  // its elements, as reduction results
-  typename BatchArray<MemorySpace>::HostMirror work_scalars_host;    // its host mirror
+  Kokkos::View<Real, MemorySpace> sweep_rate[3]; // its elements, as reduction results
+  typename BatchArray<MemorySpace>::HostMirror work_scalars_host; // its host mirror
 
   SloshFields() = default;
   explicit SloshFields(const GridShape& g) {
     const int n0 = g.nb, n1 = g.nx + 2, n2 = g.ny + 2, n3 = g.nz + 2;
-    auto field = [&](const char* name) { return GridField<MemorySpace>(std::string(name), n0, n1, n2, n3); };
-    auto flags = [&](const char* name) { return GridFlags<MemorySpace>(std::string(name), n0, n1, n2, n3); };
-    u = field("slosh::u"); v = field("slosh::v"); w = field("slosh::w");
-    us = field("slosh::u_star"); vs = field("slosh::v_star"); ws = field("slosh::w_star");
-    fraction = field("slosh::fraction"); fraction_start = field("slosh::fraction_start");
-    pressure = field("slosh::pressure"); pressure_prev = field("slosh::pressure_prev");
+    auto field = [&](const char* name) {
+      return GridField<MemorySpace>(std::string(name), n0, n1, n2, n3);
+    };
+    auto flags = [&](const char* name) {
+      return GridFlags<MemorySpace>(std::string(name), n0, n1, n2, n3);
+    };
+    u = field("slosh::u");
+    v = field("slosh::v");
+    w = field("slosh::w");
+    us = field("slosh::u_star");
+    vs = field("slosh::v_star");
+    ws = field("slosh::w_star");
+    fraction = field("slosh::fraction");
+    fraction_start = field("slosh::fraction_start");
+    pressure = field("slosh::pressure");
+    pressure_prev = field("slosh::pressure_prev");
     pressure_prev2 = field("slosh::pressure_prev2");
     phi = field("slosh::phi");
     liquid = flags("slosh::liquid");
-    open_x = flags("slosh::open_x"); open_y = flags("slosh::open_y"); open_z = flags("slosh::open_z");
-    valid_x = flags("slosh::valid_x"); valid_y = flags("slosh::valid_y"); valid_z = flags("slosh::valid_z");
-    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1, n2, wet_run::count);
+    open_x = flags("slosh::open_x");
+    open_y = flags("slosh::open_y");
+    open_z = flags("slosh::open_z");
+    valid_x = flags("slosh::valid_x");
+    valid_y = flags("slosh::valid_y");
+    valid_z = flags("slosh::valid_z");
+    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1,
+                                                                       n2, wet_run::count);
     liquid_span = ColumnSpans<MemorySpace>("slosh::liquid_span", n0, n1, n2, 2);
-    diag = field("slosh::poisson::diag"); link_x = field("slosh::poisson::link_x");
-    link_y = field("slosh::poisson::link_y"); link_z = field("slosh::poisson::link_z");
-    rhs = field("slosh::poisson::rhs"); res = field("slosh::poisson::res");
-    zvec = field("slosh::poisson::z"); pdir = field("slosh::poisson::p");
+    diag = field("slosh::poisson::diag");
+    link_x = field("slosh::poisson::link_x");
+    link_y = field("slosh::poisson::link_y");
+    link_z = field("slosh::poisson::link_z");
+    rhs = field("slosh::poisson::rhs");
+    res = field("slosh::poisson::res");
+    zvec = field("slosh::poisson::z");
+    pdir = field("slosh::poisson::p");
     apdir = field("slosh::poisson::Ap");
     surface_weight = field("slosh::poisson::surface_weight");
     kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
@@ -116,7 +146,8 @@ struct SloshFields {
     poisson_scalars = BatchArray<MemorySpace>("slosh::pressure::scalars", n0, poisson::count);
     sweep_rates = Vector<MemorySpace>("slosh::vof::sweep_rates", 3);
     for (int n = 0; n < 3; ++n)
-      sweep_rate[n] = Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(sweep_rates.data() + n);
+      sweep_rate[n] =
+          Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(sweep_rates.data() + n);
     work_scalars_host = Kokkos::create_mirror_view(poisson_scalars);
   }
 };
@@ -126,10 +157,9 @@ struct SloshFields {
 // offset per cell and step to neighbours by the strides, instead of each View doing its own
 // four-index arithmetic. k is contiguous (LayoutRight).
 struct CellOffsets {
-  long tank = 0, i = 0, j = 0;  // strides of b, i and j; k is contiguous (LayoutRight)
+  long tank = 0, i = 0, j = 0; // strides of b, i and j; k is contiguous (LayoutRight)
 
-  template <class View>
-  KOKKOS_INLINE_FUNCTION static CellOffsets of(const View& v) {
+  template <class View> KOKKOS_INLINE_FUNCTION static CellOffsets of(const View& v) {
     return {long(v.stride_0()), long(v.stride_1()), long(v.stride_2())};
   }
   KOKKOS_INLINE_FUNCTION long operator()(int b, int ci, int cj, int ck) const {
@@ -159,17 +189,19 @@ KOKKOS_INLINE_FUNCTION CellRange interior(const GridShape& g) {
 
 // Faces of the component normal to `axis`: index 0..n along it, 1..n across.
 inline CellRange faces_of(const GridShape& g, int axis) {
-  return {g.nb, axis == 0 ? 0 : 1, g.nx + 1, axis == 1 ? 0 : 1, g.ny + 1, axis == 2 ? 0 : 1, g.nz + 1};
+  return {g.nb,     axis == 0 ? 0 : 1, g.nx + 1, axis == 1 ? 0 : 1,
+          g.ny + 1, axis == 2 ? 0 : 1, g.nz + 1};
 }
 
 // One past the highest face k in [k0, k1) of a column of faces that touches liquid: the cells on
 // its two sides, at offsets base + k and base + k + across of the flags, are not both gas (k0
 // if none does). Found from the top: above it lie only gas and closed faces, which the
 // predictor and the projection set in a plain loop of their own.
-KOKKOS_INLINE_FUNCTION int end_of_wet_faces(const unsigned char* liquid, long base, long across, int k0,
-                                            int k1) {
+KOKKOS_INLINE_FUNCTION int end_of_wet_faces(const unsigned char* liquid, long base, long across,
+                                            int k0, int k1) {
   int k_end = k1;
-  while (k_end > k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across])) --k_end;
+  while (k_end > k0 && !(liquid[base + k_end - 1] || liquid[base + k_end - 1 + across]))
+    --k_end;
   return k_end;
 }
 
@@ -178,7 +210,8 @@ KOKKOS_INLINE_FUNCTION int end_of_wet_faces(const unsigned char* liquid, long ba
 // fixed along a column once.
 template <class Space, class F>
 void for_each_column(const char* label, const CellRange& r, const F& f) {
-  if (r.columns() <= 0) return;
+  if (r.columns() <= 0)
+    return;
   const CellRange box = r;
   Kokkos::parallel_for(
       label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
@@ -211,15 +244,9 @@ void column_max(const char* label, const CellRange& r, const F& f,
 // - on a GPU neighbouring threads must touch neighbouring addresses for their loads to
 //   coalesce, and a batch of small tanks needs every cell as a thread to fill the device: one
 //   thread per cell, k fastest.
-template <class Space>
-struct CellLoop {
-  static constexpr bool thread_per_cell = false;
-};
+template <class Space> struct CellLoop { static constexpr bool thread_per_cell = false; };
 #if defined(KOKKOS_ENABLE_CUDA)
-template <>
-struct CellLoop<Kokkos::Cuda> {
-  static constexpr bool thread_per_cell = true;
-};
+template <> struct CellLoop<Kokkos::Cuda> { static constexpr bool thread_per_cell = true; };
 #endif
 
 namespace detail {
@@ -227,15 +254,18 @@ namespace detail {
 template <class Space, class F>
 void for_each_cell_by_column(const char* label, const CellRange& r, const F& f) {
   const int k0 = r.k0, k1 = r.k1;
-  for_each_column<Space>(label, r, KOKKOS_LAMBDA(int b, int i, int j) {
-    for (int k = k0; k < k1; ++k) f(b, i, j, k);
-  });
+  for_each_column<Space>(
+      label, r, KOKKOS_LAMBDA(int b, int i, int j) {
+        for (int k = k0; k < k1; ++k)
+          f(b, i, j, k);
+      });
 }
 
 template <class Space, class F>
 void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
   const long nk = r.k1 - r.k0;
-  if (r.columns() <= 0 || nk <= 0) return;
+  if (r.columns() <= 0 || nk <= 0)
+    return;
   const CellRange box = r;
   Kokkos::parallel_for(
       label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns() * nk),
@@ -247,14 +277,16 @@ void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
       });
 }
 
-}  // namespace detail
+} // namespace detail
 
 // f(b, i, j, k) over a box, in the space's cell loop (CellLoop). On a CPU the column loop spares
 // MDRange's tile bookkeeping, which dominated these small stencils.
 template <class Space, class F>
 void for_each_cell(const char* label, const CellRange& r, const F& f) {
-  if constexpr (CellLoop<Space>::thread_per_cell) detail::for_each_cell_by_cell<Space>(label, r, f);
-  else detail::for_each_cell_by_column<Space>(label, r, f);
+  if constexpr (CellLoop<Space>::thread_per_cell)
+    detail::for_each_cell_by_cell<Space>(label, r, f);
+  else
+    detail::for_each_cell_by_column<Space>(label, r, f);
 }
 
 template <class Space, class F>
@@ -286,4 +318,4 @@ KOKKOS_INLINE_FUNCTION Vec3 body_force(const KinView& k, int b, Vec3 x, Vec3 vel
   return TankFrame::of(k, b).body_force(x, vel);
 }
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

@@ -10,9 +10,20 @@
 namespace shipslosh::slosh {
 
 namespace load {
-enum : int { fx = 0, fy = 1, fz = 2, mx = 3, my = 4, mz = 5, volume = 6, sx = 7, sy = 8,
-             sz = 9, count = 10 };
-}  // namespace load
+enum : int {
+  fx = 0,
+  fy = 1,
+  fz = 2,
+  mx = 3,
+  my = 4,
+  mz = 5,
+  volume = 6,
+  sx = 7,
+  sy = 8,
+  sz = 9,
+  count = 10
+};
+} // namespace load
 
 // Wall pressure from the cell-centre value: the normal momentum equation at a wall where
 // u.n = 0 gives dp/dn = rho f.n, so p_wall = p_c + rho f_axis dir h/2 (exact for hydrostatics).
@@ -21,7 +32,8 @@ enum : int { fx = 0, fy = 1, fz = 2, mx = 3, my = 4, mz = 5, volume = 6, sx = 7,
 // profile, p_c (theta + 1/2)^2 h / (2 theta) per unit width, acting at a third of the wet height.
 template <class Space>
 void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                   const FluidParameters& fluid, const BatchArray<typename Space::memory_space>& out) {
+                   const FluidParameters& fluid,
+                   const BatchArray<typename Space::memory_space>& out) {
   const auto f = s.fraction;
   const auto kinv = s.kinematics;
   const GridShape gs = g;
@@ -37,7 +49,8 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
   const Real* const pp = s.pressure.data();
   const Real *const up = s.u.data(), *const vp = s.v.data(), *const wp = s.w.data();
   const unsigned char* const lq = s.liquid.data();
-  const unsigned char *const oxp = s.open_x.data(), *const oyp = s.open_y.data(), *const ozp = s.open_z.data();
+  const unsigned char *const oxp = s.open_x.data(), *const oyp = s.open_y.data(),
+                             *const ozp = s.open_z.data();
   const CellOffsets at = CellOffsets::of(f);
   // An axis of one cell: both its faces are tank walls.
   const bool thin_x = g.nx == 1, thin_y = g.ny == 1, thin_z = g.nz == 1;
@@ -59,7 +72,8 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     const Real area[3] = {area_x, area_y, area_z};
     const bool thin[3] = {thin_x, thin_y, thin_z};
     Real sum[load::count];
-    for (int n = 0; n < load::count; ++n) sum[n] = 0;
+    for (int n = 0; n < load::count; ++n)
+      sum[n] = 0;
     // The cell-centre velocity, the mean of the cell's two faces along each axis (zero along an
     // axis of one cell, whose faces are walls).
     auto cell_velocity = [&](long o) {
@@ -83,7 +97,8 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     // sums, +0 or -0 to sums that start at +0, which changes none of them: found from the top
     // and left out (at 64^3 half full, half the cells).
     int k_top = nz;
-    while (k_top > 0 && fp[base + k_top] == 0) --k_top;
+    while (k_top > 0 && fp[base + k_top] == 0)
+      --k_top;
     // The cells counted for the closed form: their number, the sums of k - 1/2 and of its square
     // (exact: small integers and quarters), and of their velocity and velocity times k - 1/2.
     Real plain_cells = 0, plain_k = 0, plain_k2 = 0;
@@ -100,16 +115,18 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
     for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
-      const Vec3 xc{x, y, (k - Real(0.5)) * hz};  // as GridShape::xc, yc, zc
+      const Vec3 xc{x, y, (k - Real(0.5)) * hz}; // as GridShape::xc, yc, zc
       column_fraction += fc;
       column_fraction_k += fc * (k - Real(0.5));
-      if (!lq[o]) continue;
+      if (!lq[o])
+        continue;
       // Only faces closed by a wall or member carry load; most liquid cells have none, except
       // the two walls of an axis of one cell, which every liquid cell has.
       const bool no_walls_across = (thin_x || (oxp[o] && oxp[o - at.i])) &&
                                    (thin_y || (oyp[o] && oyp[o - at.j])) &&
                                    (thin_z || (ozp[o] && ozp[o - 1]));
-      if (!any_thin && no_walls_across) continue;
+      if (!any_thin && no_walls_across)
+        continue;
       // Surface cell: gas (and an open face) above.
       const bool top = vertical_axis && ozp[o] && !lq[o + 1];
       // A 2-D tank's full liquid cells away from its walls and members carry only the one-cell
@@ -141,7 +158,8 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       auto add_thin_walls = [&](int a) {
         const Real wet_share = top ? theta + Real(0.5) : Real(1);
         Vec3 centre = xc;
-        if (top) centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
+        if (top)
+          centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
         const Vec3 coriolis = Real(-2) * cross(frame.omega, cell_velocity(o));
         const Real push = rho * (fcomp[a] + component(coriolis, a)) * dv * wet_share;
         add_load(along_axis(a, push), centre);
@@ -150,21 +168,27 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       // over the six faces.
       if (no_walls_across) {
         for (int a = 0; a < 3; ++a)
-          if (thin[a]) add_thin_walls(a);
+          if (thin[a])
+            add_thin_walls(a);
         continue;
       }
       for (int m = 0; m < 6; ++m) {
         const int a = m / 2, sd = (m % 2) ? -1 : 1;
         if (thin[a]) {
-          if (sd > 0) add_thin_walls(a);
+          if (sd > 0)
+            add_thin_walls(a);
           continue;
         }
         // The face on side sd of the cell along a: stored at the cell's index, or the one below.
-        if (open_of[a][sd > 0 ? o : o - stride[a]]) continue;
+        if (open_of[a][sd > 0 ? o : o - stride[a]])
+          continue;
         auto add_face = [&](Real pw, Vec3 point) {
-          if (a == 0) point.x += sd * Real(0.5) * h[0];
-          if (a == 1) point.y += sd * Real(0.5) * h[1];
-          if (a == 2) point.z += sd * Real(0.5) * h[2];
+          if (a == 0)
+            point.x += sd * Real(0.5) * h[0];
+          if (a == 1)
+            point.y += sd * Real(0.5) * h[1];
+          if (a == 2)
+            point.z += sd * Real(0.5) * h[2];
           const Real push = sd * pw * area[a];
           add_load(along_axis(a, push), point);
         };
@@ -196,16 +220,19 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
       const Vec3 coriolis = Real(-2) * cross(frame.omega, plain_velocity);
       const Vec3 coriolis_k = Real(-2) * cross(frame.omega, plain_velocity_k);
       for (int a = 0; a < 3; ++a) {
-        if (!thin[a]) continue;
+        if (!thin[a])
+          continue;
         const Real fa0 = component(f_bottom, a), fas = component(f_step, a);
         const Real push = rho * dv * (plain_cells * fa0 + plain_k * fas + component(coriolis, a));
         // sum_k P_k z_k
-        const Real push_z = rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + component(coriolis_k, a));
+        const Real push_z =
+            rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + component(coriolis_k, a));
         const Vec3 lever{(x - ref.x) * push, (y - ref.y) * push, push_z - ref.z * push};
         add_force_and_moment(along_axis(a, push), cross(lever, along_axis(a, 1)));
       }
     }
-    for (int n = 0; n < load::count; ++n) acc[n] += sum[n];
+    for (int n = 0; n < load::count; ++n)
+      acc[n] += sum[n];
   };
   batch_column_sum<Space>("slosh::loads", g, load::count, column, out);
 }
@@ -228,13 +255,16 @@ void read_probes(const GridShape& g, const SloshFields<typename Space::memory_sp
     Kokkos::parallel_for(
         "slosh::probes::wave", Kokkos::RangePolicy<Space>(0, wc.extent(0)), KOKKOS_LAMBDA(int n) {
           Real height = 0;
-          for (int k = 1; k <= nz; ++k) height += f(wc(n, 0), wc(n, 1), wc(n, 2), k);
+          for (int k = 1; k <= nz; ++k)
+            height += f(wc(n, 0), wc(n, 1), wc(n, 2), k);
           wo(n) = height * dz;
         });
   if (pcells.extent(0) > 0)
     Kokkos::parallel_for(
         "slosh::probes::pressure", Kokkos::RangePolicy<Space>(0, pcells.extent(0)),
-        KOKKOS_LAMBDA(int n) { po(n) = p(pcells(n, 0), pcells(n, 1), pcells(n, 2), pcells(n, 3)); });
+        KOKKOS_LAMBDA(int n) {
+          po(n) = p(pcells(n, 0), pcells(n, 1), pcells(n, 2), pcells(n, 3));
+        });
 }
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

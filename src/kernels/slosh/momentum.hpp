@@ -14,7 +14,8 @@ namespace shipslosh::slosh {
 // |u0 - um + 2 (u1 - u0)| / 6, |u0 - um|), without a division.
 KOKKOS_FORCEINLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
   const Real behind = u0 - um, ahead = u1 - u0;
-  if (behind * ahead <= 0) return u0;
+  if (behind * ahead <= 0)
+    return u0;
   // Same signs: |behind + 2 ahead| = |behind| + 2 |ahead|, to the bit.
   const Real b = kmath::abs(behind), a = kmath::abs(ahead);
   const Real step = kmin(a, kmin((b + Real(2) * a) * (Real(1) / Real(6)), b));
@@ -25,9 +26,11 @@ KOKKOS_FORCEINLINE_FUNCTION Real koren_face(Real um, Real u0, Real u1) {
 // reconstructed from the side the advecting velocity `a` comes from (TVD), or the first-order
 // upwind difference; up/dn are the neighbours at c +- 1, up2/dn2 at c +- 2.
 template <bool Tvd>
-KOKKOS_FORCEINLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn, Real up2, Real dn2) {
+KOKKOS_FORCEINLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Real dn, Real up2,
+                                                   Real dn2) {
   if constexpr (Tvd) {
-    if (a > 0) return koren_face(dn, uc, up) - koren_face(dn2, dn, uc);
+    if (a > 0)
+      return koren_face(dn, uc, up) - koren_face(dn2, dn, uc);
     return koren_face(up2, up, uc) - koren_face(up, uc, dn);
   } else {
     return a > 0 ? uc - dn : up - uc;
@@ -55,7 +58,8 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
   const Real* const v = s.v.data();
   const Real* const w = s.w.data();
   Real* const out = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
-  const unsigned char* const open = (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+  const unsigned char* const open =
+      (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
   const CellOffsets at = CellOffsets::of(s.u);
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const Real hx = g.dx(), hy = g.dy(), hz = g.dz();
@@ -73,7 +77,7 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
       "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j) {
         const Real* const self = Axis == 0 ? u : (Axis == 1 ? v : w);
         const long stride[3] = {at.i, at.j, 1};
-        const long across = stride[Axis];  // the cell on the other side of the face
+        const long across = stride[Axis]; // the cell on the other side of the face
         const TankFrame frame = TankFrame::of(kinv, b);
         // Neighbours of the same component along i and j, fixed over the column: outside this
         // component's face array (index 0..n along its axis, 1..n across) the face's own value
@@ -100,7 +104,8 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         const Vec3 f_at1 = frame.body_force(Vec3{xf, yf, (1 - z_offset) * hz}, coriolis_free);
         const Real f0 = Axis == 0 ? f_at0.x : (Axis == 1 ? f_at0.y : f_at0.z);
         const Real fk = (Axis == 0 ? f_at1.x : (Axis == 1 ? f_at1.y : f_at1.z)) - f0;
-        const Real two_ox = 2 * frame.omega.x, two_oy = 2 * frame.omega.y, two_oz = 2 * frame.omega.z;
+        const Real two_ox = 2 * frame.omega.x, two_oy = 2 * frame.omega.y,
+                   two_oz = 2 * frame.omega.z;
         const long base = at(b, i, j, 0);
         // Along k, the face k + 1/2 reconstructed at this face from one side is the face
         // k' - 1/2 of the next face from the same side, with the same three values (away from
@@ -112,7 +117,8 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
         // branch below): copied in a loop of their own, those faces cost less than the main
         // loop's tests (the predictor 3 % faster at 64^3 half full; the same result).
         const int k_end = end_of_wet_faces(liquid, base, across, faces.k0, faces.k1);
-        for (int k = k_end; k < faces.k1; ++k) out[base + k] = self[base + k];
+        for (int k = k_end; k < faces.k1; ++k)
+          out[base + k] = self[base + k];
         for (int k = faces.k0; k < k_end; ++k) {
           const long o = base + k;
           const Real uc = self[o];
@@ -125,30 +131,37 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           // Velocity vector at the face: own component plus the 4-point means of the others
           // around it (cells c and c + e_axis, faces c - e_other and c along `other`); along an
           // axis of one cell that component is zero everywhere.
-          const Real vx = Axis == 0 ? uc
-                          : across_x ? Real(0.25) * (u[o] + u[o - at.i] + u[o + across] + u[o + across - at.i])
-                                     : Real(0);
-          const Real vy = Axis == 1 ? uc
-                          : across_y ? Real(0.25) * (v[o] + v[o - at.j] + v[o + across] + v[o + across - at.j])
-                                     : Real(0);
-          const Real vz = Axis == 2 ? uc : Real(0.25) * (w[o] + w[o - 1] + w[o + across] + w[o + across - 1]);
+          const Real vx =
+              Axis == 0  ? uc
+              : across_x ? Real(0.25) * (u[o] + u[o - at.i] + u[o + across] + u[o + across - at.i])
+                         : Real(0);
+          const Real vy =
+              Axis == 1  ? uc
+              : across_y ? Real(0.25) * (v[o] + v[o - at.j] + v[o + across] + v[o + across - at.j])
+                         : Real(0);
+          const Real vz =
+              Axis == 2 ? uc : Real(0.25) * (w[o] + w[o - 1] + w[o + across] + w[o + across - 1]);
           // Neighbours along k; beyond the face array the face's own value.
-          const Real k_up = k + 1 <= nz ? self[o + 1] : uc, k_dn = k - 1 >= k_lowest ? self[o - 1] : uc;
-          const Real k_upup = k + 2 <= nz ? self[o + 2] : uc, k_dndn = k - 2 >= k_lowest ? self[o - 2] : uc;
+          const Real k_up = k + 1 <= nz ? self[o + 1] : uc,
+                     k_dn = k - 1 >= k_lowest ? self[o - 1] : uc;
+          const Real k_upup = k + 2 <= nz ? self[o + 2] : uc,
+                     k_dndn = k - 2 >= k_lowest ? self[o - 2] : uc;
           const Real i_up = across_x ? self[o + up[0]] : uc, i_dn = across_x ? self[o + dn[0]] : uc;
           const Real j_up = across_y ? self[o + up[1]] : uc, j_dn = across_y ? self[o + dn[1]] : uc;
           Real k_difference;
           if constexpr (Tvd) {
             // upwind_difference along k, with the carried face where it is the same.
             if (vz > 0) {
-              const Real lower = have_from_below && k - 2 >= k_lowest ? carried_from_below
-                                                                      : koren_face(k_dndn, k_dn, uc);
+              const Real lower = have_from_below && k - 2 >= k_lowest
+                                     ? carried_from_below
+                                     : koren_face(k_dndn, k_dn, uc);
               carried_from_below = koren_face(k_dn, uc, k_up);
               k_difference = carried_from_below - lower;
               have_from_below = true;
               have_from_above = false;
             } else {
-              const Real lower = have_from_above && k + 1 <= nz ? carried_from_above : koren_face(k_up, uc, k_dn);
+              const Real lower =
+                  have_from_above && k + 1 <= nz ? carried_from_above : koren_face(k_up, uc, k_dn);
               carried_from_above = koren_face(k_upup, k_up, uc);
               k_difference = carried_from_above - lower;
               have_from_above = true;
@@ -157,16 +170,23 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
           } else {
             k_difference = upwind_difference<Tvd>(vz, uc, k_up, k_dn, k_upup, k_dndn);
           }
-          const Real adv_x =
-              across_x ? vx * upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]], self[o + dn2[0]]) * ihx
-                       : Real(0);
-          const Real adv_y =
-              across_y ? vy * upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]], self[o + dn2[1]]) * ihy
-                       : Real(0);
+          const Real adv_x = across_x
+                                 ? vx *
+                                       upwind_difference<Tvd>(vx, uc, i_up, i_dn, self[o + up2[0]],
+                                                              self[o + dn2[0]]) *
+                                       ihx
+                                 : Real(0);
+          const Real adv_y = across_y
+                                 ? vy *
+                                       upwind_difference<Tvd>(vy, uc, j_up, j_dn, self[o + up2[1]],
+                                                              self[o + dn2[1]]) *
+                                       ihy
+                                 : Real(0);
           const Real adv = adv_x + adv_y + vz * k_difference * ihz;
           // Coriolis, -2 (Omega x u), this component only.
-          const Real coriolis = Axis == 0 ? two_oz * vy - two_oy * vz
-                                          : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
+          const Real coriolis =
+              Axis == 0 ? two_oz * vy - two_oy * vz
+                        : (Axis == 1 ? two_ox * vz - two_oz * vx : two_oy * vx - two_ox * vy);
           Real rate = f0 + Real(k) * fk + coriolis - adv;
           // A plain if on the template constant (folded all the same): nvcc refuses a device
           // lambda whose first use of a captured variable lies inside `if constexpr`.
@@ -186,14 +206,19 @@ void predict_components(const GridShape& g, const SloshFields<typename Space::me
                         const FluidParameters& fluid, Real dt) {
   if (g.nx == 1 && g.ny > 1) {
     predict_component<Space, 1, Tvd, Viscous, 0>(g, s, fluid, dt);
-    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, 0>(g, s, fluid, dt);
+    if (g.nz > 1)
+      predict_component<Space, 2, Tvd, Viscous, 0>(g, s, fluid, dt);
   } else if (g.ny == 1 && g.nx > 1) {
     predict_component<Space, 0, Tvd, Viscous, 1>(g, s, fluid, dt);
-    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, 1>(g, s, fluid, dt);
+    if (g.nz > 1)
+      predict_component<Space, 2, Tvd, Viscous, 1>(g, s, fluid, dt);
   } else {
-    if (g.nx > 1) predict_component<Space, 0, Tvd, Viscous, -1>(g, s, fluid, dt);
-    if (g.ny > 1) predict_component<Space, 1, Tvd, Viscous, -1>(g, s, fluid, dt);
-    if (g.nz > 1) predict_component<Space, 2, Tvd, Viscous, -1>(g, s, fluid, dt);
+    if (g.nx > 1)
+      predict_component<Space, 0, Tvd, Viscous, -1>(g, s, fluid, dt);
+    if (g.ny > 1)
+      predict_component<Space, 1, Tvd, Viscous, -1>(g, s, fluid, dt);
+    if (g.nz > 1)
+      predict_component<Space, 2, Tvd, Viscous, -1>(g, s, fluid, dt);
   }
 }
 
@@ -203,12 +228,16 @@ void predict_velocity(const GridShape& g, const SloshFields<typename Space::memo
   // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
   const bool viscous = fluid.viscosity != 0;
   if (advection == Advection::tvd) {
-    if (viscous) predict_components<Space, true, true>(g, s, fluid, dt);
-    else predict_components<Space, true, false>(g, s, fluid, dt);
+    if (viscous)
+      predict_components<Space, true, true>(g, s, fluid, dt);
+    else
+      predict_components<Space, true, false>(g, s, fluid, dt);
   } else {
-    if (viscous) predict_components<Space, false, true>(g, s, fluid, dt);
-    else predict_components<Space, false, false>(g, s, fluid, dt);
+    if (viscous)
+      predict_components<Space, false, true>(g, s, fluid, dt);
+    else
+      predict_components<Space, false, false>(g, s, fluid, dt);
   }
 }
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

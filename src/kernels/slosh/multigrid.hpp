@@ -20,10 +20,9 @@
 
 namespace shipslosh::slosh {
 
-template <class Mem>
-struct MultigridLevel {
+template <class Mem> struct MultigridLevel {
   GridShape shape;
-  bool coarsen[3] = {false, false, false};  // axis coarsened towards the next level
+  bool coarsen[3] = {false, false, false}; // axis coarsened towards the next level
   GridField<Mem> diag, link_x, link_y, link_z;
   GridField<Mem> x, b;
   GridFlags<Mem> liquid;
@@ -43,11 +42,11 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
                       const MultigridLevel<typename Space::memory_space>& coarse) {
   // Raw pointers at one offset per cell, as the fine-level stencils: the four-index View
   // accesses of the 2x2x2 aggregate cost more than its arithmetic (2x the launch).
-  const Real *const fd = fine.diag.data(), *const fx = fine.link_x.data(), *const fy = fine.link_y.data(),
-             *const fz = fine.link_z.data();
+  const Real *const fd = fine.diag.data(), *const fx = fine.link_x.data(),
+                    *const fy = fine.link_y.data(), *const fz = fine.link_z.data();
   const unsigned char* const fl = fine.liquid.data();
-  Real *const cd = coarse.diag.data(), *const cx = coarse.link_x.data(), *const cy = coarse.link_y.data(),
-       *const cz = coarse.link_z.data();
+  Real *const cd = coarse.diag.data(), *const cx = coarse.link_x.data(),
+              *const cy = coarse.link_y.data(), *const cz = coarse.link_z.data();
   unsigned char* const cl = coarse.liquid.data();
   Real* const coarse_x = coarse.x.data();
   const ColumnSpans<typename Space::memory_space> span = coarse.liquid_span;
@@ -69,16 +68,23 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
               const long column = fine_at(b, i, j, 0);
               for (int k = k0; k <= k1; ++k) {
                 const long o = column + k;
-                if (!fl[o]) continue;
+                if (!fl[o])
+                  continue;
                 any = true;
                 d += fd[o];
                 // Links inside the aggregate cancel against the diagonal (twice: A_ij and A_ji).
-                if (i < i1) d -= 2 * fx[o];
-                if (j < j1) d -= 2 * fy[o];
-                if (k < k1) d -= 2 * fz[o];
-                if (i == i1) lx += fx[o];
-                if (j == j1) ly += fy[o];
-                if (k == k1) lz += fz[o];
+                if (i < i1)
+                  d -= 2 * fx[o];
+                if (j < j1)
+                  d -= 2 * fy[o];
+                if (k < k1)
+                  d -= 2 * fz[o];
+                if (i == i1)
+                  lx += fx[o];
+                if (j == j1)
+                  ly += fy[o];
+                if (k == k1)
+                  lz += fz[o];
               }
             }
           const long c = coarse_at(b, I, J, K);
@@ -139,19 +145,24 @@ struct PoissonStencil {
   bool x_axis = true, y_axis = true;
 
   template <class Mem>
-  KOKKOS_INLINE_FUNCTION PoissonStencil(const GridShape& g, const GridField<Mem>& d, const GridField<Mem>& lx,
-                 const GridField<Mem>& ly, const GridField<Mem>& lz)
+  KOKKOS_INLINE_FUNCTION PoissonStencil(const GridShape& g, const GridField<Mem>& d,
+                                        const GridField<Mem>& lx, const GridField<Mem>& ly,
+                                        const GridField<Mem>& lz)
       : diag(d.data()), link_x(lx.data()), link_y(ly.data()), link_z(lz.data()),
         offsets(CellOffsets::of(d)), x_axis(g.nx > 1), y_axis(g.ny > 1) {}
 
   // sum_m link_m x_m over the neighbours m of cell o.
   KOKKOS_INLINE_FUNCTION Real coupled(const Real* x, long o) const {
     Real off = link_z[o] * x[o + 1] + link_z[o - 1] * x[o - 1];
-    if (y_axis) off += link_y[o] * x[o + offsets.j] + link_y[o - offsets.j] * x[o - offsets.j];
-    if (x_axis) off += link_x[o] * x[o + offsets.i] + link_x[o - offsets.i] * x[o - offsets.i];
+    if (y_axis)
+      off += link_y[o] * x[o + offsets.j] + link_y[o - offsets.j] * x[o - offsets.j];
+    if (x_axis)
+      off += link_x[o] * x[o + offsets.i] + link_x[o - offsets.i] * x[o - offsets.i];
     return off;
   }
-  KOKKOS_INLINE_FUNCTION Real apply(const Real* x, long o) const { return diag[o] * x[o] - coupled(x, o); }
+  KOKKOS_INLINE_FUNCTION Real apply(const Real* x, long o) const {
+    return diag[o] * x[o] - coupled(x, o);
+  }
 };
 
 template <class Mem>
@@ -182,7 +193,8 @@ KOKKOS_INLINE_FUNCTION void smooth_run(const MultigridLevel<Mem>& L, int b, int 
   Real* const x = L.x.data();
   for (int k = ((i + j + k0) & 1) == colour ? k0 : k0 + 1; k <= k1; k += 2) {
     const long o = base + k;
-    if (liquid[o]) x[o] = gauss_seidel_at(A, rhs, x, o);
+    if (liquid[o])
+      x[o] = gauss_seidel_at(A, rhs, x, o);
   }
 }
 
@@ -210,7 +222,8 @@ KOKKOS_INLINE_FUNCTION void restrict_run(const MultigridLevel<Mem>& fine,
         const long column = A.offsets(b, i, j, 0);
         for (int k = k0; k <= k1; ++k) {
           const long o = column + k;
-          if (liquid[o]) sum += rhs[o] - A.apply(x, o);
+          if (liquid[o])
+            sum += rhs[o] - A.apply(x, o);
         }
       }
     coarse_b[coarse_base + K] = sum;
@@ -230,7 +243,8 @@ KOKKOS_INLINE_FUNCTION void prolong_run(const MultigridLevel<Mem>& fine,
   const unsigned char* const liquid = fine.liquid.data();
   Real* const x = fine.x.data();
   for (int k = k0; k <= k1; ++k)
-    if (liquid[base + k]) x[base + k] += scale * coarse_x[coarsen_k ? (k + 1) / 2 : k];
+    if (liquid[base + k])
+      x[base + k] += scale * coarse_x[coarsen_k ? (k + 1) / 2 : k];
 }
 
 template <class Mem>
@@ -294,12 +308,12 @@ void prolong_add(const MultigridLevel<typename Space::memory_space>& fine,
 template <class Mem>
 KOKKOS_INLINE_FUNCTION void smooth_tank(const MultigridLevel<Mem>& L, int b, int colour) {
   for (int i = 1; i <= L.shape.nx; ++i)
-    for (int j = 1; j <= L.shape.ny; ++j) smooth_run(L, b, i, j, colour, 1, L.shape.nz);
+    for (int j = 1; j <= L.shape.ny; ++j)
+      smooth_run(L, b, i, j, colour, 1, L.shape.nz);
 }
 
 // A V-cycle's levels as the kernels take them (a fixed array: no std containers on the device).
-template <class Mem>
-struct LevelArray {
+template <class Mem> struct LevelArray {
   static constexpr int capacity = 16;
   int count = 0;
   MultigridLevel<Mem> level[capacity];
@@ -310,8 +324,8 @@ struct LevelArray {
 // independent and the other operations pointwise, so it computes exactly what the separate
 // launches do.
 template <class Mem>
-KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int count, int b, int sweeps,
-                                         int coarsest_sweeps, Real scale) {
+KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int count, int b,
+                                         int sweeps, int coarsest_sweeps, Real scale) {
   const int last = count - 1;
   for (int l = 0; l < last; ++l) {
     const auto& L = levels[l];
@@ -321,7 +335,8 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
     }
     const auto& C = levels[l + 1];
     for (int i = 1; i <= C.shape.nx; ++i)
-      for (int j = 1; j <= C.shape.ny; ++j) restrict_run(L, C, b, i, j, 1, C.shape.nz);
+      for (int j = 1; j <= C.shape.ny; ++j)
+        restrict_run(L, C, b, i, j, 1, C.shape.nz);
   }
   for (int s = 0; s < coarsest_sweeps; ++s) {
     smooth_tank(levels[last], b, 0);
@@ -335,7 +350,8 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
     const auto& L = levels[l];
     const auto& C = levels[l + 1];
     for (int i = 1; i <= L.shape.nx; ++i)
-      for (int j = 1; j <= L.shape.ny; ++j) prolong_run(L, C, scale, b, i, j, 1, L.shape.nz);
+      for (int j = 1; j <= L.shape.ny; ++j)
+        prolong_run(L, C, scale, b, i, j, 1, L.shape.nz);
     for (int s = 0; s < sweeps; ++s) {
       smooth_tank(L, b, 1);
       smooth_tank(L, b, 0);
@@ -346,10 +362,12 @@ KOKKOS_INLINE_FUNCTION void serial_cycle(const MultigridLevel<Mem>* levels, int 
 // The small end of the V-cycle (tail.level[0] and below) in one launch, a thread per tank; it
 // saves the launches, which cost more than these levels' work.
 template <class Space>
-void tail_cycle(const LevelArray<typename Space::memory_space>& tail, int sweeps, int coarsest_sweeps, Real scale) {
+void tail_cycle(const LevelArray<typename Space::memory_space>& tail, int sweeps,
+                int coarsest_sweeps, Real scale) {
   const LevelArray<typename Space::memory_space> t = tail;
   Kokkos::parallel_for(
-      "slosh::multigrid::tail_cycle", Kokkos::RangePolicy<Space>(0, tail.level[0].shape.nb), KOKKOS_LAMBDA(const int b) {
+      "slosh::multigrid::tail_cycle", Kokkos::RangePolicy<Space>(0, tail.level[0].shape.nb),
+      KOKKOS_LAMBDA(const int b) {
         serial_cycle(t.level, t.count, b, sweeps, coarsest_sweeps, scale);
       });
 }
@@ -368,13 +386,12 @@ KOKKOS_INLINE_FUNCTION Real first_red_from_zero(const PoissonStencil& A, const R
 // where the neighbours' sum is +0, so x = (b + 0) / diag (first_red_from_zero); the last with a
 // pass that follows it (gauss_seidel_at).
 template <class Member, class Mem>
-KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H, int serial_from, int b,
-                                       int sweeps, int coarsest_sweeps, Real scale,
-                                       bool fine_reds_by_caller = false) {
+KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>& H,
+                                       int serial_from, int b, int sweeps, int coarsest_sweeps,
+                                       Real scale, bool fine_reds_by_caller = false) {
   auto each_column = [&](const GridShape& g, const auto& f) {
-    Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny), [&](const int c) {
-      f(c / g.ny + 1, c % g.ny + 1);
-    });
+    Kokkos::parallel_for(Kokkos::TeamThreadRange(team, g.nx * g.ny),
+                         [&](const int c) { f(c / g.ny + 1, c % g.ny + 1); });
     team.team_barrier();
   };
   auto smooth = [&](const MultigridLevel<Mem>& L, int colour) {
@@ -383,7 +400,8 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
   for (int l = 0; l < serial_from; ++l) {
     const auto& L = H.level[l];
     for (int s = 0; s < sweeps; ++s) {
-      if (!(fine_reds_by_caller && l == 0 && s == 0)) smooth(L, 0);
+      if (!(fine_reds_by_caller && l == 0 && s == 0))
+        smooth(L, 0);
       smooth(L, 1);
     }
     const auto& C = H.level[l + 1];
@@ -399,7 +417,8 @@ KOKKOS_INLINE_FUNCTION void team_cycle(const Member& team, const LevelArray<Mem>
     each_column(L.shape, [&](int i, int j) { prolong_span(L, C, scale, b, i, j); });
     for (int s = 0; s < sweeps; ++s) {
       smooth(L, 1);
-      if (!(fine_reds_by_caller && l == 0 && s == sweeps - 1)) smooth(L, 0);
+      if (!(fine_reds_by_caller && l == 0 && s == sweeps - 1))
+        smooth(L, 0);
     }
   }
 }
@@ -411,12 +430,11 @@ void zero(const GridField<typename Space::memory_space>& v, const GridShape& g) 
       KOKKOS_LAMBDA(int b, int i, int j, int k) { v(b, i, j, k) = 0; });
 }
 
-}  // namespace mg
+} // namespace mg
 
 // The hierarchy for one grid shape; level 0 aliases the fine operator's fields.
-template <class Space>
-class MultigridPreconditioner {
- public:
+template <class Space> class MultigridPreconditioner {
+public:
   using Mem = typename Space::memory_space;
 
   MultigridPreconditioner() = default;
@@ -434,7 +452,8 @@ class MultigridPreconditioner {
         f.coarsen[a] = n[a] > 2;
         any = any || f.coarsen[a];
       }
-      if (!any || g.cells_per_tank() <= settings.coarsest_cells) break;
+      if (!any || g.cells_per_tank() <= settings.coarsest_cells)
+        break;
       GridShape c = g;
       c.nx = mg::coarse_count(g.nx, f.coarsen[0]);
       c.ny = mg::coarse_count(g.ny, f.coarsen[1]);
@@ -489,7 +508,8 @@ class MultigridPreconditioner {
     f.link_z = lz;
     f.liquid = liquid;
     f.liquid_span = liquid_span;
-    if (!rebuild_due()) return;
+    if (!rebuild_due())
+      return;
     for (std::size_t l = 1; l < levels_.size(); ++l)
       mg::galerkin_coarsen<Space>(levels_[l - 1], levels_[l]);
     cycle_ = RebuildCycle{};
@@ -502,8 +522,10 @@ class MultigridPreconditioner {
 
   // The iteration count of the solve just done with this hierarchy.
   void record_solve(int iterations) {
-    if (cycle_.solves == 0) cycle_.first_iterations = iterations;
-    else if (iterations > cycle_.first_iterations) cycle_.stale = true;
+    if (cycle_.solves == 0)
+      cycle_.first_iterations = iterations;
+    else if (iterations > cycle_.first_iterations)
+      cycle_.stale = true;
     ++cycle_.solves;
   }
 
@@ -521,7 +543,8 @@ class MultigridPreconditioner {
   std::vector<Real> save() const {
     std::vector<Real> out = {Real(cycle_.built), Real(cycle_.stale), Real(cycle_.solves),
                              Real(cycle_.first_iterations)};
-    if (!cycle_.built) return out;
+    if (!cycle_.built)
+      return out;
     for (std::size_t l = 1; l < levels_.size(); ++l) {
       const MultigridLevel<Mem>& L = levels_[l];
       for (const auto* field : {&L.diag, &L.link_x, &L.link_y, &L.link_z}) {
@@ -529,7 +552,8 @@ class MultigridPreconditioner {
         out.insert(out.end(), host.data(), host.data() + host.size());
       }
       const auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), L.liquid);
-      for (std::size_t n = 0; n < flags.size(); ++n) out.push_back(Real(flags.data()[n]));
+      for (std::size_t n = 0; n < flags.size(); ++n)
+        out.push_back(Real(flags.data()[n]));
     }
     return out;
   }
@@ -538,16 +562,20 @@ class MultigridPreconditioner {
   // hierarchy to be rebuilt at the next solve.
   void restore(const std::vector<Real>& saved) {
     invalidate();
-    if (saved.empty()) return;
+    if (saved.empty())
+      return;
     // Four counters, then (if built) five arrays per coarse level.
     const bool built = saved[0] != 0;
     std::size_t expected = 4;
     if (built)
-      for (std::size_t l = 1; l < levels_.size(); ++l) expected += 5 * levels_[l].diag.size();
+      for (std::size_t l = 1; l < levels_.size(); ++l)
+        expected += 5 * levels_[l].diag.size();
     if (saved.size() != expected)
-      throw std::invalid_argument("multigrid: the saved hierarchy has " + std::to_string(saved.size()) +
-                                  " values, this grid's has " + std::to_string(expected));
-    if (!built) return;
+      throw std::invalid_argument("multigrid: the saved hierarchy has " +
+                                  std::to_string(saved.size()) + " values, this grid's has " +
+                                  std::to_string(expected));
+    if (!built)
+      return;
     std::size_t at = 4;
     for (std::size_t l = 1; l < levels_.size(); ++l) {
       const MultigridLevel<Mem>& L = levels_[l];
@@ -558,7 +586,8 @@ class MultigridPreconditioner {
         at += host.size();
       }
       const auto flags = Kokkos::create_mirror_view(L.liquid);
-      for (std::size_t n = 0; n < flags.size(); ++n) flags.data()[n] = saved[at + n] != 0 ? 1 : 0;
+      for (std::size_t n = 0; n < flags.size(); ++n)
+        flags.data()[n] = saved[at + n] != 0 ? 1 : 0;
       Kokkos::deep_copy(L.liquid, flags);
       at += flags.size();
       mg::find_liquid_spans<Space>(L);
@@ -590,7 +619,7 @@ class MultigridPreconditioner {
     cycle(0);
   }
 
- private:
+private:
   void cycle(int l) {
     // From the first level small enough, the rest of the V-cycle in one launch.
     if (l >= first_serial_level()) {
@@ -619,16 +648,17 @@ class MultigridPreconditioner {
   mg::LevelArray<Mem> levels_from(int l) const {
     mg::LevelArray<Mem> a;
     a.count = int(levels_.size()) - l;
-    for (int m = 0; m < a.count; ++m) a.level[m] = levels_[std::size_t(l + m)];
+    for (int m = 0; m < a.count; ++m)
+      a.level[m] = levels_[std::size_t(l + m)];
     return a;
   }
 
   // Where the coarse levels are in their rebuild cycle (setup, record_solve).
   struct RebuildCycle {
-    bool built = false;        // the coarse levels hold a Galerkin hierarchy
-    bool stale = false;        // a solve needed more iterations than the first after the build
-    long solves = 0;           // solves since the build
-    int first_iterations = 0;  // iterations of the first of them
+    bool built = false;       // the coarse levels hold a Galerkin hierarchy
+    bool stale = false;       // a solve needed more iterations than the first after the build
+    long solves = 0;          // solves since the build
+    int first_iterations = 0; // iterations of the first of them
   };
 
   MultigridSettings settings_;
@@ -638,4 +668,4 @@ class MultigridPreconditioner {
   long rebuilds_ = 0;
 };
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

@@ -20,7 +20,7 @@ namespace shipslosh::slosh {
 // pressures, linear where it was gas two sub-steps ago (p_prev2 = 0: gas pressure is zero), the
 // last pressure alone where it was gas one sub-step ago.
 struct PressureStart {
-  Real last = 1, before = 0, before2 = 0;  // quadratic
+  Real last = 1, before = 0, before2 = 0; // quadratic
   Real linear_last = 1, linear_before = 0;
 
   // Pressure k lies interval_k after pressure k-1: this solve's `ahead` after the last, which
@@ -28,11 +28,13 @@ struct PressureStart {
   // interval of 0: unknown, the extrapolation one order lower).
   static PressureStart extrapolated(Real ahead, Real last_interval, Real older_interval) {
     PressureStart s;
-    if (!(last_interval > 0)) return s;
+    if (!(last_interval > 0))
+      return s;
     const Real e = ahead / last_interval;
     s.linear_last = s.last = 1 + e;
     s.linear_before = s.before = -e;
-    if (!(older_interval > 0)) return s;
+    if (!(older_interval > 0))
+      return s;
     // Lagrange through (-(t0 + t1), p_prev2), (-t1, p_prev), (0, p), evaluated at `ahead`.
     const Real t = ahead, t1 = last_interval, t0 = older_interval;
     s.last = (t + t0 + t1) * (t + t1) / ((t0 + t1) * t1);
@@ -44,7 +46,7 @@ struct PressureStart {
 
 struct PressureSolveResult {
   int iterations = 0;
-  Real residual = 0;       // largest per-tank RMS of dt * div(u) at exit
+  Real residual = 0; // largest per-tank RMS of dt * div(u) at exit
   bool converged = false;
 };
 
@@ -67,14 +69,15 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   const GridShape gs = g;
   const Real inv2[3] = {1 / (g.dx() * g.dx()), 1 / (g.dy() * g.dy()), 1 / (g.dz() * g.dz())};
   const Real ix2 = inv2[0], iy2 = inv2[1], iz2 = inv2[2];
-  const Real hx = g.dx(), hy = g.dy(), hz = g.dz();  // once, not per cell (see compute_loads)
+  const Real hx = g.dx(), hy = g.dy(), hz = g.dz(); // once, not per cell (see compute_loads)
 
   // Raw pointers at one offset per cell (all fields share the extents): the View indexing of
   // some twenty accesses per cell cost more than the arithmetic.
   const unsigned char* const lq = liquid.data();
   const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
   Real *const lxp = lx.data(), *const lyp = ly.data(), *const lzp = lz.data();
-  Real *const diagp = diag.data(), *const rhsp = rhs.data(), *const surfacep = s.surface_weight.data();
+  Real *const diagp = diag.data(), *const rhsp = rhs.data(),
+              *const surfacep = s.surface_weight.data();
   const Real *const usp = us.data(), *const vsp = vs.data(), *const wsp = ws.data();
   const Real* const pressure = s.pressure.data();
   const Real* const pressure_prev = s.pressure_prev.data();
@@ -93,7 +96,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
     const Real h2inv[3] = {ix2, iy2, iz2};
     const Real dx = hx, dy = hy, dz = hz;
     const Real scale = potential_scale;
-    const PressureStart w = start;  // the extrapolation's weights
+    const PressureStart w = start; // the extrapolation's weights
     const long si = at.i, sj = at.j;
     // The sums continue from the reduction's (the same additions in the same order as cell by
     // cell into it: the same bits).
@@ -103,17 +106,17 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       const long o = base + k;
       if (!lq[o]) {
         lxp[o] = lyp[o] = lzp[o] = 0;
-        diagp[o] = 1;  // keeps the preconditioner finite; vectors are zero there
+        diagp[o] = 1; // keeps the preconditioner finite; vectors are zero there
         surfacep[o] = 0;
         rhsp[o] = 0;
         phi[o] = 0;
         continue;
       }
       // The six faces (x+, x-, y+, y-, z+, z-): open, and liquid beyond.
-      const bool open_face[6] = {oxp[o] != 0, oxp[o - si] != 0, oyp[o] != 0,
-                                 oyp[o - sj] != 0, ozp[o] != 0, ozp[o - 1] != 0};
+      const bool open_face[6] = {oxp[o] != 0,      oxp[o - si] != 0, oyp[o] != 0,
+                                 oyp[o - sj] != 0, ozp[o] != 0,      ozp[o - 1] != 0};
       const bool wet_beyond[6] = {lq[o + si] != 0, lq[o - si] != 0, lq[o + sj] != 0,
-                                  lq[o - sj] != 0, lq[o + 1] != 0, lq[o - 1] != 0};
+                                  lq[o - sj] != 0, lq[o + 1] != 0,  lq[o - 1] != 0};
       Real link[6];
       bool towards_gas = false;
       for (int m = 0; m < 6; ++m) {
@@ -128,12 +131,13 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
                         : p_before2 == 0
                             ? w.linear_last * p_last + w.linear_before * p_before
                             : w.last * p_last + w.before * p_before + w.before2 * p_before2);
-      Real surface = 0;  // the Dirichlet part of the diagonal, (A 1)_o
+      Real surface = 0; // the Dirichlet part of the diagonal, (A 1)_o
       int ndir = 0;
       // Open faces towards gas (only at the surface): Dirichlet phi = 0 at distance theta * h.
       if (towards_gas) {
         for (int m = 0; m < 6; ++m) {
-          if (!open_face[m] || wet_beyond[m]) continue;
+          if (!open_face[m] || wet_beyond[m])
+            continue;
           const int a = m / 2, sd = (m % 2) ? -1 : 1;
           surface += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
           ++ndir;
@@ -141,8 +145,8 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
       }
       diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + surface;
       surfacep[o] = surface;
-      const Real div = (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy +
-                       (wsp[o] - wsp[o - 1]) / dz;
+      const Real div =
+          (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy + (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
       n_liquid += 1;
       n_dirichlet += ndir;
@@ -168,17 +172,18 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
           scalars(b, poisson::rhs_sum) = counts(b, 2);
           scalars(b, poisson::surface_weight) = counts(b, 3);
         }
-        if (counts(b, 1) != 0) return;
+        if (counts(b, 1) != 0)
+          return;
         const Real mean = counts(b, 2) / counts(b, 0);
         for (int k = 1; k <= nz; ++k)
-          if (liquid(b, i, j, k)) rhs(b, i, j, k) -= mean;
+          if (liquid(b, i, j, k))
+            rhs(b, i, j, k) -= mean;
       });
 }
 
 // Threads per team for the one-kernel solve: on the host the cores shared among the tanks (a
 // single tank gets them all), on a GPU a block per tank.
-template <class Space>
-int pcg_team_size(int tanks) {
+template <class Space> int pcg_team_size(int tanks) {
   if (Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible)
     return std::max(1, Space().concurrency() / std::max(1, tanks));
   return 256;
@@ -189,11 +194,11 @@ int pcg_team_size(int tanks) {
 // is that of the launched solve below; what it saves is some 30 launches per iteration and the
 // host's convergence checks.
 template <class Space>
-PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
-                                                 const SloshFields<typename Space::memory_space>& s,
-                                                 const BatchArray<typename Space::memory_space>& scalars,
-                                                 const PressureSolverSettings& settings, Real dt,
-                                                 MultigridPreconditioner<Space>& multigrid) {
+PressureSolveResult
+solve_poisson_pcg_one_kernel(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+                             const BatchArray<typename Space::memory_space>& scalars,
+                             const PressureSolverSettings& settings, Real dt,
+                             MultigridPreconditioner<Space>& multigrid) {
   using Policy = Kokkos::TeamPolicy<Space>;
   using Member = typename Policy::member_type;
   const auto liquid = s.liquid;
@@ -230,7 +235,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
                 const long base = at(b, i, j, 0);
                 const int highest = span(b, i, j, 1);
                 for (int k = span(b, i, j, 0); k <= highest; ++k)
-                  if (liquid.data()[base + k]) acc += cell(base + k, ((i + j + k) & 1) == 0);
+                  if (liquid.data()[base + k])
+                    acc += cell(base + k, ((i + j + k) & 1) == 0);
               },
               sum);
           team.team_barrier();
@@ -246,7 +252,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
             const long base = at(b, i, j, 0);
             const int highest = span(b, i, j, 1);
             for (int k = span(b, i, j, 0); k <= highest; ++k)
-              if (liquid.data()[base + k]) cell(base + k);
+              if (liquid.data()[base + k])
+                cell(base + k);
           });
           team.team_barrier();
         };
@@ -315,7 +322,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
             // A red cell's update reads only black cells, which are final: each cell is final
             // when it is summed.
             const SumPair zsums = team_sum_coloured([&](long o, bool red) {
-              if (fine_red_here && red) zp[o] = mg::gauss_seidel_at(A, rp, zp, o);
+              if (fine_red_here && red)
+                zp[o] = mg::gauss_seidel_at(A, rp, zp, o);
               return SumPair{rp[o] * zp[o], wp[o] * zp[o]};
             });
             const Real beta = iterations > 0 && rz > 0 ? zsums.first / rz : Real(0);
@@ -334,7 +342,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
               return rp[o] * rp[o];
             });
             ++iterations;
-            if (rr / n <= tol2 || !(rr == rr) || alpha == 0) break;
+            if (rr / n <= tol2 || !(rr == rr) || alpha == 0)
+              break;
           }
         }
         Kokkos::single(Kokkos::PerTeam(team), [&]() {
@@ -357,7 +366,8 @@ PressureSolveResult solve_poisson_pcg_one_kernel(const GridShape& g,
       return result;
     }
     result.residual = std::max(result.residual, rms);
-    if (rms > settings.tolerance) result.converged = false;
+    if (rms > settings.tolerance)
+      result.converged = false;
   }
   return result;
 }
@@ -376,8 +386,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   using Mem = typename Space::memory_space;
   const auto liquid = s.liquid;
   const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
-  const auto diag = s.diag, rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir,
-             ap = s.apdir;
+  const auto diag = s.diag, rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir, ap = s.apdir;
   const auto sc = scalars;
   const Real dt2 = dt * dt;
 
@@ -393,7 +402,10 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       "slosh::pressure::pcg_init", g, 1,
       KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
         if (!liquid(b, i, j, k)) {
-          x(b, i, j, k) = 0; r(b, i, j, k) = 0; z(b, i, j, k) = 0; p(b, i, j, k) = 0;
+          x(b, i, j, k) = 0;
+          r(b, i, j, k) = 0;
+          z(b, i, j, k) = 0;
+          p(b, i, j, k) = 0;
           return;
         }
         const Real ri = rhs(b, i, j, k) - A.apply(x.data(), at(b, i, j, k));
@@ -404,13 +416,15 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   batch_cell_sum<Space>(
       "slosh::pressure::pcg_deflate_start", g, 3,
       KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-        if (!liquid(b, i, j, k)) return;
+        if (!liquid(b, i, j, k))
+          return;
         const Real wsum = sc(b, poisson::surface_weight);
         const Real shift = wsum > 0 ? curvature(b, 0) / wsum : Real(0);
         x(b, i, j, k) += shift;
         const Real ri = r(b, i, j, k) - shift * w(b, i, j, k);
         const Real zi = ri / diag(b, i, j, k);
-        r(b, i, j, k) = ri; z(b, i, j, k) = zi;
+        r(b, i, j, k) = ri;
+        z(b, i, j, k) = zi;
         acc[0] += ri * zi;
         acc[1] += ri * ri;
         acc[2] += w(b, i, j, k) * zi;
@@ -424,7 +438,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         "slosh::pressure::pcg_rz", g, 2,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
           const long o = at(b, i, j, k);
-          if (!liquid.data()[o]) return;
+          if (!liquid.data()[o])
+            return;
           acc[0] += r.data()[o] * z.data()[o];
           acc[1] += w.data()[o] * z.data()[o];
         },
@@ -454,7 +469,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
     for_each_cell<Space>(
         "slosh::pressure::pcg_direction", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
           const long o = at(b, i, j, k);
-          if (!liquid.data()[o]) return;
+          if (!liquid.data()[o])
+            return;
           p.data()[o] = z.data()[o] + sc(b, poisson::beta) * p.data()[o] - sc(b, poisson::gamma);
         });
   };
@@ -472,10 +488,11 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       if (!std::isfinite(rms)) {
         worst = rms;
         non_finite = true;
-        return true;  // stop iterating: the caller reports the failure
+        return true; // stop iterating: the caller reports the failure
       }
       worst = std::max(worst, rms);
-      if (rms > settings.tolerance) all = false;
+      if (rms > settings.tolerance)
+        all = false;
     }
     return all;
   };
@@ -494,7 +511,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         "slosh::pressure::pcg_apply", g, 1,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
           const long o = at(b, i, j, k);
-          if (!liquid.data()[o]) return;
+          if (!liquid.data()[o])
+            return;
           const Real a = A.apply(p.data(), o);
           ap.data()[o] = a;
           acc[0] += p.data()[o] * a;
@@ -504,13 +522,15 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         "slosh::pressure::pcg_alpha", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
           const bool go = sc(b, poisson::active) > 0 && curvature(b, 0) > 0;
           sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / curvature(b, 0) : 0;
-          if (go) sc(b, poisson::iterations) += 1;
+          if (go)
+            sc(b, poisson::iterations) += 1;
         });
     batch_cell_sum<Space>(
         "slosh::pressure::pcg_update", g, 3,
         KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
           const long o = at(b, i, j, k);
-          if (!liquid.data()[o]) return;
+          if (!liquid.data()[o])
+            return;
           const Real alpha = sc(b, poisson::alpha);
           x.data()[o] += alpha * p.data()[o];
           const Real ri = r.data()[o] - alpha * ap.data()[o];
@@ -522,7 +542,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           acc[2] += w.data()[o] * zi;
         },
         sums);
-    if (multigrid) precondition();
+    if (multigrid)
+      precondition();
     Kokkos::parallel_for(
         "slosh::pressure::pcg_beta", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
           const bool go = sc(b, poisson::active) > 0 && sc(b, poisson::rz) > 0;
@@ -532,7 +553,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
           sc(b, poisson::rz) = sums(b, 0);
           sc(b, poisson::rr) = sums(b, 1);
           const Real n = sc(b, poisson::nliquid);
-          if (n > 0 && sums(b, 1) / n <= tol2) sc(b, poisson::active) = 0;
+          if (n > 0 && sums(b, 1) / n <= tol2)
+            sc(b, poisson::active) = 0;
         });
     set_direction();
     result.iterations = it;
@@ -543,7 +565,8 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       }
     }
   }
-  if (!result.converged) converged_all(worst);
+  if (!result.converged)
+    converged_all(worst);
   result.residual = worst;
   return result;
 }
@@ -615,9 +638,10 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
           } else if (la) {
             grad = -phi[o] / (interface_theta(f, gs, b, i, j, k, Axis, 1) * h);
           } else if (lb) {
-            grad = phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
+            grad =
+                phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
           } else {
-            out[o] = 0;  // gas face: filled by the velocity extension, or zero
+            out[o] = 0; // gas face: filled by the velocity extension, or zero
             valid[o] = 0;
             continue;
           }
@@ -630,15 +654,17 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
         band(b, i, j, wet_run::lowest(Axis)) = lowest;
         band(b, i, j, wet_run::highest(Axis)) = highest;
         band(b, i, j, wet_run::unbroken(Axis)) = wet_faces == highest - lowest + 1 ? 1 : 0;
-        if (WritePressure) {  // not `if constexpr`: nvcc refuses a first capture inside one
-          if (i < 1 || j < 1) return;  // a column of x or y faces on the low wall: no cells
+        if (WritePressure) { // not `if constexpr`: nvcc refuses a first capture inside one
+          if (i < 1 || j < 1)
+            return; // a column of x or y faces on the low wall: no cells
           const bool accepted_start = sc(b, poisson::iterations) == 0;
           const Real to_pressure = scale;
           for (int k = 1; k <= nz; ++k) {
             const long o = base + k;
             const Real p_new = lq[o] ? to_pressure * phi[o] : Real(0);
             pressure[o] = p_new;
-            if (accepted_start) pressure_prev[o] = pressure_prev2[o] = p_new;
+            if (accepted_start)
+              pressure_prev[o] = pressure_prev2[o] = p_new;
           }
         }
       });
@@ -659,14 +685,19 @@ void project_velocity(const GridShape& g, const SloshFields<typename Space::memo
   // component projected also writes the pressures (no pass of their own).
   const bool x = g.nx > 1, y = g.ny > 1, z = g.nz > 1;
   if (x) {
-    if (y || z) project_component<Space, 0, false>(g, s, scale);
-    else project_component<Space, 0, true>(g, s, scale);
+    if (y || z)
+      project_component<Space, 0, false>(g, s, scale);
+    else
+      project_component<Space, 0, true>(g, s, scale);
   }
   if (y) {
-    if (z) project_component<Space, 1, false>(g, s, scale);
-    else project_component<Space, 1, true>(g, s, scale);
+    if (z)
+      project_component<Space, 1, false>(g, s, scale);
+    else
+      project_component<Space, 1, true>(g, s, scale);
   }
-  if (z) project_component<Space, 2, true>(g, s, scale);
+  if (z)
+    project_component<Space, 2, true>(g, s, scale);
 }
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

@@ -46,7 +46,7 @@ void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_
         p(b, i, j, k) = frac >= liquid_threshold
                             ? density * gravity_down(b) * kmax(top - gs.zc(k), Real(0))
                             : Real(0);
-        p_prev(b, i, j, k) = p_prev2(b, i, j, k) = p(b, i, j, k);  // at rest: nothing to extrapolate
+        p_prev(b, i, j, k) = p_prev2(b, i, j, k) = p(b, i, j, k); // at rest: nothing to extrapolate
         u(b, i, j, k) = 0;
         v(b, i, j, k) = 0;
         w(b, i, j, k) = 0;
@@ -75,7 +75,8 @@ void speed_and_health(const GridShape& g, const SloshFields<typename Space::memo
         const long base = at(b, i, j, 0);
         for (int k = 1; k <= nz; ++k) {
           const long o = base + k;
-          const Real a = kmath::abs(u[o]) * idx, e = kmath::abs(v[o]) * idy, d = kmath::abs(w[o]) * idz;
+          const Real a = kmath::abs(u[o]) * idx, e = kmath::abs(v[o]) * idy,
+                     d = kmath::abs(w[o]) * idz;
           if (!kmath::isfinite(a + e + d + f[o])) {
             ++nbad;
             continue;
@@ -86,7 +87,7 @@ void speed_and_health(const GridShape& g, const SloshFields<typename Space::memo
       Kokkos::Max<Real>(max_rate), Kokkos::Sum<long>(bad));
 }
 
-}  // namespace
+} // namespace
 
 template <class Space>
 SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& fluid,
@@ -97,10 +98,10 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
       load_sums_("slosh::loads::sums", shape.nb, load::count),
       load_step_("slosh::loads::step", shape.nb, load::count),
       load_prev_("slosh::loads::previous", shape.nb, load::count),
-      kin_host_(Kokkos::create_mirror_view(fields_.kinematics)),
-      kin_current_(shape.nb),
-      wave_cells_("slosh::probes::wave_cells", 0), pressure_cells_("slosh::probes::pressure_cells", 0),
-      wave_values_("slosh::probes::wave", 0), pressure_values_("slosh::probes::pressure", 0) {
+      kin_host_(Kokkos::create_mirror_view(fields_.kinematics)), kin_current_(shape.nb),
+      wave_cells_("slosh::probes::wave_cells", 0),
+      pressure_cells_("slosh::probes::pressure_cells", 0), wave_values_("slosh::probes::wave", 0),
+      pressure_values_("slosh::probes::pressure", 0) {
   open_interior_faces<Space>(shape_, fields_);
   upload_kinematics(kin_current_);
 }
@@ -126,7 +127,8 @@ void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& ki
 }
 
 template <class Space>
-void SloshSolver<Space>::fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin) {
+void SloshSolver<Space>::fill(const std::vector<Real>& level,
+                              const std::vector<TankKinematics>& kin) {
   std::vector<Real> columns;
   columns.reserve(std::size_t(shape_.nb) * shape_.nx * shape_.ny);
   for (int b = 0; b < shape_.nb; ++b)
@@ -148,7 +150,8 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   std::size_t n = 0;
   for (int b = 0; b < shape_.nb; ++b) {
     for (int i = 0; i < shape_.nx; ++i)
-      for (int j = 0; j < shape_.ny; ++j) lev_h(b, i, j) = height[n++];
+      for (int j = 0; j < shape_.ny; ++j)
+        lev_h(b, i, j) = height[n++];
     down_h(b) = -kin.at(b).apparent_gravity[2];
   }
   Kokkos::deep_copy(lev, lev_h);
@@ -159,25 +162,29 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   sweep_rates_current_ = false;
 }
 
-template <class Space>
-Real SloshSolver<Space>::stable_dt() {
+template <class Space> Real SloshSolver<Space>::stable_dt() {
   Real rate = 0;
   long bad = 0;
   if (sweep_rates_current_) {
     // The last step's sweeps found each component's largest rate (and whether anything is not
     // finite) on the way; a pass of their own only to count and place bad cells.
     Kokkos::deep_copy(sweep_rates_host_, fields_.sweep_rates);
-    for (int n = 0; n < 3; ++n) rate = std::max(rate, sweep_rates_host_(n));
-    if (!(rate < infinity)) speed_and_health<Space>(shape_, fields_, rate, bad);
+    for (int n = 0; n < 3; ++n)
+      rate = std::max(rate, sweep_rates_host_(n));
+    if (!(rate < infinity))
+      speed_and_health<Space>(shape_, fields_, rate, bad);
   } else {
     speed_and_health<Space>(shape_, fields_, rate, bad);
   }
-  if (bad > 0) throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
+  if (bad > 0)
+    throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
   last_.max_speed = rate;
-  const Real hmin = std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
-                              shape_.nz > 1 ? shape_.dz() : 1e30});
+  const Real hmin =
+      std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
+                shape_.nz > 1 ? shape_.dz() : 1e30});
   Real dt = stepping_.max_dt;
-  if (rate > 0) dt = std::min(dt, stepping_.cfl / rate);
+  if (rate > 0)
+    dt = std::min(dt, stepping_.cfl / rate);
   if (gravity_magnitude_ > 0 && hmin < 1e30)
     dt = std::min(dt, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_));
   if (dt < stepping_.min_dt) {
@@ -202,35 +209,42 @@ std::string SloshSolver<Space>::describe_failure(const std::string& what, long b
     for (int i = 1; i <= shape_.nx; ++i)
       for (int j = 1; j <= shape_.ny; ++j)
         for (int k = 1; k <= shape_.nz; ++k) {
-          const double speed = std::abs(u(b, i, j, k)) + std::abs(v(b, i, j, k)) + std::abs(w(b, i, j, k));
+          const double speed =
+              std::abs(u(b, i, j, k)) + std::abs(v(b, i, j, k)) + std::abs(w(b, i, j, k));
           const bool nonfinite = !std::isfinite(speed + f(b, i, j, k));
           const double score = nonfinite ? std::numeric_limits<double>::infinity() : speed;
           if (score > worst) {
             worst = score;
-            where[0] = b; where[1] = i; where[2] = j; where[3] = k;
-            if (nonfinite) goto found;
+            where[0] = b;
+            where[1] = i;
+            where[2] = j;
+            where[3] = k;
+            if (nonfinite)
+              goto found;
           }
         }
 found:
   std::ostringstream msg;
   msg << what;
-  if (bad_cells > 0) msg << " in " << bad_cells << " cells";
+  if (bad_cells > 0)
+    msg << " in " << bad_cells << " cells";
   msg << " after " << total_steps_ << " steps (t = " << time_ << " s); ";
   if (where[0] >= 0)
     msg << (std::isinf(worst) ? "first bad cell" : "fastest cell") << ": tank " << where[0]
         << ", cell (" << where[1] << ", " << where[2] << ", " << where[3] << ") at ("
         << shape_.xc(where[1]) << ", " << shape_.yc(where[2]) << ", " << shape_.zc(where[3])
         << ") m";
-  if (!std::isinf(worst) && where[0] >= 0) msg << ", |u| + |v| + |w| = " << worst << " m/s";
+  if (!std::isinf(worst) && where[0] >= 0)
+    msg << ", |u| + |v| + |w| = " << worst << " m/s";
   return msg.str();
 }
 
-template <class Space>
-StepStatistics SloshSolver<Space>::step(Real dt) {
+template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
   ProfilingRegion region("slosh::step");
   // The cells of this step's fraction: classified by the last step's last sweep, or by whatever
   // set the fraction (fill, restore_state, rewind).
-  if (!cells_classified_) classify_cells<Space>(shape_, fields_);
+  if (!cells_classified_)
+    classify_cells<Space>(shape_, fields_);
   // The velocity lives half a step from the surface (advance()): it moves from t_{n-1/2} to
   // t_{n+1/2}, the mean of the last sub-step and this one, which keeps the leapfrog second
   // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
@@ -240,17 +254,21 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   // Each pressure belongs to its step's velocity interval, centred on the step's start: this
   // one lies (dt_step_ + dt) / 2 after the last, which lay (dt_prev_ + dt_step_) / 2 after the
   // one before, and so on (a zero sub-step: none, the first's interval is not a mean).
-  const auto mean_if_both = [](Real a, Real b) { return a > 0 && b > 0 ? Real(0.5) * (a + b) : Real(0); };
+  const auto mean_if_both = [](Real a, Real b) {
+    return a > 0 && b > 0 ? Real(0.5) * (a + b) : Real(0);
+  };
   const PressureStart start =
       pressure_.extrapolated_start
-          ? PressureStart::extrapolated(dt_velocity, mean_if_both(dt_prev_, dt_step_), mean_if_both(dt_prev2_, dt_prev_))
+          ? PressureStart::extrapolated(dt_velocity, mean_if_both(dt_prev_, dt_step_),
+                                        mean_if_both(dt_prev2_, dt_prev_))
           : PressureStart{};
-  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars, dt_velocity / fluid_.density, start);
-  const PressureSolveResult solve =
-      solve_poisson_pcg<Space>(shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
-                               pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_
-                                                                                      : nullptr);
-  if (pressure_.preconditioner == Preconditioner::multigrid) multigrid_.record_solve(solve.iterations);
+  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars, dt_velocity / fluid_.density,
+                          start);
+  const PressureSolveResult solve = solve_poisson_pcg<Space>(
+      shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
+      pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_ : nullptr);
+  if (pressure_.preconditioner == Preconditioner::multigrid)
+    multigrid_.record_solve(solve.iterations);
   // The pressure history moves back by handles, as the fraction's two buffers do: the
   // projection writes the new pressure into the oldest one's storage.
   std::swap(fields_.pressure_prev2, fields_.pressure_prev);
@@ -268,7 +286,8 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
   int axes[3], naxes = 0;
   for (int a = 0; a < 3; ++a) {
     const int axis = sweep_parity_ ? 2 - a : a;
-    if (shape_.cells(axis) > 1) axes[naxes++] = axis;
+    if (shape_.cells(axis) > 1)
+      axes[naxes++] = axis;
   }
   sweep_parity_ ^= 1;
   for (int n = 0; n < naxes; ++n) {
@@ -276,7 +295,7 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
                                  fields_.fraction_start, n, n == naxes - 1);
     std::swap(fields_.fraction, fields_.fraction_start);
   }
-  cells_classified_ = true;  // by the last sweep (with no sweep, the fraction did not change)
+  cells_classified_ = true; // by the last sweep (with no sweep, the fraction did not change)
   // The sweeps' rates cover every component that moves (the others stay zero; unused slots
   // keep the zero of their allocation).
   sweep_rates_current_ = naxes > 0;
@@ -291,8 +310,9 @@ StepStatistics SloshSolver<Space>::step(Real dt) {
     if (!std::isfinite(solve.residual))
       msg << "the pressure equation became non-finite";
     else
-      msg << "the pressure solver did not converge in " << solve.iterations << " iterations (residual "
-          << solve.residual << ", tolerance " << pressure_.tolerance << ")";
+      msg << "the pressure solver did not converge in " << solve.iterations
+          << " iterations (residual " << solve.residual << ", tolerance " << pressure_.tolerance
+          << ")";
     throw SolverDiverged(describe_failure(msg.str(), 0));
   }
   return last_;
@@ -302,7 +322,7 @@ template <class Space>
 StepStatistics SloshSolver<Space>::step_at(Real t, const KinematicsAt& kinematics) {
   const Real dt = stable_dt();
   std::vector<TankKinematics> kin(shape_.nb);
-  kinematics(t, kin);  // at the surface's time, as advance() does
+  kinematics(t, kin); // at the surface's time, as advance() does
   upload_kinematics(kin);
   time_ = t;
   const StepStatistics s = step(dt);
@@ -323,7 +343,7 @@ void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kine
     if (remaining <= dt * (1 + 1e-9)) {
       dt = remaining;
     } else if (remaining < 2 * dt) {
-      dt = 0.5 * remaining;  // two even sub-steps rather than one full and one sliver
+      dt = 0.5 * remaining; // two even sub-steps rather than one full and one sliver
     }
     // The body force at the start of the sub-step, the time of the surface the pressure is solved
     // on: the step is then a leapfrog (velocity half a step from the surface, u^{n+1/2} =
@@ -353,14 +373,14 @@ std::vector<TankLoads> to_loads(const GridShape& g, const BatchArray<HostSpace>&
       l.moment[c] = h(b, load::mx + c);
     }
     l.volume = h(b, load::volume);
-    for (int c = 0; c < 3; ++c) l.centroid[c] = l.volume > 0 ? h(b, load::sx + c) / l.volume : 0;
+    for (int c = 0; c < 3; ++c)
+      l.centroid[c] = l.volume > 0 ? h(b, load::sx + c) / l.volume : 0;
   }
   return out;
 }
-}  // namespace
+} // namespace
 
-template <class Space>
-std::vector<TankLoads> SloshSolver<Space>::loads() {
+template <class Space> std::vector<TankLoads> SloshSolver<Space>::loads() {
   compute_loads<Space>(shape_, fields_, fluid_, load_sums_);
   auto now = Kokkos::create_mirror_view_and_copy(HostSpace(), load_sums_);
   if (total_steps_ > 0) {
@@ -374,8 +394,7 @@ std::vector<TankLoads> SloshSolver<Space>::loads() {
   return to_loads(shape_, now);
 }
 
-template <class Space>
-std::vector<TankLoads> SloshSolver<Space>::substep_loads() {
+template <class Space> std::vector<TankLoads> SloshSolver<Space>::substep_loads() {
   return to_loads(shape_, Kokkos::create_mirror_view_and_copy(HostSpace(), load_step_));
 }
 
@@ -389,7 +408,8 @@ void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches)
   // Closures first, then openings, so a hole cut in a plate wins whatever the list order.
   for (int pass = 0; pass < 2; ++pass) {
     for (const FacePatch& p : patches) {
-      if (p.open != (pass == 1)) continue;
+      if (p.open != (pass == 1))
+        continue;
       if (p.tank < 0 || p.tank >= shape_.nb || p.axis < 0 || p.axis > 2)
         throw std::invalid_argument("face patch: tank or axis out of range");
       if (p.face < 1 || p.face >= n[p.axis])
@@ -402,7 +422,8 @@ void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches)
       auto& flags = p.axis == 0 ? ox : (p.axis == 1 ? oy : oz);
       for (int i = lo[0]; i <= hi[0]; ++i)
         for (int j = lo[1]; j <= hi[1]; ++j)
-          for (int k = lo[2]; k <= hi[2]; ++k) flags(p.tank, i, j, k) = p.open ? 1 : 0;
+          for (int k = lo[2]; k <= hi[2]; ++k)
+            flags(p.tank, i, j, k) = p.open ? 1 : 0;
     }
   }
   Kokkos::deep_copy(fields_.open_x, ox);
@@ -442,8 +463,7 @@ void SloshSolver<Space>::read_probes(std::vector<Real>& wave_height, std::vector
 }
 
 namespace {
-template <class View>
-std::vector<Real> to_host_vector(const View& v) {
+template <class View> std::vector<Real> to_host_vector(const View& v) {
   auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
   return std::vector<Real>(h.data(), h.data() + h.size());
 }
@@ -455,14 +475,14 @@ void from_host_vector(const View& v, const std::vector<Real>& data, const char* 
   std::copy(data.begin(), data.end(), h.data());
   Kokkos::deep_copy(v, h);
 }
-}  // namespace
+} // namespace
 
-template <class Space>
-void SloshSolver<Space>::remember() {
+template <class Space> void SloshSolver<Space>::remember() {
   Backup& b = backup_;
   if (!b.valid) {
     auto like = [](const auto& v) {
-      return std::decay_t<decltype(v)>(Kokkos::ViewAllocateWithoutInitializing(v.label() + "::backup"), v.layout());
+      return std::decay_t<decltype(v)>(
+          Kokkos::ViewAllocateWithoutInitializing(v.label() + "::backup"), v.layout());
     };
     b.u = like(fields_.u);
     b.v = like(fields_.v);
@@ -498,10 +518,10 @@ void SloshSolver<Space>::remember() {
   b.sweep_parity = sweep_parity_;
 }
 
-template <class Space>
-void SloshSolver<Space>::rewind() {
+template <class Space> void SloshSolver<Space>::rewind() {
   const Backup& b = backup_;
-  if (!b.valid) throw std::logic_error("SloshSolver::rewind without remember");
+  if (!b.valid)
+    throw std::logic_error("SloshSolver::rewind without remember");
   Kokkos::deep_copy(fields_.u, b.u);
   Kokkos::deep_copy(fields_.v, b.v);
   Kokkos::deep_copy(fields_.w, b.w);
@@ -526,8 +546,7 @@ void SloshSolver<Space>::rewind() {
   sweep_rates_current_ = false;
 }
 
-template <class Space>
-SloshState SloshSolver<Space>::save_state() const {
+template <class Space> SloshState SloshSolver<Space>::save_state() const {
   SloshState s;
   s.u = to_host_vector(fields_.u);
   s.v = to_host_vector(fields_.v);
@@ -550,8 +569,7 @@ SloshState SloshSolver<Space>::save_state() const {
   return s;
 }
 
-template <class Space>
-void SloshSolver<Space>::restore_state(const SloshState& s) {
+template <class Space> void SloshSolver<Space>::restore_state(const SloshState& s) {
   from_host_vector(fields_.u, s.u, "u");
   from_host_vector(fields_.v, s.v, "v");
   from_host_vector(fields_.w, s.w, "w");
@@ -562,7 +580,9 @@ void SloshSolver<Space>::restore_state(const SloshState& s) {
   from_host_vector(fields_.pressure_prev, s.pressure_prev.empty() ? s.pressure : s.pressure_prev,
                    "pressure_prev");
   from_host_vector(fields_.pressure_prev2,
-                   !s.pressure_prev2.empty() ? s.pressure_prev2 : (s.pressure_prev.empty() ? s.pressure : s.pressure_prev),
+                   !s.pressure_prev2.empty()
+                       ? s.pressure_prev2
+                       : (s.pressure_prev.empty() ? s.pressure : s.pressure_prev),
                    "pressure_prev2");
   from_host_vector(load_step_, s.load_step, "load_step");
   from_host_vector(load_prev_, s.load_prev, "load_prev");
@@ -603,4 +623,4 @@ template class SloshSolver<Kokkos::OpenMP>;
 template class SloshSolver<Kokkos::Cuda>;
 #endif
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

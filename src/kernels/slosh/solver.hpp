@@ -15,9 +15,8 @@
 
 namespace shipslosh::slosh {
 
-template <class Space>
-class SloshSolver {
- public:
+template <class Space> class SloshSolver {
+public:
   using memory_space = typename Space::memory_space;
   using KinematicsAt = slosh::KinematicsAt;
 
@@ -73,7 +72,7 @@ class SloshSolver {
   // A failure message naming the step, the time and the worst cell.
   std::string describe_failure(const std::string& what, long bad_cells) const;
 
- private:
+private:
   GridShape shape_;
   FluidParameters fluid_;
   PressureSolverSettings pressure_;
@@ -81,21 +80,21 @@ class SloshSolver {
   SloshFields<memory_space> fields_;
   MultigridPreconditioner<Space> multigrid_;
   BatchArray<memory_space> load_sums_;
-  BatchArray<memory_space> load_step_, load_prev_;  // pressure loads of the last two sub-steps
+  BatchArray<memory_space> load_step_, load_prev_; // pressure loads of the last two sub-steps
   Real dt_step_ = 0, dt_prev_ = 0, dt_prev2_ = 0;
   typename BatchArray<memory_space>::HostMirror kin_host_;
   std::vector<TankKinematics> kin_current_;
-  Kokkos::View<int* [4], memory_space> wave_cells_, pressure_cells_;
+  Kokkos::View<int*[4], memory_space> wave_cells_, pressure_cells_;
   Vector<memory_space> wave_values_, pressure_values_;
   int sweep_parity_ = 0;
-  bool cells_classified_ = false;  // `liquid` is that of the current fraction
-  bool sweep_rates_current_ = false;  // fields_.sweep_rates are those of the current state
+  bool cells_classified_ = false;    // `liquid` is that of the current fraction
+  bool sweep_rates_current_ = false; // fields_.sweep_rates are those of the current state
   Kokkos::View<Real*, HostSpace> sweep_rates_host_{"slosh::vof::sweep_rates_host", 3};
   int last_substeps_ = 0;
   long total_steps_ = 0;
   long total_iterations_ = 0;
   StepStatistics last_;
-  Real time_ = 0;  // simulated time of the state (set by advance)
+  Real time_ = 0; // simulated time of the state (set by advance)
   struct Backup {
     GridField<memory_space> u, v, w, fraction, pressure, pressure_prev, pressure_prev2, phi;
     BatchArray<memory_space> kinematics, load_step, load_prev;
@@ -108,4 +107,4 @@ class SloshSolver {
   Real gravity_magnitude_ = 9.81;
 };
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

@@ -17,7 +17,8 @@ TankBatch& TankBatch::operator=(TankBatch&&) noexcept = default;
 void TankBatch::fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin) {
   solver_->solver.fill(level, kin);
 }
-void TankBatch::fill_columns(const std::vector<Real>& height, const std::vector<TankKinematics>& kin) {
+void TankBatch::fill_columns(const std::vector<Real>& height,
+                             const std::vector<TankKinematics>& kin) {
   solver_->solver.fill_columns(height, kin);
 }
 void TankBatch::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
@@ -25,7 +26,8 @@ void TankBatch::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
 }
 std::vector<TankLoads> TankBatch::loads() { return solver_->solver.loads(); }
 std::vector<TankLoads> TankBatch::substep_loads() { return solver_->solver.substep_loads(); }
-void TankBatch::set_probes(const std::vector<ProbeCell>& wave, const std::vector<ProbeCell>& pressure) {
+void TankBatch::set_probes(const std::vector<ProbeCell>& wave,
+                           const std::vector<ProbeCell>& pressure) {
   solver_->solver.set_probes(wave, pressure);
 }
 void TankBatch::set_face_patches(const std::vector<FacePatch>& patches) {
@@ -39,7 +41,8 @@ void TankBatch::remember() { solver_->solver.remember(); }
 void TankBatch::rewind() { solver_->solver.rewind(); }
 void TankBatch::restore_state(const SloshState& state) { solver_->solver.restore_state(state); }
 
-void TankBatch::interior_fields(int b, std::vector<Real>& fraction, std::vector<Real>& pressure) const {
+void TankBatch::interior_fields(int b, std::vector<Real>& fraction,
+                                std::vector<Real>& pressure) const {
   const GridShape& g = solver_->solver.shape();
   const auto& fields = solver_->solver.fields();
   // Only tank b comes to the host, not the batch.
@@ -64,7 +67,11 @@ const GridShape& TankBatch::shape() const { return solver_->solver.shape(); }
 int TankBatch::last_substeps() const { return solver_->solver.last_substeps(); }
 StepStatistics TankBatch::last_step() const { return solver_->solver.last_step(); }
 long TankBatch::total_steps() const { return solver_->solver.total_steps(); }
-long TankBatch::total_pressure_iterations() const { return solver_->solver.total_pressure_iterations(); }
-long TankBatch::preconditioner_rebuilds() const { return solver_->solver.preconditioner_rebuilds(); }
+long TankBatch::total_pressure_iterations() const {
+  return solver_->solver.total_pressure_iterations();
+}
+long TankBatch::preconditioner_rebuilds() const {
+  return solver_->solver.preconditioner_rebuilds();
+}
 
-}  // namespace shipslosh::slosh
+} // namespace shipslosh::slosh

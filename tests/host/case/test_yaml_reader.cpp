@@ -54,7 +54,8 @@ TEST_CASE("every shipped tank case is valid", "[case]") {
   const std::filesystem::path dir = std::filesystem::path(SHIPSLOSH_SOURCE_DIR) / "cases" / "tank";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().extension() != ".yaml")
+      continue;
     INFO(entry.path());
     CHECK_NOTHROW(load_tank_case(entry.path().string()));
     ++count;
@@ -64,12 +65,13 @@ TEST_CASE("every shipped tank case is valid", "[case]") {
 
 TEST_CASE("every shipped hydro case is valid", "[case]") {
   const std::filesystem::path root = std::filesystem::path(SHIPSLOSH_SOURCE_DIR) / "cases";
-  for (const char* name : {"hemisphere/hemisphere.yaml", "cylinder/cylinder_depth10.yaml", "art/hull.yaml",
-                           "vlcc/hull.yaml"}) {
+  for (const char* name : {"hemisphere/hemisphere.yaml", "cylinder/cylinder_depth10.yaml",
+                           "art/hull.yaml", "vlcc/hull.yaml"}) {
     INFO(name);
     CHECK_NOTHROW(shipslosh::config::load_hydro_case((root / name).string()));
   }
-  const auto cylinder = shipslosh::config::load_hydro_case((root / "cylinder/cylinder_depth10.yaml").string());
+  const auto cylinder =
+      shipslosh::config::load_hydro_case((root / "cylinder/cylinder_depth10.yaml").string());
   CHECK(cylinder.depth == 10.0);
   CHECK(cylinder.field_points.size() == 3);
 }

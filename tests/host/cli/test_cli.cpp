@@ -17,7 +17,7 @@
 namespace {
 using Result = shipslosh::testing::CliResult;
 Result run(const std::string& args) { return shipslosh::testing::run_cli(args); }
-}  // namespace
+} // namespace
 
 TEST_CASE("the version flag names the project, Kokkos and the backends", "[cli]") {
   const Result r = run("--version");
@@ -47,12 +47,14 @@ TEST_CASE("usage errors exit with code 2", "[cli]") {
   CHECK(run("tank x.yaml --threads 0").code == 2);
 }
 
-TEST_CASE("a run-away flow stops with where and when, exit 3, and keeps its partial output", "[cli]") {
+TEST_CASE("a run-away flow stops with where and when, exit 3, and keeps its partial output",
+          "[cli]") {
   const std::string out = "/tmp/shipslosh_runaway_" + std::to_string(getpid());
   std::system(("rm -rf " + out).c_str());
-  const Result r = run("tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml --out " + out +
-                       " --set motion.harmonics.0.amplitude=1000 --set motion.harmonics.0.frequency=30"
-                       " --set solver.min_dt=1e-4 --set tank.cells=[1,40,24]");
+  const Result r =
+      run("tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml --out " + out +
+          " --set motion.harmonics.0.amplitude=1000 --set motion.harmonics.0.frequency=30"
+          " --set solver.min_dt=1e-4 --set tank.cells=[1,40,24]");
   INFO(r.out);
   CHECK(r.code == 3);
   CHECK(r.out.find("the flow runs away") != std::string::npos);
@@ -67,8 +69,9 @@ TEST_CASE("a killed tank run resumes from its checkpoint to the same result", "[
   const std::string root = "/tmp/shipslosh_resume_" + std::to_string(getpid());
   std::system(("rm -rf " + root).c_str());
   const std::string tank = "tank " + std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/tank/sway_2d.yaml";
-  const std::string sets = " --set solver.end_time=0.4 --set tank.cells=[1,30,20]"
-                           " --set output.checkpoint_interval=1e-9 --set output.snapshot_interval=0.1";
+  const std::string sets =
+      " --set solver.end_time=0.4 --set tank.cells=[1,30,20]"
+      " --set output.checkpoint_interval=1e-9 --set output.snapshot_interval=0.1";
   REQUIRE(run(tank + " --out " + root + "/whole" + sets).code == 0);
   // Ended abruptly after 23 samples, as by a kill: a checkpoint and a partial file remain.
   setenv("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES", "23", 1);
@@ -78,7 +81,8 @@ TEST_CASE("a killed tank run resumes from its checkpoint to the same result", "[
   CHECK(access((root + "/split/checkpoint.h5").c_str(), F_OK) == 0);
   CHECK(access((root + "/split/results.h5").c_str(), F_OK) != 0);
   // A different case cannot continue it.
-  const Result other = run(tank + " --out " + root + "/split" + sets + " --set tank.filling=0.4 --resume");
+  const Result other =
+      run(tank + " --out " + root + "/split" + sets + " --set tank.filling=0.4 --resume");
   CHECK(other.code == 2);
   CHECK(other.out.find("checkpoint.h5: the case differs") != std::string::npos);
   const Result resumed = run(tank + " --out " + root + "/split" + sets + " --resume");

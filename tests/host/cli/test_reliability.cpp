@@ -105,7 +105,7 @@ TEST_CASE("SIGTERM: the run checkpoints, says how to resume, exits 4 within seco
 
   // The resumed run continues, and stops again on the next signal.
   testing::Child again(tank_job + " --out " + out + long_run + " --resume",
-                                         (root / "log2.txt").string());
+                       (root / "log2.txt").string());
   REQUIRE(testing::wait_for(
       [&] { return slurp(root / "log2.txt").find("resuming at t = ") != std::string::npos; }, 60));
   kill(again.pid(), SIGINT);

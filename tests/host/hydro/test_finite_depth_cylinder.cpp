@@ -24,7 +24,8 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
   struct Reference {
     double K, a33, b33;
   };
-  const Reference reference[] = {{0.2, 1.4431, 0.3461}, {0.5, 1.1732, 0.4280}, {1.0, 0.9739, 0.2835}, {2.0, 0.9604, 0.0829}};
+  const Reference reference[] = {
+      {0.2, 1.4431, 0.3461}, {0.5, 1.1732, 0.4280}, {1.0, 0.9739, 0.2835}, {2.0, 0.9604, 0.0829}};
   // 60 panels round, 8 down the side, 12 rings on the bottom, graded towards the corner: 1200
   // panels, solved in quarters. (Uniform spacing converges about twice as slowly, the error
   // being at the corner; docs/validation.md has the convergence to 4800 panels.)
@@ -35,11 +36,15 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
     const double omega = std::sqrt(r.K * g);
     const hydro::FrequencyResult f = shallow.solve(omega, {0.0}, rho, g);
     const hydro::RadiationResult d = deep.solve(omega, {}, rho, g).radiation;
-    const double a33 = f.radiation.added_mass(2, 2) / scale, b33 = f.radiation.damping(2, 2) / (omega * scale);
-    const double a33_deep = d.added_mass(2, 2) / scale, b33_deep = d.damping(2, 2) / (omega * scale);
-    std::printf("cylinder in depth 10, %zu panels, K = %.1f: a33 %.4f (ref %.4f, %+.2f %%; deep water %.4f), "
-                "b33 %.4f (ref %.4f, %+.2f %%; deep water %.4f)\n", cylinder.size(), r.K, a33, r.a33,
-                100 * (a33 / r.a33 - 1), a33_deep, b33, r.b33, 100 * (b33 / r.b33 - 1), b33_deep);
+    const double a33 = f.radiation.added_mass(2, 2) / scale,
+                 b33 = f.radiation.damping(2, 2) / (omega * scale);
+    const double a33_deep = d.added_mass(2, 2) / scale,
+                 b33_deep = d.damping(2, 2) / (omega * scale);
+    std::printf("cylinder in depth 10, %zu panels, K = %.1f: a33 %.4f (ref %.4f, %+.2f %%; deep "
+                "water %.4f), "
+                "b33 %.4f (ref %.4f, %+.2f %%; deep water %.4f)\n",
+                cylinder.size(), r.K, a33, r.a33, 100 * (a33 / r.a33 - 1), a33_deep, b33, r.b33,
+                100 * (b33 / r.b33 - 1), b33_deep);
     // Check 3's 1 % at this size for a33; b33, which falls to a tenth of a33 at K = 2 and carries
     // the corner's error with its full weight there, to 2 % (measured 0.1-0.5 % and 0.4-1.6 %).
     CHECK(std::abs(a33 / r.a33 - 1) < 0.01);
@@ -57,7 +62,8 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
     for (int k = 0; k < 6; ++k) {
       CHECK(f.radiation.damping(k, k) >= -1e-6 * b_scale);
       for (int l = 0; l < 6; ++l) {
-        CHECK(std::abs(f.radiation.added_mass(k, l) - f.radiation.added_mass(l, k)) < 2e-3 * a_scale);
+        CHECK(std::abs(f.radiation.added_mass(k, l) - f.radiation.added_mass(l, k)) <
+              2e-3 * a_scale);
         CHECK(std::abs(f.radiation.damping(k, l) - f.radiation.damping(l, k)) < 2e-3 * b_scale);
       }
     }
@@ -73,8 +79,8 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
     const double k = hydro::wavenumber(omega, g, depth);
     const double cg = omega / (2 * k) * (1 + 2 * k * depth / std::sinh(2 * k * depth));
     const double b33_energy = k * std::norm(f.excitation.total[0](2)) / (4 * rho * g * cg);
-    std::printf("  Haskind-Newman B33 %.5g vs direct %.5g (%+.2f %%)\n", b33_energy, f.radiation.damping(2, 2),
-                100 * (b33_energy / f.radiation.damping(2, 2) - 1));
+    std::printf("  Haskind-Newman B33 %.5g vs direct %.5g (%+.2f %%)\n", b33_energy,
+                f.radiation.damping(2, 2), 100 * (b33_energy / f.radiation.damping(2, 2) - 1));
     CHECK(std::abs(b33_energy / f.radiation.damping(2, 2) - 1) < 0.02);
   }
 }
@@ -82,22 +88,28 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
 TEST_CASE("finite depth: symmetric and whole meshes agree, deep water is the limit",
           "[hydro][radiation][depth][validation]") {
   const auto cylinder = mesh::vertical_cylinder(radius, draft, 24, 3, 5);
-  const hydro::FrequencySolver quarters(cylinder, false, true, depth), whole(cylinder, false, false, depth);
+  const hydro::FrequencySolver quarters(cylinder, false, true, depth),
+      whole(cylinder, false, false, depth);
   CHECK(quarters.system_size() * 4 == whole.system_size());
   const double omega = std::sqrt(0.5 * g);
-  const hydro::FrequencyResult a = quarters.solve(omega, {0.3}, rho, g), b = whole.solve(omega, {0.3}, rho, g);
+  const hydro::FrequencyResult a = quarters.solve(omega, {0.3}, rho, g),
+                               b = whole.solve(omega, {0.3}, rho, g);
   for (int k = 0; k < 6; ++k) {
     for (int l = 0; l < 6; ++l) {
-      CHECK(std::abs(a.radiation.added_mass(k, l) - b.radiation.added_mass(k, l)) < 1e-8 * b.radiation.added_mass(2, 2));
-      CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) < 1e-8 * b.radiation.damping(2, 2));
+      CHECK(std::abs(a.radiation.added_mass(k, l) - b.radiation.added_mass(k, l)) <
+            1e-8 * b.radiation.added_mass(2, 2));
+      CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) <
+            1e-8 * b.radiation.damping(2, 2));
     }
-    CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) < 1e-8 * std::abs(b.excitation.total[0](2)));
+    CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) <
+          1e-8 * std::abs(b.excitation.total[0](2)));
   }
   // At K h = 40 the bottom is felt only through the static images, of relative size
   // (draft / h)^3 ~ 1e-4 at 40 m: A and B of deep water to 1e-3.
   const hydro::FrequencySolver very_deep(cylinder, false, true, 400), deep(cylinder);
   const double omega_high = std::sqrt(0.1 * g);
-  const auto far = very_deep.solve(omega_high, {}, rho, g).radiation, ref = deep.solve(omega_high, {}, rho, g).radiation;
+  const auto far = very_deep.solve(omega_high, {}, rho, g).radiation,
+             ref = deep.solve(omega_high, {}, rho, g).radiation;
   CHECK(std::abs(far.added_mass(2, 2) / ref.added_mass(2, 2) - 1) < 1e-3);
   CHECK(std::abs(far.damping(2, 2) / ref.damping(2, 2) - 1) < 1e-3);
   CHECK(std::abs(far.added_mass(0, 0) / ref.added_mass(0, 0) - 1) < 1e-3);
@@ -105,8 +117,8 @@ TEST_CASE("finite depth: symmetric and whole meshes agree, deep water is the lim
   const auto a_inf_10 = hydro::infinite_frequency_added_mass(cylinder, rho, depth);
   const auto a_inf_400 = hydro::infinite_frequency_added_mass(cylinder, rho, 400);
   const auto a_inf_deep = hydro::infinite_frequency_added_mass(cylinder, rho);
-  std::printf("cylinder A33(inf): depth 10 %.6g, depth 400 %.6g, deep %.6g\n", a_inf_10(2, 2), a_inf_400(2, 2),
-              a_inf_deep(2, 2));
+  std::printf("cylinder A33(inf): depth 10 %.6g, depth 400 %.6g, deep %.6g\n", a_inf_10(2, 2),
+              a_inf_400(2, 2), a_inf_deep(2, 2));
   CHECK(std::abs(a_inf_400(2, 2) / a_inf_deep(2, 2) - 1) < 1e-4);
   CHECK(a_inf_10(2, 2) > a_inf_400(2, 2));
 }

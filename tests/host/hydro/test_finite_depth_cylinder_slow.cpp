@@ -11,7 +11,8 @@
 
 using namespace shipslosh;
 
-TEST_CASE("the finite-depth cylinder converges to the matched-eigenfunction solution", "[hydro][depth][slow]") {
+TEST_CASE("the finite-depth cylinder converges to the matched-eigenfunction solution",
+          "[hydro][depth][slow]") {
   const double rho = 1025, g = 9.81, scale = rho * M_PI * 1.0 * 0.5;
   struct Reference {
     double K, a33, b33;
@@ -30,20 +31,24 @@ TEST_CASE("the finite-depth cylinder converges to the matched-eigenfunction solu
       const auto f = solver.solve(omega, {}, rho, g).radiation;
       a[r][m] = f.added_mass(2, 2) / scale;
       b[r][m] = f.damping(2, 2) / (omega * scale);
-      std::printf("cylinder in depth 10, %zu graded panels, K = %.1f: a33 %.5f (%+.2f %%), b33 %.5f (%+.2f %%)\n",
-                  cylinder.size(), reference[r].K, a[r][m], 100 * (a[r][m] / reference[r].a33 - 1), b[r][m],
-                  100 * (b[r][m] / reference[r].b33 - 1));
+      std::printf("cylinder in depth 10, %zu graded panels, K = %.1f: a33 %.5f (%+.2f %%), b33 "
+                  "%.5f (%+.2f %%)\n",
+                  cylinder.size(), reference[r].K, a[r][m], 100 * (a[r][m] / reference[r].a33 - 1),
+                  b[r][m], 100 * (b[r][m] / reference[r].b33 - 1));
     }
   }
-  auto aitken = [](const double* v) { return v[2] - (v[2] - v[1]) * (v[2] - v[1]) / ((v[2] - v[1]) - (v[1] - v[0])); };
+  auto aitken = [](const double* v) {
+    return v[2] - (v[2] - v[1]) * (v[2] - v[1]) / ((v[2] - v[1]) - (v[1] - v[0]));
+  };
   for (int r = 0; r < 2; ++r) {
     for (int m = 0; m < 2; ++m) {
       CHECK(std::abs(a[r][m + 1] - reference[r].a33) < std::abs(a[r][m] - reference[r].a33));
       CHECK(std::abs(b[r][m + 1] - reference[r].b33) < std::abs(b[r][m] - reference[r].b33));
     }
     const double a_limit = aitken(a[r]), b_limit = aitken(b[r]);
-    std::printf("K = %.1f extrapolated: a33 %.5f (%+.3f %%), b33 %.5f (%+.3f %%)\n", reference[r].K, a_limit,
-                100 * (a_limit / reference[r].a33 - 1), b_limit, 100 * (b_limit / reference[r].b33 - 1));
+    std::printf("K = %.1f extrapolated: a33 %.5f (%+.3f %%), b33 %.5f (%+.3f %%)\n", reference[r].K,
+                a_limit, 100 * (a_limit / reference[r].a33 - 1), b_limit,
+                100 * (b_limit / reference[r].b33 - 1));
     // The reference's own four digits, and the extrapolation's: 0.1 %.
     CHECK(std::abs(a_limit / reference[r].a33 - 1) < 1e-3);
     CHECK(std::abs(b_limit / reference[r].b33 - 1) < 1e-3);

@@ -3,44 +3,47 @@
 // the coefficient matrices. Frequencies below the first irregular frequency
 // (ka ~ 2.5; the interior lid that removes it is not implemented yet).
 #include "host/hydro/radiation.hpp"
-#include "host/ship/hydro_database.hpp"
 #include "host/mesh/panel_mesh.hpp"
+#include "host/ship/hydro_database.hpp"
 #include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <algorithm>
 #include <map>
-#include <vector>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace shipslosh;
 
 namespace {
 // ka -> (a33, b33), a33 = A33 / (rho 2/3 pi a^3), b33 = B33 / (rho omega 2/3 pi a^3).
 std::map<double, std::pair<double, double>> hulme_table() {
-  std::ifstream in(std::string(SHIPSLOSH_SOURCE_DIR) + "/tests/data/hulme1982_hemisphere_heave.dat");
+  std::ifstream in(std::string(SHIPSLOSH_SOURCE_DIR) +
+                   "/tests/data/hulme1982_hemisphere_heave.dat");
   std::map<double, std::pair<double, double>> t;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty() || line[0] == '#')
+      continue;
     std::istringstream s(line);
     double ka, a, b;
-    if (s >> ka >> a >> b) t[ka] = {a, b};
+    if (s >> ka >> a >> b)
+      t[ka] = {a, b};
   }
   return t;
 }
-}  // namespace
+} // namespace
 
 TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][validation]") {
   const auto table = hulme_table();
   REQUIRE(table.size() > 20);
   const double a = 1, rho = 1025, g = 9.81, volume = 2.0 / 3 * M_PI * a * a * a;
-  const auto hemisphere = mesh::cubed_hemisphere(a, 14);  // 588 panels, full body
+  const auto hemisphere = mesh::cubed_hemisphere(a, 14); // 588 panels, full body
   for (double ka : {0.1, 0.5, 1.0, 1.4, 2.0}) {
     const auto [a_ref, b_ref] = table.at(ka);
     const double omega = std::sqrt(ka * g / a);
@@ -48,8 +51,9 @@ TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][va
     const double a33 = r.added_mass(2, 2) / (rho * volume);
     const double b33 = r.damping(2, 2) / (rho * omega * volume);
     std::printf("hemisphere %zu panels, ka = %.1f: a33 %.4f (Hulme %.4f, %+.2f %%), b33 %.4f "
-                "(Hulme %.4f, %+.2f %%)\n", hemisphere.size(), ka, a33, a_ref, 100 * (a33 / a_ref - 1),
-                b33, b_ref, 100 * (b33 / b_ref - 1));
+                "(Hulme %.4f, %+.2f %%)\n",
+                hemisphere.size(), ka, a33, a_ref, 100 * (a33 / a_ref - 1), b33, b_ref,
+                100 * (b33 / b_ref - 1));
     // Issue 4: within 1 % at ~500 panels on the full body.
     CHECK(std::abs(a33 / a_ref - 1) < 0.01);
     CHECK(std::abs(b33 / b_ref - 1) < 0.01);
@@ -77,7 +81,8 @@ TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haski
     for (int h = 0; h < 2; ++h)
       for (int k : {0, 2}) {
         const auto direct = f.excitation.total[h](k), haskind = f.excitation.haskind[h](k);
-        INFO("ka " << ka << " heading " << h << " mode " << k << ": " << direct << " vs " << haskind);
+        INFO("ka " << ka << " heading " << h << " mode " << k << ": " << direct << " vs "
+                   << haskind);
         std::printf("ka = %.1f, heading %d, mode %d: diffraction vs Haskind %.2e\n", ka, h, k,
                     std::abs(direct - haskind) / std::abs(direct));
         CHECK(std::abs(direct - haskind) < 0.02 * std::abs(direct));
@@ -85,9 +90,11 @@ TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haski
     const double x3 = std::abs(f.excitation.total[0](2)), x1 = std::abs(f.excitation.total[0](0));
     const double b33 = K * omega * x3 * x3 / (2 * rho * g * g);
     const double b11 = K * omega * x1 * x1 / (4 * rho * g * g);
-    std::printf("ka = %.1f: |X3| = %.4g N/m, Haskind-Newman B33 %.5g vs %.5g (%+.2f %%), B11 %.5g vs %.5g "
-                "(%+.2f %%)\n", ka, x3, b33, f.radiation.damping(2, 2), 100 * (b33 / f.radiation.damping(2, 2) - 1),
-                b11, f.radiation.damping(0, 0), 100 * (b11 / f.radiation.damping(0, 0) - 1));
+    std::printf(
+        "ka = %.1f: |X3| = %.4g N/m, Haskind-Newman B33 %.5g vs %.5g (%+.2f %%), B11 %.5g vs %.5g "
+        "(%+.2f %%)\n",
+        ka, x3, b33, f.radiation.damping(2, 2), 100 * (b33 / f.radiation.damping(2, 2) - 1), b11,
+        f.radiation.damping(0, 0), 100 * (b11 / f.radiation.damping(0, 0) - 1));
     CHECK(std::abs(b33 / f.radiation.damping(2, 2) - 1) < 0.02);
     CHECK(std::abs(b11 / f.radiation.damping(0, 0) - 1) < 0.02);
   }
@@ -126,18 +133,21 @@ TEST_CASE("a symmetric half mesh gives the full mesh's coefficients", "[hydro][s
         CHECK(std::abs(a.radiation.damping(k, l) - b.radiation.damping(k, l)) <
               1e-8 * std::abs(a.radiation.damping(2, 2)));
       }
-      CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) < 1e-8 * std::abs(a.excitation.total[0](2)));
+      CHECK(std::abs(a.excitation.total[0](k) - b.excitation.total[0](k)) <
+            1e-8 * std::abs(a.excitation.total[0](2)));
     }
   }
 }
 
-TEST_CASE("an interior lid removes the hemisphere's irregular frequency", "[hydro][radiation][validation][lid]") {
+TEST_CASE("an interior lid removes the hemisphere's irregular frequency",
+          "[hydro][radiation][validation][lid]") {
   // Issue 4, check 6. Without the lid the integral equation is singular near ka = 2.57 on this
   // 300-panel mesh (the interior sloshing eigenvalue): heave added mass leaves Hulme by 9 % and the
   // damping collapses there. With the lid (extended integral equation, 196 lid panels) both follow
   // Hulme smoothly through it. Tolerances: the spike must exceed 5 % without the lid; with it a33
   // within 1.5 % of Hulme (interpolated linearly between his 2.5 and 3.0: 0.1 % at most, a33 being
-  // nearly straight there) and b33's second differences below 2e-4 (measured 2e-5; 0.05 at the spike).
+  // nearly straight there) and b33's second differences below 2e-4 (measured 2e-5; 0.05 at the
+  // spike).
   const auto table = hulme_table();
   const double a = 1, rho = 1025, g = 9.81, volume = 2.0 / 3 * M_PI * a * a * a;
   const auto hemisphere = mesh::cubed_hemisphere(a, 10);
@@ -149,12 +159,15 @@ TEST_CASE("an interior lid removes the hemisphere's irregular frequency", "[hydr
   for (int k = 0; k <= 10; ++k) {
     const double ka = 2.48 + 0.02 * k, omega = std::sqrt(ka * g / a);
     const double a_ref = a25 + (a30 - a25) * (ka - 2.5) / 0.5;
-    const auto p = plain.solve(omega, {}, rho, g).radiation, l = lidded.solve(omega, {}, rho, g).radiation;
+    const auto p = plain.solve(omega, {}, rho, g).radiation,
+               l = lidded.solve(omega, {}, rho, g).radiation;
     const double ap = p.added_mass(2, 2) / (rho * volume), al = l.added_mass(2, 2) / (rho * volume);
     b_plain.push_back(p.damping(2, 2) / (rho * omega * volume));
     b_lid.push_back(l.damping(2, 2) / (rho * omega * volume));
-    std::printf("hemisphere ka = %.2f: a33 without lid %.4f (%+.2f %%), with lid %.4f (%+.2f %%); b33 %.4f, %.4f\n", ka,
-                ap, 100 * (ap / a_ref - 1), al, 100 * (al / a_ref - 1), b_plain.back(), b_lid.back());
+    std::printf("hemisphere ka = %.2f: a33 without lid %.4f (%+.2f %%), with lid %.4f (%+.2f %%); "
+                "b33 %.4f, %.4f\n",
+                ka, ap, 100 * (ap / a_ref - 1), al, 100 * (al / a_ref - 1), b_plain.back(),
+                b_lid.back());
     worst_plain = std::max(worst_plain, std::abs(ap / a_ref - 1));
     worst_lid = std::max(worst_lid, std::abs(al / a_ref - 1));
   }
@@ -162,14 +175,17 @@ TEST_CASE("an interior lid removes the hemisphere's irregular frequency", "[hydr
     rough_plain = std::max(rough_plain, std::abs(b_plain[k - 1] - 2 * b_plain[k] + b_plain[k + 1]));
     rough_lid = std::max(rough_lid, std::abs(b_lid[k - 1] - 2 * b_lid[k] + b_lid[k + 1]));
   }
-  std::printf("irregular frequency: worst a33 error %.2f %% without lid, %.2f %% with; b33 second difference %.1e, %.1e "
-              "(%d lid panels)\n", 100 * worst_plain, 100 * worst_lid, rough_plain, rough_lid, lidded.lid_panels());
+  std::printf("irregular frequency: worst a33 error %.2f %% without lid, %.2f %% with; b33 second "
+              "difference %.1e, %.1e "
+              "(%d lid panels)\n",
+              100 * worst_plain, 100 * worst_lid, rough_plain, rough_lid, lidded.lid_panels());
   CHECK(worst_plain > 0.05);
   CHECK(worst_lid < 0.015);
   CHECK(rough_lid < 2e-4);
 }
 
-TEST_CASE("with the lid, away from irregular frequencies the coefficients are those without it", "[hydro][radiation][validation][lid]") {
+TEST_CASE("with the lid, away from irregular frequencies the coefficients are those without it",
+          "[hydro][radiation][validation][lid]") {
   // The lid's unknowns vanish in the exact solution; discretely they are small, and the body's
   // coefficients move by what the interior identity's discretisation error feeds back. Measured
   // on 588 panels at ka = 0.5, 1 and 2: a33 and b33 within 0.21 % of the lid-free solution, |X3|
@@ -186,8 +202,9 @@ TEST_CASE("with the lid, away from irregular frequencies the coefficients are th
     const double da = l.radiation.added_mass(2, 2) / p.radiation.added_mass(2, 2) - 1;
     const double db = l.radiation.damping(2, 2) / p.radiation.damping(2, 2) - 1;
     const double dx = std::abs(l.excitation.total[0](2)) / std::abs(p.excitation.total[0](2)) - 1;
-    std::printf("lid vs none, ka = %.1f: a33 %+.3f %%, b33 %+.3f %%, |X3| %+.3f %% (Hulme a33 %.4f: lid %+.2f %%)\n", ka,
-                100 * da, 100 * db, 100 * dx, table.at(ka).first,
+    std::printf("lid vs none, ka = %.1f: a33 %+.3f %%, b33 %+.3f %%, |X3| %+.3f %% (Hulme a33 "
+                "%.4f: lid %+.2f %%)\n",
+                ka, 100 * da, 100 * db, 100 * dx, table.at(ka).first,
                 100 * (l.radiation.added_mass(2, 2) / (rho * volume) / table.at(ka).first - 1));
     CHECK(std::abs(da) < 0.01);
     CHECK(std::abs(db) < 0.01);
@@ -195,7 +212,8 @@ TEST_CASE("with the lid, away from irregular frequencies the coefficients are th
   }
 }
 
-TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(w)", "[hydro][radiation][validation][lid]") {
+TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(w)",
+          "[hydro][radiation][validation][lid]") {
   // Issue 4, check 7. Heave of the floating hemisphere (300 panels, with the lid so that the
   // irregular frequencies do not pollute B) over ka = 0.002 ... 8, where B33 has fallen to 4 % of
   // its peak: the Kramers-Kronig relation, B linear between the frequencies and zero beyond,
@@ -224,11 +242,12 @@ TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(
     const auto recovered = ship::kramers_kronig_infinite_added_mass(db, std::size_t(k));
     const double e3 = recovered(2, 2) / a_inf(2, 2) - 1, e1 = recovered(0, 0) / a_inf(0, 0) - 1;
     if (k % 4 == 0)
-      std::printf("Ogilvie at ka = %.2f: heave A_inf %+.3f %%, surge %+.2f %% (not checked)\n", db.omega[k] * db.omega[k] / g,
-                  100 * e3, 100 * e1);
+      std::printf("Ogilvie at ka = %.2f: heave A_inf %+.3f %%, surge %+.2f %% (not checked)\n",
+                  db.omega[k] * db.omega[k] / g, 100 * e3, 100 * e1);
     worst = std::max(worst, std::abs(e3));
   }
-  std::printf("Ogilvie: heave A_inf within %.3f %% over the lower half of the range\n", 100 * worst);
+  std::printf("Ogilvie: heave A_inf within %.3f %% over the lower half of the range\n",
+              100 * worst);
   CHECK(worst < 0.01);
 }
 
@@ -257,25 +276,30 @@ TEST_CASE("GMRES with the matrix on the device gives the LU's answer", "[hydro][
     const double a_scale = x.radiation.added_mass.diagonal().cwiseAbs().maxCoeff();
     const double b_scale = x.radiation.damping.diagonal().cwiseAbs().maxCoeff();
     const double x_scale = x.excitation.total[0].cwiseAbs().maxCoeff();
-    const double da = (x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() / a_scale;
+    const double da =
+        (x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() / a_scale;
     const double db = (x.radiation.damping - y.radiation.damping).cwiseAbs().maxCoeff() / b_scale;
-    const double dx = (x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() / x_scale;
-    std::printf("GMRES vs LU, %s (%d unknowns per system): %d iterations at most; A %.1e, B %.1e, X %.1e\n", b.name,
-                lu.system_size(), iterative.last_gmres_iterations(), da, db, dx);
+    const double dx =
+        (x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() / x_scale;
+    std::printf(
+        "GMRES vs LU, %s (%d unknowns per system): %d iterations at most; A %.1e, B %.1e, X %.1e\n",
+        b.name, lu.system_size(), iterative.last_gmres_iterations(), da, db, dx);
     CHECK(da < 1e-8);
     CHECK(db < 1e-8);
     CHECK(dx < 1e-8);
   }
   // The job's default (`auto`): GMRES only for large systems, and the LU for a system GMRES does
-  // not solve. A residual of 1e-300 cannot be reached: every class falls back, with the LU's answer.
+  // not solve. A residual of 1e-300 cannot be reached: every class falls back, with the LU's
+  // answer.
   const auto mesh = mesh::cubed_hemisphere(1, 10);
   hydro::FrequencySolver small(mesh), stalled(mesh);
   small.use_gmres_when_large(1e-10);
-  CHECK_FALSE(small.uses_gmres());  // 75 unknowns per system
+  CHECK_FALSE(small.uses_gmres()); // 75 unknowns per system
   stalled.use_gmres_when_large(1e-300, 1);
   REQUIRE(stalled.uses_gmres());
   const double omega = std::sqrt(1.0 * g);
-  const auto x = hydro::FrequencySolver(mesh).solve(omega, {0.4}, rho, g), y = stalled.solve(omega, {0.4}, rho, g);
+  const auto x = hydro::FrequencySolver(mesh).solve(omega, {0.4}, rho, g),
+             y = stalled.solve(omega, {0.4}, rho, g);
   CHECK(stalled.lu_fallbacks() > 0);
   CHECK((x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() == 0);
   CHECK((x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() == 0);

@@ -14,7 +14,8 @@ using Catch::Matchers::WithinRel;
 
 TEST_CASE("box hydrostatics are exact", "[hydro][hydrostatics]") {
   const double L = 4, B = 2, T = 1.5;
-  for (auto m : {mesh::box(L, B, T, 8, 4, 3), mesh::symmetrize(mesh::box(L, B, T, 8, 4, 3), true)}) {
+  for (auto m :
+       {mesh::box(L, B, T, 8, 4, 3), mesh::symmetrize(mesh::box(L, B, T, 8, 4, 3), true)}) {
     const auto h = hydro::compute_hydrostatics(m);
     CHECK_THAT(h.volume, WithinRel(L * B * T, 1e-13));
     CHECK_THAT(h.centre_of_buoyancy[0], WithinAbs(0, 1e-13));
@@ -25,7 +26,8 @@ TEST_CASE("box hydrostatics are exact", "[hydro][hydrostatics]") {
     CHECK_THAT(h.waterplane_iyy, WithinRel(B * L * L * L / 12, 1e-13));
     CHECK_THAT(h.waterplane_ixy, WithinAbs(0, 1e-13));
     CHECK_THAT(h.wetted_area, WithinRel(L * B + 2 * (L + B) * T, 1e-13));
-    for (int c = 0; c < 2; ++c) CHECK_THAT(h.normal_integral[c], WithinAbs(0, 1e-12));
+    for (int c = 0; c < 2; ++c)
+      CHECK_THAT(h.normal_integral[c], WithinAbs(0, 1e-12));
     // GM_T = B^2 / (12 T) + z_B - z_G, for G on the waterline.
     const auto gm = hydro::metacentric_heights(h, 0.0);
     CHECK_THAT(gm[0], WithinRel(B * B / (12 * T) - T / 2, 1e-12));
@@ -40,7 +42,8 @@ TEST_CASE("box hydrostatics are exact", "[hydro][hydrostatics]") {
   }
 }
 
-TEST_CASE("cylinder and hemisphere hydrostatics converge at second order", "[hydro][hydrostatics]") {
+TEST_CASE("cylinder and hemisphere hydrostatics converge at second order",
+          "[hydro][hydrostatics]") {
   const double R = 1, T = 0.5;
   double previous_cyl = 0, previous_hemi = 0;
   for (int n : {16, 32, 64}) {

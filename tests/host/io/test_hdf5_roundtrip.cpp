@@ -2,8 +2,8 @@
 // the final name appears only on commit, and an abandoned run leaves a readable partial file.
 #include "host/io/hdf5.hpp"
 #include "host/io/recorder.hpp"
-#include "host/io/xdmf.hpp"
 #include "host/io/run_info.hpp"
+#include "host/io/xdmf.hpp"
 #include "paths.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -23,12 +23,12 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(p);
   return p / name;
 }
-}  // namespace
+} // namespace
 
 TEST_CASE("time series round-trip through the HDF5 result file", "[io][hdf5]") {
   const fs::path path = scratch("roundtrip.h5");
   fs::remove(path);
-  const int rows = 1000;  // several flushes of 64 rows
+  const int rows = 1000; // several flushes of 64 rows
   {
     ResultFile file(path.string(), 64, 1e9);
     shipslosh::io::write_run_attributes(file.id(), "tank", "tank: {length: 1}\n", "case.yaml");

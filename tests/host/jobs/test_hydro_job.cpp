@@ -28,7 +28,7 @@ body:
 frequencies: {min: 0.5, max: 3.0, count: 4}
 headings: {min: 0, max: 90, count: 2}
 )";
-}  // namespace
+} // namespace
 
 TEST_CASE("the hydro job writes a BEMIO database", "[hydro][job]") {
   const std::string dir = "/tmp/shipslosh_hydro_" + std::to_string(getpid());
@@ -47,7 +47,8 @@ TEST_CASE("the hydro job writes a BEMIO database", "[hydro][job]") {
   const auto x = read_dataset(f.get(), "/body1/hydro_coeffs/excitation/re", shape);
   CHECK(shape == std::vector<hsize_t>{6, 2, 4});
   const auto rao = read_dataset(f.get(), "/body1/rao/mag", shape);
-  const auto k = read_dataset(f.get(), "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", shape);
+  const auto k =
+      read_dataset(f.get(), "/body1/hydro_coeffs/radiation_damping/impulse_response_fun/K", shape);
   CHECK(shape[0] == 6);
   CHECK(shape[2] > 10);
   // Every dataset has units and a description.
@@ -73,14 +74,17 @@ TEST_CASE("the hydro job writes a BEMIO database", "[hydro][job]") {
   std::system(("rm -rf " + dir).c_str());
 }
 
-TEST_CASE("the hydro job in finite depth records the depth and keys its cache by it", "[hydro][job][depth]") {
+TEST_CASE("the hydro job in finite depth records the depth and keys its cache by it",
+          "[hydro][job][depth]") {
   const std::string dir = "/tmp/shipslosh_hydro_depth_" + std::to_string(getpid());
   std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
   auto write_case = [&](const std::string& depth) {
-    std::ofstream(dir + "/case.yaml") << "job: hydro\nbody:\n  mesh: {generator: cylinder, radius: 1, draft: 0.5, "
-                                         "panels: [24, 3, 5], graded: true}\nenvironment: {depth: " << depth
-                                      << "}\nfrequencies: {min: 1, max: 3, count: 3}\nheadings: {min: 0, max: 0, count: 1}\n"
-                                         "output:\n  field_points:\n    - {x: 6, y: 0}\n    - {x: 0, y: 6, z: -0.3}\n";
+    std::ofstream(dir + "/case.yaml")
+        << "job: hydro\nbody:\n  mesh: {generator: cylinder, radius: 1, draft: 0.5, "
+           "panels: [24, 3, 5], graded: true}\nenvironment: {depth: "
+        << depth
+        << "}\nfrequencies: {min: 1, max: 3, count: 3}\nheadings: {min: 0, max: 0, count: 1}\n"
+           "output:\n  field_points:\n    - {x: 6, y: 0}\n    - {x: 0, y: 6, z: -0.3}\n";
   };
   write_case("10");
   const Result r = run("hydro " + dir + "/case.yaml --out " + dir + "/out");
@@ -99,7 +103,8 @@ TEST_CASE("the hydro job in finite depth records the depth and keys its cache by
     const auto re = read_dataset(f.get(), "/body1/shipslosh_field/wave/re", shape);
     CHECK(shape == std::vector<hsize_t>{1, 2, 3});
     const auto im = read_dataset(f.get(), "/body1/shipslosh_field/wave/im", shape);
-    for (int q = 0; q < 3; ++q) CHECK(std::abs(std::hypot(re[q], im[q]) - 1) < 0.2);
+    for (int q = 0; q < 3; ++q)
+      CHECK(std::abs(std::hypot(re[q], im[q]) - 1) < 0.2);
     read_dataset(f.get(), "/body1/shipslosh_field/radiation/re", shape);
     CHECK(shape == std::vector<hsize_t>{6, 2, 3});
   }
@@ -121,7 +126,8 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
     std::string text, where, key, what;
   };
   const Bad table[] = {
-      {"job: hydro\nbody:\n  mesh: {file: missing_hull.gdf}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+      {"job: hydro\nbody:\n  mesh: {file: missing_hull.gdf}\nfrequencies: {min: 1, max: 2, count: "
+       "2}\n"
        "headings: {min: 0, max: 0, count: 1}\n",
        ":3:", "body.mesh.file", "cannot open the mesh file"},
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1, divisions: 7}\n"
@@ -134,19 +140,23 @@ TEST_CASE("bad hydro cases are clear errors", "[hydro][case]") {
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n"
        "output:\n  field_points:\n    - {x: 3, y: 0, z: -7}\n",
        ":9:", "output.field_points.0.z", "outside the allowed range"},
-      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: shallow}\n"
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: "
+       "shallow}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
        ":4:", "environment.depth", "expected 'infinite' or a positive depth"},
       {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nenvironment: {depth: -5}\n"
        "frequencies: {min: 1, max: 2, count: 2}\nheadings: {min: 0, max: 0, count: 1}\n",
        ":4:", "environment.depth", "expected 'infinite' or a positive depth"},
-      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 2, max: 1, count: 2}\n"
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 2, max: "
+       "1, count: 2}\n"
        "headings: {min: 0, max: 0, count: 1}\n",
        ":4:", "frequencies.max", "must not be below min"},
-      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: "
+       "2, count: 2}\n"
        "headings: {min: 0, max: 0, count: 1}\nsolver: {linear_solver: cg}\n",
        ":6:", "solver.linear_solver", "not one of"},
-      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: 2, count: 2}\n"
+      {"job: hydro\nbody:\n  mesh: {generator: hemisphere, radius: 1}\nfrequencies: {min: 1, max: "
+       "2, count: 2}\n"
        "headings: {min: 0, max: 0, count: 1}\nsolver: {linear_solver: lu, gmres_tolerance: 1e-8}\n",
        ":6:", "solver.gmres_tolerance", "linear_solver: gmres or auto only"},
   };

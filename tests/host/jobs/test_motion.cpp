@@ -14,7 +14,7 @@ using Catch::Matchers::WithinRel;
 TEST_CASE("a static heel tilts apparent gravity towards the low side", "[motion]") {
   tank::MotionSample m;
   const double phi = 0.1, g = 9.81;
-  m.position[3] = phi;  // roll: port (+y) up
+  m.position[3] = phi; // roll: port (+y) up
   const auto k = tank::tank_kinematics(m, {0, 0, 0}, {0, 2, 1}, g);
   CHECK_THAT(k.apparent_gravity[0], WithinAbs(0, 1e-15));
   CHECK_THAT(k.apparent_gravity[1], WithinRel(-g * std::sin(phi), 1e-14));
@@ -33,7 +33,8 @@ TEST_CASE("a sway acceleration appears as an opposite apparent gravity", "[motio
 TEST_CASE("harmonic motion with a ramp has consistent derivatives", "[motion]") {
   config::MotionSpec spec;
   spec.ramp_time = 1.3;
-  spec.harmonics = {{1, 0.05, 2.0, 0.3}, {3, 0.1, 1.1, -0.2}, {5, 0.02, 0.7, 1.0}, {4, 0.03, 1.7, 0.0}};
+  spec.harmonics = {
+      {1, 0.05, 2.0, 0.3}, {3, 0.1, 1.1, -0.2}, {5, 0.02, 0.7, 1.0}, {4, 0.03, 1.7, 0.0}};
   const tank::PrescribedMotion motion(spec);
   const double h = 1e-5;
   for (double t : {0.2, 0.9, 1.29, 2.5}) {
@@ -50,7 +51,7 @@ TEST_CASE("harmonic motion with a ramp has consistent derivatives", "[motion]") 
       CHECK_THAT(kb.angular_acceleration[d],
                  WithinAbs((kc.angular_velocity[d] - ka.angular_velocity[d]) / (2 * h), 1e-7));
   }
-  CHECK(motion.at(0).position[1] == 0);  // the ramp starts from rest
+  CHECK(motion.at(0).position[1] == 0); // the ramp starts from rest
 }
 
 TEST_CASE("a ramped motion starts at rest and joins its harmonics without a jump", "[motion]") {
@@ -82,7 +83,7 @@ TEST_CASE("a tabulated motion reproduces a quadratic exactly", "[motion]") {
   config::MotionSpec spec;
   spec.table.file = "inline";
   for (int n = 0; n <= 20; ++n) {
-    const double t = 0.1 * n + 0.01 * (n % 3);  // uneven spacing
+    const double t = 0.1 * n + 0.01 * (n % 3); // uneven spacing
     spec.table.time.push_back(t);
     spec.table.motion.push_back({0, t * t, 0, 0, 0, 0});
   }

@@ -18,11 +18,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -65,13 +65,16 @@ jobs::CoupledRunSummary run_case(const std::string& name, const std::string& yam
 }
 
 // Column `dof` of the (nt, 6) series at `path` of a run's result file, and the time.
-std::vector<double> series(const std::string& name, const std::string& path, int dof, std::vector<double>* time = nullptr) {
+std::vector<double> series(const std::string& name, const std::string& path, int dof,
+                           std::vector<double>* time = nullptr) {
   io::H5File f = io::open_file_read(test_dir() + "/" + name + "/results.h5");
   std::vector<hsize_t> shape;
   const auto v = io::read_dataset(f.get(), path, shape);
-  if (time) *time = io::read_dataset(f.get(), "/time", shape);
+  if (time)
+    *time = io::read_dataset(f.get(), "/time", shape);
   std::vector<double> out;
-  for (std::size_t n = 0; n < v.size() / 6; ++n) out.push_back(v[n * 6 + dof]);
+  for (std::size_t n = 0; n < v.size() / 6; ++n)
+    out.push_back(v[n * 6 + dof]);
   return out;
 }
 
@@ -84,7 +87,7 @@ double tank_transfer_phase(const analysis::TankSection& tank, double omega, doub
   return t44 > 0 ? 0.0 : 180.0;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("regular waves without tanks: the time-domain response equals the frequency-domain RAO",
           "[run][validation]") {
@@ -110,24 +113,30 @@ output: {interval: 1.0, steady_periods: 10, wave_points: [{x: 0, y: 0}, {x: 30, 
     const double w = s.runs[1].omega, k = w * w / 9.81, b = 135 * M_PI / 180;
     double worst = 0;
     for (std::size_t n = 0; n < t.size(); ++n) {
-      if (t[n] < 40) continue;
+      if (t[n] < 40)
+        continue;
       worst = std::max(worst, std::abs(eta[2 * n] - std::cos(w * t[n])));
-      worst = std::max(worst, std::abs(eta[2 * n + 1] - std::cos(w * t[n] - k * (30 * std::cos(b) - 20 * std::sin(b)))));
+      worst =
+          std::max(worst, std::abs(eta[2 * n + 1] -
+                                   std::cos(w * t[n] - k * (30 * std::cos(b) - 20 * std::sin(b)))));
     }
     CHECK(worst < 1e-9);
   }
   for (const auto& r : s.runs)
     for (int dof : {2, 3, 4}) {
       const double ref = std::abs(r.reference[dof]);
-      std::printf("regular waves, omega %.3f, %s: time domain %.5g, frequency domain %.5g (%+.3f %%), phase %+.4f rad\n",
+      std::printf("regular waves, omega %.3f, %s: time domain %.5g, frequency domain %.5g (%+.3f "
+                  "%%), phase %+.4f rad\n",
                   r.omega, config::dof_name(dof), std::abs(r.response[dof]), ref,
-                  100 * (std::abs(r.response[dof]) / ref - 1), std::arg(r.response[dof] / r.reference[dof]));
+                  100 * (std::abs(r.response[dof]) / ref - 1),
+                  std::arg(r.response[dof] / r.reference[dof]));
       CHECK(std::abs(std::abs(r.response[dof]) / ref - 1) < 0.01);
       CHECK(std::abs(std::arg(r.response[dof] / r.reference[dof])) < 0.01);
     }
 }
 
-TEST_CASE("the state-space radiation memory gives the convolution's response", "[run][validation][state-space]") {
+TEST_CASE("the state-space radiation memory gives the convolution's response",
+          "[run][validation][state-space]") {
   // The same seas as above with the memory from the fitted state space: against the
   // frequency-domain RAO to the same 1 % and 0.01 rad. Against the convolution the two differ
   // in the tail past the 60 s truncation, which the fitted poles carry on (K(t) from B(w) cut at
@@ -140,23 +149,31 @@ solver: {end_time: 1500, dt: 0.05}
 output: {interval: 1.0, steady_periods: 10}
 )";
   const auto conv = run_case("rao_conv", "ship: {hydro_case: hull.yaml}" + seas);
-  const auto ss = run_case("rao_ss", "ship: {hydro_case: hull.yaml, radiation: state_space}" + seas);
-  const auto fine = run_case("rao_ss_fine",
-                             "ship: {hydro_case: hull.yaml, radiation: state_space, state_space_tolerance: 1e-4, "
-                             "state_space_order: 80}" + seas);
+  const auto ss =
+      run_case("rao_ss", "ship: {hydro_case: hull.yaml, radiation: state_space}" + seas);
+  const auto fine =
+      run_case("rao_ss_fine",
+               "ship: {hydro_case: hull.yaml, radiation: state_space, state_space_tolerance: 1e-4, "
+               "state_space_order: 80}" +
+                   seas);
   REQUIRE(ss.runs.size() == 3);
   CHECK(ss.radiation_order > 0);
   CHECK(ss.radiation_fit_error <= 1e-3);
   CHECK(fine.radiation_fit_error <= 1e-4);
-  std::printf("state-space memory: total order %d (%d at 1e-4), worst fit error %.2e; ship time %.2f s, convolution %.2f s\n",
-              ss.radiation_order, fine.radiation_order, ss.radiation_fit_error, ss.ship_seconds, conv.ship_seconds);
+  std::printf("state-space memory: total order %d (%d at 1e-4), worst fit error %.2e; ship time "
+              "%.2f s, convolution %.2f s\n",
+              ss.radiation_order, fine.radiation_order, ss.radiation_fit_error, ss.ship_seconds,
+              conv.ship_seconds);
   for (std::size_t k = 0; k < ss.runs.size(); ++k)
     for (int dof : {2, 3, 4}) {
       const auto& r = ss.runs[k];
       const double amp = std::abs(r.response[dof]), ref = std::abs(r.reference[dof]);
-      const double c = std::abs(conv.runs[k].response[dof]), f = std::abs(fine.runs[k].response[dof]);
-      std::printf("state space, omega %.3f, %s: %.5g; frequency domain %+.3f %%, convolution %+.3f %%, fit 1e-4 %+.4f %%\n",
-                  r.omega, config::dof_name(dof), amp, 100 * (amp / ref - 1), 100 * (amp / c - 1), 100 * (f / amp - 1));
+      const double c = std::abs(conv.runs[k].response[dof]),
+                   f = std::abs(fine.runs[k].response[dof]);
+      std::printf("state space, omega %.3f, %s: %.5g; frequency domain %+.3f %%, convolution %+.3f "
+                  "%%, fit 1e-4 %+.4f %%\n",
+                  r.omega, config::dof_name(dof), amp, 100 * (amp / ref - 1), 100 * (amp / c - 1),
+                  100 * (f / amp - 1));
       CHECK(std::abs(amp / ref - 1) < 0.01);
       CHECK(std::abs(std::arg(r.response[dof] / r.reference[dof])) < 0.01);
       CHECK(std::abs(amp / c - 1) < 0.005);
@@ -164,7 +181,8 @@ output: {interval: 1.0, steady_periods: 10}
     }
 }
 
-TEST_CASE("short-crested head seas: the motions of the linear ship in the spread sea, the symmetric hull mirrored",
+TEST_CASE("short-crested head seas: the motions of the linear ship in the spread sea, the "
+          "symmetric hull mirrored",
           "[run][validation][waves]") {
   // Head seas (180 deg) with cos^2 spreading over 9 directions reach headings 100-260 deg; the
   // database has 90-180 only, and the hull's mirror symmetry gives the rest. Long-crested, the
@@ -175,7 +193,8 @@ TEST_CASE("short-crested head seas: the motions of the linear ship in the spread
   // (0.3 %, 0.005 rad per component in regular waves): standard deviations within 1 %, the RMS
   // of the difference within 3 % of the standard deviation, for two seeds.
   auto yaml = [](int seed, const std::string& spread) {
-    return "ship: {hydro_case: hull.yaml}\nwaves: {type: jonswap, hs: 4.0, tp: 10.0, heading: 180, components: 100, seed: " +
+    return "ship: {hydro_case: hull.yaml}\nwaves: {type: jonswap, hs: 4.0, tp: 10.0, heading: 180, "
+           "components: 100, seed: " +
            std::to_string(seed) + ", ramp_time: 60" + spread +
            "}\nmodes: frozen\nsolver: {end_time: 2400, dt: 0.1}\noutput: {interval: 0.5}\n";
   };
@@ -200,8 +219,9 @@ TEST_CASE("short-crested head seas: the motions of the linear ship in the spread
     std::vector<ship::Vector6c> response;
     for (const auto& comp : field.components()) {
       const double w = comp.omega;
-      const Eigen::Matrix<cplx, 6, 6> H = (-w * w * (db.mass_matrix + db.added_mass_at(w))).cast<cplx>() -
-                                          cplx(0, w) * (db.damping_at(w) + viscous).cast<cplx>() + db.restoring.cast<cplx>();
+      const Eigen::Matrix<cplx, 6, 6> H =
+          (-w * w * (db.mass_matrix + db.added_mass_at(w))).cast<cplx>() -
+          cplx(0, w) * (db.damping_at(w) + viscous).cast<cplx>() + db.restoring.cast<cplx>();
       omega.push_back(w);
       response.push_back(comp.amplitude * std::exp(cplx(0, comp.phase)) *
                          H.partialPivLu().solve(db.excitation_at(w, comp.heading)));
@@ -213,35 +233,43 @@ TEST_CASE("short-crested head seas: the motions of the linear ship in the spread
       double s_rec = 0, s_ref = 0, s_diff = 0;
       int count = 0;
       for (std::size_t n = 0; n < t.size(); ++n) {
-        if (t[n] < 600) continue;
+        if (t[n] < 600)
+          continue;
         double ref = 0;
-        for (std::size_t k = 0; k < omega.size(); ++k) ref += std::real(response[k][dof] * std::exp(cplx(0, -omega[k] * t[n])));
+        for (std::size_t k = 0; k < omega.size(); ++k)
+          ref += std::real(response[k][dof] * std::exp(cplx(0, -omega[k] * t[n])));
         s_rec += rec[n] * rec[n], s_ref += ref * ref, s_diff += (rec[n] - ref) * (rec[n] - ref);
         ++count;
       }
-      const double std_rec = std::sqrt(s_rec / count), std_ref = std::sqrt(s_ref / count), rms = std::sqrt(s_diff / count);
-      std::printf("short-crested head seas, seed %d, %s: std %.5g, frequency domain %.5g (%+.2f %%), RMS difference %.2f %%\n",
-                  seed, config::dof_name(dof), std_rec, std_ref, 100 * (std_rec / std_ref - 1), 100 * rms / std_ref);
+      const double std_rec = std::sqrt(s_rec / count), std_ref = std::sqrt(s_ref / count),
+                   rms = std::sqrt(s_diff / count);
+      std::printf("short-crested head seas, seed %d, %s: std %.5g, frequency domain %.5g (%+.2f "
+                  "%%), RMS difference %.2f %%\n",
+                  seed, config::dof_name(dof), std_rec, std_ref, 100 * (std_rec / std_ref - 1),
+                  100 * rms / std_ref);
       CHECK(std::abs(std_rec / std_ref - 1) < 0.01);
       CHECK(rms < 0.03 * std_ref);
     }
     // Long-crested, the roll is that of the panel solution's own asymmetry (warped quads' centroids
     // depend on their corner order): 1e-3 of the short-crested roll, measured.
     if (seed == 3) {
-      std::printf("long-crested head seas: roll std %.2e rad, short-crested %.2e\n", long_crested.runs[0].std_dev[3],
-                  spread.runs[0].std_dev[3]);
+      std::printf("long-crested head seas: roll std %.2e rad, short-crested %.2e\n",
+                  long_crested.runs[0].std_dev[3], spread.runs[0].std_dev[3]);
       CHECK(long_crested.runs[0].std_dev[3] < 0.01 * spread.runs[0].std_dev[3]);
     }
   }
 }
 
-TEST_CASE("free roll decay: the logarithmic decrement of the damping it was given", "[run][validation]") {
+TEST_CASE("free roll decay: the logarithmic decrement of the damping it was given",
+          "[run][validation]") {
   // Roll alone (the ship's other motions held): linear roll damping 2.5 % of critical, and the
   // radiation damping B44(w_n) of the database adds its own small share, so the expected
   // decrement is that of their sum. (Free in sway, the roll-sway coupling of the radiation adds
   // damping of its own: 9.5 % more on this hull; the linear 6-DOF model is not a 1-DOF roll.)
   const double zeta = 0.025;
-  const auto s = run_case("decay", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.025, dofs: [roll], initial_motion: [0, 0, 0, 0.05, 0, 0]}
+  const auto s = run_case(
+      "decay",
+      R"(ship: {hydro_case: hull.yaml, roll_damping: 0.025, dofs: [roll], initial_motion: [0, 0, 0, 0.05, 0, 0]}
 waves: {type: none}
 modes: frozen
 solver: {end_time: 120, dt: 0.02}
@@ -254,7 +282,8 @@ output: {interval: 0.02}
   for (std::size_t n = 1; n + 1 < roll.size(); ++n)
     if (roll[n] > roll[n - 1] && roll[n] >= roll[n + 1] && roll[n] > 0) {
       // The parabola through the three samples: its vertex is the peak.
-      const double a = 0.5 * (roll[n + 1] - 2 * roll[n] + roll[n - 1]), b = 0.5 * (roll[n + 1] - roll[n - 1]);
+      const double a = 0.5 * (roll[n + 1] - 2 * roll[n] + roll[n - 1]),
+                   b = 0.5 * (roll[n + 1] - roll[n - 1]);
       peaks.push_back(roll[n] - b * b / (4 * a));
     }
   REQUIRE(peaks.size() >= 6);
@@ -264,8 +293,8 @@ output: {interval: 0.02}
   const auto db = database();
   const double b_rad = db.damping_at(s.roll_natural_frequency)(3, 3);
   const double expected = zeta * (1 + b_rad / s.roll_damping_coefficient);
-  std::printf("roll decay: zeta measured %.5f, expected %.5f (2.5 %% + radiation %.5f), %+.2f %%\n", measured, expected,
-              expected - zeta, 100 * (measured / expected - 1));
+  std::printf("roll decay: zeta measured %.5f, expected %.5f (2.5 %% + radiation %.5f), %+.2f %%\n",
+              measured, expected, expected - zeta, 100 * (measured / expected - 1));
   CHECK(std::abs(measured / expected - 1) < 0.01);
 }
 
@@ -284,7 +313,8 @@ TEST_CASE("the RAO's change between the last two fit windows decays as the ship'
                     R"(ship: {hydro_case: hull.yaml, roll_damping: 0.025, dofs: [roll]}
 waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.5, max: 0.7, count: 3}, heading: 90, ramp_time: 20}
 modes: frozen
-solver: {end_time: )" + std::to_string(end_time) + R"(, dt: 0.05}
+solver: {end_time: )" + std::to_string(end_time) +
+                        R"(, dt: 0.05}
 output: {interval: 1.0, steady_periods: 5}
 )");
   };
@@ -294,13 +324,14 @@ output: {interval: 1.0, steady_periods: 5}
   const auto db = database();
   const double wn = later.roll_natural_frequency;
   const double zeta_total = zeta * (1 + db.damping_at(wn)(3, 3) / later.roll_damping_coefficient);
-  const double expected = 300 * zeta_total * wn;  // nepers
+  const double expected = 300 * zeta_total * wn; // nepers
   for (std::size_t k = 0; k < 3; ++k) {
     const double a = earlier.runs[k].response_change[3], b = later.runs[k].response_change[3];
     REQUIRE(std::isfinite(a));
     REQUIRE(std::isfinite(b));
     const double measured = std::log(a / b);
-    std::printf("RAO change, omega %.2f: %.3e at 600 s, %.3e at 900 s: %.4f nepers, the transient %.4f (%+.2f %%)\n",
+    std::printf("RAO change, omega %.2f: %.3e at 600 s, %.3e at 900 s: %.4f nepers, the transient "
+                "%.4f (%+.2f %%)\n",
                 later.runs[k].omega, a, b, measured, expected, 100 * (measured / expected - 1));
     CHECK(std::abs(measured / expected - 1) < 0.02);
     CHECK(b < 1e-5);
@@ -308,10 +339,12 @@ output: {interval: 1.0, steady_periods: 5}
   // A run shorter than twice the window (5 periods at 0.5 rad/s, 62.8 s) has no earlier window
   // of at least half its length: no measure.
   const auto short_run = run(80);
-  for (const auto& r : short_run.runs) CHECK(std::isnan(r.response_change[3]));
+  for (const auto& r : short_run.runs)
+    CHECK(std::isnan(r.response_change[3]));
 }
 
-TEST_CASE("station keeping: the spring's static offset, its period and its damping", "[run][validation]") {
+TEST_CASE("station keeping: the spring's static offset, its period and its damping",
+          "[run][validation]") {
   // A zero-speed ship has no restoring in surge, sway and yaw; ship.station_keeping_period adds a
   // spring and damper to each, sized with M + A(w) at the spring's frequency. Its static offset
   // under a constant load is exact (the radiation memory has no static stiffness); its free decay
@@ -325,34 +358,41 @@ TEST_CASE("station keeping: the spring's static offset, its period and its dampi
     const auto db = database();
     const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
     return ship::Matrix6(db.mass_matrix +
-                         ship::time_domain_hydrodynamics(ship::time_domain_infinite_added_mass(db, kernel, dt), kernel, dt, w).added_mass);
+                         ship::time_domain_hydrodynamics(
+                             ship::time_domain_infinite_added_mass(db, kernel, dt), kernel, dt, w)
+                             .added_mass);
   };
   {
-    run_case("keep_static", R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, yaw], station_keeping_period: 60,
+    run_case("keep_static",
+             R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, yaw], station_keeping_period: 60,
        station_keeping_damping: 0.5, external_force: [1.0e5, 2.0e5, 0, 0, 0, 3.0e6]}
 waves: {type: none, ramp_time: 30}
 modes: frozen
 solver: {end_time: 600, dt: 0.05}
 output: {interval: 1.0}
 )");
-    const double offsets[3] = {series("keep_static", "/ship/motion", 0).back(), series("keep_static", "/ship/motion", 1).back(),
+    const double offsets[3] = {series("keep_static", "/ship/motion", 0).back(),
+                               series("keep_static", "/ship/motion", 1).back(),
                                series("keep_static", "/ship/motion", 5).back()};
     const auto inertia = felt_inertia(wm, 0.05);
     const double loads[3] = {0.5 * force, force, moment};
     const int dofs[3] = {0, 1, 5};
     for (int k = 0; k < 3; ++k) {
       const double expected = loads[k] / (inertia(dofs[k], dofs[k]) * wm * wm);
-      std::printf("station keeping, %s: static offset %.6g, F / k = %.6g (%+.2e)\n", config::dof_name(dofs[k]), offsets[k],
-                  expected, offsets[k] / expected - 1);
+      std::printf("station keeping, %s: static offset %.6g, F / k = %.6g (%+.2e)\n",
+                  config::dof_name(dofs[k]), offsets[k], expected, offsets[k] / expected - 1);
       CHECK(std::abs(offsets[k] / expected - 1) < 1e-4);
     }
   }
   for (const auto& [dof, name] : {std::pair{1, "sway"}, std::pair{5, "yaw"}}) {
     const std::string initial = dof == 1 ? "[0, 1.0, 0, 0, 0, 0]" : "[0, 0, 0, 0, 0, 0.05]";
     const std::string label = std::string("keep_decay_") + name;
-    run_case(label, std::string("ship: {hydro_case: hull.yaml, dofs: [") + name +
-                        "], station_keeping_period: 60, station_keeping_damping: 0.05, initial_motion: " + initial +
-                        "}\nwaves: {type: none}\nmodes: frozen\nsolver: {end_time: 400, dt: 0.05}\noutput: {interval: 0.05}\n");
+    run_case(label,
+             std::string("ship: {hydro_case: hull.yaml, dofs: [") + name +
+                 "], station_keeping_period: 60, station_keeping_damping: 0.05, initial_motion: " +
+                 initial +
+                 "}\nwaves: {type: none}\nmodes: frozen\nsolver: {end_time: 400, dt: "
+                 "0.05}\noutput: {interval: 0.05}\n");
     std::vector<double> t;
     const auto x = series(label, "/ship/motion", dof, &t);
     std::vector<double> peak_time, peak_value;
@@ -371,16 +411,21 @@ output: {interval: 1.0}
     const auto kernel = ship::impulse_response(db, dt, db.irf_time.back());
     const double a_inf = ship::time_domain_infinite_added_mass(db, kernel, dt)(dof, dof);
     const double inertia = felt_inertia(wm, dt)(dof, dof);
-    const double mass = db.mass_matrix(dof, dof) + a_inf, stiffness = inertia * wm * wm, damper = 2 * zeta * wm * inertia;
+    const double mass = db.mass_matrix(dof, dof) + a_inf, stiffness = inertia * wm * wm,
+                 damper = 2 * zeta * wm * inertia;
     auto characteristic = [&](std::complex<double> z) {
       std::complex<double> memory = 0;
       for (std::size_t k = 0; k + 1 < kernel.size(); ++k)
-        memory += 0.5 * dt * (kernel[k](dof, dof) * std::exp(-z * (k * dt)) + kernel[k + 1](dof, dof) * std::exp(-z * ((k + 1) * dt)));
+        memory += 0.5 * dt *
+                  (kernel[k](dof, dof) * std::exp(-z * (k * dt)) +
+                   kernel[k + 1](dof, dof) * std::exp(-z * ((k + 1) * dt)));
       return z * z * mass + z * (damper + memory) + stiffness;
     };
     std::complex<double> root(-zeta * wm, wm);
     for (int it = 0; it < 50; ++it) {
-      const std::complex<double> h = 1e-7 * wm, slope = (characteristic(root + h) - characteristic(root - h)) / (2.0 * h);
+      const std::complex<double> h = 1e-7 * wm,
+                                 slope = (characteristic(root + h) - characteristic(root - h)) /
+                                         (2.0 * h);
       root -= characteristic(root) / slope;
     }
     const int periods = 4;
@@ -389,15 +434,17 @@ output: {interval: 1.0}
     const double measured_zeta = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
     const double expected_zeta = -root.real() / std::abs(root);
     const double expected_period = 2 * M_PI / root.imag();
-    std::printf("station keeping, %s decay: period %.4f s (expected %.4f, %+.3f %%), zeta %.5f (expected %.5f, %+.2f %%)\n",
-                name, damped_period, expected_period, 100 * (damped_period / expected_period - 1), measured_zeta,
-                expected_zeta, 100 * (measured_zeta / expected_zeta - 1));
+    std::printf("station keeping, %s decay: period %.4f s (expected %.4f, %+.3f %%), zeta %.5f "
+                "(expected %.5f, %+.2f %%)\n",
+                name, damped_period, expected_period, 100 * (damped_period / expected_period - 1),
+                measured_zeta, expected_zeta, 100 * (measured_zeta / expected_zeta - 1));
     CHECK(std::abs(damped_period / expected_period - 1) < 0.002);
     CHECK(std::abs(measured_zeta / expected_zeta - 1) < 0.02);
   }
 }
 
-TEST_CASE("a pressed-full tank acts as the same liquid frozen, in translation", "[run][validation]") {
+TEST_CASE("a pressed-full tank acts as the same liquid frozen, in translation",
+          "[run][validation]") {
   // The ship in translation only (the liquid's rotational inertia is Zhukovsky's, not rigid, so
   // rotations would differ by design), bow-quartering seas for surge, sway and heave at once.
   const auto s = run_case("full", R"(ship: {hydro_case: hull.yaml, dofs: [surge, sway, heave]}
@@ -414,7 +461,8 @@ output: {interval: 0.5, steady_periods: 8}
       const auto& frozen = s.runs[f];
       const auto& coupled = s.runs[2 + f];
       const double ratio = std::abs(coupled.response[dof]) / std::abs(frozen.response[dof]);
-      std::printf("full tank, omega %.3f, %s: coupled / frozen = %.6f\n", frozen.omega, config::dof_name(dof), ratio);
+      std::printf("full tank, omega %.3f, %s: coupled / frozen = %.6f\n", frozen.omega,
+                  config::dof_name(dof), ratio);
       CHECK(std::abs(ratio - 1) < 0.01);
     }
 }
@@ -422,8 +470,10 @@ output: {interval: 0.5, steady_periods: 8}
 TEST_CASE("static heel with a slack tank shows the free-surface loss of GM", "[run][validation]") {
   // A constant roll moment (ramped over 60 s, heavy roll damping to settle): the heel of the
   // coupled ship over that of the frozen one gives the loss rho_l g i_t of roll restoring.
-  const double moment = 2.0e6;  // N m: about 0.01 rad
-  const auto s = run_case("heel", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
+  const double moment = 2.0e6; // N m: about 0.01 rad
+  const auto s = run_case(
+      "heel",
+      R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
 waves: {type: none, ramp_time: 60}
 tanks:
   - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 24, 12]}
@@ -438,26 +488,31 @@ output: {interval: 0.5}
     double sum = 0;
     int n = 0;
     for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= 150) sum += roll[k], ++n;
+      if (t[k] >= 150)
+        sum += roll[k], ++n;
     return sum / n;
   };
   const double heel_frozen = settled("frozen_0"), heel_coupled = settled("coupled_0");
   const double c44_frozen = moment / heel_frozen, c44_coupled = moment / heel_coupled;
   const double i_t = 20.0 * 12 * 12 * 12 / 12, expected_loss = 1000 * 9.81 * i_t;
-  std::printf("static heel: frozen %.6f rad, coupled %.6f rad; restoring loss %.5g N m/rad vs rho_l g i_t %.5g (%+.2f %%)\n",
+  std::printf("static heel: frozen %.6f rad, coupled %.6f rad; restoring loss %.5g N m/rad vs "
+              "rho_l g i_t %.5g (%+.2f %%)\n",
               heel_frozen, heel_coupled, c44_frozen - c44_coupled, expected_loss,
               100 * ((c44_frozen - c44_coupled) / expected_loss - 1));
   CHECK(std::abs((c44_frozen - c44_coupled) / expected_loss - 1) < 0.02);
 }
 
-TEST_CASE("a coupled run's tank probes read the heeled still liquid, each tank its own", "[run][validation]") {
+TEST_CASE("a coupled run's tank probes read the heeled still liquid, each tank its own",
+          "[run][validation]") {
   // Two tanks of one shape (one batched solver), at different fillings and with their probes on
   // opposite sides, under a steady heel theta (a roll moment ramped over 60 s). The liquid at rest
   // in the heeled tank has a level surface, so in tank axes a wave probe at y reads -y tan(theta)
   // (the column's height is exact for a plane), and a pressure probe the hydrostatic pressure
   // rho g (h + eta - z) cos(theta) at its cell centre. Swapped or shifted probes would read the
   // other tank's level or side.
-  const auto s = run_case("probes", R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
+  const auto s = run_case(
+      "probes",
+      R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
 waves: {type: none, ramp_time: 60}
 tanks:
   - {name: aft, length: 20, breadth: 12, height: 3, position: [-12, 0, -4], filling: 0.5, cells: [1, 24, 12],
@@ -477,7 +532,8 @@ output: {interval: 0.5}
     double sum = 0;
     int n = 0;
     for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= 150) sum += v[k * stride + column], ++n;
+      if (t[k] >= 150)
+        sum += v[k * stride + column], ++n;
     return sum / n;
   };
   const double heel = settled(motion, 6, 3);
@@ -491,13 +547,16 @@ output: {interval: 0.5}
     const std::string base = std::string("/tanks/") + tank.name + "/probes/";
     const double eta = settled(io::read_dataset(f.get(), base + "side", shape), 1, 0);
     const double p = settled(io::read_dataset(f.get(), base + "floor", shape), 1, 0);
-    const double y_cell = (std::floor((tank.y + 6) / dy) + 0.5) * dy - 6;  // the probe's column centre
+    const double y_cell =
+        (std::floor((tank.y + 6) / dy) + 0.5) * dy - 6; // the probe's column centre
     const double eta_exact = -y_cell * std::tan(heel);
     const double p_exact = rho * g * (tank.level + eta - 0.5 * dz) * std::cos(heel);
-    std::printf("probes of %s: elevation %.6f m (level surface %.6f), floor pressure %.2f Pa (hydrostatic %.2f)\n",
+    std::printf("probes of %s: elevation %.6f m (level surface %.6f), floor pressure %.2f Pa "
+                "(hydrostatic %.2f)\n",
                 tank.name, eta, eta_exact, p, p_exact);
     // What is left of the sloshing the 60 s ramp started is below 0.1 % of the tilt (measured
-    // 3e-4); the pressure of a plane surface is hydrostatic to round-off but for that motion (1e-5).
+    // 3e-4); the pressure of a plane surface is hydrostatic to round-off but for that motion
+    // (1e-5).
     CHECK(std::abs(eta - eta_exact) < 0.005 * std::abs(eta_exact));
     CHECK(std::abs(p - p_exact) < 1e-4 * p_exact);
   }
@@ -527,20 +586,24 @@ output: {interval: 0.5, steady_periods: 6}
                   dt, iterations);
     return run_case(name, yaml).runs.at(0);
   };
-  const auto coarse = run("heavy_dt2", 0.1, 2), fine = run("heavy_dt1", 0.05, 2), explicit_fine = run("heavy_explicit", 0.05, 1);
+  const auto coarse = run("heavy_dt2", 0.1, 2), fine = run("heavy_dt1", 0.05, 2),
+             explicit_fine = run("heavy_explicit", 0.05, 1);
   for (int dof : {1, 2, 3}) {
     const double a = std::abs(coarse.response[dof]), b = std::abs(fine.response[dof]);
     const double e = std::abs(explicit_fine.response[dof]);
-    std::printf("heavy cargo, %s: dt 0.1 s %.5g, dt 0.05 s %.5g (%+.2f %%), explicit at 0.05 s %.5g (%+.2f %%), max |x| %.4g\n",
-                config::dof_name(dof), a, b, 100 * (a / b - 1), e, 100 * (e / b - 1), fine.max_abs[dof]);
+    std::printf("heavy cargo, %s: dt 0.1 s %.5g, dt 0.05 s %.5g (%+.2f %%), explicit at 0.05 s "
+                "%.5g (%+.2f %%), max |x| %.4g\n",
+                config::dof_name(dof), a, b, 100 * (a / b - 1), e, 100 * (e / b - 1),
+                fine.max_abs[dof]);
     CHECK(std::abs(a / b - 1) < 0.01);
     CHECK(std::abs(e / b - 1) < 0.04);
   }
-  CHECK(fine.max_abs[3] < 0.5);   // bounded: the steady roll is 0.30 rad per metre of wave
-  CHECK(fine.max_abs[0] < 0.05);  // and beam seas do not drive surge
+  CHECK(fine.max_abs[3] < 0.5);  // bounded: the steady roll is 0.30 rad per metre of wave
+  CHECK(fine.max_abs[0] < 0.05); // and beam seas do not drive surge
 }
 
-TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak", "[run][validation][case]") {
+TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak",
+          "[run][validation][case]") {
   // cases/art/art.yaml at three frequencies round the roll peak, 400 s (the tank damps the
   // coupled ship's transient quickly). Measured with the full case (11 frequencies, 600 s): roll
   // cut by 90.7 % at the peak and the tank's roll moment 176 deg from the wave's there.
@@ -560,9 +623,12 @@ TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak"
   REQUIRE(frozen.mode == config::TankMode::frozen);
   REQUIRE(coupled.mode == config::TankMode::coupled);
   const double reduction = 1 - std::abs(coupled.response[3]) / std::abs(frozen.response[3]);
-  const double phase = std::abs(std::arg(coupled.tank_load[3] / coupled.excitation[3])) * 180 / M_PI;
-  std::printf("anti-roll tank at w = %.4f: roll %.4g -> %.4g rad/m (%.1f %% less), tank-to-wave moment phase %.1f deg\n",
-              frozen.omega, std::abs(frozen.response[3]), std::abs(coupled.response[3]), 100 * reduction, phase);
+  const double phase =
+      std::abs(std::arg(coupled.tank_load[3] / coupled.excitation[3])) * 180 / M_PI;
+  std::printf("anti-roll tank at w = %.4f: roll %.4g -> %.4g rad/m (%.1f %% less), tank-to-wave "
+              "moment phase %.1f deg\n",
+              frozen.omega, std::abs(frozen.response[3]), std::abs(coupled.response[3]),
+              100 * reduction, phase);
   CHECK(reduction > 0.8);
   CHECK(phase > 160);
   // Away from the peak the tank helps less: the reduction falls on both sides.
@@ -572,12 +638,14 @@ TEST_CASE("the anti-roll-tank case at CI size: the tank takes out the roll peak"
   }
 }
 
-TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line", "[run][validation][case]") {
+TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line",
+          "[run][validation][case]") {
   // 17 tanks in three batched solvers (centre, wing and slop tanks), JONSWAP seas, 300 s. The
   // cargo is rigid in heave (same heave as frozen), and its free surfaces lower GM: more roll.
   const std::string dir = test_dir() + "/vlcc";
-  const std::string cmd = std::string(SHIPSLOSH_EXE) + " run " + SHIPSLOSH_SOURCE_DIR + "/cases/vlcc/vlcc_ci.yaml --out " +
-                          dir + " > " + test_dir() + "/vlcc.log 2>&1";
+  const std::string cmd = std::string(SHIPSLOSH_EXE) + " run " + SHIPSLOSH_SOURCE_DIR +
+                          "/cases/vlcc/vlcc_ci.yaml --out " + dir + " > " + test_dir() +
+                          "/vlcc.log 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   io::H5File f = io::open_file_read(dir + "/results.h5");
   std::vector<hsize_t> shape;
@@ -587,8 +655,9 @@ TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line
     CHECK(io::exists(f.get(), std::string("/runs/coupled_0/tanks/") + tank + "/force"));
   const double heave_frozen = stdev[2], heave_coupled = stdev[6 + 2];
   const double roll_frozen = stdev[3], roll_coupled = stdev[6 + 3];
-  std::printf("VLCC (CI size): heave std %.4f -> %.4f m, roll std %.4f -> %.4f deg (frozen -> coupled)\n",
-              heave_frozen, heave_coupled, roll_frozen * 180 / M_PI, roll_coupled * 180 / M_PI);
+  std::printf(
+      "VLCC (CI size): heave std %.4f -> %.4f m, roll std %.4f -> %.4f deg (frozen -> coupled)\n",
+      heave_frozen, heave_coupled, roll_frozen * 180 / M_PI, roll_coupled * 180 / M_PI);
   CHECK(std::abs(heave_coupled / heave_frozen - 1) < 0.02);
   CHECK(roll_coupled > roll_frozen);
 }
@@ -609,17 +678,19 @@ output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady
 )";
   const std::string exe = std::string(SHIPSLOSH_EXE) + " run " + dir + "/resume.yaml ";
   REQUIRE(std::system((exe + "--out " + dir + "/whole > /dev/null 2>&1").c_str()) == 0);
-  const int crashed = std::system(("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=60 " + exe + "--out " + dir +
-                                   "/broken > /dev/null 2>&1").c_str());
+  const int crashed = std::system(
+      ("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=60 " + exe + "--out " + dir + "/broken > /dev/null 2>&1")
+          .c_str());
   REQUIRE(crashed != 0);
   CHECK_FALSE(std::ifstream(dir + "/broken/results.h5").good());
   REQUIRE(std::system((exe + "--out " + dir + "/broken --resume > /dev/null 2>&1").c_str()) == 0);
   io::H5File a = io::open_file_read(dir + "/whole/results.h5");
   io::H5File b = io::open_file_read(dir + "/broken/results.h5");
-  for (const char* path : {"/time", "/runs/coupled_1/ship/motion", "/runs/coupled_1/tanks/slack/force",
-                           "/runs/frozen_0/ship/force/radiation", "/runs/coupled_0/tanks/slack/snapshots/2/fraction",
-                           "/sweep/results/rao_amplitude", "/sweep/results/rao_change",
-                           "/sweep/results/tank_load_phase"}) {
+  for (const char* path :
+       {"/time", "/runs/coupled_1/ship/motion", "/runs/coupled_1/tanks/slack/force",
+        "/runs/frozen_0/ship/force/radiation", "/runs/coupled_0/tanks/slack/snapshots/2/fraction",
+        "/sweep/results/rao_amplitude", "/sweep/results/rao_change",
+        "/sweep/results/tank_load_phase"}) {
     std::vector<hsize_t> sa, sb;
     const auto va = io::read_dataset(a.get(), path, sa), vb = io::read_dataset(b.get(), path, sb);
     INFO(path);
@@ -629,7 +700,8 @@ output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady
   CHECK_FALSE(std::ifstream(dir + "/broken/checkpoint.h5").good());
 }
 
-TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship with the tank's modal equations",
+TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship with the tank's "
+          "modal equations",
           "[run][validation][case]") {
   // cases/art/art.yaml at A/L = 0.0005, tank coupled. The reference is the frequency-domain ship
   // (dry mass and restoring, A(w), B(w), the same roll damping) with the tank's loads from the
@@ -647,9 +719,10 @@ TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship
   for (double nd : nondimensional) {
     const config::RunCase c = config::load_run_case(
         std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/art/art.yaml",
-        {"waves.frequencies.min=" + std::to_string(nd * std::sqrt(g / L)), "waves.frequencies.max=" + std::to_string(nd * std::sqrt(g / L)),
-         "waves.frequencies.count=1", "waves.amplitude=0.0875", "modes=coupled", "output.snapshot_interval=0",
-         "output.steady_periods=15"});
+        {"waves.frequencies.min=" + std::to_string(nd * std::sqrt(g / L)),
+         "waves.frequencies.max=" + std::to_string(nd * std::sqrt(g / L)),
+         "waves.frequencies.count=1", "waves.amplitude=0.0875", "modes=coupled",
+         "output.snapshot_interval=0", "output.steady_periods=15"});
     jobs::JobOptions options;
     options.out_dir = dir;
     options.hydro_dir = test_dir() + "/art_hydro";
@@ -671,28 +744,33 @@ TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship
   weight(3, 3) = weight(4, 4) = -m * g * zc;
   const ship::Matrix6 dry_mass = db.mass_matrix - liquid, dry_restoring = db.restoring - weight;
   analysis::TankSection tank;
-  tank.breadth = l, tank.depth = h, tank.length = Lx, tank.surface_height = z_bottom + h, tank.density = rho_l;
+  tank.breadth = l, tank.depth = h, tank.length = Lx, tank.surface_height = z_bottom + h,
+  tank.density = rho_l;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const double w = runs[k].omega;
     using cplx = std::complex<double>;
     Eigen::Matrix<cplx, 6, 6> H = (-w * w * (dry_mass + db.added_mass_at(w))).cast<cplx>() -
-                                  cplx(0, w) * db.damping_at(w).cast<cplx>() + dry_restoring.cast<cplx>();
+                                  cplx(0, w) * db.damping_at(w).cast<cplx>() +
+                                  dry_restoring.cast<cplx>();
     H(3, 3) -= cplx(0, w) * b44;
     const auto T = analysis::tank_transfer(tank, w, g);
     const int dofs[3] = {1, 2, 3};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) H(dofs[i], dofs[j]) -= T[i][j];
+      for (int j = 0; j < 3; ++j)
+        H(dofs[i], dofs[j]) -= T[i][j];
     const ship::Vector6c x = H.partialPivLu().solve(db.excitation_at(w, M_PI / 2));
     const double slope = w * w / g;
     // The run reports motions of G; roll is the same at every point.
     const double computed = std::abs(runs[k].response[3]) / slope, linear = std::abs(x[3]) / slope;
-    std::printf("anti-roll tank, A/L = 0.0005, w sqrt(L/g) = %.2f: roll/(kA) computed %.4f, linear modal %.4f (%+.2f %%)\n",
+    std::printf("anti-roll tank, A/L = 0.0005, w sqrt(L/g) = %.2f: roll/(kA) computed %.4f, linear "
+                "modal %.4f (%+.2f %%)\n",
                 nondimensional[k], computed, linear, 100 * (computed / linear - 1));
     CHECK(std::abs(computed / linear - 1) < 0.05);
   }
 }
 
-TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter period", "[run][validation][case]") {
+TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter period",
+          "[run][validation][case]") {
   // Issue 5, check 6, second part. The ship of cases/art/art.yaml in roll only (so the tank's
   // moment answers the roll alone) at A/L = 0.0005 around the tank's linear natural frequency,
   // w_t sqrt(L/g) = 1.4985; 2400 s, so that the coupled modes' transients (about 240 s time
@@ -707,8 +785,9 @@ TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter perio
   const config::RunCase c = config::load_run_case(
       std::string(SHIPSLOSH_SOURCE_DIR) + "/cases/art/art.yaml",
       {"ship.dofs=[roll]", "waves.frequencies.min=" + std::to_string(1.45 * w0),
-       "waves.frequencies.max=" + std::to_string(1.55 * w0), "waves.frequencies.count=3", "waves.amplitude=0.0875",
-       "modes=coupled", "output.snapshot_interval=0", "output.steady_periods=15", "solver.end_time=2400"});
+       "waves.frequencies.max=" + std::to_string(1.55 * w0), "waves.frequencies.count=3",
+       "waves.amplitude=0.0875", "modes=coupled", "output.snapshot_interval=0",
+       "output.steady_periods=15", "solver.end_time=2400"});
   jobs::JobOptions options;
   options.out_dir = test_dir() + "/art_tuning";
   options.hydro_dir = test_dir() + "/art_hydro";
@@ -716,30 +795,35 @@ TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter perio
   const auto s = jobs::run_coupled_job(c, options);
   REQUIRE(s.runs.size() == 3);
   analysis::TankSection tank;
-  tank.breadth = 40.0, tank.depth = 2.1, tank.length = 10.0, tank.surface_height = 4.1, tank.density = 1000.0;
+  tank.breadth = 40.0, tank.depth = 2.1, tank.length = 10.0, tank.surface_height = 4.1,
+  tank.density = 1000.0;
   std::vector<double> lag;
   for (const auto& r : s.runs) {
     // e^{-i w t} amplitudes: the moment lags the roll by arg(M / roll).
     const double deg = std::remainder(std::arg(r.tank_load[3] / r.response[3]) * 180 / M_PI, 360.0);
     const double linear = tank_transfer_phase(tank, r.omega, g);
-    lag.push_back(deg < -90 ? deg + 360 : deg);  // on (-90, 270): anti-phase is 180, not -180
-    std::printf("anti-roll tank in roll only, w sqrt(L/g) = %.3f: moment lags the roll by %.1f deg (linear modal %.0f)\n",
+    lag.push_back(deg < -90 ? deg + 360 : deg); // on (-90, 270): anti-phase is 180, not -180
+    std::printf("anti-roll tank in roll only, w sqrt(L/g) = %.3f: moment lags the roll by %.1f deg "
+                "(linear modal %.0f)\n",
                 r.omega / w0, lag.back(), linear);
   }
-  CHECK(std::abs(lag[0]) < 15);                    // below tuning: in phase
-  CHECK((lag[1] > 0 && lag[1] < 180));             // at tuning: absorbing, on its way through 90
-  CHECK(std::abs(lag[2] - 180) < 15);              // above: anti-phase
-  for (double d : lag) CHECK((d > -2 && d < 182));  // never giving energy to the ship (2 deg: the fit)
+  CHECK(std::abs(lag[0]) < 15);        // below tuning: in phase
+  CHECK((lag[1] > 0 && lag[1] < 180)); // at tuning: absorbing, on its way through 90
+  CHECK(std::abs(lag[2] - 180) < 15);  // above: anti-phase
+  for (double d : lag)
+    CHECK((d > -2 && d < 182)); // never giving energy to the ship (2 deg: the fit)
   // The linear model's jump lies in the same interval.
   CHECK(tank_transfer_phase(tank, s.runs[0].omega, g) == 0);
   CHECK(tank_transfer_phase(tank, s.runs[2].omega, g) == 180);
 }
 
-TEST_CASE("a sweep: one table of every point's runs, resumed without losing a point", "[run][sweep]") {
+TEST_CASE("a sweep: one table of every point's runs, resumed without losing a point",
+          "[run][sweep]") {
   // A 2 x 2 grid (roll damping x wave amplitude) over a run of two frequencies with a small
   // slack tank. The table's rows are the points' own results in grid order (first parameter
-  // slowest), and four times the roll damping lowers the roll. Killed in its first point and resumed, the
-  // sweep gives the uninterrupted table bit for bit; resumed again, it keeps every point.
+  // slowest), and four times the roll damping lowers the roll. Killed in its first point and
+  // resumed, the sweep gives the uninterrupted table bit for bit; resumed again, it keeps every
+  // point.
   const std::string dir = test_dir();
   std::ofstream(dir + "/sweep_base.yaml") << R"(job: run
 ship: {hydro_case: hull.yaml}
@@ -771,31 +855,37 @@ parameters:
   REQUIRE(shape == std::vector<hsize_t>{8, 6});
   // Each row is its point's own result.
   for (int k = 0; k < 4; ++k) {
-    io::H5File f = io::open_file_read(jobs::sweep_point_dir(dir + "/sweep_whole", std::size_t(k), 4) + "/results.h5");
+    io::H5File f = io::open_file_read(
+        jobs::sweep_point_dir(dir + "/sweep_whole", std::size_t(k), 4) + "/results.h5");
     std::vector<hsize_t> s;
     const auto own = io::read_dataset(f.get(), "/sweep/results/rao_amplitude", s);
     CHECK(std::equal(own.begin(), own.end(), rao.begin() + 12 * k));
   }
   for (int f = 0; f < 2; ++f) {
-    const double roll_a = rao[(0 + f) * 6 + 3], roll_b = rao[(2 + f) * 6 + 3], roll_damped = rao[(4 + f) * 6 + 3];
-    std::printf("sweep, frequency %d: roll/A %.5f (A = 0.5), %.5f (A = 1.0), %.5f (4x the damping)\n", f, roll_a, roll_b,
-                roll_damped);
+    const double roll_a = rao[(0 + f) * 6 + 3], roll_b = rao[(2 + f) * 6 + 3],
+                 roll_damped = rao[(4 + f) * 6 + 3];
+    std::printf(
+        "sweep, frequency %d: roll/A %.5f (A = 0.5), %.5f (A = 1.0), %.5f (4x the damping)\n", f,
+        roll_a, roll_b, roll_damped);
     CHECK(roll_damped < roll_a);
   }
   // Killed in point 0, then resumed; then resumed once more.
   const int crashed = std::system(("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=30 " + exe + "--out " + dir +
-                                   "/sweep_broken > /dev/null 2>&1").c_str());
+                                   "/sweep_broken > /dev/null 2>&1")
+                                      .c_str());
   REQUIRE(crashed != 0);
   CHECK_FALSE(std::ifstream(dir + "/sweep_broken/sweep.h5").good());
   for (int pass = 0; pass < 2; ++pass) {
     const std::string log = dir + "/sweep_resume" + std::to_string(pass) + ".txt";
-    REQUIRE(std::system((exe + "--out " + dir + "/sweep_broken --resume > " + log + " 2>&1").c_str()) == 0);
+    REQUIRE(std::system(
+                (exe + "--out " + dir + "/sweep_broken --resume > " + log + " 2>&1").c_str()) == 0);
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    CHECK(text.find(pass == 0 ? "3 computed, 1 resumed, 0 kept" : "0 computed, 0 resumed, 4 kept") != std::string::npos);
+    CHECK(text.find(pass == 0 ? "3 computed, 1 resumed, 0 kept"
+                              : "0 computed, 0 resumed, 4 kept") != std::string::npos);
     io::H5File b = io::open_file_read(dir + "/sweep_broken/sweep.h5");
-    for (const char* path : {"/sweep/parameters/point", "/sweep/results/rao_amplitude", "/sweep/results/tank_load_phase",
-                             "/sweep/results/motion_std"}) {
+    for (const char* path : {"/sweep/parameters/point", "/sweep/results/rao_amplitude",
+                             "/sweep/results/tank_load_phase", "/sweep/results/motion_std"}) {
       std::vector<hsize_t> sa, sb;
       INFO(path);
       CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(b.get(), path, sb));
@@ -804,28 +894,35 @@ parameters:
   // Stopped by SIGTERM in point 2 (the test hook raises it at the 152nd sample of the process;
   // each point records 61): points 0 and 1 stay finished, point 2 keeps its checkpoint, and
   // --resume ends with the uninterrupted table.
-  const int stopped = std::system(("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES=152 " + exe + "--out " + dir +
-                                   "/sweep_stopped > " + dir + "/sweep_stopped.txt 2>&1").c_str());
+  const int stopped = std::system(("SHIPSLOSH_TEST_SIGNAL_AFTER_SAMPLES=152 " + exe + "--out " +
+                                   dir + "/sweep_stopped > " + dir + "/sweep_stopped.txt 2>&1")
+                                      .c_str());
   REQUIRE(WIFEXITED(stopped));
   CHECK(WEXITSTATUS(stopped) == 4);
   for (int k = 0; k < 2; ++k)
-    CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", std::size_t(k), 4) + "/results.h5").good());
-  CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", 2, 4) + "/checkpoint.h5").good());
+    CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", std::size_t(k), 4) +
+                        "/results.h5")
+              .good());
+  CHECK(
+      std::ifstream(jobs::sweep_point_dir(dir + "/sweep_stopped", 2, 4) + "/checkpoint.h5").good());
   CHECK_FALSE(std::ifstream(dir + "/sweep_stopped/sweep.h5").good());
   const std::string log = dir + "/sweep_stopped_resume.txt";
-  REQUIRE(std::system((exe + "--out " + dir + "/sweep_stopped --resume > " + log + " 2>&1").c_str()) == 0);
+  REQUIRE(std::system(
+              (exe + "--out " + dir + "/sweep_stopped --resume > " + log + " 2>&1").c_str()) == 0);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(text.find("1 computed, 1 resumed, 2 kept") != std::string::npos);
   io::H5File c = io::open_file_read(dir + "/sweep_stopped/sweep.h5");
-  for (const char* path : {"/sweep/parameters/point", "/sweep/results/rao_amplitude", "/sweep/results/motion_std"}) {
+  for (const char* path :
+       {"/sweep/parameters/point", "/sweep/results/rao_amplitude", "/sweep/results/motion_std"}) {
     std::vector<hsize_t> sa, sc;
     INFO(path);
     CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(c.get(), path, sc));
   }
 }
 
-TEST_CASE("a run whose ship rotates beyond solver.max_rotation stops with a message", "[run][validation]") {
+TEST_CASE("a run whose ship rotates beyond solver.max_rotation stops with a message",
+          "[run][validation]") {
   // A roll decay from 0.05 rad with the limit at 0.04 rad: exit code 3 at the first step, the
   // message naming the motion, the time and the limit, and no finished result file.
   const std::string dir = test_dir();
@@ -836,8 +933,9 @@ modes: frozen
 solver: {end_time: 20, dt: 0.05, max_rotation: 0.04}
 )";
   const std::string log = dir + "/rotation.txt";
-  const int status = std::system((std::string(SHIPSLOSH_EXE) + " run " + dir + "/rotation.yaml --out " + dir +
-                                  "/rotation > /dev/null 2> " + log).c_str());
+  const int status = std::system((std::string(SHIPSLOSH_EXE) + " run " + dir +
+                                  "/rotation.yaml --out " + dir + "/rotation > /dev/null 2> " + log)
+                                     .c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 3);
   std::ifstream in(log);

@@ -9,14 +9,15 @@
 
 #include <cmath>
 #include <complex>
-#include <memory>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 using namespace shipslosh::ship;
 
-TEST_CASE("Cummins' integrator reproduces the frequency-domain response with memory", "[ship][cummins]") {
+TEST_CASE("Cummins' integrator reproduces the frequency-domain response with memory",
+          "[ship][cummins]") {
   // Heave with K(t) = k0 exp(-lambda t): its transform int K e^{i w t} dt = k0 / (lambda - i w),
   // so the steady amplitude is |F0 / (C - w^2 M - i w (B + k0 / (lambda - i w)))|.
   const double m = 2.0, c = 50.0, bv = 0.4, k0 = 3.0, lambda = 1.5;
@@ -42,17 +43,19 @@ TEST_CASE("Cummins' integrator reproduces the frequency-domain response with mem
   double peak = 0;
   while (ship.time() < 60 * period) {
     ship.step(force(ship.time() + model.dt));
-    if (ship.time() > 50 * period) peak = std::max(peak, std::abs(ship.position()(2)));
+    if (ship.time() > 50 * period)
+      peak = std::max(peak, std::abs(ship.position()(2)));
   }
   const std::complex<double> I(0, 1);
   const std::complex<double> memory = k0 / (lambda - I * omega);
   const double expected = F0 / std::abs(c - omega * omega * m - I * omega * (bv + memory));
-  std::printf("Cummins with memory: steady heave %.6f, frequency domain %.6f (%+.3f %%)\n", peak, expected,
-              100 * (peak / expected - 1));
+  std::printf("Cummins with memory: steady heave %.6f, frequency domain %.6f (%+.3f %%)\n", peak,
+              expected, 100 * (peak / expected - 1));
   CHECK(std::abs(peak / expected - 1) < 0.01);
 }
 
-TEST_CASE("free roll decay with 2.5 % of critical damping has the right decrement", "[ship][decay]") {
+TEST_CASE("free roll decay with 2.5 % of critical damping has the right decrement",
+          "[ship][decay]") {
   // Issue 5, check 2: logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) within 1 %.
   const double inertia = 4.0e6, c44 = 6.0e7, zeta = 0.025;
   CumminsModel model;
@@ -96,7 +99,8 @@ TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship
   const WaveField sea = WaveField::jonswap(spec);
   // Hm0 of the discretised spectrum, and of a 12-hour record sampled at 1 s.
   double m0 = 0;
-  for (const auto& c : sea.components()) m0 += 0.5 * c.amplitude * c.amplitude;
+  for (const auto& c : sea.components())
+    m0 += 0.5 * c.amplitude * c.amplitude;
   const int n = 43200;
   double sum2 = 0;
   std::vector<double> record(n);
@@ -113,7 +117,8 @@ TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship
       std::complex<double> acc = 0;
       for (int k = 0; k < seg; ++k) {
         const double hann = 0.5 * (1 - std::cos(2 * M_PI * k / (seg - 1)));
-        acc += hann * record[start + k] * std::exp(std::complex<double>(0, -2 * M_PI * f * k / seg));
+        acc +=
+            hann * record[start + k] * std::exp(std::complex<double>(0, -2 * M_PI * f * k / seg));
       }
       power[f] += std::norm(acc);
     }
@@ -126,7 +131,8 @@ TEST_CASE("a JONSWAP sea has its Hs and Tp, and a seed fixes the series", "[ship
     den += p4;
   }
   const double tp_record = seg / (num / den);
-  std::printf("JONSWAP: Hm0 %.3f m (spectrum %.3f m; docs/references.md §3: 7.508), Tp %.2f s from the record\n",
+  std::printf("JONSWAP: Hm0 %.3f m (spectrum %.3f m; docs/references.md §3: 7.508), Tp %.2f s from "
+              "the record\n",
               hm0_record, hm0_spectrum, tp_record);
   CHECK(std::abs(hm0_spectrum / 7.508 - 1) < 0.01);
   CHECK(std::abs(hm0_record / 7.5 - 1) < 0.02);
@@ -146,7 +152,8 @@ TEST_CASE("Pierson-Moskowitz and ITTC spectra are JONSWAP with gamma = 1", "[shi
   const double hs = 5.0, t1 = 10.0, tp = 2 * M_PI / std::pow(691.0 / 1.25, 0.25) * t1;
   CHECK(std::abs(tp / t1 - 1.2957) < 1e-4);
   for (double w = 0.3; w < 2.0; w += 0.1) {
-    const double ittc = 173 * hs * hs / std::pow(t1, 4) / std::pow(w, 5) * std::exp(-691 / std::pow(t1, 4) / std::pow(w, 4));
+    const double ittc = 173 * hs * hs / std::pow(t1, 4) / std::pow(w, 5) *
+                        std::exp(-691 / std::pow(t1, 4) / std::pow(w, 4));
     INFO("omega " << w);
     CHECK(std::abs(shipslosh::ship::jonswap_density(w, hs, tp, 1.0) / ittc - 1) < 2e-3);
   }
@@ -175,16 +182,18 @@ CumminsModel heave_model(double dt, double duration, double (*kernel)(double)) {
 double exponential_kernel(double t) { return 3.0 * std::exp(-1.5 * t); }
 // The shape of a radiation kernel: an oscillation decaying at a few of its periods.
 double radiation_like_kernel(double t) {
-  return 4.0 * std::exp(-0.4 * t) * std::cos(2.1 * t) + 1.5 * std::exp(-1.2 * t) * std::cos(0.6 * t + 0.4);
+  return 4.0 * std::exp(-0.4 * t) * std::cos(2.1 * t) +
+         1.5 * std::exp(-1.2 * t) * std::cos(0.6 * t + 0.4);
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("the state-space fit realises exponential kernels at their exact order and poles", "[ship][state-space]") {
+TEST_CASE("the state-space fit realises exponential kernels at their exact order and poles",
+          "[ship][state-space]") {
   const double dt = 0.05;
   const CumminsModel exp_model = heave_model(dt, 30, exponential_kernel);
   const RadiationStateSpace one = fit_radiation_state_space(exp_model.kernel, dt, {1e-9, 20});
-  REQUIRE(one.pairs.size() == 2);  // (heave, heave) and (pitch, heave); the zero pairs are left out
+  REQUIRE(one.pairs.size() == 2); // (heave, heave) and (pitch, heave); the zero pairs are left out
   for (const auto& p : one.pairs) {
     CHECK(p.b.size() == 1);
     CHECK(std::abs(p.a(0, 0) - std::exp(-1.5 * dt)) < 1e-10);
@@ -200,19 +209,22 @@ TEST_CASE("the state-space fit realises exponential kernels at their exact order
   }
   const auto k = realised_kernel(four, osc_model.kernel[0], osc_model.kernel.size());
   double worst = 0;
-  for (std::size_t m = 1; m < k.size(); ++m) worst = std::max(worst, std::abs(k[m](2, 2) - osc_model.kernel[m](2, 2)));
-  std::printf("state-space fit: order %d in all, worst |K_fit - K| %.2e (K(0) = %.2f)\n", four.total_order(), worst,
-              osc_model.kernel[0](2, 2));
+  for (std::size_t m = 1; m < k.size(); ++m)
+    worst = std::max(worst, std::abs(k[m](2, 2) - osc_model.kernel[m](2, 2)));
+  std::printf("state-space fit: order %d in all, worst |K_fit - K| %.2e (K(0) = %.2f)\n",
+              four.total_order(), worst, osc_model.kernel[0](2, 2));
   CHECK(worst < 1e-7 * osc_model.kernel[0](2, 2));
   // A tolerance no stable realisation of the allowed order meets is an error, not a poor fit.
   CHECK_THROWS_AS(fit_radiation_state_space(osc_model.kernel, dt, {1e-8, 3}), std::runtime_error);
 }
 
-TEST_CASE("the state-space memory integrates as the convolution does, and resumes exactly", "[ship][state-space]") {
+TEST_CASE("the state-space memory integrates as the convolution does, and resumes exactly",
+          "[ship][state-space]") {
   const double dt = 0.05;
   CumminsModel conv = heave_model(dt, 60, radiation_like_kernel);
   CumminsModel ss = conv;
-  ss.state_space = std::make_shared<RadiationStateSpace>(fit_radiation_state_space(conv.kernel, dt, {1e-10, 20}));
+  ss.state_space = std::make_shared<RadiationStateSpace>(
+      fit_radiation_state_space(conv.kernel, dt, {1e-10, 20}));
   // A start with velocity exercises the trapezoid's half weight on v_0.
   Vector6 v0 = Vector6::Zero();
   v0(2) = 0.3;
@@ -224,25 +236,29 @@ TEST_CASE("the state-space memory integrates as the convolution does, and resume
   CumminsIntegrator a(conv, Vector6::Zero(), v0, force(0)), b(ss, Vector6::Zero(), v0, force(0));
   double worst = 0, scale = 0;
   CumminsIntegrator::State saved;
-  for (int n = 1; n <= 1000; ++n) {  // 50 s: within the kernel's 60 s, where both are exact
+  for (int n = 1; n <= 1000; ++n) { // 50 s: within the kernel's 60 s, where both are exact
     a.step(force(n * dt));
     b.step(force(n * dt));
     worst = std::max(worst, std::abs(a.position()(2) - b.position()(2)));
     worst = std::max(worst, std::abs(a.radiation_force()(4) - b.radiation_force()(4)) / 0.1);
     scale = std::max(scale, std::abs(a.position()(2)));
-    if (n == 400) saved = b.state();
+    if (n == 400)
+      saved = b.state();
   }
-  std::printf("state-space vs convolution memory: worst heave difference %.2e of %.3f\n", worst, scale);
+  std::printf("state-space vs convolution memory: worst heave difference %.2e of %.3f\n", worst,
+              scale);
   CHECK(worst < 1e-8 * scale);
   // Resuming from a saved state continues bit for bit.
   CumminsIntegrator c(ss, Vector6::Zero(), v0, force(0));
   c.restore(saved);
-  for (int n = 401; n <= 1000; ++n) c.step(force(n * dt));
+  for (int n = 401; n <= 1000; ++n)
+    c.step(force(n * dt));
   CHECK(c.position() == b.position());
   CHECK(c.radiation_force() == b.radiation_force());
 }
 
-TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates along the crest", "[ship][waves]") {
+TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates along the crest",
+          "[ship][waves]") {
   // The bins' shares against the moments of D = c(n) cos^n: int D cos^2 = (n + 1) / (n + 2).
   for (const double n : {2.0, 10.0}) {
     const DirectionBins bins = cosine_power_spreading(n, 15);
@@ -252,7 +268,8 @@ TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates alon
       mean_sin += bins.weight[k] * std::sin(bins.offset[k]);
       mean_cos2 += bins.weight[k] * std::cos(bins.offset[k]) * std::cos(bins.offset[k]);
     }
-    std::printf("cos^%g spreading, 15 bins: mean cos^2 %.5f, exact %.5f\n", n, mean_cos2, (n + 1) / (n + 2));
+    std::printf("cos^%g spreading, 15 bins: mean cos^2 %.5f, exact %.5f\n", n, mean_cos2,
+                (n + 1) / (n + 2));
     CHECK(std::abs(total - 1) < 1e-14);
     CHECK(std::abs(mean_sin) < 1e-14);
     CHECK(std::abs(mean_cos2 / ((n + 1) / (n + 2)) - 1) < 0.005);
@@ -284,15 +301,17 @@ TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates alon
     energy += c.amplitude * c.amplitude;
   }
   continuous /= energy, discrete /= energy;
-  const int samples = 21600;  // 12 h at 2 s
+  const int samples = 21600; // 12 h at 2 s
   double s11 = 0, s22 = 0, s12 = 0;
   for (int k = 0; k < samples; ++k) {
     const double a = sea.elevation(k * 2.0, 0, 0), b = sea.elevation(k * 2.0, 0, d);
     s11 += a * a, s22 += b * b, s12 += a * b;
   }
   const double hm0 = 4 * std::sqrt(s11 / samples), correlation = s12 / std::sqrt(s11 * s22);
-  std::printf("short-crested JONSWAP: Hm0 %.3f m; along-crest coherence at k_p d = 2: cos^2 theory %.4f, "
-              "15 directions %.4f, 12-hour record %.4f\n", hm0, continuous, discrete, correlation);
+  std::printf(
+      "short-crested JONSWAP: Hm0 %.3f m; along-crest coherence at k_p d = 2: cos^2 theory %.4f, "
+      "15 directions %.4f, 12-hour record %.4f\n",
+      hm0, continuous, discrete, correlation);
   CHECK(std::abs(hm0 / 7.5 - 1) < 0.02);
   CHECK(std::abs(discrete - continuous) < 0.005);
   CHECK(std::abs(correlation - continuous) < 0.05);
@@ -300,14 +319,16 @@ TEST_CASE("a short-crested sea spreads its energy as cos^n and decorrelates alon
   CHECK_THROWS_AS(cosine_power_spreading(0, 5), std::invalid_argument);
 }
 
-TEST_CASE("waves in finite depth are longer: the dispersion relation of the depth", "[ship][waves][depth]") {
+TEST_CASE("waves in finite depth are longer: the dispersion relation of the depth",
+          "[ship][waves][depth]") {
   // A 10 s wave in 20 m of water: k tanh(k h) = omega^2 / g gives L = (g T^2 / 2 pi) tanh(kh),
   // shorter than deep water's 156.1 m.
   const double g = 9.81, omega = 2 * M_PI / 10, h = 20;
   WaveField deep = WaveField::regular(1.0, omega, 0.0, g), shallow = deep;
   shallow.set_depth(h);
   double k = omega * omega / g;
-  for (int it = 0; it < 200; ++it) k = omega * omega / (g * std::tanh(k * h));
+  for (int it = 0; it < 200; ++it)
+    k = omega * omega / (g * std::tanh(k * h));
   const double length = 2 * M_PI / k, deep_length = 2 * M_PI * g / (omega * omega);
   CHECK(std::abs(length / (deep_length * std::tanh(k * h)) - 1) < 1e-12);
   for (double t : {0.0, 1.3, 4.1}) {

@@ -20,21 +20,18 @@ using namespace shipslosh;
 
 namespace {
 
-template <class Mem, class View>
-auto copy_to(const View& v) {
+template <class Mem, class View> auto copy_to(const View& v) {
   auto out = Kokkos::create_mirror(Mem(), v);
   Kokkos::deep_copy(out, v);
   return out;
 }
 
-template <class Mem>
-panel::PanelSet<Mem> copy_panels(const panel::PanelSet<MemSpace>& p) {
+template <class Mem> panel::PanelSet<Mem> copy_panels(const panel::PanelSet<MemSpace>& p) {
   return {copy_to<Mem>(p.vertices), copy_to<Mem>(p.centroid), copy_to<Mem>(p.normal),
           copy_to<Mem>(p.area), copy_to<Mem>(p.size)};
 }
 
-template <class Mem>
-panel::WaveTable<Mem> copy_table(const panel::WaveTable<MemSpace>& t) {
+template <class Mem> panel::WaveTable<Mem> copy_table(const panel::WaveTable<MemSpace>& t) {
   panel::WaveTable<Mem> out;
   out.nodes = copy_to<Mem>(t.nodes);
   out.weights = copy_to<Mem>(t.weights);
@@ -49,21 +46,19 @@ panel::WaveTable<Mem> copy_table(const panel::WaveTable<MemSpace>& t) {
 }
 
 struct PanelAnswers {
-  std::vector<double> source_re, source_im, dipole_re, dipole_im;  // n x n, column-major
-  std::vector<std::complex<double>> heave_potential;                // the GMRES solution
+  std::vector<double> source_re, source_im, dipole_re, dipole_im; // n x n, column-major
+  std::vector<std::complex<double>> heave_potential;              // the GMRES solution
   int iterations = 0;
 };
 
-template <class View>
-std::vector<double> host_values(const View& v) {
+template <class View> std::vector<double> host_values(const View& v) {
   const auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), v);
   return std::vector<double>(h.data(), h.data() + h.size());
 }
 
 // A hemisphere of radius 1 at K = 1 (deep water): its S(K), D(K) and the heave radiation
 // potential solved by GMRES on Space.
-template <class Space>
-PanelAnswers hemisphere_on() {
+template <class Space> PanelAnswers hemisphere_on() {
   using Mem = typename Space::memory_space;
   const mesh::PanelMesh body = mesh::hemisphere(1.0, 12, 6);
   const auto panels = copy_panels<Mem>(hydro::make_panel_set(body));
@@ -71,8 +66,9 @@ PanelAnswers hemisphere_on() {
   const int n = panels.count();
   panel::DenseMatrix<Mem> s0("s0", n, n), d0("d0", n, n);
   panel::assemble_rankine_image<Space>(panels, s0, d0, 0.0);
-  panel::ComplexMatrices<Mem> m{panel::DenseMatrix<Mem>("sr", n, n), panel::DenseMatrix<Mem>("si", n, n),
-                                panel::DenseMatrix<Mem>("dr", n, n), panel::DenseMatrix<Mem>("di", n, n)};
+  panel::ComplexMatrices<Mem> m{
+      panel::DenseMatrix<Mem>("sr", n, n), panel::DenseMatrix<Mem>("si", n, n),
+      panel::DenseMatrix<Mem>("dr", n, n), panel::DenseMatrix<Mem>("di", n, n)};
   panel::assemble_free_surface<Space>(panels, 1.0, panel::FiniteDepth{}, table, s0, d0, m, n, n);
   panel::ComplexMatrix<Mem> A("A", n, n), S("S", n, n);
   panel::build_parity_system<Space>(m, n, 1, 0, A, S);
@@ -82,7 +78,8 @@ PanelAnswers hemisphere_on() {
   auto b_host = Kokkos::View<panel::Cplx*, HostSpace>("b", n);
   for (int i = 0; i < n; ++i) {
     panel::Cplx sum(0, 0);
-    for (int j = 0; j < n; ++j) sum += s_host(i, j) * normal(j, 2);
+    for (int j = 0; j < n; ++j)
+      sum += s_host(i, j) * normal(j, 2);
     b_host(i) = -sum;
   }
   panel::ComplexVector<Mem> b("b", n), x("x", n);
@@ -93,7 +90,8 @@ PanelAnswers hemisphere_on() {
   out.source_re = host_values(m.s_re), out.source_im = host_values(m.s_im);
   out.dipole_re = host_values(m.d_re), out.dipole_im = host_values(m.d_im);
   const auto x_host = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
-  for (int i = 0; i < n; ++i) out.heave_potential.emplace_back(x_host(i).real(), x_host(i).imag());
+  for (int i = 0; i < n; ++i)
+    out.heave_potential.emplace_back(x_host(i).real(), x_host(i).imag());
   out.iterations = report.iterations;
   return out;
 }
@@ -108,7 +106,7 @@ double relative_difference(const std::vector<double>& a, const std::vector<doubl
   return d / scale;
 }
 
-}  // namespace
+} // namespace
 
 #if defined(KOKKOS_ENABLE_SERIAL)
 TEMPLATE_TEST_CASE("the panel kernels on every backend give Serial's matrices and solution",

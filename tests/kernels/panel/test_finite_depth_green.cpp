@@ -28,17 +28,21 @@ struct PointValue {
 // correction by the kernel function.
 PointValue finite_depth_green(double R, double z, double zeta, double K, double h) {
   static std::vector<double> nodes, weights;
-  if (nodes.empty()) hydro::gauss_legendre(48, nodes, weights);
+  if (nodes.empty())
+    hydro::gauss_legendre(48, nodes, weights);
   const panel::FiniteDepth p = panel::finite_depth_parameters(h, K, 0.0);
-  const double r = std::hypot(R, z - zeta), r1 = std::hypot(R, z + zeta), r2 = std::hypot(R, z + zeta + 2 * h);
-  std::complex<double> value = 1 / r + 1 / r2, dz = (z - zeta) / (r * r * r) - (z + zeta + 2 * h) / (r2 * r2 * r2);
+  const double r = std::hypot(R, z - zeta), r1 = std::hypot(R, z + zeta),
+               r2 = std::hypot(R, z + zeta + 2 * h);
+  std::complex<double> value = 1 / r + 1 / r2,
+                       dz = (z - zeta) / (r * r * r) - (z + zeta + 2 * h) / (r2 * r2 * r2);
   if (p.infinite_frequency) {
     value -= 1 / r1;
     dz += (z + zeta) / (r1 * r1 * r1);
   } else {
     value += 1 / r1;
     dz -= (z + zeta) / (r1 * r1 * r1);
-    const panel::WaveIntegral w = panel::wave_integral(K * R, K * (z + zeta), nodes.data(), weights.data(), 48);
+    const panel::WaveIntegral w =
+        panel::wave_integral(K * R, K * (z + zeta), nodes.data(), weights.data(), 48);
     const double e = std::exp(K * (z + zeta)), j0 = std::cyl_bessel_j(0.0, K * R);
     value += std::complex<double>(2 * K * w.F, 2 * M_PI * K * e * j0);
     dz += std::complex<double>(2 * K * K * w.dF_dY, 2 * M_PI * K * K * e * j0);
@@ -61,9 +65,11 @@ std::complex<double> john_series(double R, double z, double zeta, double K, doub
     k0 -= (k0 * t - K) / (t + k0 * h * (1 - t * t));
   }
   const double sh = std::sinh(k0 * h), ch = std::cosh(k0 * h);
-  const double propagating = 2 * k0 * std::cosh(k0 * (z + h)) * std::cosh(k0 * (zeta + h)) / (sh * ch + k0 * h);
-  std::complex<double> g = M_PI * propagating * std::complex<double>(-std::cyl_neumann(0.0, k0 * R),
-                                                                      std::cyl_bessel_j(0.0, k0 * R));
+  const double propagating =
+      2 * k0 * std::cosh(k0 * (z + h)) * std::cosh(k0 * (zeta + h)) / (sh * ch + k0 * h);
+  std::complex<double> g =
+      M_PI * propagating *
+      std::complex<double>(-std::cyl_neumann(0.0, k0 * R), std::cyl_bessel_j(0.0, k0 * R));
   for (int n = 1; n < 400; ++n) {
     // k sin(kh) + K cos(kh) changes sign once in the interval: bisection to round-off.
     double a = (n - 0.5) * M_PI / h, b = n * M_PI / h;
@@ -71,20 +77,26 @@ std::complex<double> john_series(double R, double z, double zeta, double K, doub
     const double fa = f(a);
     for (int it = 0; it < 200 && b - a > 1e-15 * b; ++it) {
       const double m = 0.5 * (a + b);
-      if ((f(m) > 0) == (fa > 0)) a = m; else b = m;
+      if ((f(m) > 0) == (fa > 0))
+        a = m;
+      else
+        b = m;
     }
     const double kn = 0.5 * (a + b);
-    const double term = 4 * (kn * kn + K * K) / (h * (kn * kn + K * K) - K) * std::cos(kn * (z + h)) *
-                        std::cos(kn * (zeta + h)) * std::cyl_bessel_k(0.0, kn * R);
+    const double term = 4 * (kn * kn + K * K) / (h * (kn * kn + K * K) - K) *
+                        std::cos(kn * (z + h)) * std::cos(kn * (zeta + h)) *
+                        std::cyl_bessel_k(0.0, kn * R);
     g += term;
-    if (std::abs(term) < 1e-17 * std::abs(g)) break;
+    if (std::abs(term) < 1e-17 * std::abs(g))
+      break;
   }
   return g;
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("the finite-depth Green function equals John's eigenfunction series", "[panel][green][depth][validation]") {
+TEST_CASE("the finite-depth Green function equals John's eigenfunction series",
+          "[panel][green][depth][validation]") {
   // Kh from shallow (0.3) to nearly deep (12); heights from the surface to near the bottom;
   // R from a quarter of the depth (where the series still converges fast) to many depths.
   const double h = 10;
@@ -102,8 +114,9 @@ TEST_CASE("the finite-depth Green function equals John's eigenfunction series", 
           const double err = std::abs(ours - series) / scale;
           if (err > worst) {
             worst = err;
-            std::printf("finite-depth G: Kh %.1f R %.1f z %.1f zeta %.1f: ours (%.9f, %.9f) series (%.9f, %.9f)\n", Kh,
-                        R, z, zeta, ours.real(), ours.imag(), series.real(), series.imag());
+            std::printf("finite-depth G: Kh %.1f R %.1f z %.1f zeta %.1f: ours (%.9f, %.9f) series "
+                        "(%.9f, %.9f)\n",
+                        Kh, R, z, zeta, ours.real(), ours.imag(), series.real(), series.imag());
           }
           CHECK(err < 1e-6);
         }
@@ -121,18 +134,23 @@ TEST_CASE("the finite-depth Green function satisfies the free-surface and bottom
     for (double R : {0.1, 0.7, 3.0, 15.0})
       for (double z : {-0.3, -2.0, -6.0, -9.8}) {
         const double K = Kh / h;
-        const PointValue top = finite_depth_green(R, z, 0.0, K, h), bottom = finite_depth_green(R, z, -h, K, h);
+        const PointValue top = finite_depth_green(R, z, 0.0, K, h),
+                         bottom = finite_depth_green(R, z, -h, K, h);
         const double scale = std::max(std::abs(top.value) * K, std::abs(top.d_zeta));
         worst_surface = std::max(worst_surface, std::abs(top.d_zeta - K * top.value) / scale);
-        worst_bottom = std::max(worst_bottom, std::abs(bottom.d_zeta) / std::max(std::abs(bottom.value) / h, 1 / (R * R + 1)));
+        worst_bottom =
+            std::max(worst_bottom, std::abs(bottom.d_zeta) /
+                                       std::max(std::abs(bottom.value) / h, 1 / (R * R + 1)));
         CHECK(std::abs(top.d_zeta - K * top.value) < 1e-6 * scale);
-        CHECK(std::abs(bottom.d_zeta) < 1e-6 * std::max(std::abs(bottom.value) / h, 1 / (R * R + 1)));
+        CHECK(std::abs(bottom.d_zeta) <
+              1e-6 * std::max(std::abs(bottom.value) / h, 1 / (R * R + 1)));
         // Reciprocity: G(z; zeta) = G(zeta; z).
-        const std::complex<double> a = finite_depth_green(R, z, -1.3, K, h).value, b = finite_depth_green(R, -1.3, z, K, h).value;
+        const std::complex<double> a = finite_depth_green(R, z, -1.3, K, h).value,
+                                   b = finite_depth_green(R, -1.3, z, K, h).value;
         CHECK(std::abs(a - b) < 1e-9 * std::abs(a));
       }
-  std::printf("finite-depth G: surface condition %.2e, bottom condition %.2e (relative)\n", worst_surface,
-              worst_bottom);
+  std::printf("finite-depth G: surface condition %.2e, bottom condition %.2e (relative)\n",
+              worst_surface, worst_bottom);
 }
 
 TEST_CASE("the infinite-frequency finite-depth Green function vanishes on the free surface",

@@ -3,7 +3,8 @@
 
 #include <cstdio>
 
-TEST_CASE("the wave Green function is accurate over its working range", "[panel][green][validation]") {
+TEST_CASE("the wave Green function is accurate over its working range",
+          "[panel][green][validation]") {
   const double worst = shipslosh::testing::worst_error({0.0, 0.3, 1.0, 3.0, 8.0, 20.0},
                                                        {-0.05, -0.3, -1.0, -3.0, -10.0});
   std::printf("wave Green function: largest error against direct quadrature %.2e\n", worst);
@@ -22,14 +23,15 @@ TEST_CASE("the wave Green function is accurate over its working range", "[panel]
 namespace {
 
 // F, dF/dY, dF/dX at each (X, Y) through `table` (tabulated or direct), evaluated on the device.
-std::vector<double> evaluate(const shipslosh::panel::WaveTable<shipslosh::MemSpace>& table, const std::vector<double>& xs,
-                             const std::vector<double>& ys) {
+std::vector<double> evaluate(const shipslosh::panel::WaveTable<shipslosh::MemSpace>& table,
+                             const std::vector<double>& xs, const std::vector<double>& ys) {
   using namespace shipslosh;
   const int n = int(xs.size());
   Kokkos::View<double*, MemSpace> x("x", n), y("y", n);
   Kokkos::View<double**, Kokkos::LayoutRight, MemSpace> out("out", n, 3);
   auto hx = Kokkos::create_mirror_view(x), hy = Kokkos::create_mirror_view(y);
-  for (int i = 0; i < n; ++i) hx(i) = xs[i], hy(i) = ys[i];
+  for (int i = 0; i < n; ++i)
+    hx(i) = xs[i], hy(i) = ys[i];
   Kokkos::deep_copy(x, hx);
   Kokkos::deep_copy(y, hy);
   const auto t = table;
@@ -44,9 +46,10 @@ std::vector<double> evaluate(const shipslosh::panel::WaveTable<shipslosh::MemSpa
   return std::vector<double>(h.data(), h.data() + 3 * n);
 }
 
-}  // namespace
+} // namespace
 
-TEST_CASE("the tabulated wave Green function equals its direct rule across the range", "[panel][green][validation]") {
+TEST_CASE("the tabulated wave Green function equals its direct rule across the range",
+          "[panel][green][validation]") {
   // 60 000 points: uniform over the Cartesian grid and past it (X to 55, Y to -18, where the
   // direct rule takes over), log-uniform in r near the origin (1e-6 to 2, the polar grid and
   // below it), and on the lines X = 0 and Y = 0 (the lid). The error is measured as the direct
@@ -60,7 +63,8 @@ TEST_CASE("the tabulated wave Green function equals its direct rule across the r
     ys.push_back(-18 * u(rng));
   }
   for (int k = 0; k < 20000; ++k) {
-    const double r = std::exp(std::log(1e-6) + (std::log(2.0) - std::log(1e-6)) * u(rng)), a = 0.5 * M_PI * u(rng);
+    const double r = std::exp(std::log(1e-6) + (std::log(2.0) - std::log(1e-6)) * u(rng)),
+                 a = 0.5 * M_PI * u(rng);
     xs.push_back(r * std::sin(a));
     ys.push_back(-r * std::cos(a));
   }
@@ -76,13 +80,15 @@ TEST_CASE("the tabulated wave Green function equals its direct rule across the r
   std::size_t where[3] = {0, 0, 0};
   for (std::size_t i = 0; i < xs.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      const double err = std::abs(table[3 * i + c] - direct[3 * i + c]) / std::max(1.0, std::abs(direct[3 * i + c]));
-      if (err > worst[c]) worst[c] = err, where[c] = i;
+      const double err = std::abs(table[3 * i + c] - direct[3 * i + c]) /
+                         std::max(1.0, std::abs(direct[3 * i + c]));
+      if (err > worst[c])
+        worst[c] = err, where[c] = i;
     }
   const char* names[3] = {"F", "dF/dY", "dF/dX"};
   for (int c = 0; c < 3; ++c) {
-    std::printf("wave table: %s largest error against the direct rule %.2e at X %.6g, Y %.6g\n", names[c], worst[c],
-                xs[where[c]], ys[where[c]]);
+    std::printf("wave table: %s largest error against the direct rule %.2e at X %.6g, Y %.6g\n",
+                names[c], worst[c], xs[where[c]], ys[where[c]]);
     CHECK(worst[c] < 1e-6);
   }
 }

@@ -21,7 +21,8 @@ void quadrature(const Vec3& x, const Vec3* v, const Vec3& n, double& source, dou
   for (int a = 0; a < m; ++a)
     for (int b = 0; b < m; ++b) {
       const double s = (a + 0.5) / m, t = (b + 0.5) / m;
-      const Vec3 p = (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
+      const Vec3 p =
+          (1 - s) * (1 - t) * v[0] + s * (1 - t) * v[1] + s * t * v[2] + (1 - s) * t * v[3];
       const Vec3 ds = (1 - t) * (v[1] - v[0]) + t * (v[2] - v[3]);
       const Vec3 dt = (1 - s) * (v[3] - v[0]) + s * (v[2] - v[1]);
       const Vec3 jc = cross(ds, dt);
@@ -32,17 +33,19 @@ void quadrature(const Vec3& x, const Vec3* v, const Vec3& n, double& source, dou
       dipole += jac * dot(d, n) / (r * r * r);
     }
 }
-}  // namespace
+} // namespace
 
 TEST_CASE("flat-panel source and dipole integrals are exact", "[panel][rankine]") {
   // A planar, non-rectangular quadrilateral in a tilted plane.
   const Vec3 e1{0.8, 0.0, 0.6}, e2{0.0, 1.0, 0.0};
   const Vec3 origin{0.3, -0.2, -1.0};
-  const Vec3 v[4] = {origin, origin + 1.0 * e1, origin + 1.2 * e1 + 0.9 * e2, origin + (-0.1) * e1 + 0.7 * e2};
-  const Vec3 n = cross(e1, e2);  // unit: e1, e2 orthonormal
+  const Vec3 v[4] = {origin, origin + 1.0 * e1, origin + 1.2 * e1 + 0.9 * e2,
+                     origin + (-0.1) * e1 + 0.7 * e2};
+  const Vec3 n = cross(e1, e2); // unit: e1, e2 orthonormal
   const Vec3 centre = 0.25 * (v[0] + v[1] + v[2] + v[3]);
-  for (const Vec3& x : {centre + 0.5 * n, centre + (-0.3) * n, centre + 0.05 * n, v[1] + 0.2 * n + 0.1 * e1,
-                        centre + 3.0 * n + 2.0 * e2, centre + 1.5 * e1}) {
+  for (const Vec3& x :
+       {centre + 0.5 * n, centre + (-0.3) * n, centre + 0.05 * n, v[1] + 0.2 * n + 0.1 * e1,
+        centre + 3.0 * n + 2.0 * e2, centre + 1.5 * e1}) {
     double s_exact, d_exact, s_quad, d_quad;
     panel::panel_rankine_exact(x, v, 4, n, s_exact, d_exact);
     quadrature(x, v, n, s_quad, d_quad);
@@ -58,4 +61,3 @@ TEST_CASE("flat-panel source and dipole integrals are exact", "[panel][rankine]"
   CHECK(std::abs(d_self) < 1e-14);
   CHECK(s_self > 0);
 }
-

@@ -18,8 +18,8 @@ struct SwayErrors {
 
 struct SwayRun {
   int ny = 100, nz = 60;
-  double max_dt = 0.005;      // [s]
-  double amplitude = 0.005;   // a [m]
+  double max_dt = 0.005;    // [s]
+  double amplitude = 0.005; // a [m]
   slosh::Advection advection = slosh::Advection::tvd;
 };
 

@@ -9,7 +9,8 @@
 
 using shipslosh::slosh::koren_face;
 
-TEST_CASE("Koren's face value is exact for linear data and bounded by its neighbours", "[slosh][advection]") {
+TEST_CASE("Koren's face value is exact for linear data and bounded by its neighbours",
+          "[slosh][advection]") {
   SECTION("linear data: the face value is the midpoint, whatever the slope") {
     for (double slope : {-3.0, -0.1, 0.2, 5.0}) {
       const double um = 1 - slope, u0 = 1, u1 = 1 + slope;
@@ -37,7 +38,7 @@ TEST_CASE("Koren's face value is exact for linear data and bounded by its neighb
         const double face = koren_face(um, 1.0, u1);
         CHECK(face >= 1.0);
         CHECK(face <= u1);
-        CHECK(face <= 1.0 + (1.0 - um));  // the limiter's phi <= 2
+        CHECK(face <= 1.0 + (1.0 - um)); // the limiter's phi <= 2
       }
   }
 }

@@ -14,10 +14,11 @@
 using namespace shipslosh;
 using namespace shipslosh::slosh;
 
-TEMPLATE_TEST_CASE("a batch equals its tanks run one by one", "[slosh][batch]", SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE("a batch equals its tanks run one by one", "[slosh][batch]",
+                   SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
   const std::vector<double> level = {0.15, 0.3, 0.42};
-  const std::vector<double> amplitude = {0.5, 0.2, 0.05};  // lateral acceleration [m/s^2]
+  const std::vector<double> amplitude = {0.5, 0.2, 0.05}; // lateral acceleration [m/s^2]
   const int nb = int(level.size());
   PressureSolverSettings ps;
   ps.tolerance = 1e-12;
@@ -35,7 +36,8 @@ TEMPLATE_TEST_CASE("a batch equals its tanks run one by one", "[slosh][batch]", 
   std::vector<TankKinematics> kin(nb);
   batch.fill(level, kin);
   const auto batch_forcing = forcing(0, nb);
-  for (int n = 0; n < 50; ++n) batch.advance(n * 0.01, 0.01, batch_forcing);
+  for (int n = 0; n < 50; ++n)
+    batch.advance(n * 0.01, 0.01, batch_forcing);
   const auto batch_loads = batch.loads();
   for (int b = 0; b < nb; ++b) {
     GridShape one = g;
@@ -44,12 +46,14 @@ TEMPLATE_TEST_CASE("a batch equals its tanks run one by one", "[slosh][batch]", 
     std::vector<TankKinematics> k1(1);
     single.fill({level[b]}, k1);
     const auto f = forcing(b, 1);
-    for (int n = 0; n < 50; ++n) single.advance(n * 0.01, 0.01, f);
+    for (int n = 0; n < 50; ++n)
+      single.advance(n * 0.01, 0.01, f);
     const auto l = single.loads()[0];
     INFO("tank " << b);
     // Per-tank CG stops independently, so the two runs differ only by the solver tolerance.
     const double scale = std::abs(l.force[2]);
-    for (int c = 0; c < 3; ++c) CHECK(std::abs(batch_loads[b].force[c] - l.force[c]) < 1e-8 * scale);
+    for (int c = 0; c < 3; ++c)
+      CHECK(std::abs(batch_loads[b].force[c] - l.force[c]) < 1e-8 * scale);
     CHECK(std::abs(batch_loads[b].volume - l.volume) < 1e-12);
   }
 }

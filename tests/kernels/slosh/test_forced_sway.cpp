@@ -15,18 +15,18 @@
 using namespace shipslosh;
 using namespace shipslosh::slosh;
 
-
-TEMPLATE_TEST_CASE("forced sway below resonance follows the linear solution",
-                   "[slosh][validation]", SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE("forced sway below resonance follows the linear solution", "[slosh][validation]",
+                   SHIPSLOSH_TEST_SPACES) {
   const testing::SwayErrors e = testing::forced_sway_errors<TestType>(100, 60);
-  std::printf("forced sway 100x60: wall elevation (antisymmetric) %.2f %%, horizontal force %.2f %% "
-              "RMS over 3 periods; force identity %.2f %%\n",
-              100 * e.elevation, 100 * e.force, 100 * e.identity);
+  std::printf(
+      "forced sway 100x60: wall elevation (antisymmetric) %.2f %%, horizontal force %.2f %% "
+      "RMS over 3 periods; force identity %.2f %%\n",
+      100 * e.elevation, 100 * e.force, 100 * e.identity);
   // 3 %: the accuracy asked of the linear part at this grid (measured 1.45 % and 2.0 %).
   CHECK(e.elevation < 0.03);
   CHECK(e.force < 0.03);
-  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (docs/references.md §1) at
-  // every sample, within 1 % of the force amplitude (measured 0.33 %).
+  // The force identity F_y = -m (eta1'' + y_G'') of a vertical-walled tank (docs/references.md §1)
+  // at every sample, within 1 % of the force amplitude (measured 0.33 %).
   CHECK(e.identity < 0.01);
 }
 
@@ -35,7 +35,8 @@ TEMPLATE_TEST_CASE("forced roll below and above resonance follows the modal solu
   // Roll theta0 sin(sigma t) about O, the centre of the still free surface (docs/references.md §1).
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81, rho = 1000, L = 0.1, theta0 = 0.002;
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
-  // The Zhukovsky part of the reference: the square's 0.1565 (docs/references.md §1) from the series.
+  // The Zhukovsky part of the reference: the square's 0.1565 (docs/references.md §1) from the
+  // series.
   CHECK(std::abs((1.0 / 6 - analysis::torsion_constant(1, 1)) / (1.0 / 6) - 0.1565) < 5e-4);
   for (const double ratio : {0.6, 1.4}) {
     const double sigma = ratio * omega1;

@@ -10,8 +10,8 @@
 #include "host/tank/motion.hpp"
 #include "kernels/slosh/solver.hpp"
 
-#include <Eigen/Geometry>
 #include "test_spaces.hpp"
+#include <Eigen/Geometry>
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -119,8 +119,10 @@ TEMPLATE_TEST_CASE("the wall loads balance the liquid's momentum in a six-degree
                    "[slosh][validation][frame]", SHIPSLOSH_TEST_SPACES) {
   const BalanceErrors coarse = momentum_balance_error<TestType>(2, FrameTerms::all);
   const BalanceErrors fine = momentum_balance_error<TestType>(4, FrameTerms::all);
-  const BalanceErrors no_alpha = momentum_balance_error<TestType>(2, FrameTerms::no_angular_acceleration);
-  const BalanceErrors no_omega = momentum_balance_error<TestType>(2, FrameTerms::no_angular_velocity);
+  const BalanceErrors no_alpha =
+      momentum_balance_error<TestType>(2, FrameTerms::no_angular_acceleration);
+  const BalanceErrors no_omega =
+      momentum_balance_error<TestType>(2, FrameTerms::no_angular_velocity);
   std::printf(
       "momentum balance, six dofs about an offset centre, horizontal / vertical: %.4f / %.4f "
       "(16x12x12), %.4f / %.4f (32x24x24); without alpha x r %.4f / %.4f, without Omega "
@@ -145,8 +147,9 @@ TEMPLATE_TEST_CASE("the wall loads balance the liquid's momentum in a six-degree
   CHECK(no_omega.horizontal > 5 * coarse.horizontal);
 }
 
-TEMPLATE_TEST_CASE("a tank of one cell across balances the liquid's momentum with its thin walls' loads",
-                   "[slosh][validation][frame]", SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE(
+    "a tank of one cell across balances the liquid's momentum with its thin walls' loads",
+    "[slosh][validation][frame]", SHIPSLOSH_TEST_SPACES) {
   // The same motion for a y-z tank of one cell along x. The liquid cannot move along x in the
   // tank, so the two x walls hold all of the frame's force along x, Coriolis included: it is
   // the only force along x there, and the balance along x is close to exact.

@@ -27,7 +27,8 @@ TEMPLATE_TEST_CASE("liquid at rest stays at rest, pressure hydrostatic", "[slosh
   SloshSolver<Space> solver(g, {rho, 0}, ps, ts);
   std::vector<TankKinematics> kin(1);
   solver.fill({level}, kin);
-  for (int n = 0; n < 1000; ++n) solver.step(1e-3);
+  for (int n = 0; n < 1000; ++n)
+    solver.step(1e-3);
   const auto& s = solver.fields();
   auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), s.u);
   auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), s.v);
@@ -39,12 +40,15 @@ TEMPLATE_TEST_CASE("liquid at rest stays at rest, pressure hydrostatic", "[slosh
   for (int i = 0; i <= g.nx; ++i)
     for (int j = 0; j <= g.ny; ++j)
       for (int k = 0; k <= g.nz; ++k)
-        umax = std::max({umax, std::abs(u(0, i, j, k)), std::abs(v(0, i, j, k)), std::abs(w(0, i, j, k))});
+        umax = std::max(
+            {umax, std::abs(u(0, i, j, k)), std::abs(v(0, i, j, k)), std::abs(w(0, i, j, k))});
   for (int i = 1; i <= g.nx; ++i)
     for (int j = 1; j <= g.ny; ++j)
       for (int k = 1; k <= g.nz; ++k)
-        if (liquid(0, i, j, k)) perr = std::max(perr, std::abs(p(0, i, j, k) - rho * grav * (level - g.zc(k))));
-  INFO("max |u| = " << umax << " m/s, max pressure error = " << perr / pbottom << " of the bottom pressure");
+        if (liquid(0, i, j, k))
+          perr = std::max(perr, std::abs(p(0, i, j, k) - rho * grav * (level - g.zc(k))));
+  INFO("max |u| = " << umax << " m/s, max pressure error = " << perr / pbottom
+                    << " of the bottom pressure");
   CHECK(umax < 1e-10);
   CHECK(perr < 1e-10 * pbottom);
   // The loads of a tank at rest: the weight of the liquid, no lateral force.
@@ -113,10 +117,12 @@ TEMPLATE_TEST_CASE("a non-finite state stops the solver with where and when", "[
   solver.fill({0.3}, kin);
   auto poisoned = [](double t, std::vector<TankKinematics>& out) {
     out.assign(1, TankKinematics{});
-    if (t > 0.02) out[0].apparent_gravity[1] = std::nan("");
+    if (t > 0.02)
+      out[0].apparent_gravity[1] = std::nan("");
   };
   try {
-    for (int n = 0; n < 10; ++n) solver.advance(n * 0.01, 0.01, poisoned);
+    for (int n = 0; n < 10; ++n)
+      solver.advance(n * 0.01, 0.01, poisoned);
     FAIL("no error");
   } catch (const SolverDiverged& e) {
     const std::string message = e.what();
@@ -134,7 +140,8 @@ TEMPLATE_TEST_CASE("a non-finite state stops the solver with where and when", "[
 TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-finite fraction",
                    "[slosh][errors]", SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
-  for (const GridShape& g : {GridShape{1, 6, 7, 8, 0.8, 0.7, 0.6}, GridShape{2, 1, 12, 8, 0.1, 1.0, 0.6}}) {
+  for (const GridShape& g :
+       {GridShape{1, 6, 7, 8, 0.8, 0.7, 0.6}, GridShape{2, 1, 12, 8, 0.1, 1.0, 0.6}}) {
     SloshSolver<Space> solver(g, {1000, 0}, PressureSolverSettings{}, TimeStepSettings{});
     std::vector<TankKinematics> kin(g.nb);
     solver.fill(std::vector<Real>(g.nb, 0.3), kin);
@@ -146,10 +153,11 @@ TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-fi
         out[b].apparent_gravity[2] = -9.81;
       }
     };
-    for (int n = 0; n < 20; ++n) solver.advance(n * 0.01, 0.01, swayed);
+    for (int n = 0; n < 20; ++n)
+      solver.advance(n * 0.01, 0.01, swayed);
     solver.stable_dt();
     const Real from_sweeps = solver.last_step().max_speed;
-    solver.restore_state(solver.save_state());  // set from outside: the separate pass
+    solver.restore_state(solver.save_state()); // set from outside: the separate pass
     solver.stable_dt();
     const Real from_pass = solver.last_step().max_speed;
     CHECK(from_sweeps > 0);
@@ -163,13 +171,14 @@ TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-fi
     for (const int poisoned_k : {1, g.nz}) {
       INFO("poisoned layer " << poisoned_k);
       solver.restore_state(healthy);
-      solver.advance(0.2, 0.01, swayed);  // after a restore, a step with the sweeps' rates
+      solver.advance(0.2, 0.01, swayed); // after a restore, a step with the sweeps' rates
       const long poisoned_after = solver.total_steps();
       auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
       f(g.nb - 1, 1, g.ny / 2, poisoned_k) = std::nan("");
       Kokkos::deep_copy(solver.fields().fraction, f);
       try {
-        for (int n = 21; n < 24; ++n) solver.advance(n * 0.01, 0.01, swayed);
+        for (int n = 21; n < 24; ++n)
+          solver.advance(n * 0.01, 0.01, swayed);
         FAIL("no error");
       } catch (const SolverDiverged& e) {
         const std::string message = e.what();

@@ -13,7 +13,8 @@
 using namespace shipslosh;
 using namespace shipslosh::slosh;
 
-TEMPLATE_TEST_CASE("a filled tank is rigid in translation", "[slosh][filled]", SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE("a filled tank is rigid in translation", "[slosh][filled]",
+                   SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
   const GridShape g{1, 8, 6, 5, 0.8, 0.6, 0.5};
   const double rho = 1000;
@@ -21,9 +22,10 @@ TEMPLATE_TEST_CASE("a filled tank is rigid in translation", "[slosh][filled]", S
   ps.tolerance = 1e-12;
   SloshSolver<Space> solver(g, {rho, 0}, ps, TimeStepSettings{});
   std::vector<TankKinematics> kin(1);
-  kin[0].apparent_gravity = {0.7, -1.3, -9.81};  // gravity minus a constant acceleration
+  kin[0].apparent_gravity = {0.7, -1.3, -9.81}; // gravity minus a constant acceleration
   solver.fill({g.lz}, kin);
-  for (int n = 0; n < 20; ++n) solver.step(1e-3);
+  for (int n = 0; n < 20; ++n)
+    solver.step(1e-3);
   const auto l = solver.loads()[0];
   const double m = rho * g.lx * g.ly * g.lz;
   for (int c = 0; c < 3; ++c) {
@@ -36,8 +38,7 @@ TEMPLATE_TEST_CASE("a filled tank is rigid in translation", "[slosh][filled]", S
 namespace {
 // Moment about the centre of a filled square 2-D tank (y-z section a x a) under a sudden angular
 // acceleration about x, relative to the solid-body inertia rho L a^4 / 6.
-template <class Space>
-double zhukovsky_ratio(int n) {
+template <class Space> double zhukovsky_ratio(int n) {
   const double a = 0.5, L = 0.1, rho = 1000, alpha = 2.0;
   const GridShape g{1, 1, n, n, L, a, a};
   PressureSolverSettings ps;
@@ -46,14 +47,14 @@ double zhukovsky_ratio(int n) {
   std::vector<TankKinematics> kin(1);
   kin[0].apparent_gravity = {0, 0, 0};
   kin[0].angular_acceleration = {alpha, 0, 0};
-  kin[0].origin_from_reference = {0, 0, -0.5 * a};  // rotation about the section's centre
+  kin[0].origin_from_reference = {0, 0, -0.5 * a}; // rotation about the section's centre
   kin[0].moment_point = {0, 0, 0.5 * a};
   solver.fill({a}, kin);
   solver.step(1e-4);
   const double solid = rho * L * a * a * (a * a + a * a) / 12;
   return -solver.loads()[0].moment[0] / (solid * alpha);
 }
-}  // namespace
+} // namespace
 
 TEMPLATE_TEST_CASE("a filled square tank has the Zhukovsky inertia in roll",
                    "[slosh][filled][validation]", SHIPSLOSH_TEST_SPACES) {
@@ -73,8 +74,7 @@ struct HeelResult {
 
 // A 2-D tank heeled by phi with its surface initially level in the apparent-gravity direction,
 // held for 1 s: the mean loads against the static ones, relative to the liquid's weight.
-template <class Space>
-HeelResult heel(int ny, int nz) {
+template <class Space> HeelResult heel(int ny, int nz) {
   const double breadth = 1.0, h = 0.3, H = 0.6, rho = 1000, grav = 9.81, phi = 0.05;
   const GridShape g{1, 1, ny, nz, 0.1, breadth, H};
   PressureSolverSettings ps;
@@ -85,18 +85,21 @@ HeelResult heel(int ny, int nz) {
   // Roll phi (port up): apparent gravity (0, -g sin phi, -g cos phi) in tank axes.
   kin[0].apparent_gravity = {0, -grav * std::sin(phi), -grav * std::cos(phi)};
   std::vector<double> columns(ny);
-  for (int j = 1; j <= ny; ++j) columns[j - 1] = h - std::tan(phi) * g.yc(j);
+  for (int j = 1; j <= ny; ++j)
+    columns[j - 1] = h - std::tan(phi) * g.yc(j);
   solver.fill_columns(columns, kin);
   auto constant = [&](double, std::vector<TankKinematics>& out) { out = kin; };
   std::vector<ProbeCell> probes;
-  for (int j = 1; j <= ny; ++j) probes.push_back({0, 1, j, 1});
+  for (int j = 1; j <= ny; ++j)
+    probes.push_back({0, 1, j, 1});
   solver.set_probes(probes, {});
   double fsum[3] = {0, 0, 0}, msum = 0;
   int samples = 0;
   for (int n = 0; n < 200; ++n) {
     solver.advance(n * 0.005, 0.005, constant);
     const auto l = solver.loads()[0];
-    for (int c = 0; c < 3; ++c) fsum[c] += l.force[c];
+    for (int c = 0; c < 3; ++c)
+      fsum[c] += l.force[c];
     msum += l.moment[0];
     ++samples;
   }
@@ -116,15 +119,15 @@ HeelResult heel(int ny, int nz) {
   r.mx_error = (msum / samples - Mx) / (r.weight * 0.5 * breadth);
   return r;
 }
-}  // namespace
+} // namespace
 
 TEMPLATE_TEST_CASE("a constant heel keeps the surface level in the apparent-gravity direction",
                    "[slosh][static][validation]", SHIPSLOSH_TEST_SPACES) {
   const HeelResult coarse = heel<TestType>(80, 48), fine = heel<TestType>(160, 96);
   for (const auto& [label, r] : {std::pair{"80x48", coarse}, std::pair{"160x96", fine}})
     std::printf("heel %s: errors relative to the weight: Fy %.2e, Fz %.2e, Mx %.2e (per l/2); "
-                "surface departure %.2e m\n", label, r.fy_error, r.fz_error, r.mx_error,
-                r.surface_departure);
+                "surface departure %.2e m\n",
+                label, r.fy_error, r.fz_error, r.mx_error, r.surface_departure);
   // The surface does not move: the discrete hydrostatic state is an equilibrium.
   CHECK(fine.surface_departure < 1e-12);
   CHECK(std::abs(fine.fz_error) < 1e-10);
@@ -166,8 +169,8 @@ TEMPLATE_TEST_CASE("a slowly applied roll gives the quasi-static moment with the
     k.apparent_gravity = {0, -g * std::sin(th), -g * std::cos(th)};
     k.angular_velocity = {th1, 0, 0};
     k.angular_acceleration = {th2, 0, 0};
-    k.origin_from_reference = {0, 0, -h};  // tank origin relative to O
-    k.moment_point = {0, 0, h};            // O in the tank frame
+    k.origin_from_reference = {0, 0, -h}; // tank origin relative to O
+    k.moment_point = {0, 0, h};           // O in the tank frame
     out.assign(1, k);
   };
   std::vector<TankKinematics> kin0;
@@ -188,13 +191,14 @@ TEMPLATE_TEST_CASE("a slowly applied roll gives the quasi-static moment with the
   const double expected = rho * g * (l * l * l / 12 - l * h * h / 2);
   const double hydrostatic_only = -rho * g * l * h * h / 2;
   std::printf("quasi-static roll: M_O/theta = %.3f N m/rad per m, expected %.3f (error %.1e; "
-              "without the free-surface term %.2f)\n", measured, expected, measured / expected - 1,
-              hydrostatic_only);
+              "without the free-surface term %.2f)\n",
+              measured, expected, measured / expected - 1, hydrostatic_only);
   CHECK(std::abs(measured / expected - 1) < 0.02);
 }
 
-TEMPLATE_TEST_CASE("a tank of one cell across carries a static load along that axis on its two walls",
-                   "[slosh][static]", SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE(
+    "a tank of one cell across carries a static load along that axis on its two walls",
+    "[slosh][static]", SHIPSLOSH_TEST_SPACES) {
   // A y-z tank of one cell along x under an apparent gravity with an x part (a surge
   // acceleration): the liquid cannot move along x, its surface stays level in the plane, and the
   // two x walls hold rho g_x dV of every cell. The force is m g_app and the moment about any
@@ -211,14 +215,16 @@ TEMPLATE_TEST_CASE("a tank of one cell across carries a static load along that a
   kin[0].moment_point = {0.3, -0.2, 0.45};
   const double fill = 0.43 * g.lz;
   solver.fill({fill}, kin);
-  for (int n = 0; n < 20; ++n) solver.step(2e-3);
+  for (int n = 0; n < 20; ++n)
+    solver.step(2e-3);
   const auto l = solver.loads()[0];
   const double m = rho * l.volume;
   CHECK(std::abs(l.volume - fill * g.lx * g.ly) < 1e-12 * l.volume);
   const double* ga = kin[0].apparent_gravity.data();
   const double* p = kin[0].moment_point.data();
   const double lever[3] = {-p[0], -p[1], 0.5 * fill - p[2]};
-  const double moment[3] = {lever[1] * ga[2] - lever[2] * ga[1], lever[2] * ga[0] - lever[0] * ga[2],
+  const double moment[3] = {lever[1] * ga[2] - lever[2] * ga[1],
+                            lever[2] * ga[0] - lever[0] * ga[2],
                             lever[0] * ga[1] - lever[1] * ga[0]};
   const double weight = m * 9.81, arm = weight * 0.5;
   for (int c = 0; c < 3; ++c) {
@@ -251,12 +257,14 @@ TEMPLATE_TEST_CASE("a tank of one cell across carries a force varying with heigh
   kin[0].moment_point = {0.3, -0.2, 0.45};
   const double hz = g.lz / nz, h = cells * hz, area = g.lx * g.ly;
   solver.fill({h}, kin);
-  for (int n = 0; n < 20; ++n) solver.step(2e-3);
+  for (int n = 0; n < 20; ++n)
+    solver.step(2e-3);
   const auto l = solver.loads()[0];
   const double px = kin[0].moment_point[0], pz = kin[0].moment_point[2];
   const double fx = rho * area * (gx - alpha * (oz + 0.5 * h)) * h;
   // int_0^h (z - pz) (gx - alpha (oz + z)) dz
-  const double lever_integral = (gx - alpha * oz) * (0.5 * h * h - pz * h) - alpha * (h * h * h / 3 - 0.5 * pz * h * h);
+  const double lever_integral =
+      (gx - alpha * oz) * (0.5 * h * h - pz * h) - alpha * (h * h * h / 3 - 0.5 * pz * h * h);
   const double my = rho * area * lever_integral + rho * area * h * gz * px;
   const double midpoint_shortfall = rho * area * alpha * cells * hz * hz * hz / 12;
   INFO("F_x " << l.force[0] << " vs " << fx << "; M_y " << l.moment[1] << " vs " << my

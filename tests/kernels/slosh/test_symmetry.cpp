@@ -48,11 +48,12 @@ std::vector<double> swayed(const GridShape& g, int axis, int steps, double heave
 double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
   REQUIRE(a.size() == b.size());
   double d = 0;
-  for (std::size_t n = 0; n < a.size(); ++n) d = std::max(d, std::abs(a[n] - b[n]));
+  for (std::size_t n = 0; n < a.size(); ++n)
+    d = std::max(d, std::abs(a[n] - b[n]));
   return d;
 }
 
-}  // namespace
+} // namespace
 
 TEMPLATE_TEST_CASE("swapping the x and y axes of a 2-D tank changes nothing", "[slosh][symmetry]",
                    SHIPSLOSH_TEST_SPACES) {
@@ -63,8 +64,8 @@ TEMPLATE_TEST_CASE("swapping the x and y axes of a 2-D tank changes nothing", "[
   CHECK(d < 1e-10);
 }
 
-TEMPLATE_TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one cell across", "[slosh][symmetry]",
-                   SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one cell across",
+                   "[slosh][symmetry]", SHIPSLOSH_TEST_SPACES) {
   const auto thin = swayed<TestType>({1, 1, 40, 24, 0.05, 1.0, 0.6}, 1, 300);
   const auto wide = swayed<TestType>({1, 4, 40, 24, 0.2, 1.0, 0.6}, 1, 300);
   // Every x-slice of the wide tank equals the thin tank.
@@ -72,15 +73,15 @@ TEMPLATE_TEST_CASE("a 3-D tank forced in its y-z plane equals the tank of one ce
   double d = 0;
   for (int slice = 0; slice < 4; ++slice)
     for (std::size_t n = 0; n < per_slice; ++n) {
-      const std::size_t a = n / (24), k = n % 24;  // thin: (a, c = 0, k)
+      const std::size_t a = n / (24), k = n % 24; // thin: (a, c = 0, k)
       d = std::max(d, std::abs(wide[(a * 4 + slice) * 24 + k] - thin[n]));
     }
   INFO("max fraction difference " << d);
   CHECK(d < 1e-10);
 }
 
-TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution", "[slosh][symmetry]",
-                   SHIPSLOSH_TEST_SPACES) {
+TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution",
+                   "[slosh][symmetry]", SHIPSLOSH_TEST_SPACES) {
   // Heave only (no sway: amplitude zero along y) with a symmetric initial disturbance from the
   // heave itself: the solution must equal its mirror image j -> ny + 1 - j.
   const GridShape g{1, 1, 40, 24, 0.05, 1.0, 0.6};
@@ -88,7 +89,8 @@ TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution
   ps.tolerance = 1e-13;
   SloshSolver<TestType> solver(g, {1000, 0}, ps, TimeStepSettings{});
   std::vector<double> columns(g.ny);
-  for (int j = 1; j <= g.ny; ++j) columns[j - 1] = 0.3 + 0.01 * std::cos(2 * M_PI * (g.yc(j) + 0.5));
+  for (int j = 1; j <= g.ny; ++j)
+    columns[j - 1] = 0.3 + 0.01 * std::cos(2 * M_PI * (g.yc(j) + 0.5));
   std::vector<TankKinematics> kin(1);
   solver.fill_columns(columns, kin);
   for (int n = 0; n < 400; ++n) {
@@ -104,7 +106,7 @@ TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution
       moved = std::max(moved, std::abs(f(0, 1, j, k) - (k <= 12 ? 1.0 : 0.0)));
     }
   INFO("max asymmetry " << d << ", largest change of a fraction " << moved);
-  CHECK(moved > 0.1);  // the surface did move
+  CHECK(moved > 0.1); // the surface did move
   CHECK(d < 1e-10);
 }
 

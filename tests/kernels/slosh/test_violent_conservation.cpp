@@ -23,8 +23,7 @@ struct ViolentRoll {
   double time = 0, drift = 0, worst_step = 0, fmin = 0, fmax = 1, top_fill = 0;
 };
 
-template <class Space>
-ViolentRoll run_violent_roll(double tolerance) {
+template <class Space> ViolentRoll run_violent_roll(double tolerance) {
   const double l = 1.0, H = 0.6, h = 0.3, g = 9.81;
   const GridShape grid{1, 1, 40, 24, 0.1, l, H};
   PressureSolverSettings ps;
@@ -33,7 +32,7 @@ ViolentRoll run_violent_roll(double tolerance) {
   ts.max_dt = 2e-3;
   SloshSolver<Space> solver(grid, {1000, 0}, ps, ts);
   config::MotionSpec spec;
-  spec.center = {0, 0, 0.5 * H};  // roll about the tank centre
+  spec.center = {0, 0, 0.5 * H}; // roll about the tank centre
   const double omega1 = std::sqrt(g * M_PI / l * std::tanh(M_PI * h / l));
   spec.harmonics = {{3, 0.15, omega1, 0.0}};
   spec.ramp_time = 1.0;
@@ -66,18 +65,19 @@ ViolentRoll run_violent_roll(double tolerance) {
   }
   run.steps = solver.total_steps();
   run.drift = std::abs(solver.loads()[0].volume - v0) / v0;
-  std::printf("violent roll, tolerance %.0e: %ld steps to t = %.2f s, %.2f PCG iterations per step, drift "
-              "%.2e, per step %.2e, fraction [%.2e, 1 + %.2e], largest roof-cell fraction %.2f\n",
-              tolerance, run.steps, run.time, double(solver.total_pressure_iterations()) / run.steps,
-              run.drift, run.worst_step, run.fmin, run.fmax - 1, run.top_fill);
+  std::printf(
+      "violent roll, tolerance %.0e: %ld steps to t = %.2f s, %.2f PCG iterations per step, drift "
+      "%.2e, per step %.2e, fraction [%.2e, 1 + %.2e], largest roof-cell fraction %.2f\n",
+      tolerance, run.steps, run.time, double(solver.total_pressure_iterations()) / run.steps,
+      run.drift, run.worst_step, run.fmin, run.fmax - 1, run.top_fill);
   return run;
 }
-}  // namespace
+} // namespace
 
 TEMPLATE_TEST_CASE("volume is conserved through roof impacts over 10^4 steps",
                    "[slosh][conservation][validation]", SHIPSLOSH_TEST_SPACES) {
   const ViolentRoll run = run_violent_roll<TestType>(1e-13);
-  CHECK(run.top_fill > 0.5);  // the liquid did reach the roof
+  CHECK(run.top_fill > 0.5); // the liquid did reach the roof
   CHECK(run.worst_step < 1e-12);
   CHECK(run.drift < 1e-9);
   CHECK(run.fmin > -1e-12);
