@@ -154,34 +154,57 @@ int main(int argc, char** argv) {
   int solve_iterations = 0;
   auto solve = [&] {
     multigrid.invalidate();
-    assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
+    assemble_poisson<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch,
+                                s.pressure_solve.poisson_scalars, potential_scale, PressureStart{});
     solve_iterations =
-        solve_poisson_pcg<ExecSpace>(g, s, s.poisson_scalars, pressure, dt, &multigrid).iterations;
+        solve_poisson_pcg<ExecSpace>(g, s.surface, s.pressure_solve, s.batch,
+                                     s.pressure_solve.poisson_scalars, pressure, dt, &multigrid)
+            .iterations;
   };
   const std::vector<Row> rows = {
       {"stable_dt (the sweeps' rates)", [&] { solver.stable_dt(); }},
-      {"classify", [&] { classify_cells<ExecSpace>(g, s); }},
+      {"classify", [&] { classify_cells<ExecSpace>(g, s.surface); }},
       {"project + extend",
        [&] {
-         project_velocity<ExecSpace>(g, s, fluid, dt);
-         extend_velocity<ExecSpace>(g, s, stepping.extension_passes);
+         project_velocity<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, fluid, dt);
+         extend_velocity<ExecSpace>(g, s.flow, s.surface, stepping.extension_passes);
        }},
       {"vof sweep x",
-       [&] { advect_fraction_sweep<ExecSpace>(g, s, 0, dt, s.fraction, s.fraction_start); }},
+       [&] {
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 0, dt, s.surface.fraction,
+                                          s.surface.fraction_start);
+       }},
       {"vof sweep y",
-       [&] { advect_fraction_sweep<ExecSpace>(g, s, 1, dt, s.fraction, s.fraction_start); }},
+       [&] {
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 1, dt, s.surface.fraction,
+                                          s.surface.fraction_start);
+       }},
       {"vof sweep z",
-       [&] { advect_fraction_sweep<ExecSpace>(g, s, 2, dt, s.fraction, s.fraction_start); }},
-      {"loads", [&] { compute_loads<ExecSpace>(g, s, fluid, loads); }},
-      {"predict (all components)", [&] { predict_velocity<ExecSpace>(g, s, fluid, dt); }},
+       [&] {
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 2, dt, s.surface.fraction,
+                                          s.surface.fraction_start);
+       }},
+      {"loads",
+       [&] {
+         compute_loads<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch,
+                                  fluid, loads);
+       }},
+      {"predict (all components)",
+       [&] { predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid, dt); }},
       {"predict, first-order upwind",
-       [&] { predict_velocity<ExecSpace>(g, s, fluid, dt, Advection::upwind); }},
+       [&] {
+         predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid, dt,
+                                     Advection::upwind);
+       }},
       {"assemble (links, cells, counts)",
        [&] {
-         assemble_poisson<ExecSpace>(g, s, s.poisson_scalars, potential_scale, PressureStart{});
+         assemble_poisson<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch,
+                                     s.pressure_solve.poisson_scalars, potential_scale,
+                                     PressureStart{});
        }},
       {"assemble + multigrid-PCG solve", solve},
-      {"multigrid V-cycle (launched)", [&] { multigrid.apply(s.res, s.zvec); }},
+      {"multigrid V-cycle (launched)",
+       [&] { multigrid.apply(s.pressure_solve.res, s.pressure_solve.zvec); }},
   };
   const auto skipped = [&](const Row& row) {
     return (row.name == "vof sweep x" && nx == 1) || (row.name == "vof sweep y" && ny == 1);

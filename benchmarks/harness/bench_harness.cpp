@@ -174,7 +174,7 @@ BenchResult run_case(const std::string& name, slosh::GridShape g, double amplitu
       double(solver.preconditioner_rebuilds() - rebuilds0) / r.steps;
   // The share of liquid cells at the end (the ghost layers are never liquid).
   const auto liquid =
-      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.fields().liquid);
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), solver.fields().surface.liquid);
   const long liquid_cells = std::count_if(liquid.data(), liquid.data() + liquid.span(),
                                           [](unsigned char flag) { return flag != 0; });
   r.liquid_share = double(liquid_cells) / (double(g.nb) * g.cells_per_tank());

@@ -87,8 +87,9 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // Into `rate` goes the largest |velocity| / h of the faces it reads (each cell's upper face: the
 // faces 1..n of speed_and_health), +infinity if one of them or a new fraction is not finite.
 template <class Space, int Axis, bool Classify>
-void advect_fraction_along(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                           Real dt, const GridField<typename Space::memory_space>& src,
+void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                           const SurfaceFields<typename Space::memory_space>& surface, Real dt,
+                           const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst,
                            const Kokkos::View<Real, typename Space::memory_space>& rate) {
   const auto f = src;
@@ -100,9 +101,9 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
   const int nz = g.nz;
 
   const Real* const fraction_in = src.data();
-  const Real* const velocity = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+  const Real* const velocity = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
   Real* const fraction_out = dst.data();
-  unsigned char* const indicator = s.liquid.data();
+  unsigned char* const indicator = surface.liquid.data();
   const CellOffsets at = CellOffsets::of(src);
   const long ahead_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
 
@@ -183,33 +184,35 @@ void advect_fraction_along(const GridShape& g, const SloshFields<typename Space:
 // The step's n-th sweep (its rate into s.sweep_rate[n]); classify: the last (see
 // advect_fraction_along).
 template <class Space>
-void advect_fraction_sweep(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                           int axis, Real dt, const GridField<typename Space::memory_space>& src,
+void advect_fraction_sweep(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                           const SurfaceFields<typename Space::memory_space>& surface, int axis,
+                           Real dt, const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int n = 0,
                            bool classify = false) {
-  const auto& rate = s.sweep_rate[n];
+  const auto& rate = surface.sweep_rate[n];
   if (classify) {
     if (axis == 0)
-      advect_fraction_along<Space, 0, true>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 0, true>(g, flow, surface, dt, src, dst, rate);
     else if (axis == 1)
-      advect_fraction_along<Space, 1, true>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 1, true>(g, flow, surface, dt, src, dst, rate);
     else
-      advect_fraction_along<Space, 2, true>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 2, true>(g, flow, surface, dt, src, dst, rate);
   } else {
     if (axis == 0)
-      advect_fraction_along<Space, 0, false>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 0, false>(g, flow, surface, dt, src, dst, rate);
     else if (axis == 1)
-      advect_fraction_along<Space, 1, false>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 1, false>(g, flow, surface, dt, src, dst, rate);
     else
-      advect_fraction_along<Space, 2, false>(g, s, dt, src, dst, rate);
+      advect_fraction_along<Space, 2, false>(g, flow, surface, dt, src, dst, rate);
   }
 }
 
 // Classify cells at the start of a step: liquid (in the pressure solve) when f >= 1/2.
 template <class Space>
-void classify_cells(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
-  const auto f = s.fraction;
-  const auto liquid = s.liquid;
+void classify_cells(const GridShape& g,
+                    const SurfaceFields<typename Space::memory_space>& surface) {
+  const auto f = surface.fraction;
+  const auto liquid = surface.liquid;
   for_each_cell<Space>(
       "slosh::free_surface::classify", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
         liquid(b, i, j, k) = f(b, i, j, k) >= liquid_threshold ? 1 : 0;
@@ -232,13 +235,15 @@ template <int Axis> struct ExtendColumn {
   int nx, ny, nz;
   long per_row, per_tank; // the runs of a column are wet_run::count apart
 
-  template <class Mem> static ExtendColumn of(const GridShape& g, const SloshFields<Mem>& s) {
-    const auto& band = s.wet_band;
+  template <class Mem>
+  static ExtendColumn of(const GridShape& g, const FlowFields<Mem>& flow,
+                         const SurfaceFields<Mem>& surface) {
+    const auto& band = flow.wet_band;
     ExtendColumn e;
-    e.vel = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
-    e.valid = (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
+    e.vel = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
+    e.valid = (Axis == 0 ? flow.valid_x : (Axis == 1 ? flow.valid_y : flow.valid_z)).data();
     e.band_data = band.data();
-    e.at = CellOffsets::of(s.liquid);
+    e.at = CellOffsets::of(surface.liquid);
     e.nx = g.nx;
     e.ny = g.ny;
     e.nz = g.nz;
@@ -320,13 +325,13 @@ template <int Axis> struct ExtendColumn {
 };
 
 template <class Space>
-void extend_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                     int passes) {
+void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                     const SurfaceFields<typename Space::memory_space>& surface, int passes) {
   // Along an axis of one cell all its faces are walls: the component stays zero.
   const bool with_x = g.nx > 1, with_y = g.ny > 1, with_z = g.nz > 1;
-  const auto ex = ExtendColumn<0>::of(g, s);
-  const auto ey = ExtendColumn<1>::of(g, s);
-  const auto ez = ExtendColumn<2>::of(g, s);
+  const auto ex = ExtendColumn<0>::of(g, flow, surface);
+  const auto ey = ExtendColumn<1>::of(g, flow, surface);
+  const auto ez = ExtendColumn<2>::of(g, flow, surface);
   // Columns of every component's faces: from 0 along x (or y) where that component exists.
   const CellRange columns{g.nb, with_x ? 0 : 1, g.nx + 1, with_y ? 0 : 1, g.ny + 1, 1, g.nz + 1};
   for (int pass = 1; pass <= passes; ++pass) {

@@ -61,41 +61,71 @@ enum : int { count = 9 };
 template <class MemorySpace>
 using ColumnSpans = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>;
 
-template <class MemorySpace> struct SloshFields {
-  GridField<MemorySpace> u, v, w;        // face velocities [m/s]
-  GridField<MemorySpace> us, vs, ws;     // predicted velocities
-  GridField<MemorySpace> fraction;       // liquid volume fraction
-  GridField<MemorySpace> fraction_start; // the other buffer of the split transport
-  GridField<MemorySpace> pressure;       // gauge pressure [Pa], zero in gas
-  GridField<MemorySpace> pressure_prev;  // the pressures of the two sub-steps before (the next
-  GridField<MemorySpace> pressure_prev2; // solve starts from their extrapolation)
-  GridField<MemorySpace> phi;            // pressure potential p dt / rho [m^2/s]
-  GridFlags<MemorySpace> liquid;         // cell belongs to the pressure solve (f >= 1/2)
-  GridFlags<MemorySpace> open_x, open_y, open_z;    // face is open (not a wall or member)
+// The fields of a batch of tanks, grouped by purpose, so that a kernel's signature shows which
+// groups it reads and writes. All are (nb, nx + 2, ny + 2, nz + 2) with one ghost layer unless
+// said otherwise.
+
+// The flow: face velocities, their predicted values, and the velocity extension's bookkeeping.
+template <class MemorySpace> struct FlowFields {
+  GridField<MemorySpace> u, v, w;                   // face velocities [m/s]
+  GridField<MemorySpace> us, vs, ws;                // predicted velocities
   GridFlags<MemorySpace> valid_x, valid_y, valid_z; // velocity extension bookkeeping
   // Per face column (b, i, j) and component (wet_run): the lowest and highest k of a wet face
   // (the extension's passes look only within reach of them), and 1 if every face between is
   // wet. Written by the projection.
   Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace> wet_band;
-  // Per cell column (b, i, j): the lowest and the highest k of a liquid cell (the lowest above
-  // the highest if there is none). The pressure solve's loops run between them: above a gently
-  // moving surface, half a column is gas. Written by the one-kernel PCG at the start of a solve.
-  ColumnSpans<MemorySpace> liquid_span;
-  // Poisson operator (matrix-free, 7-point, symmetric) and PCG work vectors.
-  GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
-  // A applied to the liquid indicator: the Dirichlet (free-surface) part of the diagonal, zero
-  // away from the surface. The PCG deflates with it (pressure.hpp).
-  GridField<MemorySpace> surface_weight;
-  BatchArray<MemorySpace> kinematics; // (nb, kin::count)
-  // Per-tank reduction results, allocated once (a step allocates nothing).
-  BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
-  BatchArray<MemorySpace> poisson_scalars; // (nb, poisson::count)
+};
+
+// The free surface: the volume fraction, the cells of the pressure solve, and what the
+// transport's sweeps report.
+template <class MemorySpace> struct SurfaceFields {
+  GridField<MemorySpace> fraction;       // liquid volume fraction
+  GridField<MemorySpace> fraction_start; // the other buffer of the split transport
+  GridFlags<MemorySpace> liquid;         // cell belongs to the pressure solve (f >= 1/2)
   // The transport's n-th sweep of a step: the largest |velocity| / spacing of its component over
   // the batch, +infinity if that component or the new fraction is not finite anywhere (the
   // next step's time-step limit and health check, without a pass of their own).
   Vector<MemorySpace> sweep_rates;               // (3): one allocation, one copy to the host
   Kokkos::View<Real, MemorySpace> sweep_rate[3]; // its elements, as reduction results
-  typename BatchArray<MemorySpace>::HostMirror work_scalars_host; // its host mirror
+};
+
+// The pressure and its solve: the Poisson operator (matrix-free, 7-point, symmetric), the PCG's
+// vectors and per-tank scalars. The multigrid's coarse levels live in MultigridPreconditioner.
+template <class MemorySpace> struct PressureFields {
+  GridField<MemorySpace> pressure;       // gauge pressure [Pa], zero in gas
+  GridField<MemorySpace> pressure_prev;  // the pressures of the two sub-steps before (the next
+  GridField<MemorySpace> pressure_prev2; // solve starts from their extrapolation)
+  GridField<MemorySpace> phi;            // pressure potential p dt / rho [m^2/s]
+  GridField<MemorySpace> diag, link_x, link_y, link_z, rhs, res, zvec, pdir, apdir;
+  // A applied to the liquid indicator: the Dirichlet (free-surface) part of the diagonal, zero
+  // away from the surface. The PCG deflates with it (pressure.hpp).
+  GridField<MemorySpace> surface_weight;
+  // Per cell column (b, i, j): the lowest and the highest k of a liquid cell (the lowest above
+  // the highest if there is none). The pressure solve's loops run between them: above a gently
+  // moving surface, half a column is gas. Written by the one-kernel PCG at the start of a solve.
+  ColumnSpans<MemorySpace> liquid_span;
+  BatchArray<MemorySpace> poisson_scalars; // (nb, poisson::count), kept between CG iterations
+};
+
+// The tank's geometry: which faces are open (walls and members close the others).
+template <class MemorySpace> struct GeometryFields {
+  GridFlags<MemorySpace> open_x, open_y, open_z;
+};
+
+// Per tank: the frame's kinematics and the reductions' results, allocated once (a step
+// allocates nothing).
+template <class MemorySpace> struct BatchScalars {
+  BatchArray<MemorySpace> kinematics; // (nb, kin::count)
+  BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
+  typename BatchArray<MemorySpace>::HostMirror work_scalars_host; // host mirror of poisson_scalars
+};
+
+template <class MemorySpace> struct SloshFields {
+  FlowFields<MemorySpace> flow;
+  SurfaceFields<MemorySpace> surface;
+  PressureFields<MemorySpace> pressure_solve;
+  GeometryFields<MemorySpace> geometry;
+  BatchScalars<MemorySpace> batch;
 
   SloshFields() = default;
   explicit SloshFields(const GridShape& g) {
@@ -106,56 +136,58 @@ template <class MemorySpace> struct SloshFields {
     auto flags = [&](const char* name) {
       return GridFlags<MemorySpace>(std::string(name), n0, n1, n2, n3);
     };
-    u = field("slosh::u");
-    v = field("slosh::v");
-    w = field("slosh::w");
-    us = field("slosh::u_star");
-    vs = field("slosh::v_star");
-    ws = field("slosh::w_star");
-    fraction = field("slosh::fraction");
-    fraction_start = field("slosh::fraction_start");
-    pressure = field("slosh::pressure");
-    pressure_prev = field("slosh::pressure_prev");
-    pressure_prev2 = field("slosh::pressure_prev2");
-    phi = field("slosh::phi");
-    liquid = flags("slosh::liquid");
-    open_x = flags("slosh::open_x");
-    open_y = flags("slosh::open_y");
-    open_z = flags("slosh::open_z");
-    valid_x = flags("slosh::valid_x");
-    valid_y = flags("slosh::valid_y");
-    valid_z = flags("slosh::valid_z");
-    wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0, n1,
-                                                                       n2, wet_run::count);
-    liquid_span = ColumnSpans<MemorySpace>("slosh::liquid_span", n0, n1, n2, 2);
-    diag = field("slosh::poisson::diag");
-    link_x = field("slosh::poisson::link_x");
-    link_y = field("slosh::poisson::link_y");
-    link_z = field("slosh::poisson::link_z");
-    rhs = field("slosh::poisson::rhs");
-    res = field("slosh::poisson::res");
-    zvec = field("slosh::poisson::z");
-    pdir = field("slosh::poisson::p");
-    apdir = field("slosh::poisson::Ap");
-    surface_weight = field("slosh::poisson::surface_weight");
-    kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
-    work_counts = BatchArray<MemorySpace>("slosh::work::counts", n0, 4);
-    work_sums = BatchArray<MemorySpace>("slosh::work::sums", n0, 3);
-    work_curvature = BatchArray<MemorySpace>("slosh::work::curvature", n0, 1);
-    work_rz = BatchArray<MemorySpace>("slosh::work::rz", n0, 2);
-    poisson_scalars = BatchArray<MemorySpace>("slosh::pressure::scalars", n0, poisson::count);
-    sweep_rates = Vector<MemorySpace>("slosh::vof::sweep_rates", 3);
+    flow.u = field("slosh::u");
+    flow.v = field("slosh::v");
+    flow.w = field("slosh::w");
+    flow.us = field("slosh::u_star");
+    flow.vs = field("slosh::v_star");
+    flow.ws = field("slosh::w_star");
+    flow.valid_x = flags("slosh::valid_x");
+    flow.valid_y = flags("slosh::valid_y");
+    flow.valid_z = flags("slosh::valid_z");
+    flow.wet_band = Kokkos::View<int****, Kokkos::LayoutRight, MemorySpace>("slosh::wet_band", n0,
+                                                                            n1, n2, wet_run::count);
+    surface.fraction = field("slosh::fraction");
+    surface.fraction_start = field("slosh::fraction_start");
+    surface.liquid = flags("slosh::liquid");
+    surface.sweep_rates = Vector<MemorySpace>("slosh::vof::sweep_rates", 3);
     for (int n = 0; n < 3; ++n)
-      sweep_rate[n] =
-          Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(sweep_rates.data() + n);
-    work_scalars_host = Kokkos::create_mirror_view(poisson_scalars);
+      surface.sweep_rate[n] =
+          Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(surface.sweep_rates.data() + n);
+    auto& p = pressure_solve;
+    p.pressure = field("slosh::pressure");
+    p.pressure_prev = field("slosh::pressure_prev");
+    p.pressure_prev2 = field("slosh::pressure_prev2");
+    p.phi = field("slosh::phi");
+    p.diag = field("slosh::poisson::diag");
+    p.link_x = field("slosh::poisson::link_x");
+    p.link_y = field("slosh::poisson::link_y");
+    p.link_z = field("slosh::poisson::link_z");
+    p.rhs = field("slosh::poisson::rhs");
+    p.res = field("slosh::poisson::res");
+    p.zvec = field("slosh::poisson::z");
+    p.pdir = field("slosh::poisson::p");
+    p.apdir = field("slosh::poisson::Ap");
+    p.surface_weight = field("slosh::poisson::surface_weight");
+    p.liquid_span = ColumnSpans<MemorySpace>("slosh::liquid_span", n0, n1, n2, 2);
+    p.poisson_scalars = BatchArray<MemorySpace>("slosh::pressure::scalars", n0, poisson::count);
+    geometry.open_x = flags("slosh::open_x");
+    geometry.open_y = flags("slosh::open_y");
+    geometry.open_z = flags("slosh::open_z");
+    batch.kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
+    batch.work_counts = BatchArray<MemorySpace>("slosh::work::counts", n0, 4);
+    batch.work_sums = BatchArray<MemorySpace>("slosh::work::sums", n0, 3);
+    batch.work_curvature = BatchArray<MemorySpace>("slosh::work::curvature", n0, 1);
+    batch.work_rz = BatchArray<MemorySpace>("slosh::work::rz", n0, 2);
+    batch.work_scalars_host = Kokkos::create_mirror_view(p.poisson_scalars);
   }
 };
 
 // One cell's place in every field of its batch. All fields of one grid shape have the same
 // extents, so the stencils that dominate the step (smoothing, residual, operator) compute one
 // offset per cell and step to neighbours by the strides, instead of each View doing its own
-// four-index arithmetic. k is contiguous (LayoutRight).
+// four-index arithmetic. k is contiguous (LayoutRight). The kernels' raw pointers exist for this
+// offset alone; it paid 2.5-3.2x per launch (docs/benchmarks.md, "One offset per cell").
 struct CellOffsets {
   long tank = 0, i = 0, j = 0; // strides of b, i and j; k is contiguous (LayoutRight)
 

@@ -31,11 +31,15 @@ enum : int {
 // to zero at the interface, theta cells above the centre; the face carries the integral of that
 // profile, p_c (theta + 1/2)^2 h / (2 theta) per unit width, acting at a third of the wet height.
 template <class Space>
-void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                   const SurfaceFields<typename Space::memory_space>& surface,
+                   const PressureFields<typename Space::memory_space>& pressure_solve,
+                   const GeometryFields<typename Space::memory_space>& geometry,
+                   const BatchScalars<typename Space::memory_space>& batch,
                    const FluidParameters& fluid,
                    const BatchArray<typename Space::memory_space>& out) {
-  const auto f = s.fraction;
-  const auto kinv = s.kinematics;
+  const auto f = surface.fraction;
+  const auto kinv = batch.kinematics;
   const GridShape gs = g;
   const Real rho = fluid.density;
   const bool vertical_axis = g.nz > 1;
@@ -46,11 +50,11 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
   const Real area_x = hx * hy * hz / hx, area_y = hx * hy * hz / hy, area_z = hx * hy * hz / hz;
   const Real half_lx = Real(0.5) * g.lx, half_ly = Real(0.5) * g.ly;
   const Real* const fp = f.data();
-  const Real* const pp = s.pressure.data();
-  const Real *const up = s.u.data(), *const vp = s.v.data(), *const wp = s.w.data();
-  const unsigned char* const lq = s.liquid.data();
-  const unsigned char *const oxp = s.open_x.data(), *const oyp = s.open_y.data(),
-                             *const ozp = s.open_z.data();
+  const Real* const pp = pressure_solve.pressure.data();
+  const Real *const up = flow.u.data(), *const vp = flow.v.data(), *const wp = flow.w.data();
+  const unsigned char* const lq = surface.liquid.data();
+  const unsigned char *const oxp = geometry.open_x.data(), *const oyp = geometry.open_y.data(),
+                             *const ozp = geometry.open_z.data();
   const CellOffsets at = CellOffsets::of(f);
   // An axis of one cell: both its faces are tank walls.
   const bool thin_x = g.nx == 1, thin_y = g.ny == 1, thin_z = g.nz == 1;
@@ -240,13 +244,14 @@ void compute_loads(const GridShape& g, const SloshFields<typename Space::memory_
 // Probes. A wave probe reads the liquid height of the cell column (b, i, j): sum_k f dz.
 // A pressure probe reads the cell-centre pressure of cell (b, i, j, k).
 template <class Space>
-void read_probes(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+                 const PressureFields<typename Space::memory_space>& pressure_solve,
                  const Kokkos::View<int* [4], typename Space::memory_space>& wave_cells,
                  const Kokkos::View<int* [4], typename Space::memory_space>& pressure_cells,
                  const Vector<typename Space::memory_space>& wave_out,
                  const Vector<typename Space::memory_space>& pressure_out) {
-  const auto f = s.fraction;
-  const auto p = s.pressure;
+  const auto f = surface.fraction;
+  const auto p = pressure_solve.pressure;
   const int nz = g.nz;
   const Real dz = g.dz();
   const auto wc = wave_cells, pcells = pressure_cells;

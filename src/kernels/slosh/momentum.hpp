@@ -50,17 +50,20 @@ KOKKOS_FORCEINLINE_FUNCTION Real upwind_difference(Real a, Real uc, Real up, Rea
 // that GCC vectorises was 2-3x slower: it has to compute both upwind sides and the gas faces
 // too, and the default x86-64 target has two lanes.
 template <class Space, int Axis, bool Tvd, bool Viscous, int ThinAxis>
-void predict_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void predict_component(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                       const SurfaceFields<typename Space::memory_space>& surface,
+                       const GeometryFields<typename Space::memory_space>& geometry,
+                       const BatchScalars<typename Space::memory_space>& batch,
                        const FluidParameters& fluid, Real dt) {
-  const unsigned char* const liquid = s.liquid.data();
-  const auto kinv = s.kinematics;
-  const Real* const u = s.u.data();
-  const Real* const v = s.v.data();
-  const Real* const w = s.w.data();
-  Real* const out = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
+  const unsigned char* const liquid = surface.liquid.data();
+  const auto kinv = batch.kinematics;
+  const Real* const u = flow.u.data();
+  const Real* const v = flow.v.data();
+  const Real* const w = flow.w.data();
+  Real* const out = (Axis == 0 ? flow.us : (Axis == 1 ? flow.vs : flow.ws)).data();
   const unsigned char* const open =
-      (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
-  const CellOffsets at = CellOffsets::of(s.u);
+      (Axis == 0 ? geometry.open_x : (Axis == 1 ? geometry.open_y : geometry.open_z)).data();
+  const CellOffsets at = CellOffsets::of(flow.u);
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const Real hx = g.dx(), hy = g.dy(), hz = g.dz();
   const Real ihx = 1 / hx, ihy = 1 / hy, ihz = 1 / hz;
@@ -202,41 +205,47 @@ void predict_component(const GridShape& g, const SloshFields<typename Space::mem
 }
 
 template <class Space, bool Tvd, bool Viscous>
-void predict_components(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void predict_components(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                        const SurfaceFields<typename Space::memory_space>& surface,
+                        const GeometryFields<typename Space::memory_space>& geometry,
+                        const BatchScalars<typename Space::memory_space>& batch,
                         const FluidParameters& fluid, Real dt) {
   if (g.nx == 1 && g.ny > 1) {
-    predict_component<Space, 1, Tvd, Viscous, 0>(g, s, fluid, dt);
+    predict_component<Space, 1, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid, dt);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, 0>(g, s, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid, dt);
   } else if (g.ny == 1 && g.nx > 1) {
-    predict_component<Space, 0, Tvd, Viscous, 1>(g, s, fluid, dt);
+    predict_component<Space, 0, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid, dt);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, 1>(g, s, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid, dt);
   } else {
     if (g.nx > 1)
-      predict_component<Space, 0, Tvd, Viscous, -1>(g, s, fluid, dt);
+      predict_component<Space, 0, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
     if (g.ny > 1)
-      predict_component<Space, 1, Tvd, Viscous, -1>(g, s, fluid, dt);
+      predict_component<Space, 1, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, -1>(g, s, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
   }
 }
 
 template <class Space>
-void predict_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void predict_velocity(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                      const SurfaceFields<typename Space::memory_space>& surface,
+                      const GeometryFields<typename Space::memory_space>& geometry,
+                      const BatchScalars<typename Space::memory_space>& batch,
                       const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
   // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
   const bool viscous = fluid.viscosity != 0;
   if (advection == Advection::tvd) {
     if (viscous)
-      predict_components<Space, true, true>(g, s, fluid, dt);
+      predict_components<Space, true, true>(g, flow, surface, geometry, batch, fluid, dt);
     else
-      predict_components<Space, true, false>(g, s, fluid, dt);
+      predict_components<Space, true, false>(g, flow, surface, geometry, batch, fluid, dt);
   } else {
     if (viscous)
-      predict_components<Space, false, true>(g, s, fluid, dt);
+      predict_components<Space, false, true>(g, flow, surface, geometry, batch, fluid, dt);
     else
-      predict_components<Space, false, false>(g, s, fluid, dt);
+      predict_components<Space, false, false>(g, flow, surface, geometry, batch, fluid, dt);
   }
 }
 

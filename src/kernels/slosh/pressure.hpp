@@ -56,16 +56,20 @@ struct PressureSolveResult {
 // dt, the quadratic extrapolation one of third order: fewer PCG iterations (docs/benchmarks.md);
 // the deflated solve keeps the volume whatever the start.
 template <class Space>
-void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                      const SurfaceFields<typename Space::memory_space>& surface,
+                      const PressureFields<typename Space::memory_space>& pressure_solve,
+                      const GeometryFields<typename Space::memory_space>& geometry,
+                      const BatchScalars<typename Space::memory_space>& batch,
                       const BatchArray<typename Space::memory_space>& scalars, Real potential_scale,
                       const PressureStart& start) {
   using Mem = typename Space::memory_space;
-  const auto f = s.fraction;
-  const auto liquid = s.liquid;
-  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
-  const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
-  const auto diag = s.diag, rhs = s.rhs;
-  const auto us = s.us, vs = s.vs, ws = s.ws;
+  const auto f = surface.fraction;
+  const auto liquid = surface.liquid;
+  const auto ox = geometry.open_x, oy = geometry.open_y, oz = geometry.open_z;
+  const auto lx = pressure_solve.link_x, ly = pressure_solve.link_y, lz = pressure_solve.link_z;
+  const auto diag = pressure_solve.diag, rhs = pressure_solve.rhs;
+  const auto us = flow.us, vs = flow.vs, ws = flow.ws;
   const GridShape gs = g;
   const Real inv2[3] = {1 / (g.dx() * g.dx()), 1 / (g.dy() * g.dy()), 1 / (g.dz() * g.dz())};
   const Real ix2 = inv2[0], iy2 = inv2[1], iz2 = inv2[2];
@@ -77,13 +81,13 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
   const unsigned char *const oxp = ox.data(), *const oyp = oy.data(), *const ozp = oz.data();
   Real *const lxp = lx.data(), *const lyp = ly.data(), *const lzp = lz.data();
   Real *const diagp = diag.data(), *const rhsp = rhs.data(),
-              *const surfacep = s.surface_weight.data();
+              *const surfacep = pressure_solve.surface_weight.data();
   const Real *const usp = us.data(), *const vsp = vs.data(), *const wsp = ws.data();
-  const Real* const pressure = s.pressure.data();
-  const Real* const pressure_prev = s.pressure_prev.data();
-  const Real* const pressure_prev2 = s.pressure_prev2.data();
-  Real* const phi = s.phi.data();
-  const CellOffsets at = CellOffsets::of(s.fraction);
+  const Real* const pressure = pressure_solve.pressure.data();
+  const Real* const pressure_prev = pressure_solve.pressure_prev.data();
+  const Real* const pressure_prev2 = pressure_solve.pressure_prev2.data();
+  Real* const phi = pressure_solve.phi.data();
+  const CellOffsets at = CellOffsets::of(surface.fraction);
   const int nz = g.nz;
 
   // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
@@ -131,7 +135,7 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
                         : p_before2 == 0
                             ? w.linear_last * p_last + w.linear_before * p_before
                             : w.last * p_last + w.before * p_before + w.before2 * p_before2);
-      Real surface = 0; // the Dirichlet part of the diagonal, (A 1)_o
+      Real dirichlet_part = 0; // the Dirichlet part of the diagonal, (A 1)_o
       int ndir = 0;
       // Open faces towards gas (only at the surface): Dirichlet phi = 0 at distance theta * h.
       if (towards_gas) {
@@ -139,26 +143,26 @@ void assemble_poisson(const GridShape& g, const SloshFields<typename Space::memo
           if (!open_face[m] || wet_beyond[m])
             continue;
           const int a = m / 2, sd = (m % 2) ? -1 : 1;
-          surface += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
+          dirichlet_part += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
           ++ndir;
         }
       }
-      diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + surface;
-      surfacep[o] = surface;
+      diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + dirichlet_part;
+      surfacep[o] = dirichlet_part;
       const Real div =
           (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy + (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
       n_liquid += 1;
       n_dirichlet += ndir;
       div_sum += -div;
-      surface_sum += surface;
+      surface_sum += dirichlet_part;
     }
     acc[0] = n_liquid;
     acc[1] = n_dirichlet;
     acc[2] = div_sum;
     acc[3] = surface_sum;
   };
-  const BatchArray<Mem> counts = s.work_counts;
+  const BatchArray<Mem> counts = batch.work_counts;
   batch_column_sum<Space>("slosh::pressure::assemble", g, 4, column, counts);
   // A closed tank with no free surface is a pure Neumann problem: make its right-hand side
   // exactly compatible (zero mean) so that CG converges to the mean-free solution.
@@ -194,21 +198,25 @@ template <class Space> int pcg_team_size(int tanks) {
 // is that of the launched solve below; what it saves is some 30 launches per iteration and the
 // host's convergence checks.
 template <class Space>
-PressureSolveResult
-solve_poisson_pcg_one_kernel(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                             const BatchArray<typename Space::memory_space>& scalars,
-                             const PressureSolverSettings& settings, Real dt,
-                             MultigridPreconditioner<Space>& multigrid) {
+PressureSolveResult solve_poisson_pcg_one_kernel(
+    const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+    const PressureFields<typename Space::memory_space>& pressure_solve,
+    const BatchScalars<typename Space::memory_space>& batch,
+    const BatchArray<typename Space::memory_space>& scalars, const PressureSolverSettings& settings,
+    Real dt, MultigridPreconditioner<Space>& multigrid) {
   using Policy = Kokkos::TeamPolicy<Space>;
   using Member = typename Policy::member_type;
-  const auto liquid = s.liquid;
-  const auto rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir, ap = s.apdir;
-  const auto surface = s.surface_weight;
-  const auto span = s.liquid_span;
+  const auto liquid = surface.liquid;
+  const auto rhs = pressure_solve.rhs, x = pressure_solve.phi, r = pressure_solve.res,
+             z = pressure_solve.zvec, p = pressure_solve.pdir, ap = pressure_solve.apdir;
+  const auto dirichlet_weights = pressure_solve.surface_weight;
+  const auto span = pressure_solve.liquid_span;
   const auto sc = scalars;
-  const mg::PoissonStencil A(g, s.diag, s.link_x, s.link_y, s.link_z);
+  const mg::PoissonStencil A(g, pressure_solve.diag, pressure_solve.link_x, pressure_solve.link_y,
+                             pressure_solve.link_z);
   const CellOffsets at = A.offsets;
-  multigrid.setup(s.diag, s.link_x, s.link_y, s.link_z, liquid, s.liquid_span);
+  multigrid.setup(pressure_solve.diag, pressure_solve.link_x, pressure_solve.link_y,
+                  pressure_solve.link_z, liquid, pressure_solve.liquid_span);
   const mg::LevelArray<typename Space::memory_space> levels = multigrid.levels_for(r, z);
   const int serial_from = std::min(multigrid.first_serial_level(), levels.count - 1);
   const MultigridSettings mgs = multigrid.settings();
@@ -258,7 +266,7 @@ solve_poisson_pcg_one_kernel(const GridShape& g, const SloshFields<typename Spac
           team.team_barrier();
         };
         Real *xp = x.data(), *rp = r.data(), *zp = z.data(), *pp = p.data(), *app = ap.data();
-        const Real *bp = rhs.data(), *wp = surface.data();
+        const Real *bp = rhs.data(), *wp = dirichlet_weights.data();
         const unsigned char* lp = liquid.data();
         const Real n = sc(b, poisson::nliquid);
         // Deflation by the liquid indicator 1 (A 1 = w, 1'A1 = wsum): the start is shifted
@@ -352,7 +360,7 @@ solve_poisson_pcg_one_kernel(const GridShape& g, const SloshFields<typename Spac
         });
       });
 
-  const auto host = s.work_scalars_host;
+  const auto host = batch.work_scalars_host;
   Kokkos::deep_copy(host, scalars);
   PressureSolveResult result;
   result.converged = true;
@@ -374,28 +382,37 @@ solve_poisson_pcg_one_kernel(const GridShape& g, const SloshFields<typename Spac
 
 // PCG on all tanks at once; each tank has its own alpha, beta and stops on its own. The
 // preconditioner is the multigrid V-cycle when `multigrid` is given, Jacobi otherwise (the
-// baseline it is measured against).
+// baseline it is measured against). Two executors, each with its V-cycle, both needed: the
+// one-kernel solve (a team per tank, the default) takes 37 launches per step at 100x60 against
+// this form's 328, but gives a GPU only one block per tank; this launched form, a kernel per
+// operation over the whole batch, is the Jacobi baseline and the one that fills a GPU with a
+// single large tank. They are tested equal (test_pressure_solver).
 template <class Space>
-PressureSolveResult solve_poisson_pcg(const GridShape& g,
-                                      const SloshFields<typename Space::memory_space>& s,
-                                      const BatchArray<typename Space::memory_space>& scalars,
-                                      const PressureSolverSettings& settings, Real dt,
-                                      MultigridPreconditioner<Space>* multigrid = nullptr) {
+PressureSolveResult
+solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+                  const PressureFields<typename Space::memory_space>& pressure_solve,
+                  const BatchScalars<typename Space::memory_space>& batch,
+                  const BatchArray<typename Space::memory_space>& scalars,
+                  const PressureSolverSettings& settings, Real dt,
+                  MultigridPreconditioner<Space>* multigrid = nullptr) {
   if (multigrid && settings.one_kernel)
-    return solve_poisson_pcg_one_kernel<Space>(g, s, scalars, settings, dt, *multigrid);
+    return solve_poisson_pcg_one_kernel<Space>(g, surface, pressure_solve, batch, scalars, settings,
+                                               dt, *multigrid);
   using Mem = typename Space::memory_space;
-  const auto liquid = s.liquid;
-  const auto lx = s.link_x, ly = s.link_y, lz = s.link_z;
-  const auto diag = s.diag, rhs = s.rhs, x = s.phi, r = s.res, z = s.zvec, p = s.pdir, ap = s.apdir;
+  const auto liquid = surface.liquid;
+  const auto lx = pressure_solve.link_x, ly = pressure_solve.link_y, lz = pressure_solve.link_z;
+  const auto diag = pressure_solve.diag, rhs = pressure_solve.rhs, x = pressure_solve.phi,
+             r = pressure_solve.res, z = pressure_solve.zvec, p = pressure_solve.pdir,
+             ap = pressure_solve.apdir;
   const auto sc = scalars;
   const Real dt2 = dt * dt;
 
   const mg::PoissonStencil A(g, diag, lx, ly, lz);
   const CellOffsets at = A.offsets;
 
-  const BatchArray<Mem> sums = s.work_sums;
-  const BatchArray<Mem> curvature = s.work_curvature;
-  const auto w = s.surface_weight;
+  const BatchArray<Mem> sums = batch.work_sums;
+  const BatchArray<Mem> curvature = batch.work_curvature;
+  const auto w = pressure_solve.surface_weight;
   // r = b - A x and its sum; then the start shifted by the deflation (the one-kernel solve
   // above says why), z = M^-1 r; sums: r.z, r.r, w.z
   batch_cell_sum<Space>(
@@ -431,7 +448,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
       },
       sums);
   // r.z and w.z with the multigrid preconditioner (the Jacobi values above are replaced).
-  const BatchArray<Mem> rz_new = s.work_rz;
+  const BatchArray<Mem> rz_new = batch.work_rz;
   auto precondition = [&]() {
     multigrid->apply(r, z);
     batch_cell_sum<Space>(
@@ -451,7 +468,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
         });
   };
   if (multigrid) {
-    multigrid->setup(diag, lx, ly, lz, liquid, s.liquid_span);
+    multigrid->setup(diag, lx, ly, lz, liquid, pressure_solve.liquid_span);
     precondition();
   }
   Kokkos::parallel_for(
@@ -476,7 +493,7 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
   };
   set_direction();
 
-  const auto host_scalars = s.work_scalars_host;
+  const auto host_scalars = batch.work_scalars_host;
   bool non_finite = false;
   auto converged_all = [&](Real& worst) {
     Kokkos::deep_copy(host_scalars, scalars);
@@ -580,28 +597,30 @@ PressureSolveResult solve_poisson_pcg(const GridShape& g,
 // their pressures, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with `scale`
 // = rho / dt.
 template <class Space, int Axis, bool WritePressure>
-void project_component(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                       Real scale) {
-  const auto f = s.fraction;
-  const unsigned char* const liquid_flags = s.liquid.data();
-  const Real* const phi_data = s.phi.data();
-  const Real* const in_data = (Axis == 0 ? s.us : (Axis == 1 ? s.vs : s.ws)).data();
-  Real* const out_data = (Axis == 0 ? s.u : (Axis == 1 ? s.v : s.w)).data();
+void project_component(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                       const SurfaceFields<typename Space::memory_space>& surface,
+                       const PressureFields<typename Space::memory_space>& pressure_solve,
+                       const GeometryFields<typename Space::memory_space>& geometry, Real scale) {
+  const auto f = surface.fraction;
+  const unsigned char* const liquid_flags = surface.liquid.data();
+  const Real* const phi_data = pressure_solve.phi.data();
+  const Real* const in_data = (Axis == 0 ? flow.us : (Axis == 1 ? flow.vs : flow.ws)).data();
+  Real* const out_data = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
   const unsigned char* const open_flags =
-      (Axis == 0 ? s.open_x : (Axis == 1 ? s.open_y : s.open_z)).data();
+      (Axis == 0 ? geometry.open_x : (Axis == 1 ? geometry.open_y : geometry.open_z)).data();
   unsigned char* const valid_flags =
-      (Axis == 0 ? s.valid_x : (Axis == 1 ? s.valid_y : s.valid_z)).data();
-  const auto band = s.wet_band;
-  const CellOffsets at = CellOffsets::of(s.phi);
+      (Axis == 0 ? flow.valid_x : (Axis == 1 ? flow.valid_y : flow.valid_z)).data();
+  const auto band = flow.wet_band;
+  const CellOffsets at = CellOffsets::of(pressure_solve.phi);
   const long across_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
   const Real spacing = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
   const GridShape gs = g;
   const CellRange faces = faces_of(g, Axis);
-  Real* const pressure = s.pressure.data();
-  Real* const pressure_prev = s.pressure_prev.data();
-  Real* const pressure_prev2 = s.pressure_prev2.data();
-  const auto sc = s.poisson_scalars;
+  Real* const pressure = pressure_solve.pressure.data();
+  Real* const pressure_prev = pressure_solve.pressure_prev.data();
+  Real* const pressure_prev2 = pressure_solve.pressure_prev2.data();
+  const auto sc = pressure_solve.poisson_scalars;
   const int nz = g.nz;
   for_each_column<Space>(
       "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j) {
@@ -678,7 +697,10 @@ void project_component(const GridShape& g, const SloshFields<typename Space::mem
 // tolerance would be carried forward step after step, a drift (at rest: 1e-9 of the bottom
 // pressure in 1000 steps, against 1e-10 required).
 template <class Space>
-void project_velocity(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void project_velocity(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                      const SurfaceFields<typename Space::memory_space>& surface,
+                      const PressureFields<typename Space::memory_space>& pressure_solve,
+                      const GeometryFields<typename Space::memory_space>& geometry,
                       const FluidParameters& fluid, Real dt) {
   const Real scale = fluid.density / dt;
   // Along an axis of one cell both faces are walls: that component stays zero. The last
@@ -686,18 +708,18 @@ void project_velocity(const GridShape& g, const SloshFields<typename Space::memo
   const bool x = g.nx > 1, y = g.ny > 1, z = g.nz > 1;
   if (x) {
     if (y || z)
-      project_component<Space, 0, false>(g, s, scale);
+      project_component<Space, 0, false>(g, flow, surface, pressure_solve, geometry, scale);
     else
-      project_component<Space, 0, true>(g, s, scale);
+      project_component<Space, 0, true>(g, flow, surface, pressure_solve, geometry, scale);
   }
   if (y) {
     if (z)
-      project_component<Space, 1, false>(g, s, scale);
+      project_component<Space, 1, false>(g, flow, surface, pressure_solve, geometry, scale);
     else
-      project_component<Space, 1, true>(g, s, scale);
+      project_component<Space, 1, true>(g, flow, surface, pressure_solve, geometry, scale);
   }
   if (z)
-    project_component<Space, 2, true>(g, s, scale);
+    project_component<Space, 2, true>(g, flow, surface, pressure_solve, geometry, scale);
 }
 
 } // namespace shipslosh::slosh

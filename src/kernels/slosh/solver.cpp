@@ -17,8 +17,9 @@ namespace {
 
 // Walls close the boundary faces; everything inside is open until members close it.
 template <class Space>
-void open_interior_faces(const GridShape& g, const SloshFields<typename Space::memory_space>& s) {
-  const auto ox = s.open_x, oy = s.open_y, oz = s.open_z;
+void open_interior_faces(const GridShape& g,
+                         const GeometryFields<typename Space::memory_space>& geometry) {
+  const auto ox = geometry.open_x, oy = geometry.open_y, oz = geometry.open_z;
   const GridShape gs = g;
   for_each_cell<Space>(
       "slosh::init::open_faces", CellRange{g.nb, 0, g.nx + 2, 0, g.ny + 2, 0, g.nz + 2},
@@ -32,11 +33,14 @@ void open_interior_faces(const GridShape& g, const SloshFields<typename Space::m
 }
 
 template <class Space>
-void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
+void fill_to_level(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                   const SurfaceFields<typename Space::memory_space>& surface,
+                   const PressureFields<typename Space::memory_space>& pressure_solve,
                    const Kokkos::View<Real***, typename Space::memory_space>& level,
                    const Vector<typename Space::memory_space>& gravity_down, Real density) {
-  const auto f = s.fraction, p = s.pressure, p_prev = s.pressure_prev, p_prev2 = s.pressure_prev2;
-  const auto u = s.u, v = s.v, w = s.w;
+  const auto f = surface.fraction, p = pressure_solve.pressure,
+             p_prev = pressure_solve.pressure_prev, p_prev2 = pressure_solve.pressure_prev2;
+  const auto u = flow.u, v = flow.v, w = flow.w;
   const GridShape gs = g;
   for_each_cell<Space>(
       "slosh::init::fill", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
@@ -57,13 +61,14 @@ void fill_to_level(const GridShape& g, const SloshFields<typename Space::memory_
 // Over (b, i, j) columns with the k loop inside, as for_each_cell: per-cell index arithmetic
 // (three divisions) cost more than the reads.
 template <class Space>
-void speed_and_health(const GridShape& g, const SloshFields<typename Space::memory_space>& s,
-                      Real& max_rate, long& bad) {
-  const Real* const u = s.u.data();
-  const Real* const v = s.v.data();
-  const Real* const w = s.w.data();
-  const Real* const f = s.fraction.data();
-  const CellOffsets at = CellOffsets::of(s.u);
+void speed_and_health(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                      const SurfaceFields<typename Space::memory_space>& surface, Real& max_rate,
+                      long& bad) {
+  const Real* const u = flow.u.data();
+  const Real* const v = flow.v.data();
+  const Real* const w = flow.w.data();
+  const Real* const f = surface.fraction.data();
+  const CellOffsets at = CellOffsets::of(flow.u);
   const int nz = g.nz;
   const Real idx = 1 / g.dx(), idy = 1 / g.dy(), idz = 1 / g.dz();
   const CellRange cells = interior(g);
@@ -98,11 +103,11 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
       load_sums_("slosh::loads::sums", shape.nb, load::count),
       load_step_("slosh::loads::step", shape.nb, load::count),
       load_prev_("slosh::loads::previous", shape.nb, load::count),
-      kin_host_(Kokkos::create_mirror_view(fields_.kinematics)), kin_current_(shape.nb),
+      kin_host_(Kokkos::create_mirror_view(fields_.batch.kinematics)), kin_current_(shape.nb),
       wave_cells_("slosh::probes::wave_cells", 0),
       pressure_cells_("slosh::probes::pressure_cells", 0), wave_values_("slosh::probes::wave", 0),
       pressure_values_("slosh::probes::pressure", 0) {
-  open_interior_faces<Space>(shape_, fields_);
+  open_interior_faces<Space>(shape_, fields_.geometry);
   upload_kinematics(kin_current_);
 }
 
@@ -123,7 +128,7 @@ void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& ki
         std::max(gravity_magnitude_, std::sqrt(ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2]));
   }
   kin_current_ = kin;
-  Kokkos::deep_copy(fields_.kinematics, kin_host_);
+  Kokkos::deep_copy(fields_.batch.kinematics, kin_host_);
 }
 
 template <class Space>
@@ -156,8 +161,9 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   }
   Kokkos::deep_copy(lev, lev_h);
   Kokkos::deep_copy(down, down_h);
-  fill_to_level<Space>(shape_, fields_, lev, down, fluid_.density);
-  classify_cells<Space>(shape_, fields_);
+  fill_to_level<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve, lev, down,
+                       fluid_.density);
+  classify_cells<Space>(shape_, fields_.surface);
   cells_classified_ = true;
   sweep_rates_current_ = false;
 }
@@ -168,13 +174,13 @@ template <class Space> Real SloshSolver<Space>::stable_dt() {
   if (sweep_rates_current_) {
     // The last step's sweeps found each component's largest rate (and whether anything is not
     // finite) on the way; a pass of their own only to count and place bad cells.
-    Kokkos::deep_copy(sweep_rates_host_, fields_.sweep_rates);
+    Kokkos::deep_copy(sweep_rates_host_, fields_.surface.sweep_rates);
     for (int n = 0; n < 3; ++n)
       rate = std::max(rate, sweep_rates_host_(n));
     if (!(rate < infinity))
-      speed_and_health<Space>(shape_, fields_, rate, bad);
+      speed_and_health<Space>(shape_, fields_.flow, fields_.surface, rate, bad);
   } else {
-    speed_and_health<Space>(shape_, fields_, rate, bad);
+    speed_and_health<Space>(shape_, fields_.flow, fields_.surface, rate, bad);
   }
   if (bad > 0)
     throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
@@ -199,10 +205,10 @@ template <class Space> Real SloshSolver<Space>::stable_dt() {
 // Failure path only: copies the state to the host to say where the trouble is.
 template <class Space>
 std::string SloshSolver<Space>::describe_failure(const std::string& what, long bad_cells) const {
-  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.u);
-  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.v);
-  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.w);
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.fraction);
+  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.flow.u);
+  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.flow.v);
+  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.flow.w);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.surface.fraction);
   int where[4] = {-1, 0, 0, 0};
   double worst = -1;
   for (int b = 0; b < shape_.nb; ++b)
@@ -244,13 +250,14 @@ template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
   // The cells of this step's fraction: classified by the last step's last sweep, or by whatever
   // set the fraction (fill, restore_state, rewind).
   if (!cells_classified_)
-    classify_cells<Space>(shape_, fields_);
+    classify_cells<Space>(shape_, fields_.surface);
   // The velocity lives half a step from the surface (advance()): it moves from t_{n-1/2} to
   // t_{n+1/2}, the mean of the last sub-step and this one, which keeps the leapfrog second
   // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
   // 1.37 % with dt, 0.63 % with the mean).
   const Real dt_velocity = dt_step_ > 0 ? Real(0.5) * (dt_step_ + dt) : dt;
-  predict_velocity<Space>(shape_, fields_, fluid_, dt_velocity, stepping_.advection);
+  predict_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.geometry, fields_.batch,
+                          fluid_, dt_velocity, stepping_.advection);
   // Each pressure belongs to its step's velocity interval, centred on the step's start: this
   // one lies (dt_step_ + dt) / 2 after the last, which lay (dt_prev_ + dt_step_) / 2 after the
   // one before, and so on (a zero sub-step: none, the first's interval is not a mean).
@@ -262,25 +269,29 @@ template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
           ? PressureStart::extrapolated(dt_velocity, mean_if_both(dt_prev_, dt_step_),
                                         mean_if_both(dt_prev2_, dt_prev_))
           : PressureStart{};
-  assemble_poisson<Space>(shape_, fields_, fields_.poisson_scalars, dt_velocity / fluid_.density,
-                          start);
+  assemble_poisson<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
+                          fields_.geometry, fields_.batch, fields_.pressure_solve.poisson_scalars,
+                          dt_velocity / fluid_.density, start);
   const PressureSolveResult solve = solve_poisson_pcg<Space>(
-      shape_, fields_, fields_.poisson_scalars, pressure_, dt_velocity,
+      shape_, fields_.surface, fields_.pressure_solve, fields_.batch,
+      fields_.pressure_solve.poisson_scalars, pressure_, dt_velocity,
       pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_ : nullptr);
   if (pressure_.preconditioner == Preconditioner::multigrid)
     multigrid_.record_solve(solve.iterations);
   // The pressure history moves back by handles, as the fraction's two buffers do: the
   // projection writes the new pressure into the oldest one's storage.
-  std::swap(fields_.pressure_prev2, fields_.pressure_prev);
-  std::swap(fields_.pressure_prev, fields_.pressure);
-  project_velocity<Space>(shape_, fields_, fluid_, dt_velocity);
+  std::swap(fields_.pressure_solve.pressure_prev2, fields_.pressure_solve.pressure_prev);
+  std::swap(fields_.pressure_solve.pressure_prev, fields_.pressure_solve.pressure);
+  project_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
+                          fields_.geometry, fluid_, dt_velocity);
   // Loads of this sub-step: its pressure on the surface geometry it was solved on.
   Kokkos::deep_copy(load_prev_, load_step_);
-  compute_loads<Space>(shape_, fields_, fluid_, load_step_);
+  compute_loads<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
+                       fields_.geometry, fields_.batch, fluid_, load_step_);
   dt_prev2_ = dt_prev_;
   dt_prev_ = dt_step_;
   dt_step_ = dt;
-  extend_velocity<Space>(shape_, fields_, stepping_.extension_passes);
+  extend_velocity<Space>(shape_, fields_.flow, fields_.surface, stepping_.extension_passes);
 
   // Split transport, alternating the sweep order every step (Strang-like symmetry over two steps).
   int axes[3], naxes = 0;
@@ -291,9 +302,10 @@ template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
   }
   sweep_parity_ ^= 1;
   for (int n = 0; n < naxes; ++n) {
-    advect_fraction_sweep<Space>(shape_, fields_, axes[n], dt, fields_.fraction,
-                                 fields_.fraction_start, n, n == naxes - 1);
-    std::swap(fields_.fraction, fields_.fraction_start);
+    advect_fraction_sweep<Space>(shape_, fields_.flow, fields_.surface, axes[n], dt,
+                                 fields_.surface.fraction, fields_.surface.fraction_start, n,
+                                 n == naxes - 1);
+    std::swap(fields_.surface.fraction, fields_.surface.fraction_start);
   }
   cells_classified_ = true; // by the last sweep (with no sweep, the fraction did not change)
   // The sweeps' rates cover every component that moves (the others stay zero; unused slots
@@ -381,7 +393,8 @@ std::vector<TankLoads> to_loads(const GridShape& g, const BatchArray<HostSpace>&
 } // namespace
 
 template <class Space> std::vector<TankLoads> SloshSolver<Space>::loads() {
-  compute_loads<Space>(shape_, fields_, fluid_, load_sums_);
+  compute_loads<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
+                       fields_.geometry, fields_.batch, fluid_, load_sums_);
   auto now = Kokkos::create_mirror_view_and_copy(HostSpace(), load_sums_);
   if (total_steps_ > 0) {
     auto step = Kokkos::create_mirror_view_and_copy(HostSpace(), load_step_);
@@ -401,9 +414,9 @@ template <class Space> std::vector<TankLoads> SloshSolver<Space>::substep_loads(
 template <class Space>
 void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches) {
   multigrid_.invalidate();
-  auto ox = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_x);
-  auto oy = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_y);
-  auto oz = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.open_z);
+  auto ox = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.open_x);
+  auto oy = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.open_y);
+  auto oz = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.open_z);
   const int n[3] = {shape_.nx, shape_.ny, shape_.nz};
   // Closures first, then openings, so a hole cut in a plate wins whatever the list order.
   for (int pass = 0; pass < 2; ++pass) {
@@ -426,9 +439,9 @@ void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches)
             flags(p.tank, i, j, k) = p.open ? 1 : 0;
     }
   }
-  Kokkos::deep_copy(fields_.open_x, ox);
-  Kokkos::deep_copy(fields_.open_y, oy);
-  Kokkos::deep_copy(fields_.open_z, oz);
+  Kokkos::deep_copy(fields_.geometry.open_x, ox);
+  Kokkos::deep_copy(fields_.geometry.open_y, oy);
+  Kokkos::deep_copy(fields_.geometry.open_z, oz);
 }
 
 template <class Space>
@@ -454,8 +467,8 @@ void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
 
 template <class Space>
 void SloshSolver<Space>::read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure) {
-  slosh::read_probes<Space>(shape_, fields_, wave_cells_, pressure_cells_, wave_values_,
-                            pressure_values_);
+  slosh::read_probes<Space>(shape_, fields_.surface, fields_.pressure_solve, wave_cells_,
+                            pressure_cells_, wave_values_, pressure_values_);
   auto wh = Kokkos::create_mirror_view_and_copy(HostSpace(), wave_values_);
   auto ph = Kokkos::create_mirror_view_and_copy(HostSpace(), pressure_values_);
   wave_height.assign(wh.data(), wh.data() + wh.size());
@@ -484,28 +497,28 @@ template <class Space> void SloshSolver<Space>::remember() {
       return std::decay_t<decltype(v)>(
           Kokkos::ViewAllocateWithoutInitializing(v.label() + "::backup"), v.layout());
     };
-    b.u = like(fields_.u);
-    b.v = like(fields_.v);
-    b.w = like(fields_.w);
-    b.fraction = like(fields_.fraction);
-    b.pressure = like(fields_.pressure);
-    b.pressure_prev = like(fields_.pressure_prev);
-    b.pressure_prev2 = like(fields_.pressure_prev2);
-    b.phi = like(fields_.phi);
-    b.kinematics = like(fields_.kinematics);
+    b.u = like(fields_.flow.u);
+    b.v = like(fields_.flow.v);
+    b.w = like(fields_.flow.w);
+    b.fraction = like(fields_.surface.fraction);
+    b.pressure = like(fields_.pressure_solve.pressure);
+    b.pressure_prev = like(fields_.pressure_solve.pressure_prev);
+    b.pressure_prev2 = like(fields_.pressure_solve.pressure_prev2);
+    b.phi = like(fields_.pressure_solve.phi);
+    b.kinematics = like(fields_.batch.kinematics);
     b.load_step = like(load_step_);
     b.load_prev = like(load_prev_);
     b.valid = true;
   }
-  Kokkos::deep_copy(b.u, fields_.u);
-  Kokkos::deep_copy(b.v, fields_.v);
-  Kokkos::deep_copy(b.w, fields_.w);
-  Kokkos::deep_copy(b.fraction, fields_.fraction);
-  Kokkos::deep_copy(b.pressure, fields_.pressure);
-  Kokkos::deep_copy(b.pressure_prev, fields_.pressure_prev);
-  Kokkos::deep_copy(b.pressure_prev2, fields_.pressure_prev2);
-  Kokkos::deep_copy(b.phi, fields_.phi);
-  Kokkos::deep_copy(b.kinematics, fields_.kinematics);
+  Kokkos::deep_copy(b.u, fields_.flow.u);
+  Kokkos::deep_copy(b.v, fields_.flow.v);
+  Kokkos::deep_copy(b.w, fields_.flow.w);
+  Kokkos::deep_copy(b.fraction, fields_.surface.fraction);
+  Kokkos::deep_copy(b.pressure, fields_.pressure_solve.pressure);
+  Kokkos::deep_copy(b.pressure_prev, fields_.pressure_solve.pressure_prev);
+  Kokkos::deep_copy(b.pressure_prev2, fields_.pressure_solve.pressure_prev2);
+  Kokkos::deep_copy(b.phi, fields_.pressure_solve.phi);
+  Kokkos::deep_copy(b.kinematics, fields_.batch.kinematics);
   Kokkos::deep_copy(b.load_step, load_step_);
   Kokkos::deep_copy(b.load_prev, load_prev_);
   b.kin_current = kin_current_;
@@ -522,15 +535,15 @@ template <class Space> void SloshSolver<Space>::rewind() {
   const Backup& b = backup_;
   if (!b.valid)
     throw std::logic_error("SloshSolver::rewind without remember");
-  Kokkos::deep_copy(fields_.u, b.u);
-  Kokkos::deep_copy(fields_.v, b.v);
-  Kokkos::deep_copy(fields_.w, b.w);
-  Kokkos::deep_copy(fields_.fraction, b.fraction);
-  Kokkos::deep_copy(fields_.pressure, b.pressure);
-  Kokkos::deep_copy(fields_.pressure_prev, b.pressure_prev);
-  Kokkos::deep_copy(fields_.pressure_prev2, b.pressure_prev2);
-  Kokkos::deep_copy(fields_.phi, b.phi);
-  Kokkos::deep_copy(fields_.kinematics, b.kinematics);
+  Kokkos::deep_copy(fields_.flow.u, b.u);
+  Kokkos::deep_copy(fields_.flow.v, b.v);
+  Kokkos::deep_copy(fields_.flow.w, b.w);
+  Kokkos::deep_copy(fields_.surface.fraction, b.fraction);
+  Kokkos::deep_copy(fields_.pressure_solve.pressure, b.pressure);
+  Kokkos::deep_copy(fields_.pressure_solve.pressure_prev, b.pressure_prev);
+  Kokkos::deep_copy(fields_.pressure_solve.pressure_prev2, b.pressure_prev2);
+  Kokkos::deep_copy(fields_.pressure_solve.phi, b.phi);
+  Kokkos::deep_copy(fields_.batch.kinematics, b.kinematics);
   Kokkos::deep_copy(load_step_, b.load_step);
   Kokkos::deep_copy(load_prev_, b.load_prev);
   kin_current_ = b.kin_current;
@@ -541,21 +554,21 @@ template <class Space> void SloshSolver<Space>::rewind() {
   total_steps_ = b.total_steps;
   total_iterations_ = b.total_iterations;
   sweep_parity_ = b.sweep_parity;
-  classify_cells<Space>(shape_, fields_);
+  classify_cells<Space>(shape_, fields_.surface);
   cells_classified_ = true;
   sweep_rates_current_ = false;
 }
 
 template <class Space> SloshState SloshSolver<Space>::save_state() const {
   SloshState s;
-  s.u = to_host_vector(fields_.u);
-  s.v = to_host_vector(fields_.v);
-  s.w = to_host_vector(fields_.w);
-  s.fraction = to_host_vector(fields_.fraction);
-  s.pressure = to_host_vector(fields_.pressure);
-  s.pressure_prev = to_host_vector(fields_.pressure_prev);
-  s.pressure_prev2 = to_host_vector(fields_.pressure_prev2);
-  s.kinematics = to_host_vector(fields_.kinematics);
+  s.u = to_host_vector(fields_.flow.u);
+  s.v = to_host_vector(fields_.flow.v);
+  s.w = to_host_vector(fields_.flow.w);
+  s.fraction = to_host_vector(fields_.surface.fraction);
+  s.pressure = to_host_vector(fields_.pressure_solve.pressure);
+  s.pressure_prev = to_host_vector(fields_.pressure_solve.pressure_prev);
+  s.pressure_prev2 = to_host_vector(fields_.pressure_solve.pressure_prev2);
+  s.kinematics = to_host_vector(fields_.batch.kinematics);
   s.load_step = to_host_vector(load_step_);
   s.load_prev = to_host_vector(load_prev_);
   s.dt_step = dt_step_;
@@ -570,16 +583,16 @@ template <class Space> SloshState SloshSolver<Space>::save_state() const {
 }
 
 template <class Space> void SloshSolver<Space>::restore_state(const SloshState& s) {
-  from_host_vector(fields_.u, s.u, "u");
-  from_host_vector(fields_.v, s.v, "v");
-  from_host_vector(fields_.w, s.w, "w");
-  from_host_vector(fields_.fraction, s.fraction, "fraction");
-  from_host_vector(fields_.pressure, s.pressure, "pressure");
+  from_host_vector(fields_.flow.u, s.u, "u");
+  from_host_vector(fields_.flow.v, s.v, "v");
+  from_host_vector(fields_.flow.w, s.w, "w");
+  from_host_vector(fields_.surface.fraction, s.fraction, "fraction");
+  from_host_vector(fields_.pressure_solve.pressure, s.pressure, "pressure");
   // A state saved before the pressure history existed: the next solve starts from the last
   // pressure (or, without p_prev2, from the two last).
-  from_host_vector(fields_.pressure_prev, s.pressure_prev.empty() ? s.pressure : s.pressure_prev,
-                   "pressure_prev");
-  from_host_vector(fields_.pressure_prev2,
+  from_host_vector(fields_.pressure_solve.pressure_prev,
+                   s.pressure_prev.empty() ? s.pressure : s.pressure_prev, "pressure_prev");
+  from_host_vector(fields_.pressure_solve.pressure_prev2,
                    !s.pressure_prev2.empty()
                        ? s.pressure_prev2
                        : (s.pressure_prev.empty() ? s.pressure : s.pressure_prev),
@@ -607,7 +620,7 @@ template <class Space> void SloshSolver<Space>::restore_state(const SloshState& 
   total_iterations_ = s.total_iterations;
   sweep_parity_ = s.sweep_parity;
   multigrid_.restore(s.preconditioner);
-  classify_cells<Space>(shape_, fields_);
+  classify_cells<Space>(shape_, fields_.surface);
   cells_classified_ = true;
   sweep_rates_current_ = false;
 }

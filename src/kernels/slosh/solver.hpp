@@ -88,7 +88,7 @@ private:
   Vector<memory_space> wave_values_, pressure_values_;
   int sweep_parity_ = 0;
   bool cells_classified_ = false;    // `liquid` is that of the current fraction
-  bool sweep_rates_current_ = false; // fields_.sweep_rates are those of the current state
+  bool sweep_rates_current_ = false; // fields_.surface.sweep_rates are those of the current state
   Kokkos::View<Real*, HostSpace> sweep_rates_host_{"slosh::vof::sweep_rates_host", 3};
   int last_substeps_ = 0;
   long total_steps_ = 0;

@@ -50,7 +50,7 @@ void TankBatch::interior_fields(int b, std::vector<Real>& fraction,
     return Kokkos::create_mirror_view_and_copy(
         HostSpace(), Kokkos::subview(v, b, Kokkos::ALL, Kokkos::ALL, Kokkos::ALL));
   };
-  const auto f = tank(fields.fraction), p = tank(fields.pressure);
+  const auto f = tank(fields.surface.fraction), p = tank(fields.pressure_solve.pressure);
   fraction.clear();
   pressure.clear();
   fraction.reserve(g.cells_per_tank());

@@ -40,7 +40,8 @@ std::pair<int, std::vector<double>> impulsive_solve(const GridShape& g, Precondi
   ps.preconditioner = pc;
   SloshSolver<Space> solver(g, {1000, 0}, ps, TimeStepSettings{});
   impulsive_step(solver, g);
-  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().pressure);
+  auto p =
+      Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().pressure_solve.pressure);
   return {solver.last_step().pressure_iterations,
           std::vector<double>(p.data(), p.data() + p.size())};
 }
@@ -166,10 +167,10 @@ TEMPLATE_TEST_CASE("the deflated solve creates no volume, whatever its tolerance
       impulsive_step(solver, g);
       const double dt = impulsive_dt;
       const auto& s = solver.fields();
-      auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), s.u);
-      auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), s.w);
-      auto vv = Kokkos::create_mirror_view_and_copy(HostSpace(), s.v);
-      auto liquid = Kokkos::create_mirror_view_and_copy(HostSpace(), s.liquid);
+      auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.u);
+      auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.w);
+      auto vv = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.v);
+      auto liquid = Kokkos::create_mirror_view_and_copy(HostSpace(), s.surface.liquid);
       for (int b = 0; b < g.nb; ++b) {
         double sum = 0, sum2 = 0;
         long n = 0;
@@ -251,7 +252,8 @@ template <class Space> struct ForcedBatch {
       solver.advance(t, 5e-3, kinematics);
   }
   std::vector<double> pressure() const {
-    auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().pressure);
+    auto p =
+        Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().pressure_solve.pressure);
     return std::vector<double>(p.data(), p.data() + p.size());
   }
 };

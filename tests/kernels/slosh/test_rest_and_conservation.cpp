@@ -30,11 +30,11 @@ TEMPLATE_TEST_CASE("liquid at rest stays at rest, pressure hydrostatic", "[slosh
   for (int n = 0; n < 1000; ++n)
     solver.step(1e-3);
   const auto& s = solver.fields();
-  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), s.u);
-  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), s.v);
-  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), s.w);
-  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure);
-  auto liquid = Kokkos::create_mirror_view_and_copy(HostSpace(), s.liquid);
+  auto u = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.u);
+  auto v = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.v);
+  auto w = Kokkos::create_mirror_view_and_copy(HostSpace(), s.flow.w);
+  auto p = Kokkos::create_mirror_view_and_copy(HostSpace(), s.pressure_solve.pressure);
+  auto liquid = Kokkos::create_mirror_view_and_copy(HostSpace(), s.surface.liquid);
   double umax = 0, perr = 0;
   const double pbottom = rho * grav * level;
   for (int i = 0; i <= g.nx; ++i)
@@ -89,7 +89,7 @@ TEMPLATE_TEST_CASE("forced sloshing conserves volume and keeps the fraction boun
     worst_step = std::max(worst_step, std::abs(vol - previous) / v0);
     previous = vol;
   }
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().surface.fraction);
   for (int j = 1; j <= g.ny; ++j)
     for (int k = 1; k <= g.nz; ++k) {
       fmin = std::min(fmin, f(0, 1, j, k));
@@ -173,9 +173,9 @@ TEMPLATE_TEST_CASE("the sweeps' rates equal the health pass's and catch a non-fi
       solver.restore_state(healthy);
       solver.advance(0.2, 0.01, swayed); // after a restore, a step with the sweeps' rates
       const long poisoned_after = solver.total_steps();
-      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().surface.fraction);
       f(g.nb - 1, 1, g.ny / 2, poisoned_k) = std::nan("");
-      Kokkos::deep_copy(solver.fields().fraction, f);
+      Kokkos::deep_copy(solver.fields().surface.fraction, f);
       try {
         for (int n = 21; n < 24; ++n)
           solver.advance(n * 0.01, 0.01, swayed);

@@ -33,7 +33,7 @@ std::vector<double> swayed(const GridShape& g, int axis, int steps, double heave
     solver.upload_kinematics(kin);
     solver.step(2e-3);
   }
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().surface.fraction);
   const int na = axis == 0 ? g.nx : g.ny, nc = axis == 0 ? g.ny : g.nx;
   std::vector<double> out(std::size_t(na) * nc * g.nz);
   for (int a = 1; a <= na; ++a)
@@ -98,7 +98,7 @@ TEMPLATE_TEST_CASE("a mirror-symmetric problem keeps a mirror-symmetric solution
     solver.upload_kinematics(kin);
     solver.step(2e-3);
   }
-  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+  auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().surface.fraction);
   double d = 0, moved = 0;
   for (int j = 1; j <= g.ny; ++j)
     for (int k = 1; k <= g.nz; ++k) {

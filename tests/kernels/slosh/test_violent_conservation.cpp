@@ -53,7 +53,7 @@ template <class Space> ViolentRoll run_violent_roll(double tolerance) {
       const double vol = solver.loads()[0].volume;
       run.worst_step = std::max(run.worst_step, std::abs(vol - previous) / v0 / 10);
       previous = vol;
-      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().fraction);
+      auto f = Kokkos::create_mirror_view_and_copy(HostSpace(), solver.fields().surface.fraction);
       for (int j = 1; j <= grid.ny; ++j) {
         run.top_fill = std::max(run.top_fill, f(0, 1, j, grid.nz));
         for (int k = 1; k <= grid.nz; ++k) {
