@@ -63,35 +63,52 @@ void check(herr_t status, const std::string& what) {
     throw_error(what);
 }
 
+namespace {
+
+// A failed open or create of `path`. HDF5's stack does not always keep the system's reason (a
+// folder removed meanwhile reads "can't retrieve stat info"): the folder itself then says it.
+// `folder_access` is what the call needs of the folder: search to open, write as well to create.
+[[noreturn]] void throw_file_error(const std::string& path, const std::string& what,
+                                   int folder_access) {
+  const auto slash = path.find_last_of('/');
+  const std::string dir =
+      slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
+  if (::access(dir.c_str(), folder_access) != 0) {
+    const int error = errno;
+    H5Eclear2(H5E_DEFAULT);
+    throw Hdf5Error("HDF5: cannot " + what + ": " + std::strerror(error));
+  }
+  throw_error(what);
+}
+
+hid_t checked_file(hid_t id, const std::string& path, const std::string& what) {
+  if (id < 0)
+    throw_file_error(path, what, X_OK);
+  return id;
+}
+
+} // namespace
+
 H5File create_file(const std::string& path) {
   H5PropertyList fapl(H5Pcreate(H5P_FILE_ACCESS), "create a file-access property list");
   // Oldest format that has what we use: files stay readable by h5py and older tools.
   check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_EARLIEST, H5F_LIBVER_LATEST),
         "set the library version bounds");
+  const std::string what = "create '" + path + "'";
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
-  if (id < 0) {
-    // HDF5's stack does not always keep the system's reason (a folder removed meanwhile reads
-    // "can't retrieve stat info"): the folder itself says it.
-    const auto slash = path.find_last_of('/');
-    const std::string dir =
-        slash == std::string::npos ? "." : path.substr(0, std::max<std::size_t>(slash, 1));
-    if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-      const int error = errno;
-      H5Eclear2(H5E_DEFAULT);
-      throw Hdf5Error("HDF5: cannot create '" + path + "': " + std::strerror(error));
-    }
-    throw_error("create '" + path + "'");
-  }
-  return H5File(id, "create '" + path + "'");
+  if (id < 0)
+    throw_file_error(path, what, W_OK | X_OK);
+  return H5File(id, what);
 }
 
 H5File open_file_read(const std::string& path) {
-  return H5File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open '" + path + "'");
+  const std::string what = "open '" + path + "'";
+  return H5File(checked_file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), path, what), what);
 }
 
 H5File open_file_write(const std::string& path) {
-  return H5File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
-                "open '" + path + "' for writing");
+  const std::string what = "open '" + path + "' for writing";
+  return H5File(checked_file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), path, what), what);
 }
 
 bool exists(hid_t file, const std::string& path) {

@@ -97,6 +97,27 @@ TEST_CASE("an abandoned run leaves a readable partial file and no final file", "
   fs::remove(path.string() + ".partial");
 }
 
+TEST_CASE("a file in a folder that is gone is refused with the system's reason", "[io][hdf5]") {
+  const fs::path folder = scratch("gone");
+  fs::create_directories(folder);
+  const std::string path = (folder / "state.h5").string();
+  { H5File created = create_file(path); }
+  fs::remove_all(folder);
+  // HDF5's own reason depends on the moment the folder went (an open racing the removal reads
+  // "can't retrieve stat info"); every open and create names the folder's reason.
+  prepare_library();
+  for (const auto& open : {open_file_read, open_file_write, create_file}) {
+    try {
+      open(path);
+      FAIL("opened a file in a removed folder");
+    } catch (const Hdf5Error& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find("'" + path + "'") != std::string::npos);
+      CHECK(std::string(e.what()).find("No such file or directory") != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("the XDMF file names every snapshot and field", "[io][xdmf]") {
   const fs::path path = scratch("snap.xdmf");
   SnapshotGrid g;
