@@ -53,6 +53,7 @@ target_compile_definitions(shipslosh_panel_drivers PRIVATE ${HDF5_C_DEFINITIONS}
 add_library(shipslosh_host
   $<TARGET_OBJECTS:shipslosh_panel_drivers>
   host/analysis/linear_sloshing.cpp
+  host/analysis/peak_statistics.cpp
   host/case/yaml_reader.cpp
   host/hydro/hydrostatics.cpp
   host/mesh/panel_mesh.cpp
@@ -83,7 +84,8 @@ add_library(shipslosh_host
   host/io/run_info.cpp
   host/jobs/hydro_job.cpp
   host/jobs/run_job.cpp
-  host/jobs/sweep_job.cpp)
+  host/jobs/sweep_job.cpp
+  host/jobs/peaks_job.cpp)
 target_include_directories(shipslosh_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shipslosh_host

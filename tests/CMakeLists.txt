@@ -35,12 +35,14 @@ shipslosh_test(test_case_unit unit host/case/test_yaml_reader.cpp host/case/test
 add_dependencies(test_case_unit shipslosh)
 shipslosh_test(test_io_unit unit host/io/test_hdf5_roundtrip.cpp host/io/test_progress.cpp)
 shipslosh_test(test_jobs_unit unit host/jobs/test_motion.cpp host/cli/test_cli.cpp
-  host/cli/test_reliability.cpp host/cli/test_mutations.cpp host/jobs/test_hydro_job.cpp)
+  host/cli/test_reliability.cpp host/cli/test_mutations.cpp host/jobs/test_hydro_job.cpp
+  host/cli/test_peaks_cli.cpp)
 add_dependencies(test_jobs_unit shipslosh)
 shipslosh_test(test_hydro_unit unit host/mesh/test_panel_mesh.cpp host/hydro/test_hydrostatics.cpp)
 shipslosh_test(test_panel_unit unit KERNELS kernels/panel/test_rankine.cpp
   kernels/panel/test_green_wave.cpp kernels/panel/test_backends.cpp)
-shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp)
+shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp
+  host/analysis/test_peak_statistics.cpp)
 shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp
   host/hydro/test_finite_depth_cylinder.cpp host/hydro/test_field_potential.cpp)

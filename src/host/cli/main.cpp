@@ -14,6 +14,7 @@
 #include "host/io/run_info.hpp"
 #include "host/io/stop_signal.hpp"
 #include "host/jobs/hydro_job.hpp"
+#include "host/jobs/peaks_job.hpp"
 #include "host/jobs/run_job.hpp"
 #include "host/jobs/sweep_job.hpp"
 #include "host/jobs/tank_job.hpp"
@@ -206,6 +207,39 @@ int run_sweep(const CommonOptions& o, bool resume) {
   return 0;
 }
 
+int run_peaks(shipslosh::jobs::PeaksOptions o, bool threshold_given) {
+  if (threshold_given)
+    o.threshold_quantile = -1;
+  const auto s = shipslosh::jobs::run_peaks_job(o);
+  const auto& probabilities = o.fit.probabilities;
+  for (const auto& series : s.series) {
+    std::printf("%s: %zu peaks over %.6g %s in %.6g s (%.4g per hour)\n", series.series.c_str(),
+                series.peaks.size(), series.threshold, series.units.c_str(), series.duration,
+                3600 * double(series.peaks.size()) / series.duration);
+    std::printf("  %-18s %10s %10s %10s", "fit", "shape", "scale", "KS dist");
+    for (const double p : probabilities)
+      std::printf("   level p=%-8.3g", p);
+    std::printf("\n");
+    for (const auto& f : series.fits) {
+      std::printf("  %-18s %10.4g %10.4g %10.4f",
+                  shipslosh::analysis::distribution_name(f.fit.distribution), f.shape.estimate,
+                  f.scale.estimate, f.fit.ks_distance);
+      for (const auto& level : f.levels)
+        std::printf("   %-17.6g", level.estimate);
+      std::printf("\n  %-18s %10s %10s %10s", "", "", "", "");
+      for (const auto& level : f.levels) {
+        char interval[64];
+        std::snprintf(interval, sizeof interval, "[%.4g, %.4g]", level.lower, level.upper);
+        std::printf("   %-17s", interval);
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("wrote %s (intervals: %.0f %% bootstrap, %d resamples)\n", s.out_file.c_str(),
+              100 * o.fit.confidence, o.fit.resamples);
+  return 0;
+}
+
 int run_bench(const std::string& out_dir, bool quick) {
   std::unique_ptr<shipslosh::io::OutputLock> lock;
   if (!out_dir.empty())
@@ -278,7 +312,31 @@ static int run_command_line(int argc, char** argv) {
   bool bench_quick = false;
   bench->add_option("--out,-o", bench_out, "directory for bench.json");
   bench->add_flag("--quick", bench_quick, "fewer steps (a smoke test)");
-  for (auto* cmd : {tank, hydro, run, sweep, bench})
+  auto* peaks = app.add_subcommand(
+      "peaks", "statistics of a run's peaks: threshold, declustering, GPD and Weibull fits");
+  shipslosh::jobs::PeaksOptions peaks_opts;
+  peaks->add_option("RESULT", peaks_opts.result_file, "a run's results.h5")->required();
+  peaks->add_option("--series", peaks_opts.series,
+                    "dataset to analyse, PATH or PATH:COLUMN (repeatable; default: every pressure "
+                    "probe)");
+  auto* threshold_option =
+      peaks->add_option("--threshold", peaks_opts.threshold, "threshold, in the series' units");
+  peaks
+      ->add_option("--threshold-quantile", peaks_opts.threshold_quantile,
+                   "threshold as this quantile of the samples (default 0.95)")
+      ->excludes(threshold_option);
+  peaks->add_option("--separation", peaks_opts.separation,
+                    "seconds: exceedances closer than this are one peak (default 0)");
+  peaks->add_option("--skip", peaks_opts.skip, "seconds at the start left out (default 0)");
+  peaks->add_option("--probability", peaks_opts.fit.probabilities,
+                    "exceedance probability per peak of a reported level (repeatable; default "
+                    "1e-1 1e-2 1e-3 1e-4)");
+  peaks->add_option("--confidence", peaks_opts.fit.confidence, "of the intervals (default 0.95)");
+  peaks->add_option("--resamples", peaks_opts.fit.resamples, "bootstrap resamples (default 1000)");
+  peaks->add_option("--seed", peaks_opts.fit.seed, "of the bootstrap (default 1)");
+  peaks->add_option("--out,-o", peaks_opts.out_file,
+                    "output file (default: peaks.h5 beside RESULT)");
+  for (auto* cmd : {tank, hydro, run, sweep, bench, peaks})
     cmd->add_option("--threads", threads, "worker threads (sets OMP_NUM_THREADS)")
         ->check(CLI::Range(1, 4096));
 
@@ -307,6 +365,8 @@ static int run_command_line(int argc, char** argv) {
       return run_coupled(run_opts, run_resume);
     if (*sweep)
       return run_sweep(sweep_opts, sweep_resume);
+    if (*peaks)
+      return run_peaks(peaks_opts, threshold_option->count() > 0);
   } catch (const shipslosh::config::InputError& e) {
     std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
     return exit_bad_input;

@@ -28,12 +28,12 @@ TEST_CASE("the version flag names the project, Kokkos and the backends", "[cli]"
 }
 
 TEST_CASE("every subcommand has help", "[cli]") {
-  for (const char* cmd : {"tank", "hydro", "run", "sweep", "bench"}) {
+  for (const char* cmd : {"tank", "hydro", "run", "sweep", "bench", "peaks"}) {
     INFO(cmd);
     const Result r = run(std::string(cmd) + " --help");
     CHECK(r.code == 0);
     CHECK(r.out.find("--threads") != std::string::npos);
-    if (std::string(cmd) != "bench") {
+    if (std::string(cmd) != "bench" && std::string(cmd) != "peaks") {
       CHECK(r.out.find("--set") != std::string::npos);
       CHECK(r.out.find("--out") != std::string::npos);
     }
