@@ -174,6 +174,7 @@ DistributionFit fit_generalized_pareto(const std::vector<double>& excesses) {
   }
   const double theta_min = hi;
   std::vector<double> grid;
+  grid.reserve(24 + 1 + 41);
   // A coarse scan brackets the maximum, the golden section refines it.
   for (int i = 0; i < 24; ++i)
     grid.push_back(theta_min * (1 - i / 24.0));
@@ -207,6 +208,7 @@ DistributionFit fit_weibull(const std::vector<double>& excesses) {
   require_excesses(excesses);
   const double mean = mean_of(excesses);
   std::vector<double> log_y;
+  log_y.reserve(excesses.size());
   for (const double v : excesses)
     log_y.push_back(std::log(v / mean));
   const double mean_log = mean_of(log_y);
@@ -248,6 +250,7 @@ PeakFit fit_peaks(Distribution d, const std::vector<Peak>& peaks, double thresho
   if (settings.resamples < 10)
     throw std::invalid_argument("a bootstrap needs at least 10 resamples");
   std::vector<double> excesses;
+  excesses.reserve(peaks.size());
   for (const Peak& p : peaks)
     excesses.push_back(p.value - threshold);
   PeakFit out;
