@@ -28,6 +28,7 @@ log() { printf 'setup: %s\n' "$*"; }
 
 packages=(build-essential cmake git pkg-config ca-certificates dpkg-dev xz-utils
           libeigen3-dev libhdf5-dev hdf5-tools libyaml-cpp-dev libcli11-dev
+          libopenmpi-dev openmpi-bin
           python3 python3-h5py python3-matplotlib python3-numpy python3-yaml)
 backports_packages=(libcatch2-dev)
 [ "$with_lint" -eq 0 ] || packages+=(clang-format clang-tidy)

@@ -82,6 +82,7 @@ add_library(shipslosh_host
   host/coupling/run_output.cpp
   host/jobs/tank_job.cpp
   host/io/run_info.cpp
+  host/parallel/processes.cpp
   host/jobs/hydro_job.cpp
   host/jobs/run_job.cpp
   host/jobs/sweep_job.cpp
@@ -92,6 +93,12 @@ target_link_libraries(shipslosh_host
   PUBLIC shipslosh_kernels Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES}
   PRIVATE shipslosh_warnings)
 target_include_directories(shipslosh_host SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+if(SHIPSLOSH_WITH_MPI)
+  # MPI's C API only (its C++ bindings are left out), in host code: the kernels never see it.
+  target_link_libraries(shipslosh_host PRIVATE MPI::MPI_C)
+  set_source_files_properties(host/parallel/processes.cpp PROPERTIES
+    COMPILE_DEFINITIONS "SHIPSLOSH_HAVE_MPI;OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+endif()
 target_compile_definitions(shipslosh_host PUBLIC ${HDF5_C_DEFINITIONS})
 
 add_executable(shipslosh host/cli/main.cpp)

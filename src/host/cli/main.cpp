@@ -18,6 +18,7 @@
 #include "host/jobs/run_job.hpp"
 #include "host/jobs/sweep_job.hpp"
 #include "host/jobs/tank_job.hpp"
+#include "host/parallel/processes.hpp"
 #include "kernels/common/runtime.hpp"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -167,18 +169,34 @@ int run_coupled(const CommonOptions& o, bool resume) {
 }
 
 int run_sweep(const CommonOptions& o, bool resume) {
+  namespace parallel = shipslosh::parallel;
   // Every point is validated as a run case before Kokkos starts or any file is written.
   const auto c = shipslosh::config::load_sweep_case(o.case_file, o.overrides);
   const std::string out = o.out_dir.empty() ? default_out(o.case_file) : o.out_dir;
-  const shipslosh::io::OutputLock lock(out, "shipslosh sweep " + o.case_file);
+  // One lock for the job, held by rank 0: the other processes work under it.
+  std::unique_ptr<shipslosh::io::OutputLock> lock;
+  parallel::on_root(
+      [&] {
+        lock = std::make_unique<shipslosh::io::OutputLock>(out, "shipslosh sweep " + o.case_file);
+      },
+      shipslosh::jobs::sweep_exit_code);
   shipslosh::KokkosSession kokkos;
-  std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s\n",
-               c.title.c_str(), c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
-               shipslosh::io::default_backend().c_str());
+  const auto& where = parallel::placement();
+  if (where.size > 1)
+    std::fprintf(stderr, "%sshipslosh sweep on %s, %d threads, node-local rank %d of %d\n",
+                 parallel::rank_prefix().c_str(), shipslosh::io::default_backend().c_str(),
+                 shipslosh::backend_concurrency(), where.local_rank, where.local_size);
+  if (where.rank == 0)
+    std::fprintf(stderr, "shipslosh sweep: %s, %zu points over %zu parameters (%s), on %s%s\n",
+                 c.title.c_str(), c.points.size(), c.parameters.size(), c.zip ? "zipped" : "grid",
+                 shipslosh::io::default_backend().c_str(),
+                 where.size > 1 ? (", " + std::to_string(where.size) + " processes").c_str() : "");
   shipslosh::jobs::JobOptions options;
   options.out_dir = out;
   options.resume = resume;
   const auto s = shipslosh::jobs::run_sweep_job(c, options);
+  if (where.rank != 0)
+    return 0;
   std::printf("wrote %s (%d points: %d computed, %d resumed, %d kept; %zu runs)\n",
               s.table_file.c_str(), s.points, s.computed, s.resumed, s.reused, s.rows.size());
   // The parameters that take more than one value label the rows.
@@ -275,7 +293,27 @@ std::string resume_command(int argc, char** argv) {
 
 } // namespace
 
+// Several processes of one job (mpirun, srun) share the node: each takes its own GPU, or its
+// share of the cores, unless the user chose.
+void place_process(int threads) {
+  const auto& where = shipslosh::parallel::placement();
+  if (where.size == 1)
+    return;
+  if (threads == 0 && std::getenv("OMP_NUM_THREADS") == nullptr) {
+    const int cores = int(std::thread::hardware_concurrency());
+    const std::string share = std::to_string(std::max(1, cores / where.local_size));
+    setenv("OMP_NUM_THREADS", share.c_str(), 1);
+    setenv("KOKKOS_NUM_THREADS", share.c_str(), 1);
+  }
+  const int devices = shipslosh::device_count();
+  if (devices > 0 && std::getenv("KOKKOS_DEVICE_ID") == nullptr &&
+      std::getenv("KOKKOS_NUM_DEVICES") == nullptr)
+    setenv("KOKKOS_DEVICE_ID", std::to_string(where.local_rank % devices).c_str(), 1);
+}
+
 static int run_command_line(int argc, char** argv) {
+  // MPI first: it may take its own arguments out of argv.
+  shipslosh::parallel::ProcessSession processes(argc, argv);
   shipslosh::io::prepare_library();
   // Past `ulimit -f` a write fails with EFBIG and is reported, instead of SIGXFSZ killing us.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -353,6 +391,15 @@ static int run_command_line(int argc, char** argv) {
   }
   if (std::getenv("OMP_PROC_BIND") == nullptr)
     setenv("OMP_PROC_BIND", "false", 0);
+  if (shipslosh::parallel::placement().size > 1 && !*sweep) {
+    if (shipslosh::parallel::placement().rank == 0)
+      std::fprintf(stderr,
+                   "shipslosh: error: only `sweep` runs on several processes (started as "
+                   "%d); run this one as a single process\n",
+                   shipslosh::parallel::placement().size);
+    return exit_bad_input;
+  }
+  place_process(threads);
 
   try {
     if (*tank)
@@ -368,24 +415,32 @@ static int run_command_line(int argc, char** argv) {
     if (*peaks)
       return run_peaks(peaks_opts, threshold_option->count() > 0);
   } catch (const shipslosh::config::InputError& e) {
-    std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
+    std::fprintf(stderr, "shipslosh: error: %s%s\n", shipslosh::parallel::rank_prefix().c_str(),
+                 e.what());
     return exit_bad_input;
   } catch (const shipslosh::io::OutputBusy& e) {
-    std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
+    std::fprintf(stderr, "shipslosh: error: %s%s\n", shipslosh::parallel::rank_prefix().c_str(),
+                 e.what());
     return exit_bad_input;
   } catch (const shipslosh::io::RunInterrupted& e) {
-    std::fprintf(stderr, "shipslosh: %s\nshipslosh: to continue: %s\n", e.what(),
+    std::fprintf(stderr, "shipslosh: %s%s\nshipslosh: to continue: %s\n",
+                 shipslosh::parallel::rank_prefix().c_str(), e.what(),
                  resume_command(argc, argv).c_str());
     return exit_interrupted;
+  } catch (const shipslosh::parallel::PeerFailed& e) {
+    std::fprintf(stderr, "shipslosh: %s%s\n", shipslosh::parallel::rank_prefix().c_str(), e.what());
+    return e.exit_code();
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr,
                  "shipslosh: the run failed: out of memory (a smaller grid, mesh or batch)\n");
     return exit_run_failed;
   } catch (const shipslosh::slosh::SolverDiverged& e) {
-    std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
+    std::fprintf(stderr, "shipslosh: the run failed: %s%s\n",
+                 shipslosh::parallel::rank_prefix().c_str(), e.what());
     return exit_run_failed;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "shipslosh: the run failed: %s\n", e.what());
+    std::fprintf(stderr, "shipslosh: the run failed: %s%s\n",
+                 shipslosh::parallel::rank_prefix().c_str(), e.what());
     return exit_run_failed;
   }
   return 0;

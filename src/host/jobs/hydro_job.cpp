@@ -22,44 +22,6 @@ namespace shipslosh::jobs {
 
 namespace {
 
-// FNV-1a over the mesh coordinates and the problem's parameters: the database's cache key.
-std::string cache_key(const config::HydroCase& c) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t n) {
-    const unsigned char* p = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < n; ++k)
-      h = (h ^ p[k]) * 1099511628211ull;
-  };
-  const mesh::PanelMesh full = hydro::unfold(c.mesh);
-  for (const auto& panel : full.panels)
-    for (int k = 0; k < 4; ++k)
-      mix(full.vertices[panel[k]].data(), 3 * sizeof(double));
-  mix(c.frequencies.data(), c.frequencies.size() * sizeof(double));
-  mix(c.headings.data(), c.headings.size() * sizeof(double));
-  const double params[3] = {c.density, c.gravity, std::isfinite(c.depth) ? c.depth : -1.0};
-  mix(params, sizeof params);
-  // Everything else the file holds depends on: the mass properties (restoring, RAOs), the RAOs'
-  // roll damping, the impulse response's length, the field points.
-  const double body[9] = {c.mass,
-                          c.centre_of_gravity[0],
-                          c.centre_of_gravity[1],
-                          c.centre_of_gravity[2],
-                          c.radii_of_gyration[0],
-                          c.radii_of_gyration[1],
-                          c.radii_of_gyration[2],
-                          c.roll_damping,
-                          c.irf_duration};
-  mix(body, sizeof body);
-  for (const auto& x : c.field_points)
-    mix(x.data(), 3 * sizeof(double));
-  std::ostringstream s;
-  // The revision of the panel method: a database written by an older one is computed again
-  // (2: the tabulated wave part and the warped quads' centroid, 2026-12-15).
-  s << std::hex << h << (std::isfinite(c.depth) ? "-finite" : "-deep")
-    << (c.irregular_frequency_lid ? "-lid" : "") << "-r2";
-  return s.str();
-}
-
 // (6, 6, nf) in C order from per-frequency 6x6 matrices, scaled.
 std::vector<double> stack(const std::vector<Eigen::Matrix<double, 6, 6>>& m,
                           const std::vector<double>& scale) {
@@ -241,12 +203,49 @@ void write_field_points(hid_t id, const std::string& body, const config::HydroCa
 
 } // namespace
 
+std::string hydro_cache_key(const config::HydroCase& c) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t n) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k)
+      h = (h ^ p[k]) * 1099511628211ull;
+  };
+  const mesh::PanelMesh full = hydro::unfold(c.mesh);
+  for (const auto& panel : full.panels)
+    for (int k = 0; k < 4; ++k)
+      mix(full.vertices[panel[k]].data(), 3 * sizeof(double));
+  mix(c.frequencies.data(), c.frequencies.size() * sizeof(double));
+  mix(c.headings.data(), c.headings.size() * sizeof(double));
+  const double params[3] = {c.density, c.gravity, std::isfinite(c.depth) ? c.depth : -1.0};
+  mix(params, sizeof params);
+  // Everything else the file holds depends on: the mass properties (restoring, RAOs), the RAOs'
+  // roll damping, the impulse response's length, the field points.
+  const double body[9] = {c.mass,
+                          c.centre_of_gravity[0],
+                          c.centre_of_gravity[1],
+                          c.centre_of_gravity[2],
+                          c.radii_of_gyration[0],
+                          c.radii_of_gyration[1],
+                          c.radii_of_gyration[2],
+                          c.roll_damping,
+                          c.irf_duration};
+  mix(body, sizeof body);
+  for (const auto& x : c.field_points)
+    mix(x.data(), 3 * sizeof(double));
+  std::ostringstream s;
+  // The revision of the panel method: a database written by an older one is computed again
+  // (2: the tabulated wave part and the warped quads' centroid, 2026-12-15).
+  s << std::hex << h << (std::isfinite(c.depth) ? "-finite" : "-deep")
+    << (c.irregular_frequency_lid ? "-lid" : "") << "-r2";
+  return s.str();
+}
+
 HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir,
                               bool progress) {
   HydroRunSummary summary;
   summary.result_file = out_dir + "/hydro.h5";
   summary.frequencies = int(c.frequencies.size());
-  const std::string key = cache_key(c);
+  const std::string key = hydro_cache_key(c);
   if (std::filesystem::exists(summary.result_file)) {
     // Used only when whole and of the same problem; anything else is computed again.
     const std::string problem = io::seal_problem(summary.result_file);

@@ -15,6 +15,9 @@ struct HydroRunSummary {
   double seconds_per_frequency = 0;
 };
 
+// FNV-1a over the mesh coordinates and the problem's parameters: the database's cache key (hex).
+std::string hydro_cache_key(const config::HydroCase& c);
+
 HydroRunSummary run_hydro_job(const config::HydroCase& c, const std::string& out_dir,
                               bool progress);
 

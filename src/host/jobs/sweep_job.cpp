@@ -1,8 +1,12 @@
 #include "host/jobs/sweep_job.hpp"
 
 #include "host/io/hdf5.hpp"
+#include "host/io/output_lock.hpp"
 #include "host/io/run_info.hpp"
 #include "host/io/sealed_file.hpp"
+#include "host/io/stop_signal.hpp"
+#include "host/jobs/hydro_job.hpp"
+#include "host/parallel/processes.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -132,35 +136,95 @@ std::string sweep_point_dir(const std::string& out_dir, std::size_t k, std::size
   return out_dir + "/points/" + name;
 }
 
+int sweep_exit_code(const std::exception_ptr& failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const config::InputError&) {
+    return 2;
+  } catch (const io::OutputBusy&) {
+    return 2;
+  } catch (const io::RunInterrupted&) {
+    return 4;
+  } catch (const parallel::PeerFailed& e) {
+    return e.exit_code();
+  } catch (...) {
+    return 3;
+  }
+}
+
+std::string sweep_hydro_dir(const config::SweepCase& c, const std::string& out_dir, std::size_t k) {
+  const std::string key = hydro_cache_key(c.points[k].run.ship.hydro);
+  for (const auto& p : c.points)
+    if (hydro_cache_key(p.run.ship.hydro) != key)
+      return out_dir + "/hydro/" + key;
+  return out_dir + "/hydro";
+}
+
 SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const parallel::Placement& where = parallel::placement();
   SweepSummary summary;
   summary.points = int(c.points.size());
   summary.table_file = options.out_dir + "/sweep.h5";
-  std::filesystem::create_directories(options.out_dir);
 
-  const std::vector<Action> action = plan_points(c, options);
+  // Rank 0 decides what each point needs and computes the hulls' databases before any point
+  // runs, so that no two processes write one file; every process then takes its share.
+  std::vector<int> plan(c.points.size(), int(Action::compute));
+  std::vector<std::string> hydro_dir(c.points.size());
+  for (std::size_t k = 0; k < c.points.size(); ++k)
+    hydro_dir[k] = sweep_hydro_dir(c, options.out_dir, k);
+  parallel::on_root(
+      [&] {
+        std::filesystem::create_directories(options.out_dir);
+        const std::vector<Action> action = plan_points(c, options);
+        for (std::size_t k = 0; k < c.points.size(); ++k) {
+          plan[k] = int(action[k]);
+          if (action[k] != Action::keep)
+            run_hydro_job(c.points[k].run.ship.hydro, hydro_dir[k], options.progress);
+        }
+      },
+      sweep_exit_code);
+  parallel::broadcast_from_root(plan);
 
+  // The points to run, dealt out in turn: point i of them goes to rank i mod size.
+  std::exception_ptr failure;
+  int dealt = 0, computed = 0, resumed = 0, kept = 0;
   for (std::size_t k = 0; k < c.points.size(); ++k) {
+    const auto action = Action(plan[k]);
+    if (action == Action::keep) {
+      ++kept;
+      continue;
+    }
+    if (dealt++ % where.size != where.rank || failure)
+      continue;
     const std::string dir = sweep_point_dir(options.out_dir, k, c.points.size());
     std::string label;
     for (std::size_t i = 0; i < c.parameters.size(); ++i)
       label += (i ? ", " : "") + c.parameters[i].key + " = " + c.points[k].values[i];
     if (options.progress)
-      std::fprintf(stderr, "sweep: point %zu / %zu (%s)%s\n", k + 1, c.points.size(), label.c_str(),
-                   action[k] == Action::keep     ? ": finished before, kept"
-                   : action[k] == Action::resume ? ": resumed"
-                                                 : "");
-    if (action[k] == Action::keep) {
-      ++summary.reused;
-      continue;
-    }
+      std::fprintf(stderr, "%ssweep: point %zu / %zu (%s)%s\n", parallel::rank_prefix().c_str(),
+                   k + 1, c.points.size(), label.c_str(),
+                   action == Action::resume ? ": resumed" : "");
     JobOptions point_options = options;
     point_options.out_dir = dir;
-    point_options.hydro_dir = options.out_dir + "/hydro";
-    point_options.resume = action[k] == Action::resume;
-    run_coupled_job(c.points[k].run, point_options);
-    ++(point_options.resume ? summary.resumed : summary.computed);
+    point_options.hydro_dir = hydro_dir[k];
+    point_options.resume = action == Action::resume;
+    try {
+      run_coupled_job(c.points[k].run, point_options);
+      ++(point_options.resume ? resumed : computed);
+    } catch (...) {
+      // This rank stops; the others finish their points, which a --resume then keeps.
+      failure = std::current_exception();
+    }
+  }
+  parallel::agree(failure, sweep_exit_code);
+  summary.computed = parallel::sum_over_processes(computed);
+  summary.resumed = parallel::sum_over_processes(resumed);
+  summary.reused = kept;
+  if (where.rank != 0) {
+    summary.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return summary; // rank 0 writes the table
   }
 
   // The table: every run of every point, one row each.

@@ -4,6 +4,10 @@
 
 #include <sstream>
 
+#if defined(KOKKOS_ENABLE_CUDA)
+#include <cuda_runtime_api.h>
+#endif
+
 namespace shipslosh {
 
 KokkosSession::KokkosSession() { Kokkos::initialize(); }
@@ -13,6 +17,15 @@ KokkosSession::~KokkosSession() { Kokkos::finalize(); }
 std::string backend_name() { return ExecSpace::name(); }
 int backend_concurrency() { return ExecSpace().concurrency(); }
 void fence() { Kokkos::fence(); }
+
+int device_count() {
+#if defined(KOKKOS_ENABLE_CUDA)
+  int count = 0;
+  return cudaGetDeviceCount(&count) == cudaSuccess ? count : 0;
+#else
+  return 0;
+#endif
+}
 
 std::string kokkos_version() {
   const int v = KOKKOS_VERSION;

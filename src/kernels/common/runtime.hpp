@@ -22,6 +22,8 @@ int backend_concurrency();
 // The Kokkos version ("3.4.1") and its enabled backends ("OpenMP Serial").
 std::string kokkos_version();
 std::string enabled_backends();
+// The GPUs this process can see (0 without a GPU backend); callable before Kokkos starts.
+int device_count();
 // Waits for the work launched on that space.
 void fence();
 

@@ -21,6 +21,7 @@
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -919,6 +920,80 @@ parameters:
     INFO(path);
     CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(c.get(), path, sc));
   }
+}
+
+TEST_CASE("a sweep over two processes gives the one-process table bit for bit and resumes "
+          "after a rank is killed",
+          "[run][sweep][mpi]") {
+  // The points are dealt out over the ranks; each point is the same computation as in one
+  // process (one thread each, so that no reduction changes its order), so the tables agree to
+  // the bit. Rank 0 then dies in its first point (the test hook, in rank 0's environment only):
+  // the launcher stops rank 1, whose points are finished, and --resume completes the sweep.
+  const std::string mpiexec = SHIPSLOSH_BUILD_MPIEXEC;
+  if (mpiexec.empty())
+    SKIP("built without MPI");
+  const std::string dir = test_dir() + "/mpi";
+  std::system(("mkdir -p " + dir).c_str());
+  std::ofstream(dir + "/hull.yaml") << hull_case;
+  std::ofstream(dir + "/base.yaml") << R"(job: run
+ship: {hydro_case: hull.yaml}
+waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.55, max: 0.65, count: 2}, heading: 90, ramp_time: 10}
+tanks:
+  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6]}
+modes: coupled
+solver: {end_time: 30, dt: 0.1, max_dt: 0.05}
+output: {interval: 0.5, checkpoint_interval: 1e-9, steady_periods: 2}
+)";
+  std::ofstream(dir + "/sweep.yaml") << R"(job: sweep
+case: base.yaml
+parameters:
+  - {key: tanks.0.filling, values: [0.3, 0.5, 0.7]}
+  - {key: ship.roll_damping, values: [0.02, 0.08]}
+)";
+  // As root, Open MPI's launcher asks to be told that this is meant.
+  const std::string launcher =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + mpiexec + " --oversubscribe ";
+  const std::string job = std::string(SHIPSLOSH_EXE) + " sweep " + dir + "/sweep.yaml --threads 1";
+  const auto run = [&](const std::string& command, const std::string& log) {
+    return std::system((command + " > " + dir + "/" + log + " 2>&1").c_str());
+  };
+  REQUIRE(run(job + " --out " + dir + "/one", "one.txt") == 0);
+  REQUIRE(run(launcher + "-n 2 " + job + " --out " + dir + "/two", "two.txt") == 0);
+  const char* tables[] = {"/sweep/parameters/point",      "/sweep/parameters/tanks.0.filling",
+                          "/sweep/results/rao_amplitude", "/sweep/results/tank_load_phase",
+                          "/sweep/results/motion_std",    "/sweep/results/rao_change"};
+  const auto same_tables = [&](const std::string& out) {
+    io::H5File a = io::open_file_read(dir + "/one/sweep.h5");
+    io::H5File b = io::open_file_read(dir + "/" + out + "/sweep.h5");
+    for (const char* path : tables) {
+      INFO(out << ": " << path);
+      std::vector<hsize_t> sa, sb;
+      const auto va = io::read_dataset(a.get(), path, sa), vb = io::read_dataset(b.get(), path, sb);
+      CHECK(sa == sb);
+      CHECK(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)) == 0);
+    }
+  };
+  same_tables("two");
+  std::ifstream two_log(dir + "/two.txt");
+  const std::string two_text((std::istreambuf_iterator<char>(two_log)),
+                             std::istreambuf_iterator<char>());
+  CHECK(two_text.find("rank 1: sweep: point 2 / 6") != std::string::npos);
+  CHECK(two_text.find("6 computed, 0 resumed, 0 kept") != std::string::npos);
+
+  const int killed =
+      run(launcher + "-n 1 env SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=30 " + job + " --out " + dir +
+              "/killed : -n 1 " + job + " --out " + dir + "/killed",
+          "killed.txt");
+  REQUIRE(killed != 0);
+  CHECK_FALSE(std::ifstream(dir + "/killed/sweep.h5").good());
+  CHECK(std::ifstream(jobs::sweep_point_dir(dir + "/killed", 0, 6) + "/checkpoint.h5").good());
+  REQUIRE(run(launcher + "-n 2 " + job + " --out " + dir + "/killed --resume", "resumed.txt") == 0);
+  same_tables("killed");
+  std::ifstream resumed_log(dir + "/resumed.txt");
+  const std::string resumed((std::istreambuf_iterator<char>(resumed_log)),
+                            std::istreambuf_iterator<char>());
+  INFO(resumed);
+  CHECK(resumed.find("1 resumed") != std::string::npos);
 }
 
 TEST_CASE("a run whose ship rotates beyond solver.max_rotation stops with a message",
