@@ -32,8 +32,10 @@ function(shipslosh_test name label)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  # Catch2 exits with 4 when every test it ran was skipped (SKIP: a build without MPI).
   catch_discover_tests(${name}
     PROPERTIES LABELS ${label} ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=2"
+               SKIP_RETURN_CODE 4
     DISCOVERY_MODE PRE_TEST)
 endfunction()
 

@@ -20,8 +20,9 @@ struct CliResult {
   std::string out; // what it printed
 };
 
-inline CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(SHIPSLOSH_EXE) + " " + args + " 2>&1";
+// `environment`: assignments put before the command ("NAME=value ").
+inline CliResult run_cli(const std::string& args, const std::string& environment = "") {
+  const std::string cmd = environment + std::string(SHIPSLOSH_EXE) + " " + args + " 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];

@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -313,7 +314,13 @@ void place_process(int threads) {
 
 static int run_command_line(int argc, char** argv) {
   // MPI first: it may take its own arguments out of argv.
-  shipslosh::parallel::ProcessSession processes(argc, argv);
+  std::optional<shipslosh::parallel::ProcessSession> processes;
+  try {
+    processes.emplace(argc, argv);
+  } catch (const shipslosh::parallel::UnconnectedProcesses& e) {
+    std::fprintf(stderr, "shipslosh: error: %s\n", e.what());
+    return exit_bad_input;
+  }
   shipslosh::io::prepare_library();
   // Past `ulimit -f` a write fails with EFBIG and is reported, instead of SIGXFSZ killing us.
   std::signal(SIGXFSZ, SIG_IGN);

@@ -12,9 +12,10 @@ namespace shipslosh::parallel {
 namespace {
 
 Placement the_placement;
-bool mpi_started = false;
 
 #if defined(SHIPSLOSH_HAVE_MPI)
+bool mpi_started = false;
+
 // Set by the launchers in every process they start: Open MPI's mpirun, PMIx and PMI (srun with
 // --mpi=pmix or pmi2, MPICH's Hydra).
 bool started_by_launcher() {
@@ -31,11 +32,12 @@ void check(int status, const char* what) {
 #endif
 
 // srun without an MPI plugin starts independent processes, each of which would run the whole
-// job into the same folder: refused, with what to do instead.
+// job into the same folder: refused, with what to do instead. (SLURM_STEP_NUM_TASKS is set for
+// the tasks srun starts, not for a batch script's own shell.)
 void refuse_unconnected_tasks() {
-  const char* tasks = std::getenv("SLURM_NTASKS");
+  const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS");
   if (tasks != nullptr && std::atoi(tasks) > 1 && the_placement.size == 1)
-    throw std::runtime_error(
+    throw UnconnectedProcesses(
         std::string("started as one of ") + tasks + " Slurm tasks that MPI does not connect" +
         (built_with_mpi() ? " (srun --mpi=pmix, or mpirun inside the allocation)"
                           : " (this shipslosh was built without MPI: scripts/setup.sh installs "

@@ -10,10 +10,18 @@
 
 namespace shipslosh::parallel {
 
+// Started as one of several tasks that MPI does not connect (srun without an MPI plugin, or a
+// build without MPI): each would run the whole job into one folder.
+class UnconnectedProcesses : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 // MPI initialised for the lifetime of the object when a launcher started the process (mpirun,
 // srun) and the build has MPI; otherwise a single process. One per process, before Kokkos.
 class ProcessSession {
 public:
+  // Throws UnconnectedProcesses (above).
   ProcessSession(int& argc, char**& argv);
   ~ProcessSession();
   ProcessSession(const ProcessSession&) = delete;

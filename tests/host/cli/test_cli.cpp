@@ -16,7 +16,9 @@
 
 namespace {
 using Result = shipslosh::testing::CliResult;
-Result run(const std::string& args) { return shipslosh::testing::run_cli(args); }
+Result run(const std::string& args, const std::string& environment = "") {
+  return shipslosh::testing::run_cli(args, environment);
+}
 } // namespace
 
 TEST_CASE("the version flag names the project, Kokkos and the backends", "[cli]") {
@@ -45,6 +47,16 @@ TEST_CASE("usage errors exit with code 2", "[cli]") {
   CHECK(run("no-such-job").code == 2);
   CHECK(run("tank").code == 2);
   CHECK(run("tank x.yaml --threads 0").code == 2);
+}
+
+TEST_CASE("tasks that MPI does not connect are refused: each would run the whole job", "[cli]") {
+  // srun without an MPI plugin: the tasks are independent processes.
+  const Result r = run("--version", "SLURM_STEP_NUM_TASKS=4 ");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("started as one of 4 Slurm tasks that MPI does not connect") !=
+        std::string::npos);
+  // A batch script's own shell (no step of several tasks) runs as one process.
+  CHECK(run("--version", "SLURM_NTASKS=4 ").code == 0);
 }
 
 TEST_CASE("a run-away flow stops with where and when, exit 3, and keeps its partial output",
