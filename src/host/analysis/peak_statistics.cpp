@@ -79,7 +79,11 @@ DistributionFit finish(DistributionFit fit, const std::vector<double>& y) {
   return fit;
 }
 
-double percentile(std::vector<double> v, double q) {
+} // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty())
+    throw std::invalid_argument("the quantile of no values");
   std::sort(v.begin(), v.end());
   const double at = q * double(v.size() - 1);
   const std::size_t i = std::size_t(std::floor(at));
@@ -87,8 +91,6 @@ double percentile(std::vector<double> v, double q) {
     return v.back();
   return v[i] + (at - double(i)) * (v[i + 1] - v[i]);
 }
-
-} // namespace
 
 std::vector<Peak> peaks_over_threshold(const std::vector<double>& t, const std::vector<double>& x,
                                        double threshold, double min_separation) {
@@ -271,7 +273,7 @@ PeakFit fit_peaks(Distribution d, const std::vector<Peak>& peaks, double thresho
   }
   const double tail = 0.5 * (1 - settings.confidence);
   const auto interval = [&](double estimate, const std::vector<double>& draws) {
-    return Interval{estimate, percentile(draws, tail), percentile(draws, 1 - tail)};
+    return Interval{estimate, quantile(draws, tail), quantile(draws, 1 - tail)};
   };
   out.shape = interval(out.fit.shape, shapes);
   out.scale = interval(out.fit.scale, scales);

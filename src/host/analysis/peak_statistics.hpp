@@ -19,6 +19,9 @@ struct Peak {
 std::vector<Peak> peaks_over_threshold(const std::vector<double>& t, const std::vector<double>& x,
                                        double threshold, double min_separation);
 
+// The q-quantile (0 <= q <= 1) of the values, linear between order statistics.
+double quantile(std::vector<double> values, double q);
+
 // The distributions of an excess y = peak - threshold > 0:
 //   generalised Pareto  F(y) = 1 - (1 + shape y / scale)^(-1/shape)   (shape 0: 1 - e^(-y/scale))
 //   Weibull             F(y) = 1 - exp(-(y / scale)^shape)

@@ -89,13 +89,6 @@ Series read_series(hid_t file, const std::string& result_file, const std::string
   return s;
 }
 
-double quantile_of(std::vector<double> x, double q) {
-  std::sort(x.begin(), x.end());
-  const double at = q * double(x.size() - 1);
-  const std::size_t i = std::size_t(at);
-  return i + 1 < x.size() ? x[i] + (at - double(i)) * (x[i + 1] - x[i]) : x.back();
-}
-
 void write_results(const PeaksSummary& summary, const PeaksOptions& o) {
   std::ostringstream settings;
   settings.precision(17);
@@ -188,7 +181,7 @@ PeaksSummary run_peaks_job(const PeaksOptions& o) {
     out.samples = long(s.t.size());
     out.duration = s.t.back() - s.t.front();
     out.threshold =
-        o.threshold_quantile >= 0 ? quantile_of(s.x, o.threshold_quantile) : o.threshold;
+        o.threshold_quantile >= 0 ? analysis::quantile(s.x, o.threshold_quantile) : o.threshold;
     out.peaks = analysis::peaks_over_threshold(s.t, s.x, out.threshold, o.separation);
     if (out.peaks.size() < 10) {
       std::ostringstream what;

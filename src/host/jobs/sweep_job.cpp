@@ -8,6 +8,7 @@
 #include "host/jobs/hydro_job.hpp"
 #include "host/parallel/processes.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -152,12 +153,18 @@ int sweep_exit_code(const std::exception_ptr& failure) {
   }
 }
 
-std::string sweep_hydro_dir(const config::SweepCase& c, const std::string& out_dir, std::size_t k) {
-  const std::string key = hydro_cache_key(c.points[k].run.ship.hydro);
+std::vector<std::string> sweep_hydro_dirs(const config::SweepCase& c, const std::string& out_dir) {
+  std::vector<std::string> keys;
+  keys.reserve(c.points.size());
   for (const auto& p : c.points)
-    if (hydro_cache_key(p.run.ship.hydro) != key)
-      return out_dir + "/hydro/" + key;
-  return out_dir + "/hydro";
+    keys.push_back(hydro_cache_key(p.run.ship.hydro));
+  const bool one_hull = std::all_of(keys.begin(), keys.end(),
+                                    [&](const std::string& k) { return k == keys.front(); });
+  std::vector<std::string> dirs;
+  dirs.reserve(keys.size());
+  for (const auto& key : keys)
+    dirs.push_back(one_hull ? out_dir + "/hydro" : out_dir + "/hydro/" + key);
+  return dirs;
 }
 
 SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options) {
@@ -170,9 +177,7 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
   // Rank 0 decides what each point needs and computes the hulls' databases before any point
   // runs, so that no two processes write one file; every process then takes its share.
   std::vector<int> plan(c.points.size(), int(Action::compute));
-  std::vector<std::string> hydro_dir(c.points.size());
-  for (std::size_t k = 0; k < c.points.size(); ++k)
-    hydro_dir[k] = sweep_hydro_dir(c, options.out_dir, k);
+  const std::vector<std::string> hydro_dir = sweep_hydro_dirs(c, options.out_dir);
   parallel::on_root(
       [&] {
         std::filesystem::create_directories(options.out_dir);

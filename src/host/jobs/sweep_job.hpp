@@ -37,9 +37,9 @@ struct SweepSummary {
 // failed run, 4 stopped by a signal (docs/output-format.md, "Exit codes and what survives").
 int sweep_exit_code(const std::exception_ptr& failure);
 
-// Where point k's hull database lives: OUT/hydro when every point has the same hull, else
+// Where each point's hull database lives: OUT/hydro when every point has the same hull, else
 // OUT/hydro/<its cache key>, so that each hull is computed once.
-std::string sweep_hydro_dir(const config::SweepCase& c, const std::string& out_dir, std::size_t k);
+std::vector<std::string> sweep_hydro_dirs(const config::SweepCase& c, const std::string& out_dir);
 
 // The directory of point k of n.
 std::string sweep_point_dir(const std::string& out_dir, std::size_t k, std::size_t n);

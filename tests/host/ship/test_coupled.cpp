@@ -818,15 +818,8 @@ TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter perio
   CHECK(tank_transfer_phase(tank, s.runs[2].omega, g) == 180);
 }
 
-TEST_CASE("a sweep: one table of every point's runs, resumed without losing a point",
-          "[run][sweep]") {
-  // A 2 x 2 grid (roll damping x wave amplitude) over a run of two frequencies with a small
-  // slack tank. The table's rows are the points' own results in grid order (first parameter
-  // slowest), and four times the roll damping lowers the roll. Killed in its first point and
-  // resumed, the sweep gives the uninterrupted table bit for bit; resumed again, it keeps every
-  // point.
-  const std::string dir = test_dir();
-  std::ofstream(dir + "/sweep_base.yaml") << R"(job: run
+// The run the sweep tests vary: two frequencies, a small slack tank, a checkpoint every sample.
+const char* const sweep_base_case = R"(job: run
 ship: {hydro_case: hull.yaml}
 waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.55, max: 0.65, count: 2}, heading: 90, ramp_time: 10}
 tanks:
@@ -835,6 +828,16 @@ modes: coupled
 solver: {end_time: 30, dt: 0.1, max_dt: 0.05}
 output: {interval: 0.5, checkpoint_interval: 1e-9, steady_periods: 2}
 )";
+
+TEST_CASE("a sweep: one table of every point's runs, resumed without losing a point",
+          "[run][sweep]") {
+  // A 2 x 2 grid (roll damping x wave amplitude) over a run of two frequencies with a small
+  // slack tank. The table's rows are the points' own results in grid order (first parameter
+  // slowest), and four times the roll damping lowers the roll. Killed in its first point and
+  // resumed, the sweep gives the uninterrupted table bit for bit; resumed again, it keeps every
+  // point.
+  const std::string dir = test_dir();
+  std::ofstream(dir + "/sweep_base.yaml") << sweep_base_case;
   std::ofstream(dir + "/sweep.yaml") << R"(job: sweep
 case: sweep_base.yaml
 parameters:
@@ -935,15 +938,7 @@ TEST_CASE("a sweep over two processes gives the one-process table bit for bit an
   const std::string dir = test_dir() + "/mpi";
   std::system(("mkdir -p " + dir).c_str());
   std::ofstream(dir + "/hull.yaml") << hull_case;
-  std::ofstream(dir + "/base.yaml") << R"(job: run
-ship: {hydro_case: hull.yaml}
-waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.55, max: 0.65, count: 2}, heading: 90, ramp_time: 10}
-tanks:
-  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6]}
-modes: coupled
-solver: {end_time: 30, dt: 0.1, max_dt: 0.05}
-output: {interval: 0.5, checkpoint_interval: 1e-9, steady_periods: 2}
-)";
+  std::ofstream(dir + "/base.yaml") << sweep_base_case;
   std::ofstream(dir + "/sweep.yaml") << R"(job: sweep
 case: base.yaml
 parameters:
