@@ -47,3 +47,27 @@ if ! printf '%s\n' "${host[@]}" | xargs -P "$(nproc)" -n 1 clang-tidy -p build/o
 fi
 rm -f "$log"
 echo "lint: clang-tidy clean on ${#host[@]} host files"
+
+# Kernel code and the panel drivers: only the size of functions (at most 150 lines, as for the
+# host code), over every kernel header the kernels' translation units instantiate.
+mapfile -t kernel < <(python3 - <<'PY'
+import json
+seen = set()
+for entry in json.load(open("build/openmp/compile_commands.json")):
+    f = entry["file"]
+    if "/src/kernels/" in f or f.endswith(("hydro/radiation.cpp", "hydro/rankine_solver.cpp")):
+        seen.add(f)
+print("\n".join(sorted(seen)))
+PY
+)
+log=$(mktemp)
+if ! printf '%s\n' "${kernel[@]}" | xargs -P "$(nproc)" -n 1 clang-tidy -p build/openmp --quiet \
+     --checks='-*,readability-function-size' --warnings-as-errors='*' --header-filter='src/.*' \
+     >"$log" 2>/dev/null; then
+  grep -E "warning:|error:|note: .*threshold" "$log" | sort -u | head -n 40 >&2
+  rm -f "$log"
+  echo "lint: functions over 150 lines in the kernel code" >&2
+  exit 1
+fi
+rm -f "$log"
+echo "lint: no function over 150 lines in ${#kernel[@]} kernel files"

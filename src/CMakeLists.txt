@@ -84,6 +84,7 @@ add_library(shipslosh_host
   host/io/run_info.cpp
   host/parallel/processes.cpp
   host/jobs/hydro_job.cpp
+  host/jobs/hydro_output.cpp
   host/jobs/run_job.cpp
   host/jobs/sweep_job.cpp
   host/jobs/peaks_job.cpp)

@@ -190,6 +190,216 @@ FrequencySolver::FrequencySolver(Prepared, const mesh::PanelMesh& mesh, bool lid
   }
 }
 
+namespace {
+
+using Cmat = Eigen::MatrixXcd;
+
+Cmat to_host_matrix(const panel::ComplexMatrix<MemSpace>& a) {
+  auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
+  Cmat out(h.extent(0), h.extent(1));
+  for (std::size_t i = 0; i < h.extent(0); ++i)
+    for (std::size_t j = 0; j < h.extent(1); ++j)
+      out(i, j) = {h(i, j).real(), h(i, j).imag()};
+  return out;
+}
+
+// Each parity class's system of one frequency on the device (kernels/panel/free_surface_green.hpp):
+// all the panels when there is no symmetry (the lid's included), else the first q. Sources on
+// the body only: a dipole layer on z = 0 is K times a source layer there (G satisfies the
+// free-surface condition), so the lid's rows have no jump term, only the layers' values.
+// potential() gives phi on the body for a normal velocity there, by the host LU (a class's
+// matrices copied over once, on first use) or by GMRES with them left on the device.
+class ParitySystems {
+public:
+  ParitySystems(const panel::ComplexMatrices<MemSpace>& m, int body_panels, int images, int n,
+                double gmres_tolerance, bool gmres_fallback, double omega)
+      : images_(images), q_(body_panels / images), size_(images > 1 ? q_ : n),
+        width_(images > 1 ? q_ : body_panels), body_panels_(body_panels),
+        gmres_tolerance_(gmres_tolerance), gmres_fallback_(gmres_fallback), omega_(omega),
+        lu_(std::size_t(images)), source_(std::size_t(images)) {
+    for (int c = 0; c < images; ++c) {
+      device_lhs_.emplace_back("panel::system", size_, size_);
+      device_source_.emplace_back("panel::source", size_, width_);
+      panel::build_parity_system_matrices(m, body_panels, images, c, device_lhs_.back(),
+                                          device_source_.back());
+    }
+  }
+
+  // phi for a normal velocity v on the body: v projected on each parity class, the class's
+  // potential spread back over the images with their signs (one class of all panels without
+  // symmetry).
+  Cmat potential(const Cmat& v) {
+    Cmat phi = Cmat::Zero(body_panels_, v.cols());
+    for (int c = 0; c < images_; ++c) {
+      Cmat part = Cmat::Zero(width_, v.cols());
+      for (int k = 0; k < images_; ++k)
+        part += (panel::image_sign(c, k) / images_) * v.middleRows(k * q_, width_);
+      if (part.isZero(0.0))
+        continue; // a mode of another parity
+      const Cmat p = solve_class(c, part);
+      for (int k = 0; k < images_; ++k)
+        phi.middleRows(k * q_, width_) += panel::image_sign(c, k) * p.topRows(width_);
+    }
+    return phi;
+  }
+
+  int gmres_iterations() const { return gmres_iterations_; }
+  int lu_fallbacks() const { return lu_fallbacks_; }
+
+private:
+  // The potential of class c for its projected normal velocity v: L^-1 (-S v).
+  Cmat solve_by_lu(int c, const Cmat& v) {
+    const std::size_t k = std::size_t(c);
+    if (!lu_[k]) {
+      lu_[k].emplace(to_host_matrix(device_lhs_[k]));
+      source_[k] = to_host_matrix(device_source_[k]);
+    }
+    return lu_[k]->solve(-source_[k] * v);
+  }
+
+  Cmat solve_class(int c, const Cmat& v) {
+    if (gmres_tolerance_ <= 0)
+      return solve_by_lu(c, v);
+    // With the fallback, a class whose GMRES stalls (300 iterations) is solved by the LU instead.
+    const int gmres_limit = gmres_fallback_ ? 300 : 2000;
+    Cmat out(size_, v.cols());
+    panel::ComplexVector<MemSpace> in("panel::gmres_v", width_), rhs("panel::gmres_b", size_),
+        x("panel::gmres_x", size_);
+    auto in_host = Kokkos::create_mirror_view(in);
+    auto x_host = Kokkos::create_mirror_view(x);
+    for (int col = 0; col < v.cols(); ++col) {
+      for (int i = 0; i < width_; ++i)
+        in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
+      Kokkos::deep_copy(in, in_host);
+      panel::complex_matrix_vector(device_source_[std::size_t(c)], in, rhs);
+      Kokkos::deep_copy(x, panel::Cplx(0, 0));
+      const panel::GmresReport report = panel::solve_gmres(device_lhs_[std::size_t(c)], rhs, x,
+                                                           gmres_tolerance_, 100, gmres_limit);
+      if (!report.converged) {
+        if (gmres_fallback_) {
+          ++lu_fallbacks_;
+          return solve_by_lu(c, v);
+        }
+        throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega_) +
+                                 " rad/s: residual " + std::to_string(report.relative_residual) +
+                                 " after " + std::to_string(report.iterations) +
+                                 " iterations (solver.gmres_tolerance)");
+      }
+      gmres_iterations_ = std::max(gmres_iterations_, report.iterations);
+      Kokkos::deep_copy(x_host, x);
+      for (int i = 0; i < size_; ++i)
+        out(i, col) = {x_host(i).real(), x_host(i).imag()};
+    }
+    return out;
+  }
+
+  int images_, q_, size_, width_, body_panels_;
+  double gmres_tolerance_;
+  bool gmres_fallback_;
+  double omega_;
+  std::vector<panel::ComplexMatrix<MemSpace>> device_lhs_, device_source_;
+  std::vector<std::optional<Eigen::PartialPivLU<Cmat>>> lu_;
+  std::vector<Cmat> source_;
+  int gmres_iterations_ = 0, lu_fallbacks_ = 0;
+};
+
+// Incident potential: phi0 = -(i g / omega) Z(z) e^{ik(x cos b + y sin b)}, Z = e^{Kz} in deep
+// water, cosh k(z + h) / cosh kh in depth h (k = k0), so that zeta = (i omega / g) phi0 at
+// z = 0 has unit amplitude.
+struct IncidentWave {
+  panel::FiniteDepth fd;
+  double K, k, omega, g;
+
+  IncidentWave(const panel::FiniteDepth& depth, double K_, double omega_, double g_)
+      : fd(depth), K(K_), k(depth.active() ? depth.k0 : K_), omega(omega_), g(g_) {}
+
+  // Z and dZ/dz, written with decaying exponentials only (no overflow at large kh).
+  void vertical(double z, double& Z, double& dZ) const {
+    if (!fd.active()) {
+      Z = std::exp(K * z);
+      dZ = K * Z;
+      return;
+    }
+    const double h = fd.depth, e = std::exp(k * z), b = std::exp(-2 * k * (z + h)),
+                 c = 1 + std::exp(-2 * k * h);
+    Z = e * (1 + b) / c;
+    dZ = k * e * (1 - b) / c;
+  }
+
+  // phi0 / Z: the horizontal factor at (x, y) for heading beta.
+  std::complex<double> horizontal(double x, double y, double beta) const {
+    const std::complex<double> I(0, 1);
+    return -(I * g / omega) * std::exp(I * k * (x * std::cos(beta) + y * std::sin(beta)));
+  }
+};
+
+// The body's solution at one frequency: the radiation potentials (panels x 6), and per heading
+// the diffraction potential and the incident wave's normal velocity (panels x headings).
+struct BodySolution {
+  const Cmat& radiation;
+  const Cmat& diffraction;
+  const Cmat& incident_normal_velocity;
+};
+
+// The potentials at field points, phi(x) = (D phi - S dphi/dn) / (4 pi) from the body's panels,
+// plus the incident wave for the wave problem.
+void field_potentials(const panel::PanelSet<MemSpace>& panels,
+                      const std::vector<std::array<double, 3>>& field_points,
+                      const Eigen::MatrixXd& modes, const panel::FiniteDepth& fd,
+                      const IncidentWave& wave, const std::vector<double>& headings,
+                      const BodySolution& body, FrequencyResult& result) {
+  const int nb = int(modes.rows()), np = int(field_points.size()), nh = int(headings.size());
+  Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace> points("panel::field_points", np);
+  auto host_points = Kokkos::create_mirror_view(points);
+  for (int p = 0; p < np; ++p)
+    for (int c = 0; c < 3; ++c)
+      host_points(p, c) = field_points[std::size_t(p)][std::size_t(c)];
+  Kokkos::deep_copy(points, host_points);
+  panel::ComplexMatrices<MemSpace> f{panel::DenseMatrix<MemSpace>("panel::field_S_re", np, nb),
+                                     panel::DenseMatrix<MemSpace>("panel::field_S_im", np, nb),
+                                     panel::DenseMatrix<MemSpace>("panel::field_D_re", np, nb),
+                                     panel::DenseMatrix<MemSpace>("panel::field_D_im", np, nb)};
+  panel::assemble_field_matrices(panels, points, wave.K, fd, wave_green_table(), nb, f);
+  auto pull = [&](const panel::DenseMatrix<MemSpace>& re, const panel::DenseMatrix<MemSpace>& im) {
+    auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), re);
+    auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), im);
+    Cmat out(np, nb);
+    for (int p = 0; p < np; ++p)
+      for (int j = 0; j < nb; ++j)
+        out(p, j) = {hr(p, j), hi(p, j)};
+    return out;
+  };
+  const Cmat Sx = pull(f.s_re, f.s_im), Dx = pull(f.d_re, f.d_im);
+  const double inv4pi = 1 / (4 * M_PI);
+  result.field_radiation = inv4pi * (Dx * body.radiation - Sx * modes.cast<std::complex<double>>());
+  result.field_wave = inv4pi * (Dx * body.diffraction + Sx * body.incident_normal_velocity);
+  for (int p = 0; p < np; ++p) {
+    const auto& x = field_points[std::size_t(p)];
+    double Z, dZ;
+    wave.vertical(x[2], Z, dZ);
+    for (int h = 0; h < nh; ++h)
+      result.field_wave(p, h) += Z * wave.horizontal(x[0], x[1], headings[std::size_t(h)]);
+  }
+}
+
+} // namespace
+
+RadiationResult FrequencySolver::radiation_coefficients(double omega, double rho,
+                                                        const Eigen::MatrixXcd& phi) const {
+  RadiationResult r;
+  r.omega = omega;
+  for (int k = 0; k < 6; ++k)
+    for (int l = 0; l < 6; ++l) {
+      std::complex<double> sum = 0;
+      for (int i = 0; i < body_panels_; ++i)
+        sum += phi(i, l) * modes_(i, k) * area_[std::size_t(i)];
+      const std::complex<double> f = -rho * sum; // = A + i B / omega
+      r.added_mass(k, l) = f.real();
+      r.damping(k, l) = omega * f.imag();
+    }
+  return r;
+}
+
 FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings,
                                        double rho, double g) const {
   const auto& panel_set = device_->panels;
@@ -205,125 +415,15 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   panel::assemble_free_surface_matrices(panel_set, K, fd, wave_green_table(),
                                         device_->rankine_image_s, device_->rankine_image_d, m, nb,
                                         rows);
-  using Cmat = Eigen::MatrixXcd;
-  using Cvec = Eigen::VectorXcd;
-  const std::complex<double> I(0, 1);
-  // Each parity class's system on the device (kernels/panel/free_surface_green.hpp): all the
-  // panels when there is no symmetry (the lid's included), else the first q. Sources on the body
-  // only: a dipole layer on z = 0 is K times a source layer there (G satisfies the free-surface
-  // condition), so the lid's rows have no jump term, only the layers' values.
-  const int size = images > 1 ? q : n, width = images > 1 ? q : nb;
-  std::vector<panel::ComplexMatrix<MemSpace>> device_lhs, device_source;
-  for (int c = 0; c < images; ++c) {
-    device_lhs.emplace_back("panel::system", size, size);
-    device_source.emplace_back("panel::source", size, width);
-    panel::build_parity_system_matrices(m, nb, images, c, device_lhs.back(), device_source.back());
-  }
-  // The potential of class c for its projected normal velocity v: L^-1 (-S v), by the host LU
-  // (the class's matrices copied over once, on first use) or by GMRES with them left on the
-  // device.
-  std::vector<std::optional<Eigen::PartialPivLU<Cmat>>> lu(static_cast<std::size_t>(images));
-  std::vector<Cmat> source(static_cast<std::size_t>(images));
-  last_gmres_iterations_ = 0;
-  auto to_host = [](const panel::ComplexMatrix<MemSpace>& a) {
-    auto h = Kokkos::create_mirror_view_and_copy(HostSpace(), a);
-    Cmat out(h.extent(0), h.extent(1));
-    for (std::size_t i = 0; i < h.extent(0); ++i)
-      for (std::size_t j = 0; j < h.extent(1); ++j)
-        out(i, j) = {h(i, j).real(), h(i, j).imag()};
-    return out;
-  };
-  auto solve_by_lu = [&](int c, const Cmat& v) -> Cmat {
-    const std::size_t k = std::size_t(c);
-    if (!lu[k]) {
-      lu[k].emplace(to_host(device_lhs[k]));
-      source[k] = to_host(device_source[k]);
-    }
-    return lu[k]->solve(-source[k] * v);
-  };
-  // With the fallback, a class whose GMRES stalls (300 iterations) is solved by the LU instead.
-  const int gmres_limit = gmres_fallback_ ? 300 : 2000;
-  auto solve_class = [&](int c, const Cmat& v) -> Cmat {
-    if (gmres_tolerance_ <= 0)
-      return solve_by_lu(c, v);
-    Cmat out(size, v.cols());
-    panel::ComplexVector<MemSpace> in("panel::gmres_v", width), rhs("panel::gmres_b", size),
-        x("panel::gmres_x", size);
-    auto in_host = Kokkos::create_mirror_view(in);
-    auto x_host = Kokkos::create_mirror_view(x);
-    for (int col = 0; col < v.cols(); ++col) {
-      for (int i = 0; i < width; ++i)
-        in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
-      Kokkos::deep_copy(in, in_host);
-      panel::complex_matrix_vector(device_source[std::size_t(c)], in, rhs);
-      Kokkos::deep_copy(x, panel::Cplx(0, 0));
-      const panel::GmresReport report = panel::solve_gmres(device_lhs[std::size_t(c)], rhs, x,
-                                                           gmres_tolerance_, 100, gmres_limit);
-      if (!report.converged) {
-        if (gmres_fallback_) {
-          ++lu_fallbacks_;
-          return solve_by_lu(c, v);
-        }
-        throw std::runtime_error("GMRES did not converge at omega = " + std::to_string(omega) +
-                                 " rad/s: residual " + std::to_string(report.relative_residual) +
-                                 " after " + std::to_string(report.iterations) +
-                                 " iterations (solver.gmres_tolerance)");
-      }
-      last_gmres_iterations_ = std::max(last_gmres_iterations_, report.iterations);
-      Kokkos::deep_copy(x_host, x);
-      for (int i = 0; i < size; ++i)
-        out(i, col) = {x_host(i).real(), x_host(i).imag()};
-    }
-    return out;
-  };
-  // phi on the body for a normal velocity v there: v projected on each parity class, the class's
-  // potential spread back over the images with their signs (one class of all panels without
-  // symmetry).
-  auto potential = [&](const Cmat& v) -> Cmat {
-    Cmat phi = Cmat::Zero(nb, v.cols());
-    for (int c = 0; c < images; ++c) {
-      Cmat part = Cmat::Zero(width, v.cols());
-      for (int k = 0; k < images; ++k)
-        part += (panel::image_sign(c, k) / images) * v.middleRows(k * q, width);
-      if (part.isZero(0.0))
-        continue; // a mode of another parity
-      const Cmat p = solve_class(c, part);
-      for (int k = 0; k < images; ++k)
-        phi.middleRows(k * q, width) += panel::image_sign(c, k) * p.topRows(width);
-    }
-    return phi;
-  };
-  const Cmat phi = potential(modes_.cast<std::complex<double>>());
+  ParitySystems systems(m, nb, images, n, gmres_tolerance_, gmres_fallback_, omega);
+  const Cmat phi = systems.potential(modes_.cast<std::complex<double>>());
   FrequencyResult result;
-  RadiationResult& r = result.radiation;
-  r.omega = omega;
-  for (int k = 0; k < 6; ++k)
-    for (int l = 0; l < 6; ++l) {
-      std::complex<double> sum = 0;
-      for (int i = 0; i < nb; ++i)
-        sum += phi(i, l) * modes_(i, k) * area_[std::size_t(i)];
-      const std::complex<double> f = -rho * sum; // = A + i B / omega
-      r.added_mass(k, l) = f.real();
-      r.damping(k, l) = omega * f.imag();
-    }
+  result.radiation = radiation_coefficients(omega, rho, phi);
 
-  // Incident potential: phi0 = -(i g / omega) Z(z) e^{ik(x cos b + y sin b)}, Z = e^{Kz} in deep
-  // water, cosh k(z + h) / cosh kh in depth h (k = k0), so that zeta = (i omega / g) phi0 at
-  // z = 0 has unit amplitude; the diffraction potential cancels its normal velocity on the body
-  // and shares the radiation problem's matrix.
-  const double k = fd.active() ? fd.k0 : K;
-  // Z and dZ/dz, written with decaying exponentials only (no overflow at large kh).
-  auto vertical = [&](double z, double& Z, double& dZ) {
-    if (!fd.active()) {
-      Z = std::exp(K * z);
-      dZ = K * Z;
-      return;
-    }
-    const double h = fd.depth, e = std::exp(k * z), b = std::exp(-2 * k * (z + h)),
-                 c = 1 + std::exp(-2 * k * h);
-    Z = e * (1 + b) / c;
-    dZ = k * e * (1 - b) / c;
-  };
+  // The diffraction potential cancels the incident wave's normal velocity on the body and
+  // shares the radiation problem's matrix.
+  const IncidentWave wave(fd, K, omega, g);
+  const std::complex<double> I(0, 1);
   ExcitationResult& e = result.excitation;
   e.headings = headings;
   const std::complex<double> pressure_factor = I * omega * rho; // p = i omega rho phi
@@ -336,78 +436,42 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       const auto& c = centroid_[std::size_t(i)];
       const auto& nn = normal_[std::size_t(i)];
       double Z, dZ;
-      vertical(c[2], Z, dZ);
-      const std::complex<double> horizontal =
-          -(I * g / omega) * std::exp(I * k * (c[0] * std::cos(beta) + c[1] * std::sin(beta)));
-      const std::complex<double> wave = Z * horizontal;
-      phi0(i) = wave;
-      const std::complex<double> gx = I * k * std::cos(beta) * wave,
-                                 gy = I * k * std::sin(beta) * wave, gz = dZ * horizontal;
+      wave.vertical(c[2], Z, dZ);
+      const std::complex<double> horizontal = wave.horizontal(c[0], c[1], beta);
+      const std::complex<double> incident = Z * horizontal;
+      phi0(i) = incident;
+      const std::complex<double> gx = I * wave.k * std::cos(beta) * incident,
+                                 gy = I * wave.k * std::sin(beta) * incident, gz = dZ * horizontal;
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
-    const Cvec phid = potential(-dphi0); // dphi_D/dn = -dphi0/dn
+    const Eigen::VectorXcd phid = systems.potential(-dphi0); // dphi_D/dn = -dphi0/dn
     phid_all.col(h) = phid;
     dphi0_all.col(h) = dphi0;
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
     for (int k = 0; k < 6; ++k) {
-      std::complex<double> a = 0, b = 0, h = 0;
+      std::complex<double> a = 0, b = 0, hs = 0;
       for (int i = 0; i < nb; ++i) {
         const double w = modes_(i, k) * area_[std::size_t(i)];
         a += phi0(i) * w;
         b += phid(i) * w;
         // Haskind: int (phi0 n_k - phi_k dphi0/dn) dS, phi_k the unit-velocity radiation potential.
-        h += (phi0(i) * modes_(i, k) - phi(i, k) * dphi0(i)) * area_[std::size_t(i)];
+        hs += (phi0(i) * modes_(i, k) - phi(i, k) * dphi0(i)) * area_[std::size_t(i)];
       }
       // F = -int p n dS.
       fk(k) = -pressure_factor * a;
       diff(k) = -pressure_factor * b;
-      hk(k) = -pressure_factor * h;
+      hk(k) = -pressure_factor * hs;
     }
     e.froude_krylov.push_back(fk);
     e.diffraction.push_back(diff);
     e.total.push_back(fk + diff);
     e.haskind.push_back(hk);
   }
-  if (!field_points_.empty()) {
-    // phi(x) = (D phi - S dphi/dn) / (4 pi) at each point, from the body's panels.
-    const int np = int(field_points_.size());
-    Kokkos::View<Real* [3], Kokkos::LayoutRight, MemSpace> points("panel::field_points", np);
-    auto host_points = Kokkos::create_mirror_view(points);
-    for (int p = 0; p < np; ++p)
-      for (int c = 0; c < 3; ++c)
-        host_points(p, c) = field_points_[std::size_t(p)][std::size_t(c)];
-    Kokkos::deep_copy(points, host_points);
-    panel::ComplexMatrices<MemSpace> f{panel::DenseMatrix<MemSpace>("panel::field_S_re", np, nb),
-                                       panel::DenseMatrix<MemSpace>("panel::field_S_im", np, nb),
-                                       panel::DenseMatrix<MemSpace>("panel::field_D_re", np, nb),
-                                       panel::DenseMatrix<MemSpace>("panel::field_D_im", np, nb)};
-    panel::assemble_field_matrices(panel_set, points, K, fd, wave_green_table(), nb, f);
-    auto pull = [&](const panel::DenseMatrix<MemSpace>& re,
-                    const panel::DenseMatrix<MemSpace>& im) {
-      auto hr = Kokkos::create_mirror_view_and_copy(HostSpace(), re);
-      auto hi = Kokkos::create_mirror_view_and_copy(HostSpace(), im);
-      Cmat out(np, nb);
-      for (int p = 0; p < np; ++p)
-        for (int j = 0; j < nb; ++j)
-          out(p, j) = {hr(p, j), hi(p, j)};
-      return out;
-    };
-    const Cmat Sx = pull(f.s_re, f.s_im), Dx = pull(f.d_re, f.d_im);
-    const double inv4pi = 1 / (4 * M_PI);
-    result.field_radiation = inv4pi * (Dx * phi - Sx * modes_.cast<std::complex<double>>());
-    result.field_wave = inv4pi * (Dx * phid_all + Sx * dphi0_all);
-    for (int p = 0; p < np; ++p) {
-      const auto& x = field_points_[std::size_t(p)];
-      double Z, dZ;
-      vertical(x[2], Z, dZ);
-      for (int h = 0; h < nh; ++h) {
-        const double beta = headings[std::size_t(h)];
-        result.field_wave(p, h) +=
-            Z *
-            (-(I * g / omega) * std::exp(I * k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
-      }
-    }
-  }
+  last_gmres_iterations_ = systems.gmres_iterations();
+  lu_fallbacks_ += systems.lu_fallbacks();
+  if (!field_points_.empty())
+    field_potentials(panel_set, field_points_, modes_, fd, wave, headings,
+                     BodySolution{phi, phid_all, dphi0_all}, result);
   return result;
 }
 

@@ -122,6 +122,9 @@ private:
   std::vector<double> area_;
   std::vector<std::array<double, 3>> centroid_, normal_;
   std::vector<std::array<double, 3>> field_points_;
+  // A and B from the radiation potentials phi (panels x 6).
+  RadiationResult radiation_coefficients(double omega, double rho,
+                                         const Eigen::MatrixXcd& phi) const;
 };
 
 // One frequency of a mesh (a FrequencySolver used once).

@@ -25,6 +25,158 @@ enum : int {
 };
 } // namespace load
 
+namespace loads_detail {
+
+// A column's load sums, with each force's moment taken about the tank's reference point.
+struct ColumnSums {
+  Real sum[load::count];
+  Vec3 ref;
+
+  KOKKOS_INLINE_FUNCTION explicit ColumnSums(const Vec3& reference) : ref(reference) {
+    for (int n = 0; n < load::count; ++n)
+      sum[n] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void add_force_and_moment(const Vec3& force, const Vec3& moment) {
+    sum[load::fx] += force.x;
+    sum[load::fy] += force.y;
+    sum[load::fz] += force.z;
+    sum[load::mx] += moment.x;
+    sum[load::my] += moment.y;
+    sum[load::mz] += moment.z;
+  }
+  // A force acting at a point.
+  KOKKOS_INLINE_FUNCTION void add_load(const Vec3& force, const Vec3& point) {
+    add_force_and_moment(force, cross(point - ref, force));
+  }
+};
+
+// What every column of the batch shares: spacings, face areas, the fields' data at one offset
+// per cell, and which axes are of one cell (both faces tank walls).
+struct LoadGrid {
+  Real h[3], area[3], dv, half_lx, half_ly, rho;
+  const Real *fp, *pp, *up, *vp, *wp;
+  const unsigned char* lq;
+  const unsigned char* open_of[3];
+  CellOffsets at;
+  long stride[3];
+  bool thin[3];
+
+  // The cell-centre velocity, the mean of the cell's two faces along each axis (zero along an
+  // axis of one cell, whose faces are walls).
+  KOKKOS_INLINE_FUNCTION Vec3 cell_velocity(long o) const {
+    return Vec3{thin[0] ? Real(0) : Real(0.5) * (up[o] + up[o - at.i]),
+                thin[1] ? Real(0) : Real(0.5) * (vp[o] + vp[o - at.j]),
+                thin[2] ? Real(0) : Real(0.5) * (wp[o] + wp[o - 1])};
+  }
+};
+
+// A liquid cell next to a wall or member, or the surface cell of a one-cell axis, at cell
+// centre xc with pressure pc, body force fb, and (top: the surface cell) its interface theta
+// cells above the centre.
+struct WallCell {
+  long o;
+  Vec3 xc, fb;
+  Real pc, theta;
+  bool top;
+};
+
+// The two walls of an axis a of one cell, together: the cell-centre pressure cancels between
+// them, and so does the surface cell's hydrostatic profile (equal and opposite at the same
+// height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on each, a force
+// rho f_a times the wet volume along the axis, through the centre of the wet part of the cell
+// (a force along the axis has no moment from the offset along it). The liquid cannot move along
+// that axis, so the walls also hold the Coriolis force's component along it, -2 (Omega x u)_a,
+// which the pressure carries in a tank of more cells.
+KOKKOS_INLINE_FUNCTION void add_thin_walls(const LoadGrid& grid, const TankFrame& frame,
+                                           const WallCell& cell, int a, ColumnSums& sums) {
+  const Real fcomp[3] = {cell.fb.x, cell.fb.y, cell.fb.z};
+  const Real wet_share = cell.top ? cell.theta + Real(0.5) : Real(1);
+  Vec3 centre = cell.xc;
+  if (cell.top)
+    centre.z = cell.xc.z - Real(0.5) * grid.h[2] + Real(0.5) * wet_share * grid.h[2];
+  const Vec3 coriolis = Real(-2) * cross(frame.omega, grid.cell_velocity(cell.o));
+  const Real push = grid.rho * (fcomp[a] + component(coriolis, a)) * grid.dv * wet_share;
+  sums.add_load(along_axis(a, push), centre);
+}
+
+// Every closed face of the cell: the wall pressure p_c + rho f_a sd h_a / 2 at the face centre;
+// a vertical face of the surface cell carries its hydrostatic profile instead.
+KOKKOS_INLINE_FUNCTION void add_wall_faces(const LoadGrid& grid, const TankFrame& frame,
+                                           const WallCell& cell, ColumnSums& sums) {
+  const Real fcomp[3] = {cell.fb.x, cell.fb.y, cell.fb.z};
+  const Real* const h = grid.h;
+  for (int m = 0; m < 6; ++m) {
+    const int a = m / 2, sd = (m % 2) ? -1 : 1;
+    if (grid.thin[a]) {
+      if (sd > 0)
+        add_thin_walls(grid, frame, cell, a, sums);
+      continue;
+    }
+    // The face on side sd of the cell along a: stored at the cell's index, or the one below.
+    if (grid.open_of[a][sd > 0 ? cell.o : cell.o - grid.stride[a]])
+      continue;
+    auto add_face = [&](Real pw, Vec3 point) {
+      if (a == 0)
+        point.x += sd * Real(0.5) * h[0];
+      if (a == 1)
+        point.y += sd * Real(0.5) * h[1];
+      if (a == 2)
+        point.z += sd * Real(0.5) * h[2];
+      const Real push = sd * pw * grid.area[a];
+      sums.add_load(along_axis(a, push), point);
+    };
+    if (cell.top && a != 2) {
+      // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
+      // difference rho f_a h_a / 2 uniform over the wet height (without it a one-cell axis
+      // would lose the top cell's share of m f_a).
+      const Real theta = cell.theta;
+      const Real wet = (theta + Real(0.5)) * h[2];
+      Vec3 point = cell.xc;
+      point.z = cell.xc.z - Real(0.5) * h[2] + wet / Real(3);
+      add_face(cell.pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta), point);
+      point.z = cell.xc.z - Real(0.5) * h[2] + wet / Real(2);
+      add_face(grid.rho * fcomp[a] * sd * Real(0.5) * h[a] * wet / h[2], point);
+    } else {
+      add_face(cell.pc + grid.rho * fcomp[a] * sd * Real(0.5) * h[a], cell.xc);
+    }
+  }
+}
+
+// The full liquid cells of a 2-D tank's column away from walls and members, counted in the
+// column's loop: their number, the sums of k - 1/2 and of its square (exact: small integers and
+// quarters), and of their velocity and velocity times k - 1/2.
+struct PlainCells {
+  Real cells = 0, k = 0, k2 = 0;
+  Vec3 velocity{0, 0, 0}, velocity_k{0, 0, 0};
+};
+
+// Their thin-axis walls: the force P = rho dv sum_k (f_a(k) + c_a(k)) along e_a, with f_a(k)
+// = f_bottom_a + (k - 1/2) f_step_a and the Coriolis part c(k) = -2 Omega x u_c(k) linear in
+// the velocity, acts along the column at the P-weighted mean of the centres, so its moment is
+// (sum_k P_k (x_k - ref)) x e_a (per cell in the loop, this was 0.08 of a 400x200 step, 3x the
+// rest of the loads).
+KOKKOS_INLINE_FUNCTION void add_plain_thin_walls(const LoadGrid& grid, const TankFrame& frame,
+                                                 const PlainCells& plain, Real x, Real y,
+                                                 const Vec3& f_bottom, const Vec3& f_step,
+                                                 ColumnSums& sums) {
+  const Vec3 coriolis = Real(-2) * cross(frame.omega, plain.velocity);
+  const Vec3 coriolis_k = Real(-2) * cross(frame.omega, plain.velocity_k);
+  const Vec3 ref = sums.ref;
+  const Real rho = grid.rho, dv = grid.dv, hz = grid.h[2];
+  for (int a = 0; a < 3; ++a) {
+    if (!grid.thin[a])
+      continue;
+    const Real fa0 = component(f_bottom, a), fas = component(f_step, a);
+    const Real push = rho * dv * (plain.cells * fa0 + plain.k * fas + component(coriolis, a));
+    // sum_k P_k z_k
+    const Real push_z = rho * dv * hz * (plain.k * fa0 + plain.k2 * fas + component(coriolis_k, a));
+    const Vec3 lever{(x - ref.x) * push, (y - ref.y) * push, push_z - ref.z * push};
+    sums.add_force_and_moment(along_axis(a, push), cross(lever, along_axis(a, 1)));
+  }
+}
+
+} // namespace loads_detail
+
 // Wall pressure from the cell-centre value: the normal momentum equation at a wall where
 // u.n = 0 gives dp/dn = rho f.n, so p_wall = p_c + rho f_axis dir h/2 (exact for hydrostatics).
 // On a vertical face of the topmost liquid cell the pressure falls linearly from the cell centre
@@ -38,75 +190,55 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
                    const BatchScalars<typename Space::memory_space>& batch,
                    const FluidParameters& fluid,
                    const BatchArray<typename Space::memory_space>& out) {
+  using namespace loads_detail;
   const auto f = surface.fraction;
   const auto kinv = batch.kinematics;
   const GridShape gs = g;
-  const Real rho = fluid.density;
   const bool vertical_axis = g.nz > 1;
   const int nz = g.nz;
   // Spacings, face areas and the cell volume computed once: inside the loop the compiler
   // recomputes them (two divisions each) after every store to the sums.
   const Real hx = g.dx(), hy = g.dy(), hz = g.dz(), dv = g.cell_volume();
-  const Real area_x = hx * hy * hz / hx, area_y = hx * hy * hz / hy, area_z = hx * hy * hz / hz;
-  const Real half_lx = Real(0.5) * g.lx, half_ly = Real(0.5) * g.ly;
-  const Real* const fp = f.data();
-  const Real* const pp = pressure_solve.pressure.data();
-  const Real *const up = flow.u.data(), *const vp = flow.v.data(), *const wp = flow.w.data();
-  const unsigned char* const lq = surface.liquid.data();
-  const unsigned char *const oxp = geometry.open_x.data(), *const oyp = geometry.open_y.data(),
-                             *const ozp = geometry.open_z.data();
   const CellOffsets at = CellOffsets::of(f);
-  // An axis of one cell: both its faces are tank walls.
-  const bool thin_x = g.nx == 1, thin_y = g.ny == 1, thin_z = g.nz == 1;
+  const LoadGrid grid{{hx, hy, hz},
+                      {hx * hy * hz / hx, hx * hy * hz / hy, hx * hy * hz / hz},
+                      dv,
+                      Real(0.5) * g.lx,
+                      Real(0.5) * g.ly,
+                      fluid.density,
+                      f.data(),
+                      pressure_solve.pressure.data(),
+                      flow.u.data(),
+                      flow.v.data(),
+                      flow.w.data(),
+                      surface.liquid.data(),
+                      {geometry.open_x.data(), geometry.open_y.data(), geometry.open_z.data()},
+                      at,
+                      {at.i, at.j, 1},
+                      {g.nx == 1, g.ny == 1, g.nz == 1}};
+  const bool thin_x = grid.thin[0], thin_y = grid.thin[1], thin_z = grid.thin[2];
   const bool any_thin = thin_x || thin_y || thin_z;
   // A column at a time: the frame, the reference point and the body force, which is affine
   // along the column, are set up once (per cell they cost more than the rest in a 2-D tank,
   // where every liquid cell carries the two walls of its one-cell axis).
   auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
     const TankFrame frame = TankFrame::of(kinv, b);
-    const Vec3 ref{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)};
-    const Real x = (i - Real(0.5)) * hx - half_lx, y = (j - Real(0.5)) * hy - half_ly;
+    ColumnSums sums(Vec3{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)});
+    const Real x = (i - Real(0.5)) * hx - grid.half_lx, y = (j - Real(0.5)) * hy - grid.half_ly;
     // The body force at the cell centre of layer k is f_bottom + (k - 1/2) f_step.
     const Vec3 f_bottom = frame.body_force(Vec3{x, y, 0}, Vec3{});
     const Vec3 f_step = frame.body_force(Vec3{x, y, hz}, Vec3{}) - f_bottom;
     const long base = at(b, i, j, 0);
-    const long stride[3] = {at.i, at.j, 1};
-    const unsigned char* const open_of[3] = {oxp, oyp, ozp};
-    const Real h[3] = {hx, hy, hz};
-    const Real area[3] = {area_x, area_y, area_z};
-    const bool thin[3] = {thin_x, thin_y, thin_z};
-    Real sum[load::count];
-    for (int n = 0; n < load::count; ++n)
-      sum[n] = 0;
-    // The cell-centre velocity, the mean of the cell's two faces along each axis (zero along an
-    // axis of one cell, whose faces are walls).
-    auto cell_velocity = [&](long o) {
-      return Vec3{thin_x ? Real(0) : Real(0.5) * (up[o] + up[o - at.i]),
-                  thin_y ? Real(0) : Real(0.5) * (vp[o] + vp[o - at.j]),
-                  thin_z ? Real(0) : Real(0.5) * (wp[o] + wp[o - 1])};
-    };
-    auto add_force_and_moment = [&](const Vec3& force, const Vec3& moment) {
-      sum[load::fx] += force.x;
-      sum[load::fy] += force.y;
-      sum[load::fz] += force.z;
-      sum[load::mx] += moment.x;
-      sum[load::my] += moment.y;
-      sum[load::mz] += moment.z;
-    };
-    // A force acting at a point: into the sums with its moment about the reference point.
-    auto add_load = [&](const Vec3& force, const Vec3& point) {
-      add_force_and_moment(force, cross(point - ref, force));
-    };
+    const Real* const fp = grid.fp;
+    const unsigned char *const lq = grid.lq, *const oxp = grid.open_of[0],
+                               *const oyp = grid.open_of[1], *const ozp = grid.open_of[2];
     // Above the column's highest cell with liquid in it every cell adds f = 0 to the volume
     // sums, +0 or -0 to sums that start at +0, which changes none of them: found from the top
     // and left out (at 64^3 half full, half the cells).
     int k_top = nz;
     while (k_top > 0 && fp[base + k_top] == 0)
       --k_top;
-    // The cells counted for the closed form: their number, the sums of k - 1/2 and of its square
-    // (exact: small integers and quarters), and of their velocity and velocity times k - 1/2.
-    Real plain_cells = 0, plain_k = 0, plain_k2 = 0;
-    Vec3 plain_velocity{0, 0, 0}, plain_velocity_k{0, 0, 0};
+    PlainCells plain;
     // (Omega x u)_a along a thin axis a needs a rotation about another axis: an anti-roll tank
     // in roll alone, or a translating tank, has none, and skips the velocities.
     const Vec3 om = frame.omega;
@@ -119,7 +251,6 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
     for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
-      const Vec3 xc{x, y, (k - Real(0.5)) * hz}; // as GridShape::xc, yc, zc
       column_fraction += fc;
       column_fraction_k += fc * (k - Real(0.5));
       if (!lq[o])
@@ -138,105 +269,40 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
       // after the column.
       if (no_walls_across && !top) {
         const Real kc = k - Real(0.5);
-        plain_cells += 1;
-        plain_k += kc;
-        plain_k2 += kc * kc;
+        plain.cells += 1;
+        plain.k += kc;
+        plain.k2 += kc * kc;
         if (coriolis_along_thin) {
-          const Vec3 uc = cell_velocity(o);
-          plain_velocity = plain_velocity + uc;
-          plain_velocity_k = plain_velocity_k + kc * uc;
+          const Vec3 uc = grid.cell_velocity(o);
+          plain.velocity = plain.velocity + uc;
+          plain.velocity_k = plain.velocity_k + kc * uc;
         }
         continue;
       }
-      const Real pc = pp[o];
-      const Vec3 fb = f_bottom + (k - Real(0.5)) * f_step;
-      const Real fcomp[3] = {fb.x, fb.y, fb.z};
-      const Real theta = top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1);
-      // The two walls of an axis of one cell, together: the cell-centre pressure cancels between
-      // them, and so does the surface cell's hydrostatic profile (equal and opposite at the same
-      // height); what is left is the wall-to-centre difference, rho f_a h_a / 2 on each, a force
-      // rho f_a times the wet volume along the axis, through the centre of the wet part of the
-      // cell (a force along the axis has no moment from the offset along it). The liquid cannot
-      // move along that axis, so the walls also hold the Coriolis force's component along it,
-      // -2 (Omega x u)_a, which the pressure carries in a tank of more cells.
-      auto add_thin_walls = [&](int a) {
-        const Real wet_share = top ? theta + Real(0.5) : Real(1);
-        Vec3 centre = xc;
-        if (top)
-          centre.z = xc.z - Real(0.5) * h[2] + Real(0.5) * wet_share * h[2];
-        const Vec3 coriolis = Real(-2) * cross(frame.omega, cell_velocity(o));
-        const Real push = rho * (fcomp[a] + component(coriolis, a)) * dv * wet_share;
-        add_load(along_axis(a, push), centre);
-      };
+      const WallCell cell{o,
+                          Vec3{x, y, (k - Real(0.5)) * hz}, // as GridShape::xc, yc, zc
+                          f_bottom + (k - Real(0.5)) * f_step,
+                          grid.pp[o],
+                          top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1),
+                          top};
       // The surface cell of such a column: only the one-cell axis's walls, without the loop
       // over the six faces.
       if (no_walls_across) {
         for (int a = 0; a < 3; ++a)
-          if (thin[a])
-            add_thin_walls(a);
+          if (grid.thin[a])
+            add_thin_walls(grid, frame, cell, a, sums);
         continue;
       }
-      for (int m = 0; m < 6; ++m) {
-        const int a = m / 2, sd = (m % 2) ? -1 : 1;
-        if (thin[a]) {
-          if (sd > 0)
-            add_thin_walls(a);
-          continue;
-        }
-        // The face on side sd of the cell along a: stored at the cell's index, or the one below.
-        if (open_of[a][sd > 0 ? o : o - stride[a]])
-          continue;
-        auto add_face = [&](Real pw, Vec3 point) {
-          if (a == 0)
-            point.x += sd * Real(0.5) * h[0];
-          if (a == 1)
-            point.y += sd * Real(0.5) * h[1];
-          if (a == 2)
-            point.z += sd * Real(0.5) * h[2];
-          const Real push = sd * pw * area[a];
-          add_load(along_axis(a, push), point);
-        };
-        if (top && a != 2) {
-          // The hydrostatic profile acting at a third of the wet height, plus the wall-to-centre
-          // difference rho f_a h_a / 2 uniform over the wet height (without it a one-cell axis
-          // would lose the top cell's share of m f_a).
-          const Real wet = (theta + Real(0.5)) * h[2];
-          Vec3 point = xc;
-          point.z = xc.z - Real(0.5) * h[2] + wet / Real(3);
-          add_face(pc * (theta + Real(0.5)) * (theta + Real(0.5)) / (Real(2) * theta), point);
-          point.z = xc.z - Real(0.5) * h[2] + wet / Real(2);
-          add_face(rho * fcomp[a] * sd * Real(0.5) * h[a] * wet / h[2], point);
-        } else {
-          add_face(pc + rho * fcomp[a] * sd * Real(0.5) * h[a], xc);
-        }
-      }
+      add_wall_faces(grid, frame, cell, sums);
     }
-    sum[load::volume] += column_fraction * dv;
-    sum[load::sx] += column_fraction * dv * x;
-    sum[load::sy] += column_fraction * dv * y;
-    sum[load::sz] += column_fraction_k * dv * hz;
-    // Their thin-axis walls: the force P = rho dv sum_k (f_a(k) + c_a(k)) along e_a, with f_a(k)
-    // = f_bottom_a + (k - 1/2) f_step_a and the Coriolis part c(k) = -2 Omega x u_c(k) linear in
-    // the velocity, acts along the column at the P-weighted mean of the centres, so its moment
-    // is (sum_k P_k (x_k - ref)) x e_a (per cell in the loop, this was 0.08 of a 400x200 step,
-    // 3x the rest of the loads).
-    if (plain_cells > 0) {
-      const Vec3 coriolis = Real(-2) * cross(frame.omega, plain_velocity);
-      const Vec3 coriolis_k = Real(-2) * cross(frame.omega, plain_velocity_k);
-      for (int a = 0; a < 3; ++a) {
-        if (!thin[a])
-          continue;
-        const Real fa0 = component(f_bottom, a), fas = component(f_step, a);
-        const Real push = rho * dv * (plain_cells * fa0 + plain_k * fas + component(coriolis, a));
-        // sum_k P_k z_k
-        const Real push_z =
-            rho * dv * hz * (plain_k * fa0 + plain_k2 * fas + component(coriolis_k, a));
-        const Vec3 lever{(x - ref.x) * push, (y - ref.y) * push, push_z - ref.z * push};
-        add_force_and_moment(along_axis(a, push), cross(lever, along_axis(a, 1)));
-      }
-    }
+    sums.sum[load::volume] += column_fraction * dv;
+    sums.sum[load::sx] += column_fraction * dv * x;
+    sums.sum[load::sy] += column_fraction * dv * y;
+    sums.sum[load::sz] += column_fraction_k * dv * hz;
+    if (plain.cells > 0)
+      add_plain_thin_walls(grid, frame, plain, x, y, f_bottom, f_step, sums);
     for (int n = 0; n < load::count; ++n)
-      acc[n] += sum[n];
+      acc[n] += sums.sum[n];
   };
   batch_column_sum<Space>("slosh::loads", g, load::count, column, out);
 }

@@ -193,6 +193,113 @@ template <class Space> int pcg_team_size(int tanks) {
   return 256;
 }
 
+// The per-tank RMS of dt div(u), sqrt(r.r / n) dt, from the solve's scalars on the host: the
+// largest, and whether every tank is within the tolerance (a non-finite one stops the check, is
+// the one reported, and fails it).
+struct ResidualCheck {
+  bool converged = true;
+  bool finite = true;
+  Real worst = 0;
+};
+
+template <class HostScalars>
+ResidualCheck check_residuals(const HostScalars& host, int tanks, Real dt, Real tolerance) {
+  ResidualCheck check;
+  for (int b = 0; b < tanks; ++b) {
+    const Real n = host(b, poisson::nliquid);
+    const Real rms = n > 0 ? dt * std::sqrt(host(b, poisson::rr) / n) : 0;
+    if (!std::isfinite(rms)) {
+      check.worst = rms;
+      check.finite = check.converged = false;
+      return check;
+    }
+    check.worst = std::max(check.worst, rms);
+    if (rms > tolerance)
+      check.converged = false;
+  }
+  return check;
+}
+
+// Tank b's liquid cells as its team walks them in the one-kernel solve: the columns over the
+// team's threads, each between its liquid span's ends. red: the cell is of colour 0 of the
+// red-black smoothing.
+template <class Member, class Spans> struct TeamLiquidCells {
+  const Member& team;
+  int b, nx, ny;
+  CellOffsets at;
+  Spans span;
+  const unsigned char* liquid;
+
+  // The sum of cell(o, red) over the liquid cells: a Real, or a SumPair for two sums in one pass.
+  template <class Cell> KOKKOS_INLINE_FUNCTION auto sum_coloured(const Cell& cell) const {
+    using Sum = decltype(cell(long(0), false));
+    Sum sum{};
+    Kokkos::parallel_reduce(
+        Kokkos::TeamThreadRange(team, nx * ny),
+        [&](const int c, Sum& acc) {
+          const int i = c / ny + 1, j = c % ny + 1;
+          const long base = at(b, i, j, 0);
+          const int highest = span(b, i, j, 1);
+          for (int k = span(b, i, j, 0); k <= highest; ++k)
+            if (liquid[base + k])
+              acc += cell(base + k, ((i + j + k) & 1) == 0);
+        },
+        sum);
+    team.team_barrier();
+    return sum;
+  }
+
+  template <class Cell> KOKKOS_INLINE_FUNCTION Real sum(const Cell& cell) const {
+    return sum_coloured([&](long o, bool) { return cell(o); });
+  }
+
+  // cell(o) on every liquid cell.
+  template <class Cell> KOKKOS_INLINE_FUNCTION void each(const Cell& cell) const {
+    Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
+      const int i = c / ny + 1, j = c % ny + 1;
+      const long base = at(b, i, j, 0);
+      const int highest = span(b, i, j, 1);
+      for (int k = span(b, i, j, 0); k <= highest; ++k)
+        if (liquid[base + k])
+          cell(base + k);
+    });
+    team.team_barrier();
+  }
+
+  // One pass over the whole columns: the residual r = b - A x and its sum (returned); r, z and p
+  // zeroed on the gas cells (a cell liquid in the last solve may hold values there; x, the
+  // potential, is zero on them from the assembly); each column's liquid span recorded for the
+  // passes above and the V-cycle's fine level. The same sum, in the same order, as sum().
+  template <class Stencil>
+  KOKKOS_INLINE_FUNCTION Real residual_start(int nz, const Stencil& A, const Real* xp,
+                                             const Real* bp, Real* rp, Real* zp, Real* pp) const {
+    Real residual_sum = 0;
+    Kokkos::parallel_reduce(
+        Kokkos::TeamThreadRange(team, nx * ny),
+        [&](const int c, Real& acc) {
+          const int i = c / ny + 1, j = c % ny + 1;
+          const long base = at(b, i, j, 0);
+          int lowest = nz + 1, highest = 0;
+          for (int k = 1; k <= nz; ++k) {
+            const long o = base + k;
+            if (!liquid[o]) {
+              rp[o] = zp[o] = pp[o] = 0;
+              continue;
+            }
+            lowest = kmin(lowest, k);
+            highest = k;
+            rp[o] = bp[o] - A.apply(xp, o);
+            acc += rp[o];
+          }
+          span(b, i, j, 0) = lowest;
+          span(b, i, j, 1) = highest;
+        },
+        residual_sum);
+    team.team_barrier();
+    return residual_sum;
+  }
+};
+
 // Multigrid PCG with the whole solve in one kernel: tank b's team runs its iterations, the
 // V-cycle (mg::team_cycle) and its reductions, and stops on its own residual. The arithmetic
 // is that of the launched solve below; what it saves is some 30 launches per iteration and the
@@ -230,44 +337,10 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
       "slosh::pressure::pcg_one_kernel", Policy(g.nb, pcg_team_size<Space>(g.nb)),
       KOKKOS_LAMBDA(const Member& team) {
         const int b = team.league_rank();
-        // sum over tank b's liquid cells of cell(o, red), by the team's threads over the
-        // columns (each between its liquid span's ends), red: the cell is of colour 0 of the
-        // red-black smoothing; a Real, or a SumPair for two sums in one pass.
-        auto team_sum_coloured = [&](const auto& cell) {
-          using Sum = decltype(cell(long(0), false));
-          Sum sum{};
-          Kokkos::parallel_reduce(
-              Kokkos::TeamThreadRange(team, nx * ny),
-              [&](const int c, Sum& acc) {
-                const int i = c / ny + 1, j = c % ny + 1;
-                const long base = at(b, i, j, 0);
-                const int highest = span(b, i, j, 1);
-                for (int k = span(b, i, j, 0); k <= highest; ++k)
-                  if (liquid.data()[base + k])
-                    acc += cell(base + k, ((i + j + k) & 1) == 0);
-              },
-              sum);
-          team.team_barrier();
-          return sum;
-        };
-        auto team_sum = [&](const auto& cell) {
-          return team_sum_coloured([&](long o, bool) { return cell(o); });
-        };
-        // cell(o) on tank b's liquid cells.
-        auto team_each_liquid = [&](const auto& cell) {
-          Kokkos::parallel_for(Kokkos::TeamThreadRange(team, nx * ny), [&](const int c) {
-            const int i = c / ny + 1, j = c % ny + 1;
-            const long base = at(b, i, j, 0);
-            const int highest = span(b, i, j, 1);
-            for (int k = span(b, i, j, 0); k <= highest; ++k)
-              if (liquid.data()[base + k])
-                cell(base + k);
-          });
-          team.team_barrier();
-        };
+        const TeamLiquidCells<Member, ColumnSpans<typename Space::memory_space>> cells{
+            team, b, nx, ny, at, span, liquid.data()};
         Real *xp = x.data(), *rp = r.data(), *zp = z.data(), *pp = p.data(), *app = ap.data();
         const Real *bp = rhs.data(), *wp = dirichlet_weights.data();
-        const unsigned char* lp = liquid.data();
         const Real n = sc(b, poisson::nliquid);
         // Deflation by the liquid indicator 1 (A 1 = w, 1'A1 = wsum): the start is shifted
         // so that the residual sums to zero, and every direction is kept A-orthogonal to 1,
@@ -278,33 +351,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
         // constant as its null space and is not deflated.
         const Real wsum = sc(b, poisson::surface_weight);
 
-        // One pass: the residual r = b - A x and its sum; r, z and p zeroed on the gas cells (a
-        // cell liquid in the last solve may hold values there; x, the potential, is zero on
-        // them from the assembly); each column's liquid span recorded for the passes below and
-        // the V-cycle's fine level. The same sum, in the same order, as a team_sum.
-        Real residual_sum = 0;
-        Kokkos::parallel_reduce(
-            Kokkos::TeamThreadRange(team, nx * ny),
-            [&](const int c, Real& acc) {
-              const int i = c / ny + 1, j = c % ny + 1;
-              const long base = at(b, i, j, 0);
-              int lowest = nz + 1, highest = 0;
-              for (int k = 1; k <= nz; ++k) {
-                const long o = base + k;
-                if (!lp[o]) {
-                  rp[o] = zp[o] = pp[o] = 0;
-                  continue;
-                }
-                lowest = kmin(lowest, k);
-                highest = k;
-                rp[o] = bp[o] - A.apply(xp, o);
-                acc += rp[o];
-              }
-              span(b, i, j, 0) = lowest;
-              span(b, i, j, 1) = highest;
-            },
-            residual_sum);
-        team.team_barrier();
+        const Real residual_sum = cells.residual_start(nz, A, xp, bp, rp, zp, pp);
         const Real shift = wsum > 0 ? residual_sum / wsum : Real(0);
         // The V-cycle starts from z = 0 (a fixed preconditioner, as CG needs): the passes
         // before each cycle clear z. Where level 0 is smoothed by the team, they also do the
@@ -314,7 +361,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
         auto z_start = [&](long o, bool red) {
           return fine_red_here && red ? mg::first_red_from_zero(A, rp, o) : Real(0);
         };
-        Real rr = team_sum_coloured([&](long o, bool red) {
+        Real rr = cells.sum_coloured([&](long o, bool red) {
           xp[o] += shift;
           rp[o] -= shift * wp[o];
           zp[o] = z_start(o, red);
@@ -329,7 +376,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
                            fine_red_here);
             // A red cell's update reads only black cells, which are final: each cell is final
             // when it is summed.
-            const SumPair zsums = team_sum_coloured([&](long o, bool red) {
+            const SumPair zsums = cells.sum_coloured([&](long o, bool red) {
               if (fine_red_here && red)
                 zp[o] = mg::gauss_seidel_at(A, rp, zp, o);
               return SumPair{rp[o] * zp[o], wp[o] * zp[o]};
@@ -337,13 +384,13 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
             const Real beta = iterations > 0 && rz > 0 ? zsums.first / rz : Real(0);
             const Real gamma = wsum > 0 ? zsums.second / wsum : Real(0);
             rz = zsums.first;
-            team_each_liquid([&](long o) { pp[o] = zp[o] + beta * pp[o] - gamma; });
-            const Real pap = team_sum([&](long o) {
+            cells.each([&](long o) { pp[o] = zp[o] + beta * pp[o] - gamma; });
+            const Real pap = cells.sum([&](long o) {
               app[o] = A.apply(pp, o);
               return pp[o] * app[o];
             });
             const Real alpha = pap > 0 ? rz / pap : Real(0);
-            rr = team_sum_coloured([&](long o, bool red) {
+            rr = cells.sum_coloured([&](long o, bool red) {
               xp[o] += alpha * pp[o];
               rp[o] -= alpha * app[o];
               zp[o] = z_start(o, red);
@@ -363,58 +410,32 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
   const auto host = batch.work_scalars_host;
   Kokkos::deep_copy(host, scalars);
   PressureSolveResult result;
-  result.converged = true;
-  for (int b = 0; b < g.nb; ++b) {
-    const Real nl = host(b, poisson::nliquid);
-    const Real rms = nl > 0 ? dt * std::sqrt(host(b, poisson::rr) / nl) : 0;
+  const ResidualCheck check = check_residuals(host, g.nb, dt, settings.tolerance);
+  result.converged = check.converged;
+  result.residual = check.worst;
+  for (int b = 0; b < g.nb; ++b)
     result.iterations = std::max(result.iterations, int(host(b, poisson::iterations)));
-    if (!std::isfinite(rms)) {
-      result.residual = rms;
-      result.converged = false;
-      return result;
-    }
-    result.residual = std::max(result.residual, rms);
-    if (rms > settings.tolerance)
-      result.converged = false;
-  }
   return result;
 }
 
-// PCG on all tanks at once; each tank has its own alpha, beta and stops on its own. The
-// preconditioner is the multigrid V-cycle when `multigrid` is given, Jacobi otherwise (the
-// baseline it is measured against). Two executors, each with its V-cycle, both needed: the
-// one-kernel solve (a team per tank, the default) takes 37 launches per step at 100x60 against
-// this form's 328, but gives a GPU only one block per tank; this launched form, a kernel per
-// operation over the whole batch, is the Jacobi baseline and the one that fills a GPU with a
-// single large tank. They are tested equal (test_pressure_solver).
+namespace pcg {
+
+// The launched solve's start: r = b - A x and its sum; then the start shifted by the deflation
+// (the one-kernel solve says why), z = D^-1 r; sums: r.z, r.r, w.z.
 template <class Space>
-PressureSolveResult
-solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+void jacobi_start(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
                   const PressureFields<typename Space::memory_space>& pressure_solve,
                   const BatchScalars<typename Space::memory_space>& batch,
-                  const BatchArray<typename Space::memory_space>& scalars,
-                  const PressureSolverSettings& settings, Real dt,
-                  MultigridPreconditioner<Space>* multigrid = nullptr) {
-  if (multigrid && settings.one_kernel)
-    return solve_poisson_pcg_one_kernel<Space>(g, surface, pressure_solve, batch, scalars, settings,
-                                               dt, *multigrid);
-  using Mem = typename Space::memory_space;
+                  const BatchArray<typename Space::memory_space>& scalars) {
   const auto liquid = surface.liquid;
-  const auto lx = pressure_solve.link_x, ly = pressure_solve.link_y, lz = pressure_solve.link_z;
   const auto diag = pressure_solve.diag, rhs = pressure_solve.rhs, x = pressure_solve.phi,
              r = pressure_solve.res, z = pressure_solve.zvec, p = pressure_solve.pdir,
-             ap = pressure_solve.apdir;
+             w = pressure_solve.surface_weight;
   const auto sc = scalars;
-  const Real dt2 = dt * dt;
-
-  const mg::PoissonStencil A(g, diag, lx, ly, lz);
+  const auto sums = batch.work_sums, curvature = batch.work_curvature;
+  const mg::PoissonStencil A(g, diag, pressure_solve.link_x, pressure_solve.link_y,
+                             pressure_solve.link_z);
   const CellOffsets at = A.offsets;
-
-  const BatchArray<Mem> sums = batch.work_sums;
-  const BatchArray<Mem> curvature = batch.work_curvature;
-  const auto w = pressure_solve.surface_weight;
-  // r = b - A x and its sum; then the start shifted by the deflation (the one-kernel solve
-  // above says why), z = M^-1 r; sums: r.z, r.r, w.z
   batch_cell_sum<Space>(
       "slosh::pressure::pcg_init", g, 1,
       KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
@@ -447,30 +468,152 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
         acc[2] += w(b, i, j, k) * zi;
       },
       sums);
-  // r.z and w.z with the multigrid preconditioner (the Jacobi values above are replaced).
-  const BatchArray<Mem> rz_new = batch.work_rz;
-  auto precondition = [&]() {
-    multigrid->apply(r, z);
-    batch_cell_sum<Space>(
-        "slosh::pressure::pcg_rz", g, 2,
-        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          const long o = at(b, i, j, k);
-          if (!liquid.data()[o])
-            return;
-          acc[0] += r.data()[o] * z.data()[o];
-          acc[1] += w.data()[o] * z.data()[o];
-        },
-        rz_new);
-    Kokkos::parallel_for(
-        "slosh::pressure::pcg_rz_copy", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
-          sums(b, 0) = rz_new(b, 0);
-          sums(b, 2) = rz_new(b, 1);
-        });
-  };
+}
+
+// z = M r by the V-cycle, and r.z and w.z into the sums (replacing the Jacobi values).
+template <class Space>
+void multigrid_precondition(const GridShape& g,
+                            const SurfaceFields<typename Space::memory_space>& surface,
+                            const PressureFields<typename Space::memory_space>& pressure_solve,
+                            const BatchScalars<typename Space::memory_space>& batch,
+                            MultigridPreconditioner<Space>& multigrid) {
+  const auto liquid = surface.liquid;
+  const auto r = pressure_solve.res, z = pressure_solve.zvec, w = pressure_solve.surface_weight;
+  const auto sums = batch.work_sums, rz_new = batch.work_rz;
+  const CellOffsets at = CellOffsets::of(r);
+  multigrid.apply(r, z);
+  batch_cell_sum<Space>(
+      "slosh::pressure::pcg_rz", g, 2,
+      KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+        const long o = at(b, i, j, k);
+        if (!liquid.data()[o])
+          return;
+        acc[0] += r.data()[o] * z.data()[o];
+        acc[1] += w.data()[o] * z.data()[o];
+      },
+      rz_new);
+  Kokkos::parallel_for(
+      "slosh::pressure::pcg_rz_copy", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        sums(b, 0) = rz_new(b, 0);
+        sums(b, 2) = rz_new(b, 1);
+      });
+}
+
+// p = z + beta p - gamma: kept A-orthogonal to the liquid indicator (deflation).
+template <class Space>
+void set_direction(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+                   const PressureFields<typename Space::memory_space>& pressure_solve,
+                   const BatchArray<typename Space::memory_space>& scalars) {
+  const auto liquid = surface.liquid;
+  const auto z = pressure_solve.zvec, p = pressure_solve.pdir;
+  const auto sc = scalars;
+  const CellOffsets at = CellOffsets::of(p);
+  for_each_cell<Space>(
+      "slosh::pressure::pcg_direction", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const long o = at(b, i, j, k);
+        if (!liquid.data()[o])
+          return;
+        p.data()[o] = z.data()[o] + sc(b, poisson::beta) * p.data()[o] - sc(b, poisson::gamma);
+      });
+}
+
+// One iteration on every tank still active: alpha from p.Ap, the update of x, r and the Jacobi
+// z, the preconditioner, then beta and gamma, and the tank's stop when r.r / n <= tol2.
+template <class Space>
+void iterate(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+             const PressureFields<typename Space::memory_space>& pressure_solve,
+             const BatchScalars<typename Space::memory_space>& batch,
+             const BatchArray<typename Space::memory_space>& scalars, Real tol2,
+             MultigridPreconditioner<Space>* multigrid) {
+  const auto liquid = surface.liquid;
+  const auto diag = pressure_solve.diag, x = pressure_solve.phi, r = pressure_solve.res,
+             z = pressure_solve.zvec, p = pressure_solve.pdir, ap = pressure_solve.apdir,
+             w = pressure_solve.surface_weight;
+  const auto sc = scalars;
+  const auto sums = batch.work_sums, curvature = batch.work_curvature;
+  const mg::PoissonStencil A(g, diag, pressure_solve.link_x, pressure_solve.link_y,
+                             pressure_solve.link_z);
+  const CellOffsets at = A.offsets;
+  batch_cell_sum<Space>(
+      "slosh::pressure::pcg_apply", g, 1,
+      KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+        const long o = at(b, i, j, k);
+        if (!liquid.data()[o])
+          return;
+        const Real a = A.apply(p.data(), o);
+        ap.data()[o] = a;
+        acc[0] += p.data()[o] * a;
+      },
+      curvature);
+  Kokkos::parallel_for(
+      "slosh::pressure::pcg_alpha", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        const bool go = sc(b, poisson::active) > 0 && curvature(b, 0) > 0;
+        sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / curvature(b, 0) : 0;
+        if (go)
+          sc(b, poisson::iterations) += 1;
+      });
+  batch_cell_sum<Space>(
+      "slosh::pressure::pcg_update", g, 3,
+      KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+        const long o = at(b, i, j, k);
+        if (!liquid.data()[o])
+          return;
+        const Real alpha = sc(b, poisson::alpha);
+        x.data()[o] += alpha * p.data()[o];
+        const Real ri = r.data()[o] - alpha * ap.data()[o];
+        const Real zi = ri / diag.data()[o];
+        r.data()[o] = ri;
+        z.data()[o] = zi;
+        acc[0] += ri * zi;
+        acc[1] += ri * ri;
+        acc[2] += w.data()[o] * zi;
+      },
+      sums);
+  if (multigrid)
+    multigrid_precondition<Space>(g, surface, pressure_solve, batch, *multigrid);
+  Kokkos::parallel_for(
+      "slosh::pressure::pcg_beta", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        const bool go = sc(b, poisson::active) > 0 && sc(b, poisson::rz) > 0;
+        const Real wsum = sc(b, poisson::surface_weight);
+        sc(b, poisson::beta) = go ? sums(b, 0) / sc(b, poisson::rz) : 0;
+        sc(b, poisson::gamma) = go && wsum > 0 ? sums(b, 2) / wsum : Real(0);
+        sc(b, poisson::rz) = sums(b, 0);
+        sc(b, poisson::rr) = sums(b, 1);
+        const Real n = sc(b, poisson::nliquid);
+        if (n > 0 && sums(b, 1) / n <= tol2)
+          sc(b, poisson::active) = 0;
+      });
+  set_direction<Space>(g, surface, pressure_solve, scalars);
+}
+
+} // namespace pcg
+
+// PCG on all tanks at once; each tank has its own alpha, beta and stops on its own. The
+// preconditioner is the multigrid V-cycle when `multigrid` is given, Jacobi otherwise (the
+// baseline it is measured against). Two executors, each with its V-cycle, both needed: the
+// one-kernel solve (a team per tank, the default) takes 37 launches per step at 100x60 against
+// this form's 328, but gives a GPU only one block per tank; this launched form, a kernel per
+// operation over the whole batch, is the Jacobi baseline and the one that fills a GPU with a
+// single large tank. They are tested equal (test_pressure_solver).
+template <class Space>
+PressureSolveResult
+solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
+                  const PressureFields<typename Space::memory_space>& pressure_solve,
+                  const BatchScalars<typename Space::memory_space>& batch,
+                  const BatchArray<typename Space::memory_space>& scalars,
+                  const PressureSolverSettings& settings, Real dt,
+                  MultigridPreconditioner<Space>* multigrid = nullptr) {
+  if (multigrid && settings.one_kernel)
+    return solve_poisson_pcg_one_kernel<Space>(g, surface, pressure_solve, batch, scalars, settings,
+                                               dt, *multigrid);
+  pcg::jacobi_start<Space>(g, surface, pressure_solve, batch, scalars);
   if (multigrid) {
-    multigrid->setup(diag, lx, ly, lz, liquid, pressure_solve.liquid_span);
-    precondition();
+    multigrid->setup(pressure_solve.diag, pressure_solve.link_x, pressure_solve.link_y,
+                     pressure_solve.link_z, surface.liquid, pressure_solve.liquid_span);
+    pcg::multigrid_precondition<Space>(g, surface, pressure_solve, batch, *multigrid);
   }
+  const auto sc = scalars;
+  const auto sums = batch.work_sums;
   Kokkos::parallel_for(
       "slosh::pressure::pcg_start", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
         const Real wsum = sc(b, poisson::surface_weight);
@@ -481,110 +624,30 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
         sc(b, poisson::active) = 1;
         sc(b, poisson::iterations) = 0;
       });
-  // p = z + beta p - gamma: kept A-orthogonal to the liquid indicator (deflation).
-  auto set_direction = [&]() {
-    for_each_cell<Space>(
-        "slosh::pressure::pcg_direction", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-          const long o = at(b, i, j, k);
-          if (!liquid.data()[o])
-            return;
-          p.data()[o] = z.data()[o] + sc(b, poisson::beta) * p.data()[o] - sc(b, poisson::gamma);
-        });
-  };
-  set_direction();
+  pcg::set_direction<Space>(g, surface, pressure_solve, scalars);
 
+  // The host checks every tank's residual every check_every iterations; on the device a
+  // converged tank's alpha and beta are zeroed.
   const auto host_scalars = batch.work_scalars_host;
-  bool non_finite = false;
-  auto converged_all = [&](Real& worst) {
+  auto check = [&]() {
     Kokkos::deep_copy(host_scalars, scalars);
-    bool all = true;
-    worst = 0;
-    for (int b = 0; b < g.nb; ++b) {
-      const Real n = host_scalars(b, poisson::nliquid);
-      const Real rms = n > 0 ? dt * std::sqrt(host_scalars(b, poisson::rr) / n) : 0;
-      if (!std::isfinite(rms)) {
-        worst = rms;
-        non_finite = true;
-        return true; // stop iterating: the caller reports the failure
-      }
-      worst = std::max(worst, rms);
-      if (rms > settings.tolerance)
-        all = false;
-    }
-    return all;
+    return check_residuals(host_scalars, g.nb, dt, settings.tolerance);
   };
-  // Per-tank stop: a converged tank's alpha and beta are zeroed on the device.
-  const Real tol2 = settings.tolerance * settings.tolerance / dt2;
-
+  const Real tol2 = settings.tolerance * settings.tolerance / (dt * dt);
   PressureSolveResult result;
-  Real worst = 0;
-  if (converged_all(worst)) {
-    result.converged = !non_finite;
-    result.residual = worst;
-    return result;
-  }
-  for (int it = 1; it <= settings.max_iterations; ++it) {
-    batch_cell_sum<Space>(
-        "slosh::pressure::pcg_apply", g, 1,
-        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          const long o = at(b, i, j, k);
-          if (!liquid.data()[o])
-            return;
-          const Real a = A.apply(p.data(), o);
-          ap.data()[o] = a;
-          acc[0] += p.data()[o] * a;
-        },
-        curvature);
-    Kokkos::parallel_for(
-        "slosh::pressure::pcg_alpha", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
-          const bool go = sc(b, poisson::active) > 0 && curvature(b, 0) > 0;
-          sc(b, poisson::alpha) = go ? sc(b, poisson::rz) / curvature(b, 0) : 0;
-          if (go)
-            sc(b, poisson::iterations) += 1;
-        });
-    batch_cell_sum<Space>(
-        "slosh::pressure::pcg_update", g, 3,
-        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
-          const long o = at(b, i, j, k);
-          if (!liquid.data()[o])
-            return;
-          const Real alpha = sc(b, poisson::alpha);
-          x.data()[o] += alpha * p.data()[o];
-          const Real ri = r.data()[o] - alpha * ap.data()[o];
-          const Real zi = ri / diag.data()[o];
-          r.data()[o] = ri;
-          z.data()[o] = zi;
-          acc[0] += ri * zi;
-          acc[1] += ri * ri;
-          acc[2] += w.data()[o] * zi;
-        },
-        sums);
-    if (multigrid)
-      precondition();
-    Kokkos::parallel_for(
-        "slosh::pressure::pcg_beta", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
-          const bool go = sc(b, poisson::active) > 0 && sc(b, poisson::rz) > 0;
-          const Real wsum = sc(b, poisson::surface_weight);
-          sc(b, poisson::beta) = go ? sums(b, 0) / sc(b, poisson::rz) : 0;
-          sc(b, poisson::gamma) = go && wsum > 0 ? sums(b, 2) / wsum : Real(0);
-          sc(b, poisson::rz) = sums(b, 0);
-          sc(b, poisson::rr) = sums(b, 1);
-          const Real n = sc(b, poisson::nliquid);
-          if (n > 0 && sums(b, 1) / n <= tol2)
-            sc(b, poisson::active) = 0;
-        });
-    set_direction();
+  ResidualCheck last = check();
+  // A non-finite residual stops the iterations: the caller reports the failure.
+  bool done = last.converged || !last.finite;
+  for (int it = 1; it <= settings.max_iterations && !done; ++it) {
+    pcg::iterate<Space>(g, surface, pressure_solve, batch, scalars, tol2, multigrid);
     result.iterations = it;
     if (it % settings.check_every == 0 || it == settings.max_iterations) {
-      if (converged_all(worst)) {
-        result.converged = !non_finite;
-        break;
-      }
+      last = check();
+      done = last.converged || !last.finite;
     }
   }
-  if (!result.converged)
-    converged_all(worst);
-  result.residual = worst;
+  result.converged = last.converged;
+  result.residual = last.worst;
   return result;
 }
 
