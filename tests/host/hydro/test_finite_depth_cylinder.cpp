@@ -68,7 +68,7 @@ TEST_CASE("a truncated cylinder in finite depth matches the matched-eigenfunctio
       }
     }
     // Haskind's excitation (from the radiation potentials and the finite-depth incident wave)
-    // against the diffraction solution, heave and surge: within 2 % (check 5).
+    // against the diffraction solution, heave and surge: within 2 %.
     for (int k : {0, 2}) {
       const auto haskind = f.excitation.haskind[0](k), direct = f.excitation.total[0](k);
       CHECK(std::abs(haskind - direct) < 0.02 * std::abs(direct));

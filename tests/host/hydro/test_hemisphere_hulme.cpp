@@ -54,7 +54,7 @@ TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][va
                 "(Hulme %.4f, %+.2f %%)\n",
                 hemisphere.size(), ka, a33, a_ref, 100 * (a33 / a_ref - 1), b33, b_ref,
                 100 * (b33 / b_ref - 1));
-    // Issue 4: within 1 % at ~500 panels on the full body.
+    // Within 1 % of Hulme at ~500 panels on the full body.
     CHECK(std::abs(a33 / a_ref - 1) < 0.01);
     CHECK(std::abs(b33 / b_ref - 1) < 0.01);
     // Reciprocity and energy: A and B symmetric, B_jj >= 0.
@@ -70,7 +70,7 @@ TEST_CASE("a floating hemisphere in heave matches Hulme", "[hydro][radiation][va
 
 TEST_CASE("excitation by diffraction agrees with Haskind, and damping with Haskind-Newman",
           "[hydro][excitation][validation]") {
-  // Issue 4, check 5: Haskind excitation versus diffraction within 2 %, Haskind-Newman damping
+  // Haskind excitation versus diffraction within 2 %, Haskind-Newman damping
   // B_jj = K omega / (4 pi rho g^2) int |X_j(b)|^2 db within 2 %. The hemisphere is axisymmetric:
   // |X_3| does not depend on the heading and X_1(b) = X_1(0) cos b.
   const double a = 1, rho = 1025, g = 9.81;
@@ -141,7 +141,7 @@ TEST_CASE("a symmetric half mesh gives the full mesh's coefficients", "[hydro][s
 
 TEST_CASE("an interior lid removes the hemisphere's irregular frequency",
           "[hydro][radiation][validation][lid]") {
-  // Issue 4, check 6. Without the lid the integral equation is singular near ka = 2.57 on this
+  // Without the lid the integral equation is singular near ka = 2.57 on this
   // 300-panel mesh (the interior sloshing eigenvalue): heave added mass leaves Hulme by 9 % and the
   // damping collapses there. With the lid (extended integral equation, 196 lid panels) both follow
   // Hulme smoothly through it. Tolerances: the spike must exceed 5 % without the lid; with it a33
@@ -214,7 +214,7 @@ TEST_CASE("with the lid, away from irregular frequencies the coefficients are th
 
 TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(w)",
           "[hydro][radiation][validation][lid]") {
-  // Issue 4, check 7. Heave of the floating hemisphere (300 panels, with the lid so that the
+  // Heave of the floating hemisphere (300 panels, with the lid so that the
   // irregular frequencies do not pollute B) over ka = 0.002 ... 8, where B33 has fallen to 4 % of
   // its peak: the Kramers-Kronig relation, B linear between the frequencies and zero beyond,
   // against the panel method's own A_inf (phi = 0 on z = 0), at every frequency of the lower half
@@ -252,7 +252,7 @@ TEST_CASE("Ogilvie: the infinite-frequency added mass recovered from A(w) and B(
 }
 
 TEST_CASE("GMRES with the matrix on the device gives the LU's answer", "[hydro][gmres]") {
-  // Issue 4: both solvers, the same answer. The hemisphere solved in its four quarters, the same
+  // Both solvers, the same answer. The hemisphere solved in its four quarters, the same
   // hemisphere with the irregular-frequency lid (one system of body and lid panels, -4 pi on the
   // lid's diagonal), and a ship hull in its two y-halves; an oblique heading. GMRES to a relative
   // residual of 1e-10: A, B and X agree to 1e-8 of the largest diagonal term.

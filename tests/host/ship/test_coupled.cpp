@@ -772,7 +772,7 @@ TEST_CASE("small-amplitude anti-roll tank: the coupled roll RAO of a linear ship
 
 TEST_CASE("anti-roll tank at tuning: its moment lags the roll by a quarter period",
           "[run][validation][case]") {
-  // Issue 5, check 6, second part. The ship of cases/art/art.yaml in roll only (so the tank's
+  // The ship of cases/art/art.yaml in roll only (so the tank's
   // moment answers the roll alone) at A/L = 0.0005 around the tank's linear natural frequency,
   // w_t sqrt(L/g) = 1.4985; 2400 s, so that the coupled modes' transients (about 240 s time
   // constant) are e^-10 of themselves when the last 15 periods are fitted. Well below tuning the

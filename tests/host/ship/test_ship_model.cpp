@@ -56,7 +56,7 @@ TEST_CASE("Cummins' integrator reproduces the frequency-domain response with mem
 
 TEST_CASE("free roll decay with 2.5 % of critical damping has the right decrement",
           "[ship][decay]") {
-  // Issue 5, check 2: logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) within 1 %.
+  // Free roll decay: logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2) within 1 %.
   const double inertia = 4.0e6, c44 = 6.0e7, zeta = 0.025;
   CumminsModel model;
   const double wn = std::sqrt(c44 / inertia), period = 2 * M_PI / wn;
