@@ -8,6 +8,7 @@
 #include <Kokkos_Core.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -211,18 +212,19 @@ Cmat to_host_matrix(const panel::ComplexMatrix<MemSpace>& a) {
 // matrices copied over once, on first use) or by GMRES with them left on the device.
 class ParitySystems {
 public:
+  // lhs and source: one matrix of each per class, the solver's workspace (overwritten whole).
   ParitySystems(const panel::ComplexMatrices<MemSpace>& m, int body_panels, int images, int n,
-                double gmres_tolerance, bool gmres_fallback, double omega)
+                const std::vector<panel::ComplexMatrix<MemSpace>>& lhs,
+                const std::vector<panel::ComplexMatrix<MemSpace>>& source, double gmres_tolerance,
+                bool gmres_fallback, double omega)
       : images_(images), q_(body_panels / images), size_(images > 1 ? q_ : n),
         width_(images > 1 ? q_ : body_panels), body_panels_(body_panels),
         gmres_tolerance_(gmres_tolerance), gmres_fallback_(gmres_fallback), omega_(omega),
-        lu_(std::size_t(images)), source_(std::size_t(images)) {
-    for (int c = 0; c < images; ++c) {
-      device_lhs_.emplace_back("panel::system", size_, size_);
-      device_source_.emplace_back("panel::source", size_, width_);
-      panel::build_parity_system_matrices(m, body_panels, images, c, device_lhs_.back(),
-                                          device_source_.back());
-    }
+        device_lhs_(lhs), device_source_(source), lu_(std::size_t(images)),
+        source_(std::size_t(images)) {
+    for (int c = 0; c < images; ++c)
+      panel::build_parity_system_matrices(m, body_panels, images, c, device_lhs_[std::size_t(c)],
+                                          device_source_[std::size_t(c)]);
   }
 
   // phi for a normal velocity v on the body: v projected on each parity class, the class's
@@ -297,10 +299,26 @@ private:
   double gmres_tolerance_;
   bool gmres_fallback_;
   double omega_;
-  std::vector<panel::ComplexMatrix<MemSpace>> device_lhs_, device_source_;
+  const std::vector<panel::ComplexMatrix<MemSpace>>& device_lhs_;
+  const std::vector<panel::ComplexMatrix<MemSpace>>& device_source_;
   std::vector<std::optional<Eigen::PartialPivLU<Cmat>>> lu_;
   std::vector<Cmat> source_;
   int gmres_iterations_ = 0, lu_fallbacks_ = 0;
+};
+
+// Seconds between laps, each lap taken when the device's work so far is done.
+class StageClock {
+public:
+  double lap() {
+    Kokkos::fence();
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
 // Incident potential: phi0 = -(i g / omega) Z(z) e^{ik(x cos b + y sin b)}, Z = e^{Kz} in deep
@@ -384,6 +402,36 @@ void field_potentials(const panel::PanelSet<MemSpace>& panels,
 
 } // namespace
 
+// A frequency's matrices, allocated on the first solve and overwritten whole by each: the Green
+// function's S and D (rows x all panels), and each parity class's system and source matrices.
+// Uninitialised and kept, they cost no zeroing and no page faults per frequency (at 2028 panels
+// without symmetry that was 0.2 s, as much as the solve).
+struct FrequencySolver::Workspace {
+  panel::ComplexMatrices<MemSpace> green;
+  std::vector<panel::ComplexMatrix<MemSpace>> lhs, source;
+
+  Workspace(int rows, int n, int images, int size, int width)
+      : green{uninitialised_matrix("panel::S_re", rows, n),
+              uninitialised_matrix("panel::S_im", rows, n),
+              uninitialised_matrix("panel::D_re", rows, n),
+              uninitialised_matrix("panel::D_im", rows, n)} {
+    for (int c = 0; c < images; ++c) {
+      lhs.emplace_back(
+          Kokkos::view_alloc(std::string("panel::system"), Kokkos::WithoutInitializing), size,
+          size);
+      source.emplace_back(
+          Kokkos::view_alloc(std::string("panel::source"), Kokkos::WithoutInitializing), size,
+          width);
+    }
+  }
+
+  static panel::DenseMatrix<MemSpace> uninitialised_matrix(const std::string& label, int rows,
+                                                           int columns) {
+    return panel::DenseMatrix<MemSpace>(Kokkos::view_alloc(label, Kokkos::WithoutInitializing),
+                                        rows, columns);
+  }
+};
+
 RadiationResult FrequencySolver::radiation_coefficients(double omega, double rho,
                                                         const Eigen::MatrixXcd& phi) const {
   RadiationResult r;
@@ -402,21 +450,27 @@ RadiationResult FrequencySolver::radiation_coefficients(double omega, double rho
 
 FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& headings,
                                        double rho, double g) const {
+  StageClock clock;
   const auto& panel_set = device_->panels;
   const int n = panel_set.count(), nb = body_panels_, images = images_, q = nb / images;
   const int rows = images > 1 ? q : n;
   const double K = omega * omega / g;
   const panel::FiniteDepth fd =
       panel::finite_depth_parameters(checked_depth(depth_, height_), K, height_);
-  panel::ComplexMatrices<MemSpace> m{panel::DenseMatrix<MemSpace>("panel::S_re", rows, n),
-                                     panel::DenseMatrix<MemSpace>("panel::S_im", rows, n),
-                                     panel::DenseMatrix<MemSpace>("panel::D_re", rows, n),
-                                     panel::DenseMatrix<MemSpace>("panel::D_im", rows, n)};
+  if (!workspace_)
+    workspace_ =
+        std::make_shared<Workspace>(rows, n, images, images > 1 ? q : n, images > 1 ? q : nb);
+  const panel::ComplexMatrices<MemSpace>& m = workspace_->green;
   panel::assemble_free_surface_matrices(panel_set, K, fd, wave_green_table(),
                                         device_->rankine_image_s, device_->rankine_image_d, m, nb,
                                         rows);
-  ParitySystems systems(m, nb, images, n, gmres_tolerance_, gmres_fallback_, omega);
+  last_timings_ = Timings{};
+  last_timings_.assembly = clock.lap();
+  ParitySystems systems(m, nb, images, n, workspace_->lhs, workspace_->source, gmres_tolerance_,
+                        gmres_fallback_, omega);
+  last_timings_.systems = clock.lap();
   const Cmat phi = systems.potential(modes_.cast<std::complex<double>>());
+  last_timings_.potentials += clock.lap();
   FrequencyResult result;
   result.radiation = radiation_coefficients(omega, rho, phi);
 
@@ -444,7 +498,9 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
                                  gy = I * wave.k * std::sin(beta) * incident, gz = dZ * horizontal;
       dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
+    last_timings_.rest += clock.lap();
     const Eigen::VectorXcd phid = systems.potential(-dphi0); // dphi_D/dn = -dphi0/dn
+    last_timings_.potentials += clock.lap();
     phid_all.col(h) = phid;
     dphi0_all.col(h) = dphi0;
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
@@ -472,6 +528,7 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   if (!field_points_.empty())
     field_potentials(panel_set, field_points_, modes_, fd, wave, headings,
                      BodySolution{phi, phid_all, dphi0_all}, result);
+  last_timings_.rest += clock.lap();
   return result;
 }
 

@@ -99,6 +99,14 @@ public:
   bool uses_gmres() const { return gmres_tolerance_ > 0; }
   int last_gmres_iterations() const { return last_gmres_iterations_; }
   int lu_fallbacks() const { return lu_fallbacks_; }
+  // Where the last solve()'s time went [s], each stage timed to its end on the device: the wave
+  // part's assembly (with the Rankine-image part added), the parity systems' build, the
+  // potentials (the LU or GMRES, right-hand sides included), and the rest (coefficients,
+  // incident waves, field points).
+  struct Timings {
+    double assembly = 0, systems = 0, potentials = 0, rest = 0;
+  };
+  const Timings& last_timings() const { return last_timings_; }
   // The unknowns of each system solved (half the panels for a y-symmetric mesh).
   int system_size() const { return images_ > 1 ? body_panels_ / images_ : all_panels_; }
 
@@ -109,6 +117,11 @@ private:
   bool gmres_fallback_ = false;
   mutable int last_gmres_iterations_ = 0;
   mutable int lu_fallbacks_ = 0;
+  mutable Timings last_timings_;
+  // The matrices of a frequency, kept between solves (radiation.cpp); copies of a solver share
+  // them, so a solver and its copies solve one frequency at a time.
+  struct Workspace;
+  mutable std::shared_ptr<Workspace> workspace_;
   int images_ = 1; // 2: panels q + a are the y-mirrors of panels a < q; 4: also x (2q + a, 3q + a)
   double depth_ = deep_water;
   double height_ = 0; // the body's vertical extent (its draft)

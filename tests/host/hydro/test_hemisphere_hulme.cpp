@@ -304,3 +304,40 @@ TEST_CASE("GMRES with the matrix on the device gives the LU's answer", "[hydro][
   CHECK((x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() == 0);
   CHECK((x.excitation.total[0] - y.excitation.total[0]).cwiseAbs().maxCoeff() == 0);
 }
+
+TEST_CASE("a frequency's answer does not depend on the frequencies solved before it",
+          "[hydro][workspace]") {
+  // A solver keeps its frequency matrices between solves, uninitialised and overwritten: a
+  // frequency solved after another must give, bit for bit, what a fresh solver gives. A body
+  // without symmetry (one system), the hemisphere in quarters (four), and with the lid (body and
+  // lid panels), by LU and by GMRES.
+  const double rho = 1025, g = 9.81;
+  mesh::PanelMesh shifted = mesh::cubed_hemisphere(1, 8);
+  for (auto& v : shifted.vertices) {
+    v[0] += 0.31;
+    v[1] += 0.17;
+  }
+  struct Body {
+    const char* name;
+    mesh::PanelMesh mesh;
+    bool lid;
+  };
+  const std::vector<Body> bodies = {{"without symmetry", shifted, false},
+                                    {"in quarters", mesh::cubed_hemisphere(1, 8), false},
+                                    {"with the lid", mesh::cubed_hemisphere(1, 8), true}};
+  const double first = std::sqrt(2.0 * g), second = std::sqrt(0.5 * g);
+  for (const auto& b : bodies)
+    for (bool gmres : {false, true}) {
+      hydro::FrequencySolver fresh(b.mesh, b.lid), used(b.mesh, b.lid);
+      if (gmres) {
+        fresh.use_gmres(1e-10);
+        used.use_gmres(1e-10);
+      }
+      used.solve(first, {0.3, 1.2}, rho, g);
+      const auto x = fresh.solve(second, {0.3}, rho, g), y = used.solve(second, {0.3}, rho, g);
+      INFO(b.name << (gmres ? ", GMRES" : ", LU"));
+      CHECK(x.radiation.added_mass == y.radiation.added_mass);
+      CHECK(x.radiation.damping == y.radiation.damping);
+      CHECK(x.excitation.total[0] == y.excitation.total[0]);
+    }
+}
