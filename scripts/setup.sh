@@ -4,17 +4,20 @@
 # `setup.sh --cuda` also installs Debian's CUDA 11.8 toolkit with g++-11 and builds a second
 # Kokkos (Cuda + Serial, sm_80 and sm_90 code) into .deps/kokkos-cuda for the `cuda` preset.
 # `setup.sh --lint` also installs clang-format and clang-tidy (scripts/lint.sh, run by CI).
+# `setup.sh --bench` also installs OpenBLAS, the BLAS-rate reference the panel benchmark times.
 # Idempotent and quiet when there is nothing to do. See docs/dependencies.md for why.
 set -euo pipefail
 
 with_cuda=0
 with_lint=0
+with_bench=0
 for arg in "$@"; do
   case "$arg" in
     --cuda) with_cuda=1 ;;
     --lint) with_lint=1 ;;
-    -h|--help) sed -n '2,7p' "$0" | cut -c3-; exit 0 ;;
-    *) echo "setup: unknown option '$arg' (known: --cuda, --lint)" >&2; exit 2 ;;
+    --bench) with_bench=1 ;;
+    -h|--help) sed -n '2,8p' "$0" | cut -c3-; exit 0 ;;
+    *) echo "setup: unknown option '$arg' (known: --cuda, --lint, --bench)" >&2; exit 2 ;;
   esac
 done
 
@@ -32,6 +35,7 @@ packages=(build-essential cmake git pkg-config ca-certificates dpkg-dev xz-utils
           python3 python3-h5py python3-matplotlib python3-numpy python3-yaml)
 backports_packages=(libcatch2-dev)
 [ "$with_lint" -eq 0 ] || packages+=(clang-format clang-tidy)
+[ "$with_bench" -eq 0 ] || packages+=(libopenblas0-pthread)
 
 missing=()
 for p in "${packages[@]}"; do
