@@ -265,18 +265,19 @@ private:
     // With the fallback, a class whose GMRES stalls (300 iterations) is solved by the LU instead.
     const int gmres_limit = gmres_fallback_ ? 300 : 2000;
     Cmat out(size_, v.cols());
-    panel::ComplexVector<MemSpace> in("panel::gmres_v", width_), rhs("panel::gmres_b", size_),
-        x("panel::gmres_x", size_);
-    auto in_host = Kokkos::create_mirror_view(in);
-    auto x_host = Kokkos::create_mirror_view(x);
-    for (int col = 0; col < v.cols(); ++col) {
+    // The columns in blocks that share each product with the matrix.
+    for (int first = 0; first < v.cols(); first += panel::max_block_columns) {
+      const int k = std::min(panel::max_block_columns, int(v.cols()) - first);
+      panel::ComplexBlock<MemSpace> in("panel::gmres_v", width_, k),
+          rhs("panel::gmres_b", size_, k), x("panel::gmres_x", size_, k);
+      auto in_host = Kokkos::create_mirror_view(in);
       for (int i = 0; i < width_; ++i)
-        in_host(i) = panel::Cplx(-v(i, col).real(), -v(i, col).imag());
+        for (int col = 0; col < k; ++col)
+          in_host(i, col) = panel::Cplx(-v(i, first + col).real(), -v(i, first + col).imag());
       Kokkos::deep_copy(in, in_host);
-      panel::complex_matrix_vector(device_source_[std::size_t(c)], in, rhs);
-      Kokkos::deep_copy(x, panel::Cplx(0, 0));
-      const panel::GmresReport report = panel::solve_gmres(device_lhs_[std::size_t(c)], rhs, x,
-                                                           gmres_tolerance_, 100, gmres_limit);
+      panel::complex_matrix_block(device_source_[std::size_t(c)], in, rhs);
+      const panel::GmresReport report = panel::solve_block_gmres(
+          device_lhs_[std::size_t(c)], rhs, x, gmres_tolerance_, 100, gmres_limit);
       if (!report.converged) {
         if (gmres_fallback_) {
           ++lu_fallbacks_;
@@ -288,9 +289,10 @@ private:
                                  " iterations (solver.gmres_tolerance)");
       }
       gmres_iterations_ = std::max(gmres_iterations_, report.iterations);
-      Kokkos::deep_copy(x_host, x);
+      auto x_host = Kokkos::create_mirror_view_and_copy(HostSpace(), x);
       for (int i = 0; i < size_; ++i)
-        out(i, col) = {x_host(i).real(), x_host(i).imag()};
+        for (int col = 0; col < k; ++col)
+          out(i, first + col) = {x_host(i, col).real(), x_host(i, col).imag()};
     }
     return out;
   }
@@ -469,23 +471,15 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
   ParitySystems systems(m, nb, images, n, workspace_->lhs, workspace_->source, gmres_tolerance_,
                         gmres_fallback_, omega);
   last_timings_.systems = clock.lap();
-  const Cmat phi = systems.potential(modes_.cast<std::complex<double>>());
-  last_timings_.potentials += clock.lap();
-  FrequencyResult result;
-  result.radiation = radiation_coefficients(omega, rho, phi);
-
-  // The diffraction potential cancels the incident wave's normal velocity on the body and
-  // shares the radiation problem's matrix.
+  // The incident wave on the body, per heading: its potential and normal velocity. The
+  // diffraction potential cancels that velocity (dphi_D/dn = -dphi0/dn) and shares the
+  // radiation problem's matrix: the six modes and every heading are solved together.
   const IncidentWave wave(fd, K, omega, g);
   const std::complex<double> I(0, 1);
-  ExcitationResult& e = result.excitation;
-  e.headings = headings;
-  const std::complex<double> pressure_factor = I * omega * rho; // p = i omega rho phi
   const int nh = int(headings.size());
-  Cmat phid_all(nb, nh), dphi0_all(nb, nh);
+  Cmat phi0_all(nb, nh), dphi0_all(nb, nh);
   for (int h = 0; h < nh; ++h) {
     const double beta = headings[std::size_t(h)];
-    Eigen::VectorXcd phi0(nb), dphi0(nb);
     for (int i = 0; i < nb; ++i) {
       const auto& c = centroid_[std::size_t(i)];
       const auto& nn = normal_[std::size_t(i)];
@@ -493,25 +487,35 @@ FrequencyResult FrequencySolver::solve(double omega, const std::vector<double>& 
       wave.vertical(c[2], Z, dZ);
       const std::complex<double> horizontal = wave.horizontal(c[0], c[1], beta);
       const std::complex<double> incident = Z * horizontal;
-      phi0(i) = incident;
+      phi0_all(i, h) = incident;
       const std::complex<double> gx = I * wave.k * std::cos(beta) * incident,
                                  gy = I * wave.k * std::sin(beta) * incident, gz = dZ * horizontal;
-      dphi0(i) = gx * nn[0] + gy * nn[1] + gz * nn[2];
+      dphi0_all(i, h) = gx * nn[0] + gy * nn[1] + gz * nn[2];
     }
-    last_timings_.rest += clock.lap();
-    const Eigen::VectorXcd phid = systems.potential(-dphi0); // dphi_D/dn = -dphi0/dn
-    last_timings_.potentials += clock.lap();
-    phid_all.col(h) = phid;
-    dphi0_all.col(h) = dphi0;
+  }
+  last_timings_.rest += clock.lap();
+  Cmat velocities(nb, 6 + nh);
+  velocities.leftCols(6) = modes_.cast<std::complex<double>>();
+  velocities.rightCols(nh) = -dphi0_all;
+  const Cmat potentials = systems.potential(velocities);
+  const Cmat phi = potentials.leftCols(6), phid_all = potentials.rightCols(nh);
+  last_timings_.potentials += clock.lap();
+
+  FrequencyResult result;
+  result.radiation = radiation_coefficients(omega, rho, phi);
+  ExcitationResult& e = result.excitation;
+  e.headings = headings;
+  const std::complex<double> pressure_factor = I * omega * rho; // p = i omega rho phi
+  for (int h = 0; h < nh; ++h) {
     Eigen::Matrix<std::complex<double>, 6, 1> fk, diff, hk;
     for (int k = 0; k < 6; ++k) {
       std::complex<double> a = 0, b = 0, hs = 0;
       for (int i = 0; i < nb; ++i) {
         const double w = modes_(i, k) * area_[std::size_t(i)];
-        a += phi0(i) * w;
-        b += phid(i) * w;
+        a += phi0_all(i, h) * w;
+        b += phid_all(i, h) * w;
         // Haskind: int (phi0 n_k - phi_k dphi0/dn) dS, phi_k the unit-velocity radiation potential.
-        hs += (phi0(i) * modes_(i, k) - phi(i, k) * dphi0(i)) * area_[std::size_t(i)];
+        hs += (phi0_all(i, h) * modes_(i, k) - phi(i, k) * dphi0_all(i, h)) * area_[std::size_t(i)];
       }
       // F = -int p n dS.
       fk(k) = -pressure_factor * a;

@@ -2,7 +2,8 @@
 // formulation:
 //   (2 pi I - D(K)) phi_j = -S(K) n_j,  A_kj + i B_kj / omega = -rho int phi_j n_k dS
 // (time dependence e^{-i omega t}; A added mass, B damping), with the free-surface Green function
-// assembled on the device and solved by dense LU on the host (one factorisation, six modes).
+// assembled on the device and solved by dense LU on the host or block GMRES on the device (the six
+// modes and every heading together).
 #pragma once
 
 #include "host/mesh/panel_mesh.hpp"

@@ -49,6 +49,17 @@ GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<Me
   return gmres<ExecSpace>(A, b, x, tolerance, restart, max_iterations);
 }
 
+void complex_matrix_block(const ComplexMatrix<MemSpace>& A, const ComplexBlock<MemSpace>& X,
+                          const ComplexBlock<MemSpace>& Y) {
+  complex_block_product<ExecSpace>(A, X, Y);
+}
+
+GmresReport solve_block_gmres(const ComplexMatrix<MemSpace>& A, const ComplexBlock<MemSpace>& B,
+                              const ComplexBlock<MemSpace>& X, Real tolerance, int restart,
+                              int max_iterations) {
+  return block_gmres<ExecSpace>(A, B, X, tolerance, restart, max_iterations);
+}
+
 void assemble_infinite_frequency_matrices(const PanelSet<MemSpace>& panels,
                                           const DenseMatrix<MemSpace>& S,
                                           const DenseMatrix<MemSpace>& D, const FiniteDepth& fd) {

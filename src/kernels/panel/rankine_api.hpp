@@ -44,6 +44,13 @@ void complex_matrix_vector(const ComplexMatrix<MemSpace>& A, const ComplexVector
 GmresReport solve_gmres(const ComplexMatrix<MemSpace>& A, const ComplexVector<MemSpace>& b,
                         const ComplexVector<MemSpace>& x, Real tolerance, int restart,
                         int max_iterations);
+// Y = A X, and GMRES on every column of A X = B at once, sharing the products with A (X and B
+// n x k, k <= max_block_columns).
+void complex_matrix_block(const ComplexMatrix<MemSpace>& A, const ComplexBlock<MemSpace>& X,
+                          const ComplexBlock<MemSpace>& Y);
+GmresReport solve_block_gmres(const ComplexMatrix<MemSpace>& A, const ComplexBlock<MemSpace>& B,
+                              const ComplexBlock<MemSpace>& X, Real tolerance, int restart,
+                              int max_iterations);
 
 // Fills the table's grids (its rule and sizes set) on the default execution space.
 void build_wave_table_grids(WaveTable<MemSpace>& table);

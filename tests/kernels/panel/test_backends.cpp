@@ -1,5 +1,6 @@
 // The panel kernels on every enabled backend: the free-surface influence matrices of a body and
-// the GMRES solve of its radiation system equal Serial's to round-off (only the order of the
+// the GMRES solves of its radiation system (one right-hand side, and a block) equal Serial's to
+// round-off (only the order of the
 // reductions and, on a GPU, fused multiply-adds differ).
 #include "host/hydro/panel_device.hpp"
 #include "host/hydro/rankine_solver.hpp"
@@ -49,6 +50,9 @@ struct PanelAnswers {
   std::vector<double> source_re, source_im, dipole_re, dipole_im; // n x n, column-major
   std::vector<std::complex<double>> heave_potential;              // the GMRES solution
   int iterations = 0;
+  // Block GMRES on [heave, 0, surge] with restarts every 10 iterations: its heave column against
+  // the single-vector solution, its zero column's largest entry, its surge residual |b - A x|/|b|.
+  double block_heave_difference = 1, block_zero_column = 1, block_surge_residual = 1;
 };
 
 template <class View> std::vector<double> host_values(const View& v) {
@@ -93,6 +97,38 @@ template <class Space> PanelAnswers hemisphere_on() {
   for (int i = 0; i < n; ++i)
     out.heave_potential.emplace_back(x_host(i).real(), x_host(i).imag());
   out.iterations = report.iterations;
+
+  panel::ComplexBlock<Mem> B("B", n, 3), X("X", n, 3);
+  auto B_host = Kokkos::create_mirror_view(B);
+  std::vector<panel::Cplx> surge(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    panel::Cplx sum(0, 0);
+    for (int j = 0; j < n; ++j)
+      sum += s_host(i, j) * normal(j, 0);
+    surge[std::size_t(i)] = -sum;
+    B_host(i, 0) = b_host(i);
+    B_host(i, 1) = panel::Cplx(0, 0);
+    B_host(i, 2) = -sum;
+  }
+  Kokkos::deep_copy(B, B_host);
+  const panel::GmresReport block = panel::block_gmres<Space>(A, B, X, 1e-12, 10, 600);
+  REQUIRE(block.converged);
+  const auto X_host = Kokkos::create_mirror_view_and_copy(HostSpace(), X);
+  const auto a_host = Kokkos::create_mirror_view_and_copy(HostSpace(), A);
+  double heave_scale = 0, heave_difference = 0, zero_column = 0, residual = 0, surge_norm = 0;
+  for (int i = 0; i < n; ++i) {
+    heave_scale = std::max(heave_scale, double(Kokkos::abs(x_host(i))));
+    heave_difference = std::max(heave_difference, double(Kokkos::abs(X_host(i, 0) - x_host(i))));
+    zero_column = std::max(zero_column, double(Kokkos::abs(X_host(i, 1))));
+    panel::Cplx ax(0, 0);
+    for (int j = 0; j < n; ++j)
+      ax += a_host(i, j) * X_host(j, 2);
+    residual += Kokkos::abs(surge[std::size_t(i)] - ax) * Kokkos::abs(surge[std::size_t(i)] - ax);
+    surge_norm += Kokkos::abs(surge[std::size_t(i)]) * Kokkos::abs(surge[std::size_t(i)]);
+  }
+  out.block_heave_difference = heave_difference / heave_scale;
+  out.block_zero_column = zero_column;
+  out.block_surge_residual = std::sqrt(residual / surge_norm);
   return out;
 }
 
@@ -128,5 +164,11 @@ TEMPLATE_TEST_CASE("the panel kernels on every backend give Serial's matrices an
   }
   INFO("GMRES iterations: Serial " << serial.iterations << ", this backend " << other.iterations);
   CHECK(d / scale < 1e-10);
+  // Block GMRES (restarted every 10 iterations, to 1e-12) gives each column's own solution:
+  // heave as the single-vector solve to the two solves' tolerance, a zero right-hand side a zero
+  // solution, and surge to its residual (1e-12, and round-off in the check's own product).
+  CHECK(other.block_heave_difference < 1e-10);
+  CHECK(other.block_zero_column == 0);
+  CHECK(other.block_surge_residual < 1e-11);
 }
 #endif
