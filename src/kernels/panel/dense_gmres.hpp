@@ -172,6 +172,7 @@ GmresReport gmres(const ComplexMatrix<typename Space::memory_space>& A,
 // (16 bytes per 8 flops); with k vectors a pass over A does k times the work, which is what the
 // solve of a frequency's six modes and its headings needs.
 constexpr int max_block_columns = 16;
+constexpr int block_product_rows = 4; // rows of A per thread in the block product
 template <class MemorySpace>
 using ComplexBlock = Kokkos::View<Cplx**, Kokkos::LayoutRight, MemorySpace>; // n x k
 
@@ -212,36 +213,43 @@ template <> struct reduction_identity<shipslosh::panel::ColumnSums> {
 
 namespace shipslosh::panel {
 
-// Y = A X for K columns: each thread two rows of A, so that a row of X, loaded once, serves both
-// (the product is bound by those loads from cache once A is read only once per pass).
+// Y = A X for K columns: each thread block_product_rows rows of A, so that a row of X, loaded
+// once, serves them all (once A is read only once per pass, the product is bound by those loads
+// from cache; at 2028 panels and 7 columns, 4 rows took 0.95 of the time of 2, and 8 no less).
 template <class Space, int K>
 void complex_block_product_of(const ComplexMatrix<typename Space::memory_space>& A,
                               const ComplexBlock<typename Space::memory_space>& X,
                               const ComplexBlock<typename Space::memory_space>& Y) {
   const int rows = int(A.extent(0)), cols = int(A.extent(1));
+  constexpr int R = block_product_rows;
   Kokkos::parallel_for(
-      "panel::gmres::block_product", Kokkos::RangePolicy<Space>(0, (rows + 1) / 2),
-      KOKKOS_LAMBDA(int pair) {
-        const int i0 = 2 * pair, i1 = i0 + 1 < rows ? i0 + 1 : i0;
-        Real re0[K], im0[K], re1[K], im1[K];
-        for (int c = 0; c < K; ++c)
-          re0[c] = im0[c] = re1[c] = im1[c] = 0;
+      "panel::gmres::block_product", Kokkos::RangePolicy<Space>(0, (rows + R - 1) / R),
+      KOKKOS_LAMBDA(int group) {
+        int row[R];
+        for (int r = 0; r < R; ++r)
+          row[r] = R * group + r < rows ? R * group + r : rows - 1;
+        Real re[R][K], im[R][K];
+        for (int r = 0; r < R; ++r)
+          for (int c = 0; c < K; ++c)
+            re[r][c] = im[r][c] = 0;
         for (int j = 0; j < cols; ++j) {
-          const Real ar0 = A(i0, j).real(), ai0 = A(i0, j).imag();
-          const Real ar1 = A(i1, j).real(), ai1 = A(i1, j).imag();
+          Real ar[R], ai[R];
+          for (int r = 0; r < R; ++r) {
+            ar[r] = A(row[r], j).real();
+            ai[r] = A(row[r], j).imag();
+          }
           for (int c = 0; c < K; ++c) {
             const Real xr = X(j, c).real(), xi = X(j, c).imag();
-            re0[c] += ar0 * xr - ai0 * xi;
-            im0[c] += ar0 * xi + ai0 * xr;
-            re1[c] += ar1 * xr - ai1 * xi;
-            im1[c] += ar1 * xi + ai1 * xr;
+            for (int r = 0; r < R; ++r) {
+              re[r][c] += ar[r] * xr - ai[r] * xi;
+              im[r][c] += ar[r] * xi + ai[r] * xr;
+            }
           }
         }
-        for (int c = 0; c < K; ++c) {
-          Y(i0, c) = Cplx(re0[c], im0[c]);
-          if (i1 != i0)
-            Y(i1, c) = Cplx(re1[c], im1[c]);
-        }
+        for (int r = 0; r < R; ++r)
+          if (R * group + r < rows)
+            for (int c = 0; c < K; ++c)
+              Y(row[r], c) = Cplx(re[r][c], im[r][c]);
       });
 }
 
@@ -328,10 +336,19 @@ GmresReport block_gmres(const ComplexMatrix<typename Space::memory_space>& A,
   std::vector<bool> done(nk, false);
   std::vector<Real> residual(nk, 0);
   int cycle_start = 0;
+  // A zero start (the usual one) needs no product for its first residual: R = B.
+  bool start_is_zero = true;
+  for (const C& xx : column_dots<Space>(X, X))
+    start_is_zero = start_is_zero && xx == C(0);
   while (true) {
     // R = B - A X, each column's first basis vector r / |r|; a zero b has x = 0.
-    complex_block_product<Space>(A, X, basis[0]);
-    column_update<Space>(std::vector<C>(nk, C(-1)), one, B, basis[0]);
+    if (start_is_zero) {
+      Kokkos::deep_copy(basis[0], B);
+      start_is_zero = false;
+    } else {
+      complex_block_product<Space>(A, X, basis[0]);
+      column_update<Space>(std::vector<C>(nk, C(-1)), one, B, basis[0]);
+    }
     const auto rr = column_dots<Space>(basis[0], basis[0]);
     std::vector<Real> beta(nk);
     bool all_done = true;
