@@ -88,9 +88,29 @@ struct WaveSourceDipole {
   Complex source, dipole;
 };
 
+// What the wave part at x from a source at xi shares with the part at xi from a source at x:
+// both depend on R and z + zeta only, so the table's interpolation, the Bessel functions and the
+// exponential serve both pairs of a body; only the normal and the horizontal direction (reversed)
+// differ. at() gives the same arithmetic, bit for bit, as evaluating each pair on its own.
+struct WavePairTerms {
+  Real K, ux, uy; // (ux, uy): the unit horizontal vector from xi to x (0 when above each other)
+  Real source_re, source_im, dre_dX, dre_dY, dim_dX, dim_dY;
+
+  // The source and its derivative along the source panel's normal nj; reversed: the pair seen
+  // from the other panel (x and xi swapped).
+  KOKKOS_INLINE_FUNCTION WaveSourceDipole at(const Vec3& nj, bool reversed) const {
+    const Real hx = reversed ? -ux : ux, hy = reversed ? -uy : uy;
+    WaveSourceDipole r;
+    r.source = Complex{source_re, source_im};
+    r.dipole = Complex{-K * hx * dre_dX * nj.x - K * hy * dre_dX * nj.y + K * dre_dY * nj.z,
+                       -K * hx * dim_dX * nj.x - K * hy * dim_dX * nj.y + K * dim_dY * nj.z};
+    return r;
+  }
+};
+
 template <class Table>
-KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi, const Vec3& nj,
-                                                   Real K, const Table& table) {
+KOKKOS_INLINE_FUNCTION WavePairTerms wave_pair_terms(const Vec3& x, const Vec3& xi, Real K,
+                                                     const Table& table) {
   const Real dx = x.x - xi.x, dy = x.y - xi.y;
   const Real R = kmath::sqrt(dx * dx + dy * dy);
   const Real X = K * R, Y = K * (x.z + xi.z);
@@ -99,14 +119,23 @@ KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi
   bessel_j01(X, j0, j1);
   const Real ey = kmath::exp(Y);
   // Gradient with respect to xi: dX/dxi_h = -K (x_h - xi_h)/R, dY/dzeta = K.
-  const Real ux = R > 0 ? dx / R : 0, uy = R > 0 ? dy / R : 0;
-  const Real dre_dX = 2 * K * w.dF_dX, dre_dY = 2 * K * w.dF_dY;
-  const Real dim_dX = -2 * pi * K * ey * j1, dim_dY = 2 * pi * K * ey * j0;
-  WaveSourceDipole r;
-  r.source = Complex{2 * K * w.F, 2 * pi * K * ey * j0};
-  r.dipole = Complex{-K * ux * dre_dX * nj.x - K * uy * dre_dX * nj.y + K * dre_dY * nj.z,
-                     -K * ux * dim_dX * nj.x - K * uy * dim_dX * nj.y + K * dim_dY * nj.z};
-  return r;
+  WavePairTerms t;
+  t.K = K;
+  t.ux = R > 0 ? dx / R : 0;
+  t.uy = R > 0 ? dy / R : 0;
+  t.dre_dX = 2 * K * w.dF_dX;
+  t.dre_dY = 2 * K * w.dF_dY;
+  t.dim_dX = -2 * pi * K * ey * j1;
+  t.dim_dY = 2 * pi * K * ey * j0;
+  t.source_re = 2 * K * w.F;
+  t.source_im = 2 * pi * K * ey * j0;
+  return t;
+}
+
+template <class Table>
+KOKKOS_INLINE_FUNCTION WaveSourceDipole wave_point(const Vec3& x, const Vec3& xi, const Vec3& nj,
+                                                   Real K, const Table& table) {
+  return wave_pair_terms(x, xi, K, table).at(nj, false);
 }
 
 // The finite-depth correction C at x from a unit source at xi, and its derivative along n_j.
@@ -183,37 +212,61 @@ void assemble_free_surface(const PanelSet<typename Space::memory_space>& panels,
   const auto table = wave_table;
   const auto s_ri = rankine_image_s, d_ri = rankine_image_d;
   const auto sr = out.s_re, si = out.s_im, dr = out.d_re, di = out.d_im;
+  // Without mirror images (rows == n) the thread of body pair (i, j), j > i, also writes pair
+  // (j, i), which shares its wave terms (WavePairTerms): half the table interpolations and
+  // Bessel functions. With images the rows are half (a quarter) of the panels, and each pair is
+  // its own.
+  const bool share_pairs = rows == n;
+  // On the host, square tiles handed out as threads come free: a tile's mirrored stores then
+  // fill whole cache lines, and the tiles below the diagonal, with no work, do not unbalance
+  // the threads (at 2028 panels the assembly took 0.239 s with the default tiles, 0.125 s with
+  // 32 x 32, 0.113 s with 64 x 64, as with 128 x 128).
+  using Policy = Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>, Kokkos::Schedule<Kokkos::Dynamic>>;
+  const bool on_host =
+      Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible;
+  const Policy policy = on_host ? Policy({0, 0}, {rows, n}, {64, 64}) : Policy({0, 0}, {rows, n});
   Kokkos::parallel_for(
-      "panel::free_surface::assemble",
-      Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, n}),
-      KOKKOS_LAMBDA(int i, int j) {
-        const Vec3 x{cen(i, 0), cen(i, 1), cen(i, 2)};
+      "panel::free_surface::assemble", policy, KOKKOS_LAMBDA(int i, int j) {
+        const bool body_pair = i < first_lid && j < first_lid;
+        if (share_pairs && body_pair && j < i)
+          return; // written by pair (j, i)
+        const Vec3 ci{cen(i, 0), cen(i, 1), cen(i, 2)};
         const Vec3 nj{nor(j, 0), nor(j, 1), nor(j, 2)};
-        // The wave part: a lid row or column with the near-field rule, a body pair by the centroid
-        // rule. A lid panel's dipole is K times its source (on z = 0 the Rankine-image part has no
-        // vertical derivative).
         const Vec3 cj{cen(j, 0), cen(j, 1), cen(j, 2)};
-        WaveSourceDipole g;
-        if (i >= first_lid || j >= first_lid) {
-          g = wave_over_panel(x, vert, j, cj, nj, area(j), size(j), K, table);
-        } else {
-          g = wave_point(x, cj, nj, K, table);
-          g.source = Complex{area(j) * g.source.re, area(j) * g.source.im};
-          g.dipole = Complex{area(j) * g.dipole.re, area(j) * g.dipole.im};
+        // The pair's wave part: a lid row or column with the near-field rule, a body pair by the
+        // centroid rule. A lid panel's dipole is K times its source (on z = 0 the Rankine-image
+        // part has no vertical derivative). Then the finite-depth correction, and the stores.
+        auto store = [&](int row, int col, WaveSourceDipole g, const Vec3& x, const Vec3& xi,
+                         const Vec3& n_col) {
+          if (fd.active()) {
+            const WaveSourceDipole c = depth_point(x, xi, n_col, fd);
+            g.source = g.source + Complex{area(col) * c.source.re, area(col) * c.source.im};
+            g.dipole = g.dipole + Complex{area(col) * c.dipole.re, area(col) * c.dipole.im};
+          }
+          sr(row, col) = s_ri(row, col) + g.source.re;
+          si(row, col) = g.source.im;
+          if (col >= first_lid) {
+            dr(row, col) = K * sr(row, col);
+            di(row, col) = K * si(row, col);
+          } else {
+            dr(row, col) = d_ri(row, col) + g.dipole.re;
+            di(row, col) = g.dipole.im;
+          }
+        };
+        auto scaled = [&](WaveSourceDipole g, Real a) {
+          g.source = Complex{a * g.source.re, a * g.source.im};
+          g.dipole = Complex{a * g.dipole.re, a * g.dipole.im};
+          return g;
+        };
+        if (!body_pair) {
+          store(i, j, wave_over_panel(ci, vert, j, cj, nj, area(j), size(j), K, table), ci, cj, nj);
+          return;
         }
-        if (fd.active()) {
-          const WaveSourceDipole c = depth_point(x, cj, nj, fd);
-          g.source = g.source + Complex{area(j) * c.source.re, area(j) * c.source.im};
-          g.dipole = g.dipole + Complex{area(j) * c.dipole.re, area(j) * c.dipole.im};
-        }
-        sr(i, j) = s_ri(i, j) + g.source.re;
-        si(i, j) = g.source.im;
-        if (j >= first_lid) {
-          dr(i, j) = K * sr(i, j);
-          di(i, j) = K * si(i, j);
-        } else {
-          dr(i, j) = d_ri(i, j) + g.dipole.re;
-          di(i, j) = g.dipole.im;
+        const WavePairTerms terms = wave_pair_terms(ci, cj, K, table);
+        store(i, j, scaled(terms.at(nj, false), area(j)), ci, cj, nj);
+        if (share_pairs && j != i) {
+          const Vec3 ni{nor(i, 0), nor(i, 1), nor(i, 2)};
+          store(j, i, scaled(terms.at(ni, true), area(i)), cj, ci, ni);
         }
       });
 }
@@ -316,9 +369,14 @@ void build_parity_system(const ComplexMatrices<typename Space::memory_space>& m,
   const int rows = int(A.extent(0)), cols = int(A.extent(1)), s_cols = int(S.extent(1));
   const int q = images > 1 ? body_panels / images : 0, nb = body_panels;
   const auto sr = m.s_re, si = m.s_im, dr = m.d_re, di = m.d_im;
+  // On the host, tiles of whole cache lines along the rows (the default tiles are narrow).
+  using Policy = Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>;
+  const bool on_host =
+      Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible;
+  const Policy policy =
+      on_host ? Policy({0, 0}, {rows, cols}, {4, 256}) : Policy({0, 0}, {rows, cols});
   Kokkos::parallel_for(
-      "panel::parity_system", Kokkos::MDRangePolicy<Space, Kokkos::Rank<2>>({0, 0}, {rows, cols}),
-      KOKKOS_LAMBDA(int a, int b) {
+      "panel::parity_system", policy, KOKKOS_LAMBDA(int a, int b) {
         const Real pi2 = 2 * Real(3.14159265358979323846);
         if (images == 1) {
           A(a, b) = Cplx((a == b ? (a < nb ? pi2 : -2 * pi2) : Real(0)) - dr(a, b), -di(a, b));
