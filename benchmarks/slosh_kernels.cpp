@@ -141,24 +141,24 @@ int main(int argc, char** argv) {
 
   const SloshFields<ExecSpace::memory_space>& s = solver.fields();
   BatchArray<ExecSpace::memory_space> loads("bench::loads", g.nb, load::count);
-  const Real potential_scale = dt / fluid.density;
   struct Row {
     std::string name;
     std::function<void()> kernel;
   };
-  // The pressure solve from the same start every time: the assembly writes the start (from the
-  // last pressures) and the system; its own time is the row above it. Each solve rebuilds the
-  // coarse levels, as one in rebuild_every of the step's solves does (comparable with the rows
-  // of sessions before 19, which rebuilt them for every solve).
+  // Each kernel reads the tank's sub-step (its dt and pressure start) beside its kinematics, as
+  // the last step of the forcing left them. The pressure solve from the same start every time:
+  // the assembly writes the start (from the last pressures) and the system; its own time is the row
+  // above it. Each solve rebuilds the coarse levels, as one in rebuild_every of the step's solves
+  // does (comparable with the rows of sessions before 19, which rebuilt them for every solve).
   MultigridPreconditioner<ExecSpace> multigrid(g, pressure.multigrid);
   int solve_iterations = 0;
   auto solve = [&] {
     multigrid.invalidate();
     assemble_poisson<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch,
-                                s.pressure_solve.poisson_scalars, potential_scale, PressureStart{});
+                                s.pressure_solve.poisson_scalars);
     solve_iterations =
         solve_poisson_pcg<ExecSpace>(g, s.surface, s.pressure_solve, s.batch,
-                                     s.pressure_solve.poisson_scalars, pressure, dt, &multigrid)
+                                     s.pressure_solve.poisson_scalars, pressure, &multigrid)
             .iterations;
   };
   const std::vector<Row> rows = {
@@ -166,22 +166,22 @@ int main(int argc, char** argv) {
       {"classify", [&] { classify_cells<ExecSpace>(g, s.surface); }},
       {"project + extend",
        [&] {
-         project_velocity<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, fluid, dt);
-         extend_velocity<ExecSpace>(g, s.flow, s.surface, stepping.extension_passes);
+         project_velocity<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch);
+         extend_velocity<ExecSpace>(g, s.flow, s.surface, s.batch, stepping.extension_passes);
        }},
       {"vof sweep x",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 0, dt, s.surface.fraction,
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 0, s.surface.fraction,
                                           s.surface.fraction_start);
        }},
       {"vof sweep y",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 1, dt, s.surface.fraction,
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 1, s.surface.fraction,
                                           s.surface.fraction_start);
        }},
       {"vof sweep z",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, 2, dt, s.surface.fraction,
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 2, s.surface.fraction,
                                           s.surface.fraction_start);
        }},
       {"loads",
@@ -190,17 +190,16 @@ int main(int argc, char** argv) {
                                   fluid, loads);
        }},
       {"predict (all components)",
-       [&] { predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid, dt); }},
+       [&] { predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid); }},
       {"predict, first-order upwind",
        [&] {
-         predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid, dt,
+         predict_velocity<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, fluid,
                                      Advection::upwind);
        }},
       {"assemble (links, cells, counts)",
        [&] {
          assemble_poisson<ExecSpace>(g, s.flow, s.surface, s.pressure_solve, s.geometry, s.batch,
-                                     s.pressure_solve.poisson_scalars, potential_scale,
-                                     PressureStart{});
+                                     s.pressure_solve.poisson_scalars);
        }},
       {"assemble + multigrid-PCG solve", solve},
       {"multigrid V-cycle (launched)",

@@ -151,8 +151,12 @@ void save(const Writer& out, const slosh::SloshState& s) {
   out.put("load_step", s.load_step);
   out.put("load_prev", s.load_prev);
   out.put("preconditioner", s.preconditioner);
-  out.put("steps", {s.dt_step, s.dt_prev, s.dt_prev2, s.time, double(s.total_steps),
-                    double(s.total_iterations), double(s.sweep_parity)});
+  std::vector<double> substeps;
+  for (std::size_t b = 0; b < s.dt_step.size(); ++b)
+    substeps.insert(substeps.end(), {s.dt_step[b], s.dt_prev[b], s.dt_prev2[b]});
+  out.put("substeps", substeps);
+  out.put("sweep_parity", std::vector<double>(s.sweep_parity.begin(), s.sweep_parity.end()));
+  out.put("steps", {s.time, double(s.total_steps), double(s.total_iterations)});
 }
 
 void load(const Reader& in, slosh::SloshState& s) {
@@ -167,15 +171,25 @@ void load(const Reader& in, slosh::SloshState& s) {
   s.load_step = in.list("load_step");
   s.load_prev = in.list("load_prev");
   s.preconditioner = in.list("preconditioner");
-  double steps[7];
-  in.into("steps", steps, 7);
-  s.dt_step = steps[0];
-  s.dt_prev = steps[1];
-  s.dt_prev2 = steps[2];
-  s.time = steps[3];
-  s.total_steps = std::lround(steps[4]);
-  s.total_iterations = std::lround(steps[5]);
-  s.sweep_parity = int(std::lround(steps[6]));
+  // Per tank: its last three sub-steps and its sweeps' order (each tank takes its own steps).
+  const std::vector<double> parity = in.list("sweep_parity");
+  std::vector<double> substeps(3 * parity.size());
+  in.into("substeps", substeps.data(), substeps.size());
+  s.dt_step.clear();
+  s.dt_prev.clear();
+  s.dt_prev2.clear();
+  s.sweep_parity.clear();
+  for (std::size_t b = 0; b < parity.size(); ++b) {
+    s.dt_step.push_back(substeps[3 * b]);
+    s.dt_prev.push_back(substeps[3 * b + 1]);
+    s.dt_prev2.push_back(substeps[3 * b + 2]);
+    s.sweep_parity.push_back(int(std::lround(parity[b])));
+  }
+  double steps[3];
+  in.into("steps", steps, 3);
+  s.time = steps[0];
+  s.total_steps = std::lround(steps[1]);
+  s.total_iterations = std::lround(steps[2]);
 }
 
 void save(const Writer& out, const ship::CumminsIntegrator::State& s) {

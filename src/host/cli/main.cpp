@@ -163,9 +163,10 @@ int run_coupled(const CommonOptions& o, bool resume) {
                   r.std_dev[4] * 180 / M_PI);
   }
   std::printf(
-      "%.1f s wall: hydro %.1f s, tanks %.1f s (%ld sub-steps), ship %.1f s, output %.1f s\n",
-      s.wall_seconds, s.hydro_seconds, s.tank_seconds, s.tank_substeps, s.ship_seconds,
-      s.io_seconds);
+      "%.1f s wall: hydro %.1f s, tanks %.1f s (%ld tank sub-steps in %ld launches), ship %.1f s, "
+      "output %.1f s\n",
+      s.wall_seconds, s.hydro_seconds, s.tank_seconds, s.tank_substeps, s.tank_launches,
+      s.ship_seconds, s.io_seconds);
   return 0;
 }
 

@@ -254,14 +254,14 @@ void CoupledSimulation::advance_tanks(double t0) {
   const std::array<double, 3> origin{0, 0, 0};
   const double g = model_.database().gravity;
   for (auto& grp : groups_) {
-    auto kinematics_at = [&](double t, std::vector<slosh::TankKinematics>& out) {
-      out.resize(grp.run.size());
-      for (std::size_t b = 0; b < grp.run.size(); ++b)
-        out[b] = tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin,
-                                       case_.tanks[grp.tank[b]].position, g);
+    // Each tank at its own sub-steps' times: a tank takes the steps it would take alone.
+    const slosh::TankKinematicsAt kinematics_at = [&](int b, double t) {
+      return tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin,
+                                   case_.tanks[grp.tank[b]].position, g);
     };
     grp.solver->advance(t0, case_.dt, kinematics_at);
-    times_.tank_substeps += grp.solver->last_substeps();
+    times_.tank_launches += grp.solver->last_substeps();
+    times_.tank_substeps += grp.solver->last_tank_substeps();
   }
 }
 
@@ -279,8 +279,9 @@ void CoupledSimulation::exchange_loads(double t1) {
     // through the ship that lead is a derivative feedback that diverges once the liquid is about
     // a third of the ship's mass (measured: surge of a beam-sea ship with 3.2 x its dry mass).
     const auto loads = grp.solver->substep_loads();
-    const double t_loads = t1 - grp.solver->last_step().dt;
+    const std::vector<double> last_substep = grp.solver->last_substep_lengths();
     for (std::size_t b = 0; b < grp.run.size(); ++b) {
+      const double t_loads = t1 - last_substep[b];
       ShipRun& r = runs_[grp.run[b]];
       const tank::MotionSample m = prediction_[grp.run[b]].at(t_loads);
       Vector6 xp, ap;
@@ -383,7 +384,7 @@ std::vector<RunResult> CoupledSimulation::results() const {
 
 // Each ship's integrator, loads, fits and statistics, and every tank group's state.
 void CoupledSimulation::save(const checkpoint::Writer& out) const {
-  out.put("tank_substeps", double(times_.tank_substeps));
+  out.put("tank_substeps", {double(times_.tank_launches), double(times_.tank_substeps)});
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     const ShipRun& r = runs_[k];
     const checkpoint::Writer run = out.at("runs").at(std::to_string(k));
@@ -405,7 +406,10 @@ void CoupledSimulation::save(const checkpoint::Writer& out) const {
 }
 
 void CoupledSimulation::restore(const checkpoint::Reader& in) {
-  times_.tank_substeps = in.integer("tank_substeps");
+  double substeps[2];
+  in.into("tank_substeps", substeps, 2);
+  times_.tank_launches = std::lround(substeps[0]);
+  times_.tank_substeps = std::lround(substeps[1]);
   for (std::size_t k = 0; k < runs_.size(); ++k) {
     ShipRun& r = runs_[k];
     const checkpoint::Reader run = in.at("runs").at(std::to_string(k));

@@ -104,10 +104,11 @@ struct StepPrediction {
   tank::MotionSample at(double t) const;
 };
 
-// Wall time spent in each stage, and the tanks' sub-steps.
+// Wall time spent in each stage, and the tanks' sub-steps: the launches of the tank groups, and
+// the sub-steps of all tanks together (each tank takes its own within a launch).
 struct StageTimes {
   double tank_seconds = 0, ship_seconds = 0;
-  long tank_substeps = 0;
+  long tank_launches = 0, tank_substeps = 0;
 };
 
 class CoupledSimulation {

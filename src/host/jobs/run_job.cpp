@@ -135,6 +135,7 @@ CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& op
   std::filesystem::remove(checkpoint_path);
   summary.tank_seconds = sim.times().tank_seconds;
   summary.ship_seconds = sim.times().ship_seconds;
+  summary.tank_launches = sim.times().tank_launches;
   summary.tank_substeps = sim.times().tank_substeps;
   summary.io_seconds = output.io_seconds();
   summary.wall_seconds = seconds_since(job_start);

@@ -24,7 +24,8 @@ struct CoupledRunSummary {
   int radiation_order = 0;             // total order of the state-space memory (0: convolution)
   double radiation_fit_error = 0;      // its worst relative error over the pairs
   double wall_seconds = 0, tank_seconds = 0, ship_seconds = 0, io_seconds = 0, hydro_seconds = 0;
-  long tank_substeps = 0;
+  long tank_launches = 0; // the tank groups' sub-step launches
+  long tank_substeps = 0; // the sub-steps of all tanks together (each takes its own)
 };
 
 CoupledRunSummary run_coupled_job(const config::RunCase& c, const JobOptions& options);

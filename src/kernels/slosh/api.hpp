@@ -109,7 +109,7 @@ struct TimeStepSettings {
 };
 
 struct StepStatistics {
-  Real dt = 0;
+  Real dt = 0; // the longest of the last launch's sub-steps (each tank takes its own)
   int pressure_iterations = 0;
   Real pressure_residual = 0;
   Real max_speed = 0;
@@ -137,9 +137,12 @@ struct SloshState {
   std::vector<Real> pressure_prev, pressure_prev2; // the two sub-steps before (empty: as the later)
   std::vector<Real> kinematics;                    // (nb, kin::count) of the last sub-step
   std::vector<Real> load_step, load_prev;          // (nb, load::count)
-  Real dt_step = 0, dt_prev = 0, dt_prev2 = 0, time = 0;
+  // Per tank: its last three sub-steps (newest first, 0 before the first) and the order of its
+  // next transport sweeps.
+  std::vector<Real> dt_step, dt_prev, dt_prev2;
+  std::vector<int> sweep_parity;
+  Real time = 0;
   long total_steps = 0, total_iterations = 0;
-  int sweep_parity = 0;
   // The multigrid preconditioner's coarse levels and rebuild cycle (MultigridPreconditioner::
   // save; empty: rebuilt at the next solve).
   std::vector<Real> preconditioner;
@@ -153,6 +156,9 @@ public:
 
 // Kinematics of every tank at time t (evaluated at each sub-step's start, see advance()).
 using KinematicsAt = std::function<void(Real t, std::vector<TankKinematics>& out)>;
+// Kinematics of one tank at time t: each tank of a batch takes its own sub-steps, so each is
+// asked at its own times.
+using TankKinematicsAt = std::function<TankKinematics(int tank, Real t)>;
 
 // A batch of same-sized tanks on the job's execution space: SloshSolver<ExecSpace> behind a
 // Kokkos-free interface (each call is the solver's own, documented in kernels/slosh/solver.hpp).
@@ -168,6 +174,7 @@ public:
 
   void fill(const std::vector<Real>& level, const std::vector<TankKinematics>& kin);
   void fill_columns(const std::vector<Real>& height, const std::vector<TankKinematics>& kin);
+  void advance(Real t, Real dt_outer, const TankKinematicsAt& kinematics);
   void advance(Real t, Real dt_outer, const KinematicsAt& kinematics);
   std::vector<TankLoads> loads();
   std::vector<TankLoads> substep_loads();
@@ -183,6 +190,8 @@ public:
 
   const GridShape& shape() const;
   int last_substeps() const;
+  int last_tank_substeps() const;
+  std::vector<Real> last_substep_lengths() const;
   StepStatistics last_step() const;
   long total_steps() const;
   long total_pressure_iterations() const;

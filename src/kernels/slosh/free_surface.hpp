@@ -4,6 +4,8 @@
 
 #include "kernels/slosh/grid.hpp"
 
+#include <type_traits>
+
 namespace shipslosh::slosh {
 
 // A cell takes part in the pressure solve when at least half full (the same test gives the
@@ -84,17 +86,24 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // Reads `src`, writes `dst`: never in place. The last sweep of a step also classifies the cells
 // for the next (Classify: liquid = [f_new >= 1/2], what classify_cells would do in a pass of its
 // own): a cell reads its own flag, as c, before it writes it, and no other cell reads it here.
-// Into `rate` goes the largest |velocity| / h of the faces it reads (each cell's upper face: the
-// faces 1..n of speed_and_health), +infinity if one of them or a new fraction is not finite.
+// Into `rates(b, slot)` goes the largest |velocity| / h of the faces tank b's cells read (each
+// cell's upper face: the faces 1..n of speed_and_health), +infinity if one of them or a new
+// fraction is not finite.
+// Each tank sweeps with its own step (kin::dt). The sweeps' order alternates with a tank's own
+// steps, so tanks of one batch may be at different axes: `parity` >= 0 sweeps only the tanks of
+// that parity (another launch takes the others), -1 all. A tank that sits the launch out (dt =
+// 0) keeps its fraction: `copy_resting` (one launch of each sweep) copies it to dst, since the
+// buffers swap after every sweep, and reports its rate all the same.
 template <class Space, int Axis, bool Classify>
 void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
-                           const SurfaceFields<typename Space::memory_space>& surface, Real dt,
+                           const SurfaceFields<typename Space::memory_space>& surface,
+                           const BatchScalars<typename Space::memory_space>& batch,
                            const GridField<typename Space::memory_space>& src,
-                           const GridField<typename Space::memory_space>& dst,
-                           const Kokkos::View<Real, typename Space::memory_space>& rate) {
+                           const GridField<typename Space::memory_space>& dst, int slot, int parity,
+                           bool copy_resting) {
   const auto f = src;
+  const auto kinv = batch.kinematics;
   const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
-  const Real courant = dt / h;
   const Real inv_h = 1 / h;
   constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
   const GridShape gs = g;
@@ -108,7 +117,7 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
   const long ahead_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
 
   // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
-  column_max<Space>(
+  column_max_per_tank<Space>(
       "slosh::vof::sweep", interior(g),
       KOKKOS_LAMBDA(int b, int i, int j) {
         // What the loop reads, in locals: the stores of fractions (and of flags, which may alias
@@ -118,7 +127,25 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
         Real* const outp = fraction_out;
         unsigned char* const indp = indicator;
         const long ahead = ahead_offset;
-        const Real cell_courant = courant, cell_inv_h = inv_h;
+        const Real cell_inv_h = inv_h;
+        const Real step = kinv(b, kin::dt);
+        const long base = at(b, i, j, 0);
+        if (!(step > 0)) {
+          if (!copy_resting)
+            return Real(0);
+          Real largest = 0, sum = 0;
+          for (int k = 1; k <= nz; ++k) {
+            const long o = base + k;
+            outp[o] = fp[o];
+            const Real speed = kmath::abs(velp[o]) * cell_inv_h;
+            largest = kmax(largest, speed);
+            sum += speed + fp[o];
+          }
+          return kmath::isfinite(sum) ? largest : Real(infinity);
+        }
+        if (parity >= 0 && kinv(b, kin::parity) != Real(parity))
+          return Real(0);
+        const Real cell_courant = step / h;
         // Geometric flux (fraction of a cell volume) through the face between cells a (behind)
         // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
         auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
@@ -137,7 +164,6 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
           const int kd = cu > 0 ? ka : ka + dk;
           return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu));
         };
-        const long base = at(b, i, j, 0);
         // Above the highest cell that is not empty, or whose neighbour along the sweep is not,
         // or whose indicator c is not zero, both donors of each face are empty: the fluxes are
         // 0 * cu = +-0 and c = 0, so f_new = +0 - (+-0) + 0 (u_out - u_in) = +0, what the cell
@@ -178,32 +204,39 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
         }
         return kmath::isfinite(sum) ? largest : Real(infinity);
       },
-      rate);
+      surface.sweep_rates, slot);
 }
 
-// The step's n-th sweep (its rate into s.sweep_rate[n]); classify: the last (see
-// advect_fraction_along).
+// The step's n-th sweep along `axis` (its rates into column n of surface.sweep_rates) of the
+// tanks `parity` selects; classify: the last sweep (see advect_fraction_along).
 template <class Space>
 void advect_fraction_sweep(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
-                           const SurfaceFields<typename Space::memory_space>& surface, int axis,
-                           Real dt, const GridField<typename Space::memory_space>& src,
+                           const SurfaceFields<typename Space::memory_space>& surface,
+                           const BatchScalars<typename Space::memory_space>& batch, int axis,
+                           const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int n = 0,
-                           bool classify = false) {
-  const auto& rate = surface.sweep_rate[n];
+                           bool classify = false, int parity = -1, bool copy_resting = true) {
+  const auto run = [&](auto axis_constant, auto classify_constant) {
+    advect_fraction_along<Space, decltype(axis_constant)::value,
+                          decltype(classify_constant)::value>(g, flow, surface, batch, src, dst, n,
+                                                              parity, copy_resting);
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
   if (classify) {
     if (axis == 0)
-      advect_fraction_along<Space, 0, true>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 0>{}, Yes{});
     else if (axis == 1)
-      advect_fraction_along<Space, 1, true>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 1>{}, Yes{});
     else
-      advect_fraction_along<Space, 2, true>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 2>{}, Yes{});
   } else {
     if (axis == 0)
-      advect_fraction_along<Space, 0, false>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 0>{}, No{});
     else if (axis == 1)
-      advect_fraction_along<Space, 1, false>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 1>{}, No{});
     else
-      advect_fraction_along<Space, 2, false>(g, flow, surface, dt, src, dst, rate);
+      run(std::integral_constant<int, 2>{}, No{});
   }
 }
 
@@ -326,7 +359,9 @@ template <int Axis> struct ExtendColumn {
 
 template <class Space>
 void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
-                     const SurfaceFields<typename Space::memory_space>& surface, int passes) {
+                     const SurfaceFields<typename Space::memory_space>& surface,
+                     const BatchScalars<typename Space::memory_space>& batch, int passes) {
+  const auto kinv = batch.kinematics; // a tank that sits the launch out is extended already
   // Along an axis of one cell all its faces are walls: the component stays zero.
   const bool with_x = g.nx > 1, with_y = g.ny > 1, with_z = g.nz > 1;
   const auto ex = ExtendColumn<0>::of(g, flow, surface);
@@ -337,6 +372,8 @@ void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory
   for (int pass = 1; pass <= passes; ++pass) {
     for_each_column<Space>(
         "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
+          if (!takes_substep(kinv, b))
+            return;
           if (with_x && ex.has_column(i, j))
             ex(b, i, j, pass);
           if (with_y && ey.has_column(i, j))

@@ -25,13 +25,29 @@ enum : int { ox = 3, oy = 4, oz = 5 };    // angular velocity Omega [rad/s]
 enum : int { ax = 6, ay = 7, az = 8 };    // angular acceleration alpha [rad/s^2]
 enum : int { rx = 9, ry = 10, rz = 11 };  // tank origin relative to the reference point
 enum : int { mx = 12, my = 13, mz = 14 }; // moment reference point, tank frame [m]
-enum : int { count = 15 };
+// The tank's own sub-step, written with its kinematics before each launch: each tank of a batch
+// takes the sub-steps it needs (SloshSolver::advance). dt is the transport's step, 0 when the
+// tank has finished the outer step and sits the launch out; dt_velocity the velocity's interval
+// (the mean of the last sub-step and this one); potential_scale = dt_velocity / rho and
+// to_pressure = rho / dt_velocity; parity the order of the split transport's sweeps (0 or 1,
+// alternating with the tank's own steps).
+enum : int { dt = 15, dt_velocity = 16, potential_scale = 17, to_pressure = 18, parity = 19 };
+// The weights of the pressure solve's start (PressureStart), per tank.
+enum : int { start_last = 20, start_before = 21, start_before2 = 22 };
+enum : int { start_linear_last = 23, start_linear_before = 24 };
+enum : int { count = 25 };
 } // namespace kin
+
+// Whether tank b takes a sub-step in this launch.
+template <class KinView> KOKKOS_FORCEINLINE_FUNCTION bool takes_substep(const KinView& k, int b) {
+  return k(b, kin::dt) > 0;
+}
 
 namespace poisson {
 // Per-tank scalars kept on the device between CG iterations.
 // surface_weight is 1'A1, the sum of the operator's Dirichlet weights (zero: no free surface);
-// gamma the deflation's shift of the search direction.
+// gamma the deflation's shift of the search direction; tolerance2 the launched solve's stop on
+// r.r / n, (tolerance / dt)^2 with the tank's own dt.
 enum : int {
   rz = 0,
   pap = 1,
@@ -45,7 +61,8 @@ enum : int {
   iterations = 9,
   surface_weight = 10,
   gamma = 11,
-  count = 12
+  tolerance2 = 12,
+  count = 13
 };
 } // namespace poisson
 
@@ -82,11 +99,11 @@ template <class MemorySpace> struct SurfaceFields {
   GridField<MemorySpace> fraction;       // liquid volume fraction
   GridField<MemorySpace> fraction_start; // the other buffer of the split transport
   GridFlags<MemorySpace> liquid;         // cell belongs to the pressure solve (f >= 1/2)
-  // The transport's n-th sweep of a step: the largest |velocity| / spacing of its component over
-  // the batch, +infinity if that component or the new fraction is not finite anywhere (the
-  // next step's time-step limit and health check, without a pass of their own).
-  Vector<MemorySpace> sweep_rates;               // (3): one allocation, one copy to the host
-  Kokkos::View<Real, MemorySpace> sweep_rate[3]; // its elements, as reduction results
+  // (nb, 3): the transport's n-th sweep of a step in column n, the largest |velocity| / spacing
+  // of its component in each tank, +infinity if that component or the new fraction is not
+  // finite there (the next step's time-step limit and health check, without a pass of their
+  // own). One allocation, one copy to the host.
+  BatchArray<MemorySpace> sweep_rates;
 };
 
 // The pressure and its solve: the Poisson operator (matrix-free, 7-point, symmetric), the PCG's
@@ -116,6 +133,9 @@ template <class MemorySpace> struct GeometryFields {
 // allocates nothing).
 template <class MemorySpace> struct BatchScalars {
   BatchArray<MemorySpace> kinematics; // (nb, kin::count)
+  // Its host copy, written by the solver and copied to the device before each launch: the
+  // pressure solve's checks read each tank's dt from it.
+  typename BatchArray<MemorySpace>::HostMirror kinematics_host;
   BatchArray<MemorySpace> work_counts, work_sums, work_curvature, work_rz;
   typename BatchArray<MemorySpace>::HostMirror work_scalars_host; // host mirror of poisson_scalars
 };
@@ -150,10 +170,7 @@ template <class MemorySpace> struct SloshFields {
     surface.fraction = field("slosh::fraction");
     surface.fraction_start = field("slosh::fraction_start");
     surface.liquid = flags("slosh::liquid");
-    surface.sweep_rates = Vector<MemorySpace>("slosh::vof::sweep_rates", 3);
-    for (int n = 0; n < 3; ++n)
-      surface.sweep_rate[n] =
-          Kokkos::View<Real, MemorySpace, Kokkos::MemoryUnmanaged>(surface.sweep_rates.data() + n);
+    surface.sweep_rates = BatchArray<MemorySpace>("slosh::vof::sweep_rates", n0, 3);
     auto& p = pressure_solve;
     p.pressure = field("slosh::pressure");
     p.pressure_prev = field("slosh::pressure_prev");
@@ -175,6 +192,7 @@ template <class MemorySpace> struct SloshFields {
     geometry.open_y = flags("slosh::open_y");
     geometry.open_z = flags("slosh::open_z");
     batch.kinematics = BatchArray<MemorySpace>("slosh::kinematics", n0, kin::count);
+    batch.kinematics_host = Kokkos::create_mirror_view(batch.kinematics);
     batch.work_counts = BatchArray<MemorySpace>("slosh::work::counts", n0, 4);
     batch.work_sums = BatchArray<MemorySpace>("slosh::work::sums", n0, 3);
     batch.work_curvature = BatchArray<MemorySpace>("slosh::work::curvature", n0, 1);
@@ -254,20 +272,37 @@ void for_each_column(const char* label, const CellRange& r, const F& f) {
       });
 }
 
-// The largest f(b, i, j) over the (b, i, j) columns of a box, into `result` (a one-element View in
-// the space's memory: nothing comes back to the host until it is asked for).
+// The largest f(b, i, j) over each tank's (b, i, j) columns of a box, into result(b, slot) (in
+// the space's memory). A single tank reduces into its element; a batch's columns combine by an
+// atomic max into their tank's, which the caller zeroes first (an array reduction of one value
+// per tank would not fit a GPU block's shared memory for a large batch).
 template <class Space, class F>
-void column_max(const char* label, const CellRange& r, const F& f,
-                const Kokkos::View<Real, typename Space::memory_space>& result) {
+void column_max_per_tank(const char* label, const CellRange& r, const F& f,
+                         const BatchArray<typename Space::memory_space>& result, int slot) {
   const CellRange box = r;
-  Kokkos::parallel_reduce(
+  if (box.nb == 1) {
+    const Kokkos::View<Real, typename Space::memory_space, Kokkos::MemoryUnmanaged> element(
+        result.data() + slot);
+    Kokkos::parallel_reduce(
+        label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
+        KOKKOS_LAMBDA(const long c, Real& largest) {
+          int b, i, j;
+          box.column(c, b, i, j);
+          largest = kmax(largest, f(b, i, j));
+        },
+        Kokkos::Max<Real, typename Space::memory_space>(element));
+    return;
+  }
+  const auto out = result;
+  Kokkos::parallel_for(
       label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
-      KOKKOS_LAMBDA(const long c, Real& largest) {
+      KOKKOS_LAMBDA(const long c) {
         int b, i, j;
         box.column(c, b, i, j);
-        largest = kmax(largest, f(b, i, j));
-      },
-      Kokkos::Max<Real, typename Space::memory_space>(result));
+        const Real value = f(b, i, j);
+        if (value > Real(0))
+          Kokkos::atomic_fetch_max(&out(b, slot), value);
+      });
 }
 
 // How a space walks the cells of a box (docs/architecture.md, "Loop patterns"):

@@ -182,6 +182,7 @@ KOKKOS_INLINE_FUNCTION void add_plain_thin_walls(const LoadGrid& grid, const Tan
 // On a vertical face of the topmost liquid cell the pressure falls linearly from the cell centre
 // to zero at the interface, theta cells above the centre; the face carries the integral of that
 // profile, p_c (theta + 1/2)^2 h / (2 theta) per unit width, acting at a third of the wet height.
+// stepping_tanks_only: the tanks that sit the launch out add nothing (a sub-step's loads).
 template <class Space>
 void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                    const SurfaceFields<typename Space::memory_space>& surface,
@@ -189,7 +190,8 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
                    const GeometryFields<typename Space::memory_space>& geometry,
                    const BatchScalars<typename Space::memory_space>& batch,
                    const FluidParameters& fluid,
-                   const BatchArray<typename Space::memory_space>& out) {
+                   const BatchArray<typename Space::memory_space>& out,
+                   bool stepping_tanks_only = false) {
   using namespace loads_detail;
   const auto f = surface.fraction;
   const auto kinv = batch.kinematics;
@@ -222,6 +224,8 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
   // along the column, are set up once (per cell they cost more than the rest in a 2-D tank,
   // where every liquid cell carries the two walls of its one-cell axis).
   auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+    if (stepping_tanks_only && !takes_substep(kinv, b))
+      return; // its sums stay zero: the caller keeps its earlier loads
     const TankFrame frame = TankFrame::of(kinv, b);
     ColumnSums sums(Vec3{kinv(b, kin::mx), kinv(b, kin::my), kinv(b, kin::mz)});
     const Real x = (i - Real(0.5)) * hx - grid.half_lx, y = (j - Real(0.5)) * hy - grid.half_ly;

@@ -54,7 +54,7 @@ void predict_component(const GridShape& g, const FlowFields<typename Space::memo
                        const SurfaceFields<typename Space::memory_space>& surface,
                        const GeometryFields<typename Space::memory_space>& geometry,
                        const BatchScalars<typename Space::memory_space>& batch,
-                       const FluidParameters& fluid, Real dt) {
+                       const FluidParameters& fluid) {
   const unsigned char* const liquid = surface.liquid.data();
   const auto kinv = batch.kinematics;
   const Real* const u = flow.u.data();
@@ -78,14 +78,16 @@ void predict_component(const GridShape& g, const FlowFields<typename Space::memo
   const CellRange faces{g.nb, 1 - di, nx + 1, 1 - dj, ny + 1, 1 - dk, nz + 1};
   for_each_column<Space>(
       "slosh::momentum::predict", faces, KOKKOS_LAMBDA(int b, int i, int j) {
+        if (!takes_substep(kinv, b))
+          return; // the tank sits this launch out: its velocity stays, and the projection too
+        const Real dt = kinv(b, kin::dt_velocity);
         const Real* const self = Axis == 0 ? u : (Axis == 1 ? v : w);
         const long stride[3] = {at.i, at.j, 1};
         const long across = stride[Axis]; // the cell on the other side of the face
         const TankFrame frame = TankFrame::of(kinv, b);
-        // Neighbours of the same component along i and j, fixed over the column: outside this
-        // component's face array (index 0..n along its axis, 1..n across) the face's own value
-        // (free slip; offset 0), which makes the TVD reconstruction first order there. Along an
-        // axis of one cell every offset is 0 and its terms vanish.
+        // Neighbours of the same component along i and j, fixed over the column: outside the
+        // face array (0..n along its axis, 1..n across) the face's own value (free slip, offset
+        // 0; the TVD reconstruction first order there). Along an axis of one cell all are 0.
         const int n[2] = {nx, ny}, c[2] = {i, j};
         long up[2], dn[2], up2[2], dn2[2];
         for (int d = 0; d < 2; ++d) {
@@ -209,22 +211,22 @@ void predict_components(const GridShape& g, const FlowFields<typename Space::mem
                         const SurfaceFields<typename Space::memory_space>& surface,
                         const GeometryFields<typename Space::memory_space>& geometry,
                         const BatchScalars<typename Space::memory_space>& batch,
-                        const FluidParameters& fluid, Real dt) {
+                        const FluidParameters& fluid) {
   if (g.nx == 1 && g.ny > 1) {
-    predict_component<Space, 1, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid, dt);
+    predict_component<Space, 1, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, 0>(g, flow, surface, geometry, batch, fluid);
   } else if (g.ny == 1 && g.nx > 1) {
-    predict_component<Space, 0, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid, dt);
+    predict_component<Space, 0, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, 1>(g, flow, surface, geometry, batch, fluid);
   } else {
     if (g.nx > 1)
-      predict_component<Space, 0, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_component<Space, 0, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid);
     if (g.ny > 1)
-      predict_component<Space, 1, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_component<Space, 1, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid);
     if (g.nz > 1)
-      predict_component<Space, 2, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_component<Space, 2, Tvd, Viscous, -1>(g, flow, surface, geometry, batch, fluid);
   }
 }
 
@@ -233,19 +235,19 @@ void predict_velocity(const GridShape& g, const FlowFields<typename Space::memor
                       const SurfaceFields<typename Space::memory_space>& surface,
                       const GeometryFields<typename Space::memory_space>& geometry,
                       const BatchScalars<typename Space::memory_space>& batch,
-                      const FluidParameters& fluid, Real dt, Advection advection = Advection::tvd) {
+                      const FluidParameters& fluid, Advection advection = Advection::tvd) {
   // Along an axis of one cell both faces are walls: that component stays zero (fill() zeroes it).
   const bool viscous = fluid.viscosity != 0;
   if (advection == Advection::tvd) {
     if (viscous)
-      predict_components<Space, true, true>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_components<Space, true, true>(g, flow, surface, geometry, batch, fluid);
     else
-      predict_components<Space, true, false>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_components<Space, true, false>(g, flow, surface, geometry, batch, fluid);
   } else {
     if (viscous)
-      predict_components<Space, false, true>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_components<Space, false, true>(g, flow, surface, geometry, batch, fluid);
     else
-      predict_components<Space, false, false>(g, flow, surface, geometry, batch, fluid, dt);
+      predict_components<Space, false, false>(g, flow, surface, geometry, batch, fluid);
   }
 }
 

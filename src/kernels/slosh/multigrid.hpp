@@ -510,12 +510,23 @@ public:
     f.liquid_span = liquid_span;
     if (!rebuild_due())
       return;
+    // A tank that sits the launch out was not assembled: its operator is that of its last
+    // step, its liquid flags those the transport set since, and a hierarchy built from the two
+    // together need not be positive definite (measured: a CG that stopped converging). The
+    // rebuild waits for a launch of every tank (each outer step's first); a hierarchy that must
+    // exist now is built, and rebuilt at the next solve.
+    if (!every_tank_assembled_ && cycle_.built)
+      return;
     for (std::size_t l = 1; l < levels_.size(); ++l)
       mg::galerkin_coarsen<Space>(levels_[l - 1], levels_[l]);
     cycle_ = RebuildCycle{};
     cycle_.built = true;
+    cycle_.stale = !every_tank_assembled_;
     ++rebuilds_;
   }
+
+  // Whether the coming solve's operator was assembled for every tank (see setup).
+  void set_every_tank_assembled(bool every) { every_tank_assembled_ = every; }
 
   // Coarse hierarchies built since construction (the benchmark's memory model counts them).
   long rebuilds() const { return rebuilds_; }
@@ -666,6 +677,7 @@ private:
   int first_serial_ = 0;
   RebuildCycle cycle_;
   long rebuilds_ = 0;
+  bool every_tank_assembled_ = true;
 };
 
 } // namespace shipslosh::slosh

@@ -42,6 +42,17 @@ struct PressureStart {
     s.before2 = (t + t1) * t / (t0 * (t0 + t1));
     return s;
   }
+
+  // Tank b's weights, as the solver wrote them beside its kinematics (kin::start_last...).
+  template <class KinView> KOKKOS_INLINE_FUNCTION static PressureStart of(const KinView& k, int b) {
+    PressureStart s;
+    s.last = k(b, kin::start_last);
+    s.before = k(b, kin::start_before);
+    s.before2 = k(b, kin::start_before2);
+    s.linear_last = k(b, kin::start_linear_last);
+    s.linear_before = k(b, kin::start_linear_before);
+    return s;
+  }
 };
 
 struct PressureSolveResult {
@@ -52,18 +63,19 @@ struct PressureSolveResult {
 
 // Build links, diagonal and right-hand side; per-tank counts land in `scalars`. Also starts the
 // solve, in the same pass, from the pressure extrapolated in time from the last three sub-steps
-// (`start`; phi = p dt / rho). The last pressure alone leaves a start residual of first order in
-// dt, the quadratic extrapolation one of third order: fewer PCG iterations (docs/benchmarks.md);
-// the deflated solve keeps the volume whatever the start.
+// (each tank's PressureStart and potential_scale = dt / rho beside its kinematics; phi = p dt /
+// rho). A tank that sits the launch out is left as it is. The last pressure alone leaves a start
+// residual of first order in dt, the quadratic extrapolation one of third order: fewer PCG
+// iterations (docs/benchmarks.md); the deflated solve keeps the volume whatever the start.
 template <class Space>
 void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                       const SurfaceFields<typename Space::memory_space>& surface,
                       const PressureFields<typename Space::memory_space>& pressure_solve,
                       const GeometryFields<typename Space::memory_space>& geometry,
                       const BatchScalars<typename Space::memory_space>& batch,
-                      const BatchArray<typename Space::memory_space>& scalars, Real potential_scale,
-                      const PressureStart& start) {
+                      const BatchArray<typename Space::memory_space>& scalars) {
   using Mem = typename Space::memory_space;
+  const auto kinv = batch.kinematics;
   const auto f = surface.fraction;
   const auto liquid = surface.liquid;
   const auto ox = geometry.open_x, oy = geometry.open_y, oz = geometry.open_z;
@@ -97,10 +109,12 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
   // stores of Reals may, for the compiler, alias the Reals of the closure (and the reduction's
   // sums), which it would otherwise load again after every store.
   auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+    if (!takes_substep(kinv, b))
+      return;
     const Real h2inv[3] = {ix2, iy2, iz2};
     const Real dx = hx, dy = hy, dz = hz;
-    const Real scale = potential_scale;
-    const PressureStart w = start; // the extrapolation's weights
+    const Real scale = kinv(b, kin::potential_scale);
+    const PressureStart w = PressureStart::of(kinv, b); // the extrapolation's weights
     const long si = at.i, sj = at.j;
     // The sums continue from the reduction's (the same additions in the same order as cell by
     // cell into it: the same bits).
@@ -170,6 +184,8 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
   // copies the counts into the solve's scalars: a launch of its own cost more than its work.
   for_each_column<Space>(
       "slosh::pressure::neumann_compatibility", interior(g), KOKKOS_LAMBDA(int b, int i, int j) {
+        if (!takes_substep(kinv, b))
+          return;
         if (i == 1 && j == 1) {
           scalars(b, poisson::nliquid) = counts(b, 0);
           scalars(b, poisson::ndirichlet) = counts(b, 1);
@@ -202,10 +218,16 @@ struct ResidualCheck {
   Real worst = 0;
 };
 
-template <class HostScalars>
-ResidualCheck check_residuals(const HostScalars& host, int tanks, Real dt, Real tolerance) {
+// Each tank's dt is its velocity interval (kin::dt_velocity in the host copy of the kinematics);
+// a tank that sat the launch out is not checked.
+template <class HostScalars, class HostKinematics>
+ResidualCheck check_residuals(const HostScalars& host, const HostKinematics& kinematics, int tanks,
+                              Real tolerance) {
   ResidualCheck check;
   for (int b = 0; b < tanks; ++b) {
+    const Real dt = kinematics(b, kin::dt_velocity);
+    if (!(kinematics(b, kin::dt) > 0))
+      continue;
     const Real n = host(b, poisson::nliquid);
     const Real rms = n > 0 ? dt * std::sqrt(host(b, poisson::rr) / n) : 0;
     if (!std::isfinite(rms)) {
@@ -310,8 +332,9 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
     const PressureFields<typename Space::memory_space>& pressure_solve,
     const BatchScalars<typename Space::memory_space>& batch,
     const BatchArray<typename Space::memory_space>& scalars, const PressureSolverSettings& settings,
-    Real dt, MultigridPreconditioner<Space>& multigrid) {
+    MultigridPreconditioner<Space>& multigrid) {
   using Policy = Kokkos::TeamPolicy<Space>;
+  const auto kinv = batch.kinematics;
   using Member = typename Policy::member_type;
   const auto liquid = surface.liquid;
   const auto rhs = pressure_solve.rhs, x = pressure_solve.phi, r = pressure_solve.res,
@@ -329,7 +352,7 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
   const MultigridSettings mgs = multigrid.settings();
   const int sweeps = mgs.smoothing_sweeps, coarsest_sweeps = mgs.coarsest_sweeps;
   const Real scale = mgs.correction_scale;
-  const Real tol2 = settings.tolerance * settings.tolerance / (dt * dt);
+  const Real tolerance = settings.tolerance;
   const int max_iterations = settings.max_iterations;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
 
@@ -337,6 +360,10 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
       "slosh::pressure::pcg_one_kernel", Policy(g.nb, pcg_team_size<Space>(g.nb)),
       KOKKOS_LAMBDA(const Member& team) {
         const int b = team.league_rank();
+        if (!takes_substep(kinv, b))
+          return; // sits the launch out: its scalars are not read
+        const Real dt = kinv(b, kin::dt_velocity);
+        const Real tol2 = tolerance * tolerance / (dt * dt);
         const TeamLiquidCells<Member, ColumnSpans<typename Space::memory_space>> cells{
             team, b, nx, ny, at, span, liquid.data()};
         Real *xp = x.data(), *rp = r.data(), *zp = z.data(), *pp = p.data(), *app = ap.data();
@@ -410,11 +437,13 @@ PressureSolveResult solve_poisson_pcg_one_kernel(
   const auto host = batch.work_scalars_host;
   Kokkos::deep_copy(host, scalars);
   PressureSolveResult result;
-  const ResidualCheck check = check_residuals(host, g.nb, dt, settings.tolerance);
+  const auto kin_host = batch.kinematics_host;
+  const ResidualCheck check = check_residuals(host, kin_host, g.nb, settings.tolerance);
   result.converged = check.converged;
   result.residual = check.worst;
   for (int b = 0; b < g.nb; ++b)
-    result.iterations = std::max(result.iterations, int(host(b, poisson::iterations)));
+    if (kin_host(b, kin::dt) > 0)
+      result.iterations = std::max(result.iterations, int(host(b, poisson::iterations)));
   return result;
 }
 
@@ -523,7 +552,7 @@ template <class Space>
 void iterate(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
              const PressureFields<typename Space::memory_space>& pressure_solve,
              const BatchScalars<typename Space::memory_space>& batch,
-             const BatchArray<typename Space::memory_space>& scalars, Real tol2,
+             const BatchArray<typename Space::memory_space>& scalars,
              MultigridPreconditioner<Space>* multigrid) {
   const auto liquid = surface.liquid;
   const auto diag = pressure_solve.diag, x = pressure_solve.phi, r = pressure_solve.res,
@@ -580,7 +609,7 @@ void iterate(const GridShape& g, const SurfaceFields<typename Space::memory_spac
         sc(b, poisson::rz) = sums(b, 0);
         sc(b, poisson::rr) = sums(b, 1);
         const Real n = sc(b, poisson::nliquid);
-        if (n > 0 && sums(b, 1) / n <= tol2)
+        if (n > 0 && sums(b, 1) / n <= sc(b, poisson::tolerance2))
           sc(b, poisson::active) = 0;
       });
   set_direction<Space>(g, surface, pressure_solve, scalars);
@@ -601,11 +630,11 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
                   const PressureFields<typename Space::memory_space>& pressure_solve,
                   const BatchScalars<typename Space::memory_space>& batch,
                   const BatchArray<typename Space::memory_space>& scalars,
-                  const PressureSolverSettings& settings, Real dt,
+                  const PressureSolverSettings& settings,
                   MultigridPreconditioner<Space>* multigrid = nullptr) {
   if (multigrid && settings.one_kernel)
     return solve_poisson_pcg_one_kernel<Space>(g, surface, pressure_solve, batch, scalars, settings,
-                                               dt, *multigrid);
+                                               *multigrid);
   pcg::jacobi_start<Space>(g, surface, pressure_solve, batch, scalars);
   if (multigrid) {
     multigrid->setup(pressure_solve.diag, pressure_solve.link_x, pressure_solve.link_y,
@@ -614,14 +643,18 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
   }
   const auto sc = scalars;
   const auto sums = batch.work_sums;
+  const auto kinv = batch.kinematics;
+  const Real tolerance = settings.tolerance;
   Kokkos::parallel_for(
       "slosh::pressure::pcg_start", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        const Real dt = kinv(b, kin::dt_velocity);
+        sc(b, poisson::tolerance2) = takes_substep(kinv, b) ? tolerance * tolerance / (dt * dt) : 0;
         const Real wsum = sc(b, poisson::surface_weight);
         sc(b, poisson::rz) = sums(b, 0);
         sc(b, poisson::rr) = sums(b, 1);
         sc(b, poisson::gamma) = wsum > 0 ? sums(b, 2) / wsum : Real(0);
         sc(b, poisson::beta) = 0;
-        sc(b, poisson::active) = 1;
+        sc(b, poisson::active) = takes_substep(kinv, b) ? 1 : 0;
         sc(b, poisson::iterations) = 0;
       });
   pcg::set_direction<Space>(g, surface, pressure_solve, scalars);
@@ -631,15 +664,14 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
   const auto host_scalars = batch.work_scalars_host;
   auto check = [&]() {
     Kokkos::deep_copy(host_scalars, scalars);
-    return check_residuals(host_scalars, g.nb, dt, settings.tolerance);
+    return check_residuals(host_scalars, batch.kinematics_host, g.nb, settings.tolerance);
   };
-  const Real tol2 = settings.tolerance * settings.tolerance / (dt * dt);
   PressureSolveResult result;
   ResidualCheck last = check();
   // A non-finite residual stops the iterations: the caller reports the failure.
   bool done = last.converged || !last.finite;
   for (int it = 1; it <= settings.max_iterations && !done; ++it) {
-    pcg::iterate<Space>(g, surface, pressure_solve, batch, scalars, tol2, multigrid);
+    pcg::iterate<Space>(g, surface, pressure_solve, batch, scalars, multigrid);
     result.iterations = it;
     if (it % settings.check_every == 0 || it == settings.max_iterations) {
       last = check();
@@ -657,13 +689,16 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
 // velocity extension (free_surface.hpp): valid 1 wet, 0 gas (its velocity zeroed), 255 closed,
 // and each column's run of wet faces (one launch fewer per axis than a separate mark).
 // WritePressure (the last component projected): a column that is also a column of cells writes
-// their pressures, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with `scale`
-// = rho / dt.
+// their pressures, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with the tank's
+// kin::to_pressure = rho / dt. A tank that sits the launch out keeps its velocities, and its
+// pressures go back to where they were before the caller moved the history back by handles.
 template <class Space, int Axis, bool WritePressure>
 void project_component(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                        const SurfaceFields<typename Space::memory_space>& surface,
                        const PressureFields<typename Space::memory_space>& pressure_solve,
-                       const GeometryFields<typename Space::memory_space>& geometry, Real scale) {
+                       const GeometryFields<typename Space::memory_space>& geometry,
+                       const BatchScalars<typename Space::memory_space>& batch) {
+  const auto kinv = batch.kinematics;
   const auto f = surface.fraction;
   const unsigned char* const liquid_flags = surface.liquid.data();
   const Real* const phi_data = pressure_solve.phi.data();
@@ -698,6 +733,20 @@ void project_component(const GridShape& g, const FlowFields<typename Space::memo
         const long across = across_offset;
         const Real h = spacing;
         const long base = at(b, i, j, 0);
+        if (!takes_substep(kinv, b)) {
+          if (WritePressure && i >= 1 && j >= 1) {
+            // The handles moved (last, before, before2) to (before, before2, storage freed for
+            // the new): each moves back.
+            for (int k = 1; k <= nz; ++k) {
+              const long o = base + k;
+              const Real last = pressure_prev[o], before = pressure_prev2[o], before2 = pressure[o];
+              pressure[o] = last;
+              pressure_prev[o] = before;
+              pressure_prev2[o] = before2;
+            }
+          }
+          return;
+        }
         // Above the highest face that touches liquid, a face is closed or gas: set in a loop
         // of its own (see predict_component).
         const int k_end = end_of_wet_faces(lq, base, across, faces.k0, faces.k1);
@@ -740,7 +789,7 @@ void project_component(const GridShape& g, const FlowFields<typename Space::memo
           if (i < 1 || j < 1)
             return; // a column of x or y faces on the low wall: no cells
           const bool accepted_start = sc(b, poisson::iterations) == 0;
-          const Real to_pressure = scale;
+          const Real to_pressure = kinv(b, kin::to_pressure);
           for (int k = 1; k <= nz; ++k) {
             const long o = base + k;
             const Real p_new = lq[o] ? to_pressure * phi[o] : Real(0);
@@ -764,25 +813,24 @@ void project_velocity(const GridShape& g, const FlowFields<typename Space::memor
                       const SurfaceFields<typename Space::memory_space>& surface,
                       const PressureFields<typename Space::memory_space>& pressure_solve,
                       const GeometryFields<typename Space::memory_space>& geometry,
-                      const FluidParameters& fluid, Real dt) {
-  const Real scale = fluid.density / dt;
+                      const BatchScalars<typename Space::memory_space>& batch) {
   // Along an axis of one cell both faces are walls: that component stays zero. The last
   // component projected also writes the pressures (no pass of their own).
   const bool x = g.nx > 1, y = g.ny > 1, z = g.nz > 1;
   if (x) {
     if (y || z)
-      project_component<Space, 0, false>(g, flow, surface, pressure_solve, geometry, scale);
+      project_component<Space, 0, false>(g, flow, surface, pressure_solve, geometry, batch);
     else
-      project_component<Space, 0, true>(g, flow, surface, pressure_solve, geometry, scale);
+      project_component<Space, 0, true>(g, flow, surface, pressure_solve, geometry, batch);
   }
   if (y) {
     if (z)
-      project_component<Space, 1, false>(g, flow, surface, pressure_solve, geometry, scale);
+      project_component<Space, 1, false>(g, flow, surface, pressure_solve, geometry, batch);
     else
-      project_component<Space, 1, true>(g, flow, surface, pressure_solve, geometry, scale);
+      project_component<Space, 1, true>(g, flow, surface, pressure_solve, geometry, batch);
   }
   if (z)
-    project_component<Space, 2, true>(g, flow, surface, pressure_solve, geometry, scale);
+    project_component<Space, 2, true>(g, flow, surface, pressure_solve, geometry, batch);
 }
 
 } // namespace shipslosh::slosh

@@ -57,13 +57,16 @@ void fill_to_level(const GridShape& g, const FlowFields<typename Space::memory_s
       });
 }
 
-// Largest |u_axis| / h_axis over all faces, and the number of non-finite velocities or fractions.
-// Over (b, i, j) columns with the k loop inside, as for_each_cell: per-cell index arithmetic
-// (three divisions) cost more than the reads.
+// Each tank's largest |u_axis| / h_axis over its faces, into column 0 of surface.sweep_rates
+// (the others zeroed), and the number of non-finite velocities or fractions. Over (b, i, j)
+// columns with the k loop inside, as for_each_cell: per-cell index arithmetic (three divisions)
+// cost more than the reads. Runs only at the start, after the state was set from outside, or
+// to count the bad cells: the atomic max per column is not on the step's path.
 template <class Space>
 void speed_and_health(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
-                      const SurfaceFields<typename Space::memory_space>& surface, Real& max_rate,
-                      long& bad) {
+                      const SurfaceFields<typename Space::memory_space>& surface, long& bad) {
+  const auto rates = surface.sweep_rates;
+  Kokkos::deep_copy(rates, Real(0));
   const Real* const u = flow.u.data();
   const Real* const v = flow.v.data();
   const Real* const w = flow.w.data();
@@ -74,10 +77,11 @@ void speed_and_health(const GridShape& g, const FlowFields<typename Space::memor
   const CellRange cells = interior(g);
   Kokkos::parallel_reduce(
       "slosh::health", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, cells.columns()),
-      KOKKOS_LAMBDA(const long c, Real& rate, long& nbad) {
+      KOKKOS_LAMBDA(const long c, long& nbad) {
         int b, i, j;
         cells.column(c, b, i, j);
         const long base = at(b, i, j, 0);
+        Real rate = 0;
         for (int k = 1; k <= nz; ++k) {
           const long o = base + k;
           const Real a = kmath::abs(u[o]) * idx, e = kmath::abs(v[o]) * idy,
@@ -88,8 +92,30 @@ void speed_and_health(const GridShape& g, const FlowFields<typename Space::memor
           }
           rate = kmax(rate, kmax(a, kmax(e, d)));
         }
+        if (rate > 0)
+          Kokkos::atomic_fetch_max(&rates(b, 0), rate);
       },
-      Kokkos::Max<Real>(max_rate), Kokkos::Sum<long>(bad));
+      Kokkos::Sum<long>(bad));
+}
+
+// What a launch adds to its tanks' pressure loads: the loads of the tanks that stepped move
+// back one sub-step and take the new sums; the others keep theirs.
+template <class Space>
+void advance_substep_loads(const GridShape& g,
+                           const BatchScalars<typename Space::memory_space>& batch,
+                           const BatchArray<typename Space::memory_space>& sums,
+                           const BatchArray<typename Space::memory_space>& step,
+                           const BatchArray<typename Space::memory_space>& prev) {
+  const auto kinv = batch.kinematics;
+  Kokkos::parallel_for(
+      "slosh::loads::substep", Kokkos::RangePolicy<Space>(0, g.nb), KOKKOS_LAMBDA(int b) {
+        if (!takes_substep(kinv, b))
+          return;
+        for (int c = 0; c < load::count; ++c) {
+          prev(b, c) = step(b, c);
+          step(b, c) = sums(b, c);
+        }
+      });
 }
 
 } // namespace
@@ -102,33 +128,39 @@ SloshSolver<Space>::SloshSolver(const GridShape& shape, const FluidParameters& f
       multigrid_(shape, pressure.multigrid),
       load_sums_("slosh::loads::sums", shape.nb, load::count),
       load_step_("slosh::loads::step", shape.nb, load::count),
-      load_prev_("slosh::loads::previous", shape.nb, load::count),
-      kin_host_(Kokkos::create_mirror_view(fields_.batch.kinematics)), kin_current_(shape.nb),
+      load_prev_("slosh::loads::previous", shape.nb, load::count), dt_step_(shape.nb, 0),
+      dt_prev_(shape.nb, 0), dt_prev2_(shape.nb, 0), sweep_parity_(shape.nb, 0),
+      kin_current_(shape.nb), gravity_magnitude_(shape.nb, 0),
       wave_cells_("slosh::probes::wave_cells", 0),
       pressure_cells_("slosh::probes::pressure_cells", 0), wave_values_("slosh::probes::wave", 0),
-      pressure_values_("slosh::probes::pressure", 0) {
+      pressure_values_("slosh::probes::pressure", 0),
+      sweep_rates_host_(Kokkos::create_mirror_view(fields_.surface.sweep_rates)) {
   open_interior_faces<Space>(shape_, fields_.geometry);
   upload_kinematics(kin_current_);
 }
 
 template <class Space>
-void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& kin) {
-  gravity_magnitude_ = 0;
+void SloshSolver<Space>::set_kinematics(const std::vector<TankKinematics>& kin) {
+  const auto& host = fields_.batch.kinematics_host;
   for (int b = 0; b < shape_.nb; ++b) {
     const TankKinematics& k = kin.at(b);
     for (int c = 0; c < 3; ++c) {
-      kin_host_(b, kin::gx + c) = k.apparent_gravity[c];
-      kin_host_(b, kin::ox + c) = k.angular_velocity[c];
-      kin_host_(b, kin::ax + c) = k.angular_acceleration[c];
-      kin_host_(b, kin::rx + c) = k.origin_from_reference[c];
-      kin_host_(b, kin::mx + c) = k.moment_point[c];
+      host(b, kin::gx + c) = k.apparent_gravity[c];
+      host(b, kin::ox + c) = k.angular_velocity[c];
+      host(b, kin::ax + c) = k.angular_acceleration[c];
+      host(b, kin::rx + c) = k.origin_from_reference[c];
+      host(b, kin::mx + c) = k.moment_point[c];
     }
     const auto& ga = k.apparent_gravity;
-    gravity_magnitude_ =
-        std::max(gravity_magnitude_, std::sqrt(ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2]));
+    gravity_magnitude_[b] = std::sqrt(ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2]);
   }
   kin_current_ = kin;
-  Kokkos::deep_copy(fields_.batch.kinematics, kin_host_);
+}
+
+template <class Space>
+void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& kin) {
+  set_kinematics(kin);
+  Kokkos::deep_copy(fields_.batch.kinematics, fields_.batch.kinematics_host);
 }
 
 template <class Space>
@@ -168,38 +200,54 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   sweep_rates_current_ = false;
 }
 
-template <class Space> Real SloshSolver<Space>::stable_dt() {
-  Real rate = 0;
+template <class Space> std::vector<Real> SloshSolver<Space>::stable_dts() {
+  const int nb = shape_.nb;
+  std::vector<Real> rate(nb, 0);
   long bad = 0;
+  // The last step's sweeps found each tank's largest rate (and whether anything is not finite)
+  // on the way; a pass of their own only to count and place bad cells.
+  bool pass = !sweep_rates_current_;
   if (sweep_rates_current_) {
-    // The last step's sweeps found each component's largest rate (and whether anything is not
-    // finite) on the way; a pass of their own only to count and place bad cells.
     Kokkos::deep_copy(sweep_rates_host_, fields_.surface.sweep_rates);
-    for (int n = 0; n < 3; ++n)
-      rate = std::max(rate, sweep_rates_host_(n));
-    if (!(rate < infinity))
-      speed_and_health<Space>(shape_, fields_.flow, fields_.surface, rate, bad);
-  } else {
-    speed_and_health<Space>(shape_, fields_.flow, fields_.surface, rate, bad);
+    for (int b = 0; b < nb; ++b) {
+      for (int n = 0; n < 3; ++n)
+        rate[b] = std::max(rate[b], sweep_rates_host_(b, n));
+      pass = pass || !(rate[b] < infinity);
+    }
+  }
+  if (pass) {
+    speed_and_health<Space>(shape_, fields_.flow, fields_.surface, bad);
+    Kokkos::deep_copy(sweep_rates_host_, fields_.surface.sweep_rates);
+    for (int b = 0; b < nb; ++b)
+      rate[b] = sweep_rates_host_(b, 0);
   }
   if (bad > 0)
     throw SolverDiverged(describe_failure("non-finite velocity or fraction", bad));
-  last_.max_speed = rate;
+  last_.max_speed = *std::max_element(rate.begin(), rate.end());
   const Real hmin =
       std::min({shape_.nx > 1 ? shape_.dx() : 1e30, shape_.ny > 1 ? shape_.dy() : 1e30,
                 shape_.nz > 1 ? shape_.dz() : 1e30});
-  Real dt = stepping_.max_dt;
-  if (rate > 0)
-    dt = std::min(dt, stepping_.cfl / rate);
-  if (gravity_magnitude_ > 0 && hmin < 1e30)
-    dt = std::min(dt, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_));
-  if (dt < stepping_.min_dt) {
-    std::ostringstream what;
-    what << "the stable time step fell to " << dt << " s, below min_dt = " << stepping_.min_dt
-         << " s (the flow runs away)";
-    throw SolverDiverged(describe_failure(what.str(), 0));
+  std::vector<Real> dt(nb);
+  for (int b = 0; b < nb; ++b) {
+    Real d = stepping_.max_dt;
+    if (rate[b] > 0)
+      d = std::min(d, stepping_.cfl / rate[b]);
+    if (gravity_magnitude_[b] > 0 && hmin < 1e30)
+      d = std::min(d, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_[b]));
+    if (d < stepping_.min_dt) {
+      std::ostringstream what;
+      what << "the stable time step of tank " << b << " fell to " << d
+           << " s, below min_dt = " << stepping_.min_dt << " s (the flow runs away)";
+      throw SolverDiverged(describe_failure(what.str(), 0));
+    }
+    dt[b] = d;
   }
   return dt;
+}
+
+template <class Space> Real SloshSolver<Space>::stable_dt() {
+  const std::vector<Real> dt = stable_dts();
+  return *std::min_element(dt.begin(), dt.end());
 }
 
 // Failure path only: copies the state to the host to say where the trouble is.
@@ -246,75 +294,95 @@ found:
 }
 
 template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
+  return step(std::vector<Real>(std::size_t(shape_.nb), dt));
+}
+
+template <class Space> StepStatistics SloshSolver<Space>::step(const std::vector<Real>& dt) {
   ProfilingRegion region("slosh::step");
+  if (dt.size() != std::size_t(shape_.nb))
+    throw std::invalid_argument("SloshSolver::step: one dt per tank");
+  // Each tank's sub-step beside its kinematics, one copy to the device for both. The velocity
+  // lives half a step from the surface (advance()): it moves from t_{n-1/2} to t_{n+1/2}, the
+  // mean of the tank's last sub-step and this one, which keeps the leapfrog second order when
+  // the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps: 1.37 % with
+  // dt, 0.63 % with the mean). Each pressure belongs to its step's velocity interval, centred on
+  // the step's start: this one lies (dt_step + dt) / 2 after the last, which lay (dt_prev +
+  // dt_step) / 2 after the one before, and so on (a zero sub-step: none, the first's interval
+  // is not a mean).
+  const auto mean_if_both = [](Real a, Real b) {
+    return a > 0 && b > 0 ? Real(0.5) * (a + b) : Real(0);
+  };
+  const auto& host = fields_.batch.kinematics_host;
+  int tanks_of_parity[2] = {0, 0};
+  Real longest = 0;
+  for (int b = 0; b < shape_.nb; ++b) {
+    const Real d = dt[b];
+    if (!(d > 0)) {
+      host(b, kin::dt) = 0;
+      continue;
+    }
+    const Real dt_velocity = dt_step_[b] > 0 ? Real(0.5) * (dt_step_[b] + d) : d;
+    const PressureStart start =
+        pressure_.extrapolated_start
+            ? PressureStart::extrapolated(dt_velocity, mean_if_both(dt_prev_[b], dt_step_[b]),
+                                          mean_if_both(dt_prev2_[b], dt_prev_[b]))
+            : PressureStart{};
+    host(b, kin::dt) = d;
+    host(b, kin::dt_velocity) = dt_velocity;
+    host(b, kin::potential_scale) = dt_velocity / fluid_.density;
+    host(b, kin::to_pressure) = fluid_.density / dt_velocity;
+    host(b, kin::parity) = sweep_parity_[b];
+    host(b, kin::start_last) = start.last;
+    host(b, kin::start_before) = start.before;
+    host(b, kin::start_before2) = start.before2;
+    host(b, kin::start_linear_last) = start.linear_last;
+    host(b, kin::start_linear_before) = start.linear_before;
+    ++tanks_of_parity[sweep_parity_[b]];
+    longest = std::max(longest, d);
+  }
+  if (tanks_of_parity[0] + tanks_of_parity[1] == 0)
+    return last_;
+  multigrid_.set_every_tank_assembled(tanks_of_parity[0] + tanks_of_parity[1] == shape_.nb);
+  Kokkos::deep_copy(fields_.batch.kinematics, host);
   // The cells of this step's fraction: classified by the last step's last sweep, or by whatever
   // set the fraction (fill, restore_state, rewind).
   if (!cells_classified_)
     classify_cells<Space>(shape_, fields_.surface);
-  // The velocity lives half a step from the surface (advance()): it moves from t_{n-1/2} to
-  // t_{n+1/2}, the mean of the last sub-step and this one, which keeps the leapfrog second
-  // order when the sub-steps change length (forced sway at 200x120 with CFL-limited sub-steps:
-  // 1.37 % with dt, 0.63 % with the mean).
-  const Real dt_velocity = dt_step_ > 0 ? Real(0.5) * (dt_step_ + dt) : dt;
   predict_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.geometry, fields_.batch,
-                          fluid_, dt_velocity, stepping_.advection);
-  // Each pressure belongs to its step's velocity interval, centred on the step's start: this
-  // one lies (dt_step_ + dt) / 2 after the last, which lay (dt_prev_ + dt_step_) / 2 after the
-  // one before, and so on (a zero sub-step: none, the first's interval is not a mean).
-  const auto mean_if_both = [](Real a, Real b) {
-    return a > 0 && b > 0 ? Real(0.5) * (a + b) : Real(0);
-  };
-  const PressureStart start =
-      pressure_.extrapolated_start
-          ? PressureStart::extrapolated(dt_velocity, mean_if_both(dt_prev_, dt_step_),
-                                        mean_if_both(dt_prev2_, dt_prev_))
-          : PressureStart{};
+                          fluid_, stepping_.advection);
   assemble_poisson<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
-                          fields_.geometry, fields_.batch, fields_.pressure_solve.poisson_scalars,
-                          dt_velocity / fluid_.density, start);
+                          fields_.geometry, fields_.batch, fields_.pressure_solve.poisson_scalars);
   const PressureSolveResult solve = solve_poisson_pcg<Space>(
       shape_, fields_.surface, fields_.pressure_solve, fields_.batch,
-      fields_.pressure_solve.poisson_scalars, pressure_, dt_velocity,
+      fields_.pressure_solve.poisson_scalars, pressure_,
       pressure_.preconditioner == Preconditioner::multigrid ? &multigrid_ : nullptr);
   if (pressure_.preconditioner == Preconditioner::multigrid)
     multigrid_.record_solve(solve.iterations);
   // The pressure history moves back by handles, as the fraction's two buffers do: the
-  // projection writes the new pressure into the oldest one's storage.
+  // projection writes the new pressure into the oldest one's storage (and moves the history of
+  // a tank that sits the launch out back).
   std::swap(fields_.pressure_solve.pressure_prev2, fields_.pressure_solve.pressure_prev);
   std::swap(fields_.pressure_solve.pressure_prev, fields_.pressure_solve.pressure);
   project_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
-                          fields_.geometry, fluid_, dt_velocity);
+                          fields_.geometry, fields_.batch);
   // Loads of this sub-step: its pressure on the surface geometry it was solved on.
-  Kokkos::deep_copy(load_prev_, load_step_);
   compute_loads<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
-                       fields_.geometry, fields_.batch, fluid_, load_step_);
-  dt_prev2_ = dt_prev_;
-  dt_prev_ = dt_step_;
-  dt_step_ = dt;
-  extend_velocity<Space>(shape_, fields_.flow, fields_.surface, stepping_.extension_passes);
-
-  // Split transport, alternating the sweep order every step (Strang-like symmetry over two steps).
-  int axes[3], naxes = 0;
-  for (int a = 0; a < 3; ++a) {
-    const int axis = sweep_parity_ ? 2 - a : a;
-    if (shape_.cells(axis) > 1)
-      axes[naxes++] = axis;
+                       fields_.geometry, fields_.batch, fluid_, load_sums_, true);
+  advance_substep_loads<Space>(shape_, fields_.batch, load_sums_, load_step_, load_prev_);
+  for (int b = 0; b < shape_.nb; ++b) {
+    if (!(dt[b] > 0))
+      continue;
+    dt_prev2_[b] = dt_prev_[b];
+    dt_prev_[b] = dt_step_[b];
+    dt_step_[b] = dt[b];
   }
-  sweep_parity_ ^= 1;
-  for (int n = 0; n < naxes; ++n) {
-    advect_fraction_sweep<Space>(shape_, fields_.flow, fields_.surface, axes[n], dt,
-                                 fields_.surface.fraction, fields_.surface.fraction_start, n,
-                                 n == naxes - 1);
-    std::swap(fields_.surface.fraction, fields_.surface.fraction_start);
-  }
-  cells_classified_ = true; // by the last sweep (with no sweep, the fraction did not change)
-  // The sweeps' rates cover every component that moves (the others stay zero; unused slots
-  // keep the zero of their allocation).
-  sweep_rates_current_ = naxes > 0;
+  extend_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.batch,
+                         stepping_.extension_passes);
+  sweep_fractions(tanks_of_parity);
 
   ++total_steps_;
   total_iterations_ += solve.iterations;
-  last_.dt = dt;
+  last_.dt = longest;
   last_.pressure_iterations = solve.iterations;
   last_.pressure_residual = solve.residual;
   if (!solve.converged) {
@@ -330,49 +398,121 @@ template <class Space> StepStatistics SloshSolver<Space>::step(Real dt) {
   return last_;
 }
 
+// Split transport, each tank alternating its sweeps' order with its own steps (Strang-like
+// symmetry over two steps). Tanks of both orders in one launch: a sweep whose axis differs
+// between the orders runs twice, each launch on the tanks of one order (both read one buffer
+// and write the other, so the buffers still swap once per sweep).
+template <class Space> void SloshSolver<Space>::sweep_fractions(const int tanks_of_parity[2]) {
+  int axes[3], naxes = 0;
+  for (int a = 0; a < 3; ++a)
+    if (shape_.cells(a) > 1)
+      axes[naxes++] = a;
+  if (shape_.nb > 1)
+    Kokkos::deep_copy(fields_.surface.sweep_rates, Real(0)); // the sweeps' atomic maxima
+  auto& s = fields_.surface;
+  for (int n = 0; n < naxes; ++n) {
+    const int forward = axes[n], backward = axes[naxes - 1 - n];
+    const bool last = n == naxes - 1;
+    if (tanks_of_parity[0] > 0 && tanks_of_parity[1] > 0 && forward != backward) {
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch, forward, s.fraction,
+                                   s.fraction_start, n, last, 0, true);
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch, backward, s.fraction,
+                                   s.fraction_start, n, last, 1, false);
+    } else {
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch,
+                                   tanks_of_parity[0] > 0 ? forward : backward, s.fraction,
+                                   s.fraction_start, n, last, -1, true);
+    }
+    std::swap(s.fraction, s.fraction_start);
+  }
+  const auto& host = fields_.batch.kinematics_host;
+  for (int b = 0; b < shape_.nb; ++b)
+    if (host(b, kin::dt) > 0)
+      sweep_parity_[b] ^= 1;
+  cells_classified_ = true; // by the last sweep (with no sweep, the fraction did not change)
+  // The sweeps' rates cover every component that moves (the others stay zero).
+  sweep_rates_current_ = naxes > 0;
+}
+
 template <class Space>
 StepStatistics SloshSolver<Space>::step_at(Real t, const KinematicsAt& kinematics) {
   const Real dt = stable_dt();
   std::vector<TankKinematics> kin(shape_.nb);
   kinematics(t, kin); // at the surface's time, as advance() does
-  upload_kinematics(kin);
+  set_kinematics(kin);
   time_ = t;
   const StepStatistics s = step(dt);
   time_ = t + dt;
   last_substeps_ = 1;
+  last_tank_substeps_ = shape_.nb;
   return s;
 }
 
 template <class Space>
-void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
-  Real done = 0;
-  int substeps = 0;
-  int max_iterations = 0;
-  std::vector<TankKinematics> kin(shape_.nb);
-  while (done < dt_outer * (1 - 1e-12)) {
-    Real dt = stable_dt();
-    const Real remaining = dt_outer - done;
-    if (remaining <= dt * (1 + 1e-9)) {
-      dt = remaining;
-    } else if (remaining < 2 * dt) {
-      dt = 0.5 * remaining; // two even sub-steps rather than one full and one sliver
+void SloshSolver<Space>::advance(Real t, Real dt_outer, const TankKinematicsAt& kinematics) {
+  const int nb = shape_.nb;
+  std::vector<Real> done(nb, 0), dt(nb, 0);
+  std::vector<TankKinematics> kin = kin_current_;
+  int launches = 0, substeps = 0, max_iterations = 0;
+  const auto finished = [&](int b) { return done[b] >= dt_outer * (1 - 1e-12); };
+  for (;;) {
+    bool any = false;
+    for (int b = 0; b < nb && !any; ++b)
+      any = !finished(b);
+    if (!any)
+      break;
+    const std::vector<Real> stable = stable_dts();
+    Real earliest = dt_outer;
+    for (int b = 0; b < nb; ++b) {
+      if (finished(b)) {
+        dt[b] = 0; // sits the launch out; its kinematics stay those of its last sub-step
+        continue;
+      }
+      Real d = stable[b];
+      const Real remaining = dt_outer - done[b];
+      if (remaining <= d * (1 + 1e-9)) {
+        d = remaining;
+      } else if (remaining < 2 * d) {
+        d = 0.5 * remaining; // two even sub-steps rather than one full and one sliver
+      }
+      dt[b] = d;
+      // The body force at the start of the sub-step, the time of the surface the pressure is
+      // solved on: the step is then a leapfrog (velocity half a step from the surface,
+      // u^{n+1/2} = u^{n-1/2} + dt (f(t_n) - grad p(eta_n))/rho, eta_{n+1} = eta_n + dt
+      // u^{n+1/2}), second order in time. At the midpoint the forcing led the surface by dt/2,
+      // a first-order phase error (forced sway at 100x60: 1.45 % at dt = 5 ms, 0.74 % now,
+      // independent of dt to 10 ms).
+      kin[b] = kinematics(b, t + done[b]);
+      earliest = std::min(earliest, done[b]);
     }
-    // The body force at the start of the sub-step, the time of the surface the pressure is solved
-    // on: the step is then a leapfrog (velocity half a step from the surface, u^{n+1/2} =
-    // u^{n-1/2} + dt (f(t_n) - grad p(eta_n))/rho, eta_{n+1} = eta_n + dt u^{n+1/2}), second order
-    // in time. At the midpoint the forcing led the surface by dt/2, a first-order phase error
-    // (forced sway at 100x60: 1.45 % at dt = 5 ms, 0.74 % now, independent of dt to 10 ms).
-    kinematics(t + done, kin);
-    upload_kinematics(kin);
-    time_ = t + done;
+    set_kinematics(kin);
+    time_ = t + earliest;
     step(dt);
     max_iterations = std::max(max_iterations, last_.pressure_iterations);
-    done += dt;
-    time_ = t + done;
-    ++substeps;
+    for (int b = 0; b < nb; ++b)
+      if (dt[b] > 0) {
+        done[b] += dt[b];
+        ++substeps;
+      }
+    ++launches;
   }
-  last_substeps_ = substeps;
+  time_ = t + dt_outer;
+  last_substeps_ = launches;
+  last_tank_substeps_ = substeps;
   last_.pressure_iterations = max_iterations;
+}
+
+template <class Space>
+void SloshSolver<Space>::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
+  std::vector<TankKinematics> all(shape_.nb);
+  Real evaluated_at = std::numeric_limits<Real>::quiet_NaN();
+  advance(t, dt_outer, [&](int b, Real at) {
+    if (!(at == evaluated_at)) {
+      kinematics(at, all);
+      evaluated_at = at;
+    }
+    return all.at(b);
+  });
 }
 
 namespace {
@@ -399,10 +539,11 @@ template <class Space> std::vector<TankLoads> SloshSolver<Space>::loads() {
   if (total_steps_ > 0) {
     auto step = Kokkos::create_mirror_view_and_copy(HostSpace(), load_step_);
     auto prev = Kokkos::create_mirror_view_and_copy(HostSpace(), load_prev_);
-    const Real w = total_steps_ > 1 && dt_prev_ > 0 ? dt_step_ / dt_prev_ : 0;
-    for (int b = 0; b < shape_.nb; ++b)
+    for (int b = 0; b < shape_.nb; ++b) {
+      const Real w = total_steps_ > 1 && dt_prev_[b] > 0 ? dt_step_[b] / dt_prev_[b] : 0;
       for (int c = load::fx; c <= load::mz; ++c)
         now(b, c) = step(b, c) + w * (step(b, c) - prev(b, c));
+    }
   }
   return to_loads(shape_, now);
 }
@@ -574,10 +715,10 @@ template <class Space> SloshState SloshSolver<Space>::save_state() const {
   s.dt_step = dt_step_;
   s.dt_prev = dt_prev_;
   s.dt_prev2 = dt_prev2_;
+  s.sweep_parity = sweep_parity_;
   s.time = time_;
   s.total_steps = total_steps_;
   s.total_iterations = total_iterations_;
-  s.sweep_parity = sweep_parity_;
   s.preconditioner = multigrid_.save();
   return s;
 }
@@ -600,8 +741,12 @@ template <class Space> void SloshSolver<Space>::restore_state(const SloshState& 
   from_host_vector(load_step_, s.load_step, "load_step");
   from_host_vector(load_prev_, s.load_prev, "load_prev");
   std::vector<TankKinematics> kin(shape_.nb);
-  if (s.kinematics.size() != std::size_t(shape_.nb) * kin::count)
+  const std::size_t nb = std::size_t(shape_.nb);
+  if (s.kinematics.size() != nb * kin::count)
     throw std::invalid_argument("restore_state: wrong size of kinematics");
+  if (s.dt_step.size() != nb || s.dt_prev.size() != nb || s.dt_prev2.size() != nb ||
+      s.sweep_parity.size() != nb)
+    throw std::invalid_argument("restore_state: one sub-step history per tank expected");
   for (int b = 0; b < shape_.nb; ++b)
     for (int c = 0; c < 3; ++c) {
       const Real* k = s.kinematics.data() + b * kin::count;
@@ -615,10 +760,10 @@ template <class Space> void SloshSolver<Space>::restore_state(const SloshState& 
   dt_step_ = s.dt_step;
   dt_prev_ = s.dt_prev;
   dt_prev2_ = s.dt_prev2;
+  sweep_parity_ = s.sweep_parity;
   time_ = s.time;
   total_steps_ = s.total_steps;
   total_iterations_ = s.total_iterations;
-  sweep_parity_ = s.sweep_parity;
   multigrid_.restore(s.preconditioner);
   classify_cells<Space>(shape_, fields_.surface);
   cells_classified_ = true;

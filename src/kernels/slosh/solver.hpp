@@ -19,6 +19,7 @@ template <class Space> class SloshSolver {
 public:
   using memory_space = typename Space::memory_space;
   using KinematicsAt = slosh::KinematicsAt;
+  using TankKinematicsAt = slosh::TankKinematicsAt;
 
   SloshSolver(const GridShape& shape, const FluidParameters& fluid,
               const PressureSolverSettings& pressure, const TimeStepSettings& stepping);
@@ -29,7 +30,11 @@ public:
   // Liquid at rest up to a height per cell column: height[(b * nx + i) * ny + j] (0-based i, j),
   // the pressure hydrostatic in each column (a start for free-decay and initial-value problems).
   void fill_columns(const std::vector<Real>& height, const std::vector<TankKinematics>& kin);
-  // Advance every tank from time t by dt_outer with as many sub-steps as stability needs.
+  // Advance every tank from time t by dt_outer, each with as many sub-steps as its own stability
+  // needs: a launch steps the tanks that have not reached t + dt_outer, the others sit it out
+  // (kernels skip them), so that a tank takes the steps it would take alone.
+  void advance(Real t, Real dt_outer, const TankKinematicsAt& kinematics);
+  // The same with the kinematics of all tanks at one time (asked once per distinct time).
   void advance(Real t, Real dt_outer, const KinematicsAt& kinematics);
   // Loads at the end of the last step. The pressure of a sub-step belongs to the surface at its
   // start, so the force and moment are extrapolated linearly from the last two sub-steps to
@@ -54,20 +59,28 @@ public:
 
   const GridShape& shape() const { return shape_; }
   const SloshFields<memory_space>& fields() const { return fields_; }
-  // Statistics of the outer step: sub-steps taken, largest pressure iteration count, etc.
+  // Statistics of the outer step: the launches (the most sub-steps of any tank), the sub-steps
+  // of all tanks together, each tank's last sub-step, the largest pressure iteration count.
   int last_substeps() const { return last_substeps_; }
+  int last_tank_substeps() const { return last_tank_substeps_; }
+  const std::vector<Real>& last_substep_lengths() const { return dt_step_; }
   StepStatistics last_step() const { return last_; }
   long total_steps() const { return total_steps_; }
   long total_pressure_iterations() const { return total_iterations_; }
   // Multigrid coarse hierarchies built so far (MultigridSettings::rebuild_every).
   long preconditioner_rebuilds() const { return multigrid_.rebuilds(); }
 
-  // One sub-step of length dt with the kinematics already on the device (public for tests).
+  // One sub-step of length dt of every tank with the kinematics already set (public for tests).
   StepStatistics step(Real dt);
-  // One sub-step of the stable length from time t, kinematics evaluated at its start (advance()).
+  // One sub-step of tank b of length dt[b]; a tank with dt[b] = 0 sits it out.
+  StepStatistics step(const std::vector<Real>& dt);
+  // One sub-step of every tank, of the stable length of the batch, from time t, kinematics
+  // evaluated at its start.
   StepStatistics step_at(Real t, const KinematicsAt& kinematics);
   void upload_kinematics(const std::vector<TankKinematics>& kin);
-  // Largest stable dt for the current velocity field and kinematics; also detects NaN.
+  // Each tank's largest stable dt for its current velocity field and kinematics; also detects
+  // NaN. stable_dt: the smallest of them.
+  std::vector<Real> stable_dts();
   Real stable_dt();
   // A failure message naming the step, the time and the worst cell.
   std::string describe_failure(const std::string& what, long bad_cells) const;
@@ -81,16 +94,17 @@ private:
   MultigridPreconditioner<Space> multigrid_;
   BatchArray<memory_space> load_sums_;
   BatchArray<memory_space> load_step_, load_prev_; // pressure loads of the last two sub-steps
-  Real dt_step_ = 0, dt_prev_ = 0, dt_prev2_ = 0;
-  typename BatchArray<memory_space>::HostMirror kin_host_;
+  // Per tank: its last three sub-steps (0 before the first), the order of its next sweeps.
+  std::vector<Real> dt_step_, dt_prev_, dt_prev2_;
+  std::vector<int> sweep_parity_;
   std::vector<TankKinematics> kin_current_;
+  std::vector<Real> gravity_magnitude_; // |g_app| of each tank's current kinematics
   Kokkos::View<int*[4], memory_space> wave_cells_, pressure_cells_;
   Vector<memory_space> wave_values_, pressure_values_;
-  int sweep_parity_ = 0;
   bool cells_classified_ = false;    // `liquid` is that of the current fraction
   bool sweep_rates_current_ = false; // fields_.surface.sweep_rates are those of the current state
-  Kokkos::View<Real*, HostSpace> sweep_rates_host_{"slosh::vof::sweep_rates_host", 3};
-  int last_substeps_ = 0;
+  typename BatchArray<memory_space>::HostMirror sweep_rates_host_;
+  int last_substeps_ = 0, last_tank_substeps_ = 0;
   long total_steps_ = 0;
   long total_iterations_ = 0;
   StepStatistics last_;
@@ -99,12 +113,17 @@ private:
     GridField<memory_space> u, v, w, fraction, pressure, pressure_prev, pressure_prev2, phi;
     BatchArray<memory_space> kinematics, load_step, load_prev;
     std::vector<TankKinematics> kin_current;
-    Real dt_step = 0, dt_prev = 0, dt_prev2 = 0, time = 0;
+    std::vector<Real> dt_step, dt_prev, dt_prev2;
+    std::vector<int> sweep_parity;
+    Real time = 0;
     long total_steps = 0, total_iterations = 0;
-    int sweep_parity = 0;
     bool valid = false;
   } backup_;
-  Real gravity_magnitude_ = 9.81;
+
+  // The host copy of the kinematics (and gravity magnitudes) from kin; nothing copied yet.
+  void set_kinematics(const std::vector<TankKinematics>& kin);
+  // The transport's split sweeps of this launch, each tank in its own order.
+  void sweep_fractions(const int tanks_of_parity[2]);
 };
 
 } // namespace shipslosh::slosh

@@ -21,6 +21,9 @@ void TankBatch::fill_columns(const std::vector<Real>& height,
                              const std::vector<TankKinematics>& kin) {
   solver_->solver.fill_columns(height, kin);
 }
+void TankBatch::advance(Real t, Real dt_outer, const TankKinematicsAt& kinematics) {
+  solver_->solver.advance(t, dt_outer, kinematics);
+}
 void TankBatch::advance(Real t, Real dt_outer, const KinematicsAt& kinematics) {
   solver_->solver.advance(t, dt_outer, kinematics);
 }
@@ -65,6 +68,10 @@ void TankBatch::interior_fields(int b, std::vector<Real>& fraction,
 
 const GridShape& TankBatch::shape() const { return solver_->solver.shape(); }
 int TankBatch::last_substeps() const { return solver_->solver.last_substeps(); }
+int TankBatch::last_tank_substeps() const { return solver_->solver.last_tank_substeps(); }
+std::vector<Real> TankBatch::last_substep_lengths() const {
+  return solver_->solver.last_substep_lengths();
+}
 StepStatistics TankBatch::last_step() const { return solver_->solver.last_step(); }
 long TankBatch::total_steps() const { return solver_->solver.total_steps(); }
 long TankBatch::total_pressure_iterations() const {
