@@ -54,6 +54,7 @@ add_library(shipslosh_host
   $<TARGET_OBJECTS:shipslosh_panel_drivers>
   host/analysis/linear_sloshing.cpp
   host/analysis/peak_statistics.cpp
+  host/analysis/section_sloshing.cpp
   host/case/yaml_reader.cpp
   host/hydro/hydrostatics.cpp
   host/mesh/panel_mesh.cpp
@@ -74,6 +75,7 @@ add_library(shipslosh_host
   host/io/sealed_file.cpp
   host/io/stop_signal.cpp
   host/tank/motion.cpp
+  host/tank/section.cpp
   host/tank/setup.cpp
   host/tank/snapshots.cpp
   host/ship/ship_model.cpp

@@ -50,7 +50,8 @@ shipslosh_test(test_hydro_unit unit host/mesh/test_panel_mesh.cpp host/hydro/tes
 shipslosh_test(test_panel_unit unit KERNELS kernels/panel/test_rankine.cpp
   kernels/panel/test_green_wave.cpp kernels/panel/test_backends.cpp)
 shipslosh_test(test_ship_unit unit host/ship/test_ship_model.cpp
-  host/analysis/test_peak_statistics.cpp)
+  host/analysis/test_peak_statistics.cpp host/analysis/test_section_sloshing.cpp
+  host/tank/test_section.cpp)
 shipslosh_test(test_coupled_validation validation host/ship/test_coupled.cpp
   host/tank/test_sensors.cpp)
 shipslosh_test(test_hydro_validation validation host/hydro/test_hemisphere_hulme.cpp

@@ -1,0 +1,31 @@
+// Linear sloshing modes of the liquid in a prismatic tank's section of any chamfers (host/tank/
+// section.hpp), by finite elements on the exact section (docs/references.md §6): the independent
+// reference the sloshing core's chamfered tanks are checked against.
+#pragma once
+
+#include "host/tank/section.hpp"
+
+#include <vector>
+
+namespace shipslosh::analysis {
+
+struct SectionMode {
+  double frequency = 0;       // omega [rad/s]
+  bool antisymmetric = false; // odd in y: a mode that rolls and sways the tank
+};
+
+// The element mesh: `across` elements along y (even, so that the mesh is symmetric) and `up`
+// rows along z, laid on the section so that its sides follow the walls and chamfers exactly.
+struct SectionMesh {
+  int across = 64, up = 32;
+};
+
+// The lowest `count` sloshing modes of the upright section filled to `depth`: the eigenproblem
+// of potential flow, lap(phi) = 0 in the liquid, d(phi)/dn = 0 on the walls and
+// d(phi)/dz = (omega^2 / g) phi on the free surface z = depth, in linear triangles, the interior
+// condensed onto the surface. The constant (omega = 0) is not a mode and is left out. The
+// frequencies converge at second order in the element size.
+std::vector<SectionMode> section_modes(const tank::TankSection& section, double depth, double g,
+                                       int count, SectionMesh mesh = {});
+
+} // namespace shipslosh::analysis

@@ -1,0 +1,207 @@
+#include "host/tank/section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace shipslosh::tank {
+
+namespace {
+
+double cross(Point2 a, Point2 b) { return a.y * b.z - a.z * b.y; }
+Point2 minus(Point2 a, Point2 b) { return {a.y - b.y, a.z - b.z}; }
+
+// Fractions within round-off of 0 or 1 are exactly 0 or 1, so that a cell or face the cut does
+// not touch is an ordinary one.
+double snapped(double fraction) {
+  constexpr double round_off = 1e-12;
+  if (fraction < round_off)
+    return 0;
+  if (fraction > 1 - round_off)
+    return 1;
+  return fraction;
+}
+
+} // namespace
+
+void check_section(const TankSection& s) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  auto finite_positive = [](double x) { return std::isfinite(x) && x > 0; };
+  if (!finite_positive(s.breadth) || !finite_positive(s.height))
+    fail("the section's breadth and height must be finite and positive");
+  const std::pair<const char*, Chamfer> chamfers[2] = {{"lower", s.lower}, {"upper", s.upper}};
+  for (const auto& [name, c] : chamfers) {
+    if (!std::isfinite(c.width) || !std::isfinite(c.height) || c.width < 0 || c.height < 0)
+      fail(std::string("the ") + name + " chamfer's width and height must be finite and >= 0");
+    if ((c.width == 0) != (c.height == 0))
+      fail(std::string("the ") + name +
+           " chamfer needs both its width and its height (or neither)");
+    if (c.width > s.breadth / 2) {
+      std::ostringstream m;
+      m << "the " << name << " chamfer's width " << c.width << " m exceeds half the breadth ("
+        << s.breadth / 2 << " m)";
+      fail(m.str());
+    }
+  }
+  if (s.lower.height + s.upper.height > s.height) {
+    std::ostringstream m;
+    m << "the chamfers' heights " << s.lower.height << " + " << s.upper.height
+      << " m exceed the tank's height " << s.height << " m";
+    fail(m.str());
+  }
+}
+
+Polygon outline(const TankSection& s) {
+  const double b = s.breadth / 2, h = s.height;
+  const Chamfer lo = s.lower, up = s.upper;
+  Polygon p;
+  auto add = [&p](double y, double z) {
+    const Point2 q{y, z};
+    if (p.empty() || q.y != p.back().y || q.z != p.back().z)
+      p.push_back(q);
+  };
+  add(-b + lo.width, 0);
+  add(b - lo.width, 0);
+  add(b, lo.height);
+  add(b, h - up.height);
+  add(b - up.width, h);
+  add(-b + up.width, h);
+  add(-b, h - up.height);
+  add(-b, lo.height);
+  if (p.size() > 1 && p.front().y == p.back().y && p.front().z == p.back().z)
+    p.pop_back();
+  return p;
+}
+
+double area(const Polygon& p) {
+  double twice = 0;
+  for (std::size_t n = 0; n < p.size(); ++n)
+    twice += cross(p[n], p[(n + 1) % p.size()]);
+  return twice / 2;
+}
+
+Point2 centroid(const Polygon& p) {
+  if (p.empty())
+    return {};
+  // About the first vertex: the terms stay of the polygon's size, not of its distance from 0.
+  const Point2 o = p.front();
+  double twice = 0, my = 0, mz = 0;
+  for (std::size_t n = 1; n + 1 < p.size(); ++n) {
+    const Point2 a = minus(p[n], o), b = minus(p[n + 1], o);
+    const double c = cross(a, b);
+    twice += c;
+    my += c * (a.y + b.y);
+    mz += c * (a.z + b.z);
+  }
+  if (twice == 0)
+    return o;
+  return {o.y + my / (3 * twice), o.z + mz / (3 * twice)};
+}
+
+Polygon clip(const Polygon& p, Point2 normal, double offset) {
+  Polygon out;
+  const std::size_t n = p.size();
+  for (std::size_t m = 0; m < n; ++m) {
+    const Point2 a = p[m], b = p[(m + 1) % n];
+    const double da = normal.y * a.y + normal.z * a.z - offset;
+    const double db = normal.y * b.y + normal.z * b.z - offset;
+    if (da <= 0)
+      out.push_back(a);
+    if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+      const double t = da / (da - db);
+      out.push_back({a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)});
+    }
+  }
+  return out;
+}
+
+Polygon clip_to_box(const Polygon& p, double y0, double y1, double z0, double z1) {
+  Polygon q = clip(p, {1, 0}, y1);
+  q = clip(q, {-1, 0}, -y0);
+  q = clip(q, {0, 1}, z1);
+  return clip(q, {0, -1}, -z0);
+}
+
+double length_inside(const Polygon& p, Point2 a, Point2 b) {
+  // Cyrus-Beck: inside a counter-clockwise convex polygon is left of every edge.
+  const Point2 d = minus(b, a);
+  double t0 = 0, t1 = 1;
+  for (std::size_t m = 0; m < p.size() && t0 < t1; ++m) {
+    const Point2 e = minus(p[(m + 1) % p.size()], p[m]);
+    const double start = cross(e, minus(a, p[m])), rate = cross(e, d);
+    if (rate == 0) {
+      if (start < 0)
+        return 0;
+      continue;
+    }
+    const double t = -start / rate;
+    if (rate > 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+  }
+  return t1 > t0 ? (t1 - t0) * std::hypot(d.y, d.z) : 0;
+}
+
+StillLiquid still_liquid(const TankSection& s, double depth, double gravity_y, double gravity_z) {
+  check_section(s);
+  if (!(depth > 0 && depth <= s.height))
+    throw std::invalid_argument("the still-liquid depth must lie in (0, height]");
+  const double g = std::hypot(gravity_y, gravity_z);
+  if (!(g > 0) || !std::isfinite(g))
+    throw std::invalid_argument("the apparent gravity must be finite and non-zero");
+  const Polygon section = outline(s);
+  const double target = area(clip(section, {0, 1}, depth));
+  const Point2 up{-gravity_y / g, -gravity_z / g};
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Point2& v : section) {
+    lo = std::min(lo, up.y * v.y + up.z * v.z);
+    hi = std::max(hi, up.y * v.y + up.z * v.z);
+  }
+  // The area below the plane grows monotonically with its offset: bisection to round-off.
+  for (int n = 0; n < 200 && hi - lo > 1e-15 * (1 + std::abs(hi)); ++n) {
+    const double mid = (lo + hi) / 2;
+    (area(clip(section, up, mid)) < target ? lo : hi) = mid;
+  }
+  StillLiquid liquid;
+  liquid.surface_offset = (lo + hi) / 2;
+  liquid.shape = clip(section, up, liquid.surface_offset);
+  liquid.area = area(liquid.shape);
+  liquid.centroid = centroid(liquid.shape);
+  return liquid;
+}
+
+CutCells cut_cells(const TankSection& s, int ny, int nz) {
+  check_section(s);
+  if (ny < 1 || nz < 1)
+    throw std::invalid_argument("a grid needs at least one cell per axis");
+  const Polygon section = outline(s);
+  const double dy = s.breadth / ny, dz = s.height / nz;
+  auto yf = [&](int j) { return j == ny ? s.breadth / 2 : -s.breadth / 2 + j * dy; };
+  auto zf = [&](int k) { return k == nz ? s.height : k * dz; };
+  CutCells c;
+  c.ny = ny;
+  c.nz = nz;
+  c.cell.assign(std::size_t(ny) * nz, 0);
+  c.y_face.assign(std::size_t(ny + 1) * nz, 0);
+  c.z_face.assign(std::size_t(ny) * (nz + 1), 0);
+  for (int j = 1; j <= ny; ++j)
+    for (int k = 1; k <= nz; ++k) {
+      const double inside = area(clip_to_box(section, yf(j - 1), yf(j), zf(k - 1), zf(k)));
+      c.cell[(j - 1) * nz + (k - 1)] = snapped(inside / (dy * dz));
+    }
+  // The faces on the bounding rectangle are walls (zero from the assignment); the interior ones
+  // open by the length of them inside the section.
+  for (int j = 1; j < ny; ++j)
+    for (int k = 1; k <= nz; ++k)
+      c.y_face[j * nz + (k - 1)] =
+          snapped(length_inside(section, {yf(j), zf(k - 1)}, {yf(j), zf(k)}) / dz);
+  for (int j = 1; j <= ny; ++j)
+    for (int k = 1; k < nz; ++k)
+      c.z_face[(j - 1) * (nz + 1) + k] =
+          snapped(length_inside(section, {yf(j - 1), zf(k)}, {yf(j), zf(k)}) / dy);
+  return c;
+}
+
+} // namespace shipslosh::tank
