@@ -171,18 +171,18 @@ int main(int argc, char** argv) {
        }},
       {"vof sweep x",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 0, s.surface.fraction,
-                                          s.surface.fraction_start);
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, 0,
+                                          s.surface.fraction, s.surface.fraction_start);
        }},
       {"vof sweep y",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 1, s.surface.fraction,
-                                          s.surface.fraction_start);
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, 1,
+                                          s.surface.fraction, s.surface.fraction_start);
        }},
       {"vof sweep z",
        [&] {
-         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.batch, 2, s.surface.fraction,
-                                          s.surface.fraction_start);
+         advect_fraction_sweep<ExecSpace>(g, s.flow, s.surface, s.geometry, s.batch, 2,
+                                          s.surface.fraction, s.surface.fraction_start);
        }},
       {"loads",
        [&] {

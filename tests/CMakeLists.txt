@@ -63,7 +63,8 @@ shipslosh_test(test_slosh_unit unit KERNELS kernels/slosh/test_rest_and_conserva
   kernels/slosh/test_symmetry.cpp kernels/slosh/test_advection.cpp)
 shipslosh_test(test_slosh_validation validation KERNELS kernels/slosh/test_forced_sway.cpp
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
-  kernels/slosh/test_violent_conservation.cpp kernels/slosh/test_momentum_balance.cpp)
+  kernels/slosh/test_violent_conservation.cpp kernels/slosh/test_momentum_balance.cpp
+  kernels/slosh/test_chamfered.cpp)
 shipslosh_test(test_slow slow KERNELS kernels/slosh/test_convergence_slow.cpp
   kernels/panel/test_green_wave_slow.cpp host/hydro/test_finite_depth_cylinder_slow.cpp)
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace shipslosh::analysis {
 
@@ -130,9 +131,8 @@ std::vector<SectionMode> section_modes(const tank::TankSection& s, double depth,
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> inner(k_inner);
   if (inner.info() != Eigen::Success)
     throw std::runtime_error("section_modes: the interior stiffness did not factorise");
-  const Eigen::MatrixXd condensed =
-      Eigen::MatrixXd(k.bottomRightCorner(n_surface, n_surface)) -
-      k_coupling.transpose() * inner.solve(k_coupling);
+  const Eigen::MatrixXd condensed = Eigen::MatrixXd(k.bottomRightCorner(n_surface, n_surface)) -
+                                    k_coupling.transpose() * inner.solve(k_coupling);
   const Eigen::MatrixXd symmetric = (condensed + condensed.transpose()) / 2;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eigen(symmetric, surface_mass);
   if (eigen.info() != Eigen::Success)
@@ -147,9 +147,32 @@ std::vector<SectionMode> section_modes(const tank::TankSection& s, double depth,
       even += std::pow(v(c) + v(nc - c), 2);
       odd += std::pow(v(c) - v(nc - c), 2);
     }
-    modes.push_back({std::sqrt(g * lambda), odd > even});
+    SectionMode mode;
+    mode.frequency = std::sqrt(g * lambda);
+    mode.antisymmetric = odd > even;
+    // On the surface the elevation is proportional to the potential (eta = -phi_t / g).
+    double largest = 0;
+    for (int c = 0; c <= nc; ++c)
+      largest = std::max(largest, std::abs(v(c)));
+    const double reference = std::abs(v(nc)) > 1e-9 * largest ? v(nc) : v(nc / 2);
+    const double scale = (reference < 0 ? -1 : 1) / largest;
+    for (int c = 0; c <= nc; ++c) {
+      mode.surface_y.push_back(ny[surface_first + c]);
+      mode.elevation.push_back(scale * v(c));
+    }
+    modes.push_back(std::move(mode));
   }
   return modes;
+}
+
+double SectionMode::elevation_at(double y) const {
+  if (surface_y.size() < 2 || y < surface_y.front() || y > surface_y.back())
+    return 0;
+  const auto above = std::upper_bound(surface_y.begin(), surface_y.end(), y);
+  const std::size_t n =
+      std::min<std::size_t>(std::size_t(above - surface_y.begin()), surface_y.size() - 1);
+  const double t = (y - surface_y[n - 1]) / (surface_y[n] - surface_y[n - 1]);
+  return elevation[n - 1] + t * (elevation[n] - elevation[n - 1]);
 }
 
 } // namespace shipslosh::analysis

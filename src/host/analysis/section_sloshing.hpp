@@ -12,6 +12,11 @@ namespace shipslosh::analysis {
 struct SectionMode {
   double frequency = 0;       // omega [rad/s]
   bool antisymmetric = false; // odd in y: a mode that rolls and sways the tank
+  // The mode's free-surface elevation at the surface's nodes, y from starboard to port,
+  // scaled to 1 at its largest (its sign: positive at the port end, or the centre if zero there).
+  std::vector<double> surface_y, elevation;
+  // The elevation at y, linear between the nodes (0 outside the surface).
+  double elevation_at(double y) const;
 };
 
 // The element mesh: `across` elements along y (even, so that the mesh is symmetric) and `up`

@@ -204,4 +204,48 @@ CutCells cut_cells(const TankSection& s, int ny, int nz) {
   return c;
 }
 
+slosh::CutGeometry cut_geometry(const TankSection& section, int ny, int nz, int tank_index) {
+  const CutCells cut = cut_cells(section, ny, nz);
+  const Polygon boundary = outline(section);
+  const double dy = section.breadth / ny, dz = section.height / nz;
+  const double tolerance = 1e-9 * std::max(section.breadth, section.height);
+  // An edge of a cell's open part is a wall where it lies along an edge of the section.
+  auto on_boundary = [&](Point2 p, Point2 q) {
+    for (std::size_t e = 0; e < boundary.size(); ++e) {
+      const Point2 a = boundary[e], b = boundary[(e + 1) % boundary.size()];
+      const double length = std::hypot(b.y - a.y, b.z - a.z);
+      auto distance = [&](Point2 r) {
+        return std::abs((b.y - a.y) * (r.z - a.z) - (b.z - a.z) * (r.y - a.y)) / length;
+      };
+      if (distance(p) <= tolerance && distance(q) <= tolerance)
+        return true;
+    }
+    return false;
+  };
+  slosh::CutGeometry g;
+  g.tank = tank_index;
+  g.y_face = cut.y_face;
+  g.z_face = cut.z_face;
+  for (int j = 1; j <= ny; ++j)
+    for (int k = 1; k <= nz; ++k) {
+      const double open = cut.cell_at(j, k);
+      if (open >= 1)
+        continue;
+      slosh::CutCell c;
+      c.j = j;
+      c.k = k;
+      c.open = open;
+      if (open > 0) {
+        const double y0 = -0.5 * section.breadth + (j - 1) * dy, z0 = (k - 1) * dz;
+        const Polygon part = clip_to_box(boundary, y0, y0 + dy, z0, z0 + dz);
+        for (std::size_t v = 0; v < part.size(); ++v) {
+          c.outline.push_back({part[v].y, part[v].z});
+          c.wall.push_back(on_boundary(part[v], part[(v + 1) % part.size()]));
+        }
+      }
+      g.cells.push_back(c);
+    }
+  return g;
+}
+
 } // namespace shipslosh::tank

@@ -5,6 +5,8 @@
 // that lies inside the section; docs/references.md §6).
 #pragma once
 
+#include "kernels/slosh/api.hpp"
+
 #include <vector>
 
 namespace shipslosh::tank {
@@ -76,5 +78,10 @@ struct CutCells {
   double z_face_at(int j, int k) const { return z_face[(j - 1) * (nz + 1) + k]; }
 };
 CutCells cut_cells(const TankSection& section, int ny, int nz);
+
+// The cut cells of a grid of ny x nz cells across the section as the sloshing core takes them
+// (kernels/slosh/api.hpp), for entry `tank_index` of a batch: the apertures above, and for each
+// cell not whole its open part and which of that part's edges are walls.
+slosh::CutGeometry cut_geometry(const TankSection& section, int ny, int nz, int tank_index);
 
 } // namespace shipslosh::tank

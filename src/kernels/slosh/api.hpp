@@ -128,6 +128,29 @@ struct FacePatch {
   bool open = false;
 };
 
+// The cut-cell geometry of one tank of a prismatic (chamfered) shape, whose section normal to x
+// is the same for every i (host/tank/section.hpp computes it; docs/architecture.md, "Cut
+// cells"). Fractions are of a full cell's volume or face area.
+struct CutCell {
+  int j = 1, k = 1;
+  Real open = 1; // the fraction of the cell's volume inside the tank
+  // The cell's open part, counter-clockwise in (y, z) of the tank frame, and for each edge
+  // (from vertex n to n + 1) whether it lies on the tank's boundary (a wall, not a face to a
+  // neighbouring cell).
+  std::vector<std::array<Real, 2>> outline;
+  std::vector<bool> wall;
+};
+struct CutGeometry {
+  int tank = 0;
+  // Apertures, laid out as tank::CutCells: y-face between cells j and j + 1 (j = 0..ny) at
+  // j * nz + (k - 1); z-face between k and k + 1 (k = 0..nz) at (j - 1) * (nz + 1) + k. The
+  // x-faces of a prismatic tank take their cell's open fraction.
+  std::vector<Real> y_face, z_face;
+  std::vector<CutCell> cells; // every cell whose open fraction is below 1, closed ones included
+};
+// The most vertices of a cut cell's open part: a rectangle clipped by a convex section.
+constexpr int cut_cell_max_vertices = 10;
+
 struct ProbeCell {
   int tank = 0, i = 1, j = 1, k = 1;
 };
@@ -167,8 +190,9 @@ struct SloshState {
 // The device memory one tank of this shape takes in a batch, counted from the solver's fields:
 // per cell with its ghost layer, 22 Real fields of the step (SloshFields), 8 of the coupling
 // iterations' backup, 6/7 of one for the multigrid's coarse levels (six fields on each level of
-// an eighth of the one above), 8 flag bytes, and 11 ints per column.
-std::size_t device_bytes_per_tank(const GridShape& shape);
+// an eighth of the one above), 8 flag bytes, and 11 ints per column; with cut cells 5 Real
+// fields and a flag byte more (GeometryFields), and the cut cells' short lists.
+std::size_t device_bytes_per_tank(const GridShape& shape, bool cut_cells = false);
 
 // Thrown when the state becomes non-finite: the message says which tank and when.
 class SolverDiverged : public std::runtime_error {
@@ -202,6 +226,7 @@ public:
   std::vector<TankLoads> substep_loads();
   void set_probes(const std::vector<ProbeCell>& wave, const std::vector<PressureProbe>& pressure);
   void set_face_patches(const std::vector<FacePatch>& patches);
+  void set_cut_cells(const std::vector<CutGeometry>& geometry);
   void read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure);
   void set_probe_mean(bool mean);
   SloshState save_state() const;

@@ -97,6 +97,7 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 template <class Space, int Axis, bool Classify>
 void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                            const SurfaceFields<typename Space::memory_space>& surface,
+                           const GeometryFields<typename Space::memory_space>& geometry,
                            const BatchScalars<typename Space::memory_space>& batch,
                            const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int slot, int parity,
@@ -115,6 +116,14 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
   unsigned char* const indicator = surface.liquid.data();
   const CellOffsets at = CellOffsets::of(src);
   const long ahead_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
+  // Cut cells: the fluxes through each face weighted by its open fraction, the change of a
+  // cell's fraction divided by its own (null: every cell whole).
+  const bool cut = geometry.cut;
+  const Real* const face_open =
+      cut ? (Axis == 0 ? geometry.area_x : (Axis == 1 ? geometry.area_y : geometry.area_z)).data()
+          : nullptr;
+  const Real* const cell_open = cut ? geometry.open_volume.data() : nullptr;
+  const unsigned char* const merge_codes = cut ? geometry.merge_code.data() : nullptr;
 
   // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
   column_max_per_tank<Space>(
@@ -149,7 +158,8 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
         // Geometric flux (fraction of a cell volume) through the face between cells a (behind)
         // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
         auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
-          const Real fd = fp[cu > 0 ? o : o + ahead]; // the donor is the upwind cell
+          const long donor = cu > 0 ? o : o + ahead; // the donor is the upwind cell
+          const Real fd = cut ? donor_fraction(fp, cell_open, merge_codes, at, donor) : fp[donor];
           // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and
           // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most
           // cells are there (the split transport leaves full cells a few ulps below 1), so the
@@ -169,8 +179,9 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
         // 0 * cu = +-0 and c = 0, so f_new = +0 - (+-0) + 0 (u_out - u_in) = +0, what the cell
         // holds. Found from the top, those cells only store +0 and their face's speed (at 64^3
         // half full, half the cells, which cost as much as the others).
+        // (With cut cells an empty small cell may still donate its group's fraction: no skip.)
         int k_top = nz;
-        while (k_top > 0 && !indp[base + k_top] && fp[base + k_top] == 0 &&
+        while (!cut && k_top > 0 && !indp[base + k_top] && fp[base + k_top] == 0 &&
                fp[base + k_top - ahead] == 0 && fp[base + k_top + ahead] == 0)
           --k_top;
         Real phi_in = dk ? face_flux(i, j, 0, base, velp[base] * cell_courant) : Real(0);
@@ -183,7 +194,16 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
             phi_in = face_flux(i - di, j - dj, k, o - ahead, u_in);
           const Real phi_out = face_flux(i, j, k, o, u_out);
           const Real c = indp[o] ? Real(1) : Real(0);
-          const Real f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+          Real f_new;
+          if (cut) {
+            const Real a_in = face_open[o - ahead], a_out = face_open[o], open = cell_open[o];
+            f_new = open > 0 ? fp[o] + (c * (a_out * u_out - a_in * u_in) -
+                                        (a_out * phi_out - a_in * phi_in)) /
+                                           open
+                             : Real(0);
+          } else {
+            f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
+          }
           outp[o] = f_new;
           if constexpr (Classify)
             indp[o] = f_new >= liquid_threshold ? 1 : 0;
@@ -212,14 +232,15 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
 template <class Space>
 void advect_fraction_sweep(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                            const SurfaceFields<typename Space::memory_space>& surface,
+                           const GeometryFields<typename Space::memory_space>& geometry,
                            const BatchScalars<typename Space::memory_space>& batch, int axis,
                            const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int n = 0,
                            bool classify = false, int parity = -1, bool copy_resting = true) {
   const auto run = [&](auto axis_constant, auto classify_constant) {
     advect_fraction_along<Space, decltype(axis_constant)::value,
-                          decltype(classify_constant)::value>(g, flow, surface, batch, src, dst, n,
-                                                              parity, copy_resting);
+                          decltype(classify_constant)::value>(g, flow, surface, geometry, batch,
+                                                              src, dst, n, parity, copy_resting);
   };
   using Yes = std::true_type;
   using No = std::false_type;

@@ -127,7 +127,54 @@ template <class MemorySpace> struct PressureFields {
 // The tank's geometry: which faces are open (walls and members close the others).
 template <class MemorySpace> struct GeometryFields {
   GridFlags<MemorySpace> open_x, open_y, open_z;
+  // Cut cells (a prismatic tank's chamfers; allocated only where a tank has them, `cut`): the
+  // open fraction of each cell's volume and of each face's area, the cells merged for the
+  // transport (merge_code), and the cut cells' open parts for the fill and the wall loads.
+  // Empty otherwise: a rectangular tank's kernels take their plain path.
+  bool cut = false;
+  GridField<MemorySpace> open_volume, area_x, area_y, area_z;
+  // Per cell: a cut cell of less than half a cell's volume moves its liquid with a neighbour,
+  // its master (bits 0-2: 0 none, 1 + m towards neighbour m = -y, +y, -z, +z); a master holds in
+  // bits 4-7 which of those four neighbours it carries.
+  GridFlags<MemorySpace> merge_code;
+  // Per (b, j, k) with ghosts: the cut cell's index in the lists below, -1 for a whole cell.
+  Kokkos::View<int***, Kokkos::LayoutRight, MemorySpace> cut_index;
+  // Per cut cell: its vertex count, its open part's vertices (y, z), whether the edge from
+  // vertex n to n + 1 is a wall, and the open part's centroid (y, z).
+  Kokkos::View<int*, MemorySpace> cut_vertices;
+  Kokkos::View<Real* [cut_cell_max_vertices][2], MemorySpace> cut_outline;
+  Kokkos::View<unsigned char* [cut_cell_max_vertices], MemorySpace> cut_wall;
+  Kokkos::View<Real* [2], MemorySpace> cut_centroid;
+  // Per cut cell: its (tank, j, k).
+  Kokkos::View<int* [3], MemorySpace> cut_place;
+  // Per cell, meaningful in cut cells: the level fraction, the height (in cells, above the
+  // cell's bottom) of a level surface that holds the cell's liquid in its open part; 1 in the
+  // closed cells below the section's middle, 0 in those above. In whole cells it is f itself.
+  // Where the interface is placed and which cells are liquid read it, so that a level surface
+  // is seen level across cut and whole cells alike.
+  GridField<MemorySpace> level_fraction;
 };
+
+// A cell's fraction as the interface's placement and the classification read it: the level
+// fraction in a cut cell, the volume fraction elsewhere (the `View` of interface_theta).
+template <class MemorySpace> struct LevelFraction {
+  GridField<MemorySpace> fraction, level, open;
+  bool cut = false;
+
+  static LevelFraction of(const GridField<MemorySpace>& f, const GeometryFields<MemorySpace>& geo) {
+    return {f, geo.level_fraction, geo.open_volume, geo.cut};
+  }
+  KOKKOS_INLINE_FUNCTION Real operator()(int b, int i, int j, int k) const {
+    return cut && open(b, i, j, k) < 1 ? level(b, i, j, k) : fraction(b, i, j, k);
+  }
+};
+
+namespace merge {
+KOKKOS_INLINE_FUNCTION constexpr int master_of(unsigned char code) { return (code & 7) - 1; }
+KOKKOS_INLINE_FUNCTION constexpr bool carries(unsigned char code, int m) {
+  return (code >> (4 + m)) & 1;
+}
+} // namespace merge
 
 // Per tank: the frame's kinematics and the reductions' results, allocated once (a step
 // allocates nothing).
@@ -383,6 +430,33 @@ struct TankFrame {
 template <class KinView>
 KOKKOS_INLINE_FUNCTION Vec3 body_force(const KinView& k, int b, Vec3 x, Vec3 vel) {
   return TankFrame::of(k, b).body_force(x, vel);
+}
+
+// The offset from a cell to its neighbour m = -y, +y, -z, +z (merge_code's numbering).
+KOKKOS_INLINE_FUNCTION long merge_neighbour(const CellOffsets& at, int m) {
+  return m == 0 ? -at.j : (m == 1 ? at.j : (m == 2 ? -1 : 1));
+}
+
+// The fraction a transport sweep gives a face whose donor is cell o: in a merged group (a
+// small cut cell and its master) the group's, its liquid over its open volume, so that the
+// group drains at most as a cell of its size would; elsewhere the cell's own.
+KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
+                                           const unsigned char* code, const CellOffsets& at,
+                                           long o) {
+  const unsigned char c = code[o];
+  if (c == 0)
+    return f[o];
+  const int master = merge::master_of(c);
+  const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
+  const unsigned char mc = code[m];
+  Real liquid = open[m] * f[m], volume = open[m];
+  for (int n = 0; n < 4; ++n)
+    if (merge::carries(mc, n)) {
+      const long s = m + merge_neighbour(at, n);
+      liquid += open[s] * f[s];
+      volume += open[s];
+    }
+  return liquid / volume;
 }
 
 } // namespace shipslosh::slosh

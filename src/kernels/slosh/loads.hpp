@@ -142,6 +142,97 @@ KOKKOS_INLINE_FUNCTION void add_wall_faces(const LoadGrid& grid, const TankFrame
   }
 }
 
+// The cut cells' geometry as the loads read it (GeometryFields, kernels/slosh/cut_cells.hpp).
+template <class MemorySpace> struct CutLoadGeometry {
+  const Real *open = nullptr, *area_y = nullptr, *area_z = nullptr;
+  Kokkos::View<int***, Kokkos::LayoutRight, MemorySpace> index;
+  Kokkos::View<int*, MemorySpace> vertices;
+  Kokkos::View<Real* [cut_cell_max_vertices][2], MemorySpace> outline;
+  Kokkos::View<unsigned char* [cut_cell_max_vertices], MemorySpace> wall;
+  Kokkos::View<Real* [2], MemorySpace> centroid;
+};
+
+// The walls of liquid cut cell c (open part `open` of the cell): each wall edge of its open
+// polygon carries the pressure extrapolated from the centre, p_c + rho f.(r - r_c), which is
+// exact for hydrostatics, over the part of it where that is positive (the gas above the surface
+// carries none), with the exact force and moment of a linear pressure on a segment:
+// F = dx l p_mean n, M = dx [(r_mid - ref) x F / dx + (p_b - p_a) l^2 / 12 t x n], t x n = -e_x.
+// The x ends (walls or members, of area open dy dz) and the members across the cut cell's
+// y and z faces carry p_c + rho f_a sd h_a / 2 as whole cells' faces do; a one-cell x axis carries
+// rho (f_x + Coriolis) times the cell's liquid, through its open part's centroid.
+template <class CutGeometryView>
+KOKKOS_INLINE_FUNCTION void add_cut_cell_walls(const LoadGrid& grid, const TankFrame& frame,
+                                               const WallCell& cell, const CutGeometryView& cut,
+                                               int c, Real open, Real fraction, ColumnSums& sums) {
+  const Real dx = grid.h[0];
+  const Vec3 centroid{cell.xc.x, cut.centroid(c, 0), cut.centroid(c, 1)};
+  const int n = cut.vertices(c);
+  for (int v = 0; v < n; ++v) {
+    if (!cut.wall(c, v))
+      continue;
+    const int w = v + 1 == n ? 0 : v + 1;
+    Vec3 a{cell.xc.x, cut.outline(c, v, 0), cut.outline(c, v, 1)};
+    Vec3 e{cell.xc.x, cut.outline(c, w, 0), cut.outline(c, w, 1)};
+    Real pa = cell.pc + grid.rho * dot(cell.fb, a - cell.xc);
+    Real pe = cell.pc + grid.rho * dot(cell.fb, e - cell.xc);
+    if (pa <= 0 && pe <= 0)
+      continue;
+    // Only the wetted part, where the extrapolated pressure is positive.
+    if (pa < 0 || pe < 0) {
+      const Real t = pa / (pa - pe);
+      const Vec3 zero = a + t * (e - a);
+      if (pa < 0) {
+        a = zero;
+        pa = 0;
+      } else {
+        e = zero;
+        pe = 0;
+      }
+    }
+    const Real ly = e.y - a.y, lz = e.z - a.z;
+    const Real length = kmath::sqrt(ly * ly + lz * lz);
+    if (!(length > 0))
+      continue;
+    const Vec3 normal{0, lz / length, -ly / length}; // out of the liquid: the outline is CCW
+    const Vec3 force = (dx * length * Real(0.5) * (pa + pe)) * normal;
+    const Vec3 middle = Real(0.5) * (a + e);
+    const Vec3 linear_part{-dx * (pe - pa) * length * length / Real(12), 0, 0};
+    sums.add_force_and_moment(force, cross(middle - sums.ref, force) + linear_part);
+  }
+  const Real fcomp[3] = {cell.fb.x, cell.fb.y, cell.fb.z};
+  if (grid.thin[0]) {
+    const Vec3 coriolis = Real(-2) * cross(frame.omega, grid.cell_velocity(cell.o));
+    const Real push = grid.rho * (fcomp[0] + coriolis.x) * grid.dv * open * fraction;
+    sums.add_load(along_axis(0, push), centroid);
+  } else {
+    for (int sd = -1; sd <= 1; sd += 2) {
+      if (grid.open_of[0][sd > 0 ? cell.o : cell.o - grid.stride[0]])
+        continue;
+      Vec3 point = centroid;
+      point.x += sd * Real(0.5) * dx;
+      const Real pw = cell.pc + grid.rho * dot(cell.fb, point - cell.xc);
+      const Real push = sd * kmax(pw, Real(0)) * open * grid.area[0];
+      sums.add_load(along_axis(0, push), point);
+    }
+  }
+  // Members across the cut cell's faces normal to y and z (the tank's own walls are edges of
+  // the outline, with zero aperture).
+  for (int m = 2; m < 6; ++m) {
+    const int a = m / 2, sd = (m % 2) ? -1 : 1;
+    const long face = sd > 0 ? cell.o : cell.o - grid.stride[a];
+    const Real aperture = a == 1 ? cut.area_y[face] : cut.area_z[face];
+    if (grid.open_of[a][face] || !(aperture > 0))
+      continue;
+    Vec3 point = cell.xc;
+    if (a == 1)
+      point.y += sd * Real(0.5) * grid.h[1];
+    else
+      point.z += sd * Real(0.5) * grid.h[2];
+    const Real pw = cell.pc + grid.rho * fcomp[a] * sd * Real(0.5) * grid.h[a];
+    sums.add_load(along_axis(a, sd * kmax(pw, Real(0)) * aperture * grid.area[a]), point);
+  }
+}
+
 // The full liquid cells of a 2-D tank's column away from walls and members, counted in the
 // column's loop: their number, the sums of k - 1/2 and of its square (exact: small integers and
 // quarters), and of their velocity and velocity times k - 1/2.
@@ -220,6 +311,13 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
                       {g.nx == 1, g.ny == 1, g.nz == 1}};
   const bool thin_x = grid.thin[0], thin_y = grid.thin[1], thin_z = grid.thin[2];
   const bool any_thin = thin_x || thin_y || thin_z;
+  const bool cut = geometry.cut;
+  const auto level = LevelFraction<typename Space::memory_space>::of(f, geometry);
+  CutLoadGeometry<typename Space::memory_space> cut_geometry;
+  if (cut)
+    cut_geometry = {geometry.open_volume.data(), geometry.area_y.data(), geometry.area_z.data(),
+                    geometry.cut_index,          geometry.cut_vertices,  geometry.cut_outline,
+                    geometry.cut_wall,           geometry.cut_centroid};
   // A column at a time: the frame, the reference point and the body force, which is affine
   // along the column, are set up once (per cell they cost more than the rest in a 2-D tank,
   // where every liquid cell carries the two walls of its one-cell axis).
@@ -255,6 +353,30 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
     for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
+      // A cut cell: its liquid, its open part's centroid, and its walls from its outline.
+      if (cut && cut_geometry.open[o] < 1) {
+        const Real open = cut_geometry.open[o];
+        if (!(open > 0))
+          continue;
+        const int c = cut_geometry.index(b, j, k);
+        const Real liquid_volume = open * fc * dv;
+        sums.sum[load::volume] += liquid_volume;
+        sums.sum[load::sx] += liquid_volume * x;
+        sums.sum[load::sy] += liquid_volume * cut_geometry.centroid(c, 0);
+        sums.sum[load::sz] += liquid_volume * cut_geometry.centroid(c, 1);
+        if (lq[o] || fc > 0) {
+          // A cut cell on the gas side of the surface that holds liquid below it (outside the
+          // pressure solve) carries the hydrostatic pressure below its level surface, at
+          // height (k - 1 + level) h_z: its centre's value, negative where the centre is above
+          // the surface, is carried to the walls and cut at zero as a liquid cell's.
+          const Vec3 body = f_bottom + (k - Real(0.5)) * f_step;
+          const Real surface_above_centre = (level(b, i, j, k) - Real(0.5)) * hz;
+          const Real pc = lq[o] ? grid.pp[o] : -grid.rho * body.z * surface_above_centre;
+          const WallCell cell{o, Vec3{x, y, (k - Real(0.5)) * hz}, body, pc, Real(1), false};
+          add_cut_cell_walls(grid, frame, cell, cut_geometry, c, open, fc, sums);
+        }
+        continue;
+      }
       column_fraction += fc;
       column_fraction_k += fc * (k - Real(0.5));
       if (!lq[o])
@@ -287,7 +409,7 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
                           Vec3{x, y, (k - Real(0.5)) * hz}, // as GridShape::xc, yc, zc
                           f_bottom + (k - Real(0.5)) * f_step,
                           grid.pp[o],
-                          top ? interface_theta(f, gs, b, i, j, k, 2, 1) : Real(1),
+                          top ? interface_theta(level, gs, b, i, j, k, 2, 1) : Real(1),
                           top};
       // The surface cell of such a column: only the one-cell axis's walls, without the loop
       // over the six faces.
@@ -331,7 +453,9 @@ KOKKOS_INLINE_FUNCTION Real mean_of_positive_part(Real p0, Real p1) {
   return Real(0.5) * high * high / span;
 }
 
-// Probes. A wave probe reads the liquid height of the cell column (b, i, j): sum_k f dz.
+// Probes. A wave probe reads the liquid height of the cell column (b, i, j): sum_k f dz, with
+// the level fraction in place of f in cut cells (grid.hpp, LevelFraction), so that the height is
+// the surface's above the tank's bottom where the column crosses a chamfer.
 // A point pressure probe reads the cell-centre pressure of cell (b, i, j, k). A sensor reads the
 // mean pressure over its rectangle: on each piece, the pressure of the piece's cell (or, when
 // that cell is mostly gas, of the liquid cell below it) carried to the piece by the hydrostatic
@@ -341,6 +465,7 @@ KOKKOS_INLINE_FUNCTION Real mean_of_positive_part(Real p0, Real p1) {
 template <class Space>
 void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
                  const PressureFields<typename Space::memory_space>& pressure_solve,
+                 const GeometryFields<typename Space::memory_space>& geometry,
                  const BatchScalars<typename Space::memory_space>& batch, Real rho,
                  const Kokkos::View<int* [4], typename Space::memory_space>& wave_cells,
                  const Kokkos::View<int* [4], typename Space::memory_space>& pressure_cells,
@@ -356,12 +481,13 @@ void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_
   const auto wc = wave_cells, pcells = pressure_cells;
   const SensorPieces<typename Space::memory_space> pieces = sensors;
   const auto wo = wave_out, po = pressure_out;
+  const auto level = LevelFraction<typename Space::memory_space>::of(f, geometry);
   if (wc.extent(0) > 0)
     Kokkos::parallel_for(
         "slosh::probes::wave", Kokkos::RangePolicy<Space>(0, wc.extent(0)), KOKKOS_LAMBDA(int n) {
           Real height = 0;
           for (int k = 1; k <= nz; ++k)
-            height += f(wc(n, 0), wc(n, 1), wc(n, 2), k);
+            height += level(wc(n, 0), wc(n, 1), wc(n, 2), k);
           wo(n) = height * dz;
         });
   if (pcells.extent(0) > 0)

@@ -101,6 +101,12 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
   Real* const phi = pressure_solve.phi.data();
   const CellOffsets at = CellOffsets::of(surface.fraction);
   const int nz = g.nz;
+  // Cut cells: each face's link and flux weighted by its open fraction (null: all whole).
+  const bool cut = geometry.cut;
+  const auto level = LevelFraction<Mem>::of(f, geometry);
+  const Real *const axp = cut ? geometry.area_x.data() : nullptr,
+                    *const ayp = cut ? geometry.area_y.data() : nullptr,
+                    *const azp = cut ? geometry.area_z.data() : nullptr;
 
   // Each cell sets the links of its upper faces (those at index 0, on the walls, stay zero from
   // the allocation: a ghost cell is never liquid) and reads those of its lower faces from the
@@ -135,10 +141,19 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
                                  oyp[o - sj] != 0, ozp[o] != 0,      ozp[o - 1] != 0};
       const bool wet_beyond[6] = {lq[o + si] != 0, lq[o - si] != 0, lq[o + sj] != 0,
                                   lq[o - sj] != 0, lq[o + 1] != 0,  lq[o - 1] != 0};
+      Real aperture[6] = {1, 1, 1, 1, 1, 1};
+      if (cut) {
+        aperture[0] = axp[o];
+        aperture[1] = axp[o - si];
+        aperture[2] = ayp[o];
+        aperture[3] = ayp[o - sj];
+        aperture[4] = azp[o];
+        aperture[5] = azp[o - 1];
+      }
       Real link[6];
       bool towards_gas = false;
       for (int m = 0; m < 6; ++m) {
-        link[m] = open_face[m] && wet_beyond[m] ? h2inv[m / 2] : Real(0);
+        link[m] = open_face[m] && wet_beyond[m] ? aperture[m] * h2inv[m / 2] : Real(0);
         towards_gas |= open_face[m] && !wet_beyond[m];
       }
       lxp[o] = link[0];
@@ -157,14 +172,17 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
           if (!open_face[m] || wet_beyond[m])
             continue;
           const int a = m / 2, sd = (m % 2) ? -1 : 1;
-          dirichlet_part += h2inv[a] / interface_theta(f, gs, b, i, j, k, a, sd);
+          dirichlet_part += aperture[m] * h2inv[a] / interface_theta(level, gs, b, i, j, k, a, sd);
           ++ndir;
         }
       }
       diagp[o] = link[0] + link[1] + link[2] + link[3] + link[4] + link[5] + dirichlet_part;
       surfacep[o] = dirichlet_part;
-      const Real div =
-          (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy + (wsp[o] - wsp[o - 1]) / dz;
+      const Real div = cut ? (aperture[0] * usp[o] - aperture[1] * usp[o - si]) / dx +
+                                 (aperture[2] * vsp[o] - aperture[3] * vsp[o - sj]) / dy +
+                                 (aperture[4] * wsp[o] - aperture[5] * wsp[o - 1]) / dz
+                           : (usp[o] - usp[o - si]) / dx + (vsp[o] - vsp[o - sj]) / dy +
+                                 (wsp[o] - wsp[o - 1]) / dz;
       rhsp[o] = -div;
       n_liquid += 1;
       n_dirichlet += ndir;
@@ -699,7 +717,7 @@ void project_component(const GridShape& g, const FlowFields<typename Space::memo
                        const GeometryFields<typename Space::memory_space>& geometry,
                        const BatchScalars<typename Space::memory_space>& batch) {
   const auto kinv = batch.kinematics;
-  const auto f = surface.fraction;
+  const auto f = LevelFraction<typename Space::memory_space>::of(surface.fraction, geometry);
   const unsigned char* const liquid_flags = surface.liquid.data();
   const Real* const phi_data = pressure_solve.phi.data();
   const Real* const in_data = (Axis == 0 ? flow.us : (Axis == 1 ? flow.vs : flow.ws)).data();

@@ -4,6 +4,8 @@
 // with the time step chosen from the advective CFL and the gravity-wave limit.
 #include "kernels/slosh/solver.hpp"
 
+#include "kernels/slosh/cut_cells.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,16 +38,33 @@ template <class Space>
 void fill_to_level(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                    const SurfaceFields<typename Space::memory_space>& surface,
                    const PressureFields<typename Space::memory_space>& pressure_solve,
+                   const GeometryFields<typename Space::memory_space>& geometry,
                    const Kokkos::View<Real***, typename Space::memory_space>& level,
                    const Vector<typename Space::memory_space>& gravity_down, Real density) {
   const auto f = surface.fraction, p = pressure_solve.pressure,
              p_prev = pressure_solve.pressure_prev, p_prev2 = pressure_solve.pressure_prev2;
   const auto u = flow.u, v = flow.v, w = flow.w;
   const GridShape gs = g;
+  const bool cut = geometry.cut;
+  const auto cut_index = geometry.cut_index;
+  const auto outline = geometry.cut_outline;
+  const auto vertices = geometry.cut_vertices;
+  const auto open = geometry.open_volume;
   for_each_cell<Space>(
       "slosh::init::fill", g, KOKKOS_LAMBDA(int b, int i, int j, int k) {
         const Real top = level(b, i - 1, j - 1);
-        const Real frac = kclamp((top - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
+        Real frac = kclamp((top - gs.zf(k - 1)) / gs.dz(), Real(0), Real(1));
+        // A cut cell holds the part of its open polygon below the level (a fraction of that
+        // polygon); a closed one none.
+        const int c = cut ? cut_index(b, j, k) : -1;
+        if (c >= 0) {
+          const Real theta = open(b, i, j, k);
+          frac =
+              theta > 0
+                  ? kclamp(cut_area_below(outline, vertices, c, top) / (theta * gs.dy() * gs.dz()),
+                           Real(0), Real(1))
+                  : Real(0);
+        }
         f(b, i, j, k) = frac;
         p(b, i, j, k) = frac >= liquid_threshold
                             ? density * gravity_down(b) * kmax(top - gs.zc(k), Real(0))
@@ -158,6 +177,12 @@ void SloshSolver<Space>::set_kinematics(const std::vector<TankKinematics>& kin) 
   kin_current_ = kin;
 }
 
+template <class Space> void SloshSolver<Space>::classify() {
+  classify_cells<Space>(shape_, fields_.surface);
+  if (fields_.geometry.cut)
+    classify_cut_cells<Space>(shape_, fields_.geometry, fields_.surface);
+}
+
 template <class Space>
 void SloshSolver<Space>::upload_kinematics(const std::vector<TankKinematics>& kin) {
   set_kinematics(kin);
@@ -194,9 +219,9 @@ void SloshSolver<Space>::fill_columns(const std::vector<Real>& height,
   }
   Kokkos::deep_copy(lev, lev_h);
   Kokkos::deep_copy(down, down_h);
-  fill_to_level<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve, lev, down,
-                       fluid_.density);
-  classify_cells<Space>(shape_, fields_.surface);
+  fill_to_level<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
+                       fields_.geometry, lev, down, fluid_.density);
+  classify();
   cells_classified_ = true;
   sweep_rates_current_ = false;
 }
@@ -231,8 +256,12 @@ template <class Space> std::vector<Real> SloshSolver<Space>::stable_dts() {
   std::vector<Real> dt(nb);
   for (int b = 0; b < nb; ++b) {
     Real d = stepping_.max_dt;
+    // A merged group of cut cells may have half a cell's volume behind a whole face: its
+    // Courant number can be twice the whole cells', so a tank with cut cells takes half their
+    // step.
+    const Real cut_factor = fields_.geometry.cut ? 2 : 1;
     if (rate[b] > 0)
-      d = std::min(d, stepping_.cfl / rate[b]);
+      d = std::min(d, stepping_.cfl / (cut_factor * rate[b]));
     if (gravity_magnitude_[b] > 0 && hmin < 1e30)
       d = std::min(d, stepping_.gravity_cfl * std::sqrt(hmin / gravity_magnitude_[b]));
     if (d < stepping_.min_dt) {
@@ -348,7 +377,7 @@ template <class Space> StepStatistics SloshSolver<Space>::step(const std::vector
   // The cells of this step's fraction: classified by the last step's last sweep, or by whatever
   // set the fraction (fill, restore_state, rewind).
   if (!cells_classified_)
-    classify_cells<Space>(shape_, fields_.surface);
+    classify();
   predict_velocity<Space>(shape_, fields_.flow, fields_.surface, fields_.geometry, fields_.batch,
                           fluid_, stepping_.advection);
   assemble_poisson<Space>(shape_, fields_.flow, fields_.surface, fields_.pressure_solve,
@@ -411,21 +440,28 @@ template <class Space> void SloshSolver<Space>::sweep_fractions(const int tanks_
   if (shape_.nb > 1)
     Kokkos::deep_copy(fields_.surface.sweep_rates, Real(0)); // the sweeps' atomic maxima
   auto& s = fields_.surface;
+  const auto& geo = fields_.geometry;
   for (int n = 0; n < naxes; ++n) {
     const int forward = axes[n], backward = axes[naxes - 1 - n];
-    const bool last = n == naxes - 1;
+    // With cut cells the flags are set after the merge of the last sweep (a small cell takes
+    // its master's), not by that sweep.
+    const bool last = n == naxes - 1 && !geo.cut;
     if (tanks_of_parity[0] > 0 && tanks_of_parity[1] > 0 && forward != backward) {
-      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch, forward, s.fraction,
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, geo, fields_.batch, forward, s.fraction,
                                    s.fraction_start, n, last, 0, true);
-      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch, backward, s.fraction,
-                                   s.fraction_start, n, last, 1, false);
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, geo, fields_.batch, backward,
+                                   s.fraction, s.fraction_start, n, last, 1, false);
     } else {
-      advect_fraction_sweep<Space>(shape_, fields_.flow, s, fields_.batch,
+      advect_fraction_sweep<Space>(shape_, fields_.flow, s, geo, fields_.batch,
                                    tanks_of_parity[0] > 0 ? forward : backward, s.fraction,
                                    s.fraction_start, n, last, -1, true);
     }
     std::swap(s.fraction, s.fraction_start);
+    if (geo.cut)
+      merge_cut_cells<Space>(shape_, geo, s, fields_.batch);
   }
+  if (geo.cut && naxes > 0)
+    classify();
   const auto& host = fields_.batch.kinematics_host;
   for (int b = 0; b < shape_.nb; ++b)
     if (host(b, kin::dt) > 0)
@@ -583,9 +619,207 @@ void SloshSolver<Space>::set_face_patches(const std::vector<FacePatch>& patches)
             flags(p.tank, i, j, k) = p.open ? 1 : 0;
     }
   }
+  // An opening never opens a face that the section of a prismatic tank closes.
+  if (fields_.geometry.cut) {
+    auto ax = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.area_x);
+    auto ay = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.area_y);
+    auto az = Kokkos::create_mirror_view_and_copy(HostSpace(), fields_.geometry.area_z);
+    for (std::size_t n = 0; n < ox.size(); ++n) {
+      ox.data()[n] = ax.data()[n] > 0 ? ox.data()[n] : 0;
+      oy.data()[n] = ay.data()[n] > 0 ? oy.data()[n] : 0;
+      oz.data()[n] = az.data()[n] > 0 ? oz.data()[n] : 0;
+    }
+  }
   Kokkos::deep_copy(fields_.geometry.open_x, ox);
   Kokkos::deep_copy(fields_.geometry.open_y, oy);
   Kokkos::deep_copy(fields_.geometry.open_z, oz);
+}
+
+namespace {
+
+// The small cut cells' masters (merge_code, grid.hpp) in one tank's (j, k) plane, from the open
+// fractions (index (j, k) of an (ny + 2) x (nz + 2) array) and the apertures: a cell of less
+// than half a cell's volume moves with the neighbour across its most open face among those of
+// at least half a cell, one beside it (along y) before one above or below. Returns the codes;
+// throws if a small cell has no such neighbour (which a convex section leaves only on a grid too
+// coarse for its chamfers).
+std::vector<unsigned char> merge_codes(int ny, int nz, const std::vector<Real>& open,
+                                       const CutGeometry& cg) {
+  auto at = [nz](int j, int k) { return std::size_t(j) * (nz + 2) + k; };
+  std::vector<unsigned char> code(std::size_t(ny + 2) * (nz + 2), 0);
+  for (const CutCell& c : cg.cells) {
+    const Real theta = open[at(c.j, c.k)];
+    if (!(theta > 0) || theta >= Real(0.5))
+      continue;
+    const Real aperture[4] = {cg.y_face[std::size_t(c.j - 1) * nz + (c.k - 1)],
+                              cg.y_face[std::size_t(c.j) * nz + (c.k - 1)],
+                              cg.z_face[std::size_t(c.j - 1) * (nz + 1) + c.k - 1],
+                              cg.z_face[std::size_t(c.j - 1) * (nz + 1) + c.k]};
+    const int dj[4] = {-1, 1, 0, 0}, dk[4] = {0, 0, -1, 1};
+    // A master in the same layer first: a level surface then gives the cell and its master one
+    // level fraction, so they fall on one side of the surface, and the group's shared flag is
+    // each one's own.
+    int best = -1;
+    for (const int first : {0, 2}) {
+      for (int m = first; m < first + 2; ++m) {
+        const int j = c.j + dj[m], k = c.k + dk[m];
+        if (j < 1 || j > ny || k < 1 || k > nz || !(aperture[m] > 0) || open[at(j, k)] < Real(0.5))
+          continue;
+        if (best < 0 || aperture[m] > aperture[best])
+          best = m;
+      }
+      if (best >= 0)
+        break;
+    }
+    if (best < 0) {
+      std::ostringstream what;
+      what << "cut cell (j, k) = (" << c.j << ", " << c.k << ") of tank " << cg.tank << " holds "
+           << theta
+           << " of a cell and has no neighbour of half a cell or more to move its liquid with: "
+              "refine the grid across the chamfers";
+      throw std::invalid_argument(what.str());
+    }
+    code[at(c.j, c.k)] = static_cast<unsigned char>(code[at(c.j, c.k)] | (best + 1));
+    // The master's bit for the neighbour in the opposite direction (m ^ 1).
+    unsigned char& master = code[at(c.j + dj[best], c.k + dk[best])];
+    master = static_cast<unsigned char>(master | (1 << (4 + (best ^ 1))));
+  }
+  return code;
+}
+
+} // namespace
+
+template <class Space>
+void SloshSolver<Space>::set_cut_cells(const std::vector<CutGeometry>& geometry) {
+  const int nx = shape_.nx, ny = shape_.ny, nz = shape_.nz;
+  if (ny < 2 || nz < 2)
+    throw std::invalid_argument("cut cells need at least two cells across y and along z");
+  multigrid_.invalidate();
+  auto& geo = fields_.geometry;
+  const int n0 = shape_.nb, n1 = nx + 2, n2 = ny + 2, n3 = nz + 2;
+  int cut_count = 0;
+  for (const CutGeometry& cg : geometry) {
+    if (cg.tank < 0 || cg.tank >= shape_.nb)
+      throw std::invalid_argument("cut cells: tank out of range");
+    if (cg.y_face.size() != std::size_t(ny + 1) * nz ||
+        cg.z_face.size() != std::size_t(ny) * (nz + 1))
+      throw std::invalid_argument("cut cells: the apertures do not match the grid");
+    for (const CutCell& c : cg.cells)
+      if (c.j < 1 || c.j > ny || c.k < 1 || c.k > nz || c.outline.size() > cut_cell_max_vertices ||
+          c.wall.size() != c.outline.size() || !(c.open >= 0 && c.open < 1))
+        throw std::invalid_argument("cut cells: a cut cell out of range");
+    cut_count += int(cg.cells.size());
+  }
+  geo.cut = true;
+  geo.open_volume = GridField<memory_space>("slosh::cut::open_volume", n0, n1, n2, n3);
+  geo.area_x = GridField<memory_space>("slosh::cut::area_x", n0, n1, n2, n3);
+  geo.area_y = GridField<memory_space>("slosh::cut::area_y", n0, n1, n2, n3);
+  geo.area_z = GridField<memory_space>("slosh::cut::area_z", n0, n1, n2, n3);
+  geo.merge_code = GridFlags<memory_space>("slosh::cut::merge", n0, n1, n2, n3);
+  geo.cut_index =
+      Kokkos::View<int***, Kokkos::LayoutRight, memory_space>("slosh::cut::index", n0, n2, n3);
+  geo.cut_vertices = Kokkos::View<int*, memory_space>("slosh::cut::vertices", cut_count);
+  geo.cut_outline = decltype(geo.cut_outline)("slosh::cut::outline", cut_count);
+  geo.cut_wall = decltype(geo.cut_wall)("slosh::cut::wall", cut_count);
+  geo.cut_centroid = decltype(geo.cut_centroid)("slosh::cut::centroid", cut_count);
+  geo.cut_place = decltype(geo.cut_place)("slosh::cut::place", cut_count);
+  geo.level_fraction = GridField<memory_space>("slosh::cut::level_fraction", n0, n1, n2, n3);
+
+  auto open_h = Kokkos::create_mirror_view(geo.open_volume);
+  auto ax = Kokkos::create_mirror_view(geo.area_x);
+  auto ay = Kokkos::create_mirror_view(geo.area_y);
+  auto az = Kokkos::create_mirror_view(geo.area_z);
+  auto code_h = Kokkos::create_mirror_view(geo.merge_code);
+  auto index_h = Kokkos::create_mirror_view(geo.cut_index);
+  auto vertices_h = Kokkos::create_mirror_view(geo.cut_vertices);
+  auto outline_h = Kokkos::create_mirror_view(geo.cut_outline);
+  auto wall_h = Kokkos::create_mirror_view(geo.cut_wall);
+  auto centroid_h = Kokkos::create_mirror_view(geo.cut_centroid);
+  auto place_h = Kokkos::create_mirror_view(geo.cut_place);
+  auto ox = Kokkos::create_mirror_view_and_copy(HostSpace(), geo.open_x);
+  auto oy = Kokkos::create_mirror_view_and_copy(HostSpace(), geo.open_y);
+  auto oz = Kokkos::create_mirror_view_and_copy(HostSpace(), geo.open_z);
+  Kokkos::deep_copy(index_h, -1);
+  // Whole cells and faces first (every tank, the uncut ones too), then each tank's cuts.
+  Kokkos::deep_copy(open_h, Real(1));
+  Kokkos::deep_copy(ax, Real(1));
+  Kokkos::deep_copy(ay, Real(1));
+  Kokkos::deep_copy(az, Real(1));
+  Kokkos::deep_copy(code_h, 0);
+  int c_next = 0;
+  for (const CutGeometry& cg : geometry) {
+    const int b = cg.tank;
+    std::vector<Real> open2(std::size_t(n2) * n3, 1);
+    for (const CutCell& c : cg.cells)
+      open2[std::size_t(c.j) * n3 + c.k] = c.open;
+    const std::vector<unsigned char> code2 = merge_codes(ny, nz, open2, cg);
+    for (const CutCell& c : cg.cells) {
+      const int n = int(c.outline.size());
+      index_h(b, c.j, c.k) = c_next;
+      vertices_h(c_next) = n;
+      place_h(c_next, 0) = b;
+      place_h(c_next, 1) = c.j;
+      place_h(c_next, 2) = c.k;
+      Real twice = 0, cy = 0, cz = 0; // the open part's area and centroid (shoelace)
+      for (int v = 0; v < n; ++v) {
+        const auto& p = c.outline[v];
+        const auto& q = c.outline[(v + 1) % n];
+        outline_h(c_next, v, 0) = p[0];
+        outline_h(c_next, v, 1) = p[1];
+        wall_h(c_next, v) = c.wall[v] ? 1 : 0;
+        const Real w = p[0] * q[1] - q[0] * p[1];
+        twice += w;
+        cy += w * (p[0] + q[0]);
+        cz += w * (p[1] + q[1]);
+      }
+      centroid_h(c_next, 0) = twice != 0 ? cy / (3 * twice) : shape_.yc(c.j);
+      centroid_h(c_next, 1) = twice != 0 ? cz / (3 * twice) : shape_.zc(c.k);
+      ++c_next;
+    }
+    for (int i = 0; i <= nx + 1; ++i)
+      for (int j = 0; j <= ny + 1; ++j)
+        for (int k = 0; k <= nz + 1; ++k) {
+          const std::size_t jk = std::size_t(j) * n3 + k;
+          const bool inside = j >= 1 && j <= ny && k >= 1 && k <= nz;
+          open_h(b, i, j, k) = inside ? open2[jk] : 1;
+          code_h(b, i, j, k) = inside && i >= 1 && i <= nx ? code2[jk] : 0;
+          // The x-faces of a prismatic tank open as their cells; y and z faces by their own
+          // apertures. A face the section closes is closed whatever the members do.
+          ax(b, i, j, k) = inside ? open2[jk] : 1;
+          // A face of a closed cell is closed, however little of it the geometry leaves
+          // open (a cell whose open fraction rounds to zero may keep faces of 1e-7): liquid
+          // through it would vanish.
+          auto closed = [&](int jj, int kk) { return !(open2[std::size_t(jj) * n3 + kk] > 0); };
+          if (k >= 1 && k <= nz && j <= ny)
+            ay(b, i, j, k) = closed(j, k) || closed(j + 1, k)
+                                 ? Real(0)
+                                 : cg.y_face[std::size_t(j) * nz + (k - 1)];
+          if (j >= 1 && j <= ny && k <= nz)
+            az(b, i, j, k) = closed(j, k) || closed(j, k + 1)
+                                 ? Real(0)
+                                 : cg.z_face[std::size_t(j - 1) * (nz + 1) + k];
+          if (!(ax(b, i, j, k) > 0))
+            ox(b, i, j, k) = 0;
+          if (!(ay(b, i, j, k) > 0))
+            oy(b, i, j, k) = 0;
+          if (!(az(b, i, j, k) > 0))
+            oz(b, i, j, k) = 0;
+        }
+  }
+  Kokkos::deep_copy(geo.open_volume, open_h);
+  Kokkos::deep_copy(geo.area_x, ax);
+  Kokkos::deep_copy(geo.area_y, ay);
+  Kokkos::deep_copy(geo.area_z, az);
+  Kokkos::deep_copy(geo.merge_code, code_h);
+  Kokkos::deep_copy(geo.cut_index, index_h);
+  Kokkos::deep_copy(geo.cut_vertices, vertices_h);
+  Kokkos::deep_copy(geo.cut_outline, outline_h);
+  Kokkos::deep_copy(geo.cut_wall, wall_h);
+  Kokkos::deep_copy(geo.cut_centroid, centroid_h);
+  Kokkos::deep_copy(geo.cut_place, place_h);
+  Kokkos::deep_copy(geo.open_x, ox);
+  Kokkos::deep_copy(geo.open_y, oy);
+  Kokkos::deep_copy(geo.open_z, oz);
 }
 
 template <class Space>
@@ -642,9 +876,9 @@ void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
 }
 
 template <class Space> void SloshSolver<Space>::evaluate_probes() {
-  slosh::read_probes<Space>(shape_, fields_.surface, fields_.pressure_solve, fields_.batch,
-                            fluid_.density, wave_cells_, pressure_cells_, sensor_pieces_,
-                            wave_values_, pressure_values_);
+  slosh::read_probes<Space>(shape_, fields_.surface, fields_.pressure_solve, fields_.geometry,
+                            fields_.batch, fluid_.density, wave_cells_, pressure_cells_,
+                            sensor_pieces_, wave_values_, pressure_values_);
 }
 
 template <class Space> void SloshSolver<Space>::set_probe_mean(bool mean) {
@@ -788,7 +1022,7 @@ template <class Space> void SloshSolver<Space>::rewind() {
   total_steps_ = b.total_steps;
   total_iterations_ = b.total_iterations;
   sweep_parity_ = b.sweep_parity;
-  classify_cells<Space>(shape_, fields_.surface);
+  classify();
   cells_classified_ = true;
   sweep_rates_current_ = false;
 }
@@ -858,7 +1092,7 @@ template <class Space> void SloshSolver<Space>::restore_state(const SloshState& 
   total_steps_ = s.total_steps;
   total_iterations_ = s.total_iterations;
   multigrid_.restore(s.preconditioner);
-  classify_cells<Space>(shape_, fields_.surface);
+  classify();
   cells_classified_ = true;
   sweep_rates_current_ = false;
   set_probe_mean(probe_mean_); // a saved state carries no partial means

@@ -47,6 +47,8 @@ public:
   // Internal members (baffles, webs, swash bulkheads, plates): close (or re-open) faces.
   // Setup only: copies the face flags through the host once.
   void set_face_patches(const std::vector<FacePatch>& patches);
+  // The cut cells of prismatic tanks (api.hpp, CutGeometry): before fill and face patches.
+  void set_cut_cells(const std::vector<CutGeometry>& geometry);
   // The probes' values: at the end of the last step, or with `mean` set, each probe's mean over
   // its tank's sub-steps since the read before (each sub-step's value weighted by its length;
   // the value at the end of the last step where the tank has taken none). Read again with no
@@ -144,6 +146,8 @@ private:
   void add_to_probe_sums(const std::vector<Real>& dt);
   // The host copy of the kinematics (and gravity magnitudes) from kin; nothing copied yet.
   void set_kinematics(const std::vector<TankKinematics>& kin);
+  // The liquid flags of the current fraction (and the cut cells' level fractions).
+  void classify();
   // The transport's split sweeps of this launch, each tank in its own order.
   void sweep_fractions(const int tanks_of_parity[2]);
 };

@@ -3,11 +3,11 @@
 
 namespace shipslosh::slosh {
 
-std::size_t device_bytes_per_tank(const GridShape& g) {
+std::size_t device_bytes_per_tank(const GridShape& g, bool cut_cells) {
   const std::size_t columns = std::size_t(g.nx + 2) * std::size_t(g.ny + 2);
   const std::size_t cells = columns * std::size_t(g.nz + 2);
-  const double real_fields = 22 + 8 + 6.0 / 7.0;
-  return std::size_t(real_fields * double(cells * sizeof(Real))) + 8 * cells +
+  const double real_fields = 22 + 8 + 6.0 / 7.0 + (cut_cells ? 5 : 0);
+  return std::size_t(real_fields * double(cells * sizeof(Real))) + (cut_cells ? 9 : 8) * cells +
          11 * columns * sizeof(int);
 }
 
@@ -43,6 +43,10 @@ void TankBatch::set_probes(const std::vector<ProbeCell>& wave,
 }
 void TankBatch::set_face_patches(const std::vector<FacePatch>& patches) {
   solver_->solver.set_face_patches(patches);
+}
+
+void TankBatch::set_cut_cells(const std::vector<CutGeometry>& geometry) {
+  solver_->solver.set_cut_cells(geometry);
 }
 void TankBatch::read_probes(std::vector<Real>& wave_height, std::vector<Real>& pressure) {
   solver_->solver.read_probes(wave_height, pressure);

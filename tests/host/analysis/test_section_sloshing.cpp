@@ -57,7 +57,8 @@ TEST_CASE("section modes of a rectangle: Faltinsen's frequencies at second order
   for (int n = 1; n <= 4; ++n) {
     const double exact = analysis::natural_frequency(n, s.breadth, depth, g);
     CHECK(by_mesh[2][n - 1] == Approx(exact).epsilon(1e-3));
-    const double order = observed_order(by_mesh[0][n - 1], by_mesh[1][n - 1], by_mesh[2][n - 1], exact);
+    const double order =
+        observed_order(by_mesh[0][n - 1], by_mesh[1][n - 1], by_mesh[2][n - 1], exact);
     CHECK(order > 1.8);
     CHECK(order < 2.2);
   }
