@@ -171,6 +171,11 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   for (Section& t : root.list("tanks")) {
     c.tanks.push_back(parse_tank_spec(t, true));
     const TankSpec& s = c.tanks.back();
+    // The ship model carries each tank's liquid as a rectangular block (its mass, inertia and
+    // free-surface moment): a chamfered section would need its own.
+    if (s.chamfered())
+      t.fail("chamfers", "chamfered tanks run in `tank` jobs; coupled runs take rectangular "
+                         "tanks only");
     for (std::size_t k = 0; k + 1 < c.tanks.size(); ++k)
       if (c.tanks[k].name == s.name)
         t.fail("name", "two tanks are called '" + s.name + "'");

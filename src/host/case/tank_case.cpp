@@ -1,5 +1,7 @@
 #include "host/case/tank_case.hpp"
 
+#include "host/tank/section.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -90,6 +92,39 @@ void locate_sensor(const TankSpec& t, PressureProbeSpec& s, Section& p) {
   }
 }
 
+// Whether a probe's point (or a sensor's rectangle, by its corners) lies in the chamfered
+// section: a sensor on a side wall, the bottom or the roof must keep to its flat part.
+bool inside_section(const TankSpec& t, const PressureProbeSpec& s) {
+  tank::TankSection section;
+  section.breadth = t.breadth;
+  section.height = t.height;
+  section.lower = {t.lower_chamfer.width, t.lower_chamfer.height};
+  section.upper = {t.upper_chamfer.width, t.upper_chamfer.height};
+  const tank::Polygon outline = tank::outline(section);
+  const double tolerance = 1e-9 * std::max(t.breadth, t.height);
+  auto inside = [&](double y, double z) {
+    for (std::size_t e = 0; e < outline.size(); ++e) {
+      const tank::Point2 a = outline[e], b = outline[(e + 1) % outline.size()];
+      const double length = std::hypot(b.y - a.y, b.z - a.z);
+      if ((b.y - a.y) * (z - a.z) - (b.z - a.z) * (y - a.y) < -tolerance * length)
+        return false;
+    }
+    return true;
+  };
+  if (!s.sensor())
+    return inside(s.position[1], s.position[2]);
+  // The rectangle's half extents along the wall's two axes (sizes in axis order).
+  std::array<double, 3> half{0, 0, 0};
+  for (int a = 0, n = 0; a < 3; ++a)
+    if (a != s.wall_axis)
+      half[a] = 0.5 * s.size[n++];
+  for (const int sy : {-1, 1})
+    for (const int sz : {-1, 1})
+      if (!inside(s.position[1] + sy * half[1], s.position[2] + sz * half[2]))
+        return false;
+  return true;
+}
+
 } // namespace
 
 const char* dof_name(int dof) { return dof_names.at(dof).c_str(); }
@@ -115,6 +150,24 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
   t.breadth = tank.real("breadth", Range::positive());
   t.height = tank.real("height", Range::positive());
   t.position = tank.vec3("position", Range(), std::array<double, 3>{0, 0, 0});
+  if (tank.has("chamfers")) {
+    Section chamfers = tank.section("chamfers", true);
+    auto read_chamfer = [&](const char* key, double most_width, double most_height) {
+      ChamferSpec c;
+      if (!chamfers.has(key))
+        return c;
+      Section one = chamfers.section(key, true);
+      c.width = one.real("width", Range{0, most_width, true, false});
+      c.height = one.real("height", Range::open(0, most_height));
+      one.finish();
+      return c;
+    };
+    t.lower_chamfer = read_chamfer("lower", 0.5 * t.breadth, t.height);
+    t.upper_chamfer = read_chamfer("upper", 0.5 * t.breadth, t.height);
+    if (t.lower_chamfer.height + t.upper_chamfer.height >= t.height)
+      chamfers.fail("upper", "the lower and upper chamfers together are as high as the tank");
+    chamfers.finish();
+  }
   t.filling = tank.real("filling", allow_full ? Range{0, 1, true, false} : Range::open(0, 1));
   t.cells = tank.int3("cells", Range::closed(1, 4096));
   const double cell_count = double(t.cells[0]) * t.cells[1] * t.cells[2];
@@ -122,6 +175,8 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
     tank.fail("cells", "more than 2e8 cells");
   if (t.cells[2] < 2)
     tank.fail("cells", "the vertical axis needs at least 2 cells");
+  if (t.chamfered() && t.cells[1] < 2)
+    tank.fail("cells", "a chamfered tank needs at least 2 cells across (y)");
   if (t.filling * t.cells[2] < 1)
     tank.fail("filling",
               "the liquid is less than one cell deep; refine the grid or raise the filling");
@@ -201,6 +256,10 @@ TankSpec parse_tank_spec(Section& tank, bool allow_full) {
       s.size = {size[0], size[1]};
       locate_sensor(t, s, p);
     }
+    if (t.chamfered() && !inside_section(t, s))
+      p.fail(s.sensor() ? "size" : "position",
+             s.sensor() ? "the sensor's rectangle reaches beyond the chamfered section's wall"
+                        : "the point lies outside the chamfered section");
     p.finish();
     t.pressure_probes.push_back(s);
   }
@@ -328,6 +387,16 @@ std::string to_yaml(const TankCase& c) {
   out << YAML::Key << "length" << YAML::Value << c.tank.length;
   out << YAML::Key << "breadth" << YAML::Value << c.tank.breadth;
   out << YAML::Key << "height" << YAML::Value << c.tank.height;
+  if (c.tank.chamfered()) {
+    out << YAML::Key << "chamfers" << YAML::Value << YAML::BeginMap;
+    for (const auto& [key, ch] :
+         {std::pair{"lower", c.tank.lower_chamfer}, std::pair{"upper", c.tank.upper_chamfer}})
+      if (ch.width > 0)
+        out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+            << "width" << YAML::Value << ch.width << YAML::Key << "height" << YAML::Value
+            << ch.height << YAML::EndMap;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "position" << YAML::Value;
   vec(c.tank.position);
   out << YAML::Key << "filling" << YAML::Value << c.tank.filling;

@@ -66,11 +66,20 @@ struct MemberSpec {
   std::vector<PlateRegion> openings;
 };
 
+// A chamfer cutting two edges of a prismatic tank's section normal to x (port and starboard
+// alike): `width` along y from the side wall, `height` along z from the bottom (lower) or the
+// roof (upper); both zero: none.
+struct ChamferSpec {
+  double width = 0, height = 0;
+};
+
 struct TankSpec {
   std::string name = "tank";
   double length = 1, breadth = 1, height = 1; // x, y, z extent [m]
-  std::array<double, 3> position{0, 0, 0};    // centre of the tank bottom, ship frame [m]
-  double filling = 0.5;                       // liquid depth / height [-]
+  ChamferSpec lower_chamfer, upper_chamfer;   // tank.chamfers (an LNG-carrier tank's section)
+  bool chamfered() const { return lower_chamfer.width > 0 || upper_chamfer.width > 0; }
+  std::array<double, 3> position{0, 0, 0}; // centre of the tank bottom, ship frame [m]
+  double filling = 0.5;                    // liquid depth / height [-]
   std::array<int, 3> cells{1, 1, 1};
   std::vector<MemberSpec> members;
   std::vector<WaveProbeSpec> wave_probes;

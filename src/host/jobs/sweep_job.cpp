@@ -325,7 +325,7 @@ std::size_t points_per_batch(const config::SweepCase& c, int requested, int proc
     const auto coupled =
         std::size_t(std::count(p.run.modes.begin(), p.run.modes.end(), config::TankMode::coupled));
     for (const auto& t : p.run.tanks)
-      bytes += slosh::device_bytes_per_tank(tank::grid_shape(t));
+      bytes += slosh::device_bytes_per_tank(tank::grid_shape(t), t.chamfered());
     point_bytes = std::max(point_bytes, bytes * runs_per_mode * coupled);
   }
   const std::size_t free_bytes = memory_available();

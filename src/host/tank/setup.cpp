@@ -1,5 +1,7 @@
 #include "host/tank/setup.hpp"
 
+#include "host/tank/section.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -103,6 +105,11 @@ std::string batch_key(const config::TankSpec& t) {
   key.precision(17);
   key << t.cells[0] << "x" << t.cells[1] << "x" << t.cells[2] << ":" << t.length << "," << t.breadth
       << "," << t.height;
+  // Chamfered tanks batch only with tanks of the same section: a batch with cut cells takes
+  // their code path for all its tanks.
+  if (t.chamfered())
+    key << ":chamfers " << t.lower_chamfer.width << "," << t.lower_chamfer.height << ","
+        << t.upper_chamfer.width << "," << t.upper_chamfer.height;
   return key.str();
 }
 
@@ -155,6 +162,19 @@ ProbeCells probe_cells(const config::TankSpec& t, int tank_index) {
   return cells;
 }
 
+TankSection section_of(const config::TankSpec& t) {
+  TankSection s;
+  s.breadth = t.breadth;
+  s.height = t.height;
+  s.lower = {t.lower_chamfer.width, t.lower_chamfer.height};
+  s.upper = {t.upper_chamfer.width, t.upper_chamfer.height};
+  return s;
+}
+
+slosh::CutGeometry cut_geometry(const config::TankSpec& t, int tank_index) {
+  return cut_geometry(section_of(t), t.cells[1], t.cells[2], tank_index);
+}
+
 std::unique_ptr<slosh::TankBatch>
 make_tank_batch(const std::vector<const config::TankSpec*>& tanks, const config::FluidSpec& fluid,
                 const config::SolverSpec& solver,
@@ -180,6 +200,12 @@ make_tank_batch(const std::vector<const config::TankSpec*>& tanks, const config:
   auto batch = std::make_unique<slosh::TankBatch>(grid_shape(*tanks.front(), int(tanks.size())),
                                                   fluid_parameters(fluid),
                                                   pressure_settings(solver), step_settings(solver));
+  if (tanks.front()->chamfered()) {
+    std::vector<slosh::CutGeometry> cuts;
+    for (std::size_t b = 0; b < tanks.size(); ++b)
+      cuts.push_back(cut_geometry(*tanks[b], int(b)));
+    batch->set_cut_cells(cuts);
+  }
   batch->fill(level, initial);
   batch->set_face_patches(patches);
   batch->set_probes(probes.wave, probes.pressure);

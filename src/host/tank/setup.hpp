@@ -3,6 +3,7 @@
 #pragma once
 
 #include "host/case/tank_case.hpp"
+#include "host/tank/section.hpp"
 #include "kernels/slosh/api.hpp"
 
 #include <memory>
@@ -30,6 +31,10 @@ struct ProbeCells {
   std::vector<slosh::PressureProbe> pressure;
 };
 ProbeCells probe_cells(const config::TankSpec& t, int tank_index);
+
+// A chamfered tank's section, and its cut cells as entry `tank_index` of a batch.
+TankSection section_of(const config::TankSpec& t);
+slosh::CutGeometry cut_geometry(const config::TankSpec& t, int tank_index);
 
 // A batched solver for same-shaped tanks (equal batch_key), each filled to its still level under
 // its initial kinematics, with its members and probes in place.

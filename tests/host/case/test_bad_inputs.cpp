@@ -175,6 +175,36 @@ const std::vector<BadInput> table = {
      ":9:",
      "tank.pressure_probes.0.size",
      "reaches beyond its wall"},
+    {"chamfer wider than half the breadth",
+     5,
+     "  height: 0.6\n  chamfers:\n    lower: {width: 0.6, height: 0.1}",
+     {},
+     ":7:",
+     "tank.chamfers.lower.width",
+     "outside the allowed range"},
+    {"chamfers as high as the tank",
+     5,
+     "  height: 0.6\n  chamfers:\n    lower: {width: 0.2, height: 0.3}\n    upper: {width: 0.2, "
+     "height: 0.3}",
+     {},
+     ":8:",
+     "tank.chamfers.upper",
+     "as high as the tank"},
+    {"unknown chamfer key",
+     5,
+     "  height: 0.6\n  chamfers:\n    lower: {width: 0.2, hieght: 0.1}",
+     {},
+     ":7:",
+     "tank.chamfers.lower.hieght",
+     "unknown key"},
+    {"sensor on the part of a wall a chamfer cuts away",
+     7,
+     "  cells: [1, 20, 12]\n  chamfers:\n    lower: {width: 0.2, height: 0.2}\n  pressure_probes:\n"
+     "    - {name: s, position: [0, 0.5, 0.1], size: [0.05, 0.05]}",
+     {},
+     ":11:",
+     "tank.pressure_probes.0.size",
+     "beyond the chamfered section's wall"},
     {"override out of range",
      0,
      "",
@@ -346,6 +376,11 @@ struct BadRun {
 };
 
 const std::vector<BadRun> run_table = {
+    {"a chamfered tank in a coupled run",
+     "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\ntanks:\n  - {name: t, length: 2, "
+     "breadth: 2, height: 1, filling: 0.5, cells: [1, 8, 8], chamfers: {lower: {width: 0.3, "
+     "height: 0.3}}}\nsolver: {end_time: 1}\n",
+     ":4:", "tanks.0.chamfers", "rectangular tanks only"},
     {"missing hull case",
      "ship: {hydro_case: nowhere.yaml}\nwaves: {type: none}\nsolver: {end_time: 1}\n",
      ":1:", "ship.hydro_case", "no such file"},
