@@ -94,8 +94,8 @@ void classify_cut_cells(const GridShape& g, const GeometryFields<typename Space:
   // Yue's divergence term then sums to zero over the step, and the liquid is kept).
   const auto code = geo.merge_code;
   Kokkos::parallel_for(
-      "slosh::cut::classify_merged",
-      Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, cells), KOKKOS_LAMBDA(const long n) {
+      "slosh::cut::classify_merged", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, cells),
+      KOKKOS_LAMBDA(const long n) {
         const int c = int(n / gs.nx), i = int(n % gs.nx) + 1;
         const int b = place(c, 0), j = place(c, 1), k = place(c, 2);
         const int master = merge::master_of(code(b, i, j, k));

@@ -58,10 +58,13 @@ KOKKOS_INLINE_FUNCTION Real interface_theta(const View& f, const GridShape& g, i
 // The flux (fraction of a cell volume, sign of the flow) out of donor cell (id, jd, kd), cut by
 // the interface (0 < fd < 1), through its face normal to `axis` (di, dj, dk its unit vector),
 // for |Courant number| `amount`: the one-dimensional (SLIC) reconstruction of the donor.
-// Most donors are (within round-off) full or empty and never come here.
+// Most donors are (within round-off) full or empty and never come here. `depth` is the donor's
+// open volume per unit of the face's open area, in cells (1 for whole cells): the liquid (or the
+// gas) in front of the interface that can pass the face before the interface reaches it.
 template <class View>
 KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, int b, int id, int jd,
-                                          int kd, int di, int dj, int sgn, Real fd, Real amount) {
+                                          int kd, int di, int dj, int sgn, Real fd, Real amount,
+                                          Real depth = 1) {
   const Real gx = fraction_at(f, gs, b, id + 1, jd, kd) - fraction_at(f, gs, b, id - 1, jd, kd);
   const Real gy = fraction_at(f, gs, b, id, jd + 1, kd) - fraction_at(f, gs, b, id, jd - 1, kd);
   const Real gz = fraction_at(f, gs, b, id, jd, kd + 1) - fraction_at(f, gs, b, id, jd, kd - 1);
@@ -73,7 +76,8 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
   if (kmath::abs(ga) > others && kmath::abs(ga) > Real(1e-12)) {
     // Interface normal to the sweep: liquid sits on the side of increasing f.
     const bool liquid_downstream = (ga > 0) == (sgn > 0);
-    flux = liquid_downstream ? kmin(amount, fd) : kmax(Real(0), amount - (Real(1) - fd));
+    flux = liquid_downstream ? kmin(amount, fd * depth)
+                             : kmax(Real(0), amount - (Real(1) - fd) * depth);
   } else {
     flux = fd * amount; // interface parallel to the sweep (or a uniform cell)
   }
@@ -159,7 +163,9 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
         // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
         auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
           const long donor = cu > 0 ? o : o + ahead; // the donor is the upwind cell
-          const Real fd = cut ? donor_fraction(fp, cell_open, merge_codes, at, donor) : fp[donor];
+          Real donor_volume = 1;
+          const Real fd =
+              cut ? donor_fraction(fp, cell_open, merge_codes, at, donor, donor_volume) : fp[donor];
           // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and
           // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most
           // cells are there (the split transport leaves full cells a few ulps below 1), so the
@@ -172,7 +178,9 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
           const int sgn = cu > 0 ? 1 : -1;
           const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj;
           const int kd = cu > 0 ? ka : ka + dk;
-          return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu));
+          // A cut donor: the SLIC flux of its open volume behind the face's open area.
+          const Real depth = cut && face_open[o] > 0 ? donor_volume / face_open[o] : Real(1);
+          return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu), depth);
         };
         // Above the highest cell that is not empty, or whose neighbour along the sweep is not,
         // or whose indicator c is not zero, both donors of each face are empty: the fluxes are

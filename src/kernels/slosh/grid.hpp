@@ -440,12 +440,15 @@ KOKKOS_INLINE_FUNCTION long merge_neighbour(const CellOffsets& at, int m) {
 // The fraction a transport sweep gives a face whose donor is cell o: in a merged group (a
 // small cut cell and its master) the group's, its liquid over its open volume, so that the
 // group drains at most as a cell of its size would; elsewhere the cell's own.
+// Into donor_volume: the donor's open volume (its group's), in cells.
 KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
-                                           const unsigned char* code, const CellOffsets& at,
-                                           long o) {
+                                           const unsigned char* code, const CellOffsets& at, long o,
+                                           Real& donor_volume) {
   const unsigned char c = code[o];
-  if (c == 0)
+  if (c == 0) {
+    donor_volume = open[o];
     return f[o];
+  }
   const int master = merge::master_of(c);
   const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
   const unsigned char mc = code[m];
@@ -456,6 +459,7 @@ KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
       liquid += open[s] * f[s];
       volume += open[s];
     }
+  donor_volume = volume;
   return liquid / volume;
 }
 

@@ -213,9 +213,9 @@ TEMPLATE_TEST_CASE("a chamfered tank's first mode has the period of the exact se
     for (int j = 1; j <= ny; ++j) {
       // The column's mean of the mode shape (Simpson over the column).
       const double y0 = g.yf(j - 1), y1 = g.yf(j);
-      const double mean = (mode.elevation_at(y0) + 4 * mode.elevation_at(0.5 * (y0 + y1)) +
-                           mode.elevation_at(y1)) /
-                          6;
+      const double mean =
+          (mode.elevation_at(y0) + 4 * mode.elevation_at(0.5 * (y0 + y1)) + mode.elevation_at(y1)) /
+          6;
       columns[j - 1] = depth + amplitude * mean;
       weight[j - 1] = mean * g.dy();
       probes.push_back({0, 1, j, 1});
@@ -241,8 +241,9 @@ TEMPLATE_TEST_CASE("a chamfered tank's first mode has the period of the exact se
     REQUIRE(ups.size() >= 3);
     const double period = (ups.back() - ups.front()) / double(ups.size() - 1);
     errors.push_back(period / period1 - 1);
-    std::printf("chamfered free decay %dx%d: period %.5f s, finite elements %.5f s, error %+.3f %%\n",
-                ny, nz, period, period1, 100 * errors.back());
+    std::printf(
+        "chamfered free decay %dx%d: period %.5f s, finite elements %.5f s, error %+.3f %%\n", ny,
+        nz, period, period1, 100 * errors.back());
     CHECK(std::abs(errors.back()) < 0.01);
   }
   CHECK(std::abs(errors[1]) < 0.5 * std::abs(errors[0]));
@@ -254,9 +255,9 @@ TEMPLATE_TEST_CASE("violent sloshing over the chamfers keeps the volume and the 
   // Swayed at its first mode with the surface among the lower chamfers' cut cells, small ones
   // included (which move their liquid with a neighbour): the run keeps its liquid to round-off
   // and never empties a cell below zero. A merged group's fraction can overshoot 1 by an amount
-  // of first order in the step (measured 1.5e-2 at 5 ms and 6.9e-3 at 2 ms), which
-  // the whole cells' transport does not do: checked here to shrink with the step
-  // (docs/validation.md, "Chamfered tanks").
+  // that falls fast with the step (measured 1.5e-4 at 5 ms and 7.5e-7 at 2 ms), which the whole
+  // cells' transport does not do: checked here to shrink with the step (docs/validation.md,
+  // "Chamfered tanks").
   const tank::TankSection section = odd_section();
   const double depth = 0.1;
   const auto modes = analysis::section_modes(section, depth, grav, 1, {128, 64});
