@@ -1,6 +1,7 @@
 // Cut cells of a prismatic tank (FAVOR-type, Hirt & Sicilian 1985; docs/architecture.md, "Cut
-// cells"): the fill of a cut cell to a level, and the transport's merging of small cut cells
-// with a neighbour. The apertures themselves enter the Poisson operator (pressure.hpp), the
+// cells"): a cut cell's area below a level (for the fill and the level fractions), the cut
+// cells' level fractions and flags, and the transport's merging of small cut cells with a
+// neighbour. The apertures themselves enter the Poisson operator (pressure.hpp), the
 // transport's fluxes (free_surface.hpp) and the wall loads (loads.hpp).
 #pragma once
 
