@@ -60,7 +60,8 @@ shipslosh_test(test_panel_validation validation KERNELS kernels/panel/test_spher
   kernels/panel/test_green_wave_range.cpp kernels/panel/test_finite_depth_green.cpp)
 shipslosh_test(test_slosh_unit unit KERNELS kernels/slosh/test_rest_and_conservation.cpp
   kernels/slosh/test_batch.cpp kernels/slosh/test_pressure_solver.cpp
-  kernels/slosh/test_symmetry.cpp kernels/slosh/test_advection.cpp)
+  kernels/slosh/test_symmetry.cpp kernels/slosh/test_advection.cpp
+  kernels/slosh/test_loop_patterns.cpp)
 shipslosh_test(test_slosh_validation validation KERNELS kernels/slosh/test_forced_sway.cpp
   kernels/slosh/test_free_decay.cpp kernels/slosh/test_static_and_filled.cpp
   kernels/slosh/test_violent_conservation.cpp kernels/slosh/test_momentum_balance.cpp

@@ -98,6 +98,218 @@ KOKKOS_INLINE_FUNCTION Real cut_cell_flux(const View& f, const GridShape& gs, in
 // that parity (another launch takes the others), -1 all. A tank that sits the launch out (dt =
 // 0) keeps its fraction: `copy_resting` (one launch of each sweep) copies it to dst, since the
 // buffers swap after every sweep, and reports its rate all the same.
+template <int Axis, bool Classify> struct FractionSweep {
+  static constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  FieldReader f; // src, for the interface normals
+  const Real* fraction_in;
+  const Real* velocity;
+  Real* fraction_out;
+  unsigned char* indicator;
+  CellOffsets at;
+  long ahead; // the next cell along the sweep
+  GridShape shape;
+  Real h, inv_h; // the spacing along the sweep
+  // Cut cells: the fluxes through each face weighted by its open fraction, the change of a
+  // cell's fraction divided by its own (null: every cell whole).
+  bool cut;
+  const Real* face_open;
+  const Real* cell_open;
+  const unsigned char* merge_codes;
+
+  template <class Mem>
+  static FractionSweep of(const GridShape& g, const FlowFields<Mem>& flow,
+                          const SurfaceFields<Mem>& surface, const GeometryFields<Mem>& geometry,
+                          const GridField<Mem>& src, const GridField<Mem>& dst) {
+    FractionSweep w;
+    w.f = FieldReader::of(src);
+    w.fraction_in = src.data();
+    w.velocity = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
+    w.fraction_out = dst.data();
+    w.indicator = surface.liquid.data();
+    w.at = CellOffsets::of(src);
+    w.ahead = Axis == 0 ? w.at.i : (Axis == 1 ? w.at.j : 1);
+    w.shape = g;
+    w.h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
+    w.inv_h = 1 / w.h;
+    w.cut = geometry.cut;
+    w.face_open =
+        w.cut
+            ? (Axis == 0 ? geometry.area_x : (Axis == 1 ? geometry.area_y : geometry.area_z)).data()
+            : nullptr;
+    w.cell_open = w.cut ? geometry.open_volume.data() : nullptr;
+    w.merge_codes = w.cut ? geometry.merge_code.data() : nullptr;
+    return w;
+  }
+
+  // Geometric flux (fraction of a cell volume) through the face between cells a (behind) and
+  // a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
+  KOKKOS_FORCEINLINE_FUNCTION Real face_flux(int b, int ia, int ja, int ka, long o, Real cu) const {
+    const long donor = cu > 0 ? o : o + ahead; // the donor is the upwind cell
+    Real donor_volume = 1;
+    const Real fd =
+        cut ? donor_fraction(fraction_in, cell_open, merge_codes, at, donor, donor_volume)
+            : fraction_in[donor];
+    // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and within
+    // 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most cells are there
+    // (the split transport leaves full cells a few ulps below 1), so the interface normal is
+    // computed only at the surface. Both cells of a face take the same flux: conservative.
+    // (fd * cu is sign(cu) fd |cu| to the bit, and 0 for cu = 0.)
+    if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12))
+      return fd * cu;
+    if (cu == Real(0))
+      return Real(0);
+    const int sgn = cu > 0 ? 1 : -1;
+    const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj;
+    const int kd = cu > 0 ? ka : ka + dk;
+    // A cut donor: the SLIC flux of its open volume behind the face's open area.
+    const Real depth = cut && face_open[o] > 0 ? donor_volume / face_open[o] : Real(1);
+    return cut_cell_flux(f, shape, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu), depth);
+  }
+
+  // Cell o's new fraction from its fluxes in and out and its Courant numbers (written, with
+  // its flag when classifying).
+  KOKKOS_FORCEINLINE_FUNCTION Real update(long o, Real u_in, Real u_out, Real phi_in,
+                                          Real phi_out) const {
+    const Real c = indicator[o] ? Real(1) : Real(0);
+    Real f_new;
+    if (cut) {
+      const Real a_in = face_open[o - ahead], a_out = face_open[o], open = cell_open[o];
+      f_new =
+          open > 0
+              ? fraction_in[o] +
+                    (c * (a_out * u_out - a_in * u_in) - (a_out * phi_out - a_in * phi_in)) / open
+              : Real(0);
+    } else {
+      f_new = fraction_in[o] - (phi_out - phi_in) + c * (u_out - u_in);
+    }
+    fraction_out[o] = f_new;
+    if (Classify)
+      indicator[o] = f_new >= liquid_threshold ? 1 : 0;
+    return f_new;
+  }
+
+  // A cell above every liquid its sweep can reach: it holds +0 (see the column loop).
+  KOKKOS_FORCEINLINE_FUNCTION void empty(long o) const {
+    fraction_out[o] = 0;
+    if (Classify)
+      indicator[o] = 0;
+  }
+
+  // Both donors of each face of cell o are empty and its c is zero.
+  KOKKOS_FORCEINLINE_FUNCTION bool stays_empty(long o) const {
+    return !indicator[o] && fraction_in[o] == 0 && fraction_in[o - ahead] == 0 &&
+           fraction_in[o + ahead] == 0;
+  }
+
+  // |velocity| / h of cell o's upper face.
+  KOKKOS_FORCEINLINE_FUNCTION Real rate(long o) const { return kmath::abs(velocity[o]) * inv_h; }
+};
+
+// The sweep in the CPU's pattern: a column per thread. Sweeping along k, the flux out of a
+// cell is the flux into the next.
+template <class Space, class Sweep>
+void advect_fraction_by_column(const Sweep& sweep, const GridShape& g,
+                               const BatchArray<typename Space::memory_space>& kinv,
+                               const BatchArray<typename Space::memory_space>& rates, int slot,
+                               int parity, bool copy_resting) {
+  constexpr int di = Sweep::di, dj = Sweep::dj, dk = Sweep::dk;
+  const int nz = g.nz;
+  column_max_per_tank<Space>(
+      "slosh::vof::sweep", interior(g),
+      KOKKOS_LAMBDA(int b, int i, int j) {
+        // What the loop reads, in a local: the stores of fractions (and of flags, which may
+        // alias any object) would make the compiler load every captured value again after each
+        // cell.
+        const Sweep w = sweep;
+        const Real step = kinv(b, kin::dt);
+        const long base = w.at(b, i, j, 0);
+        if (!(step > 0)) {
+          if (!copy_resting)
+            return Real(0);
+          Real largest = 0, sum = 0;
+          for (int k = 1; k <= nz; ++k) {
+            const long o = base + k;
+            w.fraction_out[o] = w.fraction_in[o];
+            const Real speed = w.rate(o);
+            largest = kmax(largest, speed);
+            sum += speed + w.fraction_in[o];
+          }
+          return kmath::isfinite(sum) ? largest : Real(infinity);
+        }
+        if (parity >= 0 && kinv(b, kin::parity) != Real(parity))
+          return Real(0);
+        const Real cell_courant = step / w.h;
+        // Above the highest cell that is not empty, or whose neighbour along the sweep is not,
+        // or whose indicator c is not zero, both donors of each face are empty: the fluxes are
+        // 0 * cu = +-0 and c = 0, so f_new = +0 - (+-0) + 0 (u_out - u_in) = +0, what the cell
+        // holds. Found from the top, those cells only store +0 and their face's speed (at 64^3
+        // half full, half the cells, which cost as much as the others).
+        // (With cut cells an empty small cell may still donate its group's fraction: no skip.)
+        int k_top = nz;
+        while (!w.cut && k_top > 0 && w.stays_empty(base + k_top))
+          --k_top;
+        Real phi_in = dk ? w.face_flux(b, i, j, 0, base, w.velocity[base] * cell_courant) : Real(0);
+        Real largest = 0, sum = 0; // sum: not finite if a velocity or new fraction is not
+        for (int k = 1; k <= k_top; ++k) {
+          const long o = base + k;
+          const Real u_in = w.velocity[o - w.ahead] * cell_courant;
+          const Real u_out = w.velocity[o] * cell_courant;
+          if (!dk)
+            phi_in = w.face_flux(b, i - di, j - dj, k, o - w.ahead, u_in);
+          const Real phi_out = w.face_flux(b, i, j, k, o, u_out);
+          const Real f_new = w.update(o, u_in, u_out, phi_in, phi_out);
+          if (dk)
+            phi_in = phi_out;
+          const Real speed = w.rate(o);
+          largest = kmax(largest, speed);
+          sum += speed + f_new;
+        }
+        for (int k = k_top + 1; k <= nz; ++k) {
+          const long o = base + k;
+          w.empty(o);
+          const Real speed = w.rate(o);
+          largest = kmax(largest, speed);
+          sum += speed; // + f_new = +0: the same sum
+        }
+        return kmath::isfinite(sum) ? largest : Real(infinity);
+      },
+      rates, slot);
+}
+
+// The sweep in the GPU's pattern: a cell per thread, k fastest; each cell computes both its
+// fluxes (the column loop's flux out is the next cell's flux in, the same bits).
+template <class Space, class Sweep>
+void advect_fraction_by_cell(const Sweep& w, const GridShape& g,
+                             const BatchArray<typename Space::memory_space>& kinv,
+                             const BatchArray<typename Space::memory_space>& rates, int slot,
+                             int parity, bool copy_resting) {
+  constexpr int di = Sweep::di, dj = Sweep::dj, dk = Sweep::dk;
+  cell_max_per_tank<Space>(
+      "slosh::vof::sweep", interior(g),
+      KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const Real step = kinv(b, kin::dt);
+        const long o = w.at(b, i, j, k);
+        if (!(step > 0)) {
+          if (!copy_resting)
+            return Real(0);
+          w.fraction_out[o] = w.fraction_in[o];
+          const Real speed = w.rate(o);
+          return kmath::isfinite(speed + w.fraction_in[o]) ? speed : Real(infinity);
+        }
+        if (parity >= 0 && kinv(b, kin::parity) != Real(parity))
+          return Real(0);
+        const Real cell_courant = step / w.h;
+        const Real u_in = w.velocity[o - w.ahead] * cell_courant;
+        const Real u_out = w.velocity[o] * cell_courant;
+        const Real phi_in = w.face_flux(b, i - di, j - dj, k - dk, o - w.ahead, u_in);
+        const Real phi_out = w.face_flux(b, i, j, k, o, u_out);
+        const Real f_new = w.update(o, u_in, u_out, phi_in, phi_out);
+        const Real speed = w.rate(o);
+        return kmath::isfinite(speed + f_new) ? speed : Real(infinity);
+      },
+      rates, slot);
+}
+
 template <class Space, int Axis, bool Classify>
 void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                            const SurfaceFields<typename Space::memory_space>& surface,
@@ -106,133 +318,16 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
                            const GridField<typename Space::memory_space>& src,
                            const GridField<typename Space::memory_space>& dst, int slot, int parity,
                            bool copy_resting) {
-  const auto f = src;
-  const auto kinv = batch.kinematics;
-  const Real h = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
-  const Real inv_h = 1 / h;
-  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  const GridShape gs = g;
-  const int nz = g.nz;
-
-  const Real* const fraction_in = src.data();
-  const Real* const velocity = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
-  Real* const fraction_out = dst.data();
-  unsigned char* const indicator = surface.liquid.data();
-  const CellOffsets at = CellOffsets::of(src);
-  const long ahead_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
-  // Cut cells: the fluxes through each face weighted by its open fraction, the change of a
-  // cell's fraction divided by its own (null: every cell whole).
-  const bool cut = geometry.cut;
-  const Real* const face_open =
-      cut ? (Axis == 0 ? geometry.area_x : (Axis == 1 ? geometry.area_y : geometry.area_z)).data()
-          : nullptr;
-  const Real* const cell_open = cut ? geometry.open_volume.data() : nullptr;
-  const unsigned char* const merge_codes = cut ? geometry.merge_code.data() : nullptr;
-
-  // A column at a time; sweeping along k, the flux out of a cell is the flux into the next.
-  column_max_per_tank<Space>(
-      "slosh::vof::sweep", interior(g),
-      KOKKOS_LAMBDA(int b, int i, int j) {
-        // What the loop reads, in locals: the stores of fractions (and of flags, which may alias
-        // any object) would make the compiler load every captured value again after each cell.
-        const Real* const fp = fraction_in;
-        const Real* const velp = velocity;
-        Real* const outp = fraction_out;
-        unsigned char* const indp = indicator;
-        const long ahead = ahead_offset;
-        const Real cell_inv_h = inv_h;
-        const Real step = kinv(b, kin::dt);
-        const long base = at(b, i, j, 0);
-        if (!(step > 0)) {
-          if (!copy_resting)
-            return Real(0);
-          Real largest = 0, sum = 0;
-          for (int k = 1; k <= nz; ++k) {
-            const long o = base + k;
-            outp[o] = fp[o];
-            const Real speed = kmath::abs(velp[o]) * cell_inv_h;
-            largest = kmax(largest, speed);
-            sum += speed + fp[o];
-          }
-          return kmath::isfinite(sum) ? largest : Real(infinity);
-        }
-        if (parity >= 0 && kinv(b, kin::parity) != Real(parity))
-          return Real(0);
-        const Real cell_courant = step / h;
-        // Geometric flux (fraction of a cell volume) through the face between cells a (behind)
-        // and a + e (ahead), for Courant number cu of that face; o is the offset of cell a.
-        auto face_flux = [&](int ia, int ja, int ka, long o, Real cu) -> Real {
-          const long donor = cu > 0 ? o : o + ahead; // the donor is the upwind cell
-          Real donor_volume = 1;
-          const Real fd =
-              cut ? donor_fraction(fp, cell_open, merge_codes, at, donor, donor_volume) : fp[donor];
-          // A full or empty donor gives fd * |cu| by either reconstruction (|cu| <= 1), and
-          // within 1e-12 of full or empty the two differ by less than 1e-12 of a cell: most
-          // cells are there (the split transport leaves full cells a few ulps below 1), so the
-          // interface normal is computed only at the surface. Both cells of a face take the same
-          // flux: conservative. (fd * cu is sign(cu) fd |cu| to the bit, and 0 for cu = 0.)
-          if (fd <= Real(1e-12) || fd >= Real(1) - Real(1e-12))
-            return fd * cu;
-          if (cu == Real(0))
-            return Real(0);
-          const int sgn = cu > 0 ? 1 : -1;
-          const int id = cu > 0 ? ia : ia + di, jd = cu > 0 ? ja : ja + dj;
-          const int kd = cu > 0 ? ka : ka + dk;
-          // A cut donor: the SLIC flux of its open volume behind the face's open area.
-          const Real depth = cut && face_open[o] > 0 ? donor_volume / face_open[o] : Real(1);
-          return cut_cell_flux(f, gs, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu), depth);
-        };
-        // Above the highest cell that is not empty, or whose neighbour along the sweep is not,
-        // or whose indicator c is not zero, both donors of each face are empty: the fluxes are
-        // 0 * cu = +-0 and c = 0, so f_new = +0 - (+-0) + 0 (u_out - u_in) = +0, what the cell
-        // holds. Found from the top, those cells only store +0 and their face's speed (at 64^3
-        // half full, half the cells, which cost as much as the others).
-        // (With cut cells an empty small cell may still donate its group's fraction: no skip.)
-        int k_top = nz;
-        while (!cut && k_top > 0 && !indp[base + k_top] && fp[base + k_top] == 0 &&
-               fp[base + k_top - ahead] == 0 && fp[base + k_top + ahead] == 0)
-          --k_top;
-        Real phi_in = dk ? face_flux(i, j, 0, base, velp[base] * cell_courant) : Real(0);
-        Real largest = 0, sum = 0; // sum: not finite if a velocity or new fraction is not
-        for (int k = 1; k <= k_top; ++k) {
-          const long o = base + k;
-          const Real u_in = velp[o - ahead] * cell_courant;
-          const Real u_out = velp[o] * cell_courant;
-          if constexpr (!dk)
-            phi_in = face_flux(i - di, j - dj, k, o - ahead, u_in);
-          const Real phi_out = face_flux(i, j, k, o, u_out);
-          const Real c = indp[o] ? Real(1) : Real(0);
-          Real f_new;
-          if (cut) {
-            const Real a_in = face_open[o - ahead], a_out = face_open[o], open = cell_open[o];
-            f_new = open > 0 ? fp[o] + (c * (a_out * u_out - a_in * u_in) -
-                                        (a_out * phi_out - a_in * phi_in)) /
-                                           open
-                             : Real(0);
-          } else {
-            f_new = fp[o] - (phi_out - phi_in) + c * (u_out - u_in);
-          }
-          outp[o] = f_new;
-          if constexpr (Classify)
-            indp[o] = f_new >= liquid_threshold ? 1 : 0;
-          if constexpr (dk)
-            phi_in = phi_out;
-          const Real speed = kmath::abs(velp[o]) * cell_inv_h;
-          largest = kmax(largest, speed);
-          sum += speed + f_new;
-        }
-        for (int k = k_top + 1; k <= nz; ++k) {
-          const long o = base + k;
-          outp[o] = 0;
-          if constexpr (Classify)
-            indp[o] = 0;
-          const Real speed = kmath::abs(velp[o]) * cell_inv_h;
-          largest = kmax(largest, speed);
-          sum += speed; // + f_new = +0: the same sum
-        }
-        return kmath::isfinite(sum) ? largest : Real(infinity);
+  const auto sweep = FractionSweep<Axis, Classify>::of(g, flow, surface, geometry, src, dst);
+  in_loop_pattern<Space>(
+      [&] {
+        advect_fraction_by_cell<Space>(sweep, g, batch.kinematics, surface.sweep_rates, slot,
+                                       parity, copy_resting);
       },
-      surface.sweep_rates, slot);
+      [&] {
+        advect_fraction_by_column<Space>(sweep, g, batch.kinematics, surface.sweep_rates, slot,
+                                         parity, copy_resting);
+      });
 }
 
 // The step's n-th sweep along `axis` (its rates into column n of surface.sweep_rates) of the
@@ -319,6 +414,55 @@ template <int Axis> struct ExtendColumn {
     return i >= (Axis == 0 ? 0 : 1) && i <= nx && j >= (Axis == 1 ? 0 : 1) && j <= ny;
   }
 
+  // Neighbours along i and j inside the face array, fixed over a column (an offset of 0 is the
+  // face itself, never valid when it is looked at).
+  struct Neighbours {
+    long i_up, i_dn, j_up, j_dn;
+  };
+  KOKKOS_INLINE_FUNCTION Neighbours neighbours(int i, int j) const {
+    constexpr int di = Axis == 0, dj = Axis == 1;
+    return {i + 1 <= nx ? at.i : 0, i - 1 >= 1 - di ? -at.i : 0, j + 1 <= ny ? at.j : 0,
+            j - 1 >= 1 - dj ? -at.j : 0};
+  }
+
+  // Face o (index k along its column) in pass `pass`: if not valid yet, the mean of its
+  // neighbours valid before this pass. Only faces of valid 0 change, and only from faces of
+  // valid 1..pass: the faces of a pass are independent of each other.
+  KOKKOS_FORCEINLINE_FUNCTION void fill_face(long o, int k, int pass,
+                                             const Neighbours& across) const {
+    // The members in locals: for the compiler the stores below could change them.
+    Real* const v = vel;
+    unsigned char* const ok = valid;
+    if (ok[o] != 0)
+      return;
+    constexpr int dk = Axis == 2;
+    const long k_up = k + 1 <= nz ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
+    const long neighbour[6] = {across.i_dn, across.i_up, across.j_dn,
+                               across.j_up, k_dn,        k_up}; // the order of the sum
+    Real sum = 0;
+    int n = 0;
+    for (int m = 0; m < 6; ++m) {
+      // valid in [1, pass]: set before this pass.
+      if (neighbour[m] != 0 && static_cast<unsigned char>(ok[o + neighbour[m]] - 1) < pass) {
+        sum += v[o + neighbour[m]];
+        ++n;
+      }
+    }
+    if (n > 0) {
+      v[o] = sum / n;
+      ok[o] = static_cast<unsigned char>(pass + 1);
+    }
+  }
+
+  // Face (b, i, j, k) in the GPU's pattern, which looks at every face: one of valid 0 with no
+  // valid neighbour changes nothing.
+  KOKKOS_INLINE_FUNCTION void fill_face(int b, int i, int j, int k, int pass) const {
+    constexpr int dk = Axis == 2;
+    if (has_column(i, j) && k >= 1 - dk)
+      fill_face(at(b, i, j, k), k, pass, neighbours(i, j));
+  }
+
+  // Column (b, i, j) of pass `pass` in the CPU's pattern, within reach of the wet runs.
   KOKKOS_INLINE_FUNCTION void operator()(int b, int i, int j, int pass) const {
     constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
     constexpr int lowest_at = wet_run::lowest(Axis), highest_at = wet_run::highest(Axis);
@@ -340,36 +484,9 @@ template <int Axis> struct ExtendColumn {
       return; // no wet face within reach
     k0 = kmax(1 - dk, k0 - pass);
     k1 = kmin(nz, k1 + pass);
-    // Neighbours along i and j inside the face array, fixed over the column (an offset of 0 is
-    // the face itself, never valid when it is looked at).
-    const long i_up = i + 1 <= nx ? at.i : 0, i_dn = i - 1 >= 1 - di ? -at.i : 0;
-    const long j_up = j + 1 <= ny ? at.j : 0, j_dn = j - 1 >= 1 - dj ? -at.j : 0;
+    const Neighbours across = neighbours(i, j);
     const long base = at(b, i, j, 0);
-    // The members in locals: for the compiler the stores below could change them.
-    Real* const v = vel;
-    unsigned char* const ok = valid;
-    const int top = nz;
-    // valid in [1, pass]: set before this pass.
-    auto usable = [&](long m) { return static_cast<unsigned char>(ok[m] - 1) < pass; };
-    auto fill = [&](int k) {
-      const long o = base + k;
-      if (ok[o] != 0)
-        return;
-      const long k_up = k + 1 <= top ? 1 : 0, k_dn = k - 1 >= 1 - dk ? -1 : 0;
-      const long neighbour[6] = {i_dn, i_up, j_dn, j_up, k_dn, k_up}; // the order of the sum
-      Real sum = 0;
-      int n = 0;
-      for (int m = 0; m < 6; ++m) {
-        if (neighbour[m] != 0 && usable(o + neighbour[m])) {
-          sum += v[o + neighbour[m]];
-          ++n;
-        }
-      }
-      if (n > 0) {
-        v[o] = sum / n;
-        ok[o] = static_cast<unsigned char>(pass + 1);
-      }
-    };
+    auto fill = [&](int k) { fill_face(base + k, k, pass, across); };
     // Where the column's own wet faces are one unbroken run, every face of it is valid: only
     // the faces below and above it can change.
     const int* const own = band_data + b * per_tank + i * per_row + j * per_column;
@@ -399,16 +516,35 @@ void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory
   // Columns of every component's faces: from 0 along x (or y) where that component exists.
   const CellRange columns{g.nb, with_x ? 0 : 1, g.nx + 1, with_y ? 0 : 1, g.ny + 1, 1, g.nz + 1};
   for (int pass = 1; pass <= passes; ++pass) {
-    for_each_column<Space>(
-        "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
-          if (!takes_substep(kinv, b))
-            return;
-          if (with_x && ex.has_column(i, j))
-            ex(b, i, j, pass);
-          if (with_y && ey.has_column(i, j))
-            ey(b, i, j, pass);
-          if (with_z && ez.has_column(i, j))
-            ez(b, i, j, pass);
+    in_loop_pattern<Space>(
+        [&] {
+          // Every component's faces, from 0 along z too.
+          CellRange faces = columns;
+          faces.k0 = with_z ? 0 : 1;
+          detail::for_each_cell_by_cell<Space>(
+              "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+                if (!takes_substep(kinv, b))
+                  return;
+                if (with_x)
+                  ex.fill_face(b, i, j, k, pass);
+                if (with_y)
+                  ey.fill_face(b, i, j, k, pass);
+                if (with_z)
+                  ez.fill_face(b, i, j, k, pass);
+              });
+        },
+        [&] {
+          for_each_column<Space>(
+              "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
+                if (!takes_substep(kinv, b))
+                  return;
+                if (with_x && ex.has_column(i, j))
+                  ex(b, i, j, pass);
+                if (with_y && ey.has_column(i, j))
+                  ey(b, i, j, pass);
+                if (with_z && ez.has_column(i, j))
+                  ez(b, i, j, pass);
+              });
         });
   }
 }

@@ -264,6 +264,36 @@ struct CellOffsets {
   }
 };
 
+// A field read at (b, i, j, k) through its raw pointer: cheap to copy into a kernel's locals,
+// where a View's copy would touch its reference count.
+struct FieldReader {
+  const Real* data = nullptr;
+  CellOffsets at;
+
+  template <class View> static FieldReader of(const View& v) {
+    return {v.data(), CellOffsets::of(v)};
+  }
+  KOKKOS_FORCEINLINE_FUNCTION Real operator()(int b, int i, int j, int k) const {
+    return data[at(b, i, j, k)];
+  }
+};
+
+// LevelFraction through raw pointers (FieldReader).
+struct LevelFractionReader {
+  FieldReader fraction, level, open;
+  bool cut = false;
+
+  template <class MemorySpace>
+  static LevelFractionReader of(const GridField<MemorySpace>& f,
+                                const GeometryFields<MemorySpace>& geo) {
+    const CellOffsets at = CellOffsets::of(f);
+    return {{f.data(), at}, {geo.level_fraction.data(), at}, {geo.open_volume.data(), at}, geo.cut};
+  }
+  KOKKOS_FORCEINLINE_FUNCTION Real operator()(int b, int i, int j, int k) const {
+    return cut && open(b, i, j, k) < 1 ? level(b, i, j, k) : fraction(b, i, j, k);
+  }
+};
+
 // Index box [i0, i1) x [j0, j1) x [k0, k1) in every tank of a batch of nb.
 struct CellRange {
   int nb, i0, i1, j0, j1, k0, k1;
@@ -277,6 +307,14 @@ struct CellRange {
     const long rest = c - b * per_tank;
     i = i0 + int(rest / nj);
     j = j0 + int(rest % nj);
+  }
+  // The cells, numbered with k fastest: their count, and cell n's indices.
+  KOKKOS_INLINE_FUNCTION long cells() const { return columns() * (k1 - k0); }
+  KOKKOS_INLINE_FUNCTION void cell(long n, int& b, int& i, int& j, int& k) const {
+    const long nk = k1 - k0;
+    const long c = n / nk;
+    column(c, b, i, j);
+    k = k0 + int(n - c * nk);
   }
 };
 
@@ -363,6 +401,29 @@ template <class Space> struct CellLoop { static constexpr bool thread_per_cell =
 template <> struct CellLoop<Kokkos::Cuda> { static constexpr bool thread_per_cell = true; };
 #endif
 
+// The pattern the CPU spaces run: their own (columns) unless a test asks for the GPU's, so
+// that a machine without a GPU checks that the GPU's kernels compute what the CPU's do. On a
+// GPU only its own pattern is compiled. Read on the host, before each launch.
+enum class CpuLoopPattern { columns, thread_per_cell };
+inline CpuLoopPattern& cpu_loop_pattern() {
+  static CpuLoopPattern pattern = CpuLoopPattern::columns;
+  return pattern;
+}
+
+// Runs per_cell() where Space takes one thread per cell, per_column() where it takes columns:
+// the two launch the same kernel written for each pattern.
+template <class Space, class PerCell, class PerColumn>
+void in_loop_pattern(const PerCell& per_cell, const PerColumn& per_column) {
+  if constexpr (CellLoop<Space>::thread_per_cell) {
+    per_cell();
+  } else {
+    if (cpu_loop_pattern() == CpuLoopPattern::thread_per_cell)
+      per_cell();
+    else
+      per_column();
+  }
+}
+
 namespace detail {
 
 template <class Space, class F>
@@ -377,17 +438,15 @@ void for_each_cell_by_column(const char* label, const CellRange& r, const F& f) 
 
 template <class Space, class F>
 void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
-  const long nk = r.k1 - r.k0;
-  if (r.columns() <= 0 || nk <= 0)
+  if (r.columns() <= 0 || r.k1 <= r.k0)
     return;
   const CellRange box = r;
   Kokkos::parallel_for(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns() * nk),
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.cells()),
       KOKKOS_LAMBDA(const long n) {
-        const long c = n / nk;
-        int b, i, j;
-        box.column(c, b, i, j);
-        f(b, i, j, box.k0 + int(n - c * nk));
+        int b, i, j, k;
+        box.cell(n, b, i, j, k);
+        f(b, i, j, k);
       });
 }
 
@@ -397,10 +456,41 @@ void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
 // MDRange's tile bookkeeping, which dominated these small stencils.
 template <class Space, class F>
 void for_each_cell(const char* label, const CellRange& r, const F& f) {
-  if constexpr (CellLoop<Space>::thread_per_cell)
-    detail::for_each_cell_by_cell<Space>(label, r, f);
-  else
-    detail::for_each_cell_by_column<Space>(label, r, f);
+  in_loop_pattern<Space>([&] { detail::for_each_cell_by_cell<Space>(label, r, f); },
+                         [&] { detail::for_each_cell_by_column<Space>(label, r, f); });
+}
+
+// The largest f(b, i, j, k) over each tank's cells of a box, into result(b, slot), one thread
+// per cell: column_max_per_tank's reduction for the kernels of the per-cell pattern.
+template <class Space, class F>
+void cell_max_per_tank(const char* label, const CellRange& r, const F& f,
+                       const BatchArray<typename Space::memory_space>& result, int slot) {
+  if (r.columns() <= 0 || r.k1 <= r.k0)
+    return;
+  const CellRange box = r;
+  if (box.nb == 1) {
+    const Kokkos::View<Real, typename Space::memory_space, Kokkos::MemoryUnmanaged> element(
+        result.data() + slot);
+    Kokkos::parallel_reduce(
+        label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.cells()),
+        KOKKOS_LAMBDA(const long n, Real& largest) {
+          int b, i, j, k;
+          box.cell(n, b, i, j, k);
+          largest = kmax(largest, f(b, i, j, k));
+        },
+        Kokkos::Max<Real, typename Space::memory_space>(element));
+    return;
+  }
+  const auto out = result;
+  Kokkos::parallel_for(
+      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.cells()),
+      KOKKOS_LAMBDA(const long n) {
+        int b, i, j, k;
+        box.cell(n, b, i, j, k);
+        const Real value = f(b, i, j, k);
+        if (value > Real(0))
+          Kokkos::atomic_fetch_max(&out(b, slot), value);
+      });
 }
 
 template <class Space, class F>

@@ -704,98 +704,126 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
 // u = u* - grad(phi) for the component normal to Axis, on the faces touching liquid; a face
 // between liquid and gas takes the ghost-fluid gradient to phi = 0 at the interface. Raw
 // pointers at one offset per face, as the predictor. The same pass marks the faces for the
-// velocity extension (free_surface.hpp): valid 1 wet, 0 gas (its velocity zeroed), 255 closed,
-// and each column's run of wet faces (one launch fewer per axis than a separate mark).
-// WritePressure (the last component projected): a column that is also a column of cells writes
-// their pressures, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with the tank's
+// velocity extension (free_surface.hpp): valid 1 wet, 0 gas (its velocity zeroed), 255 closed.
+// WritePressure (the last component projected): a face that is also a cell writes its
+// pressure, p = rho phi / dt in liquid, 0 in gas (see project_velocity), with the tank's
 // kin::to_pressure = rho / dt. A tank that sits the launch out keeps its velocities, and its
 // pressures go back to where they were before the caller moved the history back by handles.
-template <class Space, int Axis, bool WritePressure>
-void project_component(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
-                       const SurfaceFields<typename Space::memory_space>& surface,
-                       const PressureFields<typename Space::memory_space>& pressure_solve,
-                       const GeometryFields<typename Space::memory_space>& geometry,
-                       const BatchScalars<typename Space::memory_space>& batch) {
-  const auto kinv = batch.kinematics;
-  const auto f = LevelFraction<typename Space::memory_space>::of(surface.fraction, geometry);
-  const unsigned char* const liquid_flags = surface.liquid.data();
-  const Real* const phi_data = pressure_solve.phi.data();
-  const Real* const in_data = (Axis == 0 ? flow.us : (Axis == 1 ? flow.vs : flow.ws)).data();
-  Real* const out_data = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
-  const unsigned char* const open_flags =
-      (Axis == 0 ? geometry.open_x : (Axis == 1 ? geometry.open_y : geometry.open_z)).data();
-  unsigned char* const valid_flags =
-      (Axis == 0 ? flow.valid_x : (Axis == 1 ? flow.valid_y : flow.valid_z)).data();
+template <int Axis> struct FaceProjector {
+  static constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
+  LevelFractionReader f;
+  const unsigned char* liquid;
+  const unsigned char* open;
+  const Real *phi, *in;
+  Real* out;
+  unsigned char* valid;
+  Real *pressure, *pressure_prev, *pressure_prev2;
+  CellOffsets at;
+  GridShape shape;
+  Real spacing;
+
+  template <class Mem>
+  static FaceProjector
+  of(const GridShape& g, const FlowFields<Mem>& flow, const SurfaceFields<Mem>& surface,
+     const PressureFields<Mem>& pressure_solve, const GeometryFields<Mem>& geometry) {
+    FaceProjector p;
+    p.f = LevelFractionReader::of(surface.fraction, geometry);
+    p.liquid = surface.liquid.data();
+    p.open = (Axis == 0 ? geometry.open_x : (Axis == 1 ? geometry.open_y : geometry.open_z)).data();
+    p.phi = pressure_solve.phi.data();
+    p.in = (Axis == 0 ? flow.us : (Axis == 1 ? flow.vs : flow.ws)).data();
+    p.out = (Axis == 0 ? flow.u : (Axis == 1 ? flow.v : flow.w)).data();
+    p.valid = (Axis == 0 ? flow.valid_x : (Axis == 1 ? flow.valid_y : flow.valid_z)).data();
+    p.pressure = pressure_solve.pressure.data();
+    p.pressure_prev = pressure_solve.pressure_prev.data();
+    p.pressure_prev2 = pressure_solve.pressure_prev2.data();
+    p.at = CellOffsets::of(pressure_solve.phi);
+    p.shape = g;
+    p.spacing = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
+    return p;
+  }
+
+  KOKKOS_INLINE_FUNCTION long across() const { return Axis == 0 ? at.i : (Axis == 1 ? at.j : 1); }
+
+  // Face o = (b, i, j, k): its new velocity and mark; true if it is wet (touches liquid).
+  KOKKOS_FORCEINLINE_FUNCTION bool project(int b, int i, int j, int k, long o) const {
+    if (!open[o]) {
+      out[o] = 0;
+      valid[o] = 255;
+      return false;
+    }
+    const bool la = liquid[o], lb = liquid[o + across()];
+    Real grad = 0;
+    if (la && lb) {
+      grad = (phi[o + across()] - phi[o]) / spacing;
+    } else if (la) {
+      grad = -phi[o] / (interface_theta(f, shape, b, i, j, k, Axis, 1) * spacing);
+    } else if (lb) {
+      grad = phi[o + across()] /
+             (interface_theta(f, shape, b, i + di, j + dj, k + dk, Axis, -1) * spacing);
+    } else {
+      out[o] = 0; // gas face: filled by the velocity extension, or zero
+      valid[o] = 0;
+      return false;
+    }
+    out[o] = in[o] - grad;
+    valid[o] = 1;
+    return true;
+  }
+  // A face above its column's wet faces: closed or gas.
+  KOKKOS_FORCEINLINE_FUNCTION void dry(long o) const {
+    out[o] = 0;
+    valid[o] = open[o] ? 0 : 255;
+  }
+  // Cell o's new pressure; with accepted_start also the history's.
+  KOKKOS_FORCEINLINE_FUNCTION void write_pressure(long o, Real to_pressure,
+                                                  bool accepted_start) const {
+    const Real p_new = liquid[o] ? to_pressure * phi[o] : Real(0);
+    pressure[o] = p_new;
+    if (accepted_start)
+      pressure_prev[o] = pressure_prev2[o] = p_new;
+  }
+  // Cell o of a tank that sat the launch out: the handles moved (last, before, before2) to
+  // (before, before2, storage freed for the new); each moves back.
+  KOKKOS_INLINE_FUNCTION void restore_pressure(long o) const {
+    const Real last = pressure_prev[o], before = pressure_prev2[o], before2 = pressure[o];
+    pressure[o] = last;
+    pressure_prev[o] = before;
+    pressure_prev2[o] = before2;
+  }
+};
+
+// The projection in the CPU's pattern: a column of faces per thread, which also records the
+// column's run of wet faces for the velocity extension (a launch fewer per axis than a
+// separate pass). Above the highest face that touches liquid a face is closed or gas: set in a
+// loop of their own (see predict_component_by_column).
+template <class Space, int Axis, bool WritePressure, class Projector>
+void project_component_by_column(const Projector& p, const CellRange& faces,
+                                 const FlowFields<typename Space::memory_space>& flow,
+                                 const PressureFields<typename Space::memory_space>& pressure_solve,
+                                 const BatchArray<typename Space::memory_space>& kinv) {
   const auto band = flow.wet_band;
-  const CellOffsets at = CellOffsets::of(pressure_solve.phi);
-  const long across_offset = Axis == 0 ? at.i : (Axis == 1 ? at.j : 1);
-  constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  const Real spacing = Axis == 0 ? g.dx() : (Axis == 1 ? g.dy() : g.dz());
-  const GridShape gs = g;
-  const CellRange faces = faces_of(g, Axis);
-  Real* const pressure = pressure_solve.pressure.data();
-  Real* const pressure_prev = pressure_solve.pressure_prev.data();
-  Real* const pressure_prev2 = pressure_solve.pressure_prev2.data();
   const auto sc = pressure_solve.poisson_scalars;
-  const int nz = g.nz;
+  const int nz = p.shape.nz;
   for_each_column<Space>(
       "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j) {
-        // What the loop reads, in locals: a store of a flag (an unsigned char may alias any
+        // What the loop reads, in a local: a store of a flag (an unsigned char may alias any
         // object) would make the compiler load every captured value again after each face.
-        const unsigned char* const lq = liquid_flags;
-        const unsigned char* const open = open_flags;
-        const Real* const phi = phi_data;
-        const Real* const in = in_data;
-        Real* const out = out_data;
-        unsigned char* const valid = valid_flags;
-        const long across = across_offset;
-        const Real h = spacing;
-        const long base = at(b, i, j, 0);
+        const Projector face = p;
+        const long base = face.at(b, i, j, 0);
         if (!takes_substep(kinv, b)) {
-          if (WritePressure && i >= 1 && j >= 1) {
-            // The handles moved (last, before, before2) to (before, before2, storage freed for
-            // the new): each moves back.
-            for (int k = 1; k <= nz; ++k) {
-              const long o = base + k;
-              const Real last = pressure_prev[o], before = pressure_prev2[o], before2 = pressure[o];
-              pressure[o] = last;
-              pressure_prev[o] = before;
-              pressure_prev2[o] = before2;
-            }
-          }
+          if (WritePressure && i >= 1 && j >= 1)
+            for (int k = 1; k <= nz; ++k)
+              face.restore_pressure(base + k);
           return;
         }
-        // Above the highest face that touches liquid, a face is closed or gas: set in a loop
-        // of its own (see predict_component).
-        const int k_end = end_of_wet_faces(lq, base, across, faces.k0, faces.k1);
-        for (int k = k_end; k < faces.k1; ++k) {
-          out[base + k] = 0;
-          valid[base + k] = open[base + k] ? 0 : 255;
-        }
+        const int k_end = end_of_wet_faces(face.liquid, base, face.across(), faces.k0, faces.k1);
+        for (int k = k_end; k < faces.k1; ++k)
+          face.dry(base + k);
         int lowest = faces.k1, highest = -1, wet_faces = 0;
         for (int k = faces.k0; k < k_end; ++k) {
-          const long o = base + k;
-          if (!open[o]) {
-            out[o] = 0;
-            valid[o] = 255;
+          if (!face.project(b, i, j, k, base + k))
             continue;
-          }
-          const bool la = lq[o], lb = lq[o + across];
-          Real grad = 0;
-          if (la && lb) {
-            grad = (phi[o + across] - phi[o]) / h;
-          } else if (la) {
-            grad = -phi[o] / (interface_theta(f, gs, b, i, j, k, Axis, 1) * h);
-          } else if (lb) {
-            grad =
-                phi[o + across] / (interface_theta(f, gs, b, i + di, j + dj, k + dk, Axis, -1) * h);
-          } else {
-            out[o] = 0; // gas face: filled by the velocity extension, or zero
-            valid[o] = 0;
-            continue;
-          }
-          out[o] = in[o] - grad;
-          valid[o] = 1;
           lowest = kmin(lowest, k);
           highest = kmax(highest, k);
           ++wet_faces;
@@ -808,14 +836,50 @@ void project_component(const GridShape& g, const FlowFields<typename Space::memo
             return; // a column of x or y faces on the low wall: no cells
           const bool accepted_start = sc(b, poisson::iterations) == 0;
           const Real to_pressure = kinv(b, kin::to_pressure);
-          for (int k = 1; k <= nz; ++k) {
-            const long o = base + k;
-            const Real p_new = lq[o] ? to_pressure * phi[o] : Real(0);
-            pressure[o] = p_new;
-            if (accepted_start)
-              pressure_prev[o] = pressure_prev2[o] = p_new;
-          }
+          for (int k = 1; k <= nz; ++k)
+            face.write_pressure(base + k, to_pressure, accepted_start);
         }
+      });
+}
+
+// The projection in the GPU's pattern: a face per thread, k fastest. The velocity extension
+// of this pattern looks at every face (extend_velocity), so no wet runs are recorded.
+template <class Space, int Axis, bool WritePressure, class Projector>
+void project_component_by_face(const Projector& p, const CellRange& faces,
+                               const PressureFields<typename Space::memory_space>& pressure_solve,
+                               const BatchArray<typename Space::memory_space>& kinv) {
+  const auto sc = pressure_solve.poisson_scalars;
+  detail::for_each_cell_by_cell<Space>(
+      "slosh::pressure::project", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        const long o = p.at(b, i, j, k);
+        const bool cell = i >= 1 && j >= 1 && k >= 1; // a face on a low wall is no cell's
+        if (!takes_substep(kinv, b)) {
+          if (WritePressure && cell)
+            p.restore_pressure(o);
+          return;
+        }
+        p.project(b, i, j, k, o);
+        if (WritePressure && cell)
+          p.write_pressure(o, kinv(b, kin::to_pressure), sc(b, poisson::iterations) == 0);
+      });
+}
+
+template <class Space, int Axis, bool WritePressure>
+void project_component(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
+                       const SurfaceFields<typename Space::memory_space>& surface,
+                       const PressureFields<typename Space::memory_space>& pressure_solve,
+                       const GeometryFields<typename Space::memory_space>& geometry,
+                       const BatchScalars<typename Space::memory_space>& batch) {
+  const auto p = FaceProjector<Axis>::of(g, flow, surface, pressure_solve, geometry);
+  const CellRange faces = faces_of(g, Axis);
+  in_loop_pattern<Space>(
+      [&] {
+        project_component_by_face<Space, Axis, WritePressure>(p, faces, pressure_solve,
+                                                              batch.kinematics);
+      },
+      [&] {
+        project_component_by_column<Space, Axis, WritePressure>(p, faces, flow, pressure_solve,
+                                                                batch.kinematics);
       });
 }
 

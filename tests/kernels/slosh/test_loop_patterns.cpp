@@ -1,0 +1,188 @@
+// The GPU's loop pattern (one thread per face or cell) computes what the CPU's (a thread per
+// column) does, to the bit: run on the CPU spaces with the pattern switched
+// (grid.hpp, cpu_loop_pattern), every field of a sloshing run is the same after hundreds of
+// adaptive sub-steps. The per-cell kernels compute each value from the same operands in the same
+// order as the column kernels (which only carry along k what the next cell would compute again),
+// and the reductions are the same code in both, so any difference is a defect of one of them.
+#include "host/tank/section.hpp"
+#include "kernels/slosh/solver.hpp"
+#include "test_spaces.hpp"
+
+#include <catch2/catch_template_test_macros.hpp>
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace shipslosh;
+using namespace shipslosh::slosh;
+
+namespace {
+
+// A run's problem: the grid, the liquid, what is in the tanks, how they move.
+struct Setup {
+  std::string name;
+  GridShape shape;
+  FluidParameters fluid{1000, 0};
+  Advection advection = Advection::tvd;
+  double filling = 0.5;
+  bool chamfered = false;
+  std::vector<FacePatch> members;
+  double duration = 1.0;
+};
+
+// The state at the end, copied to the host: each field flattened.
+struct EndState {
+  std::vector<double> u, v, w, fraction, pressure;
+  std::vector<TankLoads> loads;
+  long steps = 0;
+};
+
+template <class View> std::vector<double> flattened(const View& field) {
+  const auto host = Kokkos::create_mirror_view_and_copy(HostSpace(), field);
+  return std::vector<double>(host.data(), host.data() + host.size());
+}
+
+// Roll, sway and heave at different frequencies and amplitudes per tank, so that the tanks of
+// a batch take different sub-steps and sit launches out.
+TankKinematics moving(int tank, double t) {
+  const double scale = 1 + 0.5 * tank;
+  const double roll_rate = scale * 0.6 * std::cos(4.0 * t), roll = scale * 0.15 * std::sin(4.0 * t);
+  TankKinematics k;
+  k.apparent_gravity = {1.5 * std::sin(5.0 * t), 9.81 * std::sin(roll) + scale * std::sin(6.0 * t),
+                        -9.81 * std::cos(roll) + 0.8 * std::sin(9.0 * t)};
+  k.angular_velocity = {roll_rate, 0, 0.1 * std::sin(3.0 * t)};
+  k.angular_acceleration = {-4.0 * scale * 0.6 * std::sin(4.0 * t), 0, 0.3 * std::cos(3.0 * t)};
+  k.origin_from_reference = {0.2, 0.3 * tank, -0.4};
+  return k;
+}
+
+template <class Space> EndState run(const Setup& s, CpuLoopPattern pattern) {
+  cpu_loop_pattern() = pattern;
+  TimeStepSettings ts;
+  ts.advection = s.advection;
+  SloshSolver<Space> solver(s.shape, s.fluid, PressureSolverSettings{}, ts);
+  if (s.chamfered) {
+    tank::TankSection section;
+    section.breadth = s.shape.ly;
+    section.height = s.shape.lz;
+    section.lower = {0.17 * s.shape.ly, 0.13 * s.shape.lz};
+    section.upper = {0.11 * s.shape.ly, 0.19 * s.shape.lz};
+    std::vector<CutGeometry> cut;
+    for (int b = 0; b < s.shape.nb; ++b)
+      cut.push_back(tank::cut_geometry(section, s.shape.ny, s.shape.nz, b));
+    solver.set_cut_cells(cut);
+  }
+  if (!s.members.empty())
+    solver.set_face_patches(s.members);
+  std::vector<TankKinematics> start(s.shape.nb);
+  for (int b = 0; b < s.shape.nb; ++b)
+    start[b] = moving(b, 0);
+  solver.fill(std::vector<double>(s.shape.nb, s.filling * s.shape.lz), start);
+  const double dt_outer = 0.02;
+  for (double t = 0; t < s.duration - 1e-9; t += dt_outer)
+    solver.advance(t, dt_outer, moving);
+  cpu_loop_pattern() = CpuLoopPattern::columns;
+  const auto& f = solver.fields();
+  return {flattened(f.flow.u),          flattened(f.flow.v),
+          flattened(f.flow.w),          flattened(f.surface.fraction),
+          flattened(f.pressure_solve.pressure), solver.loads(),
+          solver.total_steps()};
+}
+
+// Whether two arrays hold the same bits (NaN included), and where they first differ.
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b, long& first) {
+  first = -1;
+  if (a.size() != b.size())
+    return false;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    if (std::memcmp(&a[n], &b[n], sizeof(double)) != 0) {
+      first = long(n);
+      return false;
+    }
+  return true;
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("the GPU's loop pattern computes what the CPU's does, to the bit",
+                   "[slosh][backends][loops]", SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  if (CellLoop<Space>::thread_per_cell) {
+    SUCCEED("this space runs the per-cell pattern only");
+    return;
+  }
+  // A batch of two 3-D tanks with a vertical baffle, each tank in its own motion; a 2-D tank
+  // along x, viscous, with first-order advection; and chamfered tanks (cut cells, merged small
+  // cells), 2-D and 3-D.
+  std::vector<Setup> setups;
+  {
+    Setup s;
+    s.name = "3-D batch with a baffle";
+    s.shape = {2, 10, 12, 9, 0.8, 1.0, 0.6};
+    for (int b = 0; b < 2; ++b) {
+      FacePatch baffle;
+      baffle.tank = b;
+      baffle.axis = 1;
+      baffle.face = 6; // the y face between cells 6 and 7
+      baffle.lo = {1, 6, 1};
+      baffle.hi = {10, 6, 4};
+      s.members.push_back(baffle);
+    }
+    setups.push_back(s);
+  }
+  {
+    Setup s;
+    s.name = "2-D along x, viscous, first-order";
+    s.shape = {1, 40, 1, 20, 1.0, 0.1, 0.5};
+    s.fluid.viscosity = 1e-3;
+    s.advection = Advection::upwind;
+    s.filling = 0.4;
+    setups.push_back(s);
+  }
+  {
+    Setup s;
+    s.name = "2-D chamfered";
+    s.shape = {1, 1, 40, 30, 0.05, 1.0, 0.75};
+    s.chamfered = true;
+    s.filling = 0.3;
+    setups.push_back(s);
+  }
+  {
+    Setup s;
+    s.name = "3-D chamfered batch";
+    s.shape = {2, 5, 16, 12, 0.5, 1.0, 0.75};
+    s.chamfered = true;
+    s.filling = 0.7;
+    s.duration = 0.6;
+    setups.push_back(s);
+  }
+  for (const auto& s : setups) {
+    INFO(s.name);
+    const EndState columns = run<Space>(s, CpuLoopPattern::columns);
+    const EndState cells = run<Space>(s, CpuLoopPattern::thread_per_cell);
+    CHECK(columns.steps == cells.steps);
+    CHECK(columns.steps > 50); // the run did move
+    long first = -1;
+    CHECK(same_bits(columns.u, cells.u, first));
+    INFO("first difference in u at " << first);
+    CHECK(same_bits(columns.v, cells.v, first));
+    CHECK(same_bits(columns.w, cells.w, first));
+    CHECK(same_bits(columns.fraction, cells.fraction, first));
+    CHECK(same_bits(columns.pressure, cells.pressure, first));
+    for (int b = 0; b < s.shape.nb; ++b) {
+      for (int c = 0; c < 3; ++c) {
+        CHECK(std::memcmp(&columns.loads[b].force[c], &cells.loads[b].force[c], 8) == 0);
+        CHECK(std::memcmp(&columns.loads[b].moment[c], &cells.loads[b].moment[c], 8) == 0);
+      }
+    }
+    // Both patterns moved the liquid: the surface is not where it started.
+    double largest_speed = 0;
+    for (double x : columns.v)
+      largest_speed = std::max(largest_speed, std::abs(x));
+    for (double x : columns.u)
+      largest_speed = std::max(largest_speed, std::abs(x));
+    CHECK(largest_speed > 0.05);
+  }
+}
