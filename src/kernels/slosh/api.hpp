@@ -77,7 +77,9 @@ struct PressureSolverSettings {
   Preconditioner preconditioner = Preconditioner::multigrid;
   MultigridSettings multigrid;
   // Multigrid PCG as one team kernel per solve, a team per tank, barriers in place of launches
-  // (false: a launch per operation, with the host checking convergence every check_every).
+  // (false: a launch per operation, with the host checking convergence every check_every; on a
+  // GPU also a batch of fewer tanks than its multiprocessors, which one team per tank would
+  // leave idle: pressure.hpp, one_kernel_fills).
   bool one_kernel = true;
   // Start each solve from the pressure extrapolated from the last three sub-steps (false: from
   // the last pressure alone; kept to measure the one against the other).

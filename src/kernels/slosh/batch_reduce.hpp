@@ -59,19 +59,75 @@ void batch_column_sum(const char* label, const GridShape& g, int ncomp, const Co
                           flat);
 }
 
+namespace detail {
+
+// batch_cell_sum in the GPU's pattern: a team per block of one tank's cells, k fastest, so that
+// neighbouring threads read neighbouring cells and a single large tank fills the device; each
+// thread adds its cells into sums of its own, the team reduces each component, and one atomic
+// per component adds the block's sum to its tank's (an array reduction over the batch would
+// need nb * ncomp values per thread in a block's shared memory).
+template <class Space, class CellFunctor>
+void batch_cell_sum_by_team(const char* label, const GridShape& g, int ncomp,
+                            const CellFunctor& cell,
+                            const BatchArray<typename Space::memory_space>& result) {
+  constexpr int max_components = 4;
+  if (ncomp > max_components)
+    throw std::invalid_argument(std::string(label) + ": at most 4 sums per tank");
+  Kokkos::deep_copy(result, Real(0));
+  using Policy = Kokkos::TeamPolicy<Space>;
+  const bool host =
+      Kokkos::SpaceAccessibility<Kokkos::HostSpace, typename Space::memory_space>::accessible;
+  const int team_size = host ? 1 : 256;
+  // On a GPU a few cells per thread; a CPU (which runs this pattern in tests) takes a team of
+  // one thread, and longer blocks.
+  const long cells_per_thread = host ? 256 : 8;
+  const long per_tank = g.cells_per_tank();
+  const long per_block = team_size * cells_per_thread;
+  const long blocks = (per_tank + per_block - 1) / per_block;
+  const int ny = g.ny, nz = g.nz;
+  const auto out = result;
+  Kokkos::parallel_for(
+      label, Policy(int(g.nb * blocks), team_size),
+      KOKKOS_LAMBDA(const typename Policy::member_type& team) {
+        const int b = int(team.league_rank() / blocks);
+        const long first = (team.league_rank() - b * blocks) * per_block;
+        const long last = kmin(first + per_block, per_tank);
+        Real acc[max_components] = {0, 0, 0, 0};
+        for (long n = first + team.team_rank(); n < last; n += team.team_size()) {
+          const long column = n / nz;
+          const int k = int(n - column * nz) + 1;
+          const int i = int(column / ny) + 1, j = int(column % ny) + 1;
+          cell(b, i, j, k, acc);
+        }
+        for (int c = 0; c < ncomp; ++c) {
+          Real sum = acc[c];
+          team.team_reduce(Kokkos::Sum<Real>(sum));
+          if (team.team_rank() == 0 && sum != 0)
+            Kokkos::atomic_add(&out(b, c), sum);
+        }
+      });
+}
+
+} // namespace detail
+
 // result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
-// cell(b, i, j, k, acc) adds its contributions into acc; a column's cells run in k order.
+// cell(b, i, j, k, acc) adds its contributions into acc; on a CPU a column's cells run in k
+// order, on a GPU in blocks of cells (detail::batch_cell_sum_by_team).
 template <class Space, class CellFunctor>
 void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
                     const BatchArray<typename Space::memory_space>& result) {
   const int nz = g.nz;
-  batch_column_sum<Space>(
-      label, g, ncomp,
-      KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
-        for (int k = 1; k <= nz; ++k)
-          cell(b, i, j, k, acc);
-      },
-      result);
+  in_loop_pattern<Space>(
+      [&] { detail::batch_cell_sum_by_team<Space>(label, g, ncomp, cell, result); },
+      [&] {
+        batch_column_sum<Space>(
+            label, g, ncomp,
+            KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+              for (int k = 1; k <= nz; ++k)
+                cell(b, i, j, k, acc);
+            },
+            result);
+      });
 }
 
 // Two sums in one team reduction (Kokkos reduces a type with += and a reduction identity).

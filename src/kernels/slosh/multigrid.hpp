@@ -273,16 +273,20 @@ template <class Space>
 void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int colour) {
   const MultigridLevel<typename Space::memory_space> level = L;
   const GridShape g = L.shape;
-  const long columns = long(g.nb) * g.nx * g.ny;
-  // Columns in parallel, every second k of the column (the cells of this colour).
-  Kokkos::parallel_for(
-      "slosh::multigrid::smooth", Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, columns),
-      KOKKOS_LAMBDA(const long c) {
-        const long per_tank = long(g.nx) * g.ny;
-        const int b = int(c / per_tank);
-        const long rest = c - b * per_tank;
-        const int i = int(rest / g.ny) + 1, j = int(rest % g.ny) + 1;
-        smooth_run(level, b, i, j, colour, 1, g.nz);
+  // The cells of one colour are independent: a column's every second k per thread on a CPU, a
+  // cell per thread on a GPU (the other colour's threads return at once).
+  in_loop_pattern<Space>(
+      [&] {
+        detail::for_each_cell_by_cell<Space>(
+            "slosh::multigrid::smooth", interior(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+              if (((i + j + k) & 1) == colour)
+                smooth_run(level, b, i, j, colour, k, k);
+            });
+      },
+      [&] {
+        for_each_column<Space>(
+            "slosh::multigrid::smooth", interior(g),
+            KOKKOS_LAMBDA(int b, int i, int j) { smooth_run(level, b, i, j, colour, 1, g.nz); });
       });
 }
 

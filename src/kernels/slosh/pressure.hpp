@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace shipslosh::slosh {
 
@@ -642,6 +643,19 @@ void iterate(const GridShape& g, const SurfaceFields<typename Space::memory_spac
 // this form's 328, but gives a GPU only one block per tank; this launched form, a kernel per
 // operation over the whole batch, is the Jacobi baseline and the one that fills a GPU with a
 // single large tank. They are tested equal (test_pressure_solver).
+// Whether the one-kernel solve, a team per tank, fills Space. A CPU's cores share the tanks'
+// teams, whatever their number. On a GPU a team is one block on one multiprocessor: a batch of
+// fewer tanks than the device has multiprocessors leaves some idle (a single large tank all
+// but one), and takes the launched form, whose every kernel spreads over the whole batch.
+template <class Space> bool one_kernel_fills(int tanks) {
+#if defined(KOKKOS_ENABLE_CUDA)
+  if constexpr (std::is_same_v<Space, Kokkos::Cuda>)
+    return tanks >= Kokkos::Cuda().cuda_device_prop().multiProcessorCount;
+#endif
+  (void)tanks;
+  return true;
+}
+
 template <class Space>
 PressureSolveResult
 solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
@@ -650,7 +664,7 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
                   const BatchArray<typename Space::memory_space>& scalars,
                   const PressureSolverSettings& settings,
                   MultigridPreconditioner<Space>* multigrid = nullptr) {
-  if (multigrid && settings.one_kernel)
+  if (multigrid && settings.one_kernel && one_kernel_fills<Space>(g.nb))
     return solve_poisson_pcg_one_kernel<Space>(g, surface, pressure_solve, batch, scalars, settings,
                                                *multigrid);
   pcg::jacobi_start<Space>(g, surface, pressure_solve, batch, scalars);

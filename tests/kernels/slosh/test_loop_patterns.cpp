@@ -1,10 +1,13 @@
 // The GPU's loop pattern (one thread per face or cell) computes what the CPU's (a thread per
-// column) does, to the bit: run on the CPU spaces with the pattern switched
-// (grid.hpp, cpu_loop_pattern), every field of a sloshing run is the same after hundreds of
-// adaptive sub-steps. The per-cell kernels compute each value from the same operands in the same
-// order as the column kernels (which only carry along k what the next cell would compute again),
-// and the reductions are the same code in both, so any difference is a defect of one of them.
+// column) does: run on the CPU spaces with the pattern switched (grid.hpp, cpu_loop_pattern),
+// every field of a sloshing run is the same to the bit after hundreds of adaptive sub-steps.
+// The per-cell kernels compute each value from the same operands in the same order as the
+// column kernels (which only carry along k what the next cell would compute again), and the
+// one-kernel solve is the same code in both, so any difference is a defect of one of them.
+// The launched solve's sums per tank add in another order on a GPU (blocks of cells): they
+// agree to round-off.
 #include "host/tank/section.hpp"
+#include "kernels/slosh/batch_reduce.hpp"
 #include "kernels/slosh/solver.hpp"
 #include "test_spaces.hpp"
 
@@ -30,6 +33,9 @@ struct Setup {
   bool chamfered = false;
   std::vector<FacePatch> members;
   double duration = 1.0;
+  bool one_kernel = true; // the pressure solve's form (PressureSolverSettings::one_kernel)
+  double tolerance = PressureSolverSettings{}.tolerance;
+  double fixed_dt = 0; // > 0: sub-steps of this length (none of the CFL limit's thresholds)
 };
 
 // The state at the end, copied to the host: each field flattened.
@@ -62,7 +68,10 @@ template <class Space> EndState run(const Setup& s, CpuLoopPattern pattern) {
   cpu_loop_pattern() = pattern;
   TimeStepSettings ts;
   ts.advection = s.advection;
-  SloshSolver<Space> solver(s.shape, s.fluid, PressureSolverSettings{}, ts);
+  PressureSolverSettings ps;
+  ps.one_kernel = s.one_kernel;
+  ps.tolerance = s.tolerance;
+  SloshSolver<Space> solver(s.shape, s.fluid, ps, ts);
   if (s.chamfered) {
     tank::TankSection section;
     section.breadth = s.shape.ly;
@@ -80,14 +89,27 @@ template <class Space> EndState run(const Setup& s, CpuLoopPattern pattern) {
   for (int b = 0; b < s.shape.nb; ++b)
     start[b] = moving(b, 0);
   solver.fill(std::vector<double>(s.shape.nb, s.filling * s.shape.lz), start);
-  const double dt_outer = 0.02;
-  for (double t = 0; t < s.duration - 1e-9; t += dt_outer)
-    solver.advance(t, dt_outer, moving);
+  if (s.fixed_dt > 0) {
+    std::vector<TankKinematics> kin(s.shape.nb);
+    for (double t = 0; t < s.duration - 1e-9; t += s.fixed_dt) {
+      for (int b = 0; b < s.shape.nb; ++b)
+        kin[b] = moving(b, t);
+      solver.upload_kinematics(kin);
+      solver.step(s.fixed_dt);
+    }
+  } else {
+    const double dt_outer = 0.02;
+    for (double t = 0; t < s.duration - 1e-9; t += dt_outer)
+      solver.advance(t, dt_outer, moving);
+  }
   cpu_loop_pattern() = CpuLoopPattern::columns;
   const auto& f = solver.fields();
-  return {flattened(f.flow.u),          flattened(f.flow.v),
-          flattened(f.flow.w),          flattened(f.surface.fraction),
-          flattened(f.pressure_solve.pressure), solver.loads(),
+  return {flattened(f.flow.u),
+          flattened(f.flow.v),
+          flattened(f.flow.w),
+          flattened(f.surface.fraction),
+          flattened(f.pressure_solve.pressure),
+          solver.loads(),
           solver.total_steps()};
 }
 
@@ -185,4 +207,111 @@ TEMPLATE_TEST_CASE("the GPU's loop pattern computes what the CPU's does, to the 
       largest_speed = std::max(largest_speed, std::abs(x));
     CHECK(largest_speed > 0.05);
   }
+}
+
+TEMPLATE_TEST_CASE("the GPU's sums per tank agree with the CPU's to round-off",
+                   "[slosh][backends][loops]", SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  using Mem = typename Space::memory_space;
+  // Five tanks of 7 x 5 x 13 cells: blocks of cells that end inside a column and inside a tank.
+  const GridShape g{5, 7, 5, 13, 1.0, 1.0, 1.0};
+  GridField<Mem> field("values", g.nb, g.nx + 2, g.ny + 2, g.nz + 2);
+  auto host = Kokkos::create_mirror_view(field);
+  std::vector<double> expected(std::size_t(g.nb) * 3, 0.0);
+  for (int b = 0; b < g.nb; ++b)
+    for (int i = 1; i <= g.nx; ++i)
+      for (int j = 1; j <= g.ny; ++j)
+        for (int k = 1; k <= g.nz; ++k) {
+          const double x = std::sin(1.3 * b + 0.7 * i + 1.9 * j + 0.31 * k) + 0.25;
+          host(b, i, j, k) = x;
+          expected[b * 3 + 0] += x;
+          expected[b * 3 + 1] += x * x;
+          expected[b * 3 + 2] += 1;
+        }
+  Kokkos::deep_copy(field, host);
+  const auto values = field;
+  for (const auto pattern : {CpuLoopPattern::columns, CpuLoopPattern::thread_per_cell}) {
+    cpu_loop_pattern() = pattern;
+    BatchArray<Mem> sums("sums", g.nb, 3);
+    Kokkos::deep_copy(sums, 42.0); // whatever was there before
+    batch_cell_sum<Space>(
+        "test::sums", g, 3,
+        KOKKOS_LAMBDA(int b, int i, int j, int k, Real* acc) {
+          const Real x = values(b, i, j, k);
+          acc[0] += x;
+          acc[1] += x * x;
+          acc[2] += 1;
+        },
+        sums);
+    cpu_loop_pattern() = CpuLoopPattern::columns;
+    const auto got = Kokkos::create_mirror_view_and_copy(HostSpace(), sums);
+    for (int b = 0; b < g.nb; ++b)
+      for (int c = 0; c < 3; ++c) {
+        INFO("pattern " << int(pattern) << " tank " << b << " sum " << c);
+        // 455 terms of order 1: the orders of addition differ by a few ulps of the total.
+        CHECK(std::abs(got(b, c) - expected[b * 3 + c]) <= 1e-13 * std::abs(expected[b * 3 + c]));
+      }
+  }
+}
+
+TEMPLATE_TEST_CASE("the launched pressure solve in the GPU's pattern agrees to round-off",
+                   "[slosh][backends][loops]", SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  if (CellLoop<Space>::thread_per_cell) {
+    SUCCEED("this space runs the per-cell pattern only");
+    return;
+  }
+  // The form a GPU takes for a batch smaller than its multiprocessors (one_kernel_fills):
+  // every kernel of the launched multigrid PCG, in both patterns, from one state of a batch in
+  // motion, each solve to round-off. Over many sub-steps a round-off difference would not stay
+  // one: a fraction within round-off of 1/2 flips a cell's flag, a change of the size of the
+  // truncation error. Over five it does.
+  const GridShape g{2, 8, 10, 8, 0.8, 1.0, 0.6};
+  PressureSolverSettings ps;
+  ps.one_kernel = false;
+  ps.tolerance = 1e-13;
+  SloshSolver<Space> sloshing(g, {1000, 0}, ps, TimeStepSettings{});
+  std::vector<TankKinematics> kin(g.nb);
+  for (int b = 0; b < g.nb; ++b)
+    kin[b] = moving(b, 0);
+  sloshing.fill(std::vector<double>(g.nb, 0.5 * g.lz), kin);
+  const double t0 = 0.3;
+  for (double t = 0; t < t0 - 1e-9; t += 0.02)
+    sloshing.advance(t, 0.02, moving);
+  const SloshState state = sloshing.save_state();
+  EndState end[2];
+  for (const auto pattern : {CpuLoopPattern::columns, CpuLoopPattern::thread_per_cell}) {
+    SloshSolver<Space> solver(g, {1000, 0}, ps, TimeStepSettings{});
+    solver.restore_state(state);
+    cpu_loop_pattern() = pattern;
+    for (int n = 0; n < 5; ++n) {
+      for (int b = 0; b < g.nb; ++b)
+        kin[b] = moving(b, t0 + n * 2e-3);
+      solver.upload_kinematics(kin);
+      solver.step(2e-3);
+    }
+    cpu_loop_pattern() = CpuLoopPattern::columns;
+    const auto& f = solver.fields();
+    end[int(pattern)] = {flattened(f.flow.u),
+                         flattened(f.flow.v),
+                         flattened(f.flow.w),
+                         flattened(f.surface.fraction),
+                         flattened(f.pressure_solve.pressure),
+                         solver.loads(),
+                         solver.total_steps()};
+  }
+  double largest_pressure = 0, pressure_difference = 0, fraction_difference = 0;
+  for (std::size_t n = 0; n < end[0].pressure.size(); ++n) {
+    largest_pressure = std::max(largest_pressure, std::abs(end[0].pressure[n]));
+    pressure_difference =
+        std::max(pressure_difference, std::abs(end[0].pressure[n] - end[1].pressure[n]));
+    fraction_difference =
+        std::max(fraction_difference, std::abs(end[0].fraction[n] - end[1].fraction[n]));
+  }
+  INFO("largest pressure " << largest_pressure << " Pa, difference " << pressure_difference
+                           << " Pa; fraction difference " << fraction_difference);
+  CHECK(largest_pressure > 1000);
+  // Sums of some 500 terms in another order, through solves of a few dozen iterations.
+  CHECK(fraction_difference < 1e-12);
+  CHECK(pressure_difference < 1e-11 * largest_pressure);
 }
