@@ -108,6 +108,21 @@ void batch_cell_sum_by_team(const char* label, const GridShape& g, int ncomp,
       });
 }
 
+// batch_cell_sum in the CPU's pattern: a column per thread, into an array reduction.
+template <class Space, class CellFunctor>
+void batch_cell_sum_by_column(const char* label, const GridShape& g, int ncomp,
+                              const CellFunctor& cell,
+                              const BatchArray<typename Space::memory_space>& result) {
+  const int nz = g.nz;
+  batch_column_sum<Space>(
+      label, g, ncomp,
+      KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
+        for (int k = 1; k <= nz; ++k)
+          cell(b, i, j, k, acc);
+      },
+      result);
+}
+
 } // namespace detail
 
 // result(b, c) = sum over the interior cells of tank b of component c; result is (nb, ncomp).
@@ -116,18 +131,9 @@ void batch_cell_sum_by_team(const char* label, const GridShape& g, int ncomp,
 template <class Space, class CellFunctor>
 void batch_cell_sum(const char* label, const GridShape& g, int ncomp, const CellFunctor& cell,
                     const BatchArray<typename Space::memory_space>& result) {
-  const int nz = g.nz;
   in_loop_pattern<Space>(
-      [&] { detail::batch_cell_sum_by_team<Space>(label, g, ncomp, cell, result); },
-      [&] {
-        batch_column_sum<Space>(
-            label, g, ncomp,
-            KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
-              for (int k = 1; k <= nz; ++k)
-                cell(b, i, j, k, acc);
-            },
-            result);
-      });
+      [&](auto) { detail::batch_cell_sum_by_team<Space>(label, g, ncomp, cell, result); },
+      [&](auto) { detail::batch_cell_sum_by_column<Space>(label, g, ncomp, cell, result); });
 }
 
 // Two sums in one team reduction (Kokkos reduces a type with += and a reduction identity).

@@ -320,11 +320,11 @@ void advect_fraction_along(const GridShape& g, const FlowFields<typename Space::
                            bool copy_resting) {
   const auto sweep = FractionSweep<Axis, Classify>::of(g, flow, surface, geometry, src, dst);
   in_loop_pattern<Space>(
-      [&] {
+      [&](auto) {
         advect_fraction_by_cell<Space>(sweep, g, batch.kinematics, surface.sweep_rates, slot,
                                        parity, copy_resting);
       },
-      [&] {
+      [&](auto) {
         advect_fraction_by_column<Space>(sweep, g, batch.kinematics, surface.sweep_rates, slot,
                                          parity, copy_resting);
       });
@@ -503,6 +503,45 @@ template <int Axis> struct ExtendColumn {
   }
 };
 
+// One pass of the extension of every component in the GPU's pattern: a face per thread, of
+// the union of the components' faces (from 0 along z too).
+template <class Space, class X, class Y, class Z>
+void extend_pass_by_face(const CellRange& columns, const X& ex, const Y& ey, const Z& ez,
+                         bool with_x, bool with_y, bool with_z,
+                         const BatchArray<typename Space::memory_space>& kinv, int pass) {
+  CellRange faces = columns;
+  faces.k0 = with_z ? 0 : 1;
+  detail::for_each_cell_by_cell<Space>(
+      "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        if (!takes_substep(kinv, b))
+          return;
+        if (with_x)
+          ex.fill_face(b, i, j, k, pass);
+        if (with_y)
+          ey.fill_face(b, i, j, k, pass);
+        if (with_z)
+          ez.fill_face(b, i, j, k, pass);
+      });
+}
+
+// The same in the CPU's pattern: a column of every component's faces per thread.
+template <class Space, class X, class Y, class Z>
+void extend_pass_by_column(const CellRange& columns, const X& ex, const Y& ey, const Z& ez,
+                           bool with_x, bool with_y, bool with_z,
+                           const BatchArray<typename Space::memory_space>& kinv, int pass) {
+  for_each_column<Space>(
+      "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
+        if (!takes_substep(kinv, b))
+          return;
+        if (with_x && ex.has_column(i, j))
+          ex(b, i, j, pass);
+        if (with_y && ey.has_column(i, j))
+          ey(b, i, j, pass);
+        if (with_z && ez.has_column(i, j))
+          ez(b, i, j, pass);
+      });
+}
+
 template <class Space>
 void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory_space>& flow,
                      const SurfaceFields<typename Space::memory_space>& surface,
@@ -517,34 +556,11 @@ void extend_velocity(const GridShape& g, const FlowFields<typename Space::memory
   const CellRange columns{g.nb, with_x ? 0 : 1, g.nx + 1, with_y ? 0 : 1, g.ny + 1, 1, g.nz + 1};
   for (int pass = 1; pass <= passes; ++pass) {
     in_loop_pattern<Space>(
-        [&] {
-          // Every component's faces, from 0 along z too.
-          CellRange faces = columns;
-          faces.k0 = with_z ? 0 : 1;
-          detail::for_each_cell_by_cell<Space>(
-              "slosh::free_surface::extend", faces, KOKKOS_LAMBDA(int b, int i, int j, int k) {
-                if (!takes_substep(kinv, b))
-                  return;
-                if (with_x)
-                  ex.fill_face(b, i, j, k, pass);
-                if (with_y)
-                  ey.fill_face(b, i, j, k, pass);
-                if (with_z)
-                  ez.fill_face(b, i, j, k, pass);
-              });
+        [&](auto) {
+          extend_pass_by_face<Space>(columns, ex, ey, ez, with_x, with_y, with_z, kinv, pass);
         },
-        [&] {
-          for_each_column<Space>(
-              "slosh::free_surface::extend", columns, KOKKOS_LAMBDA(int b, int i, int j) {
-                if (!takes_substep(kinv, b))
-                  return;
-                if (with_x && ex.has_column(i, j))
-                  ex(b, i, j, pass);
-                if (with_y && ey.has_column(i, j))
-                  ey(b, i, j, pass);
-                if (with_z && ez.has_column(i, j))
-                  ez(b, i, j, pass);
-              });
+        [&](auto) {
+          extend_pass_by_column<Space>(columns, ex, ey, ez, with_x, with_y, with_z, kinv, pass);
         });
   }
 }

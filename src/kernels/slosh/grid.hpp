@@ -402,25 +402,36 @@ template <> struct CellLoop<Kokkos::Cuda> { static constexpr bool thread_per_cel
 #endif
 
 // The pattern the CPU spaces run: their own (columns) unless a test asks for the GPU's, so
-// that a machine without a GPU checks that the GPU's kernels compute what the CPU's do. On a
-// GPU only its own pattern is compiled. Read on the host, before each launch.
+// that a machine without a GPU checks that the GPU's kernels compute what the CPU's do. Read
+// on the host, before each launch. Not in a build with CUDA: there every kernel lambda is
+// compiled for the device too, a second pattern for the CPU spaces would double that code
+// (the GPU bundle past its 60 MiB), and the GPU runs its pattern itself.
+#if defined(KOKKOS_ENABLE_CUDA)
+inline constexpr bool cpu_runs_gpu_pattern = false;
+#else
+inline constexpr bool cpu_runs_gpu_pattern = true;
+#endif
 enum class CpuLoopPattern { columns, thread_per_cell };
 inline CpuLoopPattern& cpu_loop_pattern() {
   static CpuLoopPattern pattern = CpuLoopPattern::columns;
   return pattern;
 }
 
-// Runs per_cell() where Space takes one thread per cell, per_column() where it takes columns:
-// the two launch the same kernel written for each pattern.
+// Runs per_cell where Space takes one thread per cell, per_column where it takes columns: the
+// two launch the same kernel written for each pattern. Both are generic lambdas, called with
+// Space: a plain lambda's body is compiled with the function around it, and the pattern a
+// space does not run would be compiled for it all the same (on CUDA, device code for nothing).
 template <class Space, class PerCell, class PerColumn>
 void in_loop_pattern(const PerCell& per_cell, const PerColumn& per_column) {
   if constexpr (CellLoop<Space>::thread_per_cell) {
-    per_cell();
+    per_cell(Space{});
+  } else if constexpr (!cpu_runs_gpu_pattern) {
+    per_column(Space{});
   } else {
     if (cpu_loop_pattern() == CpuLoopPattern::thread_per_cell)
-      per_cell();
+      per_cell(Space{});
     else
-      per_column();
+      per_column(Space{});
   }
 }
 
@@ -456,8 +467,8 @@ void for_each_cell_by_cell(const char* label, const CellRange& r, const F& f) {
 // MDRange's tile bookkeeping, which dominated these small stencils.
 template <class Space, class F>
 void for_each_cell(const char* label, const CellRange& r, const F& f) {
-  in_loop_pattern<Space>([&] { detail::for_each_cell_by_cell<Space>(label, r, f); },
-                         [&] { detail::for_each_cell_by_column<Space>(label, r, f); });
+  in_loop_pattern<Space>([&](auto) { detail::for_each_cell_by_cell<Space>(label, r, f); },
+                         [&](auto) { detail::for_each_cell_by_column<Space>(label, r, f); });
 }
 
 // The largest f(b, i, j, k) over each tank's cells of a box, into result(b, slot), one thread

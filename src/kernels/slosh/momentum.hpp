@@ -290,8 +290,9 @@ void predict_component(const GridShape& g, const FlowFields<typename Space::memo
                        const FluidParameters& fluid) {
   const auto p = FacePredictor<Axis, Tvd, Viscous, ThinAxis>::of(g, flow, surface, geometry, fluid);
   const CellRange faces = p.faces(g.nb);
-  in_loop_pattern<Space>([&] { predict_component_by_face<Space>(p, faces, batch.kinematics); },
-                         [&] { predict_component_by_column<Space>(p, faces, batch.kinematics); });
+  in_loop_pattern<Space>(
+      [&](auto) { predict_component_by_face<Space>(p, faces, batch.kinematics); },
+      [&](auto) { predict_component_by_column<Space>(p, faces, batch.kinematics); });
 }
 
 template <class Space, bool Tvd, bool Viscous>

@@ -268,26 +268,31 @@ KOKKOS_INLINE_FUNCTION void prolong_span(const MultigridLevel<Mem>& fine,
               fine.liquid_span(b, i, j, 1));
 }
 
-// One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour).
+// One Gauss-Seidel half-sweep over the cells of one colour ((i + j + k) % 2 == colour). The
+// cells of one colour are independent: a cell per thread on a GPU (the other colour's threads
+// return at once), a column's every second k per thread on a CPU.
+template <class Space>
+void smooth_colour_by_cell(const MultigridLevel<typename Space::memory_space>& level, int colour) {
+  detail::for_each_cell_by_cell<Space>(
+      "slosh::multigrid::smooth", interior(level.shape), KOKKOS_LAMBDA(int b, int i, int j, int k) {
+        if (((i + j + k) & 1) == colour)
+          smooth_run(level, b, i, j, colour, k, k);
+      });
+}
+
+template <class Space>
+void smooth_colour_by_column(const MultigridLevel<typename Space::memory_space>& level,
+                             int colour) {
+  const int nz = level.shape.nz;
+  for_each_column<Space>(
+      "slosh::multigrid::smooth", interior(level.shape),
+      KOKKOS_LAMBDA(int b, int i, int j) { smooth_run(level, b, i, j, colour, 1, nz); });
+}
+
 template <class Space>
 void smooth_colour(const MultigridLevel<typename Space::memory_space>& L, int colour) {
-  const MultigridLevel<typename Space::memory_space> level = L;
-  const GridShape g = L.shape;
-  // The cells of one colour are independent: a column's every second k per thread on a CPU, a
-  // cell per thread on a GPU (the other colour's threads return at once).
-  in_loop_pattern<Space>(
-      [&] {
-        detail::for_each_cell_by_cell<Space>(
-            "slosh::multigrid::smooth", interior(g), KOKKOS_LAMBDA(int b, int i, int j, int k) {
-              if (((i + j + k) & 1) == colour)
-                smooth_run(level, b, i, j, colour, k, k);
-            });
-      },
-      [&] {
-        for_each_column<Space>(
-            "slosh::multigrid::smooth", interior(g),
-            KOKKOS_LAMBDA(int b, int i, int j) { smooth_run(level, b, i, j, colour, 1, g.nz); });
-      });
+  in_loop_pattern<Space>([&](auto) { smooth_colour_by_cell<Space>(L, colour); },
+                         [&](auto) { smooth_colour_by_column<Space>(L, colour); });
 }
 
 template <class Space>

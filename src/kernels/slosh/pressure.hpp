@@ -887,11 +887,11 @@ void project_component(const GridShape& g, const FlowFields<typename Space::memo
   const auto p = FaceProjector<Axis>::of(g, flow, surface, pressure_solve, geometry);
   const CellRange faces = faces_of(g, Axis);
   in_loop_pattern<Space>(
-      [&] {
+      [&](auto) {
         project_component_by_face<Space, Axis, WritePressure>(p, faces, pressure_solve,
                                                               batch.kinematics);
       },
-      [&] {
+      [&](auto) {
         project_component_by_column<Space, Axis, WritePressure>(p, faces, flow, pressure_solve,
                                                                 batch.kinematics);
       });

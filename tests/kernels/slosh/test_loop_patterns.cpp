@@ -50,6 +50,17 @@ template <class View> std::vector<double> flattened(const View& field) {
   return std::vector<double>(host.data(), host.data() + host.size());
 }
 
+template <class Space> EndState end_state(SloshSolver<Space>& solver) {
+  const auto& f = solver.fields();
+  return {flattened(f.flow.u),
+          flattened(f.flow.v),
+          flattened(f.flow.w),
+          flattened(f.surface.fraction),
+          flattened(f.pressure_solve.pressure),
+          solver.loads(),
+          solver.total_steps()};
+}
+
 // Roll, sway and heave at different frequencies and amplitudes per tank, so that the tanks of
 // a batch take different sub-steps and sit launches out.
 TankKinematics moving(int tank, double t) {
@@ -103,14 +114,7 @@ template <class Space> EndState run(const Setup& s, CpuLoopPattern pattern) {
       solver.advance(t, dt_outer, moving);
   }
   cpu_loop_pattern() = CpuLoopPattern::columns;
-  const auto& f = solver.fields();
-  return {flattened(f.flow.u),
-          flattened(f.flow.v),
-          flattened(f.flow.w),
-          flattened(f.surface.fraction),
-          flattened(f.pressure_solve.pressure),
-          solver.loads(),
-          solver.total_steps()};
+  return end_state(solver);
 }
 
 // Whether two arrays hold the same bits (NaN included), and where they first differ.
@@ -131,55 +135,38 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b, long&
 TEMPLATE_TEST_CASE("the GPU's loop pattern computes what the CPU's does, to the bit",
                    "[slosh][backends][loops]", SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
-  if (CellLoop<Space>::thread_per_cell) {
-    SUCCEED("this space runs the per-cell pattern only");
+  if (CellLoop<Space>::thread_per_cell || !cpu_runs_gpu_pattern) {
+    SUCCEED("this space runs one pattern only in this build (grid.hpp, cpu_runs_gpu_pattern)");
     return;
   }
   // A batch of two 3-D tanks with a vertical baffle, each tank in its own motion; a 2-D tank
   // along x, viscous, with first-order advection; and chamfered tanks (cut cells, merged small
   // cells), 2-D and 3-D.
-  std::vector<Setup> setups;
-  {
+  const auto setup = [](const char* name, GridShape shape, double filling, bool chamfered) {
     Setup s;
-    s.name = "3-D batch with a baffle";
-    s.shape = {2, 10, 12, 9, 0.8, 1.0, 0.6};
-    for (int b = 0; b < 2; ++b) {
-      FacePatch baffle;
-      baffle.tank = b;
-      baffle.axis = 1;
-      baffle.face = 6; // the y face between cells 6 and 7
-      baffle.lo = {1, 6, 1};
-      baffle.hi = {10, 6, 4};
-      s.members.push_back(baffle);
-    }
-    setups.push_back(s);
+    s.name = name;
+    s.shape = shape;
+    s.filling = filling;
+    s.chamfered = chamfered;
+    return s;
+  };
+  std::vector<Setup> setups{
+      setup("3-D batch with a baffle", {2, 10, 12, 9, 0.8, 1.0, 0.6}, 0.5, false),
+      setup("2-D along x, viscous, first-order", {1, 40, 1, 20, 1.0, 0.1, 0.5}, 0.4, false),
+      setup("2-D chamfered", {1, 1, 40, 30, 0.05, 1.0, 0.75}, 0.3, true),
+      setup("3-D chamfered batch", {2, 5, 16, 12, 0.5, 1.0, 0.75}, 0.7, true)};
+  for (int b = 0; b < 2; ++b) {
+    FacePatch baffle;
+    baffle.tank = b;
+    baffle.axis = 1;
+    baffle.face = 6; // the y face between cells 6 and 7
+    baffle.lo = {1, 6, 1};
+    baffle.hi = {10, 6, 4};
+    setups[0].members.push_back(baffle);
   }
-  {
-    Setup s;
-    s.name = "2-D along x, viscous, first-order";
-    s.shape = {1, 40, 1, 20, 1.0, 0.1, 0.5};
-    s.fluid.viscosity = 1e-3;
-    s.advection = Advection::upwind;
-    s.filling = 0.4;
-    setups.push_back(s);
-  }
-  {
-    Setup s;
-    s.name = "2-D chamfered";
-    s.shape = {1, 1, 40, 30, 0.05, 1.0, 0.75};
-    s.chamfered = true;
-    s.filling = 0.3;
-    setups.push_back(s);
-  }
-  {
-    Setup s;
-    s.name = "3-D chamfered batch";
-    s.shape = {2, 5, 16, 12, 0.5, 1.0, 0.75};
-    s.chamfered = true;
-    s.filling = 0.7;
-    s.duration = 0.6;
-    setups.push_back(s);
-  }
+  setups[1].fluid.viscosity = 1e-3;
+  setups[1].advection = Advection::upwind;
+  setups[3].duration = 0.6;
   for (const auto& s : setups) {
     INFO(s.name);
     const EndState columns = run<Space>(s, CpuLoopPattern::columns);
@@ -257,8 +244,8 @@ TEMPLATE_TEST_CASE("the GPU's sums per tank agree with the CPU's to round-off",
 TEMPLATE_TEST_CASE("the launched pressure solve in the GPU's pattern agrees to round-off",
                    "[slosh][backends][loops]", SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
-  if (CellLoop<Space>::thread_per_cell) {
-    SUCCEED("this space runs the per-cell pattern only");
+  if (CellLoop<Space>::thread_per_cell || !cpu_runs_gpu_pattern) {
+    SUCCEED("this space runs one pattern only in this build (grid.hpp, cpu_runs_gpu_pattern)");
     return;
   }
   // The form a GPU takes for a batch smaller than its multiprocessors (one_kernel_fills):
@@ -291,14 +278,7 @@ TEMPLATE_TEST_CASE("the launched pressure solve in the GPU's pattern agrees to r
       solver.step(2e-3);
     }
     cpu_loop_pattern() = CpuLoopPattern::columns;
-    const auto& f = solver.fields();
-    end[int(pattern)] = {flattened(f.flow.u),
-                         flattened(f.flow.v),
-                         flattened(f.flow.w),
-                         flattened(f.surface.fraction),
-                         flattened(f.pressure_solve.pressure),
-                         solver.loads(),
-                         solver.total_steps()};
+    end[int(pattern)] = end_state(solver);
   }
   double largest_pressure = 0, pressure_difference = 0, fraction_difference = 0;
   for (std::size_t n = 0; n < end[0].pressure.size(); ++n) {
