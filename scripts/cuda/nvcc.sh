@@ -9,6 +9,8 @@
 #   start-up when its kernels' major compute capability is not the device's (PTX for 8.0 would
 #   JIT on a 9.0 device, but reports 8.0). nvcc_wrapper refuses a second architecture flag, so
 #   it travels in NVCC_APPEND_FLAGS, which nvcc reads itself.
+# - The device code is stored compressed (-Xfatbin=-compress-all; the driver unpacks it at load):
+#   the sloshing core's object 13.4 -> 9.1 MB, which keeps the GPU bundle within its 60 MiB.
 # Each setting may be overridden from the environment.
 set -euo pipefail
 script_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -22,5 +24,5 @@ export LIBRARY_PATH
 unset CUDA_HOME CUDA_PATH
 export CUDA_ROOT=${SHIPSLOSH_CUDA_ROOT:-/usr/lib/nvidia-cuda-toolkit}
 export NVCC_WRAPPER_DEFAULT_COMPILER=${SHIPSLOSH_CUDA_HOST_COMPILER:-g++-11}
-export NVCC_APPEND_FLAGS="${NVCC_APPEND_FLAGS:-} ${SHIPSLOSH_CUDA_EXTRA_ARCH:--gencode=arch=compute_90,code=sm_90}"
+export NVCC_APPEND_FLAGS="${NVCC_APPEND_FLAGS:-} ${SHIPSLOSH_CUDA_EXTRA_ARCH:--gencode=arch=compute_90,code=sm_90} -Xfatbin=-compress-all"
 exec "$wrapper" "$@"
