@@ -155,20 +155,6 @@ template <class MemorySpace> struct GeometryFields {
   GridField<MemorySpace> level_fraction;
 };
 
-// A cell's fraction as the interface's placement and the classification read it: the level
-// fraction in a cut cell, the volume fraction elsewhere (the `View` of interface_theta).
-template <class MemorySpace> struct LevelFraction {
-  GridField<MemorySpace> fraction, level, open;
-  bool cut = false;
-
-  static LevelFraction of(const GridField<MemorySpace>& f, const GeometryFields<MemorySpace>& geo) {
-    return {f, geo.level_fraction, geo.open_volume, geo.cut};
-  }
-  KOKKOS_INLINE_FUNCTION Real operator()(int b, int i, int j, int k) const {
-    return cut && open(b, i, j, k) < 1 ? level(b, i, j, k) : fraction(b, i, j, k);
-  }
-};
-
 namespace merge {
 KOKKOS_INLINE_FUNCTION constexpr int master_of(unsigned char code) { return (code & 7) - 1; }
 KOKKOS_INLINE_FUNCTION constexpr bool carries(unsigned char code, int m) {
@@ -278,14 +264,14 @@ struct FieldReader {
   }
 };
 
-// LevelFraction through raw pointers (FieldReader).
-struct LevelFractionReader {
+// A cell's fraction as the interface's placement and the classification read it: the level
+// fraction in a cut cell, the volume fraction elsewhere (the `View` of interface_theta).
+struct LevelFraction {
   FieldReader fraction, level, open;
   bool cut = false;
 
   template <class MemorySpace>
-  static LevelFractionReader of(const GridField<MemorySpace>& f,
-                                const GeometryFields<MemorySpace>& geo) {
+  static LevelFraction of(const GridField<MemorySpace>& f, const GeometryFields<MemorySpace>& geo) {
     const CellOffsets at = CellOffsets::of(f);
     return {{f.data(), at}, {geo.level_fraction.data(), at}, {geo.open_volume.data(), at}, geo.cut};
   }
@@ -357,37 +343,56 @@ void for_each_column(const char* label, const CellRange& r, const F& f) {
       });
 }
 
-// The largest f(b, i, j) over each tank's (b, i, j) columns of a box, into result(b, slot) (in
-// the space's memory). A single tank reduces into its element; a batch's columns combine by an
-// atomic max into their tank's, which the caller zeroes first (an array reduction of one value
-// per tank would not fit a GPU block's shared memory for a large batch).
+namespace detail {
+
+// The largest value_of(n, b) over n in [0, count), per tank b (which value_of sets), into
+// result(b, slot) (in the space's memory). A single tank reduces into its element; a batch's
+// values combine by an atomic max into their tank's, which the caller zeroes first (an array
+// reduction of one value per tank would not fit a GPU block's shared memory for a large batch).
 template <class Space, class F>
-void column_max_per_tank(const char* label, const CellRange& r, const F& f,
-                         const BatchArray<typename Space::memory_space>& result, int slot) {
-  const CellRange box = r;
-  if (box.nb == 1) {
+void max_per_tank(const char* label, long count, int tanks, const F& value_of,
+                  const BatchArray<typename Space::memory_space>& result, int slot) {
+  if (count <= 0)
+    return;
+  using Policy = Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>;
+  if (tanks == 1) {
     const Kokkos::View<Real, typename Space::memory_space, Kokkos::MemoryUnmanaged> element(
         result.data() + slot);
     Kokkos::parallel_reduce(
-        label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
-        KOKKOS_LAMBDA(const long c, Real& largest) {
-          int b, i, j;
-          box.column(c, b, i, j);
-          largest = kmax(largest, f(b, i, j));
+        label, Policy(0, count),
+        KOKKOS_LAMBDA(const long n, Real& largest) {
+          int b;
+          largest = kmax(largest, value_of(n, b));
         },
         Kokkos::Max<Real, typename Space::memory_space>(element));
     return;
   }
   const auto out = result;
   Kokkos::parallel_for(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.columns()),
-      KOKKOS_LAMBDA(const long c) {
-        int b, i, j;
-        box.column(c, b, i, j);
-        const Real value = f(b, i, j);
+      label, Policy(0, count), KOKKOS_LAMBDA(const long n) {
+        int b;
+        const Real value = value_of(n, b);
         if (value > Real(0))
           Kokkos::atomic_fetch_max(&out(b, slot), value);
       });
+}
+
+} // namespace detail
+
+// The largest f(b, i, j) over each tank's (b, i, j) columns of a box, into result(b, slot)
+// (detail::max_per_tank).
+template <class Space, class F>
+void column_max_per_tank(const char* label, const CellRange& r, const F& f,
+                         const BatchArray<typename Space::memory_space>& result, int slot) {
+  const CellRange box = r;
+  detail::max_per_tank<Space>(
+      label, box.columns(), box.nb,
+      KOKKOS_LAMBDA(const long c, int& b) {
+        int i, j;
+        box.column(c, b, i, j);
+        return f(b, i, j);
+      },
+      result, slot);
 }
 
 // How a space walks the cells of a box (docs/architecture.md, "Loop patterns"):
@@ -472,36 +477,19 @@ void for_each_cell(const char* label, const CellRange& r, const F& f) {
 }
 
 // The largest f(b, i, j, k) over each tank's cells of a box, into result(b, slot), one thread
-// per cell: column_max_per_tank's reduction for the kernels of the per-cell pattern.
+// per cell: column_max_per_tank for the kernels of the per-cell pattern.
 template <class Space, class F>
 void cell_max_per_tank(const char* label, const CellRange& r, const F& f,
                        const BatchArray<typename Space::memory_space>& result, int slot) {
-  if (r.columns() <= 0 || r.k1 <= r.k0)
-    return;
   const CellRange box = r;
-  if (box.nb == 1) {
-    const Kokkos::View<Real, typename Space::memory_space, Kokkos::MemoryUnmanaged> element(
-        result.data() + slot);
-    Kokkos::parallel_reduce(
-        label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.cells()),
-        KOKKOS_LAMBDA(const long n, Real& largest) {
-          int b, i, j, k;
-          box.cell(n, b, i, j, k);
-          largest = kmax(largest, f(b, i, j, k));
-        },
-        Kokkos::Max<Real, typename Space::memory_space>(element));
-    return;
-  }
-  const auto out = result;
-  Kokkos::parallel_for(
-      label, Kokkos::RangePolicy<Space, Kokkos::IndexType<long>>(0, box.cells()),
-      KOKKOS_LAMBDA(const long n) {
-        int b, i, j, k;
+  detail::max_per_tank<Space>(
+      label, box.k1 > box.k0 ? box.cells() : 0, box.nb,
+      KOKKOS_LAMBDA(const long n, int& b) {
+        int i, j, k;
         box.cell(n, b, i, j, k);
-        const Real value = f(b, i, j, k);
-        if (value > Real(0))
-          Kokkos::atomic_fetch_max(&out(b, slot), value);
-      });
+        return f(b, i, j, k);
+      },
+      result, slot);
 }
 
 template <class Space, class F>

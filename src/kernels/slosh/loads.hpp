@@ -312,7 +312,7 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
   const bool thin_x = grid.thin[0], thin_y = grid.thin[1], thin_z = grid.thin[2];
   const bool any_thin = thin_x || thin_y || thin_z;
   const bool cut = geometry.cut;
-  const auto level = LevelFraction<typename Space::memory_space>::of(f, geometry);
+  const auto level = LevelFraction::of(f, geometry);
   CutLoadGeometry<typename Space::memory_space> cut_geometry;
   if (cut)
     cut_geometry = {geometry.open_volume.data(), geometry.area_y.data(), geometry.area_z.data(),
@@ -481,7 +481,7 @@ void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_
   const auto wc = wave_cells, pcells = pressure_cells;
   const SensorPieces<typename Space::memory_space> pieces = sensors;
   const auto wo = wave_out, po = pressure_out;
-  const auto level = LevelFraction<typename Space::memory_space>::of(f, geometry);
+  const auto level = LevelFraction::of(f, geometry);
   if (wc.extent(0) > 0)
     Kokkos::parallel_for(
         "slosh::probes::wave", Kokkos::RangePolicy<Space>(0, wc.extent(0)), KOKKOS_LAMBDA(int n) {

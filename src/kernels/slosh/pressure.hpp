@@ -104,7 +104,7 @@ void assemble_poisson(const GridShape& g, const FlowFields<typename Space::memor
   const int nz = g.nz;
   // Cut cells: each face's link and flux weighted by its open fraction (null: all whole).
   const bool cut = geometry.cut;
-  const auto level = LevelFraction<Mem>::of(f, geometry);
+  const auto level = LevelFraction::of(f, geometry);
   const Real *const axp = cut ? geometry.area_x.data() : nullptr,
                     *const ayp = cut ? geometry.area_y.data() : nullptr,
                     *const azp = cut ? geometry.area_z.data() : nullptr;
@@ -725,7 +725,7 @@ solve_poisson_pcg(const GridShape& g, const SurfaceFields<typename Space::memory
 // pressures go back to where they were before the caller moved the history back by handles.
 template <int Axis> struct FaceProjector {
   static constexpr int di = Axis == 0, dj = Axis == 1, dk = Axis == 2;
-  LevelFractionReader f;
+  LevelFraction f;
   const unsigned char* liquid;
   const unsigned char* open;
   const Real *phi, *in;
@@ -741,7 +741,7 @@ template <int Axis> struct FaceProjector {
   of(const GridShape& g, const FlowFields<Mem>& flow, const SurfaceFields<Mem>& surface,
      const PressureFields<Mem>& pressure_solve, const GeometryFields<Mem>& geometry) {
     FaceProjector p;
-    p.f = LevelFractionReader::of(surface.fraction, geometry);
+    p.f = LevelFraction::of(surface.fraction, geometry);
     p.liquid = surface.liquid.data();
     p.open = (Axis == 0 ? geometry.open_x : (Axis == 1 ? geometry.open_y : geometry.open_z)).data();
     p.phi = pressure_solve.phi.data();
