@@ -3,6 +3,7 @@
 #include "host/hydro/hydrostatics.hpp"
 #include "host/ship/hydro_database.hpp"
 #include "host/ship/waves.hpp"
+#include "host/tank/section.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -171,15 +172,15 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   for (Section& t : root.list("tanks")) {
     c.tanks.push_back(parse_tank_spec(t, true));
     const TankSpec& s = c.tanks.back();
-    // The ship model carries each tank's liquid as a rectangular block (its mass, inertia and
-    // free-surface moment): a chamfered section would need its own.
-    if (s.chamfered())
-      t.fail("chamfers", "chamfered tanks run in `tank` jobs; coupled runs take rectangular "
-                         "tanks only");
     for (std::size_t k = 0; k + 1 < c.tanks.size(); ++k)
       if (c.tanks[k].name == s.name)
         t.fail("name", "two tanks are called '" + s.name + "'");
-    liquid_mass += c.liquid.density * s.length * s.breadth * s.height * s.filling;
+    const tank::TankSection section{s.breadth,
+                                    s.height,
+                                    {s.lower_chamfer.width, s.lower_chamfer.height},
+                                    {s.upper_chamfer.width, s.upper_chamfer.height}};
+    liquid_mass += c.liquid.density * s.length *
+                   tank::area(tank::clip(tank::outline(section), {0, 1}, s.filling * s.height));
   }
   const double displacement =
       c.ship.hydro.mass > 0

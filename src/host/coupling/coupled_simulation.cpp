@@ -43,20 +43,29 @@ ship::ShipModelSettings model_settings(const config::RunCase& c) {
   return s;
 }
 
-std::vector<ship::LiquidBlock> liquid_blocks(const config::RunCase& c) {
-  std::vector<ship::LiquidBlock> blocks;
+// Each computed tank's still liquid as the ship model carries it: the prism of the upright
+// section's liquid polygon (exact for chamfered sections, host/tank/section.hpp).
+std::vector<ship::LiquidPrism> liquid_prisms(const config::RunCase& c) {
+  std::vector<ship::LiquidPrism> prisms;
   for (const auto& t : c.tanks) {
-    ship::LiquidBlock b;
-    b.length = t.length;
-    b.breadth = t.breadth;
-    b.depth = t.filling * t.height;
-    b.density = c.liquid.density;
-    b.bottom_centre = to_vector(t.position);
-    b.one_cell_along_x = t.cells[0] == 1;
-    b.one_cell_along_y = t.cells[1] == 1;
-    blocks.push_back(b);
+    const tank::Polygon still =
+        tank::clip(tank::outline(tank::section_of(t)), {0, 1}, t.filling * t.height);
+    const tank::Point2 centroid = tank::centroid(still);
+    const tank::AreaMoments moments = tank::second_moments(still);
+    ship::LiquidPrism p;
+    p.length = t.length;
+    p.density = c.liquid.density;
+    p.area = tank::area(still);
+    p.centroid = Eigen::Vector2d(centroid.y, centroid.z);
+    p.moment_yy = moments.yy;
+    p.moment_zz = moments.zz;
+    p.moment_yz = moments.yz;
+    p.bottom_centre = to_vector(t.position);
+    p.one_cell_along_x = t.cells[0] == 1;
+    p.one_cell_along_y = t.cells[1] == 1;
+    prisms.push_back(p);
   }
-  return blocks;
+  return prisms;
 }
 
 ship::WaveField wave_field(const config::WaveSpec& w, double omega, double g) {
@@ -165,7 +174,7 @@ CoupledSimulation::CoupledSimulation(const std::vector<BatchMember>& members)
     Member mb;
     mb.c = members[m].run_case;
     mb.model = std::make_unique<ship::ShipModel>(*members[m].database, model_settings(*mb.c),
-                                                 liquid_blocks(*mb.c));
+                                                 liquid_prisms(*mb.c));
     members_.push_back(std::move(mb));
     add_member_runs(int(m), *members[m].database);
   }

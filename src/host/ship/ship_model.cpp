@@ -33,21 +33,39 @@ Matrix6 weight_restoring(double m, const Eigen::Vector3d& r, double g) {
   return C;
 }
 
-FrozenLiquid frozen_liquid(const LiquidBlock& block) {
+LiquidPrism LiquidPrism::rectangle(double length, double breadth, double depth, double density) {
+  LiquidPrism p;
+  p.length = length;
+  p.density = density;
+  p.area = breadth * depth;
+  p.centroid = Eigen::Vector2d(0, 0.5 * depth);
+  p.moment_yy = breadth * breadth * breadth * depth / 12;
+  p.moment_zz = breadth * depth * depth * depth / 12;
+  return p;
+}
+
+FrozenLiquid frozen_liquid(const LiquidPrism& liquid) {
   FrozenLiquid f;
-  const double a = block.length, b = block.breadth, h = block.depth;
-  f.mass = block.density * a * b * h;
-  f.centre = block.bottom_centre + Eigen::Vector3d(0, 0, 0.5 * h);
-  const Eigen::Matrix3d ic =
-      f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
+  const double a = liquid.length, rho_a = liquid.density * a;
+  f.mass = rho_a * liquid.area;
+  f.centre = liquid.bottom_centre + Eigen::Vector3d(0, liquid.centroid.x(), liquid.centroid.y());
+  // About the centre: rho a int (dy^2 + dz^2) dA about x; m a^2 / 12 from the length about y and
+  // z; the product of inertia I_yz = -rho a int dy dz dA (zero for a section symmetric port and
+  // starboard).
+  Eigen::Matrix3d ic = Eigen::Matrix3d::Zero();
+  const double along_x = f.mass * a * a / 12;
+  ic(0, 0) = rho_a * (liquid.moment_yy + liquid.moment_zz);
+  ic(1, 1) = along_x + rho_a * liquid.moment_zz;
+  ic(2, 2) = along_x + rho_a * liquid.moment_yy;
+  ic(1, 2) = ic(2, 1) = -rho_a * liquid.moment_yz;
   f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
-  if (block.one_cell_along_x) {
-    f.single_cell_inertia(4, 4) += f.mass * a * a / 12;
-    f.single_cell_inertia(5, 5) += f.mass * a * a / 12;
+  if (liquid.one_cell_along_x) {
+    f.single_cell_inertia(4, 4) += along_x;
+    f.single_cell_inertia(5, 5) += along_x;
   }
-  if (block.one_cell_along_y) {
-    f.single_cell_inertia(3, 3) += f.mass * b * b / 12;
-    f.single_cell_inertia(5, 5) += f.mass * b * b / 12;
+  if (liquid.one_cell_along_y) {
+    f.single_cell_inertia(3, 3) += rho_a * liquid.moment_yy;
+    f.single_cell_inertia(5, 5) += rho_a * liquid.moment_yy;
   }
   return f;
 }
@@ -93,10 +111,10 @@ FeltHydrodynamics time_domain_hydrodynamics(const Matrix6& added_mass_infinite,
 }
 
 ShipModel::ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
-                     const std::vector<LiquidBlock>& computed_tanks)
+                     const std::vector<LiquidPrism>& computed_tanks)
     : db_(db), settings_(settings) {
-  for (const auto& block : computed_tanks) {
-    liquid_.push_back(frozen_liquid(block));
+  for (const auto& prism : computed_tanks) {
+    liquid_.push_back(frozen_liquid(prism));
     liquid_weight_restoring_ +=
         weight_restoring(liquid_.back().mass, liquid_.back().centre, db_.gravity);
   }

@@ -47,11 +47,19 @@ Matrix6 rigid_mass_matrix(double m, const Eigen::Vector3d& r, const Eigen::Matri
 // The gravity terms a weight m g at r adds to the restoring matrix about the origin (WAMIT form).
 Matrix6 weight_restoring(double m, const Eigen::Vector3d& r, double g);
 
-// The still liquid of one computed tank: a block of length x breadth x depth on the tank bottom.
-struct LiquidBlock {
-  double length = 0, breadth = 0, depth = 0, density = 0;
+// The still liquid of one computed tank: a prism along x of `length`, its section (normal to x)
+// the still liquid's polygon in the tank's section (a rectangle, or cut by chamfers) given by its
+// area, centroid and second moments of area about the centroid (host/tank/section.hpp).
+struct LiquidPrism {
+  double length = 0, density = 0;
+  double area = 0;                                         // [m^2]
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();      // (y, z) from the tank bottom's centre
+  double moment_yy = 0, moment_zz = 0, moment_yz = 0;      // about the centroid [m^4]
   Eigen::Vector3d bottom_centre = Eigen::Vector3d::Zero(); // ship frame [m]
   bool one_cell_along_x = false, one_cell_along_y = false; // the tank's grid
+
+  // A rectangular tank's liquid: breadth x depth on the bottom.
+  static LiquidPrism rectangle(double length, double breadth, double depth, double density);
 };
 
 // That liquid, frozen: mass, centre (ship frame), mass matrix about the origin.
@@ -60,11 +68,12 @@ struct FrozenLiquid {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   Matrix6 mass_matrix = Matrix6::Zero();
   // A tank with one cell along x (or y) is rigid along that axis, but its loads carry the body
-  // force at the cell centre only: the liquid's own inertia m a^2 / 12 from that extent (in pitch
-  // and yaw for x, roll and yaw for y) is missing from them and is added here, rigidly.
+  // force at the cell centre only: the liquid's own inertia from that extent (m a^2 / 12 in pitch
+  // and yaw for x; rho a int (y - yc)^2 dA in roll and yaw for y) is missing from them and is
+  // added here, rigidly.
   Matrix6 single_cell_inertia = Matrix6::Zero();
 };
-FrozenLiquid frozen_liquid(const LiquidBlock& block);
+FrozenLiquid frozen_liquid(const LiquidPrism& liquid);
 
 // The infinite-frequency added mass consistent with the database's truncated impulse response.
 Matrix6 time_domain_infinite_added_mass(const HydroDatabase& db, const std::vector<Matrix6>& kernel,
@@ -94,7 +103,7 @@ class ShipModel {
 public:
   // `computed_tanks`: the liquid of the tanks the coupled runs compute (frozen runs keep it rigid).
   ShipModel(const HydroDatabase& db, const ShipModelSettings& settings,
-            const std::vector<LiquidBlock>& computed_tanks);
+            const std::vector<LiquidPrism>& computed_tanks);
 
   // Cummins' model of the ship; `tanks_computed`: its liquid's weight leaves the restoring.
   CumminsModel cummins(bool tanks_computed) const;

@@ -99,6 +99,31 @@ Point2 centroid(const Polygon& p) {
   return {o.y + my / (3 * twice), o.z + mz / (3 * twice)};
 }
 
+AreaMoments second_moments(const Polygon& p) {
+  if (p.size() < 3)
+    return {};
+  // A fan of triangles (o, a, b) from the first vertex: over each, int y^2 = c (a.y^2 + a.y b.y +
+  // b.y^2) / 12 and int y z = c (2 a.y a.z + a.y b.z + b.y a.z + 2 b.y b.z) / 24, c = a x b; then
+  // moved from o to the centroid (parallel axes).
+  const Point2 o = p.front();
+  double twice = 0, yy = 0, zz = 0, yz = 0, my = 0, mz = 0;
+  for (std::size_t n = 1; n + 1 < p.size(); ++n) {
+    const Point2 a = minus(p[n], o), b = minus(p[n + 1], o);
+    const double c = cross(a, b);
+    twice += c;
+    my += c * (a.y + b.y);
+    mz += c * (a.z + b.z);
+    yy += c * (a.y * a.y + a.y * b.y + b.y * b.y);
+    zz += c * (a.z * a.z + a.z * b.z + b.z * b.z);
+    yz += c * (2 * a.y * a.z + a.y * b.z + b.y * a.z + 2 * b.y * b.z);
+  }
+  const double A = twice / 2;
+  if (A == 0)
+    return {};
+  const double dy = my / (3 * twice), dz = mz / (3 * twice);
+  return {yy / 12 - A * dy * dy, zz / 12 - A * dz * dz, yz / 24 - A * dy * dz};
+}
+
 Polygon clip(const Polygon& p, Point2 normal, double offset) {
   Polygon out;
   const std::size_t n = p.size();

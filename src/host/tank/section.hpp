@@ -42,6 +42,14 @@ Polygon outline(const TankSection& section);
 double area(const Polygon& polygon);
 Point2 centroid(const Polygon& polygon); // of the area; the first vertex when the area is zero
 
+// The second moments of a polygon's area about its centroid: yy = int (y - yc)^2 dA,
+// zz = int (z - zc)^2 dA, yz = int (y - yc)(z - zc) dA [m^4]. What a prism of liquid of that
+// section needs for its rotational inertia (host/ship/ship_model.hpp).
+struct AreaMoments {
+  double yy = 0, zz = 0, yz = 0;
+};
+AreaMoments second_moments(const Polygon& polygon);
+
 // The part of a convex polygon where normal.y * y + normal.z * z <= offset.
 Polygon clip(const Polygon& polygon, Point2 normal, double offset);
 // The part of a convex polygon inside [y0, y1] x [z0, z1].

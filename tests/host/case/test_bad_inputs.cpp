@@ -376,11 +376,11 @@ struct BadRun {
 };
 
 const std::vector<BadRun> run_table = {
-    {"a chamfered tank in a coupled run",
+    {"a coupled run's chamfer wider than half its tank",
      "ship: {hydro_case: hull.yaml}\nwaves: {type: none}\ntanks:\n  - {name: t, length: 2, "
-     "breadth: 2, height: 1, filling: 0.5, cells: [1, 8, 8], chamfers: {lower: {width: 0.3, "
+     "breadth: 2, height: 1, filling: 0.5, cells: [1, 8, 8], chamfers: {lower: {width: 1.3, "
      "height: 0.3}}}\nsolver: {end_time: 1}\n",
-     ":4:", "tanks.0.chamfers", "rectangular tanks only"},
+     ":4:", "tanks.0.chamfers.lower.width", "outside the allowed range"},
     {"missing hull case",
      "ship: {hydro_case: nowhere.yaml}\nwaves: {type: none}\nsolver: {end_time: 1}\n",
      ":1:", "ship.hydro_case", "no such file"},

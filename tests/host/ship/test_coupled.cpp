@@ -468,24 +468,24 @@ output: {interval: 0.5, steady_periods: 8}
     }
 }
 
-TEST_CASE("static heel with a slack tank shows the free-surface loss of GM", "[run][validation]") {
-  // A constant roll moment (ramped over 60 s, heavy roll damping to settle): the heel of the
-  // coupled ship over that of the frozen one gives the loss rho_l g i_t of roll restoring.
+namespace {
+// A constant roll moment (ramped over 60 s, heavy roll damping to settle) on the ship with one
+// slack tank: the heel of the coupled ship over that of the frozen one gives the loss of roll
+// restoring, rho_l g i_t for the tank's free surface if the ship model carries the tank's still
+// liquid (its weight, centre and inertia) as the sloshing core holds it.
+double restoring_loss_of(const std::string& name, const std::string& tank) {
   const double moment = 2.0e6; // N m: about 0.01 rad
   const auto s = run_case(
-      "heel",
-      R"(ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}
-waves: {type: none, ramp_time: 60}
-tanks:
-  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 24, 12]}
-modes: [frozen, coupled]
-solver: {end_time: 200, dt: 0.05, max_dt: 0.05}
-output: {interval: 0.5}
-)");
+      name,
+      "ship: {hydro_case: hull.yaml, roll_damping: 0.6, external_force: [0, 0, 0, 2.0e6, 0, 0]}\n"
+      "waves: {type: none, ramp_time: 60}\ntanks:\n  - " +
+          tank +
+          "\nmodes: [frozen, coupled]\nsolver: {end_time: 200, dt: 0.05, max_dt: 0.05}\n"
+          "output: {interval: 0.5}\n");
   REQUIRE(s.runs.size() == 2);
   auto settled = [&](const std::string& run) {
     std::vector<double> t;
-    const auto roll = series("heel", "/runs/" + run + "/ship/motion", 3, &t);
+    const auto roll = series(name, "/runs/" + run + "/ship/motion", 3, &t);
     double sum = 0;
     int n = 0;
     for (std::size_t k = 0; k < t.size(); ++k)
@@ -494,13 +494,41 @@ output: {interval: 0.5}
     return sum / n;
   };
   const double heel_frozen = settled("frozen_0"), heel_coupled = settled("coupled_0");
-  const double c44_frozen = moment / heel_frozen, c44_coupled = moment / heel_coupled;
+  std::printf("static heel (%s): frozen %.6f rad, coupled %.6f rad\n", name.c_str(), heel_frozen,
+              heel_coupled);
+  return moment / heel_frozen - moment / heel_coupled;
+}
+} // namespace
+
+TEST_CASE("static heel with a slack tank shows the free-surface loss of GM", "[run][validation]") {
+  const double loss = restoring_loss_of(
+      "heel", "{name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: "
+              "0.5, cells: [1, 24, 12]}");
   const double i_t = 20.0 * 12 * 12 * 12 / 12, expected_loss = 1000 * 9.81 * i_t;
-  std::printf("static heel: frozen %.6f rad, coupled %.6f rad; restoring loss %.5g N m/rad vs "
-              "rho_l g i_t %.5g (%+.2f %%)\n",
-              heel_frozen, heel_coupled, c44_frozen - c44_coupled, expected_loss,
-              100 * ((c44_frozen - c44_coupled) / expected_loss - 1));
-  CHECK(std::abs((c44_frozen - c44_coupled) / expected_loss - 1) < 0.02);
+  std::printf("restoring loss %.5g N m/rad vs rho_l g i_t %.5g (%+.2f %%)\n", loss, expected_loss,
+              100 * (loss / expected_loss - 1));
+  CHECK(std::abs(loss / expected_loss - 1) < 0.02);
+}
+
+TEST_CASE("static heel with a chamfered slack tank: the loss of its narrower surface",
+          "[run][validation][chamfers]") {
+  // The surface 0.9 m up lower chamfers 3 m wide and 1.5 m high is b_s = 12 - 2 * 3 * 0.4 =
+  // 9.6 m wide, so i_t = 20 b_s^3 / 12, half the rectangle's. The ship model's still liquid
+  // must be the chamfered section's: a rectangular block of the same depth has 54 % more mass
+  // and leaves its extra weight's moment in the restoring (about 2.7e6 N m/rad, 19 % of the
+  // loss). On 24 x 12, 48 x 24 and 96 x 48 cells the loss is +1.8 %, +0.001 % and -0.08 % from
+  // rho_l g i_t (the surface crosses the chamfers' cut cells; the heel, 0.013 rad, moves the
+  // lines where it meets them by a cell's eighth).
+  const double loss = restoring_loss_of(
+      "heel_chamfered",
+      "{name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.3, "
+      "cells: [1, 48, 24], chamfers: {lower: {width: 3, height: 1.5}, upper: {width: 2, height: "
+      "1}}}");
+  const double surface = 12 - 2 * 3 * (1 - 0.9 / 1.5);
+  const double i_t = 20.0 * surface * surface * surface / 12, expected_loss = 1000 * 9.81 * i_t;
+  std::printf("chamfered: restoring loss %.5g N m/rad vs rho_l g i_t %.5g (%+.2f %%)\n", loss,
+              expected_loss, 100 * (loss / expected_loss - 1));
+  CHECK(std::abs(loss / expected_loss - 1) < 0.01);
 }
 
 TEST_CASE("a coupled run's tank probes read the heeled still liquid, each tank its own",

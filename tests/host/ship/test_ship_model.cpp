@@ -1,9 +1,11 @@
 // The time-domain ship model's building blocks: Cummins' integrator with a memory
 // kernel against its frequency-domain solution, free roll decay with 2.5 % critical damping,
-// and JONSWAP seas.
+// JONSWAP seas, and the frozen inertia of a chamfered tank's liquid.
 #include "host/ship/cummins.hpp"
 #include "host/ship/radiation_state_space.hpp"
+#include "host/ship/ship_model.hpp"
 #include "host/ship/waves.hpp"
+#include "host/tank/section.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 
@@ -15,6 +17,7 @@
 #include <vector>
 
 using namespace shipslosh::ship;
+namespace tank = shipslosh::tank;
 
 TEST_CASE("Cummins' integrator reproduces the frequency-domain response with memory",
           "[ship][cummins]") {
@@ -339,4 +342,105 @@ TEST_CASE("waves in finite depth are longer: the dispersion relation of the dept
   }
   shallow.set_depth(std::numeric_limits<double>::infinity());
   CHECK(shallow.elevation(2.0, 37.0) == deep.elevation(2.0, 37.0));
+}
+
+namespace {
+// The mass matrix about the origin of a prism along x (length a, density rho, centred on x0)
+// of a right triangle in (y, z): the right angle at (y0, z0), legs `leg_y` (signed, along y) and
+// `leg_z` (signed, along z). Closed forms: area |leg_y leg_z| / 2, centroid a third of the way
+// along each leg, and about it int dy^2 = A leg_y^2 / 18, int dz^2 = A leg_z^2 / 18,
+// int dy dz = -A leg_y leg_z / 36.
+Matrix6 triangle_prism(double a, double rho, double x0, double y0, double z0, double leg_y,
+                       double leg_z) {
+  const double area = std::abs(leg_y * leg_z) / 2, m = rho * a * area;
+  const Eigen::Vector3d r(x0, y0 + leg_y / 3, z0 + leg_z / 3);
+  const double yy = area * leg_y * leg_y / 18, zz = area * leg_z * leg_z / 18;
+  const double yz = -area * leg_y * leg_z / 36;
+  Eigen::Matrix3d ic = Eigen::Matrix3d::Zero();
+  ic(0, 0) = rho * a * (yy + zz);
+  ic(1, 1) = m * a * a / 12 + rho * a * zz;
+  ic(2, 2) = m * a * a / 12 + rho * a * yy;
+  ic(1, 2) = ic(2, 1) = -rho * a * yz;
+  return rigid_mass_matrix(m, r, ic);
+}
+} // namespace
+
+TEST_CASE("a chamfered tank's frozen liquid: the rectangle's mass matrix less its corners'",
+          "[ship][liquid]") {
+  // 20 x 12 x 4 m tank, its bottom centre at (10, 2, -5); lower chamfers 3 m x 1.5 m, upper
+  // 2 m x 1 m. The liquid is built here from pieces whose inertia is closed-form (the rectangle
+  // breadth x depth, right triangles), independently of the polygon moments the model uses.
+  const double a = 20, breadth = 12, height = 4, rho = 1025;
+  const double wl = 3, hl = 1.5, wu = 2, hu = 1;
+  const Eigen::Vector3d bottom(10, 2, -5);
+  const tank::TankSection section{breadth, height, {wl, hl}, {wu, hu}};
+  // Each piece at its place in the ship frame (tank frame + bottom), its mass matrix about the
+  // ship's origin: the liquid's is their signed sum.
+  auto piece = [&](double y0, double z0, double leg_y, double leg_z) {
+    return triangle_prism(a, rho, bottom.x(), bottom.y() + y0, bottom.z() + z0, leg_y, leg_z);
+  };
+  auto rectangle = [&](double depth) {
+    const double m = rho * a * breadth * depth;
+    const Eigen::Matrix3d ic = m / 12 *
+                               Eigen::Vector3d(breadth * breadth + depth * depth,
+                                               a * a + depth * depth, a * a + breadth * breadth)
+                                   .asDiagonal();
+    return rigid_mass_matrix(m, bottom + Eigen::Vector3d(0, 0, depth / 2), ic);
+  };
+  const double half = breadth / 2;
+  struct Filling {
+    const char* where;
+    double depth;
+    Matrix6 expected;
+  };
+  // Below the lower chamfers' top the corner cut is the whole triangle less the part above the
+  // surface (a similar triangle); in the upper chamfers the upper corners' part below it.
+  const double d1 = 0.9, s1 = wl * (1 - d1 / hl);
+  const double d3 = 3.6, s3 = wu * (d3 - (height - hu)) / hu;
+  const std::vector<Filling> fillings = {
+      {"in the lower chamfers", d1,
+       rectangle(d1) - piece(-half, 0, wl, hl) - piece(half, 0, -wl, hl) +
+           piece(-half, d1, s1, hl - d1) + piece(half, d1, -s1, hl - d1)},
+      {"on the vertical walls", 2.0,
+       rectangle(2.0) - piece(-half, 0, wl, hl) - piece(half, 0, -wl, hl)},
+      {"in the upper chamfers", d3,
+       rectangle(d3) - piece(-half, 0, wl, hl) - piece(half, 0, -wl, hl) -
+           piece(-half, d3, s3, -(d3 - (height - hu))) -
+           piece(half, d3, -s3, -(d3 - (height - hu)))},
+  };
+  for (const Filling& f : fillings) {
+    const tank::Polygon liquid = tank::clip(tank::outline(section), {0, 1}, f.depth);
+    const tank::Point2 c = tank::centroid(liquid);
+    const tank::AreaMoments moments = tank::second_moments(liquid);
+    LiquidPrism prism;
+    prism.length = a;
+    prism.density = rho;
+    prism.area = tank::area(liquid);
+    prism.centroid = Eigen::Vector2d(c.y, c.z);
+    prism.moment_yy = moments.yy;
+    prism.moment_zz = moments.zz;
+    prism.moment_yz = moments.yz;
+    prism.bottom_centre = bottom;
+    const FrozenLiquid frozen = frozen_liquid(prism);
+    const double error = (frozen.mass_matrix - f.expected).cwiseAbs().maxCoeff();
+    const double scale = f.expected.cwiseAbs().maxCoeff();
+    std::printf("chamfered liquid %s (depth %.1f m): mass %.6g kg, largest error %.2e of %.3e\n",
+                f.where, f.depth, frozen.mass, error, scale);
+    CHECK(error < 1e-12 * scale);
+    CHECK(std::abs(frozen.mass - f.expected(0, 0)) < 1e-12 * frozen.mass);
+  }
+  // A polygon's product moment, which the symmetric sections cancel: one right triangle alone.
+  const tank::Polygon triangle = {{0, 0}, {3, 0}, {0, 2}};
+  const tank::AreaMoments t = tank::second_moments(triangle);
+  CHECK(std::abs(t.yy - 3.0 * 9 / 18) < 1e-14);
+  CHECK(std::abs(t.zz - 3.0 * 4 / 18) < 1e-14);
+  CHECK(std::abs(t.yz - (-3.0 * 6 / 36)) < 1e-14);
+  // The rectangle the model builds for plain tanks is the same prism.
+  const FrozenLiquid plain = frozen_liquid([&] {
+    LiquidPrism p = LiquidPrism::rectangle(a, breadth, 2.0, rho);
+    p.bottom_centre = bottom;
+    return p;
+  }());
+  CHECK((plain.mass_matrix - rectangle(2.0)).cwiseAbs().maxCoeff() <
+        1e-12 * rectangle(2.0).cwiseAbs().maxCoeff());
 }
