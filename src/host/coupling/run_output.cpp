@@ -74,6 +74,12 @@ RunOutput::RunOutput(const CoupledSimulation& sim, int member, io::ResultFile& f
     io::write_string_attribute(group.get(), "mode", config::mode_name(r.mode));
     io::write_real_attribute(group.get(), "wave_frequency", r.omega);
   }
+  std::size_t sensors = 0;
+  for (const auto& t : c.tanks) {
+    first_sensor_of_tank_.push_back(sensors);
+    sensors += t.pressure_probes.size();
+  }
+  pressure_max_.assign(end_run_ - first_run_, std::vector<double>(sensors, -INFINITY));
   const auto& groups = sim.groups();
   tanks_.resize(groups.size());
   for (std::size_t k = 0; k < groups.size(); ++k)
@@ -178,8 +184,15 @@ void RunOutput::record(double t) {
       const double still_level = t_spec.filling * t_spec.height;
       for (const int series : tanks_[k][b].wave_probes)
         file_.append(series, wave[next_wave++] - still_level);
-      for (const int series : tanks_[k][b].pressure_probes)
-        file_.append(series, pressure[next_pressure++]);
+      std::vector<double>& highest = pressure_max_[g.run[b] - first_run_];
+      std::size_t sensor = first_sensor_of_tank_[g.tank[b]];
+      for (const int series : tanks_[k][b].pressure_probes) {
+        const double p = pressure[next_pressure++];
+        file_.append(series, p);
+        if (t >= case_.waves.ramp_time)
+          highest[sensor] = std::max(highest[sensor], p);
+        ++sensor;
+      }
     }
   }
   file_.end_row();
@@ -198,11 +211,24 @@ void RunOutput::record(double t) {
 void RunOutput::save(const checkpoint::Writer& out) const {
   out.put("snapshot_index", double(snapshot_index_));
   out.put("next_snapshot", next_snapshot_);
+  std::vector<double> highest;
+  for (const auto& run : pressure_max_)
+    highest.insert(highest.end(), run.begin(), run.end());
+  if (!highest.empty())
+    out.put("pressure_max", highest.data(), highest.size());
 }
 
 void RunOutput::restore(const checkpoint::Reader& in) {
   snapshot_index_ = int(in.integer("snapshot_index"));
   next_snapshot_ = in.scalar("next_snapshot");
+  std::vector<double> highest(pressure_max_.size() *
+                              (pressure_max_.empty() ? 0 : pressure_max_.front().size()));
+  if (!highest.empty()) {
+    in.into("pressure_max", highest.data(), highest.size());
+    for (std::size_t r = 0; r < pressure_max_.size(); ++r)
+      std::copy_n(highest.begin() + std::ptrdiff_t(r * pressure_max_[r].size()),
+                  pressure_max_[r].size(), pressure_max_[r].begin());
+  }
   for (std::size_t k = 0; k < sim_.groups().size(); ++k)
     for (std::size_t b = 0; b < sim_.groups()[k].run.size(); ++b)
       if (tanks_[k][b].mine)
@@ -269,6 +295,22 @@ void RunOutput::write_tables(const std::vector<RunResult>& results) {
                     "Standard deviation after the ramp");
   io::write_dataset(id, "/sweep/results/motion_max", {nr, 6}, peak.data(), "m, rad",
                     "Largest |motion| after the ramp");
+  const std::size_t sensors = pressure_max_.empty() ? 0 : pressure_max_.front().size();
+  if (sensors > 0) {
+    std::vector<double> highest;
+    for (std::size_t k = 0; k < results.size(); ++k)
+      for (const double p : pressure_max_[k])
+        highest.push_back(std::isfinite(p) ? p : NAN);
+    io::write_dataset(id, kPressureMaxTable, {nr, sensors}, highest.data(), "Pa",
+                      "Largest sample of each pressure sensor after the ramp (NaN: tanks "
+                      "frozen); the columns are named by the attribute `sensors`");
+    std::string names;
+    for (const auto& t : case_.tanks)
+      for (const auto& p : t.pressure_probes)
+        names += t.name + "/" + p.name + "\n";
+    io::H5Dataset ds(H5Dopen2(id, kPressureMaxTable, H5P_DEFAULT), "open pressure_max");
+    io::write_string_attribute(ds.get(), "sensors", names);
+  }
   io_seconds_ += seconds_since(io_start);
 }
 

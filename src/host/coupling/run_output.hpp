@@ -13,6 +13,10 @@
 
 namespace shipslosh::coupling {
 
+// The table of each run's largest pressure per sensor, its columns named by the attribute
+// `sensors` ("tank/probe" a line each); a sweep gathers it like the others.
+inline constexpr const char* kPressureMaxTable = "/sweep/results/pressure_max";
+
 // The output of one member of the simulation (its case) to its own file.
 class RunOutput {
 public:
@@ -50,6 +54,10 @@ private:
   int time_series_ = -1;
   std::vector<ShipSeries> ships_;
   std::vector<std::vector<TankSeries>> tanks_; // [group][entry]
+  // The largest sample of each pressure sensor after the waves' ramp, [run - first_run_][sensor],
+  // the sensors of every tank in the case's order (-inf: none yet; a frozen run has none).
+  std::vector<std::vector<double>> pressure_max_;
+  std::vector<std::size_t> first_sensor_of_tank_;
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;
   double io_seconds_ = 0;

@@ -1,5 +1,6 @@
 #include "host/jobs/sweep_job.hpp"
 
+#include "host/coupling/run_output.hpp"
 #include "host/io/hdf5.hpp"
 #include "host/io/output_lock.hpp"
 #include "host/io/run_info.hpp"
@@ -39,12 +40,14 @@ const char* const kRunTables[] = {
     "/sweep/results/reference_phase",  "/sweep/results/tank_load_amplitude",
     "/sweep/results/tank_load_phase",  "/sweep/results/excitation_amplitude",
     "/sweep/results/excitation_phase", "/sweep/results/motion_mean",
-    "/sweep/results/motion_std",       "/sweep/results/motion_max"};
+    "/sweep/results/motion_std",       "/sweep/results/motion_max",
+    coupling::kPressureMaxTable};
 
 struct Table {
   std::vector<double> data;
   hsize_t columns = 1;
   std::string units, description;
+  std::string sensors; // the pressure table's column names
 };
 
 // What each point needs: kept (finished, same case), resumed (a checkpoint), or computed.
@@ -250,6 +253,16 @@ void gather_tables(const config::SweepCase& c, const std::string& out_dir,
         present[t] = here;
       if (!present[t])
         continue;
+      const bool by_sensor = std::string(kRunTables[t]) == coupling::kPressureMaxTable;
+      if (!here && by_sensor) {
+        std::fprintf(stderr,
+                     "sweep: point %zu has no pressure sensors: the table of largest pressures "
+                     "is left out\n",
+                     k);
+        present[t] = false;
+        tables[t].data.clear();
+        continue;
+      }
       if (!here)
         throw std::runtime_error(std::string("sweep: point ") + std::to_string(k) + " has no " +
                                  kRunTables[t] +
@@ -257,14 +270,25 @@ void gather_tables(const config::SweepCase& c, const std::string& out_dir,
                                  "wrote it); sweep one kind of sea at a time, with one version");
       std::vector<hsize_t> shape;
       const auto v = io::read_dataset(f.get(), kRunTables[t], shape);
-      tables[t].columns = shape.size() > 1 ? shape[1] : 1;
-      tables[t].data.insert(tables[t].data.end(), v.begin(), v.end());
+      io::H5Dataset ds(H5Dopen2(f.get(), kRunTables[t], H5P_DEFAULT),
+                       std::string("open ") + kRunTables[t]);
+      const std::string sensors = by_sensor ? io::read_string_attribute(ds.get(), "sensors") : "";
       if (k == 0) {
-        io::H5Dataset ds(H5Dopen2(f.get(), kRunTables[t], H5P_DEFAULT),
-                         std::string("open ") + kRunTables[t]);
         tables[t].units = io::read_string_attribute(ds.get(), "units");
         tables[t].description = io::read_string_attribute(ds.get(), "description");
+        tables[t].sensors = sensors;
+      } else if (by_sensor && sensors != tables[t].sensors) {
+        // Points with other sensors (a swept tank list or probe set) share no columns.
+        std::fprintf(stderr,
+                     "sweep: point %zu's pressure sensors differ from point 0's: the table of "
+                     "largest pressures is left out (each point's own results.h5 has its own)\n",
+                     k);
+        present[t] = false;
+        tables[t].data.clear();
+        continue;
       }
+      tables[t].columns = shape.size() > 1 ? shape[1] : 1;
+      tables[t].data.insert(tables[t].data.end(), v.begin(), v.end());
       rows = shape.empty() ? 0 : shape[0];
     }
     point_of_row.insert(point_of_row.end(), rows, double(k));
@@ -470,9 +494,13 @@ SweepSummary run_sweep_job(const config::SweepCase& c, const JobOptions& options
         continue;
       const auto& tb = tables[t];
       std::vector<hsize_t> shape{nr};
-      if (tb.columns > 1)
+      if (tb.columns > 1 || !tb.sensors.empty()) // a sensor table keeps its columns' axis
         shape.push_back(tb.columns);
       io::write_dataset(file, kRunTables[t], shape, tb.data.data(), tb.units, tb.description);
+      if (!tb.sensors.empty()) {
+        io::H5Dataset ds(H5Dopen2(file, kRunTables[t], H5P_DEFAULT), "open pressure table");
+        io::write_string_attribute(ds.get(), "sensors", tb.sensors);
+      }
     }
   });
 

@@ -746,13 +746,15 @@ TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line
 TEST_CASE("a coupled run killed mid-way resumes to the same result", "[run][validation][resume]") {
   // Checkpoint at every sample; the test hook kills the process (no flush, no cleanup) after
   // sample 60 of 120; `--resume` continues from the last checkpoint. Every recorded series and
-  // the fitted amplitudes equal those of the run that was never interrupted, bit for bit.
+  // the fitted amplitudes equal those of the run that was never interrupted, bit for bit, and
+  // so does the table of the sensors' largest pressures (kept in the checkpoint).
   const std::string dir = test_dir();
   std::ofstream(dir + "/resume.yaml") << R"(job: run
 ship: {hydro_case: hull.yaml}
 waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.5, max: 0.7, count: 2}, heading: 90, ramp_time: 10}
 tanks:
-  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6]}
+  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6],
+     pressure_probes: [{name: wall, position: [0, 6, 1.4], size: [20, 0.5]}]}
 modes: [frozen, coupled]
 solver: {end_time: 60, dt: 0.1, max_dt: 0.05}
 output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady_periods: 2}
@@ -771,12 +773,36 @@ output: {interval: 0.5, checkpoint_interval: 1e-9, snapshot_interval: 20, steady
        {"/time", "/runs/coupled_1/ship/motion", "/runs/coupled_1/tanks/slack/force",
         "/runs/frozen_0/ship/force/radiation", "/runs/coupled_0/tanks/slack/snapshots/2/fraction",
         "/sweep/results/rao_amplitude", "/sweep/results/rao_change",
-        "/sweep/results/tank_load_phase"}) {
+        "/sweep/results/tank_load_phase", "/sweep/results/pressure_max"}) {
     std::vector<hsize_t> sa, sb;
     const auto va = io::read_dataset(a.get(), path, sa), vb = io::read_dataset(b.get(), path, sb);
     INFO(path);
     CHECK(sa == sb);
-    CHECK(va == vb);
+    for (std::size_t n = 0; n < std::min(va.size(), vb.size()); ++n)
+      CHECK((va[n] == vb[n] || (std::isnan(va[n]) && std::isnan(vb[n]))));
+  }
+  // Each row's largest pressure is its series' largest sample from the end of the ramp (10 s);
+  // the frozen runs compute no tank: NaN.
+  std::vector<hsize_t> shape;
+  const auto highest = io::read_dataset(b.get(), "/sweep/results/pressure_max", shape);
+  const auto coupled = io::read_dataset(b.get(), "/sweep/parameters/coupled", shape);
+  const auto time = io::read_dataset(b.get(), "/time", shape);
+  REQUIRE(highest.size() == 4);
+  int counted[2] = {0, 0};
+  for (std::size_t r = 0; r < coupled.size(); ++r) {
+    const int mode = coupled[r] != 0;
+    const std::string run = (mode ? "coupled_" : "frozen_") + std::to_string(counted[mode]++);
+    INFO(run);
+    if (!mode) {
+      CHECK(std::isnan(highest[r]));
+      continue;
+    }
+    const auto p = io::read_dataset(b.get(), "/runs/" + run + "/tanks/slack/probes/wall", shape);
+    double expected = -INFINITY;
+    for (std::size_t n = 0; n < p.size(); ++n)
+      if (time[n] >= 10)
+        expected = std::max(expected, p[n]);
+    CHECK(highest[r] == expected);
   }
   CHECK_FALSE(std::ifstream(dir + "/broken/checkpoint.h5").good());
 }
@@ -903,7 +929,8 @@ const char* const sweep_base_case = R"(job: run
 ship: {hydro_case: hull.yaml}
 waves: {type: regular, amplitude: 1.0, frequencies: {min: 0.55, max: 0.65, count: 2}, heading: 90, ramp_time: 10}
 tanks:
-  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6]}
+  - {name: slack, length: 20, breadth: 12, height: 3, position: [0, 0, -4], filling: 0.5, cells: [1, 12, 6],
+     pressure_probes: [{name: wall, position: [0, 6, 1.4], size: [20, 0.5]}]}
 modes: coupled
 solver: {end_time: 30, dt: 0.1, max_dt: 0.05}
 output: {interval: 0.5, checkpoint_interval: 1e-9, steady_periods: 2}
@@ -945,6 +972,8 @@ parameters:
   CHECK(amplitude == std::vector<double>{0.5, 0.5, 1.0, 1.0, 0.5, 0.5, 1.0, 1.0});
   const auto rao = io::read_dataset(whole.get(), "/sweep/results/rao_amplitude", shape);
   REQUIRE(shape == std::vector<hsize_t>{8, 6});
+  const auto highest = io::read_dataset(whole.get(), "/sweep/results/pressure_max", shape);
+  REQUIRE(shape == std::vector<hsize_t>{8, 1});
   // Each row is its point's own result.
   for (int k = 0; k < 4; ++k) {
     io::H5File f = io::open_file_read(
@@ -952,6 +981,16 @@ parameters:
     std::vector<hsize_t> s;
     const auto own = io::read_dataset(f.get(), "/sweep/results/rao_amplitude", s);
     CHECK(std::equal(own.begin(), own.end(), rao.begin() + 12 * k));
+    const auto own_highest = io::read_dataset(f.get(), "/sweep/results/pressure_max", s);
+    CHECK(std::equal(own_highest.begin(), own_highest.end(), highest.begin() + 2 * k));
+  }
+  // The sensors' largest pressures: a column per sensor, named; the larger wave amplitude
+  // raises the wall's.
+  {
+    io::H5Dataset ds(H5Dopen2(whole.get(), "/sweep/results/pressure_max", H5P_DEFAULT), "open");
+    CHECK(io::read_string_attribute(ds.get(), "sensors") == "slack/wall\n");
+    for (int f = 0; f < 2; ++f)
+      CHECK(highest[2 + f] > highest[f]);
   }
   for (int f = 0; f < 2; ++f) {
     const double roll_a = rao[(0 + f) * 6 + 3], roll_b = rao[(2 + f) * 6 + 3],
@@ -977,7 +1016,8 @@ parameters:
                               : "0 computed, 0 resumed, 4 kept") != std::string::npos);
     io::H5File b = io::open_file_read(dir + "/sweep_broken/sweep.h5");
     for (const char* path : {"/sweep/parameters/point", "/sweep/results/rao_amplitude",
-                             "/sweep/results/tank_load_phase", "/sweep/results/motion_std"}) {
+                             "/sweep/results/tank_load_phase", "/sweep/results/motion_std",
+                             "/sweep/results/pressure_max"}) {
       std::vector<hsize_t> sa, sb;
       INFO(path);
       CHECK(io::read_dataset(whole.get(), path, sa) == io::read_dataset(b.get(), path, sb));
