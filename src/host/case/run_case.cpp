@@ -228,6 +228,17 @@ RunCase load_run_case(const std::string& path, const std::vector<std::string>& o
   c.steady_periods = output.real("steady_periods", Range::positive(), 5.0);
   c.probe_sampling =
       choice(output, "probe_sampling", all_probe_samplings, {ProbeSampling::instantaneous});
+  if (output.has("probe_interval")) {
+    c.probe_interval = output.real("probe_interval", Range{0, c.dt, true, false});
+    const double parts = c.dt / c.probe_interval;
+    output.count("probe_interval", parts * double(c.steps),
+                 "probe samples (solver.end_time / output.probe_interval)");
+    c.probe_parts = std::lround(parts);
+    if (std::abs(parts - double(c.probe_parts)) > 1e-6 * parts)
+      output.fail("probe_interval", "must divide the coupling step solver.dt a whole number of "
+                                    "times (" +
+                                        std::to_string(parts) + " here)");
+  }
   c.checkpoint_interval = output.real("checkpoint_interval", Range::non_negative(), 60.0);
   for (Section& p : output.list("wave_points")) {
     c.wave_points.push_back({p.real("x", Range()), p.real("y", Range())});

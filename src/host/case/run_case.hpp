@@ -75,7 +75,11 @@ struct RunCase {
   double checkpoint_interval = 60; // [s] of wall time between checkpoints, 0 = none
   double steady_periods = 5;       // regular waves: periods at the end used for amplitudes
   ProbeSampling probe_sampling = ProbeSampling::instantaneous; // the tanks' probes
-  std::string yaml;                                            // the effective case
+  // output.probe_interval: the probes on their own clock, each coupling step cut into
+  // `probe_parts` equal parts that each end with a probe sample (0, 1: the probes at `interval`).
+  double probe_interval = 0; // [s]
+  long probe_parts = 1;
+  std::string yaml; // the effective case
 };
 
 // The hull is symmetric about y = 0, its centre of gravity on it: excitation at heading -beta is

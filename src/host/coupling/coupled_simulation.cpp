@@ -151,7 +151,10 @@ std::string batch_conflict(const config::RunCase& a, const config::RunCase& b) {
       // A group's probes are read, and their means restarted, for all its tanks at once.
       {"output.probe_sampling", a.probe_sampling == b.probe_sampling},
       {"output.interval (with probe_sampling: mean)",
-       a.probe_sampling == config::ProbeSampling::instantaneous || a.interval == b.interval}};
+       a.probe_sampling == config::ProbeSampling::instantaneous || a.probe_parts > 1 ||
+           a.interval == b.interval},
+      // The probes' own clock cuts every tank's coupling steps into parts.
+      {"output.probe_interval", a.probe_parts == b.probe_parts}};
   for (const auto& [key, same] : shared)
     if (!same)
       return std::string(key) + " differs";
@@ -286,7 +289,7 @@ Vector6 CoupledSimulation::ship_force(const ShipRun& r, const Vector6& excitatio
   return model_of(r).free_only(force);
 }
 
-void CoupledSimulation::step(long n) {
+void CoupledSimulation::step(long n, const ProbeSampler& sample_probes) {
   const double t0 = n * shared_.dt, t1 = (n + 1) * shared_.dt;
   predict(t0);
   for (int pass = 0; pass < shared_.coupling_iterations && !groups_.empty(); ++pass) {
@@ -304,7 +307,8 @@ void CoupledSimulation::step(long n) {
       for (auto& grp : groups_)
         grp.solver->remember();
     }
-    advance_tanks(t0);
+    const bool last_pass = pass + 1 == shared_.coupling_iterations;
+    advance_tanks(t0, t1, last_pass ? sample_probes : ProbeSampler{});
     exchange_loads(t1);
     times_.tank_seconds += seconds_since(tank_start);
   }
@@ -325,19 +329,29 @@ void CoupledSimulation::predict(double t0) {
   }
 }
 
-void CoupledSimulation::advance_tanks(double t0) {
+void CoupledSimulation::advance_tanks(double t0, double t1, const ProbeSampler& sample_probes) {
   const std::array<double, 3> origin{0, 0, 0};
   const double g = members_[0].model->database().gravity;
-  for (auto& grp : groups_) {
-    // Each tank at its own sub-steps' times: a tank takes the steps it would take alone.
-    const slosh::TankKinematicsAt kinematics_at = [&](int b, double t) {
-      const ShipRun& r = runs_[grp.run[b]];
-      return tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin,
-                                   case_of(r).tanks[grp.tank[b]].position, g);
-    };
-    grp.solver->advance(t0, shared_.dt, kinematics_at);
-    times_.tank_launches += grp.solver->last_substeps();
-    times_.tank_substeps += grp.solver->last_tank_substeps();
+  // With the probes on their own clock the step is cut into equal parts, every group advanced
+  // part by part so that all probes can be read at each part's end.
+  const long parts = shared_.probe_parts;
+  const double part = shared_.dt / double(parts);
+  for (long q = 0; q < parts; ++q) {
+    const double start = t0 + double(q) * part;
+    const double length = q + 1 == parts ? shared_.dt - double(q) * part : part;
+    for (auto& grp : groups_) {
+      // Each tank at its own sub-steps' times: a tank takes the steps it would take alone.
+      const slosh::TankKinematicsAt kinematics_at = [&](int b, double t) {
+        const ShipRun& r = runs_[grp.run[b]];
+        return tank::tank_kinematics(prediction_[grp.run[b]].at(t), origin,
+                                     case_of(r).tanks[grp.tank[b]].position, g);
+      };
+      grp.solver->advance(start, length, kinematics_at);
+      times_.tank_launches += grp.solver->last_substeps();
+      times_.tank_substeps += grp.solver->last_tank_substeps();
+    }
+    if (parts > 1 && sample_probes)
+      sample_probes(q + 1 == parts ? t1 : t0 + double(q + 1) * part);
   }
 }
 

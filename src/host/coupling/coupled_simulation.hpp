@@ -19,6 +19,7 @@
 #include "kernels/slosh/api.hpp"
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -132,8 +133,12 @@ public:
   // Several cases in one batch; throws std::invalid_argument naming a batch_conflict.
   explicit CoupledSimulation(const std::vector<BatchMember>& members);
 
+  // Called with the time at the end of each part of a coupling step (output.probe_interval) on
+  // its last pass, where the tanks' probes are read at their own rate.
+  using ProbeSampler = std::function<void(double t)>;
+
   // One coupling step, from t = n dt to (n + 1) dt.
-  void step(long n);
+  void step(long n, const ProbeSampler& sample_probes = {});
 
   // Every run of every member, member by member: member m's are run_range(m).
   const std::vector<ShipRun>& runs() const { return runs_; }
@@ -156,7 +161,7 @@ public:
 
 private:
   void predict(double t0);
-  void advance_tanks(double t0);
+  void advance_tanks(double t0, double t1, const ProbeSampler& sample_probes);
   void exchange_loads(double t1);
   void advance_ships(double t1);
   void accumulate(ShipRun& r, double t1);

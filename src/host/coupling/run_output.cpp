@@ -54,6 +54,10 @@ RunOutput::RunOutput(const CoupledSimulation& sim, int member, io::ResultFile& f
         "motions of the centre of gravity G (translations, earth axes) and rotations");
   }
   time_series_ = file.add_series("/time", 1, "s");
+  // Probes sampled at their own rate have their own clock, /probe_time.
+  const int probe_clock = c.probe_parts > 1 ? 1 : 0;
+  if (probe_clock)
+    probe_time_ = file.add_series("/probe_time", 1, "s", probe_clock);
   for (std::size_t k = first_run_; k < end_run_; ++k) {
     const ShipRun& r = sim.runs()[k];
     ShipSeries s;
@@ -80,6 +84,7 @@ RunOutput::RunOutput(const CoupledSimulation& sim, int member, io::ResultFile& f
     sensors += t.pressure_probes.size();
   }
   pressure_max_.assign(end_run_ - first_run_, std::vector<double>(sensors, -INFINITY));
+  pressure_still_.assign(end_run_ - first_run_, std::vector<double>(sensors, NAN));
   const auto& groups = sim.groups();
   tanks_.resize(groups.size());
   for (std::size_t k = 0; k < groups.size(); ++k)
@@ -95,9 +100,10 @@ RunOutput::RunOutput(const CoupledSimulation& sim, int member, io::ResultFile& f
       s.force = file.add_series(base + "/force", 3, "N (ship axes, dynamic part)");
       s.moment = file.add_series(base + "/moment", 3, "N m (ship axes, about G, dynamic part)");
       for (const auto& p : t.wave_probes)
-        s.wave_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "m"));
+        s.wave_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "m", probe_clock));
       for (const auto& p : t.pressure_probes)
-        s.pressure_probes.push_back(file.add_series(base + "/probes/" + p.name, 1, "Pa"));
+        s.pressure_probes.push_back(
+            file.add_series(base + "/probes/" + p.name, 1, "Pa", probe_clock));
       tanks_[k].push_back(s);
       if (resumed)
         continue;
@@ -149,29 +155,17 @@ void RunOutput::record(double t) {
       file_.append(s.wave_points, eta.data());
     }
   }
-  std::vector<double> wave, pressure;
   for (std::size_t k = 0; k < sim_.groups().size(); ++k) {
     const TankGroup& g = sim_.groups()[k];
-    bool mine = false, probed = false;
-    for (const auto& s : tanks_[k]) {
+    bool mine = false;
+    for (const auto& s : tanks_[k])
       mine = mine || s.mine;
-      probed = probed || !s.wave_probes.empty() || !s.pressure_probes.empty();
-    }
     if (!mine)
       continue;
     const auto loads = t > 0 ? g.solver->loads() : g.rest;
-    if (probed)
-      g.solver->read_probes(wave, pressure);
-    std::size_t next_wave = 0, next_pressure = 0;
     for (std::size_t b = 0; b < g.run.size(); ++b) {
-      const config::RunCase& owner = sim_.member_case(sim_.runs()[g.run[b]].member);
-      const auto& t_spec = owner.tanks[g.tank[b]];
-      if (!tanks_[k][b].mine) {
-        // Another member's probes: skipped in the group's list.
-        next_wave += t_spec.wave_probes.size();
-        next_pressure += t_spec.pressure_probes.size();
+      if (!tanks_[k][b].mine)
         continue;
-      }
       // Dynamic part, in ship axes, moment about G: M_O - r_G x F.
       Eigen::Vector3d F, M;
       for (int i = 0; i < 3; ++i) {
@@ -181,20 +175,10 @@ void RunOutput::record(double t) {
       M -= cog.cross(F);
       file_.append(tanks_[k][b].force, F.data());
       file_.append(tanks_[k][b].moment, M.data());
-      const double still_level = t_spec.filling * t_spec.height;
-      for (const int series : tanks_[k][b].wave_probes)
-        file_.append(series, wave[next_wave++] - still_level);
-      std::vector<double>& highest = pressure_max_[g.run[b] - first_run_];
-      std::size_t sensor = first_sensor_of_tank_[g.tank[b]];
-      for (const int series : tanks_[k][b].pressure_probes) {
-        const double p = pressure[next_pressure++];
-        file_.append(series, p);
-        if (t >= case_.waves.ramp_time)
-          highest[sensor] = std::max(highest[sensor], p);
-        ++sensor;
-      }
     }
   }
+  if (probe_time_ < 0)
+    append_probes(t);
   file_.end_row();
   if (case_.snapshot_interval > 0 && t >= next_snapshot_ - 1e-9 * case_.dt) {
     for (std::size_t k = 0; k < sim_.groups().size(); ++k)
@@ -208,14 +192,69 @@ void RunOutput::record(double t) {
   io_seconds_ += seconds_since(io_start);
 }
 
+void RunOutput::record_probes(double t) {
+  if (probe_time_ < 0)
+    return;
+  const auto io_start = Clock::now();
+  file_.append(probe_time_, t);
+  append_probes(t);
+  io_seconds_ += seconds_since(io_start);
+}
+
+// Every probe of this member's tanks, read from their groups, and each sensor's largest value.
+void RunOutput::append_probes(double t) {
+  std::vector<double> wave, pressure;
+  for (std::size_t k = 0; k < sim_.groups().size(); ++k) {
+    const TankGroup& g = sim_.groups()[k];
+    bool mine = false, probed = false;
+    for (const auto& s : tanks_[k]) {
+      mine = mine || s.mine;
+      probed = probed || !s.wave_probes.empty() || !s.pressure_probes.empty();
+    }
+    if (!mine || !probed)
+      continue;
+    g.solver->read_probes(wave, pressure);
+    std::size_t next_wave = 0, next_pressure = 0;
+    for (std::size_t b = 0; b < g.run.size(); ++b) {
+      const config::RunCase& owner = sim_.member_case(sim_.runs()[g.run[b]].member);
+      const auto& t_spec = owner.tanks[g.tank[b]];
+      if (!tanks_[k][b].mine) {
+        // Another member's probes: skipped in the group's list.
+        next_wave += t_spec.wave_probes.size();
+        next_pressure += t_spec.pressure_probes.size();
+        continue;
+      }
+      const double still_level = t_spec.filling * t_spec.height;
+      for (const int series : tanks_[k][b].wave_probes)
+        file_.append(series, wave[next_wave++] - still_level);
+      std::vector<double>& highest = pressure_max_[g.run[b] - first_run_];
+      std::vector<double>& still = pressure_still_[g.run[b] - first_run_];
+      std::size_t sensor = first_sensor_of_tank_[g.tank[b]];
+      for (const int series : tanks_[k][b].pressure_probes) {
+        const double p = pressure[next_pressure++];
+        file_.append(series, p);
+        if (t >= case_.waves.ramp_time)
+          highest[sensor] = std::max(highest[sensor], p);
+        if (t == 0)
+          still[sensor] = p;
+        ++sensor;
+      }
+    }
+  }
+}
+
 void RunOutput::save(const checkpoint::Writer& out) const {
   out.put("snapshot_index", double(snapshot_index_));
   out.put("next_snapshot", next_snapshot_);
-  std::vector<double> highest;
-  for (const auto& run : pressure_max_)
-    highest.insert(highest.end(), run.begin(), run.end());
-  if (!highest.empty())
+  std::vector<double> highest, still;
+  for (std::size_t r = 0; r < pressure_max_.size(); ++r) {
+    highest.insert(highest.end(), pressure_max_[r].begin(), pressure_max_[r].end());
+    still.insert(still.end(), pressure_still_[r].begin(), pressure_still_[r].end());
+  }
+  if (!highest.empty()) {
     out.put("pressure_max", highest.data(), highest.size());
+    out.put("pressure_still", still.data(), still.size());
+  }
 }
 
 void RunOutput::restore(const checkpoint::Reader& in) {
@@ -224,10 +263,14 @@ void RunOutput::restore(const checkpoint::Reader& in) {
   std::vector<double> highest(pressure_max_.size() *
                               (pressure_max_.empty() ? 0 : pressure_max_.front().size()));
   if (!highest.empty()) {
+    std::vector<double> still(highest.size());
     in.into("pressure_max", highest.data(), highest.size());
-    for (std::size_t r = 0; r < pressure_max_.size(); ++r)
-      std::copy_n(highest.begin() + std::ptrdiff_t(r * pressure_max_[r].size()),
-                  pressure_max_[r].size(), pressure_max_[r].begin());
+    in.into("pressure_still", still.data(), still.size());
+    for (std::size_t r = 0; r < pressure_max_.size(); ++r) {
+      const auto from = std::ptrdiff_t(r * pressure_max_[r].size());
+      std::copy_n(highest.begin() + from, pressure_max_[r].size(), pressure_max_[r].begin());
+      std::copy_n(still.begin() + from, pressure_still_[r].size(), pressure_still_[r].begin());
+    }
   }
   for (std::size_t k = 0; k < sim_.groups().size(); ++k)
     for (std::size_t b = 0; b < sim_.groups()[k].run.size(); ++b)
@@ -297,19 +340,27 @@ void RunOutput::write_tables(const std::vector<RunResult>& results) {
                     "Largest |motion| after the ramp");
   const std::size_t sensors = pressure_max_.empty() ? 0 : pressure_max_.front().size();
   if (sensors > 0) {
-    std::vector<double> highest;
+    std::vector<double> highest, still;
     for (std::size_t k = 0; k < results.size(); ++k)
-      for (const double p : pressure_max_[k])
-        highest.push_back(std::isfinite(p) ? p : NAN);
-    io::write_dataset(id, kPressureMaxTable, {nr, sensors}, highest.data(), "Pa",
-                      "Largest sample of each pressure sensor after the ramp (NaN: tanks "
-                      "frozen); the columns are named by the attribute `sensors`");
+      for (std::size_t s = 0; s < sensors; ++s) {
+        highest.push_back(std::isfinite(pressure_max_[k][s]) ? pressure_max_[k][s] : NAN);
+        still.push_back(pressure_still_[k][s]);
+      }
     std::string names;
     for (const auto& t : case_.tanks)
       for (const auto& p : t.pressure_probes)
         names += t.name + "/" + p.name + "\n";
-    io::H5Dataset ds(H5Dopen2(id, kPressureMaxTable, H5P_DEFAULT), "open pressure_max");
-    io::write_string_attribute(ds.get(), "sensors", names);
+    const std::pair<const char*, const char*> tables[] = {
+        {kPressureMaxTable, "Largest sample of each pressure sensor after the ramp (NaN: tanks "
+                            "frozen); the columns are named by the attribute `sensors`"},
+        {kPressureStillTable, "Each pressure sensor's sample with the liquid at rest, t = 0 "
+                              "(NaN: tanks frozen); the columns as pressure_max's"}};
+    for (const auto& [path, description] : tables) {
+      io::write_dataset(id, path, {nr, sensors},
+                        (path == kPressureMaxTable ? highest : still).data(), "Pa", description);
+      io::H5Dataset ds(H5Dopen2(id, path, H5P_DEFAULT), std::string("open ") + path);
+      io::write_string_attribute(ds.get(), "sensors", names);
+    }
   }
   io_seconds_ += seconds_since(io_start);
 }

@@ -13,9 +13,11 @@
 
 namespace shipslosh::coupling {
 
-// The table of each run's largest pressure per sensor, its columns named by the attribute
-// `sensors` ("tank/probe" a line each); a sweep gathers it like the others.
+// The tables of each run's largest pressure per sensor and of its pressure with the liquid at
+// rest (t = 0), their columns named by the attribute `sensors` ("tank/probe" a line each); a
+// sweep gathers them like the others.
 inline constexpr const char* kPressureMaxTable = "/sweep/results/pressure_max";
+inline constexpr const char* kPressureStillTable = "/sweep/results/pressure_still";
 
 // The output of one member of the simulation (its case) to its own file.
 class RunOutput {
@@ -26,6 +28,9 @@ public:
 
   // One row of every series at time t, and the snapshots when one is due.
   void record(double t);
+  // With output.probe_interval: one row of the probes' clock (/probe_time), at time t.
+  void record_probes(double t);
+  bool own_probe_clock() const { return probe_time_ >= 0; }
   // The amplitudes and statistics of every run under /sweep.
   void write_tables(const std::vector<RunResult>& results);
 
@@ -45,18 +50,20 @@ private:
     std::vector<int> wave_probes, pressure_probes;
   };
   std::string tank_base(std::size_t group, std::size_t entry) const;
+  void append_probes(double t);
 
   const CoupledSimulation& sim_;
   const int member_;
   const config::RunCase& case_;
   std::size_t first_run_, end_run_;
   io::ResultFile& file_;
-  int time_series_ = -1;
+  int time_series_ = -1, probe_time_ = -1;
   std::vector<ShipSeries> ships_;
   std::vector<std::vector<TankSeries>> tanks_; // [group][entry]
-  // The largest sample of each pressure sensor after the waves' ramp, [run - first_run_][sensor],
-  // the sensors of every tank in the case's order (-inf: none yet; a frozen run has none).
-  std::vector<std::vector<double>> pressure_max_;
+  // The largest sample of each pressure sensor after the waves' ramp and its sample at rest
+  // (t = 0), [run - first_run_][sensor], the sensors of every tank in the case's order (-inf,
+  // NaN: none yet; a frozen run has none).
+  std::vector<std::vector<double>> pressure_max_, pressure_still_;
   std::vector<std::size_t> first_sensor_of_tank_;
   int snapshot_index_ = 0;
   double next_snapshot_ = 0;

@@ -71,6 +71,34 @@ void load_database(const BatchPoint& point, bool progress, PointJob& job) {
                  hydro_run.cached ? "cached" : "computed");
 }
 
+// Each point's result file (new, or cut to the checkpoint's rows) and its output. The probes on
+// their own clock (output.probe_interval, the same for every member) have rows of their own.
+void open_outputs(const coupling::CoupledSimulation& sim,
+                  const std::vector<const config::RunCase*>& cases,
+                  const checkpoint::File* resume_from, std::vector<PointJob>& jobs) {
+  const std::size_t np = jobs.size();
+  const bool probe_clock = cases.front()->probe_parts > 1;
+  std::vector<double> resume_rows(np, 0), resume_probe_rows(np, 0);
+  if (resume_from) {
+    const checkpoint::Reader job = resume_from->root().at("job");
+    job.into("rows", resume_rows.data(), np);
+    if (probe_clock)
+      job.into("probe_rows", resume_probe_rows.data(), np);
+  }
+  for (std::size_t m = 0; m < np; ++m) {
+    PointJob& pj = jobs[m];
+    const config::RunCase& c = *cases[m];
+    std::vector<long> keep_rows{std::lround(resume_rows[m])};
+    if (probe_clock)
+      keep_rows.push_back(std::lround(resume_probe_rows[m]));
+    pj.file = resume_from ? io::ResultFile::resume(pj.result_file, keep_rows)
+                          : std::make_unique<io::ResultFile>(pj.result_file);
+    pj.output = std::make_unique<coupling::RunOutput>(sim, int(m), *pj.file, resume_from != nullptr,
+                                                      pj.database_file);
+    pj.sample_every = std::max(1L, std::lround(c.interval / c.dt));
+  }
+}
+
 // Each point's tables and committed file, with the batch's timings.
 std::vector<CoupledRunSummary> finish_points(const coupling::CoupledSimulation& sim,
                                              std::vector<PointJob>& jobs,
@@ -146,20 +174,8 @@ std::vector<CoupledRunSummary> run_coupled_batch(const std::vector<BatchPoint>& 
     members.push_back({cases[m], &jobs[m].database});
   }
   coupling::CoupledSimulation sim(members);
-  std::vector<double> resume_rows(np, 0);
-  if (resume_from) {
-    const checkpoint::Reader job = resume_from->root().at("job");
-    job.into("rows", resume_rows.data(), np);
-  }
-  for (std::size_t m = 0; m < np; ++m) {
-    PointJob& pj = jobs[m];
-    const config::RunCase& c = *cases[m];
-    pj.file = options.resume ? io::ResultFile::resume(pj.result_file, std::lround(resume_rows[m]))
-                             : std::make_unique<io::ResultFile>(pj.result_file);
-    pj.output = std::make_unique<coupling::RunOutput>(sim, int(m), *pj.file, options.resume,
-                                                      pj.database_file);
-    pj.sample_every = std::max(1L, std::lround(c.interval / c.dt));
-  }
+  const bool probe_clock = cases.front()->probe_parts > 1;
+  open_outputs(sim, cases, resume_from ? &*resume_from : nullptr, jobs);
 
   const config::RunCase& shared = *cases.front();
   const long nsteps = shared.steps;
@@ -181,23 +197,29 @@ std::vector<CoupledRunSummary> run_coupled_batch(const std::vector<BatchPoint>& 
       std::fprintf(stderr, "resuming at t = %g s (step %ld of %ld)\n", first_step * shared.dt,
                    first_step, nsteps);
   } else {
-    for (auto& pj : jobs)
+    for (auto& pj : jobs) {
       pj.output->record(0);
+      pj.output->record_probes(0);
+    }
   }
   resume_from.reset();
 
   // A checkpoint holds the simulation, where each output stands and where the loop stands; each
   // result file's rows up to it are kept on resuming.
   auto save_checkpoint = [&](long next_step) {
-    std::vector<double> rows, point_index;
+    std::vector<double> rows, probe_rows, point_index;
     for (std::size_t m = 0; m < np; ++m) {
       jobs[m].file->flush();
       rows.push_back(double(jobs[m].file->rows_on_disk()));
+      if (probe_clock)
+        probe_rows.push_back(double(jobs[m].file->rows_on_disk(1)));
       point_index.push_back(double(points[m].point));
     }
     checkpoint::write_file(checkpoint_path, case_text, [&](const checkpoint::Writer& out) {
       out.at("job").put("next_step", double(next_step));
       out.at("job").put("rows", rows);
+      if (probe_clock)
+        out.at("job").put("probe_rows", probe_rows);
       out.at("job").put("points", point_index);
       sim.save(out.at("simulation"));
       for (std::size_t m = 0; m < np; ++m)
@@ -213,8 +235,12 @@ std::vector<CoupledRunSummary> run_coupled_batch(const std::vector<BatchPoint>& 
   else if (nruns > 1)
     bar_label = "run (" + std::to_string(nruns) + " ships)";
   io::Progress bar(bar_label, shared.end_time);
+  const coupling::CoupledSimulation::ProbeSampler sample_probes = [&](double t) {
+    for (auto& pj : jobs)
+      pj.output->record_probes(t);
+  };
   for (long n = first_step; n < nsteps; ++n) {
-    sim.step(n);
+    sim.step(n, probe_clock ? sample_probes : coupling::CoupledSimulation::ProbeSampler{});
     const double t1 = (n + 1) * shared.dt;
     bool recorded = false;
     for (std::size_t m = 0; m < np; ++m)

@@ -41,7 +41,7 @@ const char* const kRunTables[] = {
     "/sweep/results/tank_load_phase",  "/sweep/results/excitation_amplitude",
     "/sweep/results/excitation_phase", "/sweep/results/motion_mean",
     "/sweep/results/motion_std",       "/sweep/results/motion_max",
-    coupling::kPressureMaxTable};
+    coupling::kPressureMaxTable,       coupling::kPressureStillTable};
 
 struct Table {
   std::vector<double> data;
@@ -253,12 +253,11 @@ void gather_tables(const config::SweepCase& c, const std::string& out_dir,
         present[t] = here;
       if (!present[t])
         continue;
-      const bool by_sensor = std::string(kRunTables[t]) == coupling::kPressureMaxTable;
+      const bool by_sensor = std::string(kRunTables[t]) == coupling::kPressureMaxTable ||
+                             std::string(kRunTables[t]) == coupling::kPressureStillTable;
       if (!here && by_sensor) {
-        std::fprintf(stderr,
-                     "sweep: point %zu has no pressure sensors: the table of largest pressures "
-                     "is left out\n",
-                     k);
+        std::fprintf(stderr, "sweep: point %zu has no pressure sensors: %s is left out\n", k,
+                     kRunTables[t]);
         present[t] = false;
         tables[t].data.clear();
         continue;
@@ -280,9 +279,9 @@ void gather_tables(const config::SweepCase& c, const std::string& out_dir,
       } else if (by_sensor && sensors != tables[t].sensors) {
         // Points with other sensors (a swept tank list or probe set) share no columns.
         std::fprintf(stderr,
-                     "sweep: point %zu's pressure sensors differ from point 0's: the table of "
-                     "largest pressures is left out (each point's own results.h5 has its own)\n",
-                     k);
+                     "sweep: point %zu's pressure sensors differ from point 0's: %s is left out "
+                     "(each point's own results.h5 has its own)\n",
+                     k, kRunTables[t]);
         present[t] = false;
         tables[t].data.clear();
         continue;

@@ -643,6 +643,95 @@ modes: coupled
   }
 }
 
+TEST_CASE("a coupled run's probes at their own rate: their own clock, the same values, resumed",
+          "[run][probes][resume]") {
+  // output.probe_interval = solver.dt / 5: every coupling step is cut into five parts, each
+  // ending with a probe sample on /probe_time; the other series keep output.interval. With
+  // max_dt dividing the part each tank takes the sub-steps it takes without the parts, so the
+  // ship and the probes at the steps' ends are those of the run that samples every step, bit for
+  // bit; the samples between are the flow's own (not an interpolation). Killed and resumed, every
+  // series is the uninterrupted run's, and each sensor's largest pressure comes from the fine
+  // samples.
+  const std::string dir = test_dir();
+  const std::string base =
+      R"(job: run
+ship: {hydro_case: hull.yaml}
+waves: {type: regular, amplitude: 1.0, frequency: 0.6, heading: 90, ramp_time: 4}
+tanks:
+  - {name: aft, length: 20, breadth: 12, height: 3, position: [-12, 0, -4], filling: 0.5, cells: [1, 24, 12],
+     wave_probes: [{name: side, x: 0, y: 5.6}], pressure_probes: [{name: wall, position: [0, 6, 1.4], size: [20, 0.5]}]}
+modes: coupled
+solver: {end_time: 10, dt: 0.05, max_dt: 0.01}
+)";
+  std::ofstream(dir + "/every_step.yaml") << base << "output: {interval: 0.05}\n";
+  std::ofstream(dir + "/own_rate.yaml")
+      << base << "output: {interval: 0.05, probe_interval: 0.01, checkpoint_interval: 1e-9}\n";
+  std::ofstream(dir + "/bad_rate.yaml")
+      << base << "output: {interval: 0.05, probe_interval: 0.03}\n";
+  const std::string exe = std::string(SHIPSLOSH_EXE) + " run " + dir;
+  REQUIRE(std::system(
+              (exe + "/every_step.yaml --out " + dir + "/every_step > /dev/null 2>&1").c_str()) ==
+          0);
+  REQUIRE(std::system(
+              (exe + "/own_rate.yaml --out " + dir + "/own_rate > /dev/null 2>&1").c_str()) == 0);
+  CHECK(std::system(("SHIPSLOSH_TEST_CRASH_AFTER_SAMPLES=77 " + exe + "/own_rate.yaml --out " +
+                     dir + "/own_rate_split > /dev/null 2>&1")
+                        .c_str()) != 0);
+  REQUIRE(std::system(
+              (exe + "/own_rate.yaml --out " + dir + "/own_rate_split --resume > /dev/null 2>&1")
+                  .c_str()) == 0);
+  const int bad = std::system(
+      (exe + "/bad_rate.yaml --out " + dir + "/bad_rate > " + dir + "/bad_rate.txt 2>&1").c_str());
+  CHECK(WEXITSTATUS(bad) == 2);
+  {
+    std::ifstream in(dir + "/bad_rate.txt");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text.find("output.probe_interval: must divide the coupling step") != std::string::npos);
+  }
+  io::H5File every = io::open_file_read(dir + "/every_step/results.h5");
+  io::H5File own = io::open_file_read(dir + "/own_rate/results.h5");
+  io::H5File split = io::open_file_read(dir + "/own_rate_split/results.h5");
+  std::vector<hsize_t> shape;
+  const auto probe_time = io::read_dataset(own.get(), "/probe_time", shape);
+  REQUIRE(shape == std::vector<hsize_t>{1001});
+  CHECK(std::abs(probe_time[1] - 0.01) < 1e-15);
+  CHECK(std::abs(probe_time[1000] - 10.0) < 1e-12);
+  CHECK(io::read_dataset(own.get(), "/time", shape).size() == 201);
+  CHECK_FALSE(io::exists(every.get(), "/probe_time"));
+  CHECK(io::read_dataset(own.get(), "/ship/motion", shape) ==
+        io::read_dataset(every.get(), "/ship/motion", shape));
+  for (const char* probe : {"/tanks/aft/probes/side", "/tanks/aft/probes/wall"}) {
+    INFO(probe);
+    const auto slow = io::read_dataset(every.get(), probe, shape);
+    const auto quick = io::read_dataset(own.get(), probe, shape);
+    REQUIRE(slow.size() == 201);
+    REQUIRE(quick.size() == 1001);
+    double scale = 0, between = 0;
+    for (std::size_t n = 0; n < slow.size(); ++n) {
+      CHECK(quick[5 * n] == slow[n]);
+      scale = std::max(scale, std::abs(slow[n]));
+    }
+    for (std::size_t n = 0; n + 1 < slow.size(); ++n)
+      between = std::max(between, std::abs(quick[5 * n + 2] - 0.6 * slow[n] - 0.4 * slow[n + 1]));
+    CHECK(between > 1e-6 * scale);
+  }
+  for (const char* path :
+       {"/time", "/probe_time", "/ship/motion", "/tanks/aft/force", "/tanks/aft/probes/side",
+        "/tanks/aft/probes/wall", "/sweep/results/pressure_max"}) {
+    INFO(path);
+    std::vector<hsize_t> sa, sb;
+    CHECK(io::read_dataset(own.get(), path, sa) == io::read_dataset(split.get(), path, sb));
+    CHECK(sa == sb);
+  }
+  const auto wall = io::read_dataset(own.get(), "/tanks/aft/probes/wall", shape);
+  double highest = -INFINITY;
+  for (std::size_t n = 0; n < wall.size(); ++n)
+    if (probe_time[n] >= 4)
+      highest = std::max(highest, wall[n]);
+  CHECK(io::read_dataset(own.get(), "/sweep/results/pressure_max", shape) ==
+        std::vector<double>{highest});
+}
+
 TEST_CASE("cargo three times the dry mass: bounded and converged as the coupling step halves",
           "[run][validation]") {
   // Two deep tanks carry 76 % of the displacement (3.2 times the dry ship), beam seas. The frozen
