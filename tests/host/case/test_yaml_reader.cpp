@@ -66,7 +66,7 @@ TEST_CASE("every shipped tank case is valid", "[case]") {
 TEST_CASE("every shipped hydro case is valid", "[case]") {
   const std::filesystem::path root = std::filesystem::path(SHIPSLOSH_SOURCE_DIR) / "cases";
   for (const char* name : {"hemisphere/hemisphere.yaml", "cylinder/cylinder_depth10.yaml",
-                           "art/hull.yaml", "vlcc/hull.yaml"}) {
+                           "art/hull.yaml", "vlcc/hull.yaml", "lng/hull.yaml"}) {
     INFO(name);
     CHECK_NOTHROW(shipslosh::config::load_hydro_case((root / name).string()));
   }

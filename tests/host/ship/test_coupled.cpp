@@ -832,6 +832,55 @@ TEST_CASE("the VLCC case at CI size runs with its 17 tanks from the command line
   CHECK(roll_coupled > roll_frozen);
 }
 
+TEST_CASE("the LNG filling sweep at CI size: largest pressures by filling, chamfered tank",
+          "[run][sweep][case][chamfers]") {
+  // cases/lng's sweep with the tank on 1 x 40 x 30 cells for 260 s (200 s after the ramp), at
+  // 20 % and 70 % filling. One coupled row per filling, the seven sensors named; at 20 % (surface
+  // at 6 m, the tank's own motion some metres at most) nothing reaches the roof, and at 70 % the
+  // lowest wall sensor, 15 m under the still surface, sees at least its hydrostatic pressure.
+  const std::string dir = test_dir();
+  std::ofstream(dir + "/lng_sweep.yaml")
+      << "job: sweep\ncase: " << SHIPSLOSH_SOURCE_DIR << "/cases/lng/lng.yaml\nparameters:\n"
+      << "  - {key: tanks.0.filling, values: [0.2, 0.7]}\n"
+      << "  - {key: tanks.0.cells, values: [[1, 40, 30]]}\n"
+      << "  - {key: solver.end_time, values: [260]}\n"
+      << "  - {key: modes, values: [coupled]}\n";
+  const std::string cmd = std::string(SHIPSLOSH_EXE) + " sweep " + dir + "/lng_sweep.yaml --out " +
+                          dir + "/lng_sweep > " + dir + "/lng_sweep.log 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  io::H5File f = io::open_file_read(dir + "/lng_sweep/sweep.h5");
+  std::vector<hsize_t> shape;
+  const auto filling = io::read_dataset(f.get(), "/sweep/parameters/tanks.0.filling", shape);
+  REQUIRE(filling == std::vector<double>{0.2, 0.7});
+  const auto highest = io::read_dataset(f.get(), "/sweep/results/pressure_max", shape);
+  REQUIRE(shape == std::vector<hsize_t>{2, 7});
+  io::H5Dataset ds(H5Dopen2(f.get(), "/sweep/results/pressure_max", H5P_DEFAULT), "open");
+  CHECK(io::read_string_attribute(ds.get(), "sensors") ==
+        "no3/wall_06\nno3/wall_09\nno3/wall_12\nno3/wall_15\nno3/wall_18\nno3/roof_centre\n"
+        "no3/roof_port\n");
+  for (int r = 0; r < 2; ++r) {
+    std::printf("LNG sweep (CI size), filling %.1f: largest pressures [bar]", filling[r]);
+    for (int s = 0; s < 7; ++s)
+      std::printf(" %.3f", highest[r * 7 + s] / 1e5);
+    std::printf("\n");
+  }
+  CHECK(highest[5] == 0);
+  CHECK(highest[6] == 0);
+  const double hydrostatic = 470 * 9.81 * (0.7 * 30 - 6);
+  CHECK(highest[7] > hydrostatic);
+  // The sensors at rest (t = 0): at 70 % every wall sensor is under the still surface and reads
+  // rho g (h - z) at its centre (a linear pressure's mean over it); the roof reads the gas's 0.
+  const auto still = io::read_dataset(f.get(), "/sweep/results/pressure_still", shape);
+  REQUIRE(shape == std::vector<hsize_t>{2, 7});
+  for (int s = 0; s < 5; ++s) {
+    const double z = 6.0 + 3 * s, expected = 470 * 9.81 * (0.7 * 30 - z);
+    INFO("wall sensor at " << z << " m");
+    CHECK(std::abs(still[7 + s] - expected) < 1e-9 * expected);
+  }
+  CHECK(still[7 + 5] == 0);
+  CHECK(still[7 + 6] == 0);
+}
+
 TEST_CASE("a coupled run killed mid-way resumes to the same result", "[run][validation][resume]") {
   // Checkpoint at every sample; the test hook kills the process (no flush, no cleanup) after
   // sample 60 of 120; `--resume` continues from the last checkpoint. Every recorded series and
