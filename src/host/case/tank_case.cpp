@@ -65,12 +65,47 @@ MotionTable read_motion_table(Section& motion, const std::string& key) {
     motion.fail(key, "the motion table '" + table.file + "' needs at least 3 rows");
   return table;
 }
-// A sensor's wall: the tank's wall plane its position lies on (to a millionth of the tank), and
-// its rectangle within that wall.
+tank::TankSection section_of_spec(const TankSpec& t) {
+  tank::TankSection section;
+  section.breadth = t.breadth;
+  section.height = t.height;
+  section.lower = {t.lower_chamfer.width, t.lower_chamfer.height};
+  section.upper = {t.upper_chamfer.width, t.upper_chamfer.height};
+  return section;
+}
+
+// A sensor on a chamfer: its position on the chamfer's plane (to a millionth of the tank, away
+// from its ends), and its rectangle within it. False if it is on none.
+bool locate_on_chamfer(const TankSpec& t, PressureProbeSpec& s, Section& p, double tolerance) {
+  const std::vector<tank::ChamferWall> walls = tank::chamfer_walls(section_of_spec(t));
+  for (std::size_t c = 0; c < walls.size(); ++c) {
+    const tank::ChamferWall& w = walls[c];
+    const double ly = w.to.y - w.from.y, lz = w.to.z - w.from.z, length = std::hypot(ly, lz);
+    const double dy = s.position[1] - w.from.y, dz = s.position[2] - w.from.z;
+    const double along = (dy * ly + dz * lz) / length;
+    if (std::abs(dy * lz - dz * ly) / length > tolerance || along <= tolerance ||
+        along >= length - tolerance)
+      continue;
+    s.chamfer = int(c);
+    s.position[1] = w.from.y + along * ly / length;
+    s.position[2] = w.from.z + along * lz / length;
+    if (std::abs(s.position[0]) + 0.5 * s.size[0] > 0.5 * t.length + tolerance ||
+        along - 0.5 * s.size[1] < -tolerance || along + 0.5 * s.size[1] > length + tolerance)
+      p.fail("size", std::string("the sensor's rectangle reaches beyond its wall (the ") + w.name +
+                         " chamfer, " + std::to_string(length) + " m along its slope)");
+    return true;
+  }
+  return false;
+}
+
+// A sensor's wall: the tank's wall plane or chamfer its position lies on (to a millionth of the
+// tank), and its rectangle within that wall.
 void locate_sensor(const TankSpec& t, PressureProbeSpec& s, Section& p) {
   const std::array<double, 3> lo{-0.5 * t.length, -0.5 * t.breadth, 0};
   const std::array<double, 3> hi{0.5 * t.length, 0.5 * t.breadth, t.height};
   const double tolerance = 1e-6 * std::max({t.length, t.breadth, t.height});
+  if (t.chamfered() && locate_on_chamfer(t, s, p, tolerance))
+    return;
   for (int a = 0; a < 3 && s.wall_axis < 0; ++a)
     for (const int side : {-1, 1})
       if (std::abs(s.position[a] - (side < 0 ? lo[a] : hi[a])) <= tolerance) {
@@ -81,7 +116,7 @@ void locate_sensor(const TankSpec& t, PressureProbeSpec& s, Section& p) {
       }
   if (s.wall_axis < 0)
     p.fail("position", "a sensor (a probe with `size`) lies on a wall: its position must be on "
-                       "one of the tank's six walls");
+                       "one of the tank's six walls or on a chamfer");
   int n = 0;
   for (int a = 0; a < 3; ++a) {
     if (a == s.wall_axis)
@@ -95,12 +130,9 @@ void locate_sensor(const TankSpec& t, PressureProbeSpec& s, Section& p) {
 // Whether a probe's point (or a sensor's rectangle, by its corners) lies in the chamfered
 // section: a sensor on a side wall, the bottom or the roof must keep to its flat part.
 bool inside_section(const TankSpec& t, const PressureProbeSpec& s) {
-  tank::TankSection section;
-  section.breadth = t.breadth;
-  section.height = t.height;
-  section.lower = {t.lower_chamfer.width, t.lower_chamfer.height};
-  section.upper = {t.upper_chamfer.width, t.upper_chamfer.height};
-  const tank::Polygon outline = tank::outline(section);
+  if (s.chamfer >= 0)
+    return true; // on its chamfer, checked by locate_on_chamfer
+  const tank::Polygon outline = tank::outline(section_of_spec(t));
   const double tolerance = 1e-9 * std::max(t.breadth, t.height);
   auto inside = [&](double y, double z) {
     for (std::size_t e = 0; e < outline.size(); ++e) {

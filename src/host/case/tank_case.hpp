@@ -48,6 +48,9 @@ struct PressureProbeSpec {
   bool sensor() const { return size[0] > 0; }
   int wall_axis = -1; // a sensor's wall: the axis normal to it (0, 1, 2), and its side (-1, +1)
   int wall_side = 0;
+  // A sensor on a chamfer instead (wall_axis -1): its index in tank::chamfer_walls, and `size`
+  // is its extent along x, then along the chamfer's slope.
+  int chamfer = -1;
 };
 
 // A rectangular region of a plane normal to one axis, in tank coordinates [m].

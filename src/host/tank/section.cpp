@@ -74,6 +74,20 @@ Polygon outline(const TankSection& s) {
   return p;
 }
 
+std::vector<ChamferWall> chamfer_walls(const TankSection& s) {
+  const double b = s.breadth / 2, h = s.height;
+  std::vector<ChamferWall> walls;
+  if (s.lower.width > 0)
+    walls.push_back({"lower port", {b - s.lower.width, 0}, {b, s.lower.height}});
+  if (s.upper.width > 0) {
+    walls.push_back({"upper port", {b, h - s.upper.height}, {b - s.upper.width, h}});
+    walls.push_back({"upper starboard", {-b + s.upper.width, h}, {-b, h - s.upper.height}});
+  }
+  if (s.lower.width > 0)
+    walls.push_back({"lower starboard", {-b, s.lower.height}, {-b + s.lower.width, 0}});
+  return walls;
+}
+
 double area(const Polygon& p) {
   double twice = 0;
   for (std::size_t n = 0; n < p.size(); ++n)

@@ -39,6 +39,15 @@ void check_section(const TankSection& section);
 // y points to port); a chamfer of zero size adds no vertex.
 Polygon outline(const TankSection& section);
 
+// The chamfers' walls as edges of the outline, from `from` to `to` counter-clockwise (the liquid
+// on their left): lower port, upper port, upper starboard, lower starboard, those of non-zero
+// size only.
+struct ChamferWall {
+  const char* name;
+  Point2 from, to;
+};
+std::vector<ChamferWall> chamfer_walls(const TankSection& section);
+
 double area(const Polygon& polygon);
 Point2 centroid(const Polygon& polygon); // of the area; the first vertex when the area is zero
 

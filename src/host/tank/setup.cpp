@@ -17,9 +17,61 @@ int cell_index(double x, double length, int n) {
   return std::clamp(i, 1, n);
 }
 
+// A sensor's rectangle on a chamfer cut along the cells its slope crosses: each piece the part
+// of the rectangle over one cut cell's wall edge, between the cell's x faces.
+std::vector<slosh::SensorPiece> chamfer_sensor_pieces(const config::TankSpec& t,
+                                                      const config::PressureProbeSpec& p,
+                                                      int tank_index) {
+  const ChamferWall wall = chamfer_walls(section_of(t)).at(std::size_t(p.chamfer));
+  const double hx = t.length / t.cells[0], hy = t.breadth / t.cells[1], hz = t.height / t.cells[2];
+  const double ly = wall.to.y - wall.from.y, lz = wall.to.z - wall.from.z;
+  const double length = std::hypot(ly, lz), uy = ly / length, uz = lz / length;
+  // The rectangle's ends along the slope, and its span along x.
+  const double along = (p.position[1] - wall.from.y) * uy + (p.position[2] - wall.from.z) * uz;
+  const Point2 start{wall.from.y + (along - 0.5 * p.size[1]) * uy,
+                     wall.from.z + (along - 0.5 * p.size[1]) * uz};
+  const double x0 = p.position[0] - 0.5 * p.size[0], x1 = p.position[0] + 0.5 * p.size[0];
+  const double area = p.size[0] * p.size[1];
+  std::vector<slosh::SensorPiece> pieces;
+  for (int i = 1; i <= t.cells[0]; ++i) {
+    const double cell_x0 = -0.5 * t.length + (i - 1) * hx;
+    const double lo_x = std::max(cell_x0, x0), hi_x = std::min(cell_x0 + hx, x1);
+    if (hi_x - lo_x <= 1e-12 * p.size[0])
+      continue;
+    for (int j = 1; j <= t.cells[1]; ++j)
+      for (int k = 1; k <= t.cells[2]; ++k) {
+        // The part of the slope's segment [0, size] from `start` inside the cell (slabs).
+        const double y0 = -0.5 * t.breadth + (j - 1) * hy, z0 = (k - 1) * hz;
+        double s0 = 0, s1 = p.size[1];
+        for (const auto& [origin, direction, low, high] :
+             {std::array<double, 4>{start.y, uy, y0, y0 + hy},
+              std::array<double, 4>{start.z, uz, z0, z0 + hz}}) {
+          const double a = (low - origin) / direction, b = (high - origin) / direction;
+          s0 = std::max(s0, std::min(a, b));
+          s1 = std::min(s1, std::max(a, b));
+        }
+        if (s1 - s0 <= 1e-12 * p.size[1])
+          continue;
+        slosh::SensorPiece piece;
+        piece.cell = {tank_index, i, j, k};
+        piece.weight = (hi_x - lo_x) * (s1 - s0) / area;
+        const double mid = 0.5 * (s0 + s1);
+        piece.offset = {0.5 * (lo_x + hi_x) - (cell_x0 + 0.5 * hx),
+                        start.y + mid * uy - (y0 + 0.5 * hy), start.z + mid * uz - (z0 + 0.5 * hz)};
+        piece.half_width = 0.5 * (s1 - s0) * uy;
+        piece.half_height = 0.5 * (s1 - s0) * uz;
+        piece.on_cut_cell = true;
+        pieces.push_back(piece);
+      }
+  }
+  return pieces;
+}
+
 // A sensor's rectangle cut along the faces of the wall cells it covers.
 std::vector<slosh::SensorPiece> sensor_pieces(const config::TankSpec& t,
                                               const config::PressureProbeSpec& p, int tank_index) {
+  if (p.chamfer >= 0)
+    return chamfer_sensor_pieces(t, p, tank_index);
   const std::array<double, 3> size{t.length, t.breadth, t.height};
   const std::array<double, 3> lower{-0.5 * t.length, -0.5 * t.breadth, 0};
   std::array<double, 3> h;

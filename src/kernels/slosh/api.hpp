@@ -157,12 +157,15 @@ struct ProbeCell {
   int tank = 0, i = 1, j = 1, k = 1;
 };
 
-// One piece of a pressure sensor's rectangle on a wall: the part on the wall face of one cell.
+// One piece of a pressure sensor's rectangle on a wall: the part on the wall face of one cell,
+// or, on a chamfer, the part on the wall edge of one cut cell.
 struct SensorPiece {
   ProbeCell cell;
   Real weight = 0;                     // its share of the sensor's area
   std::array<Real, 3> offset{0, 0, 0}; // its centroid from the cell's centre [m]
   Real half_height = 0;                // half its extent along z (0 on the bottom and the roof) [m]
+  Real half_width = 0;                 // half its extent along y, signed as half_height's [m]
+  bool on_cut_cell = false;            // on a chamfer (kernels/slosh/loads.hpp, read_probes)
 };
 
 // A pressure probe: the cell-centre pressure of `cell` (no pieces), or the mean pressure over a

@@ -437,8 +437,9 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
 // first(n) .. first(n + 1) - 1 (none for a point probe).
 template <class MemorySpace> struct SensorPieces {
   Kokkos::View<int*, MemorySpace> first;
-  Kokkos::View<int* [4], MemorySpace> cell;   // tank, i, j, k
-  Kokkos::View<Real* [5], MemorySpace> shape; // weight, offset x, y, z, half height
+  Kokkos::View<int* [4], MemorySpace> cell; // tank, i, j, k
+  // weight, offset x, y, z, half height, half width, on a cut cell (1) or a wall face (0)
+  Kokkos::View<Real* [7], MemorySpace> shape;
 };
 
 // The mean over z0 .. z1 of max(0, p(z)) for p linear from p0 at z0 to p1 at z1: the pressure is
@@ -457,11 +458,13 @@ KOKKOS_INLINE_FUNCTION Real mean_of_positive_part(Real p0, Real p1) {
 // the level fraction in place of f in cut cells (grid.hpp, LevelFraction), so that the height is
 // the surface's above the tank's bottom where the column crosses a chamfer.
 // A point pressure probe reads the cell-centre pressure of cell (b, i, j, k). A sensor reads the
-// mean pressure over its rectangle: on each piece, the pressure of the piece's cell (or, when
-// that cell is mostly gas, of the liquid cell below it) carried to the piece by the hydrostatic
-// gradient of the frame's body force, rho f, as the loads carry it to the walls; linear, so its
-// mean over the piece is its value at the piece's centroid, but for the zero it meets at the
-// surface, which the piece's extent along z resolves.
+// mean pressure over its rectangle: on each piece, the pressure of the piece's cell carried to
+// the piece by the hydrostatic gradient of the frame's body force, rho f, as the loads carry it
+// to the walls; linear, so its mean over the piece is its value at the piece's centroid, but for
+// the zero it meets at the surface, which the piece's extent along y and z resolves. Where the
+// piece's cell is outside the pressure solve, a wall face's piece takes the liquid cell below
+// it, and a chamfer's piece (on a cut cell, whose cell below is the wall) the hydrostatic
+// pressure under the cell's level surface, as the loads do.
 template <class Space>
 void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_space>& surface,
                  const PressureFields<typename Space::memory_space>& pressure_solve,
@@ -473,6 +476,7 @@ void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_
                  const Vector<typename Space::memory_space>& wave_out,
                  const Vector<typename Space::memory_space>& pressure_out) {
   const auto f = surface.fraction;
+  const auto liquid = surface.liquid;
   const auto p = pressure_solve.pressure;
   const auto kinematics = batch.kinematics;
   const int nz = g.nz;
@@ -503,7 +507,12 @@ void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_
             const int b = pieces.cell(e, 0), i = pieces.cell(e, 1), j = pieces.cell(e, 2);
             int k = pieces.cell(e, 3);
             Real oz = pieces.shape(e, 3);
-            if (f(b, i, j, k) < Real(0.5)) {
+            const bool on_cut_cell = pieces.shape(e, 6) != 0;
+            Real pc = 0;
+            if (on_cut_cell) {
+              if (!liquid(b, i, j, k) && !(f(b, i, j, k) > 0))
+                continue; // gas: no pressure
+            } else if (f(b, i, j, k) < Real(0.5)) {
               if (k == 1 || f(b, i, j, k - 1) < Real(0.5))
                 continue; // gas: no pressure
               --k;
@@ -511,10 +520,14 @@ void read_probes(const GridShape& g, const SurfaceFields<typename Space::memory_
             }
             const Vec3 centre{shape.xc(i), shape.yc(j), shape.zc(k)};
             const Vec3 force = TankFrame::of(kinematics, b).body_force(centre, Vec3{0, 0, 0});
-            const Real at_centroid =
-                p(b, i, j, k) +
-                rho * (force.x * pieces.shape(e, 1) + force.y * pieces.shape(e, 2) + force.z * oz);
-            const Real half = rho * force.z * pieces.shape(e, 4);
+            if (on_cut_cell && !liquid(b, i, j, k))
+              pc = -rho * force.z * (level(b, i, j, k) - Real(0.5)) * dz;
+            else
+              pc = p(b, i, j, k);
+            const Real at_centroid = pc + rho * (force.x * pieces.shape(e, 1) +
+                                                 force.y * pieces.shape(e, 2) + force.z * oz);
+            const Real half =
+                rho * force.y * pieces.shape(e, 5) + rho * force.z * pieces.shape(e, 4);
             mean +=
                 pieces.shape(e, 0) * mean_of_positive_part(at_centroid - half, at_centroid + half);
           }

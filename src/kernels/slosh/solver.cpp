@@ -844,8 +844,9 @@ void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
     cells.push_back(probe.cell);
     for (const auto& piece : probe.pieces) {
       piece_cells.push_back(piece.cell);
-      piece_shape.insert(piece_shape.end(), {piece.weight, piece.offset[0], piece.offset[1],
-                                             piece.offset[2], piece.half_height});
+      piece_shape.insert(piece_shape.end(),
+                         {piece.weight, piece.offset[0], piece.offset[1], piece.offset[2],
+                          piece.half_height, piece.half_width, piece.on_cut_cell ? Real(1) : 0});
     }
     first.push_back(int(piece_cells.size()));
   }
@@ -855,7 +856,7 @@ void SloshSolver<Space>::set_probes(const std::vector<ProbeCell>& wave,
   sensor_pieces_.first =
       Kokkos::View<int*, memory_space>("slosh::probes::sensor_first", first.size());
   sensor_pieces_.shape =
-      Kokkos::View<Real* [5], memory_space>("slosh::probes::sensor_shape", piece_cells.size());
+      Kokkos::View<Real* [7], memory_space>("slosh::probes::sensor_shape", piece_cells.size());
   auto first_host = Kokkos::create_mirror_view(sensor_pieces_.first);
   std::copy(first.begin(), first.end(), first_host.data());
   Kokkos::deep_copy(sensor_pieces_.first, first_host);

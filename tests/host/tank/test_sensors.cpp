@@ -1,8 +1,9 @@
-// Pressure sensors (a probe with `size`): the mean pressure over a rectangle on a wall, checked
-// on heeled still liquid against the exact hydrostatic field, p = rho max(0, f . (x - x_s)), its
-// mean over each rectangle by fine quadrature.
+// Pressure sensors (a probe with `size`): the mean pressure over a rectangle on a wall or on a
+// chamfer, checked on heeled still liquid against the exact hydrostatic field,
+// p = rho max(0, f . (x - x_s)), its mean over each rectangle by fine quadrature.
 #include "host/case/tank_case.hpp"
 #include "host/tank/motion.hpp"
+#include "host/tank/section.hpp"
 #include "host/tank/setup.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -153,4 +154,141 @@ TEST_CASE("a sensor reads the mean hydrostatic pressure over its rectangle on th
     }
   }
   CHECK(fine.measured[5] == 0); // the roof
+}
+
+namespace {
+
+// The exact mean over a sensor's rectangle on a chamfer (along x, then along the slope from the
+// chamfer's `from` end) of rho max(0, f . (x - x_s)), by the midpoint rule along the slope (the
+// field does not vary along x in roll).
+double exact_chamfer_mean(const tank::ChamferWall& w, double along, double extent,
+                          const std::array<double, 3>& f, const std::array<double, 3>& surface,
+                          double rho, int n = 20000) {
+  const double ly = w.to.y - w.from.y, lz = w.to.z - w.from.z, length = std::hypot(ly, lz);
+  double sum = 0;
+  for (int v = 0; v < n; ++v) {
+    const double s = along + ((v + 0.5) / n - 0.5) * extent;
+    const double y = w.from.y + s * ly / length, z = w.from.z + s * lz / length;
+    sum += rho * std::max(0.0, f[1] * (y - surface[1]) + f[2] * (z - surface[2]));
+  }
+  return sum / n;
+}
+
+// Sensors on every chamfer of a 2-D section whose chamfers are not at 45 degrees, the liquid
+// `depth` deep at rest under a roll heel `phi`: each sensor's reading and its exact mean.
+SensorReadings chamfer_sensors(int ny, int nz, double depth, double phi, int steps) {
+  const double breadth = 1.0, height = 0.6;
+  const tank::TankSection section{breadth, height, {0.17, 0.13}, {0.11, 0.19}};
+  const std::vector<tank::ChamferWall> walls = tank::chamfer_walls(section);
+  // Each sensor: its chamfer, its centre along the slope (a fraction of the chamfer), its extent
+  // along the slope (a fraction of the chamfer).
+  const std::array<std::array<double, 2>, 4> placing{
+      {{0.5, 0.6}, {0.3, 0.4}, {0.6, 0.5}, {0.45, 0.7}}};
+  const std::string path = "/tmp/shipslosh_chamfer_sensors_" + std::to_string(getpid()) + ".yaml";
+  {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "job: tank\ntank:\n  length: 0.1\n  breadth: " << breadth << "\n  height: " << height
+        << "\n  filling: " << depth / height << "\n  cells: [1, " << ny << ", " << nz
+        << "]\n  chamfers:\n    lower: {width: 0.17, height: 0.13}\n"
+           "    upper: {width: 0.11, height: 0.19}\n  pressure_probes:\n";
+    for (std::size_t c = 0; c < walls.size(); ++c) {
+      const tank::ChamferWall& w = walls[c];
+      const double ly = w.to.y - w.from.y, lz = w.to.z - w.from.z, length = std::hypot(ly, lz);
+      const double along = placing[c][0] * length;
+      out << "    - {name: s" << c << ", position: [0, " << w.from.y + along * ly / length << ", "
+          << w.from.z + along * lz / length << "], size: [0.1, " << placing[c][1] * length
+          << "]}\n";
+    }
+    out << "motion: {harmonics: []}\nsolver: {end_time: 0.02, max_dt: 0.002}\n"
+           "output: {interval: 0.01}\n";
+  }
+  const config::TankCase c = config::load_tank_case(path);
+  std::remove(path.c_str());
+  tank::MotionSample heel;
+  heel.position[3] = phi;
+  const slosh::TankKinematics kin =
+      tank::tank_kinematics(heel, {0, 0, 0}, c.tank.position, c.fluid.gravity);
+  auto batch = tank::make_tank_batch({&c.tank}, c.fluid, c.solver, {kin});
+  const auto& f = kin.apparent_gravity;
+  std::vector<double> heights;
+  for (int j = 0; j < ny; ++j) {
+    const double y = -0.5 * breadth + (j + 0.5) * breadth / ny;
+    heights.push_back(depth - f[1] * y / f[2]);
+  }
+  // Upright, the batch is filled to the still level by the section's cut cells; heeled, column
+  // by column (the surface meets only the vertical walls there).
+  if (phi != 0)
+    batch->fill_columns(heights, {kin});
+  const slosh::KinematicsAt still = [&](double, std::vector<slosh::TankKinematics>& out) {
+    out.assign(1, kin);
+  };
+  for (int n = 0; n < steps; ++n)
+    batch->advance(n * 0.002, 0.002, still);
+  std::vector<double> wave, pressure;
+  batch->read_probes(wave, pressure);
+  SensorReadings r;
+  for (std::size_t n = 0; n < walls.size(); ++n) {
+    const tank::ChamferWall& w = walls[n];
+    const double length = std::hypot(w.to.y - w.from.y, w.to.z - w.from.z);
+    REQUIRE(c.tank.pressure_probes[n].chamfer == int(n));
+    r.names.push_back(w.name);
+    r.measured.push_back(pressure[n]);
+    r.exact.push_back(exact_chamfer_mean(w, placing[n][0] * length, placing[n][1] * length, f,
+                                         {0, 0, depth}, c.fluid.density));
+  }
+  return r;
+}
+
+} // namespace
+
+TEST_CASE("a sensor on a chamfer reads the mean hydrostatic pressure over its inclined rectangle",
+          "[tank][probes][chamfers][validation]") {
+  // A sensor on each of the four chamfers (not at 45 degrees) of a 2-D section, the liquid at
+  // rest. Heeled by 0.05 rad, 0.3 m deep (the surface on the vertical walls), held for 10 steps:
+  // the lower chamfers' sensors are under the surface and read the linear field's mean to
+  // round-off on their cut cells' wall edges, the upper ones are dry. Upright, 0.095 m deep
+  // (among the lower chamfers' cut cells) and 0.505 m deep (among the upper ones), as filled:
+  // sensors across the surface meet the field's zero inside the surface's cut cells, whose
+  // pressure the level surface gives; the pieces' extent along the slope resolves the zero
+  // exactly, except on 50 x 30 cells among the lower chamfers, where a small merged cut cell at
+  // the surface reads 1.5-1.8e-3 of the bottom pressure low (bounded here by half a cell's head,
+  // rho g dz / 2).
+  const double scale = 1000 * 9.81 * 0.3; // the bottom's pressure at 0.3 m [Pa]
+  const SensorReadings heeled = chamfer_sensors(80, 48, 0.3, 0.05, 10);
+  for (std::size_t n = 0; n < heeled.names.size(); ++n) {
+    INFO(heeled.names[n]);
+    const double error = std::abs(heeled.measured[n] - heeled.exact[n]) / scale;
+    std::printf("chamfer sensor, heeled, %-15s exact %10.4f Pa, measured %10.4f (%.2e)\n",
+                heeled.names[n].c_str(), heeled.exact[n], heeled.measured[n], error);
+    const bool upper = heeled.names[n].rfind("upper", 0) == 0;
+    if (upper)
+      CHECK(heeled.measured[n] == 0);
+    else
+      CHECK(error < 1e-12);
+  }
+  for (const double depth : {0.095, 0.505}) {
+    const SensorReadings coarse = chamfer_sensors(50, 30, depth, 0, 0),
+                         fine = chamfer_sensors(100, 60, depth, 0, 0);
+    for (std::size_t n = 0; n < fine.names.size(); ++n) {
+      INFO(fine.names[n] << " at depth " << depth);
+      const double e_coarse = std::abs(coarse.measured[n] - coarse.exact[n]) / scale;
+      const double e_fine = std::abs(fine.measured[n] - fine.exact[n]) / scale;
+      std::printf("chamfer sensor, depth %.3f, %-15s exact %10.4f Pa, 50x30 %10.4f (%.2e), "
+                  "100x60 %10.4f (%.2e)\n",
+                  depth, fine.names[n].c_str(), fine.exact[n], coarse.measured[n], e_coarse,
+                  fine.measured[n], e_fine);
+      const bool lower = fine.names[n].rfind("lower", 0) == 0;
+      if (fine.exact[n] == 0) {
+        CHECK(coarse.measured[n] == 0);
+        CHECK(fine.measured[n] == 0);
+      } else if (lower && depth < 0.13) {
+        CHECK(e_coarse < 0.5 * 1000 * 9.81 * 0.02 / scale);
+        CHECK(e_fine < 1e-9);
+      } else {
+        CHECK(e_coarse < 1e-12);
+        CHECK(e_fine < 1e-12);
+      }
+    }
+  }
 }
