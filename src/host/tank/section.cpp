@@ -12,6 +12,31 @@ namespace {
 double cross(Point2 a, Point2 b) { return a.y * b.z - a.z * b.y; }
 Point2 minus(Point2 a, Point2 b) { return {a.y - b.y, a.z - b.z}; }
 
+// The sums over a fan of triangles (o, a, b) from the first vertex o, a and b relative to it
+// (the terms stay of the polygon's size, not of its distance from 0), c = a x b: twice the area
+// sum c, the first moments sum c (a + b) (three times the area's about o), and the second
+// moments sum c (a.y^2 + a.y b.y + b.y^2) (12 int y^2 dA about o), likewise z^2, and
+// sum c (2 a.y a.z + a.y b.z + b.y a.z + 2 b.y b.z) (24 int y z dA about o).
+struct FanSums {
+  Point2 o;
+  double twice = 0, my = 0, mz = 0, yy = 0, zz = 0, yz = 0;
+};
+FanSums fan_sums(const Polygon& p) {
+  FanSums s;
+  s.o = p.front();
+  for (std::size_t n = 1; n + 1 < p.size(); ++n) {
+    const Point2 a = minus(p[n], s.o), b = minus(p[n + 1], s.o);
+    const double c = cross(a, b);
+    s.twice += c;
+    s.my += c * (a.y + b.y);
+    s.mz += c * (a.z + b.z);
+    s.yy += c * (a.y * a.y + a.y * b.y + b.y * b.y);
+    s.zz += c * (a.z * a.z + a.z * b.z + b.z * b.z);
+    s.yz += c * (2 * a.y * a.z + a.y * b.z + b.y * a.z + 2 * b.y * b.z);
+  }
+  return s;
+}
+
 // Fractions within round-off of 0 or 1 are exactly 0 or 1, so that a cell or face the cut does
 // not touch is an ordinary one.
 double snapped(double fraction) {
@@ -98,44 +123,22 @@ double area(const Polygon& p) {
 Point2 centroid(const Polygon& p) {
   if (p.empty())
     return {};
-  // About the first vertex: the terms stay of the polygon's size, not of its distance from 0.
-  const Point2 o = p.front();
-  double twice = 0, my = 0, mz = 0;
-  for (std::size_t n = 1; n + 1 < p.size(); ++n) {
-    const Point2 a = minus(p[n], o), b = minus(p[n + 1], o);
-    const double c = cross(a, b);
-    twice += c;
-    my += c * (a.y + b.y);
-    mz += c * (a.z + b.z);
-  }
-  if (twice == 0)
-    return o;
-  return {o.y + my / (3 * twice), o.z + mz / (3 * twice)};
+  const FanSums s = fan_sums(p);
+  if (s.twice == 0)
+    return s.o;
+  return {s.o.y + s.my / (3 * s.twice), s.o.z + s.mz / (3 * s.twice)};
 }
 
 AreaMoments second_moments(const Polygon& p) {
   if (p.size() < 3)
     return {};
-  // A fan of triangles (o, a, b) from the first vertex: over each, int y^2 = c (a.y^2 + a.y b.y +
-  // b.y^2) / 12 and int y z = c (2 a.y a.z + a.y b.z + b.y a.z + 2 b.y b.z) / 24, c = a x b; then
-  // moved from o to the centroid (parallel axes).
-  const Point2 o = p.front();
-  double twice = 0, yy = 0, zz = 0, yz = 0, my = 0, mz = 0;
-  for (std::size_t n = 1; n + 1 < p.size(); ++n) {
-    const Point2 a = minus(p[n], o), b = minus(p[n + 1], o);
-    const double c = cross(a, b);
-    twice += c;
-    my += c * (a.y + b.y);
-    mz += c * (a.z + b.z);
-    yy += c * (a.y * a.y + a.y * b.y + b.y * b.y);
-    zz += c * (a.z * a.z + a.z * b.z + b.z * b.z);
-    yz += c * (2 * a.y * a.z + a.y * b.z + b.y * a.z + 2 * b.y * b.z);
-  }
-  const double A = twice / 2;
+  // About o, then moved to the centroid (parallel axes).
+  const FanSums s = fan_sums(p);
+  const double A = s.twice / 2;
   if (A == 0)
     return {};
-  const double dy = my / (3 * twice), dz = mz / (3 * twice);
-  return {yy / 12 - A * dy * dy, zz / 12 - A * dz * dz, yz / 24 - A * dy * dz};
+  const double dy = s.my / (3 * s.twice), dz = s.mz / (3 * s.twice);
+  return {s.yy / 12 - A * dy * dy, s.zz / 12 - A * dz * dz, s.yz / 24 - A * dy * dz};
 }
 
 Polygon clip(const Polygon& p, Point2 normal, double offset) {
