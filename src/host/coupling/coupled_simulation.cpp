@@ -48,6 +48,15 @@ ship::ShipModelSettings model_settings(const config::RunCase& c) {
 std::vector<ship::LiquidPrism> liquid_prisms(const config::RunCase& c) {
   std::vector<ship::LiquidPrism> prisms;
   for (const auto& t : c.tanks) {
+    if (!t.chamfered()) {
+      ship::LiquidPrism p =
+          ship::LiquidPrism::rectangle(t.length, t.breadth, t.filling * t.height, c.liquid.density);
+      p.bottom_centre = to_vector(t.position);
+      p.one_cell_along_x = t.cells[0] == 1;
+      p.one_cell_along_y = t.cells[1] == 1;
+      prisms.push_back(p);
+      continue;
+    }
     const tank::Polygon still =
         tank::clip(tank::outline(tank::section_of(t)), {0, 1}, t.filling * t.height);
     const tank::Point2 centroid = tank::centroid(still);

@@ -41,12 +41,31 @@ LiquidPrism LiquidPrism::rectangle(double length, double breadth, double depth, 
   p.centroid = Eigen::Vector2d(0, 0.5 * depth);
   p.moment_yy = breadth * breadth * breadth * depth / 12;
   p.moment_zz = breadth * depth * depth * depth / 12;
+  p.breadth = breadth;
+  p.depth = depth;
   return p;
 }
 
 FrozenLiquid frozen_liquid(const LiquidPrism& liquid) {
   FrozenLiquid f;
   const double a = liquid.length, rho_a = liquid.density * a;
+  if (liquid.breadth > 0) {
+    const double b = liquid.breadth, h = liquid.depth;
+    f.mass = liquid.density * a * b * h;
+    f.centre = liquid.bottom_centre + Eigen::Vector3d(0, 0, 0.5 * h);
+    const Eigen::Matrix3d ic =
+        f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
+    f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
+    if (liquid.one_cell_along_x) {
+      f.single_cell_inertia(4, 4) += f.mass * a * a / 12;
+      f.single_cell_inertia(5, 5) += f.mass * a * a / 12;
+    }
+    if (liquid.one_cell_along_y) {
+      f.single_cell_inertia(3, 3) += f.mass * b * b / 12;
+      f.single_cell_inertia(5, 5) += f.mass * b * b / 12;
+    }
+    return f;
+  }
   f.mass = rho_a * liquid.area;
   f.centre = liquid.bottom_centre + Eigen::Vector3d(0, liquid.centroid.x(), liquid.centroid.y());
   // About the centre: rho a int (dy^2 + dz^2) dA about x; m a^2 / 12 from the length about y and

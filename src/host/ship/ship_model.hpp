@@ -57,6 +57,11 @@ struct LiquidPrism {
   double moment_yy = 0, moment_zz = 0, moment_yz = 0;      // about the centroid [m^4]
   Eigen::Vector3d bottom_centre = Eigen::Vector3d::Zero(); // ship frame [m]
   bool one_cell_along_x = false, one_cell_along_y = false; // the tank's grid
+  // A rectangle's sides (0 for another section): its inertia then takes the closed form
+  // m (b^2 + h^2) / 12, whose rounding differs from the moments' (and the anti-roll tank's roll
+  // peak carries a difference in the last bit of the liquid's inertia to 0.1 % of its roll
+  // reduction over 600 s of bores), so that plain tanks give what they gave.
+  double breadth = 0, depth = 0;
 
   // A rectangular tank's liquid: breadth x depth on the bottom.
   static LiquidPrism rectangle(double length, double breadth, double depth, double density);
