@@ -49,42 +49,36 @@ LiquidPrism LiquidPrism::rectangle(double length, double breadth, double depth, 
 FrozenLiquid frozen_liquid(const LiquidPrism& liquid) {
   FrozenLiquid f;
   const double a = liquid.length, rho_a = liquid.density * a;
+  Eigen::Matrix3d ic = Eigen::Matrix3d::Zero();
+  double along_x = 0, across_y = 0; // the inertia from the extent along x, across y
   if (liquid.breadth > 0) {
     const double b = liquid.breadth, h = liquid.depth;
     f.mass = liquid.density * a * b * h;
     f.centre = liquid.bottom_centre + Eigen::Vector3d(0, 0, 0.5 * h);
-    const Eigen::Matrix3d ic =
-        f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
-    f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
-    if (liquid.one_cell_along_x) {
-      f.single_cell_inertia(4, 4) += f.mass * a * a / 12;
-      f.single_cell_inertia(5, 5) += f.mass * a * a / 12;
-    }
-    if (liquid.one_cell_along_y) {
-      f.single_cell_inertia(3, 3) += f.mass * b * b / 12;
-      f.single_cell_inertia(5, 5) += f.mass * b * b / 12;
-    }
-    return f;
+    ic = f.mass / 12 * Eigen::Vector3d(b * b + h * h, a * a + h * h, a * a + b * b).asDiagonal();
+    along_x = f.mass * a * a / 12;
+    across_y = f.mass * b * b / 12;
+  } else {
+    f.mass = rho_a * liquid.area;
+    f.centre = liquid.bottom_centre + Eigen::Vector3d(0, liquid.centroid.x(), liquid.centroid.y());
+    // About the centre: rho a int (dy^2 + dz^2) dA about x; m a^2 / 12 from the length about y
+    // and z; the product of inertia I_yz = -rho a int dy dz dA (zero for a section symmetric
+    // port and starboard).
+    along_x = f.mass * a * a / 12;
+    across_y = rho_a * liquid.moment_yy;
+    ic(0, 0) = rho_a * (liquid.moment_yy + liquid.moment_zz);
+    ic(1, 1) = along_x + rho_a * liquid.moment_zz;
+    ic(2, 2) = along_x + across_y;
+    ic(1, 2) = ic(2, 1) = -rho_a * liquid.moment_yz;
   }
-  f.mass = rho_a * liquid.area;
-  f.centre = liquid.bottom_centre + Eigen::Vector3d(0, liquid.centroid.x(), liquid.centroid.y());
-  // About the centre: rho a int (dy^2 + dz^2) dA about x; m a^2 / 12 from the length about y and
-  // z; the product of inertia I_yz = -rho a int dy dz dA (zero for a section symmetric port and
-  // starboard).
-  Eigen::Matrix3d ic = Eigen::Matrix3d::Zero();
-  const double along_x = f.mass * a * a / 12;
-  ic(0, 0) = rho_a * (liquid.moment_yy + liquid.moment_zz);
-  ic(1, 1) = along_x + rho_a * liquid.moment_zz;
-  ic(2, 2) = along_x + rho_a * liquid.moment_yy;
-  ic(1, 2) = ic(2, 1) = -rho_a * liquid.moment_yz;
   f.mass_matrix = rigid_mass_matrix(f.mass, f.centre, ic);
   if (liquid.one_cell_along_x) {
     f.single_cell_inertia(4, 4) += along_x;
     f.single_cell_inertia(5, 5) += along_x;
   }
   if (liquid.one_cell_along_y) {
-    f.single_cell_inertia(3, 3) += rho_a * liquid.moment_yy;
-    f.single_cell_inertia(5, 5) += rho_a * liquid.moment_yy;
+    f.single_cell_inertia(3, 3) += across_y;
+    f.single_cell_inertia(5, 5) += across_y;
   }
   return f;
 }
