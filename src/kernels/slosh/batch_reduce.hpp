@@ -65,14 +65,15 @@ namespace detail {
 // neighbouring threads read neighbouring cells and a single large tank fills the device; each
 // thread adds its cells into sums of its own, the team reduces each component, and one atomic
 // per component adds the block's sum to its tank's (an array reduction over the batch would
-// need nb * ncomp values per thread in a block's shared memory).
-template <class Space, class CellFunctor>
+// need nb * ncomp values per thread in a block's shared memory). Each thread's sums are
+// max_components registers.
+template <class Space, int max_components = 4, class CellFunctor>
 void batch_cell_sum_by_team(const char* label, const GridShape& g, int ncomp,
                             const CellFunctor& cell,
                             const BatchArray<typename Space::memory_space>& result) {
-  constexpr int max_components = 4;
-  if (ncomp > max_components)
-    throw std::invalid_argument(std::string(label) + ": at most 4 sums per tank");
+  if (ncomp > max_components || int(result.extent(1)) != ncomp)
+    throw std::invalid_argument(std::string(label) + ": at most " + std::to_string(max_components) +
+                                " sums per tank, result (nb, " + std::to_string(ncomp) + ")");
   Kokkos::deep_copy(result, Real(0));
   using Policy = Kokkos::TeamPolicy<Space>;
   const bool host =
@@ -92,7 +93,7 @@ void batch_cell_sum_by_team(const char* label, const GridShape& g, int ncomp,
         const int b = int(team.league_rank() / blocks);
         const long first = (team.league_rank() - b * blocks) * per_block;
         const long last = kmin(first + per_block, per_tank);
-        Real acc[max_components] = {0, 0, 0, 0};
+        Real acc[max_components] = {};
         for (long n = first + team.team_rank(); n < last; n += team.team_size()) {
           const long column = n / nz;
           const int k = int(n - column * nz) + 1;

@@ -63,7 +63,7 @@ struct LoadGrid {
 
   // The cell-centre velocity, the mean of the cell's two faces along each axis (zero along an
   // axis of one cell, whose faces are walls).
-  KOKKOS_INLINE_FUNCTION Vec3 cell_velocity(long o) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec3 cell_velocity(long o) const {
     return Vec3{thin[0] ? Real(0) : Real(0.5) * (up[o] + up[o - at.i]),
                 thin[1] ? Real(0) : Real(0.5) * (vp[o] + vp[o - at.j]),
                 thin[2] ? Real(0) : Real(0.5) * (wp[o] + wp[o - 1])};
@@ -87,8 +87,8 @@ struct WallCell {
 // (a force along the axis has no moment from the offset along it). The liquid cannot move along
 // that axis, so the walls also hold the Coriolis force's component along it, -2 (Omega x u)_a,
 // which the pressure carries in a tank of more cells.
-KOKKOS_INLINE_FUNCTION void add_thin_walls(const LoadGrid& grid, const TankFrame& frame,
-                                           const WallCell& cell, int a, ColumnSums& sums) {
+KOKKOS_FORCEINLINE_FUNCTION void add_thin_walls(const LoadGrid& grid, const TankFrame& frame,
+                                                const WallCell& cell, int a, ColumnSums& sums) {
   const Real fcomp[3] = {cell.fb.x, cell.fb.y, cell.fb.z};
   const Real wet_share = cell.top ? cell.theta + Real(0.5) : Real(1);
   Vec3 centre = cell.xc;
@@ -101,8 +101,8 @@ KOKKOS_INLINE_FUNCTION void add_thin_walls(const LoadGrid& grid, const TankFrame
 
 // Every closed face of the cell: the wall pressure p_c + rho f_a sd h_a / 2 at the face centre;
 // a vertical face of the surface cell carries its hydrostatic profile instead.
-KOKKOS_INLINE_FUNCTION void add_wall_faces(const LoadGrid& grid, const TankFrame& frame,
-                                           const WallCell& cell, ColumnSums& sums) {
+KOKKOS_FORCEINLINE_FUNCTION void add_wall_faces(const LoadGrid& grid, const TankFrame& frame,
+                                                const WallCell& cell, ColumnSums& sums) {
   const Real fcomp[3] = {cell.fb.x, cell.fb.y, cell.fb.z};
   const Real* const h = grid.h;
   for (int m = 0; m < 6; ++m) {
@@ -266,6 +266,120 @@ KOKKOS_INLINE_FUNCTION void add_plain_thin_walls(const LoadGrid& grid, const Tan
   }
 }
 
+// Cut cell o (open part `open` > 0 of the cell, centre (x, y, z), body force `body` there): its
+// liquid, with its open part's centroid, and, when it holds liquid, its walls from its outline.
+// A cut cell on the gas side of the surface that holds liquid below it (outside the pressure
+// solve) carries the hydrostatic pressure below its level surface, at height (k - 1 + level) h_z:
+// its centre's value, negative where the centre is above the surface, is carried to the walls
+// and cut at zero as a liquid cell's.
+template <class Mem>
+KOKKOS_INLINE_FUNCTION void add_cut_cell(const LoadGrid& grid, const TankFrame& frame,
+                                         const CutLoadGeometry<Mem>& cut, Real level, int b, int j,
+                                         int k, long o, const Vec3& xc, const Vec3& body, Real open,
+                                         ColumnSums& sums) {
+  const Real fc = grid.fp[o];
+  const int c = cut.index(b, j, k);
+  const Real liquid_volume = open * fc * grid.dv;
+  sums.sum[load::volume] += liquid_volume;
+  sums.sum[load::sx] += liquid_volume * xc.x;
+  sums.sum[load::sy] += liquid_volume * cut.centroid(c, 0);
+  sums.sum[load::sz] += liquid_volume * cut.centroid(c, 1);
+  if (!(grid.lq[o] || fc > 0))
+    return;
+  const Real surface_above_centre = (level - Real(0.5)) * grid.h[2];
+  const Real pc = grid.lq[o] ? grid.pp[o] : -grid.rho * body.z * surface_above_centre;
+  const WallCell cell{o, xc, body, pc, Real(1), false};
+  add_cut_cell_walls(grid, frame, cell, cut, c, open, fc, sums);
+}
+
+// A whole liquid cell with a wall or member on a face across, or the surface above (top, its
+// interface theta cells above its centre): every closed face, or, when no face across is closed,
+// the walls of the one-cell axes alone.
+KOKKOS_FORCEINLINE_FUNCTION void add_wall_cell(const LoadGrid& grid, const TankFrame& frame,
+                                               const WallCell& cell, bool no_walls_across,
+                                               ColumnSums& sums) {
+  if (no_walls_across) {
+    for (int a = 0; a < 3; ++a)
+      if (grid.thin[a])
+        add_thin_walls(grid, frame, cell, a, sums);
+    return;
+  }
+  add_wall_faces(grid, frame, cell, sums);
+}
+
+// Whether the Coriolis force has a component along a one-cell axis, which needs a rotation
+// about another axis: an anti-roll tank in roll alone, or a translating tank, has none, and
+// skips the velocities.
+KOKKOS_FORCEINLINE_FUNCTION bool coriolis_along_thin_axis(const LoadGrid& grid, const Vec3& om) {
+  return (grid.thin[0] && (om.y != 0 || om.z != 0)) || (grid.thin[1] && (om.x != 0 || om.z != 0)) ||
+         (grid.thin[2] && (om.x != 0 || om.y != 0));
+}
+
+// The loads of one cell (b, i, j, k), the GPU's pattern (a cell per thread, k fastest): the
+// column's terms cell by cell, each cell's body force from the frame and its one-cell axes'
+// walls per cell. Its sums agree with the column's to round-off.
+template <class Mem> struct CellLoads {
+  LoadGrid grid;
+  GridShape shape;
+  BatchArray<Mem> kinematics;
+  CutLoadGeometry<Mem> cut_geometry;
+  LevelFraction level;
+  bool cut, vertical_axis, stepping_tanks_only;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int b, int i, int j, int k, Real* acc) const {
+    if (stepping_tanks_only && !takes_substep(kinematics, b))
+      return;
+    const long o = grid.at(b, i, j, k);
+    const Real fc = grid.fp[o];
+    if (fc == 0 && !grid.lq[o])
+      return; // no liquid, no wall pressure (the column leaves such cells out above its top)
+    const TankFrame frame = TankFrame::of(kinematics, b);
+    ColumnSums sums(Vec3{kinematics(b, kin::mx), kinematics(b, kin::my), kinematics(b, kin::mz)});
+    const Real* const h = grid.h;
+    const Vec3 xc{(i - Real(0.5)) * h[0] - grid.half_lx, (j - Real(0.5)) * h[1] - grid.half_ly,
+                  (k - Real(0.5)) * h[2]};
+    const Vec3 body = frame.body_force(xc, Vec3{});
+    if (cut && cut_geometry.open[o] < 1) {
+      const Real open = cut_geometry.open[o];
+      if (open > 0)
+        add_cut_cell(grid, frame, cut_geometry, level(b, i, j, k), b, j, k, o, xc, body, open,
+                     sums);
+    } else {
+      const Real liquid_volume = fc * grid.dv;
+      sums.sum[load::volume] += liquid_volume;
+      sums.sum[load::sx] += liquid_volume * xc.x;
+      sums.sum[load::sy] += liquid_volume * xc.y;
+      sums.sum[load::sz] += liquid_volume * xc.z;
+      const unsigned char *const oxp = grid.open_of[0], *const oyp = grid.open_of[1],
+                                 *const ozp = grid.open_of[2];
+      const bool no_walls_across = (grid.thin[0] || (oxp[o] && oxp[o - grid.at.i])) &&
+                                   (grid.thin[1] || (oyp[o] && oyp[o - grid.at.j])) &&
+                                   (grid.thin[2] || (ozp[o] && ozp[o - 1]));
+      const bool any_thin = grid.thin[0] || grid.thin[1] || grid.thin[2];
+      const bool top = vertical_axis && ozp[o] && !grid.lq[o + 1];
+      if (!grid.lq[o] || (!any_thin && no_walls_across)) {
+        // the volume only
+      } else if (no_walls_across && !top) {
+        // The one-cell axes' walls, rho (f_a + Coriolis_a) dv, through the centre.
+        const Vec3 coriolis = coriolis_along_thin_axis(grid, frame.omega)
+                                  ? Real(-2) * cross(frame.omega, grid.cell_velocity(o))
+                                  : Vec3{0, 0, 0};
+        for (int a = 0; a < 3; ++a)
+          if (grid.thin[a])
+            sums.add_load(
+                along_axis(a, grid.rho * (component(body, a) + component(coriolis, a)) * grid.dv),
+                xc);
+      } else {
+        const Real theta = top ? interface_theta(level, shape, b, i, j, k, 2, 1) : Real(1);
+        const WallCell cell{o, xc, body, grid.pp[o], theta, top};
+        add_wall_cell(grid, frame, cell, no_walls_across, sums);
+      }
+    }
+    for (int n = 0; n < load::count; ++n)
+      acc[n] += sums.sum[n];
+  }
+};
+
 } // namespace loads_detail
 
 // Wall pressure from the cell-centre value: the normal momentum equation at a wall where
@@ -318,9 +432,9 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
     cut_geometry = {geometry.open_volume.data(), geometry.area_y.data(), geometry.area_z.data(),
                     geometry.cut_index,          geometry.cut_vertices,  geometry.cut_outline,
                     geometry.cut_wall,           geometry.cut_centroid};
-  // A column at a time: the frame, the reference point and the body force, which is affine
-  // along the column, are set up once (per cell they cost more than the rest in a 2-D tank,
-  // where every liquid cell carries the two walls of its one-cell axis).
+  // On a CPU a column at a time: the frame, the reference point and the body force, which is
+  // affine along the column, are set up once (per cell they cost more than the rest in a 2-D
+  // tank, where every liquid cell carries the two walls of its one-cell axis).
   auto column = KOKKOS_LAMBDA(int b, int i, int j, Real* acc) {
     if (stepping_tanks_only && !takes_substep(kinv, b))
       return; // its sums stay zero: the caller keeps its earlier loads
@@ -341,40 +455,19 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
     while (k_top > 0 && fp[base + k_top] == 0)
       --k_top;
     PlainCells plain;
-    // (Omega x u)_a along a thin axis a needs a rotation about another axis: an anti-roll tank
-    // in roll alone, or a translating tank, has none, and skips the velocities.
-    const Vec3 om = frame.omega;
-    const bool coriolis_along_thin = (thin_x && (om.y != 0 || om.z != 0)) ||
-                                     (thin_y && (om.x != 0 || om.z != 0)) ||
-                                     (thin_z && (om.x != 0 || om.y != 0));
+    const bool coriolis_along_thin = coriolis_along_thin_axis(grid, frame.omega);
     // The column's liquid, sum_k f, and its first moment along k, sum_k f (k - 1/2): x and y are
     // the column's, so the volume and its moments follow after the loop.
     Real column_fraction = 0, column_fraction_k = 0;
     for (int k = 1; k <= k_top; ++k) {
       const long o = base + k;
       const Real fc = fp[o];
-      // A cut cell: its liquid, its open part's centroid, and its walls from its outline.
       if (cut && cut_geometry.open[o] < 1) {
         const Real open = cut_geometry.open[o];
-        if (!(open > 0))
-          continue;
-        const int c = cut_geometry.index(b, j, k);
-        const Real liquid_volume = open * fc * dv;
-        sums.sum[load::volume] += liquid_volume;
-        sums.sum[load::sx] += liquid_volume * x;
-        sums.sum[load::sy] += liquid_volume * cut_geometry.centroid(c, 0);
-        sums.sum[load::sz] += liquid_volume * cut_geometry.centroid(c, 1);
-        if (lq[o] || fc > 0) {
-          // A cut cell on the gas side of the surface that holds liquid below it (outside the
-          // pressure solve) carries the hydrostatic pressure below its level surface, at
-          // height (k - 1 + level) h_z: its centre's value, negative where the centre is above
-          // the surface, is carried to the walls and cut at zero as a liquid cell's.
-          const Vec3 body = f_bottom + (k - Real(0.5)) * f_step;
-          const Real surface_above_centre = (level(b, i, j, k) - Real(0.5)) * hz;
-          const Real pc = lq[o] ? grid.pp[o] : -grid.rho * body.z * surface_above_centre;
-          const WallCell cell{o, Vec3{x, y, (k - Real(0.5)) * hz}, body, pc, Real(1), false};
-          add_cut_cell_walls(grid, frame, cell, cut_geometry, c, open, fc, sums);
-        }
+        if (open > 0)
+          add_cut_cell(grid, frame, cut_geometry, level(b, i, j, k), b, j, k, o,
+                       Vec3{x, y, (k - Real(0.5)) * hz}, f_bottom + (k - Real(0.5)) * f_step, open,
+                       sums);
         continue;
       }
       column_fraction += fc;
@@ -411,15 +504,7 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
                           grid.pp[o],
                           top ? interface_theta(level, gs, b, i, j, k, 2, 1) : Real(1),
                           top};
-      // The surface cell of such a column: only the one-cell axis's walls, without the loop
-      // over the six faces.
-      if (no_walls_across) {
-        for (int a = 0; a < 3; ++a)
-          if (grid.thin[a])
-            add_thin_walls(grid, frame, cell, a, sums);
-        continue;
-      }
-      add_wall_faces(grid, frame, cell, sums);
+      add_wall_cell(grid, frame, cell, no_walls_across, sums);
     }
     sums.sum[load::volume] += column_fraction * dv;
     sums.sum[load::sx] += column_fraction * dv * x;
@@ -430,7 +515,14 @@ void compute_loads(const GridShape& g, const FlowFields<typename Space::memory_s
     for (int n = 0; n < load::count; ++n)
       acc[n] += sums.sum[n];
   };
-  batch_column_sum<Space>("slosh::loads", g, load::count, column, out);
+  const CellLoads<typename Space::memory_space> cell_loads{
+      grid, gs, kinv, cut_geometry, level, cut, vertical_axis, stepping_tanks_only};
+  const char* const label = "slosh::loads";
+  in_loop_pattern<Space>(
+      [&](auto) {
+        detail::batch_cell_sum_by_team<Space, load::count>(label, g, load::count, cell_loads, out);
+      },
+      [&](auto) { batch_column_sum<Space>(label, g, load::count, column, out); });
 }
 
 // The pieces of every pressure sensor (api.hpp, SensorPiece), probe by probe: probe n's are

@@ -37,6 +37,10 @@ namespace mg {
 // Cells of the coarse grid for a fine axis of n cells.
 inline int coarse_count(int n, bool coarsen) { return coarsen ? (n + 1) / 2 : n; }
 
+// The Galerkin product on the coarse cells, with each coarse column's liquid span. A coarse
+// cell sums its aggregate of up to 2x2x2 fine cells: a column of coarse cells per thread on a
+// CPU (the span found along the way), a coarse cell per thread on a GPU (the span by atomic
+// minimum and maximum of the liquid cells' K, which give the same whatever the order).
 template <class Space>
 void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
                       const MultigridLevel<typename Space::memory_space>& coarse) {
@@ -54,57 +58,78 @@ void galerkin_coarsen(const MultigridLevel<typename Space::memory_space>& fine,
   const GridShape fs = fine.shape;
   const int coarse_nz = coarse.shape.nz;
   const int ax = fine.coarsen[0], ay = fine.coarsen[1], az = fine.coarsen[2];
-  for_each_column<Space>(
-      "slosh::multigrid::coarsen", interior(coarse.shape), KOKKOS_LAMBDA(int b, int I, int J) {
-        const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
-        const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
-        int lowest = coarse_nz + 1, highest = 0;
-        for (int K = 1; K <= coarse_nz; ++K) {
-          const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
-          Real d = 0, lx = 0, ly = 0, lz = 0;
-          bool any = false;
-          for (int i = i0; i <= i1; ++i)
-            for (int j = j0; j <= j1; ++j) {
-              const long column = fine_at(b, i, j, 0);
-              for (int k = k0; k <= k1; ++k) {
-                const long o = column + k;
-                if (!fl[o])
-                  continue;
-                any = true;
-                d += fd[o];
-                // Links inside the aggregate cancel against the diagonal (twice: A_ij and A_ji).
-                if (i < i1)
-                  d -= 2 * fx[o];
-                if (j < j1)
-                  d -= 2 * fy[o];
-                if (k < k1)
-                  d -= 2 * fz[o];
-                if (i == i1)
-                  lx += fx[o];
-                if (j == j1)
-                  ly += fy[o];
-                if (k == k1)
-                  lz += fz[o];
-              }
-            }
-          const long c = coarse_at(b, I, J, K);
-          cl[c] = any ? 1 : 0;
-          cd[c] = any ? d : Real(1);
-          cx[c] = lx;
-          cy[c] = ly;
-          cz[c] = lz;
-          // The team V-cycle's restriction zeroes x only within the span: outside it x stays
-          // zero from here, as it did when every cell was zeroed.
-          if (any) {
-            lowest = kmin(lowest, K);
-            highest = K;
-          } else {
-            coarse_x[c] = 0;
-          }
+  // Coarse cell (b, I, J, K) from its aggregate; whether any of it is liquid.
+  const auto coarse_cell = KOKKOS_LAMBDA(int b, int I, int J, int K)->bool {
+    const int i0 = ax ? 2 * I - 1 : I, i1 = ax ? kmin(2 * I, fs.nx) : I;
+    const int j0 = ay ? 2 * J - 1 : J, j1 = ay ? kmin(2 * J, fs.ny) : J;
+    const int k0 = az ? 2 * K - 1 : K, k1 = az ? kmin(2 * K, fs.nz) : K;
+    Real d = 0, lx = 0, ly = 0, lz = 0;
+    bool any = false;
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j) {
+        const long column = fine_at(b, i, j, 0);
+        for (int k = k0; k <= k1; ++k) {
+          const long o = column + k;
+          if (!fl[o])
+            continue;
+          any = true;
+          d += fd[o];
+          // Links inside the aggregate cancel against the diagonal (twice: A_ij and A_ji).
+          if (i < i1)
+            d -= 2 * fx[o];
+          if (j < j1)
+            d -= 2 * fy[o];
+          if (k < k1)
+            d -= 2 * fz[o];
+          if (i == i1)
+            lx += fx[o];
+          if (j == j1)
+            ly += fy[o];
+          if (k == k1)
+            lz += fz[o];
         }
-        span(b, I, J, 0) = lowest;
-        span(b, I, J, 1) = highest;
-      });
+      }
+    const long c = coarse_at(b, I, J, K);
+    cl[c] = any ? 1 : 0;
+    cd[c] = any ? d : Real(1);
+    cx[c] = lx;
+    cy[c] = ly;
+    cz[c] = lz;
+    // The team V-cycle's restriction zeroes x only within the span: outside it x stays zero
+    // from here, as it did when every cell was zeroed.
+    if (!any)
+      coarse_x[c] = 0;
+    return any;
+  };
+  // The lambdas are defined here, outside in_loop_pattern's generic lambdas (nvcc does not
+  // take an extended lambda defined inside one).
+  const auto empty_span = KOKKOS_LAMBDA(int b, int I, int J) {
+    span(b, I, J, 0) = coarse_nz + 1;
+    span(b, I, J, 1) = 0;
+  };
+  const auto cell_with_span = KOKKOS_LAMBDA(int b, int I, int J, int K) {
+    if (!coarse_cell(b, I, J, K))
+      return;
+    Kokkos::atomic_fetch_min(&span(b, I, J, 0), K);
+    Kokkos::atomic_fetch_max(&span(b, I, J, 1), K);
+  };
+  const auto column_with_span = KOKKOS_LAMBDA(int b, int I, int J) {
+    int lowest = coarse_nz + 1, highest = 0;
+    for (int K = 1; K <= coarse_nz; ++K)
+      if (coarse_cell(b, I, J, K)) {
+        lowest = kmin(lowest, K);
+        highest = K;
+      }
+    span(b, I, J, 0) = lowest;
+    span(b, I, J, 1) = highest;
+  };
+  const CellRange cells = interior(coarse.shape);
+  in_loop_pattern<Space>(
+      [&](auto) {
+        for_each_column<Space>("slosh::multigrid::coarsen_spans", cells, empty_span);
+        detail::for_each_cell_by_cell<Space>("slosh::multigrid::coarsen", cells, cell_with_span);
+      },
+      [&](auto) { for_each_column<Space>("slosh::multigrid::coarsen", cells, column_with_span); });
 }
 
 // A level's spans from its flags, and x zero on its gas cells (galerkin_coarsen does both for

@@ -1,6 +1,7 @@
 // The GPU's loop pattern (one thread per face or cell) computes what the CPU's (a thread per
 // column) does: run on the CPU spaces with the pattern switched (grid.hpp, cpu_loop_pattern),
-// every field of a sloshing run is the same to the bit after hundreds of adaptive sub-steps.
+// every field of a sloshing run is the same to the bit after hundreds of adaptive sub-steps, and
+// the loads on the tanks (sums in another order) to round-off.
 // The per-cell kernels compute each value from the same operands in the same order as the
 // column kernels (which only carry along k what the next cell would compute again), and the
 // one-kernel solve is the same code in both, so any difference is a defect of one of them.
@@ -14,6 +15,7 @@
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -180,10 +182,24 @@ TEMPLATE_TEST_CASE("the GPU's loop pattern computes what the CPU's does, to the 
     CHECK(same_bits(columns.w, cells.w, first));
     CHECK(same_bits(columns.fraction, cells.fraction, first));
     CHECK(same_bits(columns.pressure, cells.pressure, first));
+    // The loads are sums, which the GPU's pattern adds cell by cell in blocks (the column's
+    // closed forms along k term by term): equal to round-off of the liquid's weight, and of its
+    // weight times the tank's size for the moments (measured: 8e-16 at most; 1e-13 is a few
+    // thousand terms' ulps).
     for (int b = 0; b < s.shape.nb; ++b) {
+      const TankLoads &by_column = columns.loads[b], &by_cell = cells.loads[b];
+      const double weight = s.fluid.density * 9.81 * by_column.volume;
+      const double size = std::max({s.shape.lx, s.shape.ly, s.shape.lz});
+      INFO("tank " << b << ", weight " << weight << " N");
+      CHECK(by_column.volume > 0);
+      CHECK(std::abs(by_cell.volume - by_column.volume) <= 1e-13 * by_column.volume);
       for (int c = 0; c < 3; ++c) {
-        CHECK(std::memcmp(&columns.loads[b].force[c], &cells.loads[b].force[c], 8) == 0);
-        CHECK(std::memcmp(&columns.loads[b].moment[c], &cells.loads[b].moment[c], 8) == 0);
+        INFO("component " << c << ": force " << by_column.force[c] << " and " << by_cell.force[c]
+                          << " N, moment " << by_column.moment[c] << " and " << by_cell.moment[c]
+                          << " N m");
+        CHECK(std::abs(by_cell.force[c] - by_column.force[c]) <= 1e-13 * weight);
+        CHECK(std::abs(by_cell.moment[c] - by_column.moment[c]) <= 1e-13 * weight * size);
+        CHECK(std::abs(by_cell.centroid[c] - by_column.centroid[c]) <= 1e-13 * size);
       }
     }
     // Both patterns moved the liquid: the surface is not where it started.
