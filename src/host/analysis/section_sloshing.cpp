@@ -51,10 +51,12 @@ std::vector<double> row_heights(const tank::TankSection& s, double depth, int ro
 } // namespace
 
 std::vector<SectionMode> section_modes(const tank::TankSection& s, double depth, double g,
-                                       int count, SectionMesh mesh) {
+                                       int count, SectionMesh mesh, double wavenumber_x) {
   tank::check_section(s);
   if (!(depth > 0 && depth < s.height))
     throw std::invalid_argument("section_modes: the depth must lie in (0, height)");
+  if (!(wavenumber_x >= 0 && std::isfinite(wavenumber_x)))
+    throw std::invalid_argument("section_modes: the wavenumber along x must be >= 0");
   if (mesh.across < 2 || mesh.across % 2 != 0 || mesh.up < 1)
     throw std::invalid_argument("section_modes: across must be even and >= 2, up >= 1");
   if (half_width(s, depth) <= 0)
@@ -97,9 +99,14 @@ std::vector<SectionMode> section_modes(const tank::TankSection& s, double depth,
     const double four_area = 2 * std::abs(twice_area);
     if (four_area <= 1e-14 * s.breadth * s.height)
       return; // collapsed at the apex
+    // grad psi . grad v, and kx^2 psi v with the triangle's consistent mass (area / 12 off the
+    // diagonal, area / 6 on it).
+    const double kx2_area = wavenumber_x * wavenumber_x * four_area / 4;
     for (int m = 0; m < 3; ++m)
       for (int n = 0; n < 3; ++n)
-        stiffness.emplace_back(v[m], v[n], (by[m] * by[n] + bz[m] * bz[n]) / four_area);
+        stiffness.emplace_back(v[m], v[n],
+                               (by[m] * by[n] + bz[m] * bz[n]) / four_area +
+                                   kx2_area * (m == n ? 1.0 / 6 : 1.0 / 12));
   };
   for (int r = 0; r + 1 < rows; ++r)
     for (int c = 0; c < nc; ++c) {
@@ -139,7 +146,7 @@ std::vector<SectionMode> section_modes(const tank::TankSection& s, double depth,
     throw std::runtime_error("section_modes: the surface eigenproblem did not converge");
 
   std::vector<SectionMode> modes;
-  for (int m = 1; m < n_surface && int(modes.size()) < count; ++m) {
+  for (int m = wavenumber_x > 0 ? 0 : 1; m < n_surface && int(modes.size()) < count; ++m) {
     const double lambda = std::max(0.0, eigen.eigenvalues()(m)); // omega^2 / g
     const Eigen::VectorXd v = eigen.eigenvectors().col(m);
     double even = 0, odd = 0;

@@ -28,9 +28,14 @@ struct SectionMesh {
 // The lowest `count` sloshing modes of the upright section filled to `depth`: the eigenproblem
 // of potential flow, lap(phi) = 0 in the liquid, d(phi)/dn = 0 on the walls and
 // d(phi)/dz = (omega^2 / g) phi on the free surface z = depth, in linear triangles, the interior
-// condensed onto the surface. The constant (omega = 0) is not a mode and is left out. The
-// frequencies converge at second order in the element size.
+// condensed onto the surface. The frequencies converge at second order in the element size.
+//
+// A prismatic tank of length L (the section uniform along x, end walls at x = 0 and L) has the
+// modes phi = cos(kx x) psi(y, z), kx = m pi / L, whose psi solves the section's problem with
+// lap(psi) = kx^2 psi: `wavenumber_x` = kx gives them (0: the section's own, 2-D modes). At
+// kx = 0 the constant (omega = 0) is not a mode and is left out; at kx > 0 the lowest mode is
+// the m-th longitudinal one, uniform across a rectangle.
 std::vector<SectionMode> section_modes(const tank::TankSection& section, double depth, double g,
-                                       int count, SectionMesh mesh = {});
+                                       int count, SectionMesh mesh = {}, double wavenumber_x = 0);
 
 } // namespace shipslosh::analysis

@@ -1,5 +1,6 @@
 // The finite-element sloshing modes of a section (host/analysis/section_sloshing.hpp) against the
-// two exact solutions there are: the rectangle (omega^2 = g k tanh(k h), k = n pi / b) and the
+// two exact solutions there are: the rectangle (omega^2 = g k tanh(k h), k = n pi / b; and the
+// box's modes along a prismatic tank, k^2 = (pi / L)^2 + (n pi / b)^2) and the
 // 90-degree V-shaped tank (Lamb 1932, §258: odd mode phi = y z with omega^2 = g / h; even mode
 // cosh(ky) cos(kz) + cos(ky) cosh(kz) with tan(kh) + tanh(kh) = 0, omega^2 = g k tanh(k h)),
 // each at the second order of linear elements; then the LNG section's modes converging to a
@@ -59,6 +60,38 @@ TEST_CASE("section modes of a rectangle: Faltinsen's frequencies at second order
     CHECK(by_mesh[2][n - 1] == Approx(exact).epsilon(1e-3));
     const double order =
         observed_order(by_mesh[0][n - 1], by_mesh[1][n - 1], by_mesh[2][n - 1], exact);
+    CHECK(order > 1.8);
+    CHECK(order < 2.2);
+  }
+}
+
+TEST_CASE("section modes along a prismatic tank: the rectangular box's frequencies at second "
+          "order",
+          "[section][sloshing]") {
+  // A box of length L: phi = cos(kx x) cos(ky y) cosh(k z), x and y from an end and a side
+  // wall, z from the bottom, k^2 = kx^2 + ky^2 with kx = pi / L and ky = n pi / b, and
+  // omega^2 = g k tanh(k h). The lowest is n = 0, uniform across.
+  tank::TankSection s;
+  s.breadth = 1;
+  s.height = 1;
+  const double depth = 0.4, length = 1.5, kx = M_PI / length;
+  double by_mesh[3][4];
+  int level = 0;
+  for (int across : {64, 128, 256}) {
+    const auto modes = analysis::section_modes(s, depth, g, 4, {across, across / 2}, kx);
+    REQUIRE(modes.size() == 4);
+    for (int n = 0; n < 4; ++n) {
+      by_mesh[level][n] = modes[n].frequency;
+      CHECK(modes[n].antisymmetric == (n % 2 == 1));
+    }
+    ++level;
+  }
+  for (int n = 0; n < 4; ++n) {
+    const double k = std::hypot(kx, n * M_PI / s.breadth);
+    const double exact = std::sqrt(g * k * std::tanh(k * depth));
+    INFO("n = " << n << ": " << by_mesh[2][n] << " rad/s, exact " << exact);
+    CHECK(by_mesh[2][n] == Approx(exact).epsilon(1e-3));
+    const double order = observed_order(by_mesh[0][n], by_mesh[1][n], by_mesh[2][n], exact);
     CHECK(order > 1.8);
     CHECK(order < 2.2);
   }

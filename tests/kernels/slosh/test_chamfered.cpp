@@ -1,8 +1,9 @@
 // Chamfered (prismatic) tanks in the sloshing core, with cut cells (docs/architecture.md, "Cut
 // cells"; docs/validation.md, "Chamfered tanks"): liquid at rest stays at rest, with the volume
 // and the wall loads of the exact section, upright and heeled; violent sloshing over the
-// chamfers keeps the volume and the fraction's bounds; and the first mode's period converges to
-// the finite-element reference on the exact section (host/analysis/section_sloshing.hpp).
+// chamfers keeps the volume and the fraction's bounds; and the first mode's period, across the
+// section (2-D) and along the tank (3-D), converges to the finite-element reference on the
+// exact section (host/analysis/section_sloshing.hpp).
 #include "host/analysis/section_sloshing.hpp"
 #include "host/tank/section.hpp"
 #include "kernels/slosh/solver.hpp"
@@ -13,6 +14,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 using namespace shipslosh;
 using namespace shipslosh::slosh;
@@ -190,6 +194,62 @@ TEMPLATE_TEST_CASE("a heeled chamfered tank holds its liquid's weight and the ex
   }
 }
 
+namespace {
+
+// The period of a free decay from a mode's own surface shape, the elevation projected on that
+// shape: eta = amplitude cos(kx x) psi(y), x from the tank's end wall (kx = 0: the section's own
+// mode, uniform along x), on nx x ny x nz cells of a tank of length lx. The mean zero up-crossing
+// interval over 3.3 periods.
+template <class Space>
+double decay_period(const tank::TankSection& section, const analysis::SectionMode& mode,
+                    double depth, double amplitude, int nx, double lx, int ny, int nz, double kx) {
+  const double period1 = 2 * M_PI / mode.frequency;
+  TimeStepSettings ts;
+  ts.max_dt = period1 / 400;
+  SloshSolver<Space> solver = chamfered_solver<Space>(section, nx, lx, ny, nz, ts);
+  const GridShape g = solver.shape();
+  std::vector<double> columns(nx * ny), weight(nx * ny);
+  std::vector<ProbeCell> probes;
+  for (int i = 1; i <= nx; ++i) {
+    // The cell's mean of cos(kx x), exactly.
+    const double x0 = (i - 1) * g.dx(), x1 = i * g.dx();
+    const double along = kx > 0 ? (std::sin(kx * x1) - std::sin(kx * x0)) / (kx * g.dx()) : 1.0;
+    for (int j = 1; j <= ny; ++j) {
+      // The column's mean of the mode shape (Simpson over the column).
+      const double y0 = g.yf(j - 1), y1 = g.yf(j);
+      const double across =
+          (mode.elevation_at(y0) + 4 * mode.elevation_at(0.5 * (y0 + y1)) + mode.elevation_at(y1)) /
+          6;
+      const int c = (i - 1) * ny + (j - 1);
+      columns[c] = depth + amplitude * along * across;
+      weight[c] = along * across * g.dx() * g.dy();
+      probes.push_back({0, i, j, 1});
+    }
+  }
+  std::vector<TankKinematics> kin(1);
+  solver.fill_columns(columns, kin);
+  solver.set_probes(probes, {});
+  auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
+  const double dt_out = period1 / 200;
+  std::vector<double> wave, pressure, ups;
+  double previous = amplitude, t = 0;
+  while (t < 3.3 * period1) {
+    solver.advance(t, dt_out, still);
+    t += dt_out;
+    solver.read_probes(wave, pressure);
+    double eta = 0;
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      eta += weight[c] * (wave[c] - depth);
+    if (previous < 0 && eta >= 0)
+      ups.push_back(t - dt_out * eta / (eta - previous));
+    previous = eta;
+  }
+  REQUIRE(ups.size() >= 3);
+  return (ups.back() - ups.front()) / double(ups.size() - 1);
+}
+
+} // namespace
+
 TEMPLATE_TEST_CASE("a chamfered tank's first mode has the period of the exact section's",
                    "[slosh][chamfers][validation]", SHIPSLOSH_TEST_SPACES) {
   using Space = TestType;
@@ -200,50 +260,42 @@ TEMPLATE_TEST_CASE("a chamfered tank's first mode has the period of the exact se
   const double depth = 0.3, amplitude = 0.002;
   const auto modes = analysis::section_modes(section, depth, grav, 1, {256, 128});
   REQUIRE(modes.size() == 1);
-  const analysis::SectionMode& mode = modes[0];
-  const double period1 = 2 * M_PI / mode.frequency;
+  const double period1 = 2 * M_PI / modes[0].frequency;
   std::vector<double> errors;
   for (const auto& [ny, nz] : {std::pair{50, 30}, std::pair{100, 60}}) {
-    TimeStepSettings ts;
-    ts.max_dt = period1 / 400;
-    SloshSolver<Space> solver = chamfered_solver<Space>(section, 1, 0.1, ny, nz, ts);
-    const GridShape g = solver.shape();
-    std::vector<double> columns(ny), weight(ny);
-    std::vector<ProbeCell> probes;
-    for (int j = 1; j <= ny; ++j) {
-      // The column's mean of the mode shape (Simpson over the column).
-      const double y0 = g.yf(j - 1), y1 = g.yf(j);
-      const double mean =
-          (mode.elevation_at(y0) + 4 * mode.elevation_at(0.5 * (y0 + y1)) + mode.elevation_at(y1)) /
-          6;
-      columns[j - 1] = depth + amplitude * mean;
-      weight[j - 1] = mean * g.dy();
-      probes.push_back({0, 1, j, 1});
-    }
-    std::vector<TankKinematics> kin(1);
-    solver.fill_columns(columns, kin);
-    solver.set_probes(probes, {});
-    auto still = [](double, std::vector<TankKinematics>& out) { out.assign(1, TankKinematics{}); };
-    const double dt_out = period1 / 200;
-    std::vector<double> wave, pressure, ups;
-    double previous = amplitude, t = 0;
-    while (t < 3.3 * period1) {
-      solver.advance(t, dt_out, still);
-      t += dt_out;
-      solver.read_probes(wave, pressure);
-      double eta = 0;
-      for (int j = 0; j < ny; ++j)
-        eta += weight[j] * (wave[j] - depth);
-      if (previous < 0 && eta >= 0)
-        ups.push_back(t - dt_out * eta / (eta - previous));
-      previous = eta;
-    }
-    REQUIRE(ups.size() >= 3);
-    const double period = (ups.back() - ups.front()) / double(ups.size() - 1);
+    const double period =
+        decay_period<Space>(section, modes[0], depth, amplitude, 1, 0.1, ny, nz, 0);
     errors.push_back(period / period1 - 1);
     std::printf(
         "chamfered free decay %dx%d: period %.5f s, finite elements %.5f s, error %+.3f %%\n", ny,
         nz, period, period1, 100 * errors.back());
+    CHECK(std::abs(errors.back()) < 0.01);
+  }
+  CHECK(std::abs(errors[1]) < 0.5 * std::abs(errors[0]));
+}
+
+TEMPLATE_TEST_CASE("a chamfered tank's first longitudinal mode has the period of the exact "
+                   "prism's",
+                   "[slosh][chamfers][validation]", SHIPSLOSH_TEST_SPACES) {
+  using Space = TestType;
+  // The 3-D tank: the odd section along a length of 1.2 m, its first mode along the length,
+  // phi = cos(pi x / L) psi(y, z), from the finite elements on the exact section with the
+  // wavenumber pi / L (host/analysis/section_sloshing.hpp). The flow runs along x through the
+  // lower chamfers' cut cells and across the section, where a rectangle's would not.
+  const tank::TankSection section = odd_section();
+  const double depth = 0.3, amplitude = 0.002, length = 1.2, kx = M_PI / length;
+  const auto modes = analysis::section_modes(section, depth, grav, 1, {256, 128}, kx);
+  REQUIRE(modes.size() == 1);
+  REQUIRE_FALSE(modes[0].antisymmetric);
+  const double period1 = 2 * M_PI / modes[0].frequency;
+  std::vector<double> errors;
+  for (const auto& [nx, ny, nz] : {std::tuple{12, 25, 15}, std::tuple{24, 50, 30}}) {
+    const double period =
+        decay_period<Space>(section, modes[0], depth, amplitude, nx, length, ny, nz, kx);
+    errors.push_back(period / period1 - 1);
+    std::printf("chamfered longitudinal free decay %dx%dx%d: period %.5f s, finite elements "
+                "%.5f s, error %+.3f %%\n",
+                nx, ny, nz, period, period1, 100 * errors.back());
     CHECK(std::abs(errors.back()) < 0.01);
   }
   CHECK(std::abs(errors[1]) < 0.5 * std::abs(errors[0]));
