@@ -266,8 +266,9 @@ KOKKOS_INLINE_FUNCTION void add_plain_thin_walls(const LoadGrid& grid, const Tan
   }
 }
 
-// Cut cell o (open part `open` > 0 of the cell, centre (x, y, z), body force `body` there): its
-// liquid, with its open part's centroid, and, when it holds liquid, its walls from its outline.
+// Cut cell o (open part `open` > 0 of the cell, centre xc, body force `body` there, level
+// fraction `level`): its liquid, with its open part's centroid, and, when it holds liquid, its
+// walls from its outline.
 // A cut cell on the gas side of the surface that holds liquid below it (outside the pressure
 // solve) carries the hydrostatic pressure below its level surface, at height (k - 1 + level) h_z:
 // its centre's value, negative where the centre is above the surface, is carried to the walls
