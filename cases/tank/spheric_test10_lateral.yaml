@@ -6,7 +6,7 @@
 # Sensors of 5.5 mm height at that level on both walls, sampled as 8 kHz means; 3.6 s covers
 # the first impact on each wall. `tools/impact OUT/results.h5` gives the first
 # impact's arrival, peak and impulse (README.md; docs/validation.md, "Impact pressure").
-# About 19 minutes on 2 cores at this grid (1 mm).
+# About 12 minutes on 2 cores at this grid (1 mm).
 title: SPHERIC Test 10, water, lateral impact
 tank:
   name: tank
