@@ -191,7 +191,9 @@ void merge_cut_cells(const GridShape& g, const GeometryFields<typename Space::me
         const Real level = Real(0.5) * (lo + hi);
         Real rest = liquid;
         for (int n = 0; n < members; ++n) {
-          const Real share = kmin(area_below(n, level), rest);
+          // At most the cell's open area: a small cell's polygon clipped at the top of its
+          // open part can exceed it by round-off, which is 1e-11 of a cell a thousandth open.
+          const Real share = kmin(kmin(area_below(n, level), open[offset[n]] * cell_area), rest);
           f[offset[n]] = share / (open[offset[n]] * cell_area);
           rest -= share;
         }

@@ -556,4 +556,36 @@ KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
   return liquid / volume;
 }
 
+// The open area, in cells, through which cell o's group (itself, if it is in none) leaves
+// along the sweep whose next cell is `ahead`, on the side `sgn` (+1 downstream of increasing
+// index): its members' faces there that do not lead to another member. A group's gas (or
+// liquid) in front of its interface is shared by all of them, so that the SLIC flux through
+// each face takes the group's depth behind that whole area: the faces together pass at most
+// what the group holds, as one cell's face would (the transport's bounds, Weymouth & Yue 2010).
+KOKKOS_INLINE_FUNCTION Real group_side_area(const Real* face_open, const unsigned char* code,
+                                            const CellOffsets& at, long o, long ahead, int sgn) {
+  const unsigned char c = code[o];
+  if (c == 0)
+    return face_open[sgn > 0 ? o : o - ahead];
+  const int master = merge::master_of(c);
+  const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
+  const unsigned char mc = code[m];
+  long member[5];
+  int members = 0;
+  member[members++] = m;
+  for (int n = 0; n < 4; ++n)
+    if (merge::carries(mc, n))
+      member[members++] = m + merge_neighbour(at, n);
+  Real area = 0;
+  for (int a = 0; a < members; ++a) {
+    const long across = member[a] + sgn * ahead;
+    bool inside = false;
+    for (int n = 0; n < members; ++n)
+      inside = inside || member[n] == across;
+    if (!inside)
+      area += face_open[sgn > 0 ? member[a] : member[a] - ahead];
+  }
+  return area;
+}
+
 } // namespace shipslosh::slosh

@@ -306,15 +306,14 @@ TEMPLATE_TEST_CASE("violent sloshing over the chamfers keeps the volume and the 
   using Space = TestType;
   // Swayed at its first mode with the surface among the lower chamfers' cut cells, small ones
   // included (which move their liquid with a neighbour): the run keeps its liquid to round-off
-  // and never empties a cell below zero. A merged group's fraction can overshoot 1 by an amount
-  // that falls fast with the step (measured 1.5e-4 at 5 ms and 7.5e-7 at 2 ms), which the whole
-  // cells' transport does not do: checked here to shrink with the step (docs/validation.md,
-  // "Chamfered tanks").
+  // and keeps every cell's fraction in [0, 1] to round-off, merged groups included: a group's
+  // faces on one side share its depth of gas or liquid, so that together they pass at most
+  // what it holds (docs/validation.md, "Chamfered tanks"). Two steps, so that the bound does
+  // not hold by the chance of one.
   const tank::TankSection section = odd_section();
   const double depth = 0.1;
   const auto modes = analysis::section_modes(section, depth, grav, 1, {128, 64});
   const double omega = modes.at(0).frequency, amplitude = 0.01;
-  double overshoot[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
     TimeStepSettings ts;
     ts.max_dt = run == 0 ? 5e-3 : 2e-3;
@@ -342,14 +341,13 @@ TEMPLATE_TEST_CASE("violent sloshing over the chamfers keeps the volume and the 
         }
     }
     const double drift = std::abs(solver.loads()[0].volume - v0) / v0;
-    overshoot[run] = fmax - 1;
     std::printf("chamfered violent sway, max_dt %.0e s: %ld steps, volume drift %.1e, fraction in "
                 "[%.1e, 1 %+.1e], largest |u|/h %.1f 1/s\n",
                 ts.max_dt, solver.total_steps(), drift, fmin, fmax - 1, largest_rate);
     CHECK(drift < 1e-9);
     CHECK(fmin > -1e-12);
+    CHECK(fmax < 1 + 1e-12);
     // The liquid did run over the cut cells: speeds of several cells per second.
     CHECK(largest_rate > 5);
   }
-  CHECK(overshoot[1] < 0.6 * overshoot[0]);
 }
