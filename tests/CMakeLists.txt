@@ -74,3 +74,8 @@ add_test(NAME tools_impact
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_impact.py
           ${PROJECT_SOURCE_DIR}/tools/impact ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(tools_impact PROPERTIES LABELS unit)
+add_test(NAME tools_test10_ensemble
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_ensemble_script.sh
+          ${PROJECT_SOURCE_DIR}/cases/tank/spheric_test10_ensemble.sh $<TARGET_FILE:shipslosh>
+          ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(tools_test10_ensemble PROPERTIES LABELS unit)
