@@ -31,14 +31,20 @@ fi
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 shipslosh=${SHIPSLOSH:-$root/build/openmp/src/shipslosh}
-[ -x "$shipslosh" ] || { echo "spheric_test10_ensemble: no $shipslosh (build it first)" >&2; exit 2; }
+if [ ! -x "$shipslosh" ]; then
+  echo "spheric_test10_ensemble: no $shipslosh (build it first)" >&2
+  exit 2
+fi
 
 # The grid: the tank is 900 x 508 mm.
 read -r ny nz < <(python3 -c "
 c = float('$cell_mm')
 if c <= 0: raise SystemExit('spheric_test10_ensemble: CELL_MM must be positive')
 print(round(900 / c), round(508 / c))")
-[ "$runs" -ge 1 ] 2>/dev/null || { echo "spheric_test10_ensemble: RUNS must be 1 or more" >&2; exit 2; }
+if ! [ "$runs" -ge 1 ] 2>/dev/null; then
+  echo "spheric_test10_ensemble: RUNS must be 1 or more" >&2
+  exit 2
+fi
 
 mkdir -p "$out"
 results=()

@@ -10,7 +10,8 @@ rm -rf "$out"
 coarse=(--set solver.max_dt=0.0005 --set output.probe_interval=0.0005)
 fail() { echo "test_ensemble_script: $*" >&2; exit 1; }
 
-SHIPSLOSH=$shipslosh "$script" 16 2 "$out" "${coarse[@]}" > "$out.log" 2>&1 || { cat "$out.log"; fail "the first call failed"; }
+ensemble() { SHIPSLOSH=$shipslosh "$script" 16 2 "$out" "${coarse[@]}" > "$out.log" 2>&1; }
+ensemble || { cat "$out.log"; fail "the first call failed"; }
 for n in 0 1; do
   [ -f "$out/run_$n/done" ] && [ -f "$out/run_$n/results.h5" ] || fail "run $n did not finish"
   grep -q "cells: \[1, 56, 32\]" "$out/run_$n/case.effective.yaml" || fail "run $n: not on 56 x 32"
@@ -25,7 +26,7 @@ grep -q "^tank/port_sensor *2 " "$out/impacts.txt" || fail "no port ensemble row
 
 cp "$out/impacts.txt" "$out.first"
 stamp=$(stat -c %Y.%s "$out/run_0/results.h5")
-SHIPSLOSH=$shipslosh "$script" 16 2 "$out" "${coarse[@]}" > "$out.log" 2>&1 || fail "the second call failed"
+ensemble || fail "the second call failed"
 [ "$(grep -c '^run [01] of 2: kept' "$out.log")" = 2 ] || fail "the finished runs were not kept"
 [ "$(stat -c %Y.%s "$out/run_0/results.h5")" = "$stamp" ] || fail "a kept run was written again"
 cmp -s "$out/impacts.txt" "$out.first" || fail "the second table differs"
