@@ -174,12 +174,8 @@ template <int Axis, bool Classify> struct FractionSweep {
     const int kd = cu > 0 ? ka : ka + dk;
     // A cut donor: the SLIC flux of its (group's) open volume behind the open area through
     // which it leaves on this side (the face's own, for a cell in no group).
-    Real depth = 1;
-    if (cut) {
-      const Real side = group_side_area(face_open, merge_codes, at, donor, ahead, sgn);
-      depth = side > 0 ? donor_volume / side
-                       : (face_open[o] > 0 ? donor_volume / face_open[o] : Real(1));
-    }
+    const Real side = cut ? group_side_area(face_open, merge_codes, at, donor, ahead, sgn) : 0;
+    const Real depth = side > 0 ? donor_volume / side : Real(1);
     return cut_cell_flux(f, shape, b, id, jd, kd, di, dj, sgn, fd, kmath::abs(cu), depth);
   }
 

@@ -530,28 +530,39 @@ KOKKOS_INLINE_FUNCTION long merge_neighbour(const CellOffsets& at, int m) {
   return m == 0 ? -at.j : (m == 1 ? at.j : (m == 2 ? -1 : 1));
 }
 
-// The fraction a transport sweep gives a face whose donor is cell o: in a merged group (a
-// small cut cell and its master) the group's, its liquid over its open volume, so that the
-// group drains at most as a cell of its size would; elsewhere the cell's own.
+// The cells of cell o's merged group (a small cut cell and its master), o being either: the
+// master first, then the cells it carries. Into member; returns their number (at most 5).
+KOKKOS_INLINE_FUNCTION int merge_group(const unsigned char* code, const CellOffsets& at, long o,
+                                       long member[5]) {
+  const int master = merge::master_of(code[o]);
+  const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
+  const unsigned char mc = code[m];
+  int members = 0;
+  member[members++] = m;
+  for (int n = 0; n < 4; ++n)
+    if (merge::carries(mc, n))
+      member[members++] = m + merge_neighbour(at, n);
+  return members;
+}
+
+// The fraction a transport sweep gives a face whose donor is cell o: in a merged group the
+// group's, its liquid over its open volume, so that the group drains at most as a cell of its
+// size would; elsewhere the cell's own.
 // Into donor_volume: the donor's open volume (its group's), in cells.
 KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
                                            const unsigned char* code, const CellOffsets& at, long o,
                                            Real& donor_volume) {
-  const unsigned char c = code[o];
-  if (c == 0) {
+  if (code[o] == 0) {
     donor_volume = open[o];
     return f[o];
   }
-  const int master = merge::master_of(c);
-  const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
-  const unsigned char mc = code[m];
-  Real liquid = open[m] * f[m], volume = open[m];
-  for (int n = 0; n < 4; ++n)
-    if (merge::carries(mc, n)) {
-      const long s = m + merge_neighbour(at, n);
-      liquid += open[s] * f[s];
-      volume += open[s];
-    }
+  long member[5];
+  const int members = merge_group(code, at, o, member);
+  Real liquid = 0, volume = 0;
+  for (int n = 0; n < members; ++n) {
+    liquid += open[member[n]] * f[member[n]];
+    volume += open[member[n]];
+  }
   donor_volume = volume;
   return liquid / volume;
 }
@@ -564,18 +575,10 @@ KOKKOS_INLINE_FUNCTION Real donor_fraction(const Real* f, const Real* open,
 // what the group holds, as one cell's face would (the transport's bounds, Weymouth & Yue 2010).
 KOKKOS_INLINE_FUNCTION Real group_side_area(const Real* face_open, const unsigned char* code,
                                             const CellOffsets& at, long o, long ahead, int sgn) {
-  const unsigned char c = code[o];
-  if (c == 0)
+  if (code[o] == 0)
     return face_open[sgn > 0 ? o : o - ahead];
-  const int master = merge::master_of(c);
-  const long m = master >= 0 ? o + merge_neighbour(at, master) : o;
-  const unsigned char mc = code[m];
   long member[5];
-  int members = 0;
-  member[members++] = m;
-  for (int n = 0; n < 4; ++n)
-    if (merge::carries(mc, n))
-      member[members++] = m + merge_neighbour(at, n);
+  const int members = merge_group(code, at, o, member);
   Real area = 0;
   for (int a = 0; a < members; ++a) {
     const long across = member[a] + sgn * ahead;
